@@ -1,0 +1,373 @@
+"""Configuration of a pipeweld job, loaded from YAML, validated field by field.
+
+The YAML file (``robot_description/config/paper.yaml`` holds the paper's
+robot) has one section per concern. Every value is in SI units. Each section
+is a frozen dataclass below; each field declares its check, so that a bad
+value fails with a :class:`~pipeweld.exceptions.ConfigError` that names the
+dotted field and the value.
+
+Overrides use dotted keys, as on the CLI: ``--set robot.density=1180``.
+"""
+
+from __future__ import annotations
+
+import copy
+import dataclasses
+import math
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, get_args, get_origin, get_type_hints
+
+import yaml
+
+from pipeweld.exceptions import ConfigError
+
+Check = Callable[[Any], "str | None"]
+
+#: The paper's configuration, shipped with the robot description.
+PAPER_CONFIG_PATH = Path(__file__).resolve().parent.parent / "robot_description" / "config" / "paper.yaml"
+
+
+# --------------------------------------------------------------------------- checks
+def positive(value: float) -> str | None:
+    """Check a strictly positive finite number."""
+    return None if value > 0.0 and math.isfinite(value) else "a finite number > 0"
+
+
+def non_negative(value: float) -> str | None:
+    """Check a finite number >= 0."""
+    return None if value >= 0.0 and math.isfinite(value) else "a finite number >= 0"
+
+
+def finite(value: float) -> str | None:
+    """Check a finite number."""
+    return None if math.isfinite(value) else "a finite number"
+
+
+def in_range(lo: float, hi: float) -> Check:
+    """Return a check of a finite number in the closed interval [lo, hi]."""
+
+    def check(value: float) -> str | None:
+        return None if lo <= value <= hi else f"a number in [{lo}, {hi}]"
+
+    return check
+
+
+def one_of(*choices: str) -> Check:
+    """Return a check of a string among ``choices``."""
+
+    def check(value: str) -> str | None:
+        return None if value in choices else "one of " + ", ".join(repr(c) for c in choices)
+
+    return check
+
+
+def each(check: Check, length: int | None = None) -> Check:
+    """Return a check applied to every element of a list (of a given length)."""
+
+    def check_all(values: tuple) -> str | None:
+        if length is not None and len(values) != length:
+            return f"a list of {length} values"
+        if len(values) == 0:
+            return "a non-empty list"
+        for v in values:
+            err = check(v)
+            if err is not None:
+                return "a list of " + err.removeprefix("a ").removeprefix("an ")
+        return None
+
+    return check_all
+
+
+def spec(default: Any, check: Check | None = None, doc: str = "") -> Any:
+    """Declare a config field with its default, its check and a doc string with the unit."""
+    if isinstance(default, (list, tuple)):
+        value = tuple(default)
+        return field(default_factory=lambda: value, metadata={"check": check, "doc": doc})
+    return field(default=default, metadata={"check": check, "doc": doc})
+
+
+# --------------------------------------------------------------------------- sections
+@dataclass(frozen=True)
+class RobotConfig:
+    """The arm: link lengths, section and material (uniform Plexiglas boxes)."""
+
+    link_lengths: tuple[float, ...] = spec(
+        (3.22, 2.99, 2.76, 2.53, 2.30), each(positive, 5), "L2..L6 [m]"
+    )
+    width: float = spec(0.030, positive, "section, in the arm plane [m]")
+    thickness: float = spec(0.004, positive, "section, along the joint axes [m]")
+    density: float = spec(1190.0, positive, "link material density (Plexiglas) [kg/m^3]")
+    torch_mass: float = spec(0.0, non_negative, "payload at the electrode tip [kg]")
+    joint_limit: float = spec(
+        4.0 * math.pi, positive, "revolute joints 2..6 move in [-joint_limit, +joint_limit] [rad]"
+    )
+    velocity_limit: float = spec(1.0, positive, "revolute joint speed limit [rad/s]")
+    effort_limit: float = spec(2000.0, positive, "revolute joint torque limit [N m]")
+    plinth_travel: tuple[float, ...] = spec(
+        (0.0, 10.0), each(non_negative, 2), "prismatic joint 1 range [m], min and max"
+    )
+    plinth_velocity_limit: float = spec(0.1, positive, "prismatic joint speed limit [m/s]")
+    plinth_effort_limit: float = spec(5000.0, positive, "prismatic joint force limit [N]")
+
+    @property
+    def lengths(self) -> tuple[float, float, float, float, float]:
+        """L2..L6 [m] as a 5-tuple."""
+        return tuple(self.link_lengths)  # type: ignore[return-value]
+
+    def link_mass(self, length: float) -> float:
+        """Mass [kg] of a uniform box link of the configured section: rho * L * w * t."""
+        return self.density * length * self.width * self.thickness
+
+
+@dataclass(frozen=True)
+class PipeConfig:
+    """The pipe: its size and where it lies relative to the plinth."""
+
+    diameter: float = spec(1.0, positive, "outer diameter of the pipe [m]")
+    centre_height: float = spec(
+        3.45, positive, "pipe axis above the floor = L1, the plinth setting [m]"
+    )
+    distance: float = spec(3.0, positive, "plinth axis to pipe axis, horizontal [m]")
+    length: float = spec(2.0, positive, "length of the pipe body drawn along its axis [m]")
+
+    @property
+    def radius(self) -> float:
+        """Outer radius R of the pipe [m]."""
+        return 0.5 * self.diameter
+
+
+@dataclass(frozen=True)
+class WeldConfig:
+    """The seam and the time law along it."""
+
+    travel_speed: float = spec(0.005, positive, "electrode tip speed along the seam [m/s]")
+    standoff: float = spec(0.005, non_negative, "electrode tip to pipe surface distance [m]")
+    ramp_time: float = spec(2.0, non_negative, "duration of the C2 start and stop ramps [s]")
+    start_angle: float = spec(
+        0.0, finite, "seam angle of the start, from +x toward +z about the pipe centre [rad]"
+    )
+    direction: str = spec("ccw", one_of("ccw", "cw"), "ccw: seam angle increases")
+    overlap: float = spec(0.0, in_range(0.0, math.pi), "weld past 360 deg by this angle [rad]")
+    dt: float = spec(0.1, positive, "sample period of the trajectory [s]")
+
+
+@dataclass(frozen=True)
+class PlannerConfig:
+    """Settings of the weld-path planner (redundancy resolution and clearance)."""
+
+    clearance_margin: float = spec(0.05, non_negative, "min distance of links 2..5 to the pipe [m]")
+    floor_margin: float = spec(0.05, non_negative, "min height of joints and links above floor [m]")
+    plinth_margin: float = spec(0.05, non_negative, "min distance of links 3..6 to the column [m]")
+    plinth_obstacle: bool = spec(True, None, "the plinth column stands in the arm plane")
+    sample_spacing: float = spec(
+        math.radians(0.5), positive, "seam-angle spacing of the planner's samples [rad]"
+    )
+    grid_step: float = spec(
+        math.radians(4.0), positive, "grid step of the free link angles in the search [rad]"
+    )
+    elbow: str = spec("auto", one_of("auto", "up", "down"), "3R elbow branch of joints 4..6")
+
+
+@dataclass(frozen=True)
+class Config:
+    """A whole pipeweld job configuration."""
+
+    robot: RobotConfig = field(default_factory=RobotConfig)
+    pipe: PipeConfig = field(default_factory=PipeConfig)
+    weld: WeldConfig = field(default_factory=WeldConfig)
+    planner: PlannerConfig = field(default_factory=PlannerConfig)
+    name: str = "config"
+
+    @property
+    def seam_radius(self) -> float:
+        """Radius of the circle traced by the electrode tip, R + standoff [m]."""
+        return self.pipe.radius + self.weld.standoff
+
+    def to_dict(self) -> dict[str, Any]:
+        """Return the configuration as plain YAML-able data (lists, floats, strings)."""
+        out: dict[str, Any] = {}
+        for f in dataclasses.fields(self):
+            if f.name == "name":
+                continue
+            section = getattr(self, f.name)
+            out[f.name] = {
+                g.name: list(v) if isinstance(v := getattr(section, g.name), tuple) else v
+                for g in dataclasses.fields(section)
+            }
+        return out
+
+    def replace(self, **overrides: Any) -> Config:
+        """Return a copy with dotted-key overrides applied, e.g. ``{"robot.density": 1180}``."""
+        data = self.to_dict()
+        apply_overrides(data, overrides)
+        return config_from_dict(data, name=self.name)
+
+
+# --------------------------------------------------------------------------- loading
+def _coerce(name: str, value: Any, hint: Any) -> Any:
+    """Convert a YAML value to the field's declared type, or raise ConfigError."""
+    origin = get_origin(hint)
+    if hint is bool:
+        if not isinstance(value, bool):
+            raise ConfigError(name, value, "true or false")
+        return value
+    if hint is float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ConfigError(name, value, "a number")
+        v = float(value)
+        if math.isnan(v):
+            raise ConfigError(name, value, "a number, not NaN")
+        return v
+    if hint is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ConfigError(name, value, "an integer")
+        return value
+    if hint is str:
+        if not isinstance(value, str):
+            raise ConfigError(name, value, "a string")
+        return value
+    if origin is tuple:
+        if not isinstance(value, (list, tuple)):
+            raise ConfigError(name, value, "a list")
+        (elem,) = {a for a in get_args(hint) if a is not Ellipsis}
+        return tuple(_coerce(f"{name}[{i}]", v, elem) for i, v in enumerate(value))
+    raise TypeError(f"unsupported config type {hint!r} for {name}")  # programming error
+
+
+def _section_from_dict(cls: type, data: Any, prefix: str) -> Any:
+    if data is None:
+        data = {}
+    if not isinstance(data, Mapping):
+        raise ConfigError(prefix, data, "a mapping of keys to values")
+    fields = {f.name: f for f in dataclasses.fields(cls)}
+    for key in data:
+        if key not in fields:
+            raise ConfigError(f"{prefix}.{key}", data[key], "a known key: " + ", ".join(fields))
+    hints = get_type_hints(cls)
+    kwargs = {}
+    for name, f in fields.items():
+        dotted = f"{prefix}.{name}"
+        if name not in data:
+            continue
+        if data[name] is None:
+            raise ConfigError(dotted, None, "a value (the key is present but empty)")
+        value = _coerce(dotted, data[name], hints[name])
+        check = f.metadata.get("check")
+        if check is not None:
+            err = check(value)
+            if err is not None:
+                raise ConfigError(dotted, list(value) if isinstance(value, tuple) else value, err)
+        kwargs[name] = value
+    return cls(**kwargs)
+
+
+def config_from_dict(data: Any, name: str = "config") -> Config:
+    """Build and validate a :class:`Config` from plain data (as parsed from YAML).
+
+    Missing sections and keys take their defaults; unknown keys are errors.
+
+    Raises:
+        ConfigError: on an unknown key or a bad value.
+    """
+    if data is None:
+        data = {}
+    if not isinstance(data, Mapping):
+        raise ConfigError("<top level>", data, "a mapping of sections")
+    sections = {f.name: f for f in dataclasses.fields(Config) if f.name != "name"}
+    for key in data:
+        if key not in sections:
+            raise ConfigError(key, data[key], "a known section: " + ", ".join(sections))
+    hints = get_type_hints(Config)
+    kwargs = {k: _section_from_dict(hints[k], data.get(k), k) for k in sections}
+    cfg = Config(name=name, **kwargs)
+    validate_geometry(cfg)
+    return cfg
+
+
+def validate_geometry(cfg: Config) -> None:
+    """Cross-field checks that no single field can make.
+
+    Raises:
+        ConfigError: when the plinth travel does not contain the pipe height.
+    """
+    lo, hi = cfg.robot.plinth_travel
+    if not lo < hi:
+        raise ConfigError("robot.plinth_travel", [lo, hi], "min < max")
+    h = cfg.pipe.centre_height
+    if not lo <= h <= hi:
+        raise ConfigError("pipe.centre_height", h, f"within robot.plinth_travel [{lo}, {hi}]")
+    if cfg.pipe.centre_height - cfg.pipe.radius <= 0.0:
+        raise ConfigError(
+            "pipe.centre_height", h, f"above the pipe radius {cfg.pipe.radius} (pipe in the floor)"
+        )
+
+
+def load_config(path: str | Path | None = None, overrides: Mapping[str, Any] | None = None) -> Config:
+    """Load a YAML configuration file and apply dotted-key overrides.
+
+    Args:
+        path: YAML file; ``None`` loads the paper's configuration.
+        overrides: e.g. ``{"robot.density": 1180.0}``; values may be YAML strings.
+
+    Returns:
+        The validated configuration, named after the file's stem.
+
+    Raises:
+        ConfigError: on a missing or malformed file, an unknown key or a bad value.
+    """
+    path = Path(path) if path is not None else PAPER_CONFIG_PATH
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise ConfigError("--config", str(path), f"a readable YAML file ({exc.strerror})") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" line {mark.line + 1}" if mark is not None else ""
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise ConfigError(f"{path.name}{where}", problem, "well-formed YAML") from None
+    data = copy.deepcopy(data) if data is not None else {}
+    if overrides:
+        if not isinstance(data, dict):
+            raise ConfigError("<top level>", data, "a mapping of sections")
+        apply_overrides(data, overrides)
+    return config_from_dict(data, name=path.stem)
+
+
+def parse_override(text: str) -> tuple[str, Any]:
+    """Parse a ``key=value`` override from the CLI; the value is parsed as YAML.
+
+    Raises:
+        ConfigError: when the text has no ``=`` or the key is not dotted.
+    """
+    key, sep, raw = text.partition("=")
+    key = key.strip()
+    if not sep or "." not in key:
+        raise ConfigError("--set", text, "section.key=value, e.g. robot.density=1180")
+    try:
+        value = yaml.safe_load(raw)
+    except yaml.YAMLError:
+        raise ConfigError(key, raw, "a YAML scalar or list") from None
+    return key, value
+
+
+def apply_overrides(data: dict[str, Any], overrides: Mapping[str, Any]) -> None:
+    """Apply dotted-key overrides in place; unknown keys are caught by validation later."""
+    for key, value in overrides.items():
+        section, _, name = key.partition(".")
+        if not name or "." in name:
+            raise ConfigError(key, value, "a key of the form section.key")
+        if isinstance(value, str):
+            try:
+                value = yaml.safe_load(value)
+            except yaml.YAMLError:
+                raise ConfigError(key, value, "a YAML scalar or list") from None
+        sec = data.setdefault(section, {})
+        if sec is None:
+            sec = data[section] = {}
+        if not isinstance(sec, dict):
+            raise ConfigError(section, sec, "a mapping of keys to values")
+        sec[name] = value

@@ -1,0 +1,74 @@
+"""Errors raised by pipeweld.
+
+Every error derives from :class:`PipeweldError`. Each carries the offending
+value and, where one exists, the valid range, so that the CLI can print a
+single line that tells the user what to change.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+
+class PipeweldError(Exception):
+    """Base class of every error pipeweld raises on purpose."""
+
+
+class ConfigError(PipeweldError, ValueError):
+    """A configuration field has a missing, malformed or out-of-range value.
+
+    Attributes:
+        field: dotted name of the field, e.g. ``robot.density``.
+        value: the offending value as given.
+        expected: a short description of what is valid.
+    """
+
+    def __init__(self, field: str, value: Any, expected: str) -> None:
+        self.field = field
+        self.value = value
+        self.expected = expected
+        super().__init__(f"{field}: invalid value {value!r} (expected {expected})")
+
+
+class OutputPathError(PipeweldError, OSError):
+    """An output path cannot be written (e.g. its folder does not exist)."""
+
+    def __init__(self, path: Any, reason: str) -> None:
+        self.path = path
+        self.reason = reason
+        super().__init__(f"output path {str(path)!r}: {reason}")
+
+
+class InfeasiblePath(PipeweldError):
+    """The weld path cannot be followed by the arm without violating a constraint.
+
+    Attributes:
+        reason: what fails (out of reach, collision, joint limit, ...).
+        phi: seam angle [rad] of the first failing sample, if known.
+        value: the offending quantity (e.g. a distance [m]), if known.
+        valid: a description of the valid range, if known.
+    """
+
+    def __init__(
+        self,
+        reason: str,
+        phi: float | None = None,
+        value: Any = None,
+        valid: str | None = None,
+    ) -> None:
+        self.reason = reason
+        self.phi = phi
+        self.value = value
+        self.valid = valid
+        msg = f"infeasible weld path: {reason}"
+        if phi is not None:
+            msg += f" at seam angle phi={phi:.6g} rad ({phi * 180.0 / 3.141592653589793:.2f} deg)"
+        if value is not None:
+            msg += f"; value {value!r}"
+        if valid is not None:
+            msg += f"; valid: {valid}"
+        super().__init__(msg)
+
+
+class ModelError(PipeweldError):
+    """A robot model (URDF / Pinocchio) is missing something pipeweld needs."""

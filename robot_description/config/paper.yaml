@@ -1,0 +1,38 @@
+# The paper's pipe-welding robot (Emami, Khaleghian, Mahjoob), SI units throughout.
+# World frame: x horizontal from the plinth axis toward the pipe, z up from the floor,
+# the arm moves in the x-z plane, joint axes along -y.
+robot:
+  link_lengths: [3.22, 2.99, 2.76, 2.53, 2.30]  # L2..L6, paper Table 2 [m]
+  width: 0.030              # link section in the arm plane, paper Sec. 4 [m]
+  thickness: 0.004          # link section along the joint axes, paper Sec. 4 [m]
+  density: 1190.0           # Plexiglas, 1.19 g/cm^3, paper Sec. 4 [kg/m^3]
+  torch_mass: 0.0           # payload at the electrode tip; the paper has none [kg]
+  joint_limit: 12.566370614359172  # revolute limit +-4 pi; the weld winds joints past +-180 deg [rad]
+  velocity_limit: 1.0       # revolute joint speed limit written to the URDF [rad/s]
+  effort_limit: 2000.0      # revolute joint torque limit written to the URDF [N m]
+  plinth_travel: [0.0, 10.0]  # range of the prismatic plinth joint q1 [m]
+  plinth_velocity_limit: 0.1  # plinth joint speed limit written to the URDF [m/s]
+  plinth_effort_limit: 5000.0  # plinth joint force limit written to the URDF [N]
+pipe:
+  diameter: 1.0             # outer diameter, paper Sec. 4 [m]
+  centre_height: 3.45       # pipe axis above the floor = L1, the plinth setting, paper Sec. 4 [m]
+  distance: 3.0             # plinth axis to pipe axis; NOT in the paper, this project's choice.
+                            # It must exceed R + standoff + L6 = 2.805 m or link 6 sweeps
+                            # through the plinth column [m]
+  length: 2.0               # length of the pipe body drawn along its axis [m]
+weld:
+  travel_speed: 0.005       # electrode tip speed along the seam, 300 mm/min [m/s]
+  standoff: 0.005           # electrode tip to pipe surface [m]
+  ramp_time: 2.0            # C2 smooth start and stop ramps [s]
+  start_angle: 0.0          # seam angle of the start: far side of the pipe, facing away from the plinth [rad]
+  direction: ccw            # ccw: the seam angle increases (over the top first, seen from -y)
+  overlap: 0.0              # weld past 360 deg by this angle [rad]
+  dt: 0.1                   # trajectory sample period [s]
+planner:
+  clearance_margin: 0.05    # min distance of links 2..5 to the pipe surface [m]
+  floor_margin: 0.05        # min height of every joint and link above the floor [m]
+  plinth_margin: 0.05       # min distance of links 3..6 to the plinth column [m]
+  plinth_obstacle: true     # the plinth column stands in the arm plane (false: layered arm)
+  sample_spacing: 0.008726646259971648  # seam-angle spacing of the planner samples, 0.5 deg [rad]
+  grid_step: 0.06981317007977318        # grid step of the free link angles in the search, 4 deg [rad]
+  elbow: auto               # 3R elbow branch of joints 4..6: auto, up or down
