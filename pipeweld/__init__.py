@@ -1,7 +1,13 @@
 """pipeweld: design, analyse and simulate a pipe-welding robot with a fixed plinth."""
 
 from pipeweld.config import Config, load_config
-from pipeweld.exceptions import ConfigError, InfeasiblePath, ModelError, OutputPathError, PipeweldError
+from pipeweld.exceptions import (
+    ConfigError,
+    InfeasiblePath,
+    ModelError,
+    OutputPathError,
+    PipeweldError,
+)
 
 __version__ = "0.1.0"
 

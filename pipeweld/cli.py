@@ -93,7 +93,9 @@ def _add_urdf(sub: argparse._SubParsersAction) -> None:
         "(pipe.centre_height); link lengths stay as configured unless --scale-links is given.",
     )
     _add_config_args(p)
-    p.add_argument("--pipe-diameter", type=float, default=None, metavar="M", help="pipe.diameter [m]")
+    p.add_argument(
+        "--pipe-diameter", type=float, default=None, metavar="M", help="pipe.diameter [m]"
+    )
     p.add_argument(
         "--scale-links",
         type=float,

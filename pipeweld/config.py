@@ -26,7 +26,9 @@ from pipeweld.exceptions import ConfigError
 Check = Callable[[Any], "str | None"]
 
 #: The paper's configuration, shipped with the robot description.
-PAPER_CONFIG_PATH = Path(__file__).resolve().parent.parent / "robot_description" / "config" / "paper.yaml"
+PAPER_CONFIG_PATH = (
+    Path(__file__).resolve().parent.parent / "robot_description" / "config" / "paper.yaml"
+)
 
 
 # --------------------------------------------------------------------------- checks
@@ -304,7 +306,9 @@ def validate_geometry(cfg: Config) -> None:
         )
 
 
-def load_config(path: str | Path | None = None, overrides: Mapping[str, Any] | None = None) -> Config:
+def load_config(
+    path: str | Path | None = None, overrides: Mapping[str, Any] | None = None
+) -> Config:
     """Load a YAML configuration file and apply dotted-key overrides.
 
     Args:
