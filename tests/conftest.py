@@ -1,0 +1,45 @@
+"""Shared pytest fixtures: the paper's configuration and model, and seeded random states."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from pipeweld.config import Config, load_config
+from pipeweld.model import RobotModel, load_model
+
+
+@pytest.fixture(scope="session")
+def paper_cfg() -> Config:
+    """The paper's configuration, robot_description/config/paper.yaml."""
+    return load_config()
+
+
+@pytest.fixture(scope="session")
+def paper_robot(paper_cfg: Config) -> RobotModel:
+    """The paper's robot: URDF and Pinocchio model."""
+    return load_model(paper_cfg)
+
+
+@pytest.fixture(scope="session")
+def other_cfg(paper_cfg: Config) -> Config:
+    """A different configuration: other lengths, density, section and a torch payload."""
+    return paper_cfg.replace(
+        **{
+            "robot.link_lengths": [1.1, 0.9, 0.8, 0.7, 0.45],
+            "robot.density": 2700.0,
+            "robot.width": 0.05,
+            "robot.thickness": 0.01,
+            "robot.torch_mass": 1.5,
+            "pipe.centre_height": 1.2,
+            "pipe.diameter": 0.4,
+            "pipe.distance": 1.0,
+        }
+    )
+
+
+def random_q(rng: np.random.Generator, n: int, height: float = 3.45) -> np.ndarray:
+    """Seeded random configurations (n, 6): plinth near ``height`` [m], angles in [-pi, pi]."""
+    q = rng.uniform(-np.pi, np.pi, size=(n, 6))
+    q[:, 0] = height + rng.uniform(-0.5, 0.5, size=n)
+    return q
