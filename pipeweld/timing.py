@@ -1,0 +1,219 @@
+"""The time law along the seam: constant tip speed between smooth start and stop ramps.
+
+The electrode tip travels the seam circle of radius ``rho = R + standoff`` at
+the travel speed ``V``. Its speed follows
+
+* a start ramp ``v(t) = V h(t / T_r)`` for ``0 <= t <= T_r``,
+* a cruise ``v(t) = V`` until ``T - T_r``,
+* a stop ramp ``v(t) = V h((T - t) / T_r)`` until the end time ``T``,
+
+with the quintic smoothstep ``h(u) = 10 u^3 - 15 u^4 + 6 u^5``. Since
+``h(0) = 0, h(1) = 1`` and ``h' = h'' = 0`` at both ends, the speed is C², the
+tip acceleration ``V h' / T_r`` is continuous, bounded by ``15 V / (8 T_r)``,
+and zero at the start, at the end and at the ramp joints (so is the jerk).
+Each ramp covers ``V T_r / 2`` of arc, so the arc length ``S`` takes
+``T = S / V + T_r`` seconds. A ``ramp_time`` of 0 gives a constant speed with
+a velocity step at the ends.
+
+The seam angle follows ``phi(t) = phi_start + sign * s(t) / rho`` with
+``sign = +1`` for ``direction='ccw'`` and ``-1`` for ``'cw'``; every derivative is
+analytic.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from pipeweld.config import Config
+from pipeweld.exceptions import ConfigError
+
+Array = NDArray[np.float64]
+
+
+def smoothstep(u: ArrayLike) -> tuple[Array, Array, Array, Array]:
+    """Quintic smoothstep and its integral and derivatives on ``u`` in [0, 1].
+
+    Args:
+        u: normalised ramp time, clipped to [0, 1].
+
+    Returns:
+        ``(H, h, dh, d2h)``: the integral ``H(u) = int_0^u h`` (``H(1) = 1/2``),
+        the smoothstep ``h``, and its first and second derivatives in ``u``.
+    """
+    u = np.clip(np.asarray(u, dtype=float), 0.0, 1.0)
+    u2 = u * u
+    u3 = u2 * u
+    big_h = u3 * u * (2.5 - 3.0 * u + u2)
+    h = u3 * (10.0 - 15.0 * u + 6.0 * u2)
+    dh = 30.0 * u2 * (1.0 - u) ** 2
+    d2h = 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u)
+    return big_h, h, dh, d2h
+
+
+@dataclass(frozen=True)
+class TimeLawSample:
+    """The time law at sample times ``t``.
+
+    Attributes:
+        t: (N,) time since the start of the weld [s].
+        arc: (N,) arc length travelled by the tip along the seam [m].
+        speed: (N,) tip speed along the seam [m/s], >= 0.
+        accel: (N,) tangential tip acceleration [m/s^2].
+        phi: (N,) seam angle [rad], from +x toward +z about the pipe centre.
+        dphi: (N,) seam angle rate [rad/s].
+        ddphi: (N,) seam angle acceleration [rad/s^2].
+    """
+
+    t: Array
+    arc: Array
+    speed: Array
+    accel: Array
+    phi: Array
+    dphi: Array
+    ddphi: Array
+
+
+@dataclass(frozen=True)
+class TimeLaw:
+    """Constant tip speed along the seam with C² start/stop ramps.
+
+    Attributes:
+        phi_start: seam angle of the start [rad].
+        phi_end: seam angle of the end [rad].
+        seam_radius: radius of the tip's circle, R + standoff [m].
+        travel_speed: cruise tip speed V [m/s].
+        ramp_time: duration T_r of each ramp [s].
+    """
+
+    phi_start: float
+    phi_end: float
+    seam_radius: float
+    travel_speed: float
+    ramp_time: float
+
+    def __post_init__(self) -> None:
+        """Validate the law; errors name the config field."""
+        if not (self.travel_speed > 0.0 and math.isfinite(self.travel_speed)):
+            raise ConfigError("weld.travel_speed", self.travel_speed, "a finite number > 0")
+        if not (self.seam_radius > 0.0 and math.isfinite(self.seam_radius)):
+            raise ConfigError("weld.standoff", self.seam_radius, "a seam radius R + standoff > 0")
+        if not (self.ramp_time >= 0.0 and math.isfinite(self.ramp_time)):
+            raise ConfigError("weld.ramp_time", self.ramp_time, "a finite number >= 0")
+        if not (math.isfinite(self.phi_start) and math.isfinite(self.phi_end)):
+            raise ConfigError("weld.start_angle", self.phi_start, "a finite seam angle")
+        if self.phi_end == self.phi_start:
+            raise ConfigError("weld.overlap", self.phi_end - self.phi_start, "a seam of length > 0")
+        if 2.0 * self.ramp_time >= self.duration:
+            raise ConfigError(
+                "weld.ramp_time",
+                self.ramp_time,
+                f"less than half the weld duration {self.duration:.6g} s "
+                f"(the arc takes {self.arc_length / self.travel_speed:.6g} s at weld.travel_speed)",
+            )
+
+    @property
+    def sign(self) -> float:
+        """+1 when the seam angle increases (ccw), -1 when it decreases (cw)."""
+        return 1.0 if self.phi_end > self.phi_start else -1.0
+
+    @property
+    def arc_length(self) -> float:
+        """Length S of the tip's path along the seam [m]."""
+        return self.seam_radius * abs(self.phi_end - self.phi_start)
+
+    @property
+    def duration(self) -> float:
+        """Weld duration T = S / V + T_r [s]."""
+        return self.arc_length / self.travel_speed + self.ramp_time
+
+    @property
+    def peak_tangential_acceleration(self) -> float:
+        """Largest tangential tip acceleration 15 V / (8 T_r) [m/s^2] (0 without ramps)."""
+        return 0.0 if self.ramp_time == 0.0 else 15.0 * self.travel_speed / (8.0 * self.ramp_time)
+
+    def sample_times(self, dt: float) -> Array:
+        """Sample times ``0, dt, 2 dt, ...`` and the exact end time T [s].
+
+        The last interval is shorter than ``dt`` unless T is a multiple of ``dt``;
+        a multiple within ``1e-9 dt`` of T is replaced by T itself (no rounding sliver).
+
+        Raises:
+            ConfigError: when ``dt`` is not a finite number > 0.
+        """
+        if not (dt > 0.0 and math.isfinite(dt)):
+            raise ConfigError("weld.dt", dt, "a finite number > 0")
+        end = self.duration
+        n = int(math.floor(end / dt * (1.0 + 1e-12)))
+        t = np.arange(n + 1, dtype=float) * dt
+        if end - t[-1] > 1e-9 * dt:
+            t = np.append(t, end)
+        else:
+            t[-1] = end
+        return t
+
+    def evaluate(self, t: ArrayLike) -> TimeLawSample:
+        """Evaluate arc length, speed, acceleration and the seam angle with its derivatives.
+
+        Args:
+            t: times [s]; values outside [0, T] are held at the ends (at rest).
+
+        Returns:
+            The time law at ``t`` (1-D arrays of the same length).
+        """
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        v, tr, end, s_total = self.travel_speed, self.ramp_time, self.duration, self.arc_length
+        tc = np.clip(t, 0.0, end)
+        arc = v * (tc - 0.5 * tr) if tr > 0.0 else v * tc
+        speed = np.full_like(tc, v)
+        accel = np.zeros_like(tc)
+        if tr > 0.0:
+            up = tc < tr
+            big_h, h, dh, _ = smoothstep(tc[up] / tr)
+            arc[up] = v * tr * big_h
+            speed[up] = v * h
+            accel[up] = v * dh / tr
+            down = tc > end - tr
+            big_h, h, dh, _ = smoothstep((end - tc[down]) / tr)
+            arc[down] = s_total - v * tr * big_h
+            speed[down] = v * h
+            accel[down] = -v * dh / tr
+        outside = (t < 0.0) | (t > end)
+        speed[outside] = 0.0
+        accel[outside] = 0.0
+        k = self.sign / self.seam_radius
+        return TimeLawSample(
+            t=t,
+            arc=arc,
+            speed=speed,
+            accel=accel,
+            phi=self.phi_start + k * arc,
+            dphi=k * speed,
+            ddphi=k * accel,
+        )
+
+
+def seam_angle_range(cfg: Config) -> tuple[float, float]:
+    """Start and end seam angles [rad] of the weld: start_angle to start ± (2 pi + overlap)."""
+    sweep = 2.0 * math.pi + cfg.weld.overlap
+    sign = 1.0 if cfg.weld.direction == "ccw" else -1.0
+    return cfg.weld.start_angle, cfg.weld.start_angle + sign * sweep
+
+
+def time_law_from_config(cfg: Config) -> TimeLaw:
+    """Build the time law of the configured weld.
+
+    Raises:
+        ConfigError: on a bad travel speed or a ramp as long as half the weld.
+    """
+    phi_start, phi_end = seam_angle_range(cfg)
+    return TimeLaw(
+        phi_start=phi_start,
+        phi_end=phi_end,
+        seam_radius=cfg.seam_radius,
+        travel_speed=cfg.weld.travel_speed,
+        ramp_time=cfg.weld.ramp_time,
+    )
