@@ -173,6 +173,42 @@ class PlannerConfig:
 
 
 @dataclass(frozen=True)
+class MotorsConfig:
+    """Drive trains of the six joints, for the stepper-motor sizing (pipeweld.motors).
+
+    Revolute joint k: motor speed = ratio * joint speed, motor torque = torque / (ratio * eff).
+    Prismatic q1 (lead screw): motor speed = ratio * 2 pi * v / screw_lead,
+    motor torque = F * screw_lead / (2 pi * ratio * eff * screw_efficiency).
+    """
+
+    gear_ratios: tuple[float, ...] = spec(
+        (1.0, 100.0, 100.0, 100.0, 50.0, 50.0),
+        each(positive, 6),
+        "motor turns per joint turn, q1..q6 (q1: motor turns per screw turn) [-]",
+    )
+    efficiencies: tuple[float, ...] = spec(
+        (0.9, 0.7, 0.7, 0.7, 0.7, 0.7),
+        each(in_range(0.01, 1.0), 6),
+        "gearbox efficiency q1..q6 [-]",
+    )
+    screw_lead: float = spec(0.005, positive, "q1 lead screw: carriage travel per screw turn [m]")
+    screw_efficiency: float = spec(0.9, in_range(0.01, 1.0), "q1 lead screw efficiency [-]")
+    safety_factor: float = spec(2.0, positive, "motor torque available / required [-]")
+
+
+@dataclass(frozen=True)
+class StructureConfig:
+    """Structural check of links 2..6 as beams bending in the arm plane (pipeweld.structure)."""
+
+    material: str = spec("pmma", None, "link material, a key of pipeweld/data/materials.yaml")
+    deflection_limit: float = spec(
+        0.0, non_negative, "max arm tip deflection [m]; 0 = weld.standoff"
+    )
+    target_factor: float = spec(2.0, positive, "safety factor the width search aims at [-]")
+    stations: int = spec(41, in_range(3, 10001), "evaluation stations along each link [-]")
+
+
+@dataclass(frozen=True)
 class Config:
     """A whole pipeweld job configuration."""
 
@@ -180,6 +216,8 @@ class Config:
     pipe: PipeConfig = field(default_factory=PipeConfig)
     weld: WeldConfig = field(default_factory=WeldConfig)
     planner: PlannerConfig = field(default_factory=PlannerConfig)
+    motors: MotorsConfig = field(default_factory=MotorsConfig)
+    structure: StructureConfig = field(default_factory=StructureConfig)
     name: str = "config"
 
     @property

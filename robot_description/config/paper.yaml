@@ -36,3 +36,14 @@ planner:
   sample_spacing: 0.008726646259971648  # seam-angle spacing of the planner samples, 0.5 deg [rad]
   grid_step: 0.06981317007977318        # grid step of the free link angles in the search, 4 deg [rad]
   elbow: auto               # 3R elbow branch of joints 4..6: auto, up or down
+motors:
+  gear_ratios: [1.0, 100.0, 100.0, 100.0, 50.0, 50.0]  # motor turns per joint turn q1..q6; q1: per screw turn [-]
+  efficiencies: [0.9, 0.7, 0.7, 0.7, 0.7, 0.7]  # gearbox efficiency q1..q6 (planetary/harmonic ~0.7) [-]
+  screw_lead: 0.005         # q1 ball screw: carriage travel per screw turn [m]
+  screw_efficiency: 0.9     # q1 ball screw efficiency (trapezoidal screw ~0.4) [-]
+  safety_factor: 2.0        # motor torque available / required [-]
+structure:
+  material: pmma            # link material, key of pipeweld/data/materials.yaml (pmma, al6061_t6)
+  deflection_limit: 0.0     # max arm tip deflection; 0 means weld.standoff [m]
+  target_factor: 2.0        # safety factor the suggested link width aims at [-]
+  stations: 41              # evaluation stations along each link [-]
