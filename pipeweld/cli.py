@@ -10,12 +10,13 @@ atomic.
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from pipeweld.config import Config, load_config, parse_override
+from pipeweld.config import Config, load_config, parse_override, resize_pipe
 from pipeweld.exceptions import ConfigError, PipeweldError
 
 EXIT_USAGE = 2
@@ -97,6 +98,13 @@ def _add_urdf(sub: argparse._SubParsersAction) -> None:
         "--pipe-diameter", type=float, default=None, metavar="M", help="pipe.diameter [m]"
     )
     p.add_argument(
+        "--placement",
+        choices=("keep-surface", "keep-centre"),
+        default="keep-surface",
+        help="with --pipe-diameter: keep the pipe's bottom and near side in place (default; "
+        "the centre and the plinth height move by the change of radius) or keep its centre",
+    )
+    p.add_argument(
         "--scale-links",
         type=float,
         default=None,
@@ -109,23 +117,23 @@ def _add_urdf(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=_run_urdf)
 
 
-def _urdf_overrides(args: argparse.Namespace) -> dict:
-    extra: dict = {}
+def _urdf_config(args: argparse.Namespace) -> Config:
+    cfg = config_from_args(args)
     if args.pipe_diameter is not None:
-        extra["pipe.diameter"] = args.pipe_diameter
+        cfg = resize_pipe(cfg, args.pipe_diameter, args.placement)
     if args.scale_links is not None:
-        if not args.scale_links > 0.0:
-            raise ConfigError("--scale-links", args.scale_links, "a number > 0")
-        base = config_from_args(args)
-        extra["robot.link_lengths"] = [args.scale_links * v for v in base.robot.link_lengths]
-    return extra
+        if not (args.scale_links > 0.0 and math.isfinite(args.scale_links)):
+            raise ConfigError("--scale-links", args.scale_links, "a finite number > 0")
+        scaled = [args.scale_links * v for v in cfg.robot.link_lengths]
+        cfg = cfg.replace(**{"robot.link_lengths": scaled})
+    return cfg
 
 
 def _run_urdf(args: argparse.Namespace) -> int:
     from pipeweld.description import model_summary, render_robot_urdf, render_workcell_urdf
     from pipeweld.writers import atomic_write_text, check_output_file
 
-    cfg = config_from_args(args, _urdf_overrides(args))
+    cfg = _urdf_config(args)
     check_output_file(args.output)
     if args.workcell is not None:
         check_output_file(args.workcell)

@@ -209,6 +209,29 @@ class StructureConfig:
 
 
 @dataclass(frozen=True)
+class VerifyConfig:
+    """Forward-dynamics verification of the weld (pipeweld.simulate)."""
+
+    enabled: bool = spec(True, None, "pipeweld weld simulates the weld closed loop (--no-verify)")
+    law: str = spec(
+        "computed_torque",
+        one_of("computed_torque", "feedforward_pd", "open_loop"),
+        "torque law of the verification run",
+    )
+    dt: float = spec(0.01, positive, "RK4 integration step [s]")
+    natural_frequency: float = spec(10.0, positive, "wn of the joint error dynamics [rad/s]")
+    damping_ratio: float = spec(1.0, positive, "zeta of the joint error dynamics [-]")
+    torque_limit: float = spec(0.0, non_negative, "saturation of joints 2..6 [N m]; 0 = none")
+    force_limit: float = spec(0.0, non_negative, "saturation of the plinth joint 1 [N]; 0 = none")
+    noise_std: float = spec(0.0, non_negative, "joint position sensor noise std [rad, m for q1]")
+    noise_rate_std: float = spec(
+        0.0, non_negative, "joint velocity sensor noise std [rad/s, m/s for q1]"
+    )
+    seed: int = spec(0, in_range(0, 2**32 - 1), "seed of the sensor noise [-]")
+    open_loop: bool = spec(True, None, "also run the plan's torques without feedback (drift)")
+
+
+@dataclass(frozen=True)
 class Config:
     """A whole pipeweld job configuration."""
 
@@ -218,6 +241,7 @@ class Config:
     planner: PlannerConfig = field(default_factory=PlannerConfig)
     motors: MotorsConfig = field(default_factory=MotorsConfig)
     structure: StructureConfig = field(default_factory=StructureConfig)
+    verify: VerifyConfig = field(default_factory=VerifyConfig)
     name: str = "config"
 
     @property
@@ -243,6 +267,37 @@ class Config:
         data = self.to_dict()
         apply_overrides(data, overrides)
         return config_from_dict(data, name=self.name)
+
+
+PIPE_PLACEMENTS = ("keep-surface", "keep-centre")
+
+
+def resize_pipe(cfg: Config, diameter: float, placement: str = "keep-surface") -> Config:
+    """Return ``cfg`` for a pipe of another outer diameter.
+
+    What a new pipe size changes (the project's decision): the pipe body's radius,
+    and with ``placement="keep-surface"`` (the default) its placement: the pipe
+    is laid on the same stand against the same stop, so its bottom and its near
+    side keep their place and the centre moves by the change of radius dR, up
+    (``pipe.centre_height``) and away from the plinth (``pipe.distance``). The
+    plinth height q1 follows the centre height. That keeps the gap between the
+    plinth axis and the pipe surface, so ``distance > R + standoff + L6`` stays
+    true if it was. ``placement="keep-centre"`` keeps the pipe axis where it is.
+    Link lengths never change here; scale them explicitly if wanted.
+
+    Raises:
+        ConfigError: on a bad diameter or placement.
+    """
+    if not (isinstance(diameter, (int, float)) and math.isfinite(diameter) and diameter > 0):
+        raise ConfigError("pipe.diameter", diameter, "a finite number > 0")
+    if placement not in PIPE_PLACEMENTS:
+        raise ConfigError("placement", placement, "one of " + ", ".join(PIPE_PLACEMENTS))
+    overrides: dict[str, Any] = {"pipe.diameter": float(diameter)}
+    if placement == "keep-surface":
+        d_radius = 0.5 * float(diameter) - cfg.pipe.radius
+        overrides["pipe.centre_height"] = cfg.pipe.centre_height + d_radius
+        overrides["pipe.distance"] = cfg.pipe.distance + d_radius
+    return cfg.replace(**overrides)
 
 
 # --------------------------------------------------------------------------- loading

@@ -1,0 +1,97 @@
+"""The command line: the urdf subcommand, its errors, and the regenerate script."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from pipeweld.cli import main
+from pipeweld.description import render_robot_urdf, render_workcell_urdf
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def test_urdf_writes_robot_and_workcell(tmp_path, paper_cfg, capsys):
+    robot, workcell = tmp_path / "r.urdf", tmp_path / "w.urdf"
+    assert main(["urdf", "-o", str(robot), "--workcell", str(workcell)]) == 0
+    assert robot.read_text() == render_robot_urdf(paper_cfg)
+    assert workcell.read_text() == render_workcell_urdf(paper_cfg)
+    out = capsys.readouterr().out
+    assert "total moving mass: 2.4633 kg" in out and "joint6" in out
+
+
+def test_urdf_pipe_diameter_and_scaling(tmp_path, paper_cfg):
+    from pipeweld.config import resize_pipe
+
+    out = tmp_path / "r.urdf"
+    assert main(["urdf", "--pipe-diameter", "1.5", "-o", str(out), "--quiet",
+                 "--workcell", str(tmp_path / "w.urdf")]) == 0
+    assert (tmp_path / "w.urdf").read_text() == render_workcell_urdf(resize_pipe(paper_cfg, 1.5))
+    assert main(["urdf", "--scale-links", "0.5", "-o", str(out), "--quiet"]) == 0
+    scaled = paper_cfg.replace(**{"robot.link_lengths": [v / 2 for v in
+                                                         paper_cfg.robot.link_lengths]})
+    assert out.read_text() == render_robot_urdf(scaled)
+
+
+@pytest.mark.parametrize(
+    ("args", "needle"),
+    [
+        (["--set", "robot.density=-5"], "robot.density: invalid value -5.0"),
+        (["--set", "robot.density=nan"], "robot.density"),
+        (["--set", "robot.width=0"], "robot.width: invalid value 0.0"),
+        (["--set", "robot.colour=red"], "robot.colour"),
+        (["--set", "robot.link_lengths=[1, 2]"], "robot.link_lengths"),
+        (["--pipe-diameter", "-1"], "pipe.diameter"),
+        (["--scale-links", "0"], "--scale-links"),
+        (["--config", "NOPE.yaml"], "--config"),
+    ],
+)
+def test_bad_input_exits_2_with_one_line_and_writes_nothing(tmp_path, capsys, args, needle):
+    out = tmp_path / "r.urdf"
+    assert main(["urdf", *args, "-o", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert needle in err
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_malformed_yaml_and_missing_folder(tmp_path, capsys):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("robot:\n  density: [1190\n")
+    assert main(["urdf", "--config", str(bad), "-o", str(tmp_path / "r.urdf")]) == 2
+    assert "well-formed YAML" in capsys.readouterr().err
+    assert main(["urdf", "-o", str(tmp_path / "missing" / "r.urdf"),
+                 "--workcell", str(tmp_path / "w.urdf")]) == 2
+    assert "does not exist" in capsys.readouterr().err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.yaml"]
+
+
+def test_installed_command_exit_status_and_help(tmp_path):
+    exe = Path(sys.executable).parent / "pipeweld"
+    run = subprocess.run([str(exe), "urdf", "--set", "robot.density=0", "-o",
+                          str(tmp_path / "x.urdf")], capture_output=True, text=True)
+    assert run.returncode == 2 and run.stderr.count("\n") == 1
+    assert not (tmp_path / "x.urdf").exists()
+    assert subprocess.run([str(exe), "urdf", "--help"], capture_output=True).returncode == 0
+    assert subprocess.run([str(exe), "--help"], capture_output=True).returncode == 0
+
+
+def test_regenerate_script_writes_every_size(tmp_path, paper_cfg):
+    from pipeweld.config import resize_pipe
+
+    script = ROOT / "scripts" / "regenerate_urdf.py"
+    out = tmp_path / "urdfs"
+    run = subprocess.run([sys.executable, str(script), "--diameters", "0.3", "1.5", "-o",
+                          str(out)], capture_output=True, text=True, check=True)
+    assert "wrote 4 URDFs" in run.stdout
+    assert (out / "workcell_D0.300.urdf").read_text() == render_workcell_urdf(
+        resize_pipe(paper_cfg, 0.3))
+    assert (out / "robot_D1.500.urdf").read_text() == render_robot_urdf(
+        resize_pipe(paper_cfg, 1.5))
+    bad = subprocess.run([sys.executable, str(script), "--diameters", "0", "-o",
+                          str(tmp_path / "b")], capture_output=True, text=True)
+    assert bad.returncode == 2 and "pipe.diameter" in bad.stderr
+    assert not (tmp_path / "b").exists()

@@ -1,0 +1,113 @@
+"""Loading, validating and overriding configurations."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from pipeweld.config import (
+    PAPER_CONFIG_PATH,
+    apply_overrides,
+    config_from_dict,
+    load_config,
+    parse_override,
+    resize_pipe,
+)
+from pipeweld.exceptions import ConfigError
+
+
+def test_paper_values(paper_cfg):
+    r, p = paper_cfg.robot, paper_cfg.pipe
+    assert r.link_lengths == (3.22, 2.99, 2.76, 2.53, 2.30)
+    assert (r.width, r.thickness, r.density, r.torch_mass) == (0.030, 0.004, 1190.0, 0.0)
+    assert (p.diameter, p.centre_height, p.distance) == (1.0, 3.45, 3.0)
+    assert paper_cfg.seam_radius == pytest.approx(0.505)
+    assert paper_cfg.name == "paper"
+    # the project's distance clears link 6 past the column (see paper.yaml)
+    assert p.distance > p.radius + paper_cfg.weld.standoff + r.link_lengths[-1]
+
+
+def test_every_paper_yaml_value_has_a_comment():
+    for line in PAPER_CONFIG_PATH.read_text().splitlines():
+        if ":" in line and not line.strip().startswith("#") and line.startswith("  "):
+            assert "#" in line, f"no comment on {line!r}"
+
+
+@pytest.mark.parametrize(
+    ("key", "value", "expected"),
+    [
+        ("robot.density", -1.0, "> 0"),
+        ("robot.density", 0.0, "> 0"),
+        ("robot.density", math.nan, "NaN"),
+        ("robot.density", "heavy", "a number"),
+        ("robot.width", 0, "> 0"),
+        ("robot.thickness", -0.004, "> 0"),
+        ("robot.link_lengths", [3.22, 2.99, -2.76, 2.53, 2.30], "> 0"),
+        ("robot.link_lengths", [3.22, 2.99, 2.76, 2.53], "5 values"),
+        ("robot.link_lengths", [3.22, 2.99, math.nan, 2.53, 2.3], "NaN"),
+        ("robot.torch_mass", -0.1, ">= 0"),
+        ("pipe.diameter", 0.0, "> 0"),
+        ("pipe.centre_height", math.inf, "> 0"),
+        ("weld.direction", "up", "'ccw'"),
+        ("robot.colour", "red", "known key"),
+        ("planner.plinth_obstacle", "maybe", "true or false"),
+    ],
+)
+def test_bad_values_name_the_field_and_value(key, value, expected):
+    data = {}
+    apply_overrides(data, {key: value})
+    with pytest.raises(ConfigError) as info:
+        config_from_dict(data)
+    assert info.value.field.startswith(key)  # a list element is named key[i]
+    assert expected in str(info.value)
+    assert key in str(info.value)
+    assert len(str(info.value).splitlines()) == 1
+
+
+def test_missing_value_and_unknown_section():
+    with pytest.raises(ConfigError, match=r"robot\.density: .*a value"):
+        config_from_dict({"robot": {"density": None}})
+    with pytest.raises(ConfigError, match="known section"):
+        config_from_dict({"robots": {}})
+
+
+def test_malformed_and_missing_files(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("robot: {density: [1, 2\n")
+    with pytest.raises(ConfigError, match=r"bad\.yaml line \d+.*well-formed YAML"):
+        load_config(bad)
+    with pytest.raises(ConfigError, match="readable YAML"):
+        load_config(tmp_path / "missing.yaml")
+
+
+def test_overrides_parse_as_yaml(paper_cfg):
+    assert parse_override("robot.density=1180") == ("robot.density", 1180)
+    assert parse_override("robot.link_lengths=[1, 2, 3, 4, 5]")[1] == [1, 2, 3, 4, 5]
+    with pytest.raises(ConfigError, match="section.key=value"):
+        parse_override("density=1180")
+    cfg = load_config(None, {"robot.density": "1180", "pipe.diameter": 0.8})
+    assert cfg.robot.density == 1180.0 and cfg.pipe.diameter == 0.8
+    assert cfg.robot.width == paper_cfg.robot.width
+
+
+def test_plinth_travel_must_contain_the_pipe_height():
+    with pytest.raises(ConfigError, match="pipe.centre_height"):
+        config_from_dict({"robot": {"plinth_travel": [0.0, 2.0]}})
+    with pytest.raises(ConfigError, match="pipe in the floor"):
+        config_from_dict({"pipe": {"centre_height": 0.4, "diameter": 1.0}})
+
+
+def test_resize_pipe_keeps_surface_or_centre(paper_cfg):
+    big = resize_pipe(paper_cfg, 1.5)
+    # bottom and near side stay: centre moves up and away by dR = 0.25 m
+    assert big.pipe.centre_height == pytest.approx(3.70)
+    assert big.pipe.distance == pytest.approx(3.25)
+    assert big.pipe.distance - big.pipe.radius == pytest.approx(
+        paper_cfg.pipe.distance - paper_cfg.pipe.radius
+    )
+    assert big.robot == paper_cfg.robot
+    same = resize_pipe(paper_cfg, 0.3, "keep-centre")
+    assert (same.pipe.centre_height, same.pipe.distance) == (3.45, 3.0)
+    with pytest.raises(ConfigError, match="pipe.diameter"):
+        resize_pipe(paper_cfg, -1.0)
