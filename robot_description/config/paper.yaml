@@ -47,3 +47,15 @@ structure:
   deflection_limit: 0.0     # max arm tip deflection; 0 means weld.standoff [m]
   target_factor: 2.0        # safety factor the suggested link width aims at [-]
   stations: 41              # evaluation stations along each link [-]
+verify:
+  enabled: true             # pipeweld weld simulates the weld through the forward dynamics (ABA, RK4)
+  law: computed_torque      # torque law: computed_torque, feedforward_pd or open_loop
+  dt: 0.01                  # RK4 integration step [s]
+  natural_frequency: 10.0   # wn of every joint's error dynamics, Kp = wn^2 [rad/s]
+  damping_ratio: 1.0        # zeta of the error dynamics, Kd = 2 zeta wn; 1 = critically damped [-]
+  torque_limit: 0.0         # saturation of the revolute joint torques, 0 = none [N m]
+  force_limit: 0.0          # saturation of the plinth force, 0 = none [N]
+  noise_std: 0.0            # joint position sensor noise std, q1 in m, q2..q6 in rad [m, rad]
+  noise_rate_std: 0.0       # joint velocity sensor noise std [m/s, rad/s]
+  seed: 0                   # seed of the sensor noise [-]
+  open_loop: true           # also run the plan's feed-forward torques without feedback, to report the drift
