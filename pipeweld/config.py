@@ -269,6 +269,37 @@ class Config:
         return config_from_dict(data, name=self.name)
 
 
+PIPE_PLACEMENTS = ("keep-surface", "keep-centre")
+
+
+def resize_pipe(cfg: Config, diameter: float, placement: str = "keep-surface") -> Config:
+    """Return ``cfg`` for a pipe of another outer diameter.
+
+    What a new pipe size changes (the project's decision): the pipe body's radius,
+    and with ``placement="keep-surface"`` (the default) its placement: the pipe
+    is laid on the same stand against the same stop, so its bottom and its near
+    side keep their place and the centre moves by the change of radius dR, up
+    (``pipe.centre_height``) and away from the plinth (``pipe.distance``). The
+    plinth height q1 follows the centre height. That keeps the gap between the
+    plinth axis and the pipe surface, so ``distance > R + standoff + L6`` stays
+    true if it was. ``placement="keep-centre"`` keeps the pipe axis where it is.
+    Link lengths never change here; scale them explicitly if wanted.
+
+    Raises:
+        ConfigError: on a bad diameter or placement.
+    """
+    if not (isinstance(diameter, (int, float)) and math.isfinite(diameter) and diameter > 0):
+        raise ConfigError("pipe.diameter", diameter, "a finite number > 0")
+    if placement not in PIPE_PLACEMENTS:
+        raise ConfigError("placement", placement, "one of " + ", ".join(PIPE_PLACEMENTS))
+    overrides: dict[str, Any] = {"pipe.diameter": float(diameter)}
+    if placement == "keep-surface":
+        d_radius = 0.5 * float(diameter) - cfg.pipe.radius
+        overrides["pipe.centre_height"] = cfg.pipe.centre_height + d_radius
+        overrides["pipe.distance"] = cfg.pipe.distance + d_radius
+    return cfg.replace(**overrides)
+
+
 # --------------------------------------------------------------------------- loading
 def _coerce(name: str, value: Any, hint: Any) -> Any:
     """Convert a YAML value to the field's declared type, or raise ConfigError."""
