@@ -25,7 +25,8 @@ venv: $(VENV)/.installed
 dev: $(VENV)/.dev-installed
 
 demo: $(VENV)/.installed
-	$(BIN)/pipeweld demo --config $(CONFIG)
+	mkdir -p out/paper
+	$(BIN)/pipeweld urdf --config $(CONFIG) -o out/paper/robot.urdf --workcell out/paper/workcell.urdf
 
 lint: dev
 	$(BIN)/ruff check .
