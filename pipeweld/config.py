@@ -170,6 +170,18 @@ class PlannerConfig:
         math.radians(4.0), positive, "grid step of the free link angles in the search [rad]"
     )
     elbow: str = spec("auto", one_of("auto", "up", "down"), "3R elbow branch of joints 4..6")
+    clearance_target: float = spec(
+        0.4, positive, "search penalises poses closer than this to any obstacle [m]"
+    )
+    min_elbow_sine: float = spec(
+        0.05, in_range(0.0, 0.9), "smallest |sin theta5| (keeps the 3R elbow off its singularity)"
+    )
+    max_joint_rate: float = spec(
+        1.0, positive, "largest |dq/dphi| of joints 2..6 along the seam [rad/rad]"
+    )
+    knot_spacing: float = spec(
+        math.radians(20.0), positive, "seam-angle knot spacing of the smoothing splines [rad]"
+    )
 
 
 @dataclass(frozen=True)

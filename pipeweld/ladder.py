@@ -1,0 +1,243 @@
+"""Ladder-graph dynamic programming over the free link angles (Theta2, Theta3).
+
+As in ROS-Industrial Descartes, each rung is a seam angle ``phi_s`` and its
+nodes are the points of a periodic grid of the absolute angles of links 2 and 3.
+Joints 4..6 follow from the closed form (:mod:`pipeweld.ik`) for one elbow
+branch. A node is feasible when the IK is valid and not near-singular, every
+clearance is above its margin and the chain is wound about the pipe as the
+path requires (:func:`pipeweld.clearance.chain_winding` equals
+``phi - pi + 2 pi k`` for the plan's fixed ``k``); that rule stops links from
+jumping through the pipe between rungs.
+
+Edges join a node to the (2m+1)^2 nodes within m grid steps on the next rung;
+their cost is the sum of squared joint steps, plus a node penalty that keeps
+the arm away from its obstacles. The search is vectorised: one ``np.roll`` of
+the cost grid per edge offset and rung, no loop over nodes.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pipeweld.clearance import column_distance, pipe_distance, subtended_angle
+from pipeweld.exceptions import InfeasiblePath
+from pipeweld.ik import solve_two_link, unit
+from pipeweld.seam import Seam, seam_points
+
+Array = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class LadderSettings:
+    """Settings of one ladder search.
+
+    Attributes:
+        grid_count: grid points per free angle over 2 pi.
+        reach: m, the largest grid step of Theta2 or Theta3 between rungs.
+        sigma: elbow sign of the 2R closed form (+1 down, -1 up).
+        winding: k, the required winding number of the chain.
+        clearance_margin: pipe margin, links 2..5 [m].
+        floor_margin: floor margin, every joint [m].
+        plinth_margin: column margin, links 3..6 [m]; None: the column is no obstacle.
+        clearance_target: distance below which a node is penalised [m].
+        min_elbow_sine: smallest |sin theta5| of a feasible node.
+        max_step: largest joint step between rungs [rad].
+        clearance_weight: weight of the clearance penalty [rad^2/m^2].
+    """
+
+    grid_count: int
+    reach: int
+    sigma: float
+    winding: int
+    clearance_margin: float
+    floor_margin: float
+    plinth_margin: float | None
+    clearance_target: float
+    min_elbow_sine: float
+    max_step: float
+    clearance_weight: float
+
+
+@dataclass(frozen=True)
+class LadderPath:
+    """Cheapest path through the ladder.
+
+    Attributes:
+        phi: (S,) rung seam angles [rad].
+        link_angles: (S, 5) unwrapped Theta2..Theta6 [rad] along the path.
+        min_clearance: (S,) smallest clearance of the path's nodes to any obstacle [m].
+        cost: total cost.
+    """
+
+    phi: Array
+    link_angles: Array
+    min_clearance: Array
+    cost: float
+
+
+@dataclass(frozen=True)
+class _Rungs:
+    theta4: Array  # (S, n, n) raw absolute Theta4
+    theta5: Array
+    feasible: NDArray[np.bool_]
+    penalty: Array
+    clearance: Array
+
+
+def _wrap(a: Array) -> Array:
+    return (a + np.pi) % (2.0 * np.pi) - np.pi
+
+
+def _wrap32(a: NDArray[np.float32]) -> NDArray[np.float32]:
+    """Wrap float32 angle differences to [-pi, pi] (fast path of the search)."""
+    return a - np.float32(2.0 * np.pi) * np.rint(a * np.float32(0.5 / np.pi))
+
+
+def _node_grids(seam: Seam, phi: Array, lengths: tuple, radius: float, s: LadderSettings) -> _Rungs:
+    """Evaluate every node of every rung (vectorised over rungs and the grid).
+
+    Args:
+        seam: the seam.
+        phi: (S,) rung angles [rad].
+        lengths: L2..L6 [m].
+        radius: pipe radius R [m].
+        s: the settings.
+    """
+    l2, l3, l4, l5, _ = lengths
+    n = s.grid_count
+    grid = -np.pi + 2.0 * np.pi * np.arange(n) / n
+    j2 = np.broadcast_to(seam.joint2_in_world, (n, 2))
+    c = seam.centre_in_world
+    j3 = j2 + l2 * unit(grid)  # (n, 2), indexed by Theta2
+    j3g = j3[:, None, :]
+    p4 = j3g + l3 * unit(grid)[None, :, :]  # (n, n, 2): [Theta2 index, Theta3 index]
+    clear = np.minimum(pipe_distance(j2, j3, c, radius)[:, None], pipe_distance(j3g, p4, c, radius))
+    ok = clear >= s.clearance_margin
+    floor = np.minimum(j3g[..., 1], p4[..., 1])
+    ok &= floor >= s.floor_margin
+    wind = subtended_angle(j2, j3, c)[:, None] + subtended_angle(j3g, p4, c)
+    if s.plinth_margin is not None:
+        col = column_distance(j3g, p4, j2[0, 1])
+        ok &= col >= s.plinth_margin
+        clear = np.minimum(clear, col)
+    clear = np.minimum(clear, floor)
+
+    pts = seam_points(seam, phi)
+    p6 = pts.joint6_position_in_world[:, None, None, :]  # (S, 1, 1, 2)
+    sol = solve_two_link(p6 - p4[None], l4, l5, s.sigma)
+    th4 = sol.theta4_abs
+    th5 = th4 + sol.theta5_rel
+    j5 = p4[None] + l4 * unit(th4)  # (S, n, n, 2)
+    p6b = np.broadcast_to(p6, j5.shape)
+    c45 = np.minimum(pipe_distance(p4[None], j5, c, radius), pipe_distance(j5, p6b, c, radius))
+    ok = ok[None] & sol.valid & (np.abs(sol.elbow_sine) >= s.min_elbow_sine)
+    ok &= c45 >= s.clearance_margin
+    f5 = j5[..., 1]
+    ok &= f5 >= s.floor_margin
+    clear = np.minimum(np.minimum(clear[None], c45), f5)
+    if s.plinth_margin is not None:
+        h = j2[0, 1]
+        col = np.minimum(column_distance(p4[None], j5, h), column_distance(j5, p6b, h))
+        tip = pts.tip_position_in_world[:, None, None, :]
+        col = np.minimum(col, column_distance(p6b, np.broadcast_to(tip, j5.shape), h))
+        ok &= col >= s.plinth_margin
+        clear = np.minimum(clear, col)
+    wind = wind[None] + subtended_angle(p4[None], j5, c) + subtended_angle(j5, p6b, c)
+    j2_angle = math.atan2(seam.joint2_in_world[1] - c[1], seam.joint2_in_world[0] - c[0])
+    k = np.rint((wind - (phi[:, None, None] - j2_angle)) / (2.0 * np.pi))
+    ok &= k == s.winding
+    short = np.maximum(s.clearance_target - clear, 0.0)
+    sing = np.maximum(2.0 * s.min_elbow_sine - np.abs(sol.elbow_sine), 0.0)
+    penalty = s.clearance_weight * (short**2 + sing**2)
+    return _Rungs(th4, th5, ok, penalty, clear)
+
+
+def search_ladder(
+    seam: Seam, phi: Array, lengths: tuple, radius: float, s: LadderSettings
+) -> LadderPath:
+    """Find the cheapest feasible path through the ladder.
+
+    Args:
+        seam: the seam.
+        phi: (S,) rung seam angles [rad], in weld order, evenly spaced.
+        lengths: L2..L6 [m].
+        radius: pipe radius R [m].
+        s: the settings.
+
+    Raises:
+        InfeasiblePath: when no path exists, with the first rung where every path dies.
+    """
+    nodes = _node_grids(seam, phi, lengths, radius, s)
+    n, m = s.grid_count, s.reach
+    h = 2.0 * np.pi / n
+    dphi = np.float32(phi[1] - phi[0])
+    offsets = [(a, b) for a in range(-m, m + 1) for b in range(-m, m + 1)]
+    # Gather index of the predecessor of every node for every offset: (O, n*n).
+    ii, jj = np.meshgrid(np.arange(n), np.arange(n), indexing="ij")
+    off = np.array(offsets)
+    gather = (((ii[None] - off[:, 0, None, None]) % n) * n + (jj[None] - off[:, 1, None, None]) % n)
+    gather = gather.reshape(len(offsets), n * n)
+    d2 = (off[:, 0] * h)[:, None].astype(np.float32)
+    d3 = (off[:, 1] * h)[:, None].astype(np.float32)
+    base_cost = d2**2 + (d3 - d2) ** 2
+    base_big = np.maximum(np.abs(d2), np.abs(d3 - d2))
+    theta4 = nodes.theta4.reshape(len(phi), n * n).astype(np.float32)
+    theta5 = nodes.theta5.reshape(len(phi), n * n).astype(np.float32)
+    feasible = nodes.feasible.reshape(len(phi), n * n)
+    penalty = nodes.penalty.reshape(len(phi), n * n)
+    if not feasible[0].any():
+        raise InfeasiblePath(
+            f"ladder search: no feasible arm pose at the start "
+            f"(elbow sigma {s.sigma:+.0f}, winding {s.winding})",
+            phi=float(phi[0]),
+        )
+    cost = np.where(feasible[0], penalty[0], np.inf).astype(np.float32)
+    back = np.zeros((len(phi), n * n), dtype=np.int16)
+    cols = np.arange(n * n)
+    for r in range(1, len(phi)):
+        d4 = _wrap32(theta4[r][None] - theta4[r - 1][gather])
+        d5 = _wrap32(theta5[r][None] - theta5[r - 1][gather])
+        s4, s5, s6 = d4 - d3, d5 - d4, dphi - d5
+        edge = base_cost + s4 * s4 + s5 * s5 + s6 * s6
+        big = np.maximum(np.maximum(base_big, np.abs(s4)), np.maximum(np.abs(s5), np.abs(s6)))
+        cand = np.where(big <= np.float32(s.max_step), cost[gather] + edge, np.float32(np.inf))
+        arg = np.argmin(cand, axis=0)
+        best = cand[arg, cols]
+        cost = np.where(feasible[r], best + penalty[r], np.inf)
+        back[r] = arg
+        if not np.isfinite(cost).any():
+            why = "no feasible arm pose" if not feasible[r].any() else "no reachable feasible pose"
+            raise InfeasiblePath(
+                f"ladder search: {why} (elbow sigma {s.sigma:+.0f}, winding {s.winding})",
+                phi=float(phi[r]),
+            )
+    back = back.reshape(len(phi), n, n)
+    flat = int(np.argmin(cost))
+    total = float(cost.flat[flat])
+    i, j = divmod(flat, n)
+    idx_path = np.zeros((len(phi), 2), dtype=int)
+    shifts = np.zeros((len(phi), 2), dtype=int)
+    for r in range(len(phi) - 1, -1, -1):
+        idx_path[r] = (i, j)
+        if r > 0:
+            a, b = offsets[back[r, i, j]]
+            shifts[r] = (a, b)
+            i, j = (i - a) % n, (j - b) % n
+    grid = -np.pi + h * np.arange(n)
+    rows = np.arange(len(phi))
+    theta2 = grid[idx_path[0, 0]] + h * np.cumsum(shifts[:, 0])
+    theta3_0 = theta2[0] + _wrap(grid[idx_path[0, 1]] - theta2[0])
+    theta3 = theta3_0 + h * np.cumsum(shifts[:, 1])
+    raw4 = nodes.theta4[rows, idx_path[:, 0], idx_path[:, 1]]
+    raw5 = nodes.theta5[rows, idx_path[:, 0], idx_path[:, 1]]
+    theta4 = np.unwrap(raw4)
+    theta4 += theta3[0] + _wrap(theta4[0] - theta3[0]) - theta4[0]
+    theta5 = np.unwrap(raw5)
+    theta5 += theta4[0] + _wrap(theta5[0] - theta4[0]) - theta5[0]
+    angles = np.column_stack([theta2, theta3, theta4, theta5, phi + np.pi])
+    clear = nodes.clearance[rows, idx_path[:, 0], idx_path[:, 1]]
+    return LadderPath(phi=phi, link_angles=angles, min_clearance=clear, cost=total)
