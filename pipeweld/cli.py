@@ -148,9 +148,77 @@ def _run_urdf(args: argparse.Namespace) -> int:
     return 0
 
 
+# --------------------------------------------------------------------------- weld
+def _add_weld(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "weld",
+        help="run the weld job: plan the path, time it, joint trajectories, dynamics, outputs",
+        description="Plan the weld path around the pipe, time it at the travel speed with "
+        "smooth start/stop ramps, compute the joint trajectories and the dynamics, and write "
+        "robot.urdf, workcell.urdf, trajectory.csv, summary.json, report.md and config.yaml "
+        "into the output folder (atomically: a failed run leaves the folder as it was). "
+        "Exit status 0 when the path is feasible, 1 when the outputs are written but the "
+        "path is infeasible, 2 on bad input.",
+    )
+    _add_config_args(p)
+    p.add_argument(
+        "--speed-mm-min",
+        type=float,
+        default=None,
+        metavar="V",
+        help="travel speed of the electrode tip [mm/min], sets weld.travel_speed = V / 60000 m/s",
+    )
+    p.add_argument(
+        "-o",
+        "--output",
+        type=Path,
+        default=None,
+        metavar="DIR",
+        help="output folder (default: out/<config name>/)",
+    )
+    p.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    p.set_defaults(func=_run_weld)
+
+
+def _run_weld(args: argparse.Namespace) -> int:
+    import math as _math
+
+    from pipeweld.exceptions import OutputPathError
+    from pipeweld.weld import run_weld, write_weld_outputs
+
+    extra: dict = {}
+    if args.speed_mm_min is not None:
+        if not (args.speed_mm_min > 0.0 and _math.isfinite(args.speed_mm_min)):
+            raise ConfigError("--speed-mm-min", args.speed_mm_min, "a finite number > 0")
+        extra["weld.travel_speed"] = args.speed_mm_min / 60000.0
+    cfg = config_from_args(args, extra)
+    out = args.output if args.output is not None else Path("out") / cfg.name
+    if out.exists() and not out.is_dir():
+        raise OutputPathError(out, "exists and is not a folder")
+    progress = Progress(args.quiet)
+    result = run_weld(cfg, progress)
+    progress.stage("write outputs", write_weld_outputs, result, out)
+    s = result.summary
+    progress.say(
+        f"[pipeweld] {'feasible' if s['feasible'] else 'NOT FEASIBLE'}: "
+        f"{s['samples']} samples over {s['duration']:.1f} s, "
+        f"min clearance {s['min_clearance'] * 1000.0:.1f} mm, "
+        f"max tip error {s['max_tip_error']:.2g} m"
+    )
+    progress.say(f"[pipeweld] outputs in {out}/ (read {out / 'report.md'} first)")
+    if not s["feasible"]:
+        report = out / "report.md"
+        print(f"pipeweld weld: the weld path is infeasible; see {report}", file=sys.stderr)
+        return 1
+    return 0
+
+
 # --------------------------------------------------------------------------- main
 #: Subcommands, in the order ``--help`` lists them.
-_SUBCOMMANDS: tuple[Callable[[argparse._SubParsersAction], None], ...] = (_add_urdf,)
+_SUBCOMMANDS: tuple[Callable[[argparse._SubParsersAction], None], ...] = (
+    _add_urdf,
+    _add_weld,
+)
 
 
 def build_parser() -> argparse.ArgumentParser:
