@@ -464,6 +464,12 @@ def _check_path(path: Any, law: TimeLaw, cfg: Config) -> None:
         )
 
 
+def _time_law_and_samples(cfg: Config) -> tuple[TimeLaw, Array]:
+    """The time law of ``cfg`` and its sample times [s] (validates the weld settings)."""
+    law = time_law_from_config(cfg)
+    return law, law.sample_times(cfg.weld.dt)
+
+
 def run_weld(
     cfg: Config,
     stages: StageRunner | None = None,
@@ -488,12 +494,11 @@ def run_weld(
     from pipeweld.description import render_workcell_urdf
     from pipeweld.model import load_model
 
-    if plan is None:
-        from pipeweld.planner import plan_weld_path as plan
     run = stages if stages is not None else _SilentStages()
     # Cheap checks first, so that a bad setting fails before the planner runs.
-    law = run.stage("time law", time_law_from_config, cfg)
-    t = run.stage("sample times", law.sample_times, cfg.weld.dt)
+    law, t = run.stage("time law", _time_law_and_samples, cfg)
+    if plan is None:
+        from pipeweld.planner import plan_weld_path as plan
     robot = run.stage("robot model", load_model, cfg)
     workcell = run.stage("workcell urdf", render_workcell_urdf, cfg)
     path = run.stage("plan weld path", plan, cfg)
