@@ -1,0 +1,702 @@
+"""Forward-dynamics verification: integrate q'' = ABA(q, q', tau) and check the seam.
+
+The paper verified its inverse kinematics by driving a SimMechanics model with
+the joint values and plotting the tip path. Here the check goes through the
+dynamics: the joint torques drive Pinocchio's articulated-body algorithm
+(``pin.aba``), a fixed-step classical Runge-Kutta (RK4) integrates the state
+``x = (q, q')`` from the planned start state, and the simulated electrode is
+compared with the seam circle.
+
+Torque laws (``law``):
+
+* ``"open_loop"``: the plan's feed-forward torques ``tau_ff(t) = RNEA(q_d, q_d', q_d'')``.
+  The arm is an inverted multi-pendulum under gravity, so round-off and
+  truncation errors grow exponentially and the electrode drifts off the seam;
+  the run stops when the joint error exceeds ``divergence_threshold``.
+* ``"computed_torque"`` (the default): ``tau = M(q) (q_d'' + Kd e' + Kp e) + h(q, q')``
+  with ``e = q_d - q``, evaluated in one call as ``RNEA(q, q', q_d'' + Kd e' + Kp e)``.
+  With an exact model the error obeys ``e'' + Kd e' + Kp e = 0`` whatever the
+  gravity, so ``Kp = wn^2``, ``Kd = 2 zeta wn`` place both poles of every joint.
+  At ``e = 0`` the torque equals the feed-forward torque, so this is
+  "feed-forward plus PD" in the joint-space inertia metric.
+* ``"feedforward_pd"``: ``tau = tau_ff(t) + Kp' e + Kd' e'`` with the gains
+  scaled per joint by the diagonal of ``M(q_d)`` at the start, ``Kp'_i = M_ii wn^2``,
+  ``Kd'_i = 2 zeta wn M_ii``.
+
+The control law is evaluated at every RK4 stage with the desired state at the
+stage time (the desired trajectory is a callable of time, evaluated once for all
+stage times before the loop). Sensor noise (optional) is drawn once per step
+and held over its four stages; torque saturation (optional) clips every stage.
+The plant and the controller may use different models (a model-mismatch
+what-if).
+
+Performance: the loop calls ``pin.aba`` (and ``pin.rnea`` for computed torque)
+directly on preallocated buffers; the Python work around them is a handful of
+in-place numpy operations per stage (see ``benchmarks/bench_simulate.py``).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from pipeweld.exceptions import ConfigError, ModelError
+from pipeweld.kinematics import forward_kinematics, wrap_angle
+
+Array = NDArray[np.float64]
+
+#: Torque laws understood by :func:`simulate`.
+LAWS = ("computed_torque", "feedforward_pd", "open_loop")
+
+#: ``desired(t) -> (q, dq, ddq)``, each (len(t), 6), or an object with ``q, dq, ddq``.
+Desired = Callable[[Array], Any]
+
+
+@dataclass(frozen=True)
+class ControlGains:
+    """Joint-space PD gains as a second-order error response.
+
+    Attributes:
+        natural_frequency: wn of every joint's error dynamics [rad/s].
+        damping_ratio: zeta [-] (1 = critically damped).
+    """
+
+    natural_frequency: float = 10.0
+    damping_ratio: float = 1.0
+
+    def __post_init__(self) -> None:
+        """Check the gains are positive and finite."""
+        for name in ("natural_frequency", "damping_ratio"):
+            value = getattr(self, name)
+            if not (value > 0.0 and math.isfinite(value)):
+                raise ConfigError(f"verify.{name}", value, "a finite number > 0")
+
+    @property
+    def kp(self) -> float:
+        """Position gain wn^2 [1/s^2]."""
+        return self.natural_frequency**2
+
+    @property
+    def kd(self) -> float:
+        """Velocity gain 2 zeta wn [1/s]."""
+        return 2.0 * self.damping_ratio * self.natural_frequency
+
+
+@dataclass(frozen=True)
+class DesiredSample:
+    """The desired joint trajectory at times ``t``.
+
+    Attributes:
+        t: (N,) [s].
+        q: (N, 6) joint positions [m, rad].
+        dq: (N, 6) joint velocities [m/s, rad/s].
+        ddq: (N, 6) joint accelerations [m/s^2, rad/s^2].
+    """
+
+    t: Array
+    q: Array
+    dq: Array
+    ddq: Array
+
+
+def sample_desired(desired: Desired, t: ArrayLike, nv: int = 6) -> DesiredSample:
+    """Evaluate a desired-trajectory callable at times ``t`` and check its shapes.
+
+    Args:
+        desired: ``desired(t)`` returning ``(q, dq, ddq)`` or an object with
+            attributes ``q, dq, ddq``, each of shape (len(t), nv).
+        t: (N,) times [s].
+        nv: number of joints.
+
+    Raises:
+        ModelError: when the callable returns the wrong shapes or non-finite values.
+    """
+    t = np.asarray(t, dtype=float)
+    out = desired(t)
+    if all(hasattr(out, a) for a in ("q", "dq", "ddq")):
+        q, dq, ddq = out.q, out.dq, out.ddq
+    else:
+        q, dq, ddq = out
+    arrays = [np.ascontiguousarray(a, dtype=float) for a in (q, dq, ddq)]
+    for name, a in zip(("q", "dq", "ddq"), arrays, strict=True):
+        if a.shape != (t.size, nv):
+            raise ModelError(f"desired(t).{name} has shape {a.shape}, expected {(t.size, nv)}")
+        if not np.all(np.isfinite(a)):
+            raise ModelError(f"desired(t).{name} has non-finite values")
+    return DesiredSample(t=t, q=arrays[0], dq=arrays[1], ddq=arrays[2])
+
+
+@dataclass(frozen=True)
+class SimulationResult:
+    """A forward-dynamics run: the simulated state and torques at the step times.
+
+    Attributes:
+        t: (N,) step times [s]; ``t[-1]`` is the end time unless the run diverged.
+        q: (N, 6) simulated joint positions [m, rad].
+        dq: (N, 6) simulated joint velocities [m/s, rad/s].
+        tau: (N, 6) torques applied at the step times (the first RK4 stage) [N, N m].
+        q_desired: (N, 6) desired joint positions at ``t``.
+        dq_desired: (N, 6) desired joint velocities at ``t``.
+        tau_feedforward: (N, 6) RNEA torques of the desired trajectory at ``t``.
+        law: the torque law, one of :data:`LAWS`.
+        gains: the PD gains (``None`` for open loop).
+        integrator: ``"rk4"``.
+        dt: the integration step [s].
+        completed: False when the run stopped early (diverged).
+        stop_reason: why it stopped early, else ``""``.
+    """
+
+    t: Array
+    q: Array
+    dq: Array
+    tau: Array
+    q_desired: Array
+    dq_desired: Array
+    tau_feedforward: Array
+    law: str
+    gains: ControlGains | None
+    integrator: str
+    dt: float
+    completed: bool
+    stop_reason: str = ""
+
+    @property
+    def joint_error(self) -> Array:
+        """(N, 6) q_desired - q [m, rad]."""
+        return self.q_desired - self.q
+
+    @property
+    def stages(self) -> int:
+        """Number of RK4 stages evaluated (4 per step)."""
+        return 4 * (self.t.size - 1)
+
+
+def _check_step(t_start: float, t_end: float, dt: float) -> tuple[int, float]:
+    if not (dt > 0.0 and math.isfinite(dt)):
+        raise ConfigError("verify.dt", dt, "a finite number > 0")
+    if not (math.isfinite(t_start) and math.isfinite(t_end) and t_end > t_start):
+        raise ConfigError("t_end", t_end, f"a finite time > t_start = {t_start}")
+    n = max(1, int(math.ceil((t_end - t_start) / dt - 1e-9)))
+    return n, (t_end - t_start) / n
+
+
+def _torque_bounds(model: Any, torque_limit: float, force_limit: float) -> tuple[Array, Array]:
+    """Per-joint saturation bounds; 0 means no limit. Joint 1 is the plinth (force)."""
+    for name, value in (("verify.torque_limit", torque_limit), ("verify.force_limit", force_limit)):
+        if not (value >= 0.0 and math.isfinite(value)):
+            raise ConfigError(name, value, "a finite number >= 0 (0 = no saturation)")
+    hi = np.full(model.nv, np.inf)
+    if torque_limit > 0.0:
+        hi[1:] = torque_limit
+    if force_limit > 0.0:
+        hi[0] = force_limit
+    return -hi, hi
+
+
+def simulate(
+    model: Any,
+    desired: Desired,
+    t_start: float,
+    t_end: float,
+    *,
+    dt: float = 0.01,
+    law: str = "computed_torque",
+    gains: ControlGains | None = None,
+    torque_limit: float = 0.0,
+    force_limit: float = 0.0,
+    noise_std: float = 0.0,
+    noise_rate_std: float = 0.0,
+    seed: int = 0,
+    plant_model: Any = None,
+    divergence_threshold: float = 1.0,
+    x0: ArrayLike | None = None,
+    feedforward: Callable[[Array], ArrayLike] | None = None,
+    chunk_steps: int = 4096,
+) -> SimulationResult:
+    """Integrate the arm's forward dynamics with RK4 under a torque law.
+
+    Args:
+        model: the controller's ``pin.Model`` (nq = nv); also the plant unless
+            ``plant_model`` is given. Gravity comes from ``model.gravity``.
+        desired: desired trajectory, ``desired(t) -> (q, dq, ddq)`` (vectorised in t).
+        t_start: start time [s]; the state starts on the plan there unless ``x0``.
+        t_end: end time [s].
+        dt: RK4 step [s]; adjusted down so that an integer number of steps ends at t_end.
+        law: one of :data:`LAWS`.
+        gains: PD gains (default :class:`ControlGains`); ignored for open loop.
+        torque_limit: saturation of the revolute torques [N m]; 0 = none.
+        force_limit: saturation of the plinth force [N]; 0 = none.
+        noise_std: std of the joint position measurement noise [m, rad].
+        noise_rate_std: std of the joint velocity measurement noise [m/s, rad/s].
+        seed: seed of the noise generator.
+        plant_model: the simulated arm, if it differs from ``model``.
+        divergence_threshold: stop when any joint error exceeds this [m, rad]
+            or the state is not finite (checked every 16 steps).
+        x0: initial state (q, dq) of shape (12,), default the plan at t_start.
+        feedforward: ``feedforward(t) -> (len(t), 6)`` torques [N, N m] replacing the
+            RNEA torques of the plan (e.g. zero torque for an integrator check).
+        chunk_steps: steps per chunk of the precomputed desired state (memory bound).
+
+    Returns:
+        The simulated run.
+
+    Raises:
+        ConfigError: on a bad step, law, gain, limit or noise value.
+        ModelError: when the model is not a 6-joint arm or ``desired`` is malformed.
+    """
+    import pinocchio as pin
+
+    plant = model if plant_model is None else plant_model
+    nv = model.nv
+    if model.nq != nv or plant.nq != nv or plant.nv != nv:
+        raise ModelError(f"simulate needs nq == nv for controller and plant, got {model.nq}, {nv}")
+    if law not in LAWS:
+        raise ConfigError("verify.law", law, "one of " + ", ".join(LAWS))
+    for name, value in (("verify.noise_std", noise_std), ("verify.noise_rate_std", noise_rate_std)):
+        if not (value >= 0.0 and math.isfinite(value)):
+            raise ConfigError(name, value, "a finite number >= 0")
+    gains = gains if gains is not None else ControlGains()
+    n, h = _check_step(float(t_start), float(t_end), float(dt))
+    lo, hi = _torque_bounds(model, torque_limit, force_limit)
+    saturate = bool(np.isfinite(hi).any())
+
+    cdata = model.createData()
+    kp, kd = (0.0, 0.0) if law == "open_loop" else (gains.kp, gains.kd)
+    metric = None
+    if law == "feedforward_pd":
+        metric = pin.crba(model, cdata, sample_desired(desired, np.array([t_start]), nv).q[0])
+        metric = np.triu(metric) + np.triu(metric, 1).T
+    x = np.empty((n + 1, 2, nv))
+    if x0 is None:
+        start = sample_desired(desired, np.array([t_start]), nv)
+        x[0, 0], x[0, 1] = start.q[0], start.dq[0]
+    else:
+        x0 = np.asarray(x0, dtype=float)
+        if x0.shape != (2 * nv,):
+            raise ModelError(f"x0 must have shape {(2 * nv,)}, got {x0.shape}")
+        x[0] = x0.reshape(2, nv)
+    tau = np.empty((n + 1, nv))
+    q_des = np.empty((n + 1, nv))
+    dq_des = np.empty((n + 1, nv))
+    tau_rec = np.empty((n + 1, nv))
+    noise = None
+    if law != "open_loop" and (noise_std > 0.0 or noise_rate_std > 0.0):
+        rng = np.random.default_rng(seed)
+        noise = np.empty((n + 1, 3, nv))
+        noise[:, 0] = rng.normal(0.0, noise_std, (n + 1, nv))
+        noise[:, 1] = rng.normal(0.0, noise_rate_std, (n + 1, nv))
+        noise[:, 2] = -(kp * noise[:, 0] + kd * noise[:, 1])
+
+    loop = _RK4Loop(pin, model, plant, h, kp, kd, law, lo, hi, saturate, metric)
+    steps, reason = 0, ""
+    # The desired state and the control offsets are evaluated chunk by chunk (bounded
+    # memory, and a diverging run stops early without evaluating the rest).
+    for a in range(0, n, chunk_steps):
+        b = min(n, a + chunk_steps)
+        # Stage times of steps a..b-1 and the end: index 2k = t_(a+k), 2k+1 = t_(a+k) + h/2.
+        t_stage = t_start + h * (a + 0.5 * np.arange(2 * (b - a) + 1))
+        if b == n:
+            t_stage[-1] = t_end
+        ref = sample_desired(desired, t_stage, nv)
+        if feedforward is not None:
+            tau_ff = np.ascontiguousarray(feedforward(t_stage), dtype=float)
+            if tau_ff.shape != ref.q.shape or not np.all(np.isfinite(tau_ff)):
+                raise ModelError(f"feedforward(t) must be finite of shape {ref.q.shape}")
+        else:
+            # RNEA of the plan; computed torque needs it only at the step times (the record).
+            every = 2 if law == "computed_torque" else 1
+            tau_ff = np.full_like(ref.q, np.nan)
+            for j in range(0, t_stage.size, every):
+                tau_ff[j] = pin.rnea(model, cdata, ref.q[j], ref.dq[j], ref.ddq[j])
+        # The control input is offset + pd, where pd = -(kp q + kd v) of the measured state.
+        # Computed torque: tau = RNEA(q, v, input); feed-forward + PD: tau = M0 input.
+        if law == "computed_torque":
+            offset = ref.ddq + kd * ref.dq + kp * ref.q
+        elif law == "feedforward_pd":
+            offset = np.linalg.solve(metric, tau_ff.T).T + kd * ref.dq + kp * ref.q
+        else:
+            offset = np.clip(tau_ff, lo, hi) if saturate else tau_ff
+        q_des[a : b + 1] = ref.q[::2]
+        dq_des[a : b + 1] = ref.dq[::2]
+        tau_rec[a : b + 1] = tau_ff[::2]
+        taken, reason = loop.run(
+            x[a : b + 1],
+            tau[a : b + 1],
+            offset,
+            None if noise is None else noise[a : b + 1],
+            ref.q[::2],
+            divergence_threshold,
+            a,
+        )
+        steps = a + taken
+        if reason:
+            break
+    t = t_start + h * np.arange(steps + 1)
+    if steps == n:
+        t[-1] = t_end
+    return SimulationResult(
+        t=t,
+        q=x[: steps + 1, 0].copy(),
+        dq=x[: steps + 1, 1].copy(),
+        tau=tau[: steps + 1].copy(),
+        q_desired=q_des[: steps + 1].copy(),
+        dq_desired=dq_des[: steps + 1].copy(),
+        tau_feedforward=tau_rec[: steps + 1].copy(),
+        law=law,
+        gains=None if law == "open_loop" else gains,
+        integrator="rk4",
+        dt=h,
+        completed=steps == n,
+        stop_reason=reason,
+    )
+
+
+def rk4_tableau(h: float, kp: float = 0.0, kd: float = 0.0) -> tuple[Array, Array]:
+    """Classical RK4 for q'' = a(q, q') in Runge-Kutta-Nystrom matrix form.
+
+    With ``Z = [q; v; a1; a2; a3; a4; u0; u1; u2]`` (rows; ``u0..u2`` the control
+    offsets at the step's start, middle and end), stage s evaluates the
+    acceleration at ``(q_s, v_s) = W[s, :2] @ Z``; ``W[s, 2] @ Z = u - (kp q_s + kd v_s)``
+    is the control input at the stage, and the step ends at ``(q, v)_new = W_end @ Z``. Since
+    q' = v is linear this is exactly the classical RK4 on x = (q, v)::
+
+        v2 = v + h/2 a1, v3 = v + h/2 a2, v4 = v + h a3
+        q_new = q + h/6 (v + 2 v2 + 2 v3 + v4) = q + h v + h^2/6 (a1 + a2 + a3)
+        v_new = v + h/6 (a1 + 2 a2 + 2 a3 + a4)
+
+    Args:
+        h: step [s].
+        kp: position gain [1/s^2].
+        kd: velocity gain [1/s].
+
+    Returns:
+        ``W`` (4, 3, 9) and ``W_end`` (2, 9).
+    """
+    w = np.zeros((4, 3, 9))
+    w[:, 0, 0] = 1.0
+    w[:, 1, 1] = 1.0
+    w[1, 0, 1], w[1, 1, 2] = 0.5 * h, 0.5 * h
+    w[2, 0, 1], w[2, 0, 2], w[2, 1, 3] = 0.5 * h, 0.25 * h * h, 0.5 * h
+    w[3, 0, 1], w[3, 0, 3], w[3, 1, 4] = h, 0.5 * h * h, h
+    w[:, 2] = -(kp * w[:, 0] + kd * w[:, 1])
+    w[0, 2, 6] = w[1, 2, 7] = w[2, 2, 7] = w[3, 2, 8] = 1.0
+    w_end = np.zeros((2, 9))
+    w_end[0, :5] = (1.0, h, h * h / 6.0, h * h / 6.0, h * h / 6.0)
+    w_end[1, 1:6] = (1.0, h / 6.0, h / 3.0, h / 3.0, h / 6.0)
+    return w, w_end
+
+
+class _RK4Loop:
+    """The fixed-step RK4 loop on preallocated buffers (internal, not thread-safe)."""
+
+    def __init__(
+        self,
+        pin: Any,
+        model: Any,
+        plant: Any,
+        h: float,
+        kp: float,
+        kd: float,
+        law: str,
+        lo: Array,
+        hi: Array,
+        saturate: bool,
+        metric: Array | None,
+    ) -> None:
+        self.pin, self.model, self.plant = pin, model, plant
+        self.w, self.w_end = rk4_tableau(h, kp, kd)
+        self.law, self.lo, self.hi, self.saturate, self.metric = law, lo, hi, saturate, metric
+
+    def run(
+        self,
+        x: Array,
+        tau: Array,
+        offset: Array,
+        noise: Array | None,
+        q_desired_steps: Array,
+        threshold: float,
+        step0: int = 0,
+    ) -> tuple[int, str]:
+        """Fill ``x`` (n+1, 2, nv) and ``tau`` (n+1, nv) in place from ``x[0]``.
+
+        ``step0`` is the global index of ``x[0]`` (for the messages only).
+
+        Returns:
+            The number of steps taken and the reason for stopping early ("" if none).
+        """
+        aba, rnea, dot, add = self.pin.aba, self.pin.rnea, np.dot, np.add
+        model, plant, w, w_end = self.model, self.plant, self.w, self.w_end
+        lo, hi, saturate, metric = self.lo, self.hi, self.saturate, self.metric
+        pdata, cdata = plant.createData(), model.createData()
+        nv = model.nv
+        n = x.shape[0] - 1
+        closed = self.law != "open_loop"
+        ctl = self.law == "computed_torque"
+        z = np.zeros((9, nv))  # q, v, a1..a4, control offsets u0..u2
+        st = np.empty((3, nv))  # stage q_s, v_s, pd_s
+        sq, sv, spd = st[0], st[1], st[2]
+        meas = np.empty((3, nv))  # measured stage state (with noise)
+        mq, mv, mpd = meas[0], meas[1], meas[2]
+        sat = np.empty(nv)
+        rows = (z[2], z[3], z[4], z[5])
+        stages = ((0, 0), (1, 1), (2, 1), (3, 2))  # (stage, offset of the desired index)
+        noise_i = None
+        z[:2] = x[0]
+        for i in range(n + 1):
+            if noise is not None:
+                noise_i = noise[i]
+            j = 2 * i
+            if closed:
+                z[6:] = offset[j : j + 3] if i < n else offset[j]
+            for s, dj in stages:
+                dot(w[s], z, out=st)
+                if closed:
+                    qm, vm, u = sq, sv, spd
+                    if noise_i is not None:
+                        add(st, noise_i, out=meas)
+                        qm, vm, u = mq, mv, mpd
+                    if ctl:
+                        tq = rnea(model, cdata, qm, vm, u)
+                    else:
+                        tq = dot(metric, u)
+                else:
+                    tq = offset[j + dj]
+                if saturate and closed:
+                    np.minimum(tq, hi, out=sat)
+                    np.maximum(sat, lo, out=sat)
+                    tq = sat
+                if s == 0:
+                    tau[i] = tq
+                    if i == n:  # the torque at the final state, for a complete record
+                        return n, ""
+                rows[s][:] = aba(plant, pdata, sq, sv, tq)
+            xi = x[i + 1]
+            dot(w_end, z, out=xi)
+            z[:2] = xi
+            if i % 16 == 15 or i == n - 1:
+                if not np.all(np.isfinite(xi)):
+                    return i + 1, f"state not finite at step {step0 + i + 1}"
+                err = float(np.max(np.abs(xi[0] - q_desired_steps[i + 1])))
+                if err > threshold:
+                    return i + 1, (
+                        f"joint error {err:.3g} > divergence threshold {threshold:g} "
+                        f"at step {step0 + i + 1}"
+                    )
+        return n, ""  # pragma: no cover (the loop returns at i == n)
+
+
+@dataclass(frozen=True)
+class MechanicalEnergy:
+    """Kinetic, potential and total energy along a run [J]."""
+
+    kinetic: Array
+    potential: Array
+
+    @property
+    def total(self) -> Array:
+        """Kinetic + potential [J]."""
+        return self.kinetic + self.potential
+
+
+def mechanical_energy(model: Any, q: ArrayLike, dq: ArrayLike) -> MechanicalEnergy:
+    """Kinetic energy 1/2 q'^T M q' and gravity potential energy -sum m g.c [J].
+
+    Args:
+        model: ``pin.Model``; the potential uses ``model.gravity``.
+        q: (N, nq) joint positions.
+        dq: (N, nv) joint velocities.
+    """
+    import pinocchio as pin
+
+    q = np.atleast_2d(np.asarray(q, dtype=float))
+    dq = np.atleast_2d(np.asarray(dq, dtype=float))
+    data = model.createData()
+    kin = np.empty(q.shape[0])
+    pot = np.empty(q.shape[0])
+    for k in range(q.shape[0]):
+        kin[k] = pin.computeKineticEnergy(model, data, q[k], dq[k])
+        pot[k] = pin.computePotentialEnergy(model, data, q[k])
+    return MechanicalEnergy(kinetic=kin, potential=pot)
+
+
+@dataclass(frozen=True)
+class SeamCircle:
+    """The circle the electrode tip must trace.
+
+    Attributes:
+        centre_in_world: (2,) x, z of the pipe centre [m].
+        radius: R + standoff [m].
+    """
+
+    centre_in_world: Array
+    radius: float
+
+    @classmethod
+    def from_config(cls, cfg: Any) -> SeamCircle:
+        """The seam circle of a :class:`~pipeweld.config.Config`."""
+        centre = np.array([cfg.pipe.distance, cfg.pipe.centre_height])
+        return cls(centre_in_world=centre, radius=cfg.seam_radius)
+
+
+@dataclass(frozen=True)
+class WeldVerification:
+    """A simulated weld checked against the seam.
+
+    Attributes:
+        simulation: the forward-dynamics run.
+        seam: the seam circle.
+        tip_position_in_world: (N, 2) simulated electrode tip x, z [m].
+        tool_angle: (N,) simulated tool angle Theta_6 [rad].
+        standoff_error: (N,) radial deviation |tip - centre| - (R + standoff) [m];
+            positive = too far from the pipe.
+        tool_angle_error: (N,) tool angle minus the direction from the simulated
+            tip to the pipe centre, wrapped to [-pi, pi) [rad].
+        tracking_error: (N,) distance of the simulated tip from the planned tip
+            at the same time [m] (lag along the seam included).
+        peak_standoff_error: max |standoff_error| [m].
+        peak_tool_angle_error: max |tool_angle_error| [rad].
+        peak_tracking_error: max tracking_error [m].
+    """
+
+    simulation: SimulationResult
+    seam: SeamCircle
+    tip_position_in_world: Array
+    tool_angle: Array
+    standoff_error: Array
+    tool_angle_error: Array
+    tracking_error: Array
+    peak_standoff_error: float = field(init=False)
+    peak_tool_angle_error: float = field(init=False)
+    peak_tracking_error: float = field(init=False)
+
+    def __post_init__(self) -> None:
+        """Compute the peak values."""
+        object.__setattr__(self, "peak_standoff_error", float(np.max(np.abs(self.standoff_error))))
+        object.__setattr__(
+            self, "peak_tool_angle_error", float(np.max(np.abs(self.tool_angle_error)))
+        )
+        object.__setattr__(self, "peak_tracking_error", float(np.max(self.tracking_error)))
+
+    @property
+    def t(self) -> Array:
+        """(N,) step times [s]."""
+        return self.simulation.t
+
+    @property
+    def q(self) -> Array:
+        """(N, 6) simulated joint positions."""
+        return self.simulation.q
+
+    @property
+    def dq(self) -> Array:
+        """(N, 6) simulated joint velocities."""
+        return self.simulation.dq
+
+    @property
+    def tau(self) -> Array:
+        """(N, 6) applied torques [N, N m]."""
+        return self.simulation.tau
+
+    def first_time_exceeding(self, standoff: float) -> float | None:
+        """First time [s] the |standoff error| exceeds ``standoff`` [m], or None."""
+        idx = np.flatnonzero(np.abs(self.standoff_error) > standoff)
+        return float(self.t[idx[0]]) if idx.size else None
+
+
+def seam_errors(
+    simulation: SimulationResult, seam: SeamCircle, link_lengths: ArrayLike
+) -> WeldVerification:
+    """Measure the simulated electrode against the seam circle (closed-form FK).
+
+    Args:
+        simulation: a forward-dynamics run.
+        seam: the seam circle.
+        link_lengths: L2..L6 [m].
+    """
+    pose = forward_kinematics(simulation.q, link_lengths)
+    tip = pose.tip_position_in_world
+    rel = tip - seam.centre_in_world
+    standoff = np.hypot(rel[:, 0], rel[:, 1]) - seam.radius
+    pointing = np.arctan2(-rel[:, 1], -rel[:, 0])
+    tool_err = wrap_angle(pose.tool_angle - pointing)
+    planned = forward_kinematics(simulation.q_desired, link_lengths).tip_position_in_world
+    return WeldVerification(
+        simulation=simulation,
+        seam=seam,
+        tip_position_in_world=tip,
+        tool_angle=pose.tool_angle,
+        standoff_error=standoff,
+        tool_angle_error=tool_err,
+        tracking_error=np.linalg.norm(tip - planned, axis=1),
+    )
+
+
+def desired_from_plan(joint_path: Any, time_law: Any) -> Desired:
+    """The planned weld as a function of time: q_d(phi(t)) and its analytic rates.
+
+    Args:
+        joint_path: the planner's C² joint path ``q(phi)`` (``evaluate(phi)`` with
+            ``q, dq_dphi, d2q_dphi2``).
+        time_law: the seam time law (:class:`pipeweld.timing.TimeLaw`).
+
+    Returns:
+        ``desired(t) -> JointTrajectory`` (attributes ``q, dq, ddq``), vectorised in t [s].
+    """
+    from pipeweld.weld import joint_trajectory
+
+    def desired(t: Array) -> Any:
+        return joint_trajectory(joint_path, time_law, np.asarray(t, dtype=float))
+
+    return desired
+
+
+def verify_weld(
+    cfg: Any,
+    model: Any,
+    joint_path: Any,
+    time_law: Any,
+    *,
+    law: str | None = None,
+    dt: float | None = None,
+    plant_model: Any = None,
+) -> WeldVerification:
+    """Simulate the whole planned weld through the forward dynamics and measure the seam.
+
+    Settings come from ``cfg.verify`` (law, step, gains, saturation, noise); ``law``
+    and ``dt`` override them (e.g. ``law="open_loop"`` for the drift run, which
+    stops when a joint error exceeds 1 rad/m).
+
+    Args:
+        cfg: the configuration (seam, link lengths, ``verify`` section).
+        model: ``pin.Model`` of the robot (the controller's model).
+        joint_path: the planner's joint path ``q(phi)``.
+        time_law: the seam time law; the run covers ``[0, time_law.duration]``.
+        law: torque law override, one of :data:`LAWS`.
+        dt: RK4 step override [s].
+        plant_model: the simulated arm, if it differs from ``model`` (what-if).
+
+    Returns:
+        The simulated weld with its standoff and tool-angle errors.
+    """
+    v = cfg.verify
+    sim = simulate(
+        model,
+        desired_from_plan(joint_path, time_law),
+        0.0,
+        float(time_law.duration),
+        dt=v.dt if dt is None else dt,
+        law=v.law if law is None else law,
+        gains=ControlGains(v.natural_frequency, v.damping_ratio),
+        torque_limit=v.torque_limit,
+        force_limit=v.force_limit,
+        noise_std=v.noise_std,
+        noise_rate_std=v.noise_rate_std,
+        seed=v.seed,
+        plant_model=plant_model,
+    )
+    return seam_errors(sim, SeamCircle.from_config(cfg), cfg.robot.lengths)
