@@ -202,8 +202,10 @@ def wrist_derivatives(
     det = a_col[:, 0] * b_col[:, 1] - a_col[:, 1] * b_col[:, 0]  # = L4 L5 sin(theta5)
 
     def solve(rhs: Array) -> tuple[Array, Array]:
-        x4 = (rhs[:, 0] * b_col[:, 1] - rhs[:, 1] * b_col[:, 0]) / det
-        x5 = (a_col[:, 0] * rhs[:, 1] - a_col[:, 1] * rhs[:, 0]) / det
+        # Singular elbow (det = 0): +-inf/nan, flagged by the caller's elbow-sine check.
+        with np.errstate(divide="ignore", invalid="ignore"):
+            x4 = (rhs[:, 0] * b_col[:, 1] - rhs[:, 1] * b_col[:, 0]) / det
+            x5 = (a_col[:, 0] * rhs[:, 1] - a_col[:, 1] * rhs[:, 0]) / det
         return x4, x5
 
     w4, w5 = solve(np.asarray(d_joint6, dtype=float) - dp4)

@@ -1,0 +1,393 @@
+"""Weld-path planner: the full seam with redundancy resolution and collision avoidance.
+
+The arm has five revolute joints for three task coordinates, so two are free.
+The planner resolves them in three steps (the paper's Sec. 4.1 "sub functions"
+made explicit):
+
+1. **Search** (:mod:`pipeweld.ladder`): dynamic programming over a periodic grid
+   of the absolute angles of links 2 and 3 at rungs spaced ``grid_step`` along
+   the seam, joints 4..6 in closed form, every node checked for reach,
+   clearance from the pipe, the floor and the plinth column, and the winding of
+   the chain about the pipe. The arm ends wound once more about the pipe than it
+   started: its winding angle is ``phi - pi + 2 pi k`` with k fixed.
+2. **Smoothing** (:mod:`pipeweld.smoothing`): cubic B-splines Theta2(phi),
+   Theta3(phi) fitted to the search path; the knots are refined until the path
+   passes step 3.
+3. **Verification** on a grid ten times finer than ``sample_spacing``: tip
+   and tool errors by forward kinematics, every clearance, the winding, joint
+   limits and the largest joint rate. A path that fails raises
+   :class:`~pipeweld.exceptions.InfeasiblePath`; the planner never returns a
+   wrong path.
+
+Geometric impossibilities (out of reach, link 6 through the column, the wrist
+circle below the floor) are reported before any search.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pipeweld.config import Config
+from pipeweld.exceptions import InfeasiblePath
+from pipeweld.ik import ELBOW_SIGN
+from pipeweld.kinematics import forward_kinematics, wrap_angle
+from pipeweld.ladder import LadderPath, LadderSettings, search_ladder
+from pipeweld.seam import Seam, seam_angles, seam_from_config, seam_points
+from pipeweld.smoothing import JointPath, RefineSettings, fit_free_angles, refine_free_angles
+
+Array = NDArray[np.float64]
+
+#: Verification grid: this many samples per planner sample spacing.
+FINE_FACTOR = 10
+
+
+@dataclass(frozen=True)
+class WeldPath:
+    """A planned, verified weld path.
+
+    Attributes:
+        phi: (M,) planner samples of the seam angle [rad], spaced by at most
+            ``planner.sample_spacing``, in weld order.
+        q: (M, 6) joint coordinates there (q1 [m], q2..q6 [rad]).
+        clearance: (M,) smallest distance of links 2..5 to the pipe surface [m].
+        pipe_clearance: (M, 4) distance of each of links 2..5 to the pipe [m].
+        floor_clearance: (M,) height of the lowest joint above the floor [m].
+        plinth_clearance: (M,) smallest distance of links 3..6 to the column [m]
+            (+inf when the column is not an obstacle).
+        branch: elbow branch of joints 4..6, 'up' or 'down'.
+        winding: k, the chain's winding angle about the pipe is phi - pi + 2 pi k.
+        max_tip_error: largest FK tip position error on the verification grid [m].
+        max_tool_angle_error: largest FK tool-direction error there [rad].
+        max_joint_rate: largest |dq/dphi| of joints 2..6 on the verification grid.
+        min_fine_clearance: smallest pipe clearance on the verification grid [m].
+        feasible: True (an infeasible path raises instead).
+        joint_path: the smooth joint path q(phi).
+    """
+
+    phi: Array
+    q: Array
+    clearance: Array
+    pipe_clearance: Array
+    floor_clearance: Array
+    plinth_clearance: Array
+    branch: str
+    winding: int
+    max_tip_error: float
+    max_tool_angle_error: float
+    max_joint_rate: float
+    min_fine_clearance: float
+    feasible: bool
+    joint_path: JointPath
+
+
+# --------------------------------------------------------------------------- pre-checks
+def check_geometry(cfg: Config, seam: Seam, phi: Array) -> None:
+    """Raise InfeasiblePath for impossibilities that no search can overcome.
+
+    Raises:
+        InfeasiblePath: out of reach, link 6 through the plinth column, or the
+            wrist circle below the floor margin.
+    """
+    lengths = cfg.robot.lengths
+    reach = float(sum(lengths[:4]))
+    p6 = seam_points(seam, phi).joint6_position_in_world
+    dist = np.hypot(*(p6 - seam.joint2_in_world).T)
+    far = dist > reach
+    if far.any():
+        i = int(np.argmax(far))
+        raise InfeasiblePath(
+            "out of reach: joint 6 is farther from joint 2 than L2+L3+L4+L5",
+            phi=float(phi[i]),
+            value=float(dist[i]),
+            valid=f"<= {reach:.4g} m (pipe.distance <= {reach - seam.wrist_radius:.4g} m)",
+        )
+    longest = max(lengths[:4])
+    inner = 2.0 * longest - reach
+    near = dist < inner
+    if near.any():
+        i = int(np.argmax(near))
+        raise InfeasiblePath(
+            "too close: joint 6 is nearer joint 2 than links 2..5 can fold",
+            phi=float(phi[i]),
+            value=float(dist[i]),
+            valid=f">= {inner:.4g} m",
+        )
+    pl = cfg.planner
+    if pl.plinth_obstacle:
+        gap = cfg.pipe.distance - seam.wrist_radius
+        if gap < pl.plinth_margin:
+            # phi where the tip faces the plinth: pi modulo 2 pi, within the weld range.
+            k = math.ceil((min(seam.phi_start, seam.phi_end) - math.pi) / (2.0 * math.pi))
+            raise InfeasiblePath(
+                "link 6 sweeps through the plinth column when the tip faces the plinth "
+                "(pipe.distance must exceed R + standoff + L6 + plinth_margin, "
+                "or set planner.plinth_obstacle: false for a layered arm)",
+                phi=math.pi + 2.0 * math.pi * k,
+                value=cfg.pipe.distance,
+                valid=f"pipe.distance >= {seam.wrist_radius + pl.plinth_margin:.4g} m",
+            )
+    low = cfg.pipe.centre_height - seam.wrist_radius
+    if low < pl.floor_margin:
+        k = math.ceil((min(seam.phi_start, seam.phi_end) - 1.5 * math.pi) / (2.0 * math.pi))
+        raise InfeasiblePath(
+            "joint 6 goes below the floor margin when the tip is under the pipe",
+            phi=1.5 * math.pi + 2.0 * math.pi * k,
+            value=float(low),
+            valid=f"pipe.centre_height >= {seam.wrist_radius + pl.floor_margin:.4g} m",
+        )
+
+
+def _winding_candidates(seam: Seam) -> list[int]:
+    """Winding numbers k ordered by how little the arm must wrap (|winding| smallest first)."""
+    j2 = seam.joint2_in_world - seam.centre_in_world
+    j2_angle = math.atan2(j2[1], j2[0])
+    mid = 0.5 * (seam.phi_start + seam.phi_end) - j2_angle
+    k0 = -mid / (2.0 * math.pi)
+    base = math.floor(k0)
+    return sorted({base, base + 1}, key=lambda k: abs(k - k0))
+
+
+def _ladder_settings(cfg: Config, sigma: float, winding: int) -> LadderSettings:
+    pl = cfg.planner
+    n = max(12, int(round(2.0 * math.pi / pl.grid_step)))
+    return LadderSettings(
+        grid_count=n,
+        reach=2,
+        sigma=sigma,
+        winding=winding,
+        clearance_margin=pl.clearance_margin,
+        floor_margin=pl.floor_margin,
+        plinth_margin=pl.plinth_margin if pl.plinth_obstacle else None,
+        clearance_target=max(pl.clearance_target, pl.clearance_margin),
+        min_elbow_sine=pl.min_elbow_sine,
+        max_step=3.0 * pl.max_joint_rate * (2.0 * math.pi / n),
+        clearance_weight=1.0,
+    )
+
+
+def _search(cfg: Config, seam: Seam) -> tuple[LadderPath, float, int]:
+    """Run the ladder search on each allowed branch and winding; return the cheapest path."""
+    pl = cfg.planner
+    n = max(12, int(round(2.0 * math.pi / pl.grid_step)))
+    rungs = seam_angles(seam, 2.0 * math.pi / n)
+    branches = ["down", "up"] if pl.elbow == "auto" else [pl.elbow]
+    best: tuple[LadderPath, float, int] | None = None
+    failure: InfeasiblePath | None = None
+    for k in _winding_candidates(seam):
+        for name in branches:
+            sigma = ELBOW_SIGN[name]
+            try:
+                path = search_ladder(
+                    seam, rungs, cfg.robot.lengths, cfg.pipe.radius, _ladder_settings(cfg, sigma, k)
+                )
+            except InfeasiblePath as exc:
+                start = seam.phi_start
+                if failure is None or abs(exc.phi - start) > abs(failure.phi - start):
+                    failure = exc
+                continue
+            if best is None or path.cost < best[0].cost:
+                best = (path, sigma, k)
+        if best is not None:
+            return best
+    raise failure if failure is not None else InfeasiblePath("no ladder search ran")
+
+
+# --------------------------------------------------------------------------- smoothing
+def _joint_path(
+    cfg: Config, seam: Seam, ladder: LadderPath, sigma: float, spacing: float, refine: int
+) -> JointPath:
+    """Fit (and refine) the free angles; build a JointPath whose Theta4, Theta5 unwrap."""
+    pl = cfg.planner
+    spline = fit_free_angles(ladder.phi, ladder.link_angles[:, :2], spacing)
+    if refine:
+        settings = RefineSettings(
+            sigma=sigma,
+            pipe_radius=cfg.pipe.radius,
+            column_height=cfg.pipe.centre_height if pl.plinth_obstacle else None,
+            clearance_target=max(pl.clearance_target, pl.clearance_margin),
+            margins=(pl.clearance_margin, pl.floor_margin, pl.plinth_margin),
+            max_joint_rate=pl.max_joint_rate,
+            min_elbow_sine=pl.min_elbow_sine,
+            sample_spacing=2.0 * pl.sample_spacing,
+        )
+        spline = refine_free_angles(spline, seam, cfg.robot.lengths, settings, refine)
+    order = np.argsort(ladder.phi)
+    coarse = JointPath(
+        phi_start=seam.phi_start,
+        phi_end=seam.phi_end,
+        q1=cfg.pipe.centre_height,
+        sigma=sigma,
+        link_lengths=cfg.robot.lengths,
+        seam=seam,
+        free_angles=spline,
+        reference_phi=ladder.phi[order],
+        reference_theta45=ladder.link_angles[order][:, 2:4],
+    )
+    fine = seam_angles(seam, cfg.planner.sample_spacing / FINE_FACTOR)
+    angles = np.cumsum(coarse.evaluate(fine).q[:, 1:], axis=1)
+    theta45 = np.unwrap(angles[:, 2:4], axis=0)
+    theta45 += np.round((angles[0, 2:4] - theta45[0]) / (2.0 * np.pi)) * 2.0 * np.pi
+    order = np.argsort(fine)
+    return JointPath(
+        phi_start=seam.phi_start,
+        phi_end=seam.phi_end,
+        q1=cfg.pipe.centre_height,
+        sigma=sigma,
+        link_lengths=cfg.robot.lengths,
+        seam=seam,
+        free_angles=spline,
+        reference_phi=fine[order],
+        reference_theta45=theta45[order],
+    )
+
+
+# --------------------------------------------------------------------------- verification
+@dataclass(frozen=True)
+class Verification:
+    """Result of checking a joint path on a fine grid.
+
+    Attributes:
+        failure: None when every check passes, else the first failure.
+        max_tip_error: largest tip position error by FK [m].
+        max_tool_angle_error: largest tool-direction error by FK [rad].
+        max_joint_rate: largest |dq/dphi| of joints 2..6 (finite steps on the grid).
+        min_clearance: smallest pipe clearance of links 2..5 [m].
+    """
+
+    failure: InfeasiblePath | None
+    max_tip_error: float
+    max_tool_angle_error: float
+    max_joint_rate: float
+    min_clearance: float
+
+
+def verify_joint_path(cfg: Config, path: JointPath, winding: int, phi: Array) -> Verification:
+    """Check a joint path at seam angles ``phi`` against every requirement of the weld."""
+    pl = cfg.planner
+    seam = path.seam
+    sample = path.evaluate(phi)
+    q = sample.q
+    pose = forward_kinematics(q, cfg.robot.lengths)
+    target = seam_points(seam, phi)
+    tip_err = np.hypot(*(pose.tip_position_in_world - target.tip_position_in_world).T)
+    tool_err = np.abs(wrap_angle(pose.tool_angle - target.tool_angle))
+    column = cfg.pipe.centre_height if pl.plinth_obstacle else None
+    clear = path.clearances(phi, cfg.pipe.radius, column)
+    wind = path.winding(phi)
+    j2 = seam.joint2_in_world - seam.centre_in_world
+    expected = phi - math.atan2(j2[1], j2[0]) + 2.0 * math.pi * winding
+    rate = np.abs(np.diff(q[:, 1:], axis=0)) / np.abs(np.diff(phi))[:, None]
+    rate_max = rate.max(axis=1)
+    checks = [
+        ("tip off the seam by forward kinematics", tip_err, tip_err <= 1e-9, "<= 1e-9 m"),
+        ("electrode not radial by forward kinematics", tool_err, tool_err <= 1e-9, "<= 1e-9 rad"),
+        (
+            "3R elbow too close to its singularity",
+            np.abs(sample.elbow_sine),
+            np.abs(sample.elbow_sine) >= 0.5 * pl.min_elbow_sine,
+            f"|sin theta5| >= {0.5 * pl.min_elbow_sine:g}",
+        ),
+        (
+            "link 2..5 too close to the pipe",
+            clear.pipe_min,
+            clear.pipe_min >= pl.clearance_margin,
+            f">= planner.clearance_margin {pl.clearance_margin:g} m",
+        ),
+        (
+            "joint too close to the floor",
+            clear.floor_min,
+            clear.floor_min >= pl.floor_margin,
+            f">= planner.floor_margin {pl.floor_margin:g} m",
+        ),
+        (
+            "link 3..6 too close to the plinth column",
+            clear.plinth_min,
+            clear.plinth_min >= pl.plinth_margin,
+            f">= planner.plinth_margin {pl.plinth_margin:g} m",
+        ),
+        (
+            "arm wound about the pipe inconsistently (a link passed through it)",
+            wind - expected,
+            np.abs(wind - expected) < 1e-6,
+            "0 rad",
+        ),
+        (
+            "joint limit exceeded",
+            np.abs(q[:, 1:]).max(axis=1),
+            np.abs(q[:, 1:]).max(axis=1) <= cfg.robot.joint_limit,
+            f"|theta| <= robot.joint_limit {cfg.robot.joint_limit:g} rad",
+        ),
+        (
+            "joint moves too fast along the seam",
+            np.append(rate_max, 0.0),
+            np.append(rate_max, 0.0) <= pl.max_joint_rate,
+            f"|dq/dphi| <= planner.max_joint_rate {pl.max_joint_rate:g}",
+        ),
+    ]
+    failure = None
+    for reason, value, ok, valid in checks:
+        if not ok.all():
+            i = int(np.argmin(ok))
+            failure = InfeasiblePath(reason, phi=float(phi[i]), value=float(value[i]), valid=valid)
+            break
+    return Verification(
+        failure=failure,
+        max_tip_error=float(tip_err.max()),
+        max_tool_angle_error=float(tool_err.max()),
+        max_joint_rate=float(rate_max.max()),
+        min_clearance=float(clear.pipe_min.min()),
+    )
+
+
+# --------------------------------------------------------------------------- planner
+def plan_weld_path(cfg: Config) -> WeldPath:
+    """Plan the whole weld: a smooth, collision-free, verified joint path q(phi).
+
+    Args:
+        cfg: the configuration (pipe, weld seam, robot, planner settings).
+
+    Returns:
+        The verified path, sampled at ``planner.sample_spacing`` and as a C2 function.
+
+    Raises:
+        InfeasiblePath: with the reason and the seam angle where it fails.
+    """
+    pl = cfg.planner
+    seam = seam_from_config(cfg)
+    phi = seam_angles(seam, pl.sample_spacing)
+    check_geometry(cfg, seam, phi)
+    ladder, sigma, winding = _search(cfg, seam)
+    fine = seam_angles(seam, pl.sample_spacing / FINE_FACTOR)
+    spacing = max(pl.knot_spacing, 2.0 * pl.grid_step)
+    failure: InfeasiblePath | None = None
+    for refine in (0, 30, 100):
+        path = _joint_path(cfg, seam, ladder, sigma, spacing, refine)
+        check = verify_joint_path(cfg, path, winding, fine)
+        if check.failure is None:
+            break
+        failure = check.failure
+    else:
+        raise failure
+    column = cfg.pipe.centre_height if pl.plinth_obstacle else None
+    sample = path.evaluate(phi)
+    clear = path.clearances(phi, cfg.pipe.radius, column)
+    return WeldPath(
+        phi=phi,
+        q=sample.q,
+        clearance=clear.pipe_min,
+        pipe_clearance=clear.pipe,
+        floor_clearance=clear.floor_min,
+        plinth_clearance=clear.plinth_min,
+        branch="down" if sigma > 0 else "up",
+        winding=winding,
+        max_tip_error=check.max_tip_error,
+        max_tool_angle_error=check.max_tool_angle_error,
+        max_joint_rate=check.max_joint_rate,
+        min_fine_clearance=check.min_clearance,
+        feasible=True,
+        joint_path=path,
+    )
