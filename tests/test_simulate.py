@@ -1,0 +1,335 @@
+"""Tests of the forward-dynamics verification (pipeweld.simulate).
+
+The integrator is checked against a hand-written classical RK4 on x = (q, v),
+against energy conservation (and the 4th-order convergence of the energy
+drift), and against the closed-form error response of computed-torque control.
+The weld verification runs the planner's full paper weld through ABA.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from pipeweld.exceptions import ConfigError, ModelError
+from pipeweld.model import load_model
+from pipeweld.simulate import (
+    ControlGains,
+    SeamCircle,
+    SimulationResult,
+    mechanical_energy,
+    seam_errors,
+    simulate,
+    verify_weld,
+)
+from pipeweld.timing import time_law_from_config
+
+Q0 = np.array([3.45, 0.4, -0.8, 1.2, 0.5, -0.3])  # a stretched-out pose [m, rad]
+AMP = np.array([0.0, 0.2, 0.3, -0.2, 0.1, 0.3])  # [m, rad]
+OMEGA = 1.3  # [rad/s]
+
+
+def sine_desired(t):
+    """A smooth desired trajectory q0 + A sin(w t) with exact rates."""
+    t = np.asarray(t)[:, None]
+    return (
+        Q0 + AMP * np.sin(OMEGA * t),
+        AMP * OMEGA * np.cos(OMEGA * t),
+        -AMP * OMEGA**2 * np.sin(OMEGA * t),
+    )
+
+
+def hold(q):
+    n = q.size
+    return lambda t: (np.tile(q, (t.size, 1)), np.zeros((t.size, n)), np.zeros((t.size, n)))
+
+
+def zero_torque(n):
+    return lambda t: np.zeros((t.size, n))
+
+
+@pytest.fixture(scope="module")
+def model(paper_robot):
+    return paper_robot.model
+
+
+@pytest.fixture(scope="module")
+def arm_without_plinth(model):
+    """The paper's arm with the plinth locked at Q0[0] (5 revolute joints, gravity on)."""
+    return pin.buildReducedModel(model, [1], Q0)
+
+
+# --------------------------------------------------------------------------- integrator
+def test_one_step_is_classical_rk4_on_aba(model):
+    rng = np.random.default_rng(3)
+    x0 = np.concatenate([Q0 + rng.normal(0, 0.1, 6), rng.normal(0, 0.5, 6)])
+    h = 0.05  # [s]
+    torque = rng.normal(0, 20.0, 6)
+    res = simulate(
+        model, hold(Q0), 0.0, 2 * h, dt=h, law="open_loop", x0=x0,
+        feedforward=lambda t: np.tile(torque, (t.size, 1)), divergence_threshold=1e9,
+    )  # fmt: skip
+    data = model.createData()
+
+    def f(x):
+        return np.concatenate([x[6:], pin.aba(model, data, x[:6], x[6:], torque)])
+
+    x = x0.copy()
+    for k in range(1, 3):
+        k1 = f(x)
+        k2 = f(x + 0.5 * h * k1)
+        k3 = f(x + 0.5 * h * k2)
+        k4 = f(x + h * k3)
+        x = x + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+        np.testing.assert_allclose(res.q[k], x[:6], rtol=0, atol=1e-13)
+        np.testing.assert_allclose(res.dq[k], x[6:], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(res.tau, np.tile(torque, (3, 1)), rtol=0, atol=0)
+    assert res.integrator == "rk4" and res.dt == h and res.stages == 8
+
+
+def test_free_arm_without_gravity_conserves_kinetic_energy(paper_cfg):
+    free = load_model(paper_cfg, gravity_in_world=(0.0, 0.0, 0.0)).model
+    rng = np.random.default_rng(7)
+    x0 = np.concatenate([Q0, rng.uniform(-0.5, 0.5, 6)])
+    res = simulate(
+        free, hold(Q0), 0.0, 3.0, dt=0.005, law="open_loop", x0=x0,
+        feedforward=zero_torque(6), divergence_threshold=1e9,
+    )  # fmt: skip
+    assert res.completed
+    assert np.max(np.abs(res.q - Q0)) > 0.3  # the arm really moved
+    energy = mechanical_energy(free, res.q, res.dq)
+    np.testing.assert_allclose(energy.potential, 0.0, atol=1e-12)
+    assert energy.kinetic[0] > 1.0
+    drift = np.max(np.abs(energy.kinetic - energy.kinetic[0])) / energy.kinetic[0]
+    assert drift < 1e-8  # RK4 truncation at dt = 5 ms
+    # No external force: the plinth momentum (joint 1 carries the whole arm) is conserved.
+    momentum = np.array(
+        [pin.crba(free, free.createData(), q)[0] @ v for q, v in zip(res.q, res.dq, strict=True)]
+    )
+    np.testing.assert_allclose(momentum, momentum[0], rtol=1e-8)
+
+
+def test_energy_drift_under_gravity_shrinks_at_fourth_order(arm_without_plinth):
+    arm = arm_without_plinth
+    rng = np.random.default_rng(1)
+    q0 = Q0[1:]
+    x0 = np.concatenate([q0, rng.uniform(-0.5, 0.5, 5)])
+    steps = np.array([0.005, 0.0025, 0.00125])  # [s]
+    drift = []
+    for h in steps:
+        res = simulate(
+            arm, hold(q0), 0.0, 2.0, dt=h, law="open_loop", x0=x0,
+            feedforward=zero_torque(5), divergence_threshold=1e9,
+        )  # fmt: skip
+        assert res.completed
+        energy = mechanical_energy(arm, res.q, res.dq)
+        drift.append(np.max(np.abs(energy.total - energy.total[0])))
+    drift = np.array(drift)
+    # The pendulum swings through a large range: potential and kinetic energy trade.
+    assert np.ptp(energy.kinetic) > 50.0
+    order = np.polyfit(np.log(steps), np.log(drift), 1)[0]
+    assert 3.5 < order < 4.5, (order, drift)
+    assert drift[-1] < 1e-5 * abs(energy.total[0])
+
+
+def test_open_loop_follows_plan_on_short_segment_and_error_shrinks_with_dt(model):
+    steps = np.array([0.02, 0.01, 0.005])  # [s]
+    err = []
+    for h in steps:
+        res = simulate(model, sine_desired, 0.0, 1.5, dt=h, law="open_loop")
+        assert res.completed and res.gains is None
+        err.append(np.max(np.abs(res.joint_error)))
+        # The applied torques are the plan's RNEA torques.
+        np.testing.assert_array_equal(res.tau, res.tau_feedforward)
+    err = np.array(err)
+    assert err[0] < 1e-4
+    order = np.polyfit(np.log(steps), np.log(err), 1)[0]
+    assert 3.5 < order < 4.5, (order, err)
+
+
+def test_open_loop_drifts_off_under_gravity_but_computed_torque_holds(model):
+    """The arm is unstable under gravity: open loop diverges, feedback keeps it on the plan."""
+    open_loop = simulate(model, sine_desired, 0.0, 30.0, dt=0.01, law="open_loop")
+    assert not open_loop.completed
+    assert "divergence threshold" in open_loop.stop_reason
+    assert open_loop.t[-1] < 10.0
+    closed = simulate(model, sine_desired, 0.0, 30.0, dt=0.01, law="computed_torque")
+    assert closed.completed and closed.t[-1] == 30.0
+    assert np.max(np.abs(closed.joint_error)) < 1e-8
+
+
+# --------------------------------------------------------------------------- control laws
+@pytest.mark.parametrize("wn", [4.0, 10.0])
+def test_computed_torque_error_is_the_critically_damped_response(model, wn):
+    e0 = np.array([0.01, 0.02, -0.03, 0.01, 0.02, -0.01])
+    de0 = np.array([0.0, 0.05, 0.0, -0.02, 0.0, 0.03])
+    q, dq, _ = sine_desired(np.array([0.0]))
+    x0 = np.concatenate([q[0] - e0, dq[0] - de0])
+    gains = ControlGains(natural_frequency=wn, damping_ratio=1.0)
+    res = simulate(model, sine_desired, 0.0, 2.0, dt=0.002, gains=gains, x0=x0)
+    t = res.t[:, None]
+    # e'' + 2 wn e' + wn^2 e = 0: e(t) = (e0 + (de0 + wn e0) t) exp(-wn t).
+    expected = (e0 + (de0 + wn * e0) * t) * np.exp(-wn * t)
+    np.testing.assert_allclose(res.joint_error, expected, rtol=0, atol=1e-9)
+    assert gains.kp == wn**2 and gains.kd == 2 * wn
+
+
+def test_computed_torque_is_inertia_times_commanded_acceleration_plus_bias(model):
+    """tau = M(q) (qd'' + Kd e' + Kp e) + h(q, q'), checked with CRBA and the bias forces."""
+    gains = ControlGains(natural_frequency=6.0, damping_ratio=0.8)
+    x0 = np.concatenate([Q0 + 0.02, np.full(6, 0.05)])
+    res = simulate(model, sine_desired, 0.0, 1.0, dt=0.01, gains=gains, x0=x0)
+    data = model.createData()
+    _, _, ddq_d = sine_desired(res.t)
+    e, de = res.joint_error, res.dq_desired - res.dq
+    assert np.max(np.abs(e[0])) == pytest.approx(0.02)
+    for k in range(0, res.t.size, 10):
+        m = pin.crba(model, data, res.q[k])
+        m = np.triu(m) + np.triu(m, 1).T
+        bias = pin.nonLinearEffects(model, data, res.q[k], res.dq[k])
+        expected = m @ (ddq_d[k] + gains.kd * de[k] + gains.kp * e[k]) + bias
+        np.testing.assert_allclose(res.tau[k], expected, rtol=1e-10, atol=1e-9)
+    # On the plan the feedback vanishes: the torques approach the feed-forward ones.
+    on_plan = simulate(model, sine_desired, 0.0, 1.0, dt=0.01)
+    np.testing.assert_allclose(on_plan.tau[0], on_plan.tau_feedforward[0], rtol=1e-12)
+    assert np.max(np.abs(on_plan.tau - on_plan.tau_feedforward)) < 1e-5 * np.max(
+        np.abs(on_plan.tau_feedforward)
+    )
+
+
+def test_feedforward_pd_recovers_from_an_initial_error(model):
+    x0 = np.concatenate([sine_desired(np.array([0.0]))[0][0] + 0.01, np.zeros(6)])
+    x0[6:] = sine_desired(np.array([0.0]))[1][0]
+    res = simulate(model, sine_desired, 0.0, 3.0, dt=0.005, law="feedforward_pd", x0=x0)
+    assert res.completed
+    err = np.max(np.abs(res.joint_error), axis=1)
+    assert err[0] == pytest.approx(0.01)
+    assert err[-1] < 1e-3 * err[0]
+
+
+def test_saturation_clips_every_applied_torque(model):
+    ff = simulate(model, sine_desired, 0.0, 1.0, dt=0.01)
+    limit = 0.5 * np.max(np.abs(ff.tau[:, 1:]))  # [N m]
+    force = 0.9 * np.max(np.abs(ff.tau[:, 0]))  # [N]
+    res = simulate(model, sine_desired, 0.0, 1.0, dt=0.01, torque_limit=limit, force_limit=force)
+    assert np.max(np.abs(res.tau[:, 1:])) <= limit
+    assert np.max(np.abs(res.tau[:, 0])) <= force
+    assert np.any(np.abs(res.tau[:, 1:]) == limit)
+    assert np.max(np.abs(res.joint_error)) > 1e-3  # saturation costs tracking
+
+
+def test_sensor_noise_is_seeded_and_perturbs_tracking(model):
+    kwargs = {"dt": 0.01, "noise_std": 1e-4, "noise_rate_std": 1e-3}
+    a = simulate(model, sine_desired, 0.0, 2.0, seed=1, **kwargs)
+    b = simulate(model, sine_desired, 0.0, 2.0, seed=1, **kwargs)
+    c = simulate(model, sine_desired, 0.0, 2.0, seed=2, **kwargs)
+    np.testing.assert_array_equal(a.q, b.q)
+    assert np.max(np.abs(a.q - c.q)) > 1e-7
+    err = np.max(np.abs(a.joint_error))
+    assert 1e-6 < err < 1e-3
+
+
+# --------------------------------------------------------------------------- bad input
+def test_bad_settings_raise_errors_that_name_the_field(model):
+    with pytest.raises(ConfigError, match="verify.law"):
+        simulate(model, sine_desired, 0.0, 1.0, law="bang_bang")
+    with pytest.raises(ConfigError, match="verify.dt"):
+        simulate(model, sine_desired, 0.0, 1.0, dt=0.0)
+    with pytest.raises(ConfigError, match="verify.torque_limit"):
+        simulate(model, sine_desired, 0.0, 1.0, torque_limit=-1.0)
+    with pytest.raises(ConfigError, match="verify.natural_frequency"):
+        ControlGains(natural_frequency=float("nan"))
+    with pytest.raises(ModelError, match="shape"):
+        simulate(model, lambda t: (np.zeros((t.size, 5)),) * 3, 0.0, 1.0)
+
+
+# --------------------------------------------------------------------------- seam errors
+def test_seam_errors_of_a_plinth_offset_match_hand_geometry(paper_cfg):
+    """Raise the plinth by d on an exact seam pose: the tip moves up by d, the tool keeps
+    its angle; the standoff and tool-angle errors follow from plane geometry."""
+    seam = SeamCircle.from_config(paper_cfg)
+    rho = seam.radius
+    phi = np.linspace(0.0, 2 * np.pi, 13)
+    tip = seam.centre_in_world + rho * np.column_stack([np.cos(phi), np.sin(phi)])
+    lengths = np.array(paper_cfg.robot.lengths)
+    # An exact pose for each phi: a fixed wrist (links 4..6) and a 2R solve for links 2, 3.
+    q = np.empty((phi.size, 6))
+    for k, (p, ph) in enumerate(zip(tip, phi, strict=True)):
+        ang6 = ph + np.pi
+        w = p - lengths[4] * np.array([np.cos(ang6), np.sin(ang6)])
+        w = w - lengths[3] * np.array([np.cos(ph), np.sin(ph)]) - lengths[2] * np.array([0, 1.0])
+        d = w - np.array([0.0, paper_cfg.pipe.centre_height])
+        r = np.hypot(*d)
+        a2 = np.arctan2(d[1], d[0]) + np.arccos((lengths[0] ** 2 + r**2 - lengths[1] ** 2)
+                                                / (2 * lengths[0] * r))  # fmt: skip
+        v = d - lengths[0] * np.array([np.cos(a2), np.sin(a2)])
+        a3 = np.arctan2(v[1], v[0])
+        absolute = np.array([a2, a3, np.pi / 2, ph, ang6])
+        q[k] = [paper_cfg.pipe.centre_height, *np.diff(absolute, prepend=0.0)]
+    offset = 0.002  # [m]
+    q_sim = q.copy()
+    q_sim[:, 0] += offset
+    sim = SimulationResult(
+        t=np.arange(phi.size, dtype=float), q=q_sim, dq=np.zeros_like(q), tau=np.zeros_like(q),
+        q_desired=q, dq_desired=np.zeros_like(q), tau_feedforward=np.zeros_like(q),
+        law="computed_torque", gains=ControlGains(), integrator="rk4", dt=1.0, completed=True,
+    )  # fmt: skip
+    ver = seam_errors(sim, seam, lengths)
+    np.testing.assert_allclose(ver.tracking_error, offset, rtol=1e-9)
+    moved = rho * np.column_stack([np.cos(phi), np.sin(phi) + offset / rho])
+    np.testing.assert_allclose(ver.standoff_error, np.hypot(*moved.T) - rho, atol=1e-12)
+    # Tool axis (cos, sin)(phi + pi) against the unit vector from the tip to the centre.
+    to_centre = -moved / np.hypot(*moved.T)[:, None]
+    axis = -np.column_stack([np.cos(phi), np.sin(phi)])
+    sin_err = axis[:, 1] * to_centre[:, 0] - axis[:, 0] * to_centre[:, 1]
+    np.testing.assert_allclose(ver.tool_angle_error, np.arcsin(sin_err), atol=1e-12)
+    assert ver.peak_standoff_error == pytest.approx(np.max(np.abs(ver.standoff_error)))
+    assert ver.first_time_exceeding(0.9 * offset) is not None
+    assert ver.first_time_exceeding(2 * offset) is None
+
+
+# --------------------------------------------------------------------------- the weld
+@pytest.fixture(scope="module")
+def paper_plan(paper_cfg):
+    from pipeweld.planner import plan_weld_path
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        return plan_weld_path(paper_cfg)
+
+
+def test_paper_weld_with_computed_torque_stays_on_the_seam(paper_cfg, model, paper_plan):
+    """The whole paper weld (300 mm/min, about 637 s) through ABA, closed loop."""
+    law = time_law_from_config(paper_cfg)
+    ver = verify_weld(paper_cfg, model, paper_plan.joint_path, law)
+    sim = ver.simulation
+    assert sim.completed and sim.law == "computed_torque" and sim.dt == pytest.approx(0.01, rel=1e-4)
+    assert sim.t[-1] == law.duration
+    assert ver.peak_standoff_error <= 1e-4  # [m]
+    assert ver.peak_tool_angle_error <= math.radians(0.1)
+    # The tip swept the whole seam circle (the check is not vacuous).
+    rel = ver.tip_position_in_world - ver.seam.centre_in_world
+    sweep = np.unwrap(np.arctan2(rel[:, 1], rel[:, 0]))
+    assert abs(sweep[-1] - sweep[0]) == pytest.approx(abs(law.phi_end - law.phi_start), abs=1e-6)
+
+
+def test_paper_weld_with_noise_stays_within_tolerance(paper_cfg, model, paper_plan):
+    """Encoder-class noise (1e-5 rad, 1e-4 rad/s) at a coarser step still meets the tolerance."""
+    cfg = paper_cfg.replace(**{"verify.noise_std": 1e-5, "verify.noise_rate_std": 1e-4})
+    ver = verify_weld(cfg, model, paper_plan.joint_path, time_law_from_config(cfg), dt=0.02)
+    assert ver.simulation.completed
+    assert 1e-7 < ver.peak_standoff_error <= 1e-4
+    assert ver.peak_tool_angle_error <= math.radians(0.1)
+
+
+def test_paper_weld_open_loop_drifts_within_seconds(paper_cfg, model, paper_plan):
+    law = time_law_from_config(paper_cfg)
+    ver = verify_weld(paper_cfg, model, paper_plan.joint_path, law, law="open_loop")
+    assert not ver.simulation.completed
+    first = ver.first_time_exceeding(1e-4)
+    assert first is not None and first < 30.0
+    assert ver.peak_standoff_error > 1e-2
