@@ -307,7 +307,8 @@ def test_paper_weld_with_computed_torque_stays_on_the_seam(paper_cfg, model, pap
     law = time_law_from_config(paper_cfg)
     ver = verify_weld(paper_cfg, model, paper_plan.joint_path, law)
     sim = ver.simulation
-    assert sim.completed and sim.law == "computed_torque" and sim.dt == pytest.approx(0.01, rel=1e-4)
+    assert sim.completed and sim.law == "computed_torque"
+    assert sim.dt == pytest.approx(paper_cfg.verify.dt, rel=1e-4)
     assert sim.t[-1] == law.duration
     assert ver.peak_standoff_error <= 1e-4  # [m]
     assert ver.peak_tool_angle_error <= math.radians(0.1)
