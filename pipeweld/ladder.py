@@ -46,6 +46,8 @@ class LadderSettings:
         clearance_target: distance below which a node is penalised [m].
         min_elbow_sine: smallest |sin theta5| of a feasible node.
         max_step: largest joint step between rungs [rad].
+        soft_step: joint step between rungs above which a quadratic penalty acts [rad].
+        step_weight: weight of that penalty.
         clearance_weight: weight of the clearance penalty [rad^2/m^2].
     """
 
@@ -59,6 +61,8 @@ class LadderSettings:
     clearance_target: float
     min_elbow_sine: float
     max_step: float
+    soft_step: float
+    step_weight: float
     clearance_weight: float
 
 
@@ -183,7 +187,13 @@ def search_ladder(
     gather = gather.reshape(len(offsets), n * n)
     d2 = (off[:, 0] * h)[:, None].astype(np.float32)
     d3 = (off[:, 1] * h)[:, None].astype(np.float32)
-    base_cost = d2**2 + (d3 - d2) ** 2
+    soft = np.float32(s.soft_step)
+    wsoft = np.float32(s.step_weight)
+
+    def over(step: NDArray[np.float32]) -> NDArray[np.float32]:
+        return np.maximum(np.abs(step) - soft, np.float32(0.0)) ** 2
+
+    base_cost = d2**2 + (d3 - d2) ** 2 + wsoft * (over(d2) + over(d3 - d2))
     base_big = np.maximum(np.abs(d2), np.abs(d3 - d2))
     theta4 = nodes.theta4.reshape(len(phi), n * n).astype(np.float32)
     theta5 = nodes.theta5.reshape(len(phi), n * n).astype(np.float32)
@@ -202,7 +212,7 @@ def search_ladder(
         d4 = _wrap32(theta4[r][None] - theta4[r - 1][gather])
         d5 = _wrap32(theta5[r][None] - theta5[r - 1][gather])
         s4, s5, s6 = d4 - d3, d5 - d4, dphi - d5
-        edge = base_cost + s4 * s4 + s5 * s5 + s6 * s6
+        edge = base_cost + s4 * s4 + s5 * s5 + s6 * s6 + wsoft * (over(s4) + over(s5) + over(s6))
         big = np.maximum(np.maximum(base_big, np.abs(s4)), np.maximum(np.abs(s5), np.abs(s6)))
         cand = np.where(big <= np.float32(s.max_step), cost[gather] + edge, np.float32(np.inf))
         arg = np.argmin(cand, axis=0)

@@ -165,6 +165,8 @@ def _ladder_settings(cfg: Config, sigma: float, winding: int) -> LadderSettings:
         clearance_target=max(pl.clearance_target, pl.clearance_margin),
         min_elbow_sine=pl.min_elbow_sine,
         max_step=3.0 * pl.max_joint_rate * (2.0 * math.pi / n),
+        soft_step=0.8 * pl.max_joint_rate * (2.0 * math.pi / n),
+        step_weight=50.0,
         clearance_weight=1.0,
     )
 

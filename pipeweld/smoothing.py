@@ -215,10 +215,10 @@ def _residual_terms(
     margins = np.asarray(s.margins)
     soft = np.maximum(s.clearance_target - obst, 0.0) / s.clearance_target
     hard = np.maximum(margins + 0.02 - obst, 0.0) * 100.0
-    fast = np.maximum(np.abs(rate) - 0.9 * s.max_joint_rate, 0.0) * 30.0
+    fast = np.maximum(np.abs(rate) - 0.95 * s.max_joint_rate, 0.0) * 30.0
     sine = np.maximum(2.0 * s.min_elbow_sine - np.abs(ik.elbow_sine), 0.0) * 30.0
     sine = np.where(ik.valid, sine, 30.0)
-    return np.column_stack([0.3 * rate, fast, soft, hard, sine[:, None]])
+    return np.column_stack([0.03 * rate, fast, soft, hard, sine[:, None]])
 
 
 def refine_free_angles(
@@ -261,6 +261,6 @@ def refine_free_angles(
 
     res = least_squares(
         fun, spline.c.ravel(), jac_sparsity=sparsity, method="trf", max_nfev=max_nfev,
-        x_scale=1.0, diff_step=1e-6,
+        x_scale=0.02, diff_step=1e-6,
     )  # fmt: skip
     return BSpline(knots, res.x.reshape(ncoef, 2), 3)
