@@ -447,6 +447,8 @@ class _RK4Loop:
         stages = ((0, 0), (1, 1), (2, 1), (3, 2))  # (stage, offset of the desired index)
         noise_i = None
         z[:2] = x[0]
+        if ctl and noise is None and not saturate:
+            return self._run_computed_torque(x, tau, offset, q_desired_steps, threshold, step0, z)
         for i in range(n + 1):
             if noise is not None:
                 noise_i = noise[i]
@@ -488,6 +490,57 @@ class _RK4Loop:
                         f"at step {step0 + i + 1}"
                     )
         return n, ""  # pragma: no cover (the loop returns at i == n)
+
+    def _run_computed_torque(
+        self,
+        x: Array,
+        tau: Array,
+        offset: Array,
+        q_desired_steps: Array,
+        threshold: float,
+        step0: int,
+        z: Array,
+    ) -> tuple[int, str]:
+        """The common case of :meth:`run` (computed torque, no noise, no saturation), unrolled.
+
+        Same arithmetic as the general loop, with the four stages written out.
+        """
+        aba, rnea, dot = self.pin.aba, self.pin.rnea, np.dot
+        model, plant, w_end = self.model, self.plant, self.w_end
+        w0, w1, w2, w3 = self.w
+        pdata, cdata = plant.createData(), model.createData()
+        n = x.shape[0] - 1
+        st = np.empty((3, model.nv))
+        sq, sv, su = st[0], st[1], st[2]
+        a1, a2, a3, a4 = z[2], z[3], z[4], z[5]
+        for i in range(n):
+            z[6:] = offset[2 * i : 2 * i + 3]
+            dot(w0, z, out=st)
+            tq = rnea(model, cdata, sq, sv, su)
+            tau[i] = tq
+            a1[:] = aba(plant, pdata, sq, sv, tq)
+            dot(w1, z, out=st)
+            a2[:] = aba(plant, pdata, sq, sv, rnea(model, cdata, sq, sv, su))
+            dot(w2, z, out=st)
+            a3[:] = aba(plant, pdata, sq, sv, rnea(model, cdata, sq, sv, su))
+            dot(w3, z, out=st)
+            a4[:] = aba(plant, pdata, sq, sv, rnea(model, cdata, sq, sv, su))
+            xi = x[i + 1]
+            dot(w_end, z, out=xi)
+            z[:2] = xi
+            if i & 15 == 15 or i == n - 1:
+                if not np.all(np.isfinite(xi)):
+                    return i + 1, f"state not finite at step {step0 + i + 1}"
+                err = float(np.max(np.abs(xi[0] - q_desired_steps[i + 1])))
+                if err > threshold:
+                    return i + 1, (
+                        f"joint error {err:.3g} > divergence threshold {threshold:g} "
+                        f"at step {step0 + i + 1}"
+                    )
+        z[6:] = offset[2 * n]
+        dot(w0, z, out=st)
+        tau[n] = rnea(model, cdata, sq, sv, su)  # the torque at the final state, for the record
+        return n, ""
 
 
 @dataclass(frozen=True)

@@ -334,3 +334,12 @@ def test_paper_weld_open_loop_drifts_within_seconds(paper_cfg, model, paper_plan
     first = ver.first_time_exceeding(1e-4)
     assert first is not None and first < 30.0
     assert ver.peak_standoff_error > 1e-2
+
+
+def test_unrolled_computed_torque_loop_matches_the_general_loop(model):
+    """The fast path (no noise, no saturation) and the general loop give the same run."""
+    x0 = np.concatenate([Q0 + 0.01, np.zeros(6)])
+    fast = simulate(model, sine_desired, 0.0, 1.0, dt=0.01, x0=x0, chunk_steps=37)
+    general = simulate(model, sine_desired, 0.0, 1.0, dt=0.01, x0=x0, torque_limit=1e12)
+    np.testing.assert_allclose(fast.q, general.q, rtol=0, atol=1e-14)
+    np.testing.assert_allclose(fast.tau, general.tau, rtol=1e-13, atol=1e-12)
