@@ -478,8 +478,9 @@ class StructureCheck:
         lines += [
             "",
             f"Whole arm: peak tip deflection {self.peak_tip_deflection * 1e3:.4g} mm "
-            f"(at t = {self.peak_tip_deflection_time:.1f} s), of which "
-            f"{self.tip_deflection_range * 1e3:.4g} mm changes along the weld; "
+            f"(at t = {self.peak_tip_deflection_time:.1f} s); it varies by up to "
+            f"{self.tip_deflection_range * 1e3:.4g} mm between two moments of the weld (the "
+            "part a static calibration cannot remove); "
             f"tool-angle error up to {math.degrees(self.peak_tool_angle_error):.3g} deg. "
             f"Limit: {self.deflection_limit * 1e3:.4g} mm.",
             f"Arm straight out (static, the paper's prototype case): link 2 root stress "
