@@ -183,8 +183,6 @@ def chain_from_model(model) -> Chain:
     Raises:
         ModelError: on an unsupported joint type or when nq != nv.
     """
-    if model.nq != model.nv:
-        raise ModelError(f"model has nq = {model.nq} != nv = {model.nv}")
     bases = [np.eye(3)]  # the universe frame is the world frame
     joints = []
     for j in range(1, model.njoints):
@@ -213,6 +211,8 @@ def chain_from_model(model) -> Chain:
             )
         )
         bases.append(basis)
+    if model.nq != model.nv:  # e.g. a continuous joint parsed as (cos, sin)
+        raise ModelError(f"model has nq = {model.nq} != nv = {model.nv}")
     gravity = np.array(model.gravity.linear, dtype=float)
     return Chain(joints=tuple(joints), nv=model.nv, gravity_in_world=gravity)
 
