@@ -176,6 +176,13 @@ def _add_weld(sub: argparse._SubParsersAction) -> None:
         metavar="DIR",
         help="output folder (default: out/<config name>/)",
     )
+    p.add_argument(
+        "--format",
+        dest="plot_format",
+        choices=("png", "pdf", "svg"),
+        default="png",
+        help="format of the diagrams in DIR/plots/ (default: png)",
+    )
     p.add_argument("--quiet", action="store_true", help="print nothing but errors")
     p.set_defaults(func=_run_weld)
 
@@ -196,7 +203,7 @@ def _run_weld(args: argparse.Namespace) -> int:
     if out.exists() and not out.is_dir():
         raise OutputPathError(out, "exists and is not a folder")
     progress = Progress(args.quiet)
-    result = run_weld(cfg, progress)
+    result = run_weld(cfg, progress, plot_format=args.plot_format)
     progress.stage("write outputs", write_weld_outputs, result, out)
     s = result.summary
     progress.say(

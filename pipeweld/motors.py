@@ -326,6 +326,12 @@ class MotorSizing:
             ],
         }
 
+    def report_section(self) -> tuple[str, str]:
+        """(heading, markdown body) of the report.md section, as pipeweld.weld assembles them."""
+        text = self.report_markdown()
+        head, _, body = text.partition("\n\n")
+        return head.removeprefix("## "), body.strip()
+
     def report_markdown(self) -> str:
         """The "Motor sizing" section of report.md."""
         lines = [

@@ -452,6 +452,12 @@ class StructureCheck:
             "effort_mismatch": self.effort_mismatch,
         }
 
+    def report_section(self) -> tuple[str, str]:
+        """(heading, markdown body) of the report.md section, as pipeweld.weld assembles them."""
+        text = self.report_markdown()
+        head, _, body = text.partition("\n\n")
+        return head.removeprefix("## "), body.strip()
+
     def report_markdown(self) -> str:
         """The "Structural check" section of report.md."""
         m = self.material

@@ -416,6 +416,9 @@ class WeldResult:
         summary: summary.json data.
         report: report.md text.
         timings: seconds per stage.
+        motors: stepper-motor sizing (pipeweld.motors).
+        structure: structural check of the links (pipeweld.structure).
+        plots: diagram file contents keyed ``plots/<name>.<fmt>`` (pipeweld.diagrams).
     """
 
     cfg: Config
@@ -427,6 +430,9 @@ class WeldResult:
     summary: dict[str, Any]
     report: str
     timings: dict[str, float] = field(default_factory=dict)
+    motors: Any = None  # pipeweld.motors.MotorSizing
+    structure: Any = None  # pipeweld.structure.StructureCheck
+    plots: dict[str, bytes] = field(default_factory=dict)  # plots/<name>.<fmt> contents
 
 
 class StageRunner(Protocol):
@@ -474,6 +480,7 @@ def run_weld(
     cfg: Config,
     stages: StageRunner | None = None,
     plan: Callable[[Config], Any] | None = None,
+    plot_format: str | None = None,
 ) -> WeldResult:
     """Run the weld job on ``cfg``: every stage in order, no file written.
 
@@ -483,6 +490,8 @@ def run_weld(
             ``None`` runs them silently.
         plan: the planner, ``cfg -> WeldPath``; ``None`` is
             :func:`pipeweld.planner.plan_weld_path`.
+        plot_format: format of the diagrams in ``plots/`` (``png``, ``pdf``, ``svg``);
+            ``None`` (the default) renders none; the CLI asks for png.
 
     Returns:
         The result; ``summary["feasible"]`` tells whether the path is feasible.
@@ -508,8 +517,22 @@ def run_weld(
         "dynamics", weld_trajectory, joints, path.joint_path, robot.model, cfg
     )
     # Later stages (motors, structure, verification) go here, before the summary.
+    from pipeweld.motors import size_motors
+    from pipeweld.structure import check_structure
+
+    motors = run.stage("motor sizing", size_motors, traj, cfg)
+    structure = run.stage("structural check", check_structure, traj, cfg)
+    plots: dict[str, bytes] = {}
+    if plot_format is not None:
+        from pipeweld.diagrams import render_diagrams
+
+        plots = run.stage("diagrams", render_diagrams, traj, cfg, plot_format, structure)
     summary = run.stage("summary", weld_summary, cfg, path, law, traj, dict(run.timings))
-    report = weld_report(summary)
+    summary["motors"] = motors.to_dict()
+    summary["structure"] = structure.to_dict()
+    sections = report_sections(summary)
+    sections[-2:-2] = [motors.report_section(), structure.report_section()]
+    report = weld_report(summary, sections)
     return WeldResult(
         cfg=cfg,
         robot_urdf=robot.urdf,
@@ -520,6 +543,9 @@ def run_weld(
         summary=summary,
         report=report,
         timings=dict(run.timings),
+        motors=motors,
+        structure=structure,
+        plots={f"plots/{name}": data for name, data in plots.items()},
     )
 
 
@@ -538,6 +564,7 @@ def output_files(result: WeldResult) -> dict[str, str | bytes]:
         "summary.json": json_text(result.summary),
         "report.md": result.report,
         "config.yaml": yaml.safe_dump(result.cfg.to_dict(), sort_keys=False),
+        **result.plots,
     }
 
 
