@@ -30,6 +30,9 @@ and held over its four stages; torque saturation (optional) clips every stage.
 The plant and the controller may use different models (a model-mismatch
 what-if).
 
+The seam checks (standoff and tool-angle errors of the simulated electrode)
+and the weld job's outputs are in :mod:`pipeweld.verification`.
+
 Performance: the loop calls ``pin.aba`` (and ``pin.rnea`` for computed torque)
 directly on preallocated buffers; the Python work around them is a handful of
 in-place numpy operations per stage (see ``benchmarks/bench_simulate.py``).
@@ -39,14 +42,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pipeweld.exceptions import ConfigError, ModelError
-from pipeweld.kinematics import forward_kinematics, wrap_angle
 
 Array = NDArray[np.float64]
 
@@ -335,6 +337,10 @@ def simulate(
         )
         steps = a + taken
         if reason:
+            # The loop stopped before the torque of its last state: record it too.
+            tau[steps] = loop.torque_at(
+                x[steps], offset[2 * taken], None if noise is None else noise[steps]
+            )
             break
     t = t_start + h * np.arange(steps + 1)
     if steps == n:
@@ -410,7 +416,28 @@ class _RK4Loop:
     ) -> None:
         self.pin, self.model, self.plant = pin, model, plant
         self.w, self.w_end = rk4_tableau(h, kp, kd)
+        self.kp, self.kd = kp, kd
         self.law, self.lo, self.hi, self.saturate, self.metric = law, lo, hi, saturate, metric
+
+    def torque_at(self, x: Array, offset: Array, noise: Array | None) -> Array:
+        """The applied torque at one state ``x`` (2, nv), as the loop computes it at a stage.
+
+        Args:
+            x: the state (q, v).
+            offset: the control offset (or the open-loop torque) at its time.
+            noise: the (3, nv) measurement noise of its step, or None.
+        """
+        if self.law == "open_loop":
+            return np.array(offset, dtype=float)
+        q, v = x[0], x[1]
+        if noise is not None:
+            q, v = q + noise[0], v + noise[1]
+        u = offset - self.kp * q - self.kd * v
+        if self.law == "computed_torque":
+            tq = self.pin.rnea(self.model, self.model.createData(), q, v, u)
+        else:
+            tq = self.metric @ u
+        return np.clip(tq, self.lo, self.hi) if self.saturate else tq
 
     def run(
         self,
@@ -575,181 +602,3 @@ def mechanical_energy(model: Any, q: ArrayLike, dq: ArrayLike) -> MechanicalEner
         kin[k] = pin.computeKineticEnergy(model, data, q[k], dq[k])
         pot[k] = pin.computePotentialEnergy(model, data, q[k])
     return MechanicalEnergy(kinetic=kin, potential=pot)
-
-
-@dataclass(frozen=True)
-class SeamCircle:
-    """The circle the electrode tip must trace.
-
-    Attributes:
-        centre_in_world: (2,) x, z of the pipe centre [m].
-        radius: R + standoff [m].
-    """
-
-    centre_in_world: Array
-    radius: float
-
-    @classmethod
-    def from_config(cls, cfg: Any) -> SeamCircle:
-        """The seam circle of a :class:`~pipeweld.config.Config`."""
-        centre = np.array([cfg.pipe.distance, cfg.pipe.centre_height])
-        return cls(centre_in_world=centre, radius=cfg.seam_radius)
-
-
-@dataclass(frozen=True)
-class WeldVerification:
-    """A simulated weld checked against the seam.
-
-    Attributes:
-        simulation: the forward-dynamics run.
-        seam: the seam circle.
-        tip_position_in_world: (N, 2) simulated electrode tip x, z [m].
-        tool_angle: (N,) simulated tool angle Theta_6 [rad].
-        standoff_error: (N,) radial deviation |tip - centre| - (R + standoff) [m];
-            positive = too far from the pipe.
-        tool_angle_error: (N,) tool angle minus the direction from the simulated
-            tip to the pipe centre, wrapped to [-pi, pi) [rad].
-        tracking_error: (N,) distance of the simulated tip from the planned tip
-            at the same time [m] (lag along the seam included).
-        peak_standoff_error: max |standoff_error| [m].
-        peak_tool_angle_error: max |tool_angle_error| [rad].
-        peak_tracking_error: max tracking_error [m].
-    """
-
-    simulation: SimulationResult
-    seam: SeamCircle
-    tip_position_in_world: Array
-    tool_angle: Array
-    standoff_error: Array
-    tool_angle_error: Array
-    tracking_error: Array
-    peak_standoff_error: float = field(init=False)
-    peak_tool_angle_error: float = field(init=False)
-    peak_tracking_error: float = field(init=False)
-
-    def __post_init__(self) -> None:
-        """Compute the peak values."""
-        object.__setattr__(self, "peak_standoff_error", float(np.max(np.abs(self.standoff_error))))
-        object.__setattr__(
-            self, "peak_tool_angle_error", float(np.max(np.abs(self.tool_angle_error)))
-        )
-        object.__setattr__(self, "peak_tracking_error", float(np.max(self.tracking_error)))
-
-    @property
-    def t(self) -> Array:
-        """(N,) step times [s]."""
-        return self.simulation.t
-
-    @property
-    def q(self) -> Array:
-        """(N, 6) simulated joint positions."""
-        return self.simulation.q
-
-    @property
-    def dq(self) -> Array:
-        """(N, 6) simulated joint velocities."""
-        return self.simulation.dq
-
-    @property
-    def tau(self) -> Array:
-        """(N, 6) applied torques [N, N m]."""
-        return self.simulation.tau
-
-    def first_time_exceeding(self, standoff: float) -> float | None:
-        """First time [s] the |standoff error| exceeds ``standoff`` [m], or None."""
-        idx = np.flatnonzero(np.abs(self.standoff_error) > standoff)
-        return float(self.t[idx[0]]) if idx.size else None
-
-
-def seam_errors(
-    simulation: SimulationResult, seam: SeamCircle, link_lengths: ArrayLike
-) -> WeldVerification:
-    """Measure the simulated electrode against the seam circle (closed-form FK).
-
-    Args:
-        simulation: a forward-dynamics run.
-        seam: the seam circle.
-        link_lengths: L2..L6 [m].
-    """
-    pose = forward_kinematics(simulation.q, link_lengths)
-    tip = pose.tip_position_in_world
-    rel = tip - seam.centre_in_world
-    standoff = np.hypot(rel[:, 0], rel[:, 1]) - seam.radius
-    pointing = np.arctan2(-rel[:, 1], -rel[:, 0])
-    tool_err = wrap_angle(pose.tool_angle - pointing)
-    planned = forward_kinematics(simulation.q_desired, link_lengths).tip_position_in_world
-    return WeldVerification(
-        simulation=simulation,
-        seam=seam,
-        tip_position_in_world=tip,
-        tool_angle=pose.tool_angle,
-        standoff_error=standoff,
-        tool_angle_error=tool_err,
-        tracking_error=np.linalg.norm(tip - planned, axis=1),
-    )
-
-
-def desired_from_plan(joint_path: Any, time_law: Any) -> Desired:
-    """The planned weld as a function of time: q_d(phi(t)) and its analytic rates.
-
-    Args:
-        joint_path: the planner's C² joint path ``q(phi)`` (``evaluate(phi)`` with
-            ``q, dq_dphi, d2q_dphi2``).
-        time_law: the seam time law (:class:`pipeweld.timing.TimeLaw`).
-
-    Returns:
-        ``desired(t) -> JointTrajectory`` (attributes ``q, dq, ddq``), vectorised in t [s].
-    """
-    from pipeweld.weld import joint_trajectory
-
-    def desired(t: Array) -> Any:
-        return joint_trajectory(joint_path, time_law, np.asarray(t, dtype=float))
-
-    return desired
-
-
-def verify_weld(
-    cfg: Any,
-    model: Any,
-    joint_path: Any,
-    time_law: Any,
-    *,
-    law: str | None = None,
-    dt: float | None = None,
-    plant_model: Any = None,
-) -> WeldVerification:
-    """Simulate the whole planned weld through the forward dynamics and measure the seam.
-
-    Settings come from ``cfg.verify`` (law, step, gains, saturation, noise); ``law``
-    and ``dt`` override them (e.g. ``law="open_loop"`` for the drift run, which
-    stops when a joint error exceeds 1 rad/m).
-
-    Args:
-        cfg: the configuration (seam, link lengths, ``verify`` section).
-        model: ``pin.Model`` of the robot (the controller's model).
-        joint_path: the planner's joint path ``q(phi)``.
-        time_law: the seam time law; the run covers ``[0, time_law.duration]``.
-        law: torque law override, one of :data:`LAWS`.
-        dt: RK4 step override [s].
-        plant_model: the simulated arm, if it differs from ``model`` (what-if).
-
-    Returns:
-        The simulated weld with its standoff and tool-angle errors.
-    """
-    v = cfg.verify
-    sim = simulate(
-        model,
-        desired_from_plan(joint_path, time_law),
-        0.0,
-        float(time_law.duration),
-        dt=v.dt if dt is None else dt,
-        law=v.law if law is None else law,
-        gains=ControlGains(v.natural_frequency, v.damping_ratio),
-        torque_limit=v.torque_limit,
-        force_limit=v.force_limit,
-        noise_std=v.noise_std,
-        noise_rate_std=v.noise_rate_std,
-        seed=v.seed,
-        plant_model=plant_model,
-    )
-    return seam_errors(sim, SeamCircle.from_config(cfg), cfg.robot.lengths)

@@ -3,13 +3,10 @@
 The integrator is checked against a hand-written classical RK4 on x = (q, v),
 against energy conservation (and the 4th-order convergence of the energy
 drift), and against the closed-form error response of computed-torque control.
-The weld verification runs the planner's full paper weld through ABA.
+The weld verification against the seam is in tests/test_verification.py.
 """
 
 from __future__ import annotations
-
-import math
-import warnings
 
 import numpy as np
 import pinocchio as pin
@@ -17,16 +14,7 @@ import pytest
 
 from pipeweld.exceptions import ConfigError, ModelError
 from pipeweld.model import load_model
-from pipeweld.simulate import (
-    ControlGains,
-    SeamCircle,
-    SimulationResult,
-    mechanical_energy,
-    seam_errors,
-    simulate,
-    verify_weld,
-)
-from pipeweld.timing import time_law_from_config
+from pipeweld.simulate import ControlGains, mechanical_energy, simulate
 
 Q0 = np.array([3.45, 0.4, -0.8, 1.2, 0.5, -0.3])  # a stretched-out pose [m, rad]
 AMP = np.array([0.0, 0.2, 0.3, -0.2, 0.1, 0.3])  # [m, rad]
@@ -247,95 +235,6 @@ def test_bad_settings_raise_errors_that_name_the_field(model):
         simulate(model, lambda t: (np.zeros((t.size, 5)),) * 3, 0.0, 1.0)
 
 
-# --------------------------------------------------------------------------- seam errors
-def test_seam_errors_of_a_plinth_offset_match_hand_geometry(paper_cfg):
-    """Raise the plinth by d on an exact seam pose: the tip moves up by d, the tool keeps
-    its angle; the standoff and tool-angle errors follow from plane geometry."""
-    seam = SeamCircle.from_config(paper_cfg)
-    rho = seam.radius
-    phi = np.linspace(0.0, 2 * np.pi, 13)
-    tip = seam.centre_in_world + rho * np.column_stack([np.cos(phi), np.sin(phi)])
-    lengths = np.array(paper_cfg.robot.lengths)
-    # An exact pose for each phi: a fixed wrist (links 4..6) and a 2R solve for links 2, 3.
-    q = np.empty((phi.size, 6))
-    for k, (p, ph) in enumerate(zip(tip, phi, strict=True)):
-        ang6 = ph + np.pi
-        w = p - lengths[4] * np.array([np.cos(ang6), np.sin(ang6)])
-        w = w - lengths[3] * np.array([np.cos(ph), np.sin(ph)]) - lengths[2] * np.array([0, 1.0])
-        d = w - np.array([0.0, paper_cfg.pipe.centre_height])
-        r = np.hypot(*d)
-        a2 = np.arctan2(d[1], d[0]) + np.arccos((lengths[0] ** 2 + r**2 - lengths[1] ** 2)
-                                                / (2 * lengths[0] * r))  # fmt: skip
-        v = d - lengths[0] * np.array([np.cos(a2), np.sin(a2)])
-        a3 = np.arctan2(v[1], v[0])
-        absolute = np.array([a2, a3, np.pi / 2, ph, ang6])
-        q[k] = [paper_cfg.pipe.centre_height, *np.diff(absolute, prepend=0.0)]
-    offset = 0.002  # [m]
-    q_sim = q.copy()
-    q_sim[:, 0] += offset
-    sim = SimulationResult(
-        t=np.arange(phi.size, dtype=float), q=q_sim, dq=np.zeros_like(q), tau=np.zeros_like(q),
-        q_desired=q, dq_desired=np.zeros_like(q), tau_feedforward=np.zeros_like(q),
-        law="computed_torque", gains=ControlGains(), integrator="rk4", dt=1.0, completed=True,
-    )  # fmt: skip
-    ver = seam_errors(sim, seam, lengths)
-    np.testing.assert_allclose(ver.tracking_error, offset, rtol=1e-9)
-    moved = rho * np.column_stack([np.cos(phi), np.sin(phi) + offset / rho])
-    np.testing.assert_allclose(ver.standoff_error, np.hypot(*moved.T) - rho, atol=1e-12)
-    # Tool axis (cos, sin)(phi + pi) against the unit vector from the tip to the centre.
-    to_centre = -moved / np.hypot(*moved.T)[:, None]
-    axis = -np.column_stack([np.cos(phi), np.sin(phi)])
-    sin_err = axis[:, 1] * to_centre[:, 0] - axis[:, 0] * to_centre[:, 1]
-    np.testing.assert_allclose(ver.tool_angle_error, np.arcsin(sin_err), atol=1e-12)
-    assert ver.peak_standoff_error == pytest.approx(np.max(np.abs(ver.standoff_error)))
-    assert ver.first_time_exceeding(0.9 * offset) is not None
-    assert ver.first_time_exceeding(2 * offset) is None
-
-
-# --------------------------------------------------------------------------- the weld
-@pytest.fixture(scope="module")
-def paper_plan(paper_cfg):
-    from pipeweld.planner import plan_weld_path
-
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)
-        return plan_weld_path(paper_cfg)
-
-
-def test_paper_weld_with_computed_torque_stays_on_the_seam(paper_cfg, model, paper_plan):
-    """The whole paper weld (300 mm/min, about 637 s) through ABA, closed loop."""
-    law = time_law_from_config(paper_cfg)
-    ver = verify_weld(paper_cfg, model, paper_plan.joint_path, law)
-    sim = ver.simulation
-    assert sim.completed and sim.law == "computed_torque"
-    assert sim.dt == pytest.approx(paper_cfg.verify.dt, rel=1e-4)
-    assert sim.t[-1] == law.duration
-    assert ver.peak_standoff_error <= 1e-4  # [m]
-    assert ver.peak_tool_angle_error <= math.radians(0.1)
-    # The tip swept the whole seam circle (the check is not vacuous).
-    rel = ver.tip_position_in_world - ver.seam.centre_in_world
-    sweep = np.unwrap(np.arctan2(rel[:, 1], rel[:, 0]))
-    assert abs(sweep[-1] - sweep[0]) == pytest.approx(abs(law.phi_end - law.phi_start), abs=1e-6)
-
-
-def test_paper_weld_with_noise_stays_within_tolerance(paper_cfg, model, paper_plan):
-    """Encoder-class noise (1e-5 rad, 1e-4 rad/s) at a coarser step still meets the tolerance."""
-    cfg = paper_cfg.replace(**{"verify.noise_std": 1e-5, "verify.noise_rate_std": 1e-4})
-    ver = verify_weld(cfg, model, paper_plan.joint_path, time_law_from_config(cfg), dt=0.02)
-    assert ver.simulation.completed
-    assert 1e-7 < ver.peak_standoff_error <= 1e-4
-    assert ver.peak_tool_angle_error <= math.radians(0.1)
-
-
-def test_paper_weld_open_loop_drifts_within_seconds(paper_cfg, model, paper_plan):
-    law = time_law_from_config(paper_cfg)
-    ver = verify_weld(paper_cfg, model, paper_plan.joint_path, law, law="open_loop")
-    assert not ver.simulation.completed
-    first = ver.first_time_exceeding(1e-4)
-    assert first is not None and first < 30.0
-    assert ver.peak_standoff_error > 1e-2
-
-
 def test_unrolled_computed_torque_loop_matches_the_general_loop(model):
     """The fast path (no noise, no saturation) and the general loop give the same run."""
     x0 = np.concatenate([Q0 + 0.01, np.zeros(6)])
@@ -343,3 +242,21 @@ def test_unrolled_computed_torque_loop_matches_the_general_loop(model):
     general = simulate(model, sine_desired, 0.0, 1.0, dt=0.01, x0=x0, torque_limit=1e12)
     np.testing.assert_allclose(fast.q, general.q, rtol=0, atol=1e-14)
     np.testing.assert_allclose(fast.tau, general.tau, rtol=1e-13, atol=1e-12)
+
+
+@pytest.mark.parametrize(
+    "law, extra",
+    [
+        ("open_loop", {}),
+        ("computed_torque", {"torque_limit": 5.0}),
+        ("feedforward_pd", {"noise_std": 1e-3, "torque_limit": 5.0}),
+    ],
+)
+def test_a_diverged_run_records_the_torque_of_its_last_state(model, law, extra):
+    res = simulate(model, sine_desired, 0.0, 60.0, dt=0.01, law=law, **extra)
+    assert not res.completed and res.t[-1] < 60.0
+    assert res.tau.shape == res.q.shape and np.all(np.isfinite(res.tau))
+    if "torque_limit" in extra:
+        assert np.max(np.abs(res.tau[:, 1:])) <= extra["torque_limit"]
+    if law == "open_loop":
+        np.testing.assert_array_equal(res.tau, res.tau_feedforward)
