@@ -191,6 +191,7 @@ def _run_weld(args: argparse.Namespace) -> int:
     import math as _math
 
     from pipeweld.exceptions import OutputPathError
+    from pipeweld.viewer import write_animation
     from pipeweld.weld import run_weld, write_weld_outputs
 
     extra: dict = {}
@@ -205,6 +206,11 @@ def _run_weld(args: argparse.Namespace) -> int:
     progress = Progress(args.quiet)
     result = run_weld(cfg, progress, plot_format=args.plot_format)
     progress.stage("write outputs", write_weld_outputs, result, out)
+    traj = result.trajectory
+    progress.stage(
+        "animation.html", write_animation, out / "animation.html", cfg, traj.t, traj.q,
+        result.robot_urdf,
+    )
     s = result.summary
     progress.say(
         f"[pipeweld] {'feasible' if s['feasible'] else 'NOT FEASIBLE'}: "
@@ -220,11 +226,130 @@ def _run_weld(args: argparse.Namespace) -> int:
     return 0
 
 
+# --------------------------------------------------------------------------- animate
+def _add_animate(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "animate",
+        help="play the weld in the browser (meshcat on 127.0.0.1)",
+        description="Start meshcat's server on 127.0.0.1, print its URL and play the weld: "
+        "the robot from the URDF, the pipe, floor, plinth, seam circle, electrode tip and a "
+        "weld bead growing behind the tip. A 10-minute weld plays in 20 s (--speed 30). "
+        "Ctrl-C stops it. Without --from, the weld is planned from the configuration.",
+    )
+    _add_config_args(p)
+    p.add_argument(
+        "--from",
+        dest="from_dir",
+        type=Path,
+        default=None,
+        metavar="DIR",
+        help="play DIR/trajectory.csv with DIR/robot.urdf (and DIR/config.yaml if present), "
+        "the output of `pipeweld weld`",
+    )
+    p.add_argument(
+        "--speed", type=float, default=30.0, metavar="X", help="weld seconds per second (30)"
+    )
+    p.add_argument("--loop", action="store_true", help="play again and again until Ctrl-C")
+    p.add_argument("--frames", type=int, default=600, metavar="N", help="most frames (600)")
+    p.add_argument(
+        "--wait",
+        type=float,
+        default=60.0,
+        metavar="S",
+        help="wait up to S seconds for a browser to open the URL before playing (60)",
+    )
+    p.add_argument("--open", action="store_true", help="open the URL in the default browser")
+    p.set_defaults(func=_run_animate)
+
+
+def _animate_inputs(args: argparse.Namespace) -> tuple[Config, object, object, str | None]:
+    """The configuration, times [s], joint positions and robot URDF to animate."""
+    import dataclasses
+
+    import numpy as np
+
+    from pipeweld.writers import read_csv_columns
+
+    if args.from_dir is None:
+        from pipeweld.planner import plan_weld_path
+        from pipeweld.timing import time_law_from_config
+        from pipeweld.weld import joint_trajectory
+
+        cfg = config_from_args(args)
+        law = time_law_from_config(cfg)
+        path = plan_weld_path(cfg)
+        joints = joint_trajectory(path.joint_path, law, law.sample_times(cfg.weld.dt))
+        return cfg, joints.t, joints.q, None
+    folder = args.from_dir
+    csv_path, urdf_path, cfg_path = (
+        folder / n for n in ("trajectory.csv", "robot.urdf", "config.yaml")
+    )
+    if not csv_path.is_file():
+        raise ConfigError("--from", str(folder), "a `pipeweld weld` folder with trajectory.csv")
+    if args.config is None and cfg_path.is_file():
+        cfg = load_config(cfg_path, dict(parse_override(text) for text in args.overrides))
+        cfg = dataclasses.replace(cfg, name=folder.resolve().name)
+    else:
+        cfg = config_from_args(args)
+    try:
+        columns = read_csv_columns(csv_path)
+        t = columns["t"]
+        q = np.column_stack([columns[f"q{i}"] for i in range(1, 7)])
+    except (KeyError, ValueError, StopIteration) as exc:
+        raise ConfigError(str(csv_path), str(exc), "CSV with columns t, q1..q6") from None
+    urdf = urdf_path.read_text(encoding="utf-8") if urdf_path.is_file() else None
+    return cfg, t, q, urdf
+
+
+def _run_animate(args: argparse.Namespace) -> int:
+    import math as _math
+
+    from pipeweld.viewer import live_viewer, play, wait_for_browser
+
+    if not (args.speed > 0.0 and _math.isfinite(args.speed)):
+        raise ConfigError("--speed", args.speed, "a finite number > 0")
+    if args.frames < 2:
+        raise ConfigError("--frames", args.frames, "an integer >= 2")
+    if not (args.wait >= 0.0 and _math.isfinite(args.wait)):
+        raise ConfigError("--wait", args.wait, "a finite number >= 0")
+    progress = Progress()
+    cfg, t, q, urdf = progress.stage("weld trajectory", _animate_inputs, args)
+    viewer = progress.stage(
+        "meshcat scene", live_viewer, cfg, t, q, urdf, args.speed, args.frames, False
+    )
+    with viewer:
+        frames = viewer.scene.frames
+        weld_s, play_s = frames.weld_time[-1] - frames.weld_time[0], frames.playback_time[-1]
+        print(f"[pipeweld] meshcat viewer: {viewer.url}", flush=True)
+        if args.open:
+            import webbrowser
+
+            webbrowser.open(viewer.url, new=2)
+        if not wait_for_browser(viewer, args.wait):
+            print(f"[pipeweld] no browser opened the URL within {args.wait:g} s; playing anyway")
+        print(
+            f"[pipeweld] weld time {weld_s:.1f} s plays in {play_s:.1f} s "
+            f"({args.speed:g}x, {frames.weld_time.size} frames)"
+            + ("; Ctrl-C stops" if args.loop else ""),
+            flush=True,
+        )
+        last = [-1.0]
+
+        def report(weld_time: float) -> None:
+            if weld_time - last[0] >= 0.1 * weld_s or weld_time >= frames.weld_time[-1]:
+                last[0] = weld_time
+                print(f"[pipeweld] weld time {weld_time:7.1f} s of {weld_s:.1f} s", flush=True)
+
+        play(viewer, loop=args.loop, on_frame=report)
+    return 0
+
+
 # --------------------------------------------------------------------------- main
 #: Subcommands, in the order ``--help`` lists them.
 _SUBCOMMANDS: tuple[Callable[[argparse._SubParsersAction], None], ...] = (
     _add_urdf,
     _add_weld,
+    _add_animate,
 )
 
 
