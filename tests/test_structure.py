@@ -251,3 +251,32 @@ def test_peak_can_sit_inside_a_link(paper_cfg):
     L = paper_cfg.robot.lengths[j]
     assert 0.1 * L < res.peak_moment_station[j] < 0.9 * L
     assert res.peak_moment[j] == pytest.approx(np.abs(dense.bending_moment[n, j]).max())
+
+
+def test_section_loads_match_the_joint_wrenches_of_the_dynamics(other_cfg):
+    """At s = 0 and s = L the section loads are the joint wrenches of pipeweld.dynamics."""
+    from pipeweld.dynamics import trajectory_dynamics
+    from pipeweld.model import load_model
+
+    cfg = other_cfg
+    robot = load_model(cfg)
+    rng = np.random.default_rng(12)
+    q = rng.uniform(-np.pi, np.pi, size=(6, 6))
+    q[:, 0] = cfg.pipe.centre_height
+    dq, ddq = rng.normal(size=(6, 6)), rng.normal(size=(6, 6))
+    dyn = trajectory_dynamics(robot.model, q, dq, ddq)
+    loads = link_loads(q, dq, ddq, cfg, stations=7)
+    # moment about joint k of everything outboard = world y moment through joint k (axis -y)
+    np.testing.assert_allclose(loads.bending_moment[:, :, 0], dyn.moment_in_world[:, 1:, 1],
+                               rtol=1e-10, atol=1e-9)
+    # what link k passes on at its outer end: the wrench through joint k+1
+    np.testing.assert_allclose(loads.bending_moment[:, :4, -1], dyn.moment_in_world[:, 2:, 1],
+                               rtol=1e-10, atol=1e-9)
+    theta = np.cumsum(q[:, 1:], axis=1)
+    e = np.stack([np.cos(theta), np.sin(theta)], axis=-1)
+    n = np.stack([-np.sin(theta), np.cos(theta)], axis=-1)
+    f_next = dyn.force_in_world[:, 2:, :][..., [0, 2]]  # through joints 3..6, on links 3..6
+    np.testing.assert_allclose(loads.shear_force[:, :4, -1], -np.sum(f_next * n[:, :4], -1),
+                               rtol=1e-10, atol=1e-9)
+    np.testing.assert_allclose(loads.axial_force[:, :4, -1], -np.sum(f_next * e[:, :4], -1),
+                               rtol=1e-10, atol=1e-9)
