@@ -379,7 +379,9 @@ def verification_table(ver: WeldVerification) -> tuple[tuple[str, ...], list[Arr
     return VERIFICATION_COLUMNS, columns
 
 
-def verification_xy_png(run: VerificationRun, pipe_radius: float, dpi: int = 110) -> bytes:
+def verification_xy_png(
+    run: VerificationRun, pipe_radius: float, dpi: int = 110, fmt: str = "png"
+) -> bytes:
     """plots/verification_xy.png: the simulated tip path against the seam circle.
 
     Left, the x-z plane: the pipe, the ideal seam circle, the closed-loop tip
@@ -390,9 +392,10 @@ def verification_xy_png(run: VerificationRun, pipe_radius: float, dpi: int = 110
         run: the verification.
         pipe_radius: outer radius R of the pipe [m] (drawn).
         dpi: resolution.
+        fmt: image format for matplotlib (``png``, ``pdf``, ``svg``).
 
     Returns:
-        PNG bytes.
+        The image file's bytes.
     """
     import io
 
@@ -444,5 +447,5 @@ def verification_xy_png(run: VerificationRun, pipe_radius: float, dpi: int = 110
     ax_err.grid(True, alpha=0.3)
     fig.tight_layout()
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=dpi)
+    fig.savefig(buf, format=fmt, dpi=dpi)
     return buf.getvalue()

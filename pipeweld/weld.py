@@ -419,6 +419,8 @@ class WeldResult:
         motors: stepper-motor sizing (pipeweld.motors).
         structure: structural check of the links (pipeweld.structure).
         plots: diagram file contents keyed ``plots/<name>.<fmt>`` (pipeweld.diagrams).
+        verification: the forward-dynamics verification (pipeweld.verification), or
+            None when ``verify.enabled`` is false.
     """
 
     cfg: Config
@@ -433,6 +435,7 @@ class WeldResult:
     motors: Any = None  # pipeweld.motors.MotorSizing
     structure: Any = None  # pipeweld.structure.StructureCheck
     plots: dict[str, bytes] = field(default_factory=dict)  # plots/<name>.<fmt> contents
+    verification: Any = None  # pipeweld.verification.VerificationRun
 
 
 class StageRunner(Protocol):
@@ -527,11 +530,27 @@ def run_weld(
         from pipeweld.diagrams import render_diagrams
 
         plots = run.stage("diagrams", render_diagrams, traj, cfg, plot_format, structure)
+    verification = None
+    if cfg.verify.enabled:
+        from pipeweld import verification as ver
+
+        verification = run.stage(
+            "verification", ver.run_verification, cfg, robot.model, path.joint_path, law
+        )
+        if plot_format is not None:
+            plots["verification_xy." + plot_format] = ver.verification_xy_png(
+                verification, cfg.pipe.radius, fmt=plot_format
+            )
     summary = run.stage("summary", weld_summary, cfg, path, law, traj, dict(run.timings))
     summary["motors"] = motors.to_dict()
     summary["structure"] = structure.to_dict()
     sections = report_sections(summary)
     sections[-2:-2] = [motors.report_section(), structure.report_section()]
+    if verification is not None:
+        summary["verification"] = ver.verification_summary(verification, cfg)
+        sections[-2:-2] = [
+            ("Forward-dynamics verification", ver.verification_report(summary["verification"]))
+        ]
     report = weld_report(summary, sections)
     return WeldResult(
         cfg=cfg,
@@ -546,6 +565,7 @@ def run_weld(
         motors=motors,
         structure=structure,
         plots={f"plots/{name}": data for name, data in plots.items()},
+        verification=verification,
     )
 
 
@@ -557,7 +577,7 @@ def output_files(result: WeldResult) -> dict[str, str | bytes]:
     from pipeweld.writers import csv_text, json_text
 
     header, columns = trajectory_table(result.trajectory)
-    return {
+    files: dict[str, str | bytes] = {
         "robot.urdf": result.robot_urdf,
         "workcell.urdf": result.workcell_urdf,
         "trajectory.csv": csv_text(header, columns),
@@ -566,6 +586,11 @@ def output_files(result: WeldResult) -> dict[str, str | bytes]:
         "config.yaml": yaml.safe_dump(result.cfg.to_dict(), sort_keys=False),
         **result.plots,
     }
+    if result.verification is not None:
+        from pipeweld.verification import verification_table
+
+        files["verification.csv"] = csv_text(*verification_table(result.verification.closed_loop))
+    return files
 
 
 def write_weld_outputs(result: WeldResult, out_dir: str | Path) -> Path:
