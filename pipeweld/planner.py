@@ -199,24 +199,23 @@ def _search(cfg: Config, seam: Seam) -> tuple[LadderPath, float, int]:
 
 
 # --------------------------------------------------------------------------- smoothing
-def _joint_path(
-    cfg: Config, seam: Seam, ladder: LadderPath, sigma: float, spacing: float, refine: int
-) -> JointPath:
-    """Fit (and refine) the free angles; build a JointPath whose Theta4, Theta5 unwrap."""
+def _refine_settings(cfg: Config, sigma: float, stiffness: float) -> RefineSettings:
     pl = cfg.planner
-    spline = fit_free_angles(ladder.phi, ladder.link_angles[:, :2], spacing)
-    if refine:
-        settings = RefineSettings(
-            sigma=sigma,
-            pipe_radius=cfg.pipe.radius,
-            column_height=cfg.pipe.centre_height if pl.plinth_obstacle else None,
-            clearance_target=max(pl.clearance_target, pl.clearance_margin),
-            margins=(pl.clearance_margin, pl.floor_margin, pl.plinth_margin),
-            max_joint_rate=pl.max_joint_rate,
-            min_elbow_sine=pl.min_elbow_sine,
-            sample_spacing=2.0 * pl.sample_spacing,
-        )
-        spline = refine_free_angles(spline, seam, cfg.robot.lengths, settings, refine)
+    return RefineSettings(
+        sigma=sigma,
+        pipe_radius=cfg.pipe.radius,
+        column_height=cfg.pipe.centre_height if pl.plinth_obstacle else None,
+        clearance_target=max(pl.clearance_target, pl.clearance_margin),
+        margins=(pl.clearance_margin, pl.floor_margin, pl.plinth_margin),
+        max_joint_rate=pl.max_joint_rate,
+        min_elbow_sine=pl.min_elbow_sine,
+        sample_spacing=2.0 * pl.sample_spacing,
+        stiffness=stiffness,
+    )
+
+
+def _joint_path(cfg: Config, seam: Seam, ladder: LadderPath, sigma: float, spline) -> JointPath:
+    """Build a JointPath of the free-angle spline whose Theta4, Theta5 unwrap continuously."""
     order = np.argsort(ladder.phi)
     coarse = JointPath(
         phi_start=seam.phi_start,
@@ -364,10 +363,14 @@ def plan_weld_path(cfg: Config) -> WeldPath:
     check_geometry(cfg, seam, phi)
     ladder, sigma, winding = _search(cfg, seam)
     fine = seam_angles(seam, pl.sample_spacing / FINE_FACTOR)
-    spacing = max(pl.knot_spacing, 2.0 * pl.grid_step)
+    spline = fit_free_angles(ladder.phi, ladder.link_angles[:, :2], pl.knot_spacing)
     failure: InfeasiblePath | None = None
-    for refine in (0, 30, 100):
-        path = _joint_path(cfg, seam, ladder, sigma, spacing, refine)
+    # Penalty continuation: each stage starts from the previous spline, with stiffer hinges.
+    for nfev, stiffness in ((0, 0.0), (30, 100.0), (40, 300.0), (60, 1000.0)):
+        if nfev:
+            settings = _refine_settings(cfg, sigma, stiffness)
+            spline = refine_free_angles(spline, seam, cfg.robot.lengths, settings, nfev)
+        path = _joint_path(cfg, seam, ladder, sigma, spline)
         check = verify_joint_path(cfg, path, winding, fine)
         if check.failure is None:
             break

@@ -175,6 +175,7 @@ class RefineSettings:
         max_joint_rate: largest |dq/dphi| of joints 2..6.
         min_elbow_sine: smallest |sin theta5|.
         sample_spacing: seam-angle spacing of the penalty samples [rad].
+        stiffness: weight of the hard hinges (margins, rate limit, singularity).
     """
 
     sigma: float
@@ -185,6 +186,7 @@ class RefineSettings:
     max_joint_rate: float
     min_elbow_sine: float
     sample_spacing: float
+    stiffness: float = 100.0
 
 
 def _residual_terms(
@@ -214,10 +216,11 @@ def _residual_terms(
     obst = np.column_stack([clear.pipe_min, clear.floor_min, np.minimum(clear.plinth_min, 1e3)])
     margins = np.asarray(s.margins)
     soft = np.maximum(s.clearance_target - obst, 0.0) / s.clearance_target
-    hard = np.maximum(margins + 0.02 - obst, 0.0) * 100.0
-    fast = np.maximum(np.abs(rate) - 0.95 * s.max_joint_rate, 0.0) * 30.0
-    sine = np.maximum(2.0 * s.min_elbow_sine - np.abs(ik.elbow_sine), 0.0) * 30.0
-    sine = np.where(ik.valid, sine, 30.0)
+    w = s.stiffness
+    hard = np.maximum(margins + 0.02 - obst, 0.0) * w
+    fast = np.maximum(np.abs(rate) - 0.9 * s.max_joint_rate, 0.0) * w
+    sine = np.maximum(2.0 * s.min_elbow_sine - np.abs(ik.elbow_sine), 0.0) * w
+    sine = np.where(ik.valid, sine, w)
     return np.column_stack([0.03 * rate, fast, soft, hard, sine[:, None]])
 
 
