@@ -52,6 +52,7 @@ class StepperMotor:
         driver_voltage: supply voltage of the pull-out curve [V].
         pullout_rpm: speeds of the pull-out curve [rpm], increasing.
         pullout_torque: pull-out torque at those speeds [N m].
+        pullout_source: ``datasheet curve`` (read off the vendor's curve) or ``estimate``.
         datasheet: the datasheet the values refer to.
     """
 
@@ -65,6 +66,7 @@ class StepperMotor:
     driver_voltage: float
     pullout_rpm: tuple[float, ...]
     pullout_torque: tuple[float, ...]
+    pullout_source: str
     datasheet: str
 
     def pullout_torque_at(self, speed: Array) -> Array:
@@ -94,6 +96,7 @@ def load_catalogue() -> tuple[StepperMotor, ...]:
             driver_voltage=float(d["driver_voltage"]),
             pullout_rpm=tuple(float(v) for v in d["pullout_rpm"]),
             pullout_torque=tuple(float(v) for v in d["pullout_torque"]),
+            pullout_source=str(d["pullout_source"]),
             datasheet=str(d["datasheet"]),
         ))
     return tuple(sorted(motors, key=lambda m: (m.holding_torque, m.mass)))
@@ -321,7 +324,8 @@ class MotorSizing:
             "joints": {f"q{j.joint}": j.to_dict() for j in self.joints},
             "catalogue": [
                 {"name": m.name, "part_number": m.part_number, "manufacturer": m.manufacturer,
-                 "holding_torque": m.holding_torque, "datasheet": m.datasheet}
+                 "holding_torque": m.holding_torque, "pullout_source": m.pullout_source,
+                 "datasheet": m.datasheet}
                 for m in self.catalogue
             ],
         }
@@ -359,10 +363,11 @@ class MotorSizing:
         lines += ["", "Catalogue:", ""]
         for m in self.catalogue:
             lines.append(f"- {m.name}: {m.manufacturer} {m.part_number}, holding "
-                         f"{m.holding_torque:g} N m; {m.datasheet}")
-        lines += ["", "The pull-out curves in the catalogue are typical-shape estimates "
-                  "anchored at the datasheet holding torque (see pipeweld/data/motors.yaml); "
-                  "check the vendor curve before buying a marginal choice.", ""]
+                         f"{m.holding_torque:g} N m, pull-out curve at {m.driver_voltage:g} V "
+                         f"({m.pullout_source}); {m.datasheet}")
+        lines += ["", "Pull-out curves marked 'estimate' are a typical shape anchored at the "
+                  "holding torque, not the vendor's curve (see pipeweld/data/motors.yaml): check "
+                  "the vendor curve before buying a choice that depends on one.", ""]
         return "\n".join(lines)
 
 

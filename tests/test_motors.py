@@ -25,7 +25,8 @@ def _motor(name, holding, curve=(0.9, 0.8, 0.5), rpm=(0.0, 100.0, 500.0)):
     return StepperMotor(name=name, frame="NEMA 23", manufacturer="test", part_number=name,
                         holding_torque=holding, rated_current=1.0, mass=holding,
                         driver_voltage=24.0, pullout_rpm=rpm,
-                        pullout_torque=tuple(c * holding for c in curve), datasheet="none")
+                        pullout_torque=tuple(c * holding for c in curve),
+                        pullout_source="estimate", datasheet="none")
 
 
 def test_catalogue_is_real_sizes_with_sources():
@@ -36,6 +37,7 @@ def test_catalogue_is_real_sizes_with_sources():
     assert holding == sorted(holding)
     for m in cat:
         assert m.part_number and m.manufacturer and m.datasheet
+        assert m.pullout_source in ("datasheet curve", "estimate")
         assert max(m.pullout_torque) <= m.holding_torque
         assert list(m.pullout_rpm) == sorted(m.pullout_rpm)
         # beyond the curve: no torque
