@@ -33,7 +33,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pipeweld.exceptions import ModelError
-from pipeweld.newton_euler import chain_from_model, newton_euler
+from pipeweld.newton_euler import chain_from_model, newton_euler_unchecked
 
 Array = NDArray[np.float64]
 
@@ -186,7 +186,7 @@ def trajectory_dynamics(
     if wrenches == "rnea":
         local, fw, mw = _wrenches_from_rnea(model, q, dq, ddq)
     elif wrenches == "recursion":
-        ne = newton_euler(chain_from_model(model), q, dq, ddq, world=True)
+        ne = newton_euler_unchecked(chain_from_model(model), q, dq, ddq, world=True)
         scale = max(1.0, float(np.max(np.abs(effort), initial=0.0)))
         err = float(np.max(np.abs(ne.effort - effort), initial=0.0))
         if err > SELF_CHECK_TOLERANCE * scale:

@@ -147,6 +147,11 @@ def _snap(x: Array, rotation: bool = False) -> Array:
 
 def _aligned_basis(axis: Array) -> Array:
     """A right-handed orthonormal basis whose third column is the unit ``axis``."""
+    k = int(np.argmax(np.abs(axis)))
+    if abs(axis[k]) == 1.0:  # +-x, +-y or +-z: a signed cyclic permutation, exact
+        b = np.roll(np.eye(3), k - 2, axis=0)  # columns e_{k+1}, e_{k+2}, e_k
+        b[:, 1:] *= axis[k]
+        return b
     z = axis / np.linalg.norm(axis)
     helper = np.eye(3)[int(np.argmin(np.abs(z)))]
     x = helper - (helper @ z) * z
@@ -328,13 +333,20 @@ def newton_euler(
             differ, or a value is not finite.
     """
     nv = chain.nv
+    q, dq, ddq = (_as_samples(k, x, nv) for k, x in (("q", q), ("dq", dq), ("ddq", ddq)))
+    if dq.shape[0] != q.shape[0] or ddq.shape[0] != q.shape[0]:
+        raise ModelError(f"q, dq, ddq have {q.shape[0]}, {dq.shape[0]}, {ddq.shape[0]} samples")
+    return newton_euler_unchecked(chain, q, dq, ddq, world)
+
+
+def newton_euler_unchecked(
+    chain: Chain, q: Array, dq: Array, ddq: Array, world: bool = True
+) -> NewtonEulerResult:
+    """:func:`newton_euler` on float arrays of shape (N, nv) already checked by the caller."""
+    nv = chain.nv
     # Transposed views, (nv, N): row i is joint i over the samples (no copy).
-    qt = _as_samples("q", q, nv).T
-    dqt = _as_samples("dq", dq, nv).T
-    ddqt = _as_samples("ddq", ddq, nv).T
+    qt, dqt, ddqt = q.T, dq.T, ddq.T
     n = qt.shape[1]
-    if dqt.shape[1] != n or ddqt.shape[1] != n:
-        raise ModelError(f"q, dq, ddq have {n}, {dqt.shape[1]}, {ddqt.shape[1]} samples")
     nj = len(chain.joints)
     zero: Vec = (0.0, 0.0, 0.0)
     # Base (Craig): at rest, its origin accelerating at -g, which puts the weight into F.

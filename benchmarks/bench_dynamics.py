@@ -1,0 +1,126 @@
+"""Benchmark of the trajectory dynamics (issue 3): µs per sample over N random states.
+
+Rows, for the paper's arm and the UR5, all measured in the same run:
+
+* ``pin.rnea loop``: the baseline, a Python loop of ``pin.rnea`` storing tau;
+* ``trajectory_dynamics``: the project's call, efforts from that loop plus the
+  joint wrenches (joint frame and world axes) and its self-check;
+* ``trajectory_dynamics(wrenches='rnea')``: the same from ``data.f`` and
+  ``data.oMi`` read per sample (shown to say why it is not the default);
+* ``newton_euler, efforts + data.f``: the vectorised hand recursion alone;
+* ``newton_euler, + world axes``: the same with the world-axes wrenches.
+
+Targets: the hand recursion <= 0.5 µs per sample; ``trajectory_dynamics`` <=
+1.5 x the rnea loop. The machine may be shared: the table gives the median and
+the best of the repeats.
+
+Run: ``.venv/bin/python benchmarks/bench_dynamics.py [--samples N] [--repeats R]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+
+TARGET_RECURSION_US = 0.5  # [µs per sample]
+TARGET_RATIO = 1.5  # trajectory_dynamics / rnea loop
+
+
+def _times(func, repeats: int) -> list[float]:
+    func()  # warm-up
+    out = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        func()
+        out.append(time.perf_counter() - start)
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--samples", type=int, default=10_000, help="random states N")
+    parser.add_argument("--repeats", type=int, default=7, help="timed repeats (median, best)")
+    args = parser.parse_args(argv)
+
+    import numpy as np
+    import pinocchio as pin
+
+    from pipeweld.config import load_config
+    from pipeweld.dynamics import trajectory_dynamics
+    from pipeweld.model import load_model
+    from pipeweld.newton_euler import chain_from_model, newton_euler
+    from pipeweld.robots import load_robot_model
+
+    n = args.samples
+    robots = {"paper arm": load_model(load_config()).model, "UR5": load_robot_model("ur5")}
+    print(f"N = {n} random states, {args.repeats} repeats; µs per sample (median / best)")
+    header = f"{'robot':10s} {'method':42s} {'median':>8s} {'best':>8s} {'ratio':>7s}"
+    print(header)
+    print("-" * len(header))
+    verdicts = []
+    for name, model in robots.items():
+        rng = np.random.default_rng(2026)
+        q = rng.uniform(-np.pi, np.pi, size=(n, model.nv))
+        dq = rng.uniform(-1.0, 1.0, size=(n, model.nv))
+        ddq = rng.uniform(-3.0, 3.0, size=(n, model.nv))
+        data = model.createData()
+        chain = chain_from_model(model)
+
+        def rnea_loop(model=model, data=data, q=q, dq=dq, ddq=ddq):
+            tau = np.empty((n, model.nv))
+            for k in range(n):
+                tau[k] = pin.rnea(model, data, q[k], dq[k], ddq[k])
+            return tau
+
+        n_slow = max(n // 10, 1)  # the per-sample data.f path is slow: time a tenth
+        cases = [
+            ("pin.rnea loop (baseline)", rnea_loop, n),
+            (
+                "trajectory_dynamics",
+                lambda m=model, a=q, b=dq, c=ddq: trajectory_dynamics(m, a, b, c),
+                n,
+            ),
+            (
+                "trajectory_dynamics(wrenches='rnea')",
+                lambda m=model, a=q, b=dq, c=ddq, ns=n_slow: trajectory_dynamics(
+                    m, a[:ns], b[:ns], c[:ns], wrenches="rnea"
+                ),
+                n_slow,
+            ),
+            (
+                "newton_euler, efforts + data.f",
+                lambda ch=chain, a=q, b=dq, c=ddq: newton_euler(ch, a, b, c, world=False),
+                n,
+            ),
+            (
+                "newton_euler, + world axes",
+                lambda ch=chain, a=q, b=dq, c=ddq: newton_euler(ch, a, b, c, world=True),
+                n,
+            ),
+        ]
+        base = None
+        results = {}
+        for label, func, count in cases:
+            ts = _times(func, args.repeats)
+            med = statistics.median(ts) / count * 1e6
+            best = min(ts) / count * 1e6
+            base = med if base is None else base
+            results[label] = med
+            print(f"{name:10s} {label:42s} {med:8.3f} {best:8.3f} {med / base:6.2f}x")
+        ratio = results["trajectory_dynamics"] / base
+        recursion = results["newton_euler, efforts + data.f"]
+        verdicts.append(
+            f"{name}: recursion {recursion:.3f} µs/sample (target <= {TARGET_RECURSION_US}) "
+            f"{'met' if recursion <= TARGET_RECURSION_US else 'NOT met'}; "
+            f"trajectory_dynamics {ratio:.2f}x rnea loop (target <= {TARGET_RATIO}) "
+            f"{'met' if ratio <= TARGET_RATIO else 'NOT met'}"
+        )
+    print()
+    for v in verdicts:
+        print(v)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
