@@ -7,6 +7,7 @@ depend on the planner.
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass
 
 import numpy as np
@@ -15,7 +16,13 @@ import pytest
 from pipeweld.config import Config, load_config
 from pipeweld.kinematics import forward_kinematics, task_jacobian
 from pipeweld.timing import time_law_from_config
-from pipeweld.weld import TRAJECTORY_COLUMNS, joint_trajectory
+from pipeweld.weld import (
+    JOINT_STATISTICS,
+    TRAJECTORY_COLUMNS,
+    joint_trajectory,
+    run_weld,
+    write_weld_outputs,
+)
 
 
 # --------------------------------------------------------------------------- stand-in path
@@ -179,3 +186,176 @@ def test_trajectory_columns_are_the_issues():
     expected.append("clearance")
     assert list(TRAJECTORY_COLUMNS) == expected
     assert len(TRAJECTORY_COLUMNS) == 42
+
+
+# --------------------------------------------------------------------------- CLI bad input
+@pytest.mark.parametrize(
+    ("argv", "field"),
+    [
+        (["--set", "weld.travel_speed=0"], "weld.travel_speed"),
+        (["--set", "weld.travel_speed=-0.01"], "weld.travel_speed"),
+        (["--speed-mm-min", "0"], "--speed-mm-min"),
+        (["--set", "weld.standoff=-0.001"], "weld.standoff"),
+        (["--set", "weld.ramp_time=700"], "weld.ramp_time"),
+        (["--set", "weld.travel_speed=0.1", "--set", "weld.ramp_time=40"], "weld.ramp_time"),
+        (["--set", "weld.dt=0"], "weld.dt"),
+        (["--set", "weld.dt=-0.1"], "weld.dt"),
+        (["--set", "weld.bogus=1"], "weld.bogus"),
+        (["--set", "nosuch.key=1"], "nosuch"),
+    ],
+)
+def test_bad_input_exits_2_with_one_line_and_writes_nothing(tmp_path, capsys, argv, field):
+    from pipeweld.cli import main
+
+    out = tmp_path / "job"
+    assert main(["weld", *argv, "-o", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("pipeweld weld: error: ")
+    assert field in err
+    assert not out.exists()
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_bad_input_leaves_an_existing_folder_unchanged(tmp_path, capsys):
+    from pipeweld.cli import main
+
+    out = tmp_path / "job"
+    out.mkdir()
+    (out / "keep.txt").write_text("previous run")
+    assert main(["weld", "--set", "weld.ramp_time=1000", "-o", str(out)]) == 2
+    assert "weld.ramp_time" in capsys.readouterr().err
+    assert [p.name for p in out.iterdir()] == ["keep.txt"]
+    assert (out / "keep.txt").read_text() == "previous run"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["job"]
+
+
+def test_output_path_that_is_a_file_is_refused(tmp_path, capsys):
+    from pipeweld.cli import main
+
+    target = tmp_path / "file"
+    target.write_text("x")
+    assert main(["weld", "-o", str(target)]) == 2
+    assert "is not a folder" in capsys.readouterr().err
+    assert target.read_text() == "x"
+
+
+# ------------------------------------------------------------------ outputs (stand-in plan)
+@dataclass(frozen=True)
+class StandInWeldPath:
+    joint_path: StandInPath
+    feasible: bool = True
+    max_tip_error: float = 0.0
+    max_tool_angle_error: float = 0.0
+    branch: str = "stand-in"
+    winding: int = 0
+
+
+SUMMARY_KEYS = (
+    "feasible", "pipe_diameter", "pipe_centre", "travel_speed", "standoff", "duration",
+    "samples", "min_clearance", "max_tip_error", "max_tool_angle_error", "timings",
+)  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def stand_in_job(fast_cfg, tmp_path_factory):
+    result = run_weld(fast_cfg, plan=lambda cfg: StandInWeldPath(StandInPath(cfg)))
+    out = write_weld_outputs(result, tmp_path_factory.mktemp("weld") / "nested" / "job")
+    return result, out
+
+
+def test_trajectory_csv_header_and_full_precision_round_trip(stand_in_job):
+    from pipeweld.writers import read_csv_columns
+
+    result, out = stand_in_job
+    tr = result.trajectory
+    header = (out / "trajectory.csv").read_text().splitlines()[0].split(",")
+    assert header == list(TRAJECTORY_COLUMNS)
+    cols = read_csv_columns(out / "trajectory.csv")
+    assert len(cols["t"]) == len(tr.t) == result.summary["samples"]
+    np.testing.assert_array_equal(cols["t"], tr.t)
+    np.testing.assert_array_equal(cols["phi"], tr.phi)
+    np.testing.assert_array_equal(cols["tip_x"], tr.tip_position_in_world[:, 0])
+    np.testing.assert_array_equal(cols["tool_angle"], tr.tool_angle)
+    for i in range(6):
+        np.testing.assert_array_equal(cols[f"q{i + 1}"], tr.q[:, i])
+        np.testing.assert_array_equal(cols[f"dq{i + 1}"], tr.dq[:, i])
+        np.testing.assert_array_equal(cols[f"ddq{i + 1}"], tr.ddq[:, i])
+        np.testing.assert_array_equal(cols[f"tau{i + 1}"], tr.dynamics.effort[:, i])
+        np.testing.assert_array_equal(cols[f"fx{i + 1}"], tr.dynamics.force_in_world[:, i, 0])
+        np.testing.assert_array_equal(cols[f"fz{i + 1}"], tr.dynamics.force_in_world[:, i, 2])
+    np.testing.assert_array_equal(cols["clearance"], tr.clearance)
+
+
+def test_csv_is_consistent_with_the_model(stand_in_job, fast_cfg):
+    """Recompute from the CSV alone: FK tip on the seam, RNEA efforts, static joint-1 force."""
+    import pinocchio as pin
+
+    from pipeweld.model import build_model
+    from pipeweld.writers import read_csv_columns
+
+    result, out = stand_in_job
+    cols = read_csv_columns(out / "trajectory.csv")
+    q = np.column_stack([cols[f"q{i}"] for i in range(1, 7)])
+    dq = np.column_stack([cols[f"dq{i}"] for i in range(1, 7)])
+    ddq = np.column_stack([cols[f"ddq{i}"] for i in range(1, 7)])
+    tau = np.column_stack([cols[f"tau{i}"] for i in range(1, 7)])
+    pose = forward_kinematics(q, fast_cfg.robot.lengths)
+    centre = np.array([fast_cfg.pipe.distance, fast_cfg.pipe.centre_height])
+    target = centre + fast_cfg.seam_radius * _u(cols["phi"])
+    np.testing.assert_allclose(pose.tip_position_in_world, target, atol=1e-9)
+    np.testing.assert_allclose(np.column_stack([cols["tip_x"], cols["tip_z"]]), target, atol=1e-9)
+    np.testing.assert_allclose(cols["tool_angle"], cols["phi"] + np.pi, atol=1e-9)
+    model = build_model((out / "robot.urdf").read_text())
+    data = model.createData()
+    rng = np.random.default_rng(3)
+    for k in rng.choice(len(q), 25, replace=False):
+        expected = pin.rnea(model, data, q[k], dq[k], ddq[k])
+        np.testing.assert_allclose(tau[k], expected, rtol=1e-9, atol=1e-9)
+    # At rest (first and last samples) joint 1 carries the weight of the whole arm.
+    weight = 9.81 * sum(model.inertias[j].mass for j in range(1, model.njoints))
+    for k in (0, -1):
+        assert cols["fz1"][k] == pytest.approx(weight, rel=1e-9)
+        assert cols["tau1"][k] == pytest.approx(weight, rel=1e-9)
+        assert cols["fx1"][k] == pytest.approx(0.0, abs=1e-9 * weight)
+
+
+def test_summary_json_has_all_keys_and_matches_the_trajectory(stand_in_job, fast_cfg):
+    result, out = stand_in_job
+    summary = json.loads((out / "summary.json").read_text())
+    for key in SUMMARY_KEYS:
+        assert key in summary, key
+    tr = result.trajectory
+    assert summary["samples"] == len(tr.t)
+    assert summary["duration"] == pytest.approx(tr.t[-1], rel=1e-15)
+    assert summary["pipe_centre"] == [fast_cfg.pipe.distance, fast_cfg.pipe.centre_height]
+    assert summary["travel_speed"] == 0.05 and summary["standoff"] == 0.005
+    assert summary["max_tip_error"] < 1e-9
+    assert summary["min_clearance"] == pytest.approx(0.1)
+    for j in range(6):
+        stats = summary[f"q{j + 1}"]
+        for key in JOINT_STATISTICS:
+            assert isinstance(stats[key], float), (j, key)
+        effort = tr.dynamics.effort[:, j]
+        assert stats["peak_abs_effort"] == np.max(np.abs(effort))
+        assert stats["peak_abs_velocity"] == np.max(np.abs(tr.dq[:, j]))
+        assert stats["peak_abs_acceleration"] == np.max(np.abs(tr.ddq[:, j]))
+        assert stats["peak_abs_power"] == pytest.approx(np.max(np.abs(effort * tr.dq[:, j])))
+        # rms lies between the mean absolute effort and the peak.
+        assert np.mean(np.abs(effort)) * 0.99 <= stats["rms_effort"] <= stats["peak_abs_effort"]
+    assert set(summary["timings"]) >= {"time law", "plan weld path", "dynamics"}
+    assert summary["q1"]["peak_abs_velocity"] == 0.0
+
+
+def test_output_folder_contents_and_report(stand_in_job):
+    result, out = stand_in_job
+    names = {p.name for p in out.iterdir()}
+    assert names >= {"robot.urdf", "workcell.urdf", "trajectory.csv", "summary.json",
+                     "report.md", "config.yaml"}
+    assert (out / "robot.urdf").read_text() == result.robot_urdf
+    report = (out / "report.md").read_text()
+    for heading in ("## Configuration", "## Feasibility", "## Joint peaks"):
+        assert heading in report
+    assert "| q6 |" in report and "minimum clearance" in report
+    assert not any(p.name.startswith(".") for p in out.parent.iterdir())  # no temp folders left
+    reloaded = load_config(out / "config.yaml")
+    assert reloaded.to_dict() == result.cfg.to_dict()
