@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 CONFIG ?= robot_description/config/paper.yaml
 
-.PHONY: demo test lint bench venv dev clean docs-images
+.PHONY: demo test lint bench venv dev clean docs-images docs-animation chromium
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -35,10 +35,26 @@ docs-images: $(VENV)/.installed
 	mkdir -p docs
 	cp out/docs/plots/joint_q6.png out/docs/plots/overview_poses.png docs/
 
+# README screenshot of the meshcat animation (issue 7): docs/animation.png, from the
+# paper's weld (out/docs/animation.html), taken by headless Chromium.
+docs-animation: dev chromium
+	$(BIN)/pipeweld weld --config $(CONFIG) -o out/docs --quiet
+	mkdir -p docs
+	$(BIN)/python -m pipeweld.viewer out/docs/animation.html docs/animation.png
+
+# Headless Chromium for the browser tests (issue 7): Debian's package, installed when
+# missing (as root, else with sudo -n); without it the browser tests skip (fail if CI=true).
+chromium:
+	@test -x /usr/bin/chromium || { \
+	  if [ "$$(id -u)" = 0 ]; then SUDO=; else SUDO="sudo -n"; fi; \
+	  $$SUDO apt-get update -qq && \
+	  $$SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium; \
+	} || echo "make: could not install chromium; the browser tests will skip"
+
 lint: dev
 	$(BIN)/ruff check .
 
-test: dev
+test: dev chromium
 	$(BIN)/ruff check .
 	$(BIN)/python -m pytest
 
