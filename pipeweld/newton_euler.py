@@ -35,9 +35,17 @@ recursion runs in those frames (the rotation from parent' to child' is then
 ``C_i Rz(q_i)``, with ``C_i`` constant), and the results are rotated back to
 Pinocchio's joint frames (comparable to ``data.f``) and to the world frame.
 
-Array layout: vectors are held as (3, N) arrays (one contiguous row per
-component), the loop runs over joints, and every operation is over all N
-samples at once.
+Vectorisation: the loop runs over joints; every operation is over all N
+samples at once. A vector is a tuple of three components, each an (N,) array
+or an exact constant (mostly 0.0); products with 0 and +-1 are skipped, so a
+planar arm or an axis-permutation placement costs only the non-zero terms.
+The outputs are filled in contiguous (..., N) buffers and returned as views
+with the samples first.
+
+Performance note (measured on the project's 2-core VM): for N = 10,000 about a
+third of the time can be page faults on fresh numpy temporaries (glibc trims
+and regrows its heap); running with e.g. ``MALLOC_TOP_PAD_=67108864`` roughly
+halves the time. The library leaves the allocator alone.
 """
 
 from __future__ import annotations
