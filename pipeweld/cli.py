@@ -183,6 +183,12 @@ def _add_weld(sub: argparse._SubParsersAction) -> None:
         default="png",
         help="format of the diagrams in DIR/plots/ (default: png)",
     )
+    p.add_argument(
+        "--no-verify",
+        action="store_true",
+        help="skip the forward-dynamics verification (ABA + RK4, closed loop; writes "
+        "verification.csv and plots/verification_xy.*); sets verify.enabled = false",
+    )
     p.add_argument("--quiet", action="store_true", help="print nothing but errors")
     p.set_defaults(func=_run_weld)
 
@@ -199,6 +205,8 @@ def _run_weld(args: argparse.Namespace) -> int:
         if not (args.speed_mm_min > 0.0 and _math.isfinite(args.speed_mm_min)):
             raise ConfigError("--speed-mm-min", args.speed_mm_min, "a finite number > 0")
         extra["weld.travel_speed"] = args.speed_mm_min / 60000.0
+    if args.no_verify:
+        extra["verify.enabled"] = False
     cfg = config_from_args(args, extra)
     out = args.output if args.output is not None else Path("out") / cfg.name
     if out.exists() and not out.is_dir():
@@ -218,6 +226,15 @@ def _run_weld(args: argparse.Namespace) -> int:
         f"min clearance {s['min_clearance'] * 1000.0:.1f} mm, "
         f"max tip error {s['max_tip_error']:.2g} m"
     )
+    v = s.get("verification")
+    if v is not None:
+        progress.say(
+            f"[pipeweld] verification ({v['control_law'].replace('_', ' ')}, "
+            f"{v['integrator'].upper()} dt {v['step']:.3g} s): "
+            f"{'on the seam' if v['on_seam'] else 'OFF THE SEAM'}, peak standoff error "
+            f"{v['peak_standoff_error'] * 1000.0:.2g} mm, peak tool-angle error "
+            f"{_math.degrees(v['peak_tool_angle_error']):.2g} deg"
+        )
     progress.say(f"[pipeweld] outputs in {out}/ (read {out / 'report.md'} first)")
     if not s["feasible"]:
         report = out / "report.md"

@@ -361,7 +361,7 @@ def verification_report(summary: dict[str, Any]) -> str:
             "verification needs the feedback; it checks the model, the torques and the "
             "path together.",
         ]
-    lines += ["", "Files: verification.csv, plots/verification_xy.png."]
+    lines += ["", "Files: verification.csv, plots/verification_xy.png (or the --format given)."]
     return "\n".join(lines)
 
 
@@ -385,8 +385,9 @@ def verification_xy_png(
     """plots/verification_xy.png: the simulated tip path against the seam circle.
 
     Left, the x-z plane: the pipe, the ideal seam circle, the closed-loop tip
-    path and (dashed) the open-loop one until it stopped. Right, the standoff
-    error against time [mm]. Rendered with the Agg backend (no display).
+    path and (dashed) the open-loop one until it stopped. Right, the magnitude of
+    the standoff error against time [mm], log scale, with the limit dotted.
+    Rendered with the Agg backend (no display).
 
     Args:
         run: the verification.
@@ -428,17 +429,20 @@ def verification_xy_png(
     ax.set_ylabel("z [m]")
     ax.set_title("electrode tip path (forward dynamics)")
     ax.legend(loc="lower left", fontsize=7)
-    ax_err.plot(closed.t, closed.standoff_error * 1000.0, color="tab:red", lw=1.0,
-                label=closed.simulation.law.replace("_", " "))  # fmt: skip
+    floor = 1e-12  # [mm], so that an exact zero shows on the log axis
+
+    def magnitude_mm(err: Array) -> Array:
+        return np.maximum(np.abs(err) * 1000.0, floor)
+
+    ax_err.semilogy(closed.t, magnitude_mm(closed.standoff_error), color="tab:red", lw=1.0,
+                    label=closed.simulation.law.replace("_", " "))  # fmt: skip
     if run.open_loop is not None:
         o = run.open_loop
-        ax_err.plot(o.t, o.standoff_error * 1000.0, color="tab:blue", lw=1.0, ls="--",
-                    label="open loop")  # fmt: skip
-        ax_err.set_yscale("symlog", linthresh=1e-6)
-    for sign in (-1.0, 1.0):
-        ax_err.axhline(sign * STANDOFF_TOLERANCE * 1000.0, color="0.4", lw=0.8, ls=":")
+        ax_err.semilogy(o.t, magnitude_mm(o.standoff_error), color="tab:blue", lw=1.0, ls="--",
+                        label="open loop")  # fmt: skip
+    ax_err.axhline(STANDOFF_TOLERANCE * 1000.0, color="0.4", lw=0.8, ls=":")
     ax_err.set_xlabel("t [s]")
-    ax_err.set_ylabel("standoff error [mm]")
+    ax_err.set_ylabel("|standoff error| [mm]")
     ax_err.set_title(
         f"peak {closed.peak_standoff_error * 1000.0:.3g} mm "
         f"(limit {STANDOFF_TOLERANCE * 1000.0:.2g} mm, dotted)"

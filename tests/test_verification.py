@@ -177,3 +177,51 @@ def test_a_saturated_arm_leaves_the_seam_and_the_report_says_so(paper_cfg, model
     assert s["on_seam"] is False and s["torque_limit"] == 5.0
     assert np.max(np.abs(run.closed_loop.tau[:, 1:])) <= 5.0
     assert "leaves the seam" in verification_report(s)
+
+
+# --------------------------------------------------------------------------- the weld job
+class _WithClearance:
+    """The planner's joint path, with ``clearance(phi)`` if it lacks one (interface drift)."""
+
+    def __init__(self, joint_path):
+        self._jp = joint_path
+
+    def __getattr__(self, name):
+        return getattr(self._jp, name)
+
+    def clearance(self, phi):
+        if hasattr(self._jp, "clearance"):
+            return self._jp.clearance(phi)
+        return np.full(np.shape(phi), 1.0)  # [m], a stand-in
+
+
+@pytest.mark.parametrize("enabled", [True, False])
+def test_weld_job_runs_the_verification_unless_disabled(
+    paper_cfg, paper_plan, enabled, monkeypatch
+):
+    import dataclasses
+
+    import pipeweld.diagrams
+    from pipeweld.cli import build_parser
+    from pipeweld.weld import output_files, run_weld
+
+    # The other diagrams are not under test here (and cost seconds): render none.
+    monkeypatch.setattr(pipeweld.diagrams, "render_diagrams", lambda *a, **k: {})
+
+    args = build_parser().parse_args(["weld"] + ([] if enabled else ["--no-verify"]))
+    assert args.no_verify is (not enabled)
+    cfg = paper_cfg.replace(**{"verify.enabled": enabled, "verify.open_loop": False})
+    plan = dataclasses.replace(paper_plan, joint_path=_WithClearance(paper_plan.joint_path))
+    result = run_weld(cfg, plan=lambda _cfg: plan, plot_format="png")
+    files = output_files(result)
+    assert ("verification.csv" in files) is enabled
+    assert ("plots/verification_xy.png" in files) is enabled
+    assert ("verification" in result.summary) is enabled
+    assert ("## Forward-dynamics verification" in result.report) is enabled
+    if enabled:
+        s = result.summary["verification"]
+        assert s["on_seam"] and s["open_loop"] is None
+        assert s["peak_standoff_error"] <= STANDOFF_TOLERANCE
+        assert files["verification.csv"].splitlines()[0] == ",".join(VERIFICATION_COLUMNS)
+        assert len(files["verification.csv"].splitlines()) == s["steps"] + 2
+        assert "verification" in result.timings
