@@ -20,6 +20,7 @@ Run: ``.venv/bin/python benchmarks/bench_dynamics.py [--samples N] [--repeats R]
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
 import time
 
@@ -54,7 +55,12 @@ def main(argv: list[str] | None = None) -> int:
 
     n = args.samples
     robots = {"paper arm": load_model(load_config()).model, "UR5": load_robot_model("ur5")}
-    print(f"N = {n} random states, {args.repeats} repeats; µs per sample (median / best)")
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    print(
+        f"N = {n} random states, {args.repeats} repeats; µs per sample (median / best); "
+        f"ratio = median / median of the rnea loop; load average {load:.2f} on "
+        f"{os.cpu_count()} CPUs"
+    )
     header = f"{'robot':10s} {'method':42s} {'median':>8s} {'best':>8s} {'ratio':>7s}"
     print(header)
     print("-" * len(header))
