@@ -42,10 +42,11 @@ planar arm or an axis-permutation placement costs only the non-zero terms.
 The outputs are filled in contiguous (..., N) buffers and returned as views
 with the samples first.
 
-Performance note (measured on the project's 2-core VM): for N = 10,000 about a
-third of the time can be page faults on fresh numpy temporaries (glibc trims
-and regrows its heap); running with e.g. ``MALLOC_TOP_PAD_=67108864`` roughly
-halves the time. The library leaves the allocator alone.
+Performance note (measured on the project's 2-core VM): for N = 10,000 up to
+about 40 % of the time is page faults on fresh memory, ~2500 per call: the
+outputs alone are 6 MB, and glibc trims and regrows its heap for the
+temporaries. Running with e.g. ``MALLOC_TOP_PAD_=67108864`` roughly halves the
+time; the library leaves the allocator alone.
 """
 
 from __future__ import annotations
