@@ -567,12 +567,7 @@ def check_structure(traj: Any, cfg: Config) -> StructureCheck:
     i_t, i_s = np.unravel_index(flat, (q.shape[0], absm.shape[2]))
     tip = loads.tip_deflection_in_world
     tip_norm = np.linalg.norm(tip, axis=-1)
-    diffs = tip[:, None, :] - tip[None, :, :] if len(tip) <= 2000 else None
-    if diffs is not None:
-        tip_range = float(np.linalg.norm(diffs, axis=-1).max())
-    else:
-        centre = 0.5 * (tip.max(axis=0) + tip.min(axis=0))
-        tip_range = float(2.0 * np.linalg.norm(tip - centre, axis=-1).max())  # bound
+    tip_range = _diameter(tip)
     limit = cfg.structure.deflection_limit or cfg.weld.standoff
     peak = stress.max(axis=(0, 2))
     sel = _worst_samples(stress, tip_norm)
@@ -610,6 +605,26 @@ def check_structure(traj: Any, cfg: Config) -> StructureCheck:
         effort_mismatch=mismatch, stress_history=stress.max(axis=2),
         tip_deflection_history=tip, t=t, link_lengths=tuple(r.lengths),
     )
+
+
+def _diameter(points: Array) -> float:
+    """Largest distance between two of the (N, 2) points [m] (over their convex hull)."""
+    pts = np.asarray(points, dtype=float)
+    if len(pts) > 16:
+        from scipy.spatial import ConvexHull, QhullError
+
+        try:
+            pts = pts[ConvexHull(pts).vertices]
+        except (QhullError, ValueError):  # collinear or repeated points: use them all
+            pts = np.unique(pts, axis=0)
+    if len(pts) < 2:
+        return 0.0
+    if len(pts) > 4000:  # degenerate hull of very many points: project on the main axis
+        d = pts - pts.mean(axis=0)
+        axis = np.linalg.svd(d, full_matrices=False)[2][0]
+        proj = d @ axis
+        return float(proj.max() - proj.min())
+    return float(np.linalg.norm(pts[:, None, :] - pts[None, :, :], axis=-1).max())
 
 
 def _worst_samples(stress: Array, tip_norm: Array, keep: int = 64) -> Array:

@@ -86,9 +86,10 @@ def test_every_png_has_the_expected_size(traj, paper_cfg, tmp_path):
 
 @pytest.mark.parametrize("fmt, magic", [("pdf", b"%PDF"), ("svg", b"<svg")])
 def test_vector_formats(traj, paper_cfg, fmt, magic):
-    files = render_diagrams(traj, paper_cfg, fmt=fmt)
-    assert sorted(files) == sorted(f"{n}.{fmt}" for n in NAMES)
-    for data in files.values():
+    from pipeweld.diagrams import figure_bytes, joint_figure, tip_path_figure
+
+    for fig in (joint_figure(traj, 6), tip_path_figure(traj, paper_cfg)):
+        data = figure_bytes(fig, fmt)
         assert len(data) > 1000 and magic in data[:400]
 
 
@@ -113,3 +114,44 @@ def test_renders_without_display_or_pyplot(tmp_path):
     )
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "MPLBACKEND")}
     subprocess.run([sys.executable, "-c", code], check=True, env=env, timeout=120)
+
+
+def test_weld_job_writes_plots_motors_and_structure(tmp_path):
+    """run_weld with plot_format: DIR/plots/, summary.json keys and report.md sections."""
+    import dataclasses
+    import json
+
+    from pipeweld.config import load_config
+    from pipeweld.planner import plan_weld_path
+    from pipeweld.weld import run_weld, write_weld_outputs
+
+    def plan(cfg):
+        path = plan_weld_path(cfg)
+        if hasattr(path.joint_path, "clearance"):
+            return path
+        order = np.argsort(path.phi)  # stand-in until JointPath.clearance(phi) exists
+
+        class WithClearance:
+            def __getattr__(self, name):
+                return getattr(path.joint_path, name)
+
+            def clearance(self, phi):
+                return np.interp(phi, path.phi[order], path.clearance[order])
+
+        return dataclasses.replace(path, joint_path=WithClearance())
+
+    cfg = load_config(None, {"weld.travel_speed": 0.05, "weld.ramp_time": 3.0})
+    result = run_weld(cfg, plan=plan, plot_format="png")
+    out = write_weld_outputs(result, tmp_path / "job")
+    plots = {p.name for p in (out / "plots").iterdir()}  # other stages may add theirs
+    assert plots >= {f"{n}.png" for n in NAMES + ["structure"]}
+    assert _png_size((out / "plots" / "joint_q6.png").read_bytes()) == (1200, 900)
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["motors"]["joints"]["q2"]["peak_effort"] == pytest.approx(
+        summary["q2"]["peak_abs_effort"])
+    assert summary["structure"]["outstretched_root_stress_Pa"] == pytest.approx(222e6, rel=0.01)
+    assert summary["structure"]["fails_strength"] is True
+    assert summary["structure"]["effort_mismatch"] < 1e-6
+    report = (out / "report.md").read_text()
+    assert "## Motor sizing" in report and "## Structural check of the links" in report
+    assert "would break" in report

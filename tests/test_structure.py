@@ -280,3 +280,15 @@ def test_section_loads_match_the_joint_wrenches_of_the_dynamics(other_cfg):
                                rtol=1e-10, atol=1e-9)
     np.testing.assert_allclose(loads.axial_force[:, :4, -1], -np.sum(f_next * e[:, :4], -1),
                                rtol=1e-10, atol=1e-9)
+
+
+def test_tip_deflection_range_is_the_point_set_diameter():
+    from pipeweld.structure import _diameter
+
+    rng = np.random.default_rng(13)
+    for n in (2, 7, 300):
+        p = rng.normal(size=(n, 2))
+        brute = np.linalg.norm(p[:, None] - p[None], axis=-1).max()
+        assert _diameter(p) == pytest.approx(brute, rel=1e-12)
+    line = np.outer(np.linspace(0.0, 1.0, 5000), [1.0, 2.0])  # collinear: no hull
+    assert _diameter(line) == pytest.approx(math.sqrt(5.0), rel=1e-12)
