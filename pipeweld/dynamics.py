@@ -178,6 +178,8 @@ def trajectory_dynamics(
         ModelError: on arrays of the wrong shape or non-finite values, an
             unsupported joint type, or when the recursion disagrees with rnea.
     """
+    if wrenches not in ("recursion", "rnea"):
+        raise ModelError(f"wrenches={wrenches!r}; expected 'recursion' or 'rnea'")
     q = _samples(model, "q", q)
     n = q.shape[0]
     dq = _samples(model, "dq", dq, n)
@@ -185,7 +187,7 @@ def trajectory_dynamics(
     effort = _rnea_loop(model, q, dq, ddq)
     if wrenches == "rnea":
         local, fw, mw = _wrenches_from_rnea(model, q, dq, ddq)
-    elif wrenches == "recursion":
+    else:
         ne = newton_euler_unchecked(chain_from_model(model), q, dq, ddq, world=True)
         scale = max(1.0, float(np.max(np.abs(effort), initial=0.0)))
         err = float(np.max(np.abs(ne.effort - effort), initial=0.0))
@@ -195,8 +197,6 @@ def trajectory_dynamics(
                 f"(largest effort {scale:.3g}); the model is not one the recursion reads right"
             )
         local, fw, mw = ne.spatial_force_local, ne.force_in_world, ne.moment_in_world
-    else:
-        raise ModelError(f"wrenches={wrenches!r}; expected 'recursion' or 'rnea'")
     return TrajectoryDynamics(
         effort=effort,
         force_in_world=fw,

@@ -218,3 +218,20 @@ def test_bad_input_raises_model_error(paper_robot):
         trajectory_dynamics(model, dq, dq, ddq, wrenches="fast")
     with pytest.raises(ModelError, match="gravity"):
         with_gravity(model, (0.0, -G))
+
+
+def test_self_check_catches_a_recursion_that_disagrees_with_rnea(paper_robot, monkeypatch):
+    import dataclasses
+
+    import pipeweld.dynamics as dynamics_module
+
+    real = dynamics_module.newton_euler_unchecked
+
+    def off_by_a_bit(*args, **kwargs):
+        res = real(*args, **kwargs)
+        return dataclasses.replace(res, effort=res.effort * (1.0 + 1e-6))
+
+    monkeypatch.setattr(dynamics_module, "newton_euler_unchecked", off_by_a_bit)
+    q, dq, ddq = random_states(6, seed=121, n=3)
+    with pytest.raises(ModelError, match="disagree"):
+        trajectory_dynamics(paper_robot.model, q, dq, ddq)
