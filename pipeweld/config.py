@@ -241,6 +241,9 @@ class VerifyConfig:
     )
     seed: int = spec(0, in_range(0, 2**32 - 1), "seed of the sensor noise [-]")
     open_loop: bool = spec(True, None, "also run the plan's torques without feedback (drift)")
+    payload_error: float = spec(
+        0.0, non_negative, "extra tip payload of the simulated arm, unknown to the controller [kg]"
+    )
 
 
 @dataclass(frozen=True)

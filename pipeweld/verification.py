@@ -193,23 +193,27 @@ def verify_weld(
 ) -> WeldVerification:
     """Simulate the whole planned weld through the forward dynamics and measure the seam.
 
-    Settings come from ``cfg.verify`` (law, step, gains, saturation, noise); ``law``
-    and ``dt`` override them (e.g. ``law="open_loop"`` for the drift run, which
-    stops when a joint error exceeds 1 rad/m).
+    Settings come from ``cfg.verify`` (law, step, gains, saturation, noise, payload
+    error); ``law`` and ``dt`` override them (e.g. ``law="open_loop"`` for the drift
+    run, which stops when a joint error exceeds 1 rad/m).
 
     Args:
         cfg: the configuration (seam, link lengths, ``verify`` section).
         model: ``pin.Model`` of the robot (the controller's model).
         joint_path: the planner's joint path ``q(phi)``.
         time_law: the seam time law; the run covers ``[0, time_law.duration]``.
-        law: torque law override, one of :data:`LAWS`.
+        law: torque law override, one of :data:`pipeweld.simulate.LAWS`.
         dt: RK4 step override [s].
-        plant_model: the simulated arm, if it differs from ``model`` (what-if).
+        plant_model: the simulated arm, if it differs from ``model`` (what-if); by
+            default ``model``, or with ``verify.payload_error`` > 0 the arm of
+            :func:`plant_model_of` (a payload the controller does not know).
 
     Returns:
         The simulated weld with its standoff and tool-angle errors.
     """
     v = cfg.verify
+    if plant_model is None and v.payload_error > 0.0:
+        plant_model = plant_model_of(cfg)
     sim = simulate(
         model,
         desired_from_plan(joint_path, time_law),
@@ -226,6 +230,18 @@ def verify_weld(
         plant_model=plant_model,
     )
     return seam_errors(sim, SeamCircle.from_config(cfg), cfg.robot.lengths)
+
+
+def plant_model_of(cfg: Any) -> Any:
+    """The simulated arm of the what-if: ``robot.torch_mass + verify.payload_error`` at the tip.
+
+    Returns:
+        A ``pin.Model`` built from the configuration's URDF with the extra payload.
+    """
+    from pipeweld.model import load_model
+
+    mass = cfg.robot.torch_mass + cfg.verify.payload_error
+    return load_model(cfg.replace(**{"robot.torch_mass": mass})).model
 
 
 # --------------------------------------------------------------------------- the weld job's stage
@@ -251,10 +267,11 @@ def run_verification(cfg: Any, model: Any, joint_path: Any, time_law: Any) -> Ve
         joint_path: the planner's joint path.
         time_law: the seam time law.
     """
-    closed = verify_weld(cfg, model, joint_path, time_law)
+    plant = plant_model_of(cfg) if cfg.verify.payload_error > 0.0 else None
+    closed = verify_weld(cfg, model, joint_path, time_law, plant_model=plant)
     opened = None
     if cfg.verify.open_loop and cfg.verify.law != "open_loop":
-        opened = verify_weld(cfg, model, joint_path, time_law, law="open_loop")
+        opened = verify_weld(cfg, model, joint_path, time_law, law="open_loop", plant_model=plant)
     return VerificationRun(closed_loop=closed, open_loop=opened)
 
 
@@ -304,6 +321,7 @@ def verification_summary(run: VerificationRun, cfg: Any) -> dict[str, Any]:
             "noise_std": v.noise_std,
             "noise_rate_std": v.noise_rate_std,
             "seed": v.seed,
+            "payload_error": v.payload_error,
             "standoff_tolerance": STANDOFF_TOLERANCE,
             "tool_angle_tolerance": TOOL_ANGLE_TOLERANCE,
             "on_seam": bool(
@@ -315,6 +333,24 @@ def verification_summary(run: VerificationRun, cfg: Any) -> dict[str, Any]:
         }
     )
     return out
+
+
+def _what_if_text(s: dict[str, Any]) -> str:
+    """The what-if settings of a run, as a sentence (empty when there are none)."""
+    parts = []
+    if s.get("payload_error", 0.0) > 0.0:
+        parts.append(f"an unmodelled tip payload of {s['payload_error'] * 1000.0:.4g} g")
+    if s["torque_limit"] > 0.0 or s["force_limit"] > 0.0:
+        parts.append(
+            f"torque saturation at {s['torque_limit']:.4g} N m / {s['force_limit']:.4g} N "
+            "(0 = none)"
+        )
+    if s["noise_std"] > 0.0 or s["noise_rate_std"] > 0.0:
+        parts.append(
+            f"sensor noise of std {s['noise_std']:.3g} rad and {s['noise_rate_std']:.3g} rad/s "
+            f"(seed {s['seed']})"
+        )
+    return (" What-if: " + "; ".join(parts) + ".") if parts else ""
 
 
 def verification_report(summary: dict[str, Any]) -> str:
@@ -333,7 +369,7 @@ def verification_report(summary: dict[str, Any]) -> str:
         f"{s['integrator'].upper()} at dt = {s['step'] * 1000.0:.4g} ms, {s['steps']} steps) "
         f"under {law} control{gain_text}. The electrode {verdict} "
         f"(limits {s['standoff_tolerance'] * 1000.0:.2g} mm, "
-        f"{math.degrees(s['tool_angle_tolerance']):.2g} deg).",
+        f"{math.degrees(s['tool_angle_tolerance']):.2g} deg)." + _what_if_text(s),
         "",
         "| run | simulated | peak standoff error | peak tool-angle error | peak tip tracking "
         "error |",

@@ -225,3 +225,21 @@ def test_weld_job_runs_the_verification_unless_disabled(
         assert files["verification.csv"].splitlines()[0] == ",".join(VERIFICATION_COLUMNS)
         assert len(files["verification.csv"].splitlines()) == s["steps"] + 2
         assert "verification" in result.timings
+
+
+def test_an_unmodelled_payload_gives_a_proportional_standoff_error(paper_cfg, model, paper_plan):
+    """Computed torque without integral action: the steady error scales with the payload."""
+    peaks = []
+    for grams in (1.0, 4.0):
+        cfg = paper_cfg.replace(
+            **{"verify.payload_error": grams / 1000.0, "weld.travel_speed": 0.05,
+               "verify.dt": 0.02}
+        )  # fmt: skip
+        ver = verify_weld(cfg, model, paper_plan.joint_path, time_law_from_config(cfg))
+        assert ver.simulation.completed
+        peaks.append(ver.peak_standoff_error)
+    assert peaks[0] > 1e-5  # a gram at the tip is already visible (1e-5 m)
+    assert peaks[1] / peaks[0] == pytest.approx(4.0, rel=0.05)
+    s = verification_summary(VerificationRun(ver), cfg)
+    assert s["payload_error"] == 0.004
+    assert "unmodelled tip payload of 4 g" in verification_report(s)

@@ -63,3 +63,4 @@ verify:
   noise_rate_std: 0.0       # joint velocity sensor noise std [m/s, rad/s]
   seed: 0                   # seed of the sensor noise [-]
   open_loop: true           # also run the plan's feed-forward torques without feedback, to report the drift
+  payload_error: 0.0        # what-if: extra tip payload of the simulated arm that the controller does not know [kg]
