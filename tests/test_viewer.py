@@ -33,6 +33,7 @@ from pipeweld.kinematics import forward_kinematics
 from pipeweld.writers import csv_text
 
 ROOT = Path(__file__).resolve().parent.parent
+pytestmark = pytest.mark.filterwarnings("ignore:zmq.eventloop.ioloop:DeprecationWarning")
 
 
 # --------------------------------------------------------------------------- fixtures
@@ -309,6 +310,32 @@ def test_server_listens_on_localhost_only_and_stops():
     assert server.process.poll() is not None
 
 
+@pytest.mark.browser
+def test_live_viewer_plays_in_headless_chromium(paper_cfg, paper_urdf):
+    """The Jupyter/CLI path: a browser on the live server sees the robot move frame by frame."""
+    _browser_or_skip()
+    t = np.linspace(0.0, 60.0, 121)
+    shots = []
+    with (
+        viewer.live_viewer(paper_cfg, t, synthetic_q(t), paper_urdf, 60.0, 50, False) as lv,
+        viewer.chromium_page(lv.url, 640, 480) as page,
+    ):
+        assert viewer.wait_for_browser(lv, 20.0)
+        page.wait_for_function("viewer.scene_tree.find(['meshcat', 'pipeweld']) !== undefined")
+        page.wait_for_timeout(500)
+        shots.append(_masks(_pixels(page.screenshot()))["robot"])
+
+        def halfway(weld_time: float) -> None:
+            if len(shots) == 1 and weld_time >= 30.0:  # the synthetic motion is periodic
+                page.wait_for_timeout(300)
+                shots.append(_masks(_pixels(page.screenshot()))["robot"])
+
+        assert viewer.play(lv, on_frame=halfway) == 50
+    assert lv.server.process.poll() is not None
+    assert shots[0].sum() > 200 and shots[1].sum() > 200
+    assert (shots[0] ^ shots[1]).sum() > 200
+
+
 @pytest.fixture
 def weld_dir(tmp_path, paper_cfg, paper_urdf) -> Path:
     """A folder like `pipeweld weld` writes: trajectory.csv, robot.urdf, config.yaml."""
@@ -397,3 +424,56 @@ def test_ctrl_c_stops_a_looping_animation_and_its_server(weld_dir):
     assert "interrupted" in err
     for pid in kids:
         assert not Path(f"/proc/{pid}").exists(), f"server {pid} still running"
+
+
+# --------------------------------------------------------------------------- parity with meshcat
+_UUID = re.compile(r"^[0-9a-f]{8}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{12}$", re.I)
+
+
+def _same(a, b, where="") -> None:
+    """Assert two decoded meshcat commands are equal (floats to float32, uuids ignored)."""
+    if isinstance(a, dict):
+        assert isinstance(b, dict) and a.keys() == b.keys(), where
+        for k in a:
+            _same(a[k], b[k], f"{where}.{k}")
+    elif isinstance(a, list):
+        assert isinstance(b, list) and len(a) == len(b), where
+        for i, (x, y) in enumerate(zip(a, b, strict=True)):
+            _same(x, y, f"{where}[{i}]")
+    elif isinstance(a, float) or isinstance(b, float):
+        assert b == pytest.approx(a, rel=1e-6, abs=1e-6), where
+    elif isinstance(a, str) and _UUID.match(a):
+        assert isinstance(b, str) and _UUID.match(b), where
+    elif isinstance(a, bytes):  # packed arrays (float32 already)
+        assert a == b, where
+    else:
+        assert a == b, where
+
+
+def test_recorded_scene_equals_meshcat_servers_static_html(paper_cfg, paper_urdf):
+    """The HTML's commands are those meshcat's own server returns for static_html()."""
+    import contextlib
+
+    import meshcat
+
+    t = np.linspace(0.0, 30.0, 61)
+    q = synthetic_q(t)
+    ours = decoded_commands(viewer.animation_html(paper_cfg, t, q, paper_urdf, max_frames=20))
+    server = viewer.start_server()
+    try:
+        with contextlib.redirect_stdout(io.StringIO()):
+            vis = meshcat.Visualizer(zmq_url=server.zmq_url)
+        scene = viewer.build_scene(vis, paper_cfg, t, q, paper_urdf, max_frames=20)
+        vis.set_animation(scene.animation, play=True, repetitions=1)
+        html = vis.static_html()
+    finally:
+        server.stop()
+    blobs = re.findall(r'fetch\("data:application/octet-binary;base64,([^"]*)"\)', html)
+    theirs = [umsgpack.unpackb(base64.b64decode(b)) for b in blobs]
+    assert len(theirs) == len(ours) > 200
+
+    def key(c):
+        return (c["type"] == "set_animation", c["path"], c["type"], str(c.get("property")))
+
+    for a, b in zip(sorted(theirs, key=key), sorted(ours, key=key), strict=True):
+        _same(a, b, f"{a['type']} {a['path']}")
