@@ -1,11 +1,10 @@
-"""Forward-dynamics verification: integrate q'' = ABA(q, q', tau) and check the seam.
+"""Forward-dynamics simulation: integrate q'' = ABA(q, q', tau) with RK4 under a torque law.
 
 The paper verified its inverse kinematics by driving a SimMechanics model with
 the joint values and plotting the tip path. Here the check goes through the
 dynamics: the joint torques drive Pinocchio's articulated-body algorithm
-(``pin.aba``), a fixed-step classical Runge-Kutta (RK4) integrates the state
-``x = (q, q')`` from the planned start state, and the simulated electrode is
-compared with the seam circle.
+(``pin.aba``), and a fixed-step classical Runge-Kutta (RK4) integrates the
+state ``x = (q, q')`` from the planned start state.
 
 Torque laws (``law``):
 
@@ -19,9 +18,12 @@ Torque laws (``law``):
   gravity, so ``Kp = wn^2``, ``Kd = 2 zeta wn`` place both poles of every joint.
   At ``e = 0`` the torque equals the feed-forward torque, so this is
   "feed-forward plus PD" in the joint-space inertia metric.
-* ``"feedforward_pd"``: ``tau = tau_ff(t) + Kp' e + Kd' e'`` with the gains
-  scaled per joint by the diagonal of ``M(q_d)`` at the start, ``Kp'_i = M_ii wn^2``,
-  ``Kd'_i = 2 zeta wn M_ii``.
+* ``"feedforward_pd"``: ``tau = tau_ff(t) + M0 (Kp e + Kd e')`` with the constant
+  inertia ``M0 = M(q_d(t_start))``: a fixed-gain PD on top of the feed-forward.
+  Where ``M(q)`` differs from ``M0`` the closed-loop poles move (on the paper's
+  weld the eigenvalues of ``M(q)^-1 M0`` span about 0.06 to 21), so this law
+  needs a smaller step than computed torque (RK4 is stable for |lambda dt| < 2.78:
+  dt <= 5 ms at wn = 10 rad/s on the paper's weld).
 
 The control law is evaluated at every RK4 stage with the desired state at the
 stage time (the desired trajectory is a callable of time, evaluated once for all
@@ -239,7 +241,7 @@ def simulate(
         plant_model: the simulated arm, if it differs from ``model``.
         divergence_threshold: stop when any joint error exceeds this [m, rad]
             or the state is not finite (checked every 16 steps).
-        x0: initial state (q, dq) of shape (12,), default the plan at t_start.
+        x0: initial state (q, dq) of shape (2 nv,), default the plan at t_start.
         feedforward: ``feedforward(t) -> (len(t), 6)`` torques [N, N m] replacing the
             RNEA torques of the plan (e.g. zero torque for an integrator check).
         chunk_steps: steps per chunk of the precomputed desired state (memory bound).
@@ -249,7 +251,7 @@ def simulate(
 
     Raises:
         ConfigError: on a bad step, law, gain, limit or noise value.
-        ModelError: when the model is not a 6-joint arm or ``desired`` is malformed.
+        ModelError: when a model has nq != nv or ``desired`` is malformed.
     """
     import pinocchio as pin
 
@@ -257,6 +259,8 @@ def simulate(
     nv = model.nv
     if model.nq != nv or plant.nq != nv or plant.nv != nv:
         raise ModelError(f"simulate needs nq == nv for controller and plant, got {model.nq}, {nv}")
+    if not (isinstance(chunk_steps, int) and chunk_steps >= 1):
+        raise ConfigError("chunk_steps", chunk_steps, "an integer >= 1")
     if law not in LAWS:
         raise ConfigError("verify.law", law, "one of " + ", ".join(LAWS))
     for name, value in (("verify.noise_std", noise_std), ("verify.noise_rate_std", noise_rate_std)):
