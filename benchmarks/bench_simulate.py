@@ -35,6 +35,7 @@ def main(argv: list[str] | None = None) -> int:
     import pinocchio as pin
 
     import pipeweld.simulate as sim_mod
+    import pipeweld.verification as ver_mod
     from pipeweld.config import load_config
     from pipeweld.model import load_model
     from pipeweld.planner import plan_weld_path
@@ -64,11 +65,11 @@ def main(argv: list[str] | None = None) -> int:
         loop_time[0] = 0.0
         start = time.perf_counter()
         if t_end is None:
-            ver = sim_mod.verify_weld(cfg, model, path.joint_path, law, law=law_name)
+            ver = ver_mod.verify_weld(cfg, model, path.joint_path, law, law=law_name)
         else:
-            desired = sim_mod.desired_from_plan(path.joint_path, law)
+            desired = ver_mod.desired_from_plan(path.joint_path, law)
             res = sim_mod.simulate(model, desired, 0.0, t_end, dt=cfg.verify.dt, law=law_name)
-            ver = sim_mod.seam_errors(res, sim_mod.SeamCircle.from_config(cfg), cfg.robot.lengths)
+            ver = ver_mod.seam_errors(res, ver_mod.SeamCircle.from_config(cfg), cfg.robot.lengths)
         return time.perf_counter() - start, loop_time[0], ver
 
     run("computed_torque", 5.0)  # warm-up (imports, caches)
