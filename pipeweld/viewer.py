@@ -609,10 +609,20 @@ def write_animation(
 # --------------------------------------------------------------------------- live viewer
 #: Runs meshcat's server with its web server bound to 127.0.0.1 (meshcat 0.3.2
 #: binds its ZeroMQ socket to 127.0.0.1 but calls ``app.listen(port)``, which
-#: listens on every interface).
+#: listens on every interface). The server exits when its parent process dies,
+#: however it dies (Ctrl-C, SIGTERM, SIGKILL, a Jupyter kernel restart).
 _SERVER_CODE = """
+import os
 import sys
+import threading
+import time
 import tornado.web
+_parent = os.getppid()
+def _exit_with_parent():
+    while os.getppid() == _parent:
+        time.sleep(0.5)
+    os._exit(0)
+threading.Thread(target=_exit_with_parent, daemon=True).start()
 _listen = tornado.web.Application.listen
 def _listen_localhost(self, port, address="127.0.0.1", **kwargs):
     return _listen(self, port, address="127.0.0.1", **kwargs)

@@ -477,3 +477,40 @@ def test_recorded_scene_equals_meshcat_servers_static_html(paper_cfg, paper_urdf
 
     for a, b in zip(sorted(theirs, key=key), sorted(ours, key=key), strict=True):
         _same(a, b, f"{a['type']} {a['path']}")
+
+
+def _gone(pid: int) -> bool:
+    """True when the process has exited (absent, or a zombie waiting for its reaper)."""
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] == "Z"
+    except (FileNotFoundError, ProcessLookupError):
+        return True
+
+
+def test_server_exits_when_the_animate_process_is_killed(weld_dir):
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "pipeweld.cli", "animate", "--from", str(weld_dir), "--wait", "60"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.DEVNULL,
+        text=True,
+        cwd=ROOT,
+    )
+    try:
+        for line in proc.stdout:
+            if "meshcat viewer:" in line:
+                break
+        kids = _children(proc.pid)
+        assert kids
+        proc.kill()  # SIGKILL: no cleanup can run in the animate process
+        proc.wait(10.0)
+        deadline = time.monotonic() + 10.0
+        while time.monotonic() < deadline and not all(_gone(pid) for pid in kids):
+            time.sleep(0.1)
+        assert all(_gone(pid) for pid in kids), f"server {kids} outlived its parent"
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+        for pid in kids if "kids" in locals() else ():
+            if not _gone(pid):
+                os.kill(pid, signal.SIGKILL)  # do not leave an orphan server behind
