@@ -58,6 +58,7 @@ class Material:
         youngs_modulus: E [Pa].
         strength: the stress the safety factor is measured against [Pa].
         strength_kind: which strength that is (tensile strength, yield strength).
+        poisson_ratio: nu [-].
         source: where the values come from.
     """
 
@@ -67,6 +68,7 @@ class Material:
     youngs_modulus: float
     strength: float
     strength_kind: str
+    poisson_ratio: float
     source: str
 
 
@@ -82,7 +84,7 @@ def load_materials() -> dict[str, Material]:
     import yaml
 
     data = yaml.safe_load(_materials_text())
-    numeric = ("density", "youngs_modulus", "strength")
+    numeric = ("density", "youngs_modulus", "strength", "poisson_ratio")
     return {
         k: Material(name=k, **{f: float(v) if f in numeric else str(v) for f, v in d.items()})
         for k, d in data.items()
@@ -153,6 +155,44 @@ def cantilever_end_deflection(
     return CantileverDeflection(deflection=defl / ei, slope=slope / ei)
 
 
+# --------------------------------------------------------------------------- stability
+#: Timoshenko & Gere, lateral-torsional buckling of a narrow rectangular cantilever under
+#: an end load at the centroid: P_cr = 4.013 sqrt(E I_y G J) / L^2 (12.85 / L^3 for the
+#: total of a uniform load, which is less critical at the root): M_cr = P_cr L.
+LATERAL_BUCKLING_COEFFICIENT = 4.013
+
+
+def torsion_constant(width: float, thickness: float) -> float:
+    """Saint-Venant torsion constant J of a w x t rectangle, t <= w [m^4] (Roark, thin-wall)."""
+    a, b = max(width, thickness), min(width, thickness)
+    return a * b**3 / 3.0 * (1.0 - 0.63 * b / a + 0.052 * (b / a) ** 5)
+
+
+def lateral_buckling_moment(length: ArrayLike, width: float, thickness: float,
+                            material: Material) -> Array:
+    """Root bending moment [N m] at which a link buckles sideways (lateral-torsional).
+
+    The link is a cantilever clamped at its inner joint against every motion but
+    the joint rotation, free at the outer end, bent in the arm plane about its
+    strong axis; it buckles out of the plane, bending about the weak axis
+    (``I_y = w t^3 / 12``) and twisting (``G J``).
+    """
+    L = np.asarray(length, dtype=float)
+    e = material.youngs_modulus
+    g = e / (2.0 * (1.0 + material.poisson_ratio))
+    iy = width * thickness**3 / 12.0
+    gj = g * torsion_constant(width, thickness)
+    return LATERAL_BUCKLING_COEFFICIENT * np.sqrt(e * iy * gj) / L
+
+
+def euler_buckling_load(length: ArrayLike, width: float, thickness: float,
+                        material: Material) -> Array:
+    """Axial compression [N] at which a fixed-free link buckles, pi^2 E I_min / (2 L)^2."""
+    L = np.asarray(length, dtype=float)
+    i_min = min(width * thickness**3, thickness * width**3) / 12.0
+    return math.pi**2 * material.youngs_modulus * i_min / (2.0 * L) ** 2
+
+
 # --------------------------------------------------------------------------- link loads
 @dataclass(frozen=True)
 class LinkLoads:
@@ -193,6 +233,7 @@ def link_loads(
     width: float | None = None,
     youngs_modulus: float | None = None,
     stations: int | None = None,
+    thickness: float | None = None,
 ) -> LinkLoads:
     """Planar Newton-Euler loads, section moments and deflections of links 2..6.
 
@@ -204,6 +245,7 @@ def link_loads(
         width: link width w [m]; default ``cfg.robot.width``.
         youngs_modulus: E [Pa]; default that of ``cfg.structure.material``.
         stations: stations per link; default ``cfg.structure.stations``.
+        thickness: link thickness t [m]; default ``cfg.robot.thickness``.
 
     Returns:
         The section loads and deflections.
@@ -213,7 +255,7 @@ def link_loads(
         raise ValueError(f"q, dq, ddq must be (N, 6), got {q.shape}, {dq.shape}, {ddq.shape}")
     r = cfg.robot
     w = float(r.width if width is None else width)
-    t = r.thickness
+    t = float(r.thickness if thickness is None else thickness)
     if youngs_modulus is None:
         youngs_modulus = get_material(cfg.structure.material).youngs_modulus
     E = float(youngs_modulus)
@@ -363,6 +405,10 @@ class StructureCheck:
         width_for_deflection_limit: smallest w with the tip deflection within the limit [m].
         outstretched_root_stress: link 2 root stress, arm straight out, static [Pa].
         outstretched_tip_deflection: tip deflection, arm straight out, static [m].
+        lateral_buckling_factor: (5,) lateral-torsional buckling moment / peak |M| [-].
+        euler_buckling_factor: (5,) Euler load / peak axial compression [-] (inf: none).
+        section_scale_for_stability: smallest factor k on both w and t (aspect kept,
+            loads recomputed) with both buckling factors at ``target_factor`` [-] (inf: none).
         effort_mismatch: max |joint effort of this recursion - trajectory dynamics|
             [N or N m], None when the trajectory carries no dynamics.
         stress_history: (N, 5) peak stress along each link at each sample [Pa].
@@ -391,6 +437,9 @@ class StructureCheck:
     width_for_deflection_limit: float
     outstretched_root_stress: float
     outstretched_tip_deflection: float
+    lateral_buckling_factor: Array
+    euler_buckling_factor: Array
+    section_scale_for_stability: float
     effort_mismatch: float | None
     stress_history: Array
     tip_deflection_history: Array
@@ -401,6 +450,12 @@ class StructureCheck:
     def fails_strength(self) -> bool:
         """True when a link's safety factor is below 1 (it breaks)."""
         return bool(np.min(self.safety_factor) < 1.0)
+
+    @property
+    def fails_stability(self) -> bool:
+        """True when a link buckles (lateral-torsional or Euler factor below 1)."""
+        return bool(min(np.min(self.lateral_buckling_factor),
+                        np.min(self.euler_buckling_factor)) < 1.0)
 
     @property
     def fails_deflection(self) -> bool:
@@ -426,6 +481,8 @@ class StructureCheck:
                 "peak_bending_stress_Pa": float(self.peak_bending_stress[j]),
                 "safety_factor": float(self.safety_factor[j]),
                 "peak_end_deflection_m": float(self.peak_link_deflection[j]),
+                "lateral_buckling_factor": _finite_or_none(self.lateral_buckling_factor[j]),
+                "euler_buckling_factor": _finite_or_none(self.euler_buckling_factor[j]),
             })
         return {
             "material": self.material.name,
@@ -443,6 +500,8 @@ class StructureCheck:
             "deflection_limit_m": self.deflection_limit,
             "fails_strength": self.fails_strength,
             "fails_deflection": self.fails_deflection,
+            "fails_stability": self.fails_stability,
+            "section_scale_for_stability": _finite_or_none(self.section_scale_for_stability),
             "linear_theory_valid": self.linear_theory_valid,
             "target_factor": self.target_factor,
             "width_for_target_factor_m": _finite_or_none(self.width_for_target_factor),
@@ -472,14 +531,16 @@ class StructureCheck:
             "c = w/2, I = t w^3/12.",
             "",
             "| link | peak M [N m] | at s [m] | at t [s] | peak stress [MPa] "
-            "| safety factor | end deflection [mm] |",
-            "|---|---|---|---|---|---|---|",
+            "| safety factor | end deflection [mm] | lateral buckling factor "
+            "| Euler buckling factor |",
+            "|---|---|---|---|---|---|---|---|---|",
         ]
         for j, name in enumerate(LINK_NAMES):
             lines.append(
                 f"| {name} | {self.peak_moment[j]:.4g} | {self.peak_moment_station[j]:.3f} "
                 f"| {self.peak_moment_time[j]:.1f} | {self.peak_stress[j] / 1e6:.4g} "
-                f"| {self.safety_factor[j]:.3g} | {self.peak_link_deflection[j] * 1e3:.4g} |"
+                f"| {self.safety_factor[j]:.3g} | {self.peak_link_deflection[j] * 1e3:.4g} "
+                f"| {self.lateral_buckling_factor[j]:.3g} | {self.euler_buckling_factor[j]:.3g} |"
             )
         lines += [
             "",
@@ -512,6 +573,18 @@ class StructureCheck:
             )
         else:
             lines.append("Deflection OK: within the limit.")
+        if self.fails_stability:
+            lb = float(np.min(self.lateral_buckling_factor))
+            eb = float(np.min(self.euler_buckling_factor))
+            lines.append(
+                f"**FAILS: the links buckle sideways** (out of the arm plane; lowest "
+                f"lateral-torsional factor {lb:.3g}, lowest Euler factor {eb:.3g}): the "
+                f"{self.thickness * 1e3:.1f} mm thickness along the joint axes is the weak "
+                f"direction. Smallest section of the same aspect for a buckling factor of "
+                f"{self.target_factor:g}: {_section(self.section_scale_for_stability, self)}."
+            )
+        else:
+            lines.append("Stability OK: no lateral-torsional or Euler buckling.")
         if not self.linear_theory_valid:
             lines.append(
                 "Small-deflection beam theory is outside its range here (a link deflects more "
@@ -535,6 +608,12 @@ class StructureCheck:
 
 def _finite_or_none(x: float) -> float | None:
     return float(x) if math.isfinite(x) else None
+
+
+def _section(k: float, check: StructureCheck) -> str:
+    if not math.isfinite(k):
+        return "none up to 1000 times the section"
+    return f"{k * check.width * 1e3:.4g} x {k * check.thickness * 1e3:.4g} mm (x {k:.3g})"
 
 
 def _mm(w: float) -> str:
@@ -581,6 +660,22 @@ def check_structure(traj: Any, cfg: Config) -> StructureCheck:
     target = cfg.structure.target_factor
     w_strength = solve_width(stress_of, mat.strength / target, r.width)
     w_deflection = solve_width(deflection_of, limit, r.width) if limit > 0 else math.inf
+    L = np.asarray(r.lengths)
+    lateral = lateral_buckling_moment(L, r.width, r.thickness, mat) / absm.max(axis=(0, 2))
+    compression = np.maximum(0.0, -loads.axial_force.min(axis=(0, 2)))
+    with np.errstate(divide="ignore"):
+        euler = euler_buckling_load(L, r.width, r.thickness, mat) / compression
+
+    def instability_of(k: float) -> float:  # -(lowest buckling factor), decreases with k
+        w_, t_ = k * r.width, k * r.thickness
+        ld = link_loads(q[sel], dq[sel], ddq[sel], cfg, w_, mat.youngs_modulus, None, t_)
+        lat = lateral_buckling_moment(L, w_, t_, mat) / np.abs(ld.bending_moment).max(axis=(0, 2))
+        comp = np.maximum(0.0, -ld.axial_force.min(axis=(0, 2)))
+        with np.errstate(divide="ignore"):
+            eul = euler_buckling_load(L, w_, t_, mat) / comp
+        return -float(min(lat.min(), eul.min()))
+
+    k_stable = solve_width(instability_of, -target, 1.0)
     q0 = outstretched_q(cfg)[None]
     straight = link_loads(q0, 0 * q0, 0 * q0, cfg, youngs_modulus=mat.youngs_modulus)
     mismatch = None
@@ -602,29 +697,36 @@ def check_structure(traj: Any, cfg: Config) -> StructureCheck:
         width_for_target_factor=w_strength, width_for_deflection_limit=w_deflection,
         outstretched_root_stress=float(section_stress(straight, r.thickness)[0, 0, 0]),
         outstretched_tip_deflection=float(np.linalg.norm(straight.tip_deflection_in_world)),
+        lateral_buckling_factor=lateral, euler_buckling_factor=euler,
+        section_scale_for_stability=k_stable,
         effort_mismatch=mismatch, stress_history=stress.max(axis=2),
         tip_deflection_history=tip, t=t, link_lengths=tuple(r.lengths),
     )
 
 
 def _diameter(points: Array) -> float:
-    """Largest distance between two of the (N, 2) points [m] (over their convex hull)."""
+    """Largest distance between two of the (N, 2) points [m], over their convex hull.
+
+    Exact for up to 400 hull vertices; above, the largest extent over 1440 directions
+    (relative error below 3e-6).
+    """
     pts = np.asarray(points, dtype=float)
     if len(pts) > 16:
         from scipy.spatial import ConvexHull, QhullError
 
         try:
             pts = pts[ConvexHull(pts).vertices]
-        except (QhullError, ValueError):  # collinear or repeated points: use them all
-            pts = np.unique(pts, axis=0)
+        except (QhullError, ValueError):  # collinear or repeated: extent along the line
+            d = pts - pts.mean(axis=0)
+            proj = d @ np.linalg.svd(d, full_matrices=False)[2][0]
+            return float(proj.max() - proj.min())
     if len(pts) < 2:
         return 0.0
-    if len(pts) > 4000:  # degenerate hull of very many points: project on the main axis
-        d = pts - pts.mean(axis=0)
-        axis = np.linalg.svd(d, full_matrices=False)[2][0]
-        proj = d @ axis
-        return float(proj.max() - proj.min())
-    return float(np.linalg.norm(pts[:, None, :] - pts[None, :, :], axis=-1).max())
+    if len(pts) <= 400:
+        return float(np.linalg.norm(pts[:, None, :] - pts[None, :, :], axis=-1).max())
+    ang = np.linspace(0.0, np.pi, 1440, endpoint=False)
+    proj = pts @ np.stack([np.cos(ang), np.sin(ang)])
+    return float(np.max(proj.max(axis=0) - proj.min(axis=0)))
 
 
 def _worst_samples(stress: Array, tip_norm: Array, keep: int = 64) -> Array:

@@ -292,3 +292,36 @@ def test_tip_deflection_range_is_the_point_set_diameter():
         assert _diameter(p) == pytest.approx(brute, rel=1e-12)
     line = np.outer(np.linspace(0.0, 1.0, 5000), [1.0, 2.0])  # collinear: no hull
     assert _diameter(line) == pytest.approx(math.sqrt(5.0), rel=1e-12)
+    ring = 0.3 * np.stack([np.cos(np.linspace(0, 7, 5000)), np.sin(np.linspace(0, 7, 5000))], 1)
+    assert _diameter(ring) == pytest.approx(0.6, rel=3e-6)  # 5000 hull vertices
+
+
+def test_buckling_formulas_against_hand_values():
+    from pipeweld.structure import (
+        euler_buckling_load,
+        lateral_buckling_moment,
+        torsion_constant,
+    )
+
+    # Saint-Venant J = beta a b^3, tabulated beta: 0.141 (a/b = 1), 0.229 (2), 0.291 (4)
+    for ratio, beta in ((1.0, 0.141), (2.0, 0.229), (4.0, 0.281)):
+        assert torsion_constant(ratio * 0.01, 0.01) == pytest.approx(beta * ratio * 1e-8, rel=1e-2)
+    pmma = get_material("pmma")
+    w, t, L = 0.03, 0.004, 3.22
+    ei_y = pmma.youngs_modulus * w * t**3 / 12
+    assert euler_buckling_load(L, w, t, pmma) == pytest.approx(math.pi**2 * ei_y / (4 * L**2))
+    gj = pmma.youngs_modulus / (2 * 1.37) * torsion_constant(w, t)
+    assert lateral_buckling_moment(L, w, t, pmma) == pytest.approx(4.013 * math.sqrt(ei_y * gj) / L)
+
+
+def test_paper_links_buckle_and_the_section_scale_is_sqrt_of_the_factor(paper_cfg):
+    """Static, no torch: loads ~ k^2 (w t), M_cr ~ k^4 and P_cr ~ k^4: factors ~ k^2."""
+    q = np.tile(outstretched_q(paper_cfg), (3, 1))
+    q[1, 1:] = [np.pi / 2, 0, 0, 0, 0]  # straight up: compression
+    q[2, 1:] = [np.pi / 2, -np.pi / 2, 0.3, -0.4, 0.2]
+    traj = SimpleNamespace(t=np.arange(3.0), q=q, dq=0 * q, ddq=0 * q)
+    res = check_structure(traj, paper_cfg)
+    assert res.fails_stability
+    low = min(res.lateral_buckling_factor.min(), res.euler_buckling_factor.min())
+    assert res.section_scale_for_stability == pytest.approx(math.sqrt(2.0 / low), rel=1e-4)
+    assert "buckle sideways" in res.report_markdown()

@@ -6,19 +6,22 @@ pmma:
   youngs_modulus: 3.2e+9    # tensile modulus [Pa]
   strength: 70.0e+6         # tensile strength at break; PMMA is brittle, no yield [Pa]
   strength_kind: tensile strength
+  poisson_ratio: 0.37       # [-], for the shear modulus G = E / (2 (1 + nu))
   source: >-
     Typical datasheet values for cast PMMA sheet: designerdata.nl "PMMA (cast)"
     (density ca. 1.19 g/cm3, E around 3 GPa, strength around 70 MPa); CCT Precision
     "Acrylic" property sheet (ASTM D638: tensile strength 8,800 psi = 61 MPa,
     tensile modulus 470,000 psi = 3.24 GPa, specific gravity 1.19). Long-term (creep)
-    allowable stress of PMMA is far lower, about 10-15 MPa.
+    allowable stress of PMMA is far lower, about 10-15 MPa. Poisson's ratio 0.35-0.40
+    (typical handbook range for PMMA).
 al6061_t6:
   label: Aluminium 6061-T6
   density: 2700.0           # [kg/m^3]
   youngs_modulus: 68.9e+9   # [Pa]
   strength: 276.0e+6        # 0.2 % tensile yield strength (ultimate 310 MPa) [Pa]
   strength_kind: yield strength
+  poisson_ratio: 0.33       # [-]
   source: >-
     ASM Aerospace Specification Metals / MatWeb "Aluminum 6061-T6; 6061-T651":
     density 2.70 g/cm3, modulus of elasticity 68.9 GPa, tensile yield 276 MPa,
-    ultimate tensile 310 MPa.
+    ultimate tensile 310 MPa, Poisson's ratio 0.33.
