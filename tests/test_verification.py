@@ -243,3 +243,26 @@ def test_an_unmodelled_payload_gives_a_proportional_standoff_error(paper_cfg, mo
     s = verification_summary(VerificationRun(ver), cfg)
     assert s["payload_error"] == 0.004
     assert "unmodelled tip payload of 4 g" in verification_report(s)
+
+
+def test_plan_torques_drive_the_arm_along_the_seam_open_loop_at_4th_order(
+    paper_cfg, model, paper_plan
+):
+    """The first 3 s of the paper weld under its own RNEA torques, no feedback: the tip
+    leaves the seam only by the integration error, which shrinks at RK4's order."""
+    from pipeweld.simulate import simulate
+    from pipeweld.verification import desired_from_plan
+
+    law = time_law_from_config(paper_cfg)
+    desired = desired_from_plan(paper_plan.joint_path, law)
+    seam = SeamCircle.from_config(paper_cfg)
+    steps = np.array([0.04, 0.02, 0.01])  # [s]
+    peaks = []
+    for h in steps:
+        sim = simulate(model, desired, 0.0, 3.0, dt=h, law="open_loop")
+        assert sim.completed
+        peaks.append(seam_errors(sim, seam, paper_cfg.robot.lengths).peak_tracking_error)
+    peaks = np.array(peaks)
+    assert peaks[0] < 1e-6  # [m]
+    order = np.polyfit(np.log(steps), np.log(peaks), 1)[0]
+    assert 3.5 < order < 4.6, (order, peaks)
