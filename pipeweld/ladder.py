@@ -47,7 +47,8 @@ class LadderSettings:
         min_elbow_sine: smallest |sin theta5| of a feasible node.
         max_step: largest joint step between rungs [rad].
         soft_step: joint step between rungs above which a quadratic penalty acts [rad].
-        step_weight: weight of that penalty.
+        step_weight: weight of that penalty per squared excess joint rate (excess step / rung
+            spacing, [rad/rad]).
         clearance_weight: weight of the clearance penalty [rad^2/m^2].
     """
 
@@ -101,63 +102,84 @@ def _wrap32(a: NDArray[np.float32]) -> NDArray[np.float32]:
     return a - np.float32(2.0 * np.pi) * np.rint(a * np.float32(0.5 / np.pi))
 
 
-def _node_grids(seam: Seam, phi: Array, lengths: tuple, radius: float, s: LadderSettings) -> _Rungs:
-    """Evaluate every node of every rung (vectorised over rungs and the grid).
+def _nodes(
+    seam: Seam,
+    phi: Array,
+    theta2: Array,
+    theta3: Array,
+    lengths: tuple,
+    radius: float,
+    s: LadderSettings,
+) -> _Rungs:
+    """Evaluate nodes (Theta2, Theta3) on every rung, vectorised by broadcasting.
 
     Args:
         seam: the seam.
         phi: (S,) rung angles [rad].
+        theta2: (S or 1, ...) Theta2 of the nodes [rad]; links 2 and 3 are
+            evaluated at this (possibly smaller) shape, so a rung-independent grid is cheap.
+        theta3: (S or 1, ...) Theta3 of the nodes [rad], broadcastable with theta2.
         lengths: L2..L6 [m].
         radius: pipe radius R [m].
         s: the settings.
+
+    Returns:
+        Arrays of shape (S, ...) (the broadcast node shape).
     """
     l2, l3, l4, l5, _ = lengths
-    n = s.grid_count
-    grid = -np.pi + 2.0 * np.pi * np.arange(n) / n
-    j2 = np.broadcast_to(seam.joint2_in_world, (n, 2))
     c = seam.centre_in_world
-    j3 = j2 + l2 * unit(grid)  # (n, 2), indexed by Theta2
-    j3g = j3[:, None, :]
-    p4 = j3g + l3 * unit(grid)[None, :, :]  # (n, n, 2): [Theta2 index, Theta3 index]
-    clear = np.minimum(pipe_distance(j2, j3, c, radius)[:, None], pipe_distance(j3g, p4, c, radius))
+    j2 = seam.joint2_in_world
+    j3 = j2 + l2 * unit(theta2)
+    p4 = j3 + l3 * unit(theta3)
+    j2b = np.broadcast_to(j2, j3.shape)
+    clear = np.minimum(pipe_distance(j2b, j3, c, radius), pipe_distance(j3, p4, c, radius))
     ok = clear >= s.clearance_margin
-    floor = np.minimum(j3g[..., 1], p4[..., 1])
+    floor = np.minimum(j3[..., 1], p4[..., 1])
     ok &= floor >= s.floor_margin
-    wind = subtended_angle(j2, j3, c)[:, None] + subtended_angle(j3g, p4, c)
+    wind = subtended_angle(j2b, j3, c) + subtended_angle(j3, p4, c)
     if s.plinth_margin is not None:
-        col = column_distance(j3g, p4, j2[0, 1])
+        col = column_distance(j3, p4, j2[1])
         ok &= col >= s.plinth_margin
         clear = np.minimum(clear, col)
     clear = np.minimum(clear, floor)
 
+    extra = (1,) * (p4.ndim - 2)
     pts = seam_points(seam, phi)
-    p6 = pts.joint6_position_in_world[:, None, None, :]  # (S, 1, 1, 2)
-    sol = solve_two_link(p6 - p4[None], l4, l5, s.sigma)
+    p6 = pts.joint6_position_in_world.reshape((len(phi),) + extra + (2,))
+    sol = solve_two_link(p6 - p4, l4, l5, s.sigma)
     th4 = sol.theta4_abs
     th5 = th4 + sol.theta5_rel
-    j5 = p4[None] + l4 * unit(th4)  # (S, n, n, 2)
+    p4b = np.broadcast_to(p4, th4.shape + (2,))
+    j5 = p4b + l4 * unit(th4)
     p6b = np.broadcast_to(p6, j5.shape)
-    c45 = np.minimum(pipe_distance(p4[None], j5, c, radius), pipe_distance(j5, p6b, c, radius))
-    ok = ok[None] & sol.valid & (np.abs(sol.elbow_sine) >= s.min_elbow_sine)
+    c45 = np.minimum(pipe_distance(p4b, j5, c, radius), pipe_distance(j5, p6b, c, radius))
+    ok = ok & sol.valid & (np.abs(sol.elbow_sine) >= s.min_elbow_sine)
     ok &= c45 >= s.clearance_margin
     f5 = j5[..., 1]
     ok &= f5 >= s.floor_margin
-    clear = np.minimum(np.minimum(clear[None], c45), f5)
+    clear = np.minimum(np.minimum(clear, c45), f5)
     if s.plinth_margin is not None:
-        h = j2[0, 1]
-        col = np.minimum(column_distance(p4[None], j5, h), column_distance(j5, p6b, h))
-        tip = pts.tip_position_in_world[:, None, None, :]
+        h = j2[1]
+        col = np.minimum(column_distance(p4b, j5, h), column_distance(j5, p6b, h))
+        tip = pts.tip_position_in_world.reshape(p6.shape)
         col = np.minimum(col, column_distance(p6b, np.broadcast_to(tip, j5.shape), h))
         ok &= col >= s.plinth_margin
         clear = np.minimum(clear, col)
-    wind = wind[None] + subtended_angle(p4[None], j5, c) + subtended_angle(j5, p6b, c)
-    j2_angle = math.atan2(seam.joint2_in_world[1] - c[1], seam.joint2_in_world[0] - c[0])
-    k = np.rint((wind - (phi[:, None, None] - j2_angle)) / (2.0 * np.pi))
+    wind = wind + subtended_angle(p4b, j5, c) + subtended_angle(j5, p6b, c)
+    j2_angle = math.atan2(j2[1] - c[1], j2[0] - c[0])
+    k = np.rint((wind - (phi.reshape((len(phi),) + extra) - j2_angle)) / (2.0 * np.pi))
     ok &= k == s.winding
     short = np.maximum(s.clearance_target - clear, 0.0)
     sing = np.maximum(2.0 * s.min_elbow_sine - np.abs(sol.elbow_sine), 0.0)
     penalty = s.clearance_weight * (short**2 + sing**2)
     return _Rungs(th4, th5, ok, penalty, clear)
+
+
+def _node_grids(seam: Seam, phi: Array, lengths: tuple, radius: float, s: LadderSettings) -> _Rungs:
+    """Evaluate every node of the periodic (Theta2, Theta3) grid on every rung: (S, n, n)."""
+    n = s.grid_count
+    grid = -np.pi + 2.0 * np.pi * np.arange(n) / n
+    return _nodes(seam, phi, grid[None, :, None], grid[None, None, :], lengths, radius, s)
 
 
 def search_ladder(
@@ -188,7 +210,7 @@ def search_ladder(
     d2 = (off[:, 0] * h)[:, None].astype(np.float32)
     d3 = (off[:, 1] * h)[:, None].astype(np.float32)
     soft = np.float32(s.soft_step)
-    wsoft = np.float32(s.step_weight)
+    wsoft = np.float32(s.step_weight / dphi**2)
 
     def over(step: NDArray[np.float32]) -> NDArray[np.float32]:
         return np.maximum(np.abs(step) - soft, np.float32(0.0)) ** 2
@@ -250,4 +272,89 @@ def search_ladder(
     theta5 += theta4[0] + _wrap(theta5[0] - theta4[0]) - theta5[0]
     angles = np.column_stack([theta2, theta3, theta4, theta5, phi + np.pi])
     clear = nodes.clearance[rows, idx_path[:, 0], idx_path[:, 1]]
+    return LadderPath(phi=phi, link_angles=angles, min_clearance=clear, cost=total)
+
+
+def refine_ladder(
+    seam: Seam,
+    coarse: LadderPath,
+    lengths: tuple,
+    radius: float,
+    s: LadderSettings,
+    factor: int = 4,
+    window: int = 6,
+) -> LadderPath:
+    """Search again on a grid ``factor`` times finer, within a window about a coarse path.
+
+    The rungs stay those of the coarse path, so the joint steps between rungs
+    are resolved ``factor`` times more finely (the coarse grid can only step the
+    free angles by 0 or one grid step per rung). Every pair of nodes of
+    consecutive rungs is an edge candidate (no periodic grid needed).
+
+    Args:
+        seam: the seam.
+        coarse: a path from :func:`search_ladder`.
+        lengths: L2..L6 [m].
+        radius: pipe radius R [m].
+        s: the settings of the coarse search.
+        factor: grid refinement factor.
+        window: half-width of the window, in fine grid steps.
+
+    Returns:
+        The cheapest path through the window (the coarse path is inside it, so one exists).
+
+    Raises:
+        InfeasiblePath: if the window holds no feasible path (cannot happen unless
+            the coarse path itself was infeasible).
+    """
+    phi = coarse.phi
+    rungs = len(phi)
+    hf = 2.0 * np.pi / (s.grid_count * factor)
+    span = hf * np.arange(-window, window + 1)
+    t2 = coarse.link_angles[:, 0, None, None] + span[None, :, None]
+    t3 = coarse.link_angles[:, 1, None, None] + span[None, None, :]
+    nodes = _nodes(seam, phi, t2, t3, lengths, radius, s)
+    k = span.size**2
+    th2 = np.broadcast_to(t2, (rungs, span.size, span.size)).reshape(rungs, k)
+    th3 = np.broadcast_to(t3, (rungs, span.size, span.size)).reshape(rungs, k)
+    th4 = nodes.theta4.reshape(rungs, k)
+    th5 = nodes.theta5.reshape(rungs, k)
+    feasible = nodes.feasible.reshape(rungs, k)
+    penalty = nodes.penalty.reshape(rungs, k)
+    dphi = float(phi[1] - phi[0])
+    reach = (s.reach + 0.5) * 2.0 * np.pi / s.grid_count
+
+    def over(step: Array) -> Array:
+        return np.maximum(np.abs(step) - s.soft_step, 0.0) ** 2
+
+    cost = np.where(feasible[0], penalty[0], np.inf)
+    back = np.zeros((rungs, k), dtype=np.int32)
+    for r in range(1, rungs):
+        d2 = th2[r][None, :] - th2[r - 1][:, None]  # (from, to)
+        d3 = th3[r][None, :] - th3[r - 1][:, None]
+        d4 = _wrap(th4[r][None, :] - th4[r - 1][:, None])
+        d5 = _wrap(th5[r][None, :] - th5[r - 1][:, None])
+        steps = (d2, d3 - d2, d4 - d3, d5 - d4, dphi - d5)
+        edge = sum(x * x + s.step_weight / dphi**2 * over(x) for x in steps)
+        big = np.maximum.reduce([np.abs(x) for x in steps])
+        ok = (big <= s.max_step) & (np.abs(d2) <= reach) & (np.abs(d3) <= reach)
+        cand = np.where(ok, cost[:, None] + edge, np.inf)
+        arg = np.argmin(cand, axis=0)
+        cost = np.where(feasible[r], cand[arg, np.arange(k)] + penalty[r], np.inf)
+        back[r] = arg
+        if not np.isfinite(cost).any():
+            raise InfeasiblePath("fine ladder search: no feasible path", phi=float(phi[r]))
+    idx = np.zeros(rungs, dtype=int)
+    idx[-1] = int(np.argmin(cost))
+    total = float(cost[idx[-1]])
+    for r in range(rungs - 1, 0, -1):
+        idx[r - 1] = back[r, idx[r]]
+    rows = np.arange(rungs)
+    theta2, theta3 = th2[rows, idx], th3[rows, idx]
+    theta4 = np.unwrap(th4[rows, idx])
+    theta4 += theta3[0] + _wrap(theta4[0] - theta3[0]) - theta4[0]
+    theta5 = np.unwrap(th5[rows, idx])
+    theta5 += theta4[0] + _wrap(theta5[0] - theta4[0]) - theta5[0]
+    angles = np.column_stack([theta2, theta3, theta4, theta5, phi + np.pi])
+    clear = nodes.clearance.reshape(rungs, k)[rows, idx]
     return LadderPath(phi=phi, link_angles=angles, min_clearance=clear, cost=total)

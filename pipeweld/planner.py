@@ -35,7 +35,7 @@ from pipeweld.config import Config
 from pipeweld.exceptions import InfeasiblePath
 from pipeweld.ik import ELBOW_SIGN
 from pipeweld.kinematics import forward_kinematics, wrap_angle
-from pipeweld.ladder import LadderPath, LadderSettings, search_ladder
+from pipeweld.ladder import LadderPath, LadderSettings, refine_ladder, search_ladder
 from pipeweld.seam import Seam, seam_angles, seam_from_config, seam_points
 from pipeweld.smoothing import JointPath, RefineSettings, fit_free_angles, refine_free_angles
 
@@ -165,21 +165,31 @@ def _ladder_settings(cfg: Config, sigma: float, winding: int) -> LadderSettings:
         clearance_target=max(pl.clearance_target, pl.clearance_margin),
         min_elbow_sine=pl.min_elbow_sine,
         max_step=3.0 * pl.max_joint_rate * (2.0 * math.pi / n),
-        soft_step=0.8 * pl.max_joint_rate * (2.0 * math.pi / n),
-        step_weight=50.0,
-        clearance_weight=1.0,
+        soft_step=0.9 * pl.max_joint_rate * (2.0 * math.pi / n),
+        step_weight=10.0,
+        clearance_weight=10.0,
     )
 
 
-def _search(cfg: Config, seam: Seam) -> tuple[LadderPath, float, int]:
-    """Run the ladder search on each allowed branch and winding; return the cheapest path."""
+def _search(cfg: Config, seam: Seam) -> list[tuple[LadderPath, float, int]]:
+    """Run the ladder search on each allowed branch and winding.
+
+    Returns:
+        The coarse paths found, cheapest first, as (path, elbow sign, winding k);
+        windings that need less wrap come first and the next is tried only when
+        the first has no path.
+
+    Raises:
+        InfeasiblePath: when no branch and winding has a path (the failure that
+            got farthest along the seam).
+    """
     pl = cfg.planner
     n = max(12, int(round(2.0 * math.pi / pl.grid_step)))
     rungs = seam_angles(seam, 2.0 * math.pi / n)
     branches = ["down", "up"] if pl.elbow == "auto" else [pl.elbow]
-    best: tuple[LadderPath, float, int] | None = None
     failure: InfeasiblePath | None = None
     for k in _winding_candidates(seam):
+        found: list[tuple[LadderPath, float, int]] = []
         for name in branches:
             sigma = ELBOW_SIGN[name]
             try:
@@ -191,11 +201,33 @@ def _search(cfg: Config, seam: Seam) -> tuple[LadderPath, float, int]:
                 if failure is None or abs(exc.phi - start) > abs(failure.phi - start):
                     failure = exc
                 continue
-            if best is None or path.cost < best[0].cost:
-                best = (path, sigma, k)
-        if best is not None:
-            return best
+            found.append((path, sigma, k))
+        if found:
+            return sorted(found, key=lambda item: item[0].cost)
     raise failure if failure is not None else InfeasiblePath("no ladder search ran")
+
+
+def _smooth(
+    cfg: Config, seam: Seam, coarse: LadderPath, sigma: float, winding: int, fine: Array
+) -> tuple[JointPath, Verification | InfeasiblePath]:
+    """Refine the coarse path, fit and refine its splines until it verifies on ``fine``."""
+    pl = cfg.planner
+    ladder = refine_ladder(
+        seam, coarse, cfg.robot.lengths, cfg.pipe.radius, _ladder_settings(cfg, sigma, winding)
+    )
+    spline = fit_free_angles(ladder.phi, ladder.link_angles[:, :2], pl.knot_spacing)
+    failure: InfeasiblePath | None = None
+    # Penalty continuation: each stage starts from the previous spline, with stiffer hinges.
+    for nfev, stiffness in ((0, 0.0), (30, 100.0), (40, 300.0), (60, 1000.0)):
+        if nfev:
+            settings = _refine_settings(cfg, sigma, stiffness)
+            spline = refine_free_angles(spline, seam, cfg.robot.lengths, settings, nfev)
+        path = _joint_path(cfg, seam, ladder, sigma, spline)
+        check = verify_joint_path(cfg, path, winding, fine)
+        if check.failure is None:
+            return path, check
+        failure = check.failure
+    return path, failure
 
 
 # --------------------------------------------------------------------------- smoothing
@@ -361,20 +393,13 @@ def plan_weld_path(cfg: Config) -> WeldPath:
     seam = seam_from_config(cfg)
     phi = seam_angles(seam, pl.sample_spacing)
     check_geometry(cfg, seam, phi)
-    ladder, sigma, winding = _search(cfg, seam)
     fine = seam_angles(seam, pl.sample_spacing / FINE_FACTOR)
-    spline = fit_free_angles(ladder.phi, ladder.link_angles[:, :2], pl.knot_spacing)
     failure: InfeasiblePath | None = None
-    # Penalty continuation: each stage starts from the previous spline, with stiffer hinges.
-    for nfev, stiffness in ((0, 0.0), (30, 100.0), (40, 300.0), (60, 1000.0)):
-        if nfev:
-            settings = _refine_settings(cfg, sigma, stiffness)
-            spline = refine_free_angles(spline, seam, cfg.robot.lengths, settings, nfev)
-        path = _joint_path(cfg, seam, ladder, sigma, spline)
-        check = verify_joint_path(cfg, path, winding, fine)
-        if check.failure is None:
+    for coarse, sigma, winding in _search(cfg, seam):
+        path, check = _smooth(cfg, seam, coarse, sigma, winding, fine)
+        if isinstance(check, Verification):
             break
-        failure = check.failure
+        failure = check
     else:
         raise failure
     column = cfg.pipe.centre_height if pl.plinth_obstacle else None
