@@ -25,6 +25,12 @@ the link's normal n = (-sin Theta, cos Theta), ``EI v'' = M(s)``.
 
 Small-deflection (linear) beam theory is used; when a link's deflection
 exceeds 10 % of its length the result says that the theory is outside its range.
+
+Out of the arm plane each link is also checked for stability as a cantilever
+clamped at its inner joint (the bearing holds every motion but the joint
+rotation) and free at the outer end: lateral-torsional buckling under the
+in-plane bending moment, and Euler buckling under axial compression, both
+about the weak axis ``I_y = w t^3 / 12`` (t is along the joint axes).
 """
 
 from __future__ import annotations
