@@ -16,10 +16,13 @@ The weld is resampled in time to at most :data:`MAX_FRAMES` frames and played
 10-minute weld plays in 20 s).
 
 :func:`animation_html` needs no server: the meshcat commands are recorded by an
-in-process stand-in for meshcat's server and packed into the same HTML that
-meshcat's ``static_html()`` writes (the viewer's JavaScript inline, every
-command a ``data:`` URL), so the page loads nothing from the network. A caption
-shows the weld time, and ``window.pipeweld.seek(t)`` jumps to weld time ``t``.
+in-process stand-in for meshcat's server (the same commands its ``static_html()``
+returns; a test checks this) and written into one HTML page with the viewer's
+JavaScript inline and every command as base64 text, replayed in order when the
+page loads; the page loads nothing from the network. A caption shows the weld
+time; ``window.pipeweld.seek(t)`` jumps to weld time ``t`` [s] (paused),
+``window.pipeweld.play()`` / ``.pause()`` / ``.weldTime()`` drive it from the
+browser console or a test.
 
 :func:`start_server` starts meshcat's server bound to 127.0.0.1 only (meshcat
 0.3.2 listens on all interfaces by default); :func:`live_viewer` draws the
@@ -162,6 +165,8 @@ def bead_segments(cfg: Config, t: ArrayLike, q: ArrayLike) -> Bead:
     sign = 1.0 if swept[-1] >= 0.0 else -1.0
     progress = np.maximum.accumulate(sign * swept)
     total = float(progress[-1])
+    if total < 1e-9:  # the tip did not move around the pipe: no bead
+        return Bead(angle=np.empty(0), length=0.0, appear_weld_time=np.empty(0))
     k = max(1, math.ceil(total / BEAD_SEGMENT - 1e-9))
     step = total / k
     ends = step * np.arange(1, k + 1)

@@ -151,6 +151,15 @@ def test_bead_of_a_clockwise_sweep_runs_backward(paper_cfg):
     assert back.length == pytest.approx(fwd.length, rel=1e-12)
 
 
+def test_a_still_robot_lays_no_bead(paper_cfg, paper_urdf):
+    t = np.linspace(0.0, 10.0, 11)
+    q = np.tile(synthetic_q(t)[:1], (11, 1))
+    bead = viewer.bead_segments(paper_cfg, t, q)
+    assert bead.angle.size == 0 and bead.appear_weld_time.size == 0
+    html = viewer.animation_html(paper_cfg, t, q, paper_urdf)
+    assert not any("/bead/" in c["path"] for c in decoded_commands(html))
+
+
 # --------------------------------------------------------------------------- robot geometry
 def test_markers_sit_on_the_closed_form_joints_and_tip(paper_cfg, paper_urdf):
     robot = viewer.robot_geometry(paper_urdf)
