@@ -129,8 +129,11 @@ class WeldTrajectory:
         tool_angle: (N,) absolute angle of link 6 from the FK of q [rad] (unwrapped).
         tip_error: (N,) distance of the tip from its seam target [m].
         tool_angle_error: (N,) tool angle minus its target phi + pi, wrapped [rad].
-        clearance: (N,) min obstacle distance of links 2..5 [m].
+        clearance: (N,) min obstacle distance of links 2..5 [m] (to the pipe).
         dynamics: inverse dynamics along the trajectory (pipeweld.dynamics).
+        floor_clearance: (N,) lowest height of the arm above the floor [m], if known.
+        plinth_clearance: (N,) min distance of links 3..6 to the plinth column [m]
+            (+inf when the column is no obstacle), if known.
     """
 
     t: Array
@@ -146,6 +149,8 @@ class WeldTrajectory:
     tool_angle_error: Array
     clearance: Array
     dynamics: Any
+    floor_clearance: Array | None = None
+    plinth_clearance: Array | None = None
 
     @property
     def power(self) -> Array:
@@ -187,9 +192,26 @@ def weld_trajectory(
         tool_angle=pose.tool_angle,
         tip_error=np.linalg.norm(tip - target.tip_position_in_world, axis=-1),
         tool_angle_error=wrap_angle(pose.tool_angle - target.tool_angle),
-        clearance=np.asarray(joint_path.clearance(joints.phi), dtype=float),
         dynamics=dynamics,
+        **_clearances(joint_path, joints.phi, cfg),
     )
+
+
+def _clearances(joint_path: JointPathLike, phi: Array, cfg: Config) -> dict[str, Array | None]:
+    """Clearances at ``phi``: pipe (links 2..5), and floor and plinth when the path gives them.
+
+    Uses ``joint_path.clearances(phi, R, column_height)`` (per obstacle) when the
+    path has it, else ``joint_path.clearance(phi)`` (pipe only).
+    """
+    if hasattr(joint_path, "clearances"):
+        column = cfg.pipe.centre_height if cfg.planner.plinth_obstacle else None
+        c = joint_path.clearances(phi, cfg.pipe.radius, column)
+        return {
+            "clearance": np.asarray(c.pipe_min, dtype=float),
+            "floor_clearance": np.asarray(c.floor_min, dtype=float),
+            "plinth_clearance": np.asarray(c.plinth_min, dtype=float),
+        }
+    return {"clearance": np.asarray(joint_path.clearance(phi), dtype=float)}
 
 
 def trajectory_table(traj: WeldTrajectory) -> tuple[tuple[str, ...], list[Array]]:
@@ -303,6 +325,8 @@ def weld_summary(
         "min_clearance_phi": float(traj.phi[i_min]),
         "min_clearance_time": float(traj.t[i_min]),
         "clearance_margin": cfg.planner.clearance_margin,
+        "min_floor_clearance": _min_or_none(traj.floor_clearance),
+        "min_plinth_clearance": _min_or_none(traj.plinth_clearance),
         "max_tip_error": tip_error,
         "max_tool_angle_error": tool_error,
         "max_tip_speed_error": float(
@@ -314,6 +338,14 @@ def weld_summary(
         "timings": {k: float(v) for k, v in timings.items()},
     }
     return summary
+
+
+def _min_or_none(values: Array | None) -> float | None:
+    """Smallest value (None when unknown or +inf, i.e. no such obstacle)."""
+    if values is None:
+        return None
+    low = float(np.min(values))
+    return low if math.isfinite(low) else None
 
 
 def _plain(value: Any) -> Any:

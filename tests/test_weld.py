@@ -359,3 +359,76 @@ def test_output_folder_contents_and_report(stand_in_job):
     assert not any(p.name.startswith(".") for p in out.parent.iterdir())  # no temp folders left
     reloaded = load_config(out / "config.yaml")
     assert reloaded.to_dict() == result.cfg.to_dict()
+
+
+# --------------------------------------------------------------------------- the real planner
+@pytest.fixture(scope="module")
+def paper_job():
+    """The paper's weld at its 300 mm/min, with the real planner and dynamics."""
+    cfg = load_config(None, {"verify.enabled": False})
+    return run_weld(cfg, plot_format=None)
+
+
+def test_paper_weld_is_feasible_exact_and_clear(paper_job):
+    cfg, s, tr = paper_job.cfg, paper_job.summary, paper_job.trajectory
+    law = paper_job.time_law
+    assert s["feasible"] is True
+    assert s["samples"] == len(tr.t) == 6368
+    assert tr.t[-1] == law.duration and s["duration"] == law.duration
+    assert s["max_tip_error"] <= 1e-9 and s["max_tool_angle_error"] <= 1e-9
+    assert np.max(tr.tip_error) <= 1e-9
+    assert s["min_clearance"] >= cfg.planner.clearance_margin
+    assert s["min_clearance"] == pytest.approx(np.min(tr.clearance))
+    jp = paper_job.path.joint_path
+    assert (jp.phi_start, jp.phi_end) == (pytest.approx(law.phi_start), pytest.approx(law.phi_end))
+    np.testing.assert_array_equal(tr.q[:, 0], cfg.pipe.centre_height)
+    np.testing.assert_array_equal(tr.dq[:, 0], 0.0)
+
+
+def test_paper_weld_tip_velocity_and_speed(paper_job):
+    cfg, tr, law = paper_job.cfg, paper_job.trajectory, paper_job.time_law
+    twist = np.einsum("nij,nj->ni", task_jacobian(tr.q, cfg.robot.lengths), tr.dq)
+    commanded = cfg.seam_radius * tr.dphi[:, None] * _n(tr.phi)
+    np.testing.assert_allclose(twist[:, :2], commanded, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(twist[:, 2], tr.dphi, rtol=0, atol=1e-9)
+    cruise = (tr.t >= law.ramp_time) & (tr.t <= law.duration - law.ramp_time)
+    speed = np.linalg.norm(twist[cruise, :2], axis=1)
+    np.testing.assert_allclose(speed, cfg.weld.travel_speed, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(np.linalg.norm(twist[[0, -1], :2], axis=1), 0.0, atol=1e-15)
+
+
+def test_paper_weld_chain_rule_matches_central_differences(paper_job):
+    law, jp, tr = paper_job.time_law, paper_job.path.joint_path, paper_job.trajectory
+    rng = np.random.default_rng(11)
+    h = 5e-4  # [s]; truncation h^2/6 * jerk of the ramps stays below 1e-6 of the peaks
+    t = np.concatenate([rng.uniform(h, law.duration - h, 200), rng.uniform(h, law.ramp_time, 20),
+                        law.duration - rng.uniform(h, law.ramp_time, 20)])
+    a, p, m = (joint_trajectory(jp, law, x) for x in (t, t + h, t - h))
+    scale_v, scale_a = np.max(np.abs(tr.dq)), np.max(np.abs(tr.ddq))
+    np.testing.assert_allclose((p.q - m.q) / (2 * h), a.dq, rtol=0, atol=1e-6 * scale_v)
+    np.testing.assert_allclose((p.dq - m.dq) / (2 * h), a.ddq, rtol=0, atol=1e-6 * scale_a)
+
+
+def test_cli_weld_end_to_end_fast(tmp_path, capsys):
+    from pipeweld.cli import main
+    from pipeweld.writers import read_csv_columns
+
+    out = tmp_path / "fast"
+    status = main(["weld", "--speed-mm-min", "3000", "--set", "verify.enabled=false",
+                   "-o", str(out)])
+    assert status == 0
+    printed = capsys.readouterr().out
+    for stage in ("time law", "plan weld path", "dynamics", "write outputs"):
+        assert f"[pipeweld] {stage} ... " in printed
+    assert f"outputs in {out}/" in printed
+    names = {p.name for p in out.iterdir()}
+    assert names >= {"robot.urdf", "workcell.urdf", "trajectory.csv", "summary.json",
+                     "report.md"}
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["travel_speed"] == pytest.approx(0.05, rel=1e-15)
+    cols = read_csv_columns(out / "trajectory.csv")
+    assert len(cols["t"]) == summary["samples"]
+    assert cols["t"][-1] == summary["duration"]
+    assert main(["weld", "--quiet", "--speed-mm-min", "3000", "--set", "verify.enabled=false",
+                 "-o", str(out)]) == 0
+    assert capsys.readouterr().out == ""
