@@ -411,6 +411,8 @@ class StructureCheck:
         width_for_deflection_limit: smallest w with the tip deflection within the limit [m].
         outstretched_root_stress: link 2 root stress, arm straight out, static [Pa].
         outstretched_tip_deflection: tip deflection, arm straight out, static [m].
+        self_weight_deflection: (5,) each link alone, horizontal, under its own weight,
+            q L^4 / (8 E I) [m].
         lateral_buckling_factor: (5,) lateral-torsional buckling moment / peak |M| [-].
         euler_buckling_factor: (5,) Euler load / peak axial compression [-] (inf: none).
         section_scale_for_stability: smallest factor k on both w and t (aspect kept,
@@ -443,6 +445,7 @@ class StructureCheck:
     width_for_deflection_limit: float
     outstretched_root_stress: float
     outstretched_tip_deflection: float
+    self_weight_deflection: Array
     lateral_buckling_factor: Array
     euler_buckling_factor: Array
     section_scale_for_stability: float
@@ -514,6 +517,7 @@ class StructureCheck:
             "width_for_deflection_limit_m": _finite_or_none(self.width_for_deflection_limit),
             "outstretched_root_stress_Pa": self.outstretched_root_stress,
             "outstretched_tip_deflection_m": self.outstretched_tip_deflection,
+            "self_weight_deflection_m": [float(v) for v in self.self_weight_deflection],
             "effort_mismatch": self.effort_mismatch,
         }
 
@@ -558,7 +562,9 @@ class StructureCheck:
             f"Limit: {self.deflection_limit * 1e3:.4g} mm.",
             f"Arm straight out (static, the paper's prototype case): link 2 root stress "
             f"{self.outstretched_root_stress / 1e6:.4g} MPa, tip deflection "
-            f"{self.outstretched_tip_deflection * 1e3:.4g} mm.",
+            f"{self.outstretched_tip_deflection * 1e3:.4g} mm. Each link alone, horizontal, "
+            "under its own weight (q L^4 / 8EI): "
+            + ", ".join(f"{v * 1e3:.0f}" for v in self.self_weight_deflection) + " mm.",
             "",
         ]
         worst = int(np.argmin(self.safety_factor))
@@ -703,6 +709,8 @@ def check_structure(traj: Any, cfg: Config) -> StructureCheck:
         width_for_target_factor=w_strength, width_for_deflection_limit=w_deflection,
         outstretched_root_stress=float(section_stress(straight, r.thickness)[0, 0, 0]),
         outstretched_tip_deflection=float(np.linalg.norm(straight.tip_deflection_in_world)),
+        self_weight_deflection=(r.density * r.width * r.thickness * STANDARD_GRAVITY * L**4
+                                / (8.0 * mat.youngs_modulus * r.thickness * r.width**3 / 12.0)),
         lateral_buckling_factor=lateral, euler_buckling_factor=euler,
         section_scale_for_stability=k_stable,
         effort_mismatch=mismatch, stress_history=stress.max(axis=2),

@@ -193,6 +193,8 @@ def test_check_paper_links_fail_and_width_scales_as_one_over_w(paper_cfg):
     traj = _trajectory(paper_cfg)
     res = check_structure(traj, paper_cfg)
     assert res.outstretched_root_stress == pytest.approx(222e6, rel=0.01)
+    # each link alone under its own weight: hundreds of mm (link 6: 170 mm, link 2: 654 mm)
+    np.testing.assert_allclose(res.self_weight_deflection[[0, 4]], [0.654, 0.170], rtol=5e-3)
     worst = float(np.max(res.peak_stress))
     # bending dominates: sigma ~ 1/w up to the axial stress N/A, which does not change with w
     expected_w = paper_cfg.robot.width * worst * res.target_factor / res.material.strength
