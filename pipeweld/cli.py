@@ -361,10 +361,57 @@ def _run_animate(args: argparse.Namespace) -> int:
     return 0
 
 
+# --------------------------------------------------------------------------- plan
+def _add_plan(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "plan",
+        help="plan the weld path (joint path around the pipe) and draw its poses",
+        description="Plan a collision-free, smooth joint path that keeps the electrode on the "
+        "seam and radial to the pipe, verify it on a grid ten times finer, and write "
+        "path.csv (phi, q1..q6, clearance at the planner's sample spacing) and poses.png "
+        "into the output folder (atomically). Exit status 2 with one line when the path is "
+        "infeasible (reason and seam angle).",
+    )
+    _add_config_args(p)
+    p.add_argument("-o", "--output", type=Path, required=True, metavar="DIR", help="output folder")
+    p.add_argument("--poses", type=int, default=10, metavar="N", help="poses drawn (default 10)")
+    p.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    p.set_defaults(func=_run_plan)
+
+
+def _run_plan(args: argparse.Namespace) -> int:
+    import math as _math
+
+    from pipeweld.planner import plan_weld_path
+    from pipeweld.plots import figure_png, poses_figure
+    from pipeweld.writers import atomic_output_dir, atomic_write_bytes, atomic_write_text, csv_text
+
+    if not 1 <= args.poses <= 24:
+        raise ConfigError("--poses", args.poses, "an integer in [1, 24]")
+    cfg = config_from_args(args)
+    progress = Progress(args.quiet)
+    path = progress.stage("plan weld path", plan_weld_path, cfg)
+    header = ["phi"] + [f"q{i}" for i in range(1, 7)] + ["clearance"]
+    columns = [path.phi] + [path.q[:, i] for i in range(6)] + [path.clearance]
+    with atomic_output_dir(args.output) as tmp:
+        atomic_write_text(tmp / "path.csv", csv_text(header, columns))
+        fig = progress.stage("poses.png", poses_figure, cfg, path.phi, path.q, args.poses)
+        atomic_write_bytes(tmp / "poses.png", figure_png(fig))
+    progress.say(
+        f"[pipeweld] feasible: elbow {path.branch}, winding {path.winding}, "
+        f"{len(path.phi)} samples, min clearance {path.min_fine_clearance * 1000.0:.1f} mm, "
+        f"max |dq/dphi| {path.max_joint_rate:.3f}, max tip error {path.max_tip_error:.2g} m, "
+        f"max tool error {_math.degrees(path.max_tool_angle_error):.2g} deg"
+    )
+    progress.say(f"[pipeweld] wrote {args.output}/path.csv and poses.png")
+    return 0
+
+
 # --------------------------------------------------------------------------- main
 #: Subcommands, in the order ``--help`` lists them.
 _SUBCOMMANDS: tuple[Callable[[argparse._SubParsersAction], None], ...] = (
     _add_urdf,
+    _add_plan,
     _add_weld,
     _add_animate,
 )
