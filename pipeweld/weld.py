@@ -329,15 +329,22 @@ def weld_summary(
         "min_plinth_clearance": _min_or_none(traj.plinth_clearance),
         "max_tip_error": tip_error,
         "max_tool_angle_error": tool_error,
-        "max_tip_speed_error": float(
-            np.max(np.abs(np.abs(traj.dphi) * cfg.seam_radius - law.evaluate(traj.t).speed))
-        ),
+        "max_tip_speed_error": _max_tip_speed_error(traj, law, cfg),
         "branch": _plain(getattr(path, "branch", None)),
         "winding": _plain(getattr(path, "winding", None)),
         **joints,
         "timings": {k: float(v) for k, v in timings.items()},
     }
     return summary
+
+
+def _max_tip_speed_error(traj: WeldTrajectory, law: TimeLaw, cfg: Config) -> float:
+    """Largest |tip speed from J(q) dq - the time law's speed| over the samples [m/s]."""
+    from pipeweld.kinematics import task_jacobian
+
+    twist = np.einsum("nij,nj->ni", task_jacobian(traj.q, cfg.robot.lengths), traj.dq)
+    speed = np.linalg.norm(twist[:, :2], axis=1)
+    return float(np.max(np.abs(speed - law.evaluate(traj.t).speed)))
 
 
 def _min_or_none(values: Array | None) -> float | None:

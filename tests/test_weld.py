@@ -378,6 +378,7 @@ def test_paper_weld_is_feasible_exact_and_clear(paper_job):
     assert s["max_tip_error"] <= 1e-9 and s["max_tool_angle_error"] <= 1e-9
     assert np.max(tr.tip_error) <= 1e-9
     assert s["min_clearance"] >= cfg.planner.clearance_margin
+    assert s["max_tip_speed_error"] <= 1e-9
     assert s["min_clearance"] == pytest.approx(np.min(tr.clearance))
     jp = paper_job.path.joint_path
     assert (jp.phi_start, jp.phi_end) == (pytest.approx(law.phi_start), pytest.approx(law.phi_end))
