@@ -23,6 +23,13 @@ import numpy as np
 from pipeweld.exceptions import OutputPathError
 
 
+def _umask_mode(base: int) -> int:
+    """Return ``base`` (0o666 for files, 0o777 for folders) less the process umask."""
+    mask = os.umask(0)
+    os.umask(mask)
+    return base & ~mask
+
+
 def check_output_file(path: str | Path) -> Path:
     """Return ``path`` as a Path after checking that its folder exists.
 
@@ -49,6 +56,7 @@ def atomic_write_bytes(path: str | Path, data: bytes) -> Path:
     try:
         with os.fdopen(fd, "wb") as fh:
             fh.write(data)
+        os.chmod(tmp, _umask_mode(0o666))  # mkstemp makes 0600; outputs are for everyone
         os.replace(tmp, path)
     except BaseException:
         with contextlib.suppress(FileNotFoundError):
@@ -125,6 +133,7 @@ def atomic_output_dir(final_dir: str | Path) -> Iterator[Path]:
     if final_dir.exists() and not final_dir.is_dir():
         raise OutputPathError(final_dir, "exists and is not a folder")
     tmp = Path(tempfile.mkdtemp(prefix=f".{final_dir.name}.", suffix=".tmp", dir=parent))
+    os.chmod(tmp, _umask_mode(0o777))  # mkdtemp makes 0700
     try:
         yield tmp
     except BaseException:
