@@ -104,15 +104,15 @@ def pipe_distance(a: ArrayLike, b: ArrayLike, centre: ArrayLike, radius: float) 
 def column_distance(a: ArrayLike, b: ArrayLike, column_height: ArrayLike) -> Array:
     """Distance [m] of segments a-b to the plinth column x = 0, z in [0, column_height].
 
+    ``column_height`` [m] broadcasts against the segments' leading shape.
+
     Specialised segment-to-segment distance for the vertical column: zero where
     the segment crosses x = 0 within the column, else the least of the ends'
     distances to the column and the column ends' distances to the segment.
     """
     a = np.asarray(a, dtype=float)
     b = np.asarray(b, dtype=float)
-    h = np.asarray(column_height, dtype=float)
-    if h.ndim:
-        h = h[..., None]  # one height per configuration, for every link
+    h = np.asarray(column_height, dtype=float)  # broadcastable to the segments' shape
     ax, az, bx, bz = a[..., 0], a[..., 1], b[..., 0], b[..., 1]
     da = np.hypot(ax, az - np.clip(az, 0.0, h))
     db = np.hypot(bx, bz - np.clip(bz, 0.0, h))
@@ -155,7 +155,7 @@ def chain_clearance(
         plinth = np.full(pts.shape[:-2] + (4,), np.inf)
     else:
         h = np.broadcast_to(np.asarray(column_height, dtype=float), pts.shape[:-2])
-        plinth = column_distance(pts[..., 1:5, :], pts[..., 2:6, :], h)
+        plinth = column_distance(pts[..., 1:5, :], pts[..., 2:6, :], h[..., None])
     return ChainClearance(pipe=pipe, floor=floor, plinth=plinth)
 
 
