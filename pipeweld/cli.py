@@ -58,6 +58,29 @@ class Progress:
             print(f" {elapsed:.2f} s", flush=True)
         return result
 
+    def long_stage(self, name: str, func: Callable, *args, every: float = 1.0, **kwargs):
+        """Run a long stage like :meth:`stage`, printing a dot every ``every`` seconds [s]."""
+        if self.quiet:
+            return self.stage(name, func, *args, **kwargs)
+        import threading
+
+        done = threading.Event()
+
+        def beat() -> None:
+            while not done.wait(every):
+                print(".", end="", flush=True)
+
+        def run() -> object:
+            thread = threading.Thread(target=beat, name=f"progress: {name}", daemon=True)
+            thread.start()
+            try:
+                return func(*args, **kwargs)
+            finally:
+                done.set()
+                thread.join()
+
+        return self.stage(name, run)
+
 
 # --------------------------------------------------------------------------- common arguments
 def _add_config_args(p: argparse.ArgumentParser) -> None:

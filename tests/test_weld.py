@@ -433,3 +433,20 @@ def test_cli_weld_end_to_end_fast(tmp_path, capsys):
     assert main(["weld", "--quiet", "--speed-mm-min", "3000", "--set", "verify.enabled=false",
                  "-o", str(out)]) == 0
     assert capsys.readouterr().out == ""
+
+
+def test_long_stage_shows_progress_then_its_time(capsys):
+    import time
+
+    from pipeweld.cli import Progress
+
+    progress = Progress()
+    assert progress.long_stage("nap", lambda x: time.sleep(0.3) or x, 7, every=0.05) == 7
+    line = capsys.readouterr().out
+    assert line.startswith("[pipeweld] nap ...") and line.endswith(" s\n")
+    beats = line.removeprefix("[pipeweld] nap ...").rsplit(" ", 2)[0]
+    assert len(beats) >= 3 and set(beats) == {"."}  # heartbeats, then " 0.30 s"
+    assert "nap" in progress.timings and progress.timings["nap"] >= 0.3
+    quiet = Progress(quiet=True)
+    assert quiet.long_stage("nap", lambda: 1, every=0.01) == 1
+    assert capsys.readouterr().out == ""
