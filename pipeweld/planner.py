@@ -257,6 +257,8 @@ def _joint_path(cfg: Config, seam: Seam, ladder: LadderPath, sigma: float, splin
         link_lengths=cfg.robot.lengths,
         seam=seam,
         free_angles=spline,
+        pipe_radius=cfg.pipe.radius,
+        column_height=cfg.pipe.centre_height if cfg.planner.plinth_obstacle else None,
         reference_phi=ladder.phi[order],
         reference_theta45=ladder.link_angles[order][:, 2:4],
     )
@@ -273,6 +275,8 @@ def _joint_path(cfg: Config, seam: Seam, ladder: LadderPath, sigma: float, splin
         link_lengths=cfg.robot.lengths,
         seam=seam,
         free_angles=spline,
+        pipe_radius=cfg.pipe.radius,
+        column_height=cfg.pipe.centre_height if cfg.planner.plinth_obstacle else None,
         reference_phi=fine[order],
         reference_theta45=theta45[order],
     )
@@ -308,8 +312,7 @@ def verify_joint_path(cfg: Config, path: JointPath, winding: int, phi: Array) ->
     target = seam_points(seam, phi)
     tip_err = np.hypot(*(pose.tip_position_in_world - target.tip_position_in_world).T)
     tool_err = np.abs(wrap_angle(pose.tool_angle - target.tool_angle))
-    column = cfg.pipe.centre_height if pl.plinth_obstacle else None
-    clear = path.clearances(phi, cfg.pipe.radius, column)
+    clear = path.clearances(phi)
     wind = path.winding(phi)
     j2 = seam.joint2_in_world - seam.centre_in_world
     expected = phi - math.atan2(j2[1], j2[0]) + 2.0 * math.pi * winding
@@ -402,9 +405,8 @@ def plan_weld_path(cfg: Config) -> WeldPath:
         failure = check
     else:
         raise failure
-    column = cfg.pipe.centre_height if pl.plinth_obstacle else None
     sample = path.evaluate(phi)
-    clear = path.clearances(phi, cfg.pipe.radius, column)
+    clear = path.clearances(phi)
     return WeldPath(
         phi=phi,
         q=sample.q,

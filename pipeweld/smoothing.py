@@ -61,6 +61,8 @@ class JointPath:
         free_angles: cubic B-spline of (Theta2, Theta3) [rad] over increasing phi.
         reference_phi: (F,) increasing seam angles of the unwrapping reference [rad].
         reference_theta45: (F, 2) continuous Theta4, Theta5 there [rad].
+        pipe_radius: R [m], for the clearances.
+        column_height: top of the plinth column [m], or None when it is no obstacle.
     """
 
     phi_start: float
@@ -72,6 +74,8 @@ class JointPath:
     free_angles: BSpline
     reference_phi: Array
     reference_theta45: Array
+    pipe_radius: float
+    column_height: float | None
 
     def evaluate(self, phi: ArrayLike) -> JointPathSample:
         """q, dq/dphi and d2q/dphi2 at seam angles ``phi`` [rad] within the path.
@@ -124,14 +128,19 @@ class JointPath:
         ddq = np.column_stack([np.zeros(n), relative_from_absolute(der.d2)])
         return JointPathSample(phi=phi, q=q, dq_dphi=dq, d2q_dphi2=ddq, elbow_sine=ik.elbow_sine)
 
-    def clearances(
-        self, phi: ArrayLike, pipe_radius: float, column_height: float | None
-    ) -> ChainClearance:
+    def clearances(self, phi: ArrayLike) -> ChainClearance:
         """Per-link clearances from the pipe, the floor and the column at ``phi`` [rad]."""
         pose = forward_kinematics(self.evaluate(phi).q, self.link_lengths)
         return chain_clearance(
-            pose.joint_positions_in_world, self.seam.centre_in_world, pipe_radius, column_height
+            pose.joint_positions_in_world,
+            self.seam.centre_in_world,
+            self.pipe_radius,
+            self.column_height,
         )
+
+    def clearance(self, phi: ArrayLike) -> Array:
+        """(N,) smallest distance of links 2..5 to the pipe surface at ``phi`` [m]."""
+        return self.clearances(phi).pipe_min
 
     def winding(self, phi: ArrayLike) -> Array:
         """Angle [rad] the chain joint 2 -> joint 6 sweeps about the pipe centre at ``phi``."""
