@@ -64,9 +64,6 @@ class JointPathLike(Protocol):
     def evaluate(self, phi: Array) -> Any:
         """Return an object with ``q``, ``dq_dphi``, ``d2q_dphi2``, each (N, 6)."""
 
-    def clearance(self, phi: Array) -> Array:
-        """Return the min obstacle distance of links 2..5 [m], (N,)."""
-
 
 # --------------------------------------------------------------------------- trajectories
 @dataclass(frozen=True)
@@ -158,27 +155,34 @@ class WeldTrajectory:
         return self.dynamics.effort * self.dq
 
 
-def weld_trajectory(
-    joints: JointTrajectory, joint_path: JointPathLike, model: Any, cfg: Config
-) -> WeldTrajectory:
-    """Add the tip, the errors against the seam, the clearance and the dynamics.
+def weld_trajectory(joints: JointTrajectory, model: Any, cfg: Config) -> WeldTrajectory:
+    """Add the tip, the errors against the seam, the clearances and the dynamics.
+
+    The clearances are computed from the forward kinematics of the sampled q
+    (:func:`pipeweld.clearance.chain_clearance`, as the planner does), so they
+    check the timed trajectory itself.
 
     Args:
         joints: joint trajectory from :func:`joint_trajectory`.
-        joint_path: the planner's joint path (for the clearance).
         model: ``pinocchio.Model`` of the robot.
-        cfg: the configuration (link lengths, seam).
+        cfg: the configuration (link lengths, seam, obstacles).
 
     Returns:
         The weld trajectory.
     """
+    from pipeweld.clearance import chain_clearance
     from pipeweld.dynamics import trajectory_dynamics
     from pipeweld.kinematics import forward_kinematics, wrap_angle
     from pipeweld.seam import seam_from_config, seam_points
 
     pose = forward_kinematics(joints.q, cfg.robot.lengths)
-    target = seam_points(seam_from_config(cfg), joints.phi)
+    seam = seam_from_config(cfg)
+    target = seam_points(seam, joints.phi)
     tip = pose.tip_position_in_world
+    column = joints.q[:, 0] if cfg.planner.plinth_obstacle else None
+    clear = chain_clearance(
+        pose.joint_positions_in_world, seam.centre_in_world, cfg.pipe.radius, column
+    )
     dynamics = trajectory_dynamics(model, joints.q, joints.dq, joints.ddq)
     return WeldTrajectory(
         t=joints.t,
@@ -192,26 +196,11 @@ def weld_trajectory(
         tool_angle=pose.tool_angle,
         tip_error=np.linalg.norm(tip - target.tip_position_in_world, axis=-1),
         tool_angle_error=wrap_angle(pose.tool_angle - target.tool_angle),
+        clearance=clear.pipe_min,
         dynamics=dynamics,
-        **_clearances(joint_path, joints.phi, cfg),
+        floor_clearance=clear.floor_min,
+        plinth_clearance=clear.plinth_min,
     )
-
-
-def _clearances(joint_path: JointPathLike, phi: Array, cfg: Config) -> dict[str, Array | None]:
-    """Clearances at ``phi``: pipe (links 2..5), and floor and plinth when the path gives them.
-
-    Uses ``joint_path.clearances(phi, R, column_height)`` (per obstacle) when the
-    path has it, else ``joint_path.clearance(phi)`` (pipe only).
-    """
-    if hasattr(joint_path, "clearances"):
-        column = cfg.pipe.centre_height if cfg.planner.plinth_obstacle else None
-        c = joint_path.clearances(phi, cfg.pipe.radius, column)
-        return {
-            "clearance": np.asarray(c.pipe_min, dtype=float),
-            "floor_clearance": np.asarray(c.floor_min, dtype=float),
-            "plinth_clearance": np.asarray(c.plinth_min, dtype=float),
-        }
-    return {"clearance": np.asarray(joint_path.clearance(phi), dtype=float)}
 
 
 def trajectory_table(traj: WeldTrajectory) -> tuple[tuple[str, ...], list[Array]]:
@@ -478,7 +467,12 @@ class WeldResult:
 
 
 class StageRunner(Protocol):
-    """Runs a named stage and records its time (pipeweld.cli.Progress is one)."""
+    """Runs a named stage and records its time (pipeweld.cli.Progress is one).
+
+    A runner may also have ``long_stage`` (same signature) that shows progress
+    while a long stage runs; :func:`run_weld` uses it for the planner, the
+    diagrams and the verification.
+    """
 
     timings: dict[str, float]
 
@@ -546,18 +540,17 @@ def run_weld(
     from pipeweld.model import load_model
 
     run = stages if stages is not None else _SilentStages()
+    long = getattr(run, "long_stage", run.stage)  # shows progress while it runs, if it can
     # Cheap checks first, so that a bad setting fails before the planner runs.
     law, t = run.stage("time law", _time_law_and_samples, cfg)
     if plan is None:
         from pipeweld.planner import plan_weld_path as plan
     robot = run.stage("robot model", load_model, cfg)
     workcell = run.stage("workcell urdf", render_workcell_urdf, cfg)
-    path = run.stage("plan weld path", plan, cfg)
+    path = long("plan weld path", plan, cfg)
     _check_path(path, law, cfg)
     joints = run.stage("joint trajectory", joint_trajectory, path.joint_path, law, t)
-    traj = run.stage(
-        "dynamics", weld_trajectory, joints, path.joint_path, robot.model, cfg
-    )
+    traj = run.stage("dynamics", weld_trajectory, joints, robot.model, cfg)
     # Later stages (motors, structure, verification) go here, before the summary.
     from pipeweld.motors import size_motors
     from pipeweld.structure import check_structure
@@ -568,12 +561,12 @@ def run_weld(
     if plot_format is not None:
         from pipeweld.diagrams import render_diagrams
 
-        plots = run.stage("diagrams", render_diagrams, traj, cfg, plot_format, structure)
+        plots = long("diagrams", render_diagrams, traj, cfg, plot_format, structure)
     verification = None
     if cfg.verify.enabled:
         from pipeweld import verification as ver
 
-        verification = run.stage(
+        verification = long(
             "verification", ver.run_verification, cfg, robot.model, path.joint_path, law
         )
         if plot_format is not None:

@@ -107,9 +107,6 @@ class StandInPath:
 
         return StandInSample(rel(abs_, cfg.pipe.centre_height), rel(dabs, 0.0), rel(ddabs, 0.0))
 
-    def clearance(self, phi):
-        return np.full(np.shape(phi), 0.1)
-
 
 @pytest.fixture(scope="module")
 def fast_cfg() -> Config:
@@ -311,6 +308,13 @@ def test_csv_is_consistent_with_the_model(stand_in_job, fast_cfg):
     for k in rng.choice(len(q), 25, replace=False):
         expected = pin.rnea(model, data, q[k], dq[k], ddq[k])
         np.testing.assert_allclose(tau[k], expected, rtol=1e-9, atol=1e-9)
+    # Clearance of links 2..5 to the pipe, by dense sampling of every link (20 rows).
+    u = np.linspace(0.0, 1.0, 4001)[:, None]
+    for k in rng.choice(len(q), 20, replace=False):
+        joints = pose.joint_positions_in_world[k]
+        points = np.concatenate([joints[i] + u * (joints[i + 1] - joints[i]) for i in range(4)])
+        dense = np.min(np.linalg.norm(points - centre, axis=1)) - fast_cfg.pipe.radius
+        assert cols["clearance"][k] == pytest.approx(dense, abs=1e-5)  # sampling: 0.75 mm
     # At rest (first and last samples) joint 1 carries the weight of the whole arm.
     weight = 9.81 * sum(model.inertias[j].mass for j in range(1, model.njoints))
     for k in (0, -1):
@@ -330,7 +334,8 @@ def test_summary_json_has_all_keys_and_matches_the_trajectory(stand_in_job, fast
     assert summary["pipe_centre"] == [fast_cfg.pipe.distance, fast_cfg.pipe.centre_height]
     assert summary["travel_speed"] == 0.05 and summary["standoff"] == 0.005
     assert summary["max_tip_error"] < 1e-9
-    assert summary["min_clearance"] == pytest.approx(0.1)
+    assert summary["min_clearance"] == np.min(tr.clearance)
+    assert summary["min_floor_clearance"] == np.min(tr.floor_clearance)
     for j in range(6):
         stats = summary[f"q{j + 1}"]
         for key in JOINT_STATISTICS:
@@ -420,7 +425,7 @@ def test_cli_weld_end_to_end_fast(tmp_path, capsys):
     assert status == 0
     printed = capsys.readouterr().out
     for stage in ("time law", "plan weld path", "dynamics", "write outputs"):
-        assert f"[pipeweld] {stage} ... " in printed
+        assert f"[pipeweld] {stage} ..." in printed
     assert f"outputs in {out}/" in printed
     names = {p.name for p in out.iterdir()}
     assert names >= {"robot.urdf", "workcell.urdf", "trajectory.csv", "summary.json",
