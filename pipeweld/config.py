@@ -227,7 +227,7 @@ class VerifyConfig:
     enabled: bool = spec(True, None, "pipeweld weld simulates the weld closed loop (--no-verify)")
     law: str = spec(
         "computed_torque",
-        one_of("computed_torque", "feedforward_pd", "open_loop"),
+        one_of("computed_torque", "computed_torque_pid", "feedforward_pd", "open_loop"),
         "torque law of the verification run",
     )
     dt: float = spec(0.01, positive, "RK4 integration step [s]")

@@ -18,6 +18,10 @@ Torque laws (``law``):
   gravity, so ``Kp = wn^2``, ``Kd = 2 zeta wn`` place both poles of every joint.
   At ``e = 0`` the torque equals the feed-forward torque, so this is
   "feed-forward plus PD" in the joint-space inertia metric.
+* ``"computed_torque_pid"``: computed torque with integral action, the commanded
+  acceleration ``q_d'' + Kd e' + Kp e + Ki int(e)``; the error obeys
+  ``e^(3) + Kd e'' + Kp e' + Ki e = 0`` (poles at -wn and the PD pair), and a
+  constant model error (an unknown payload) leaves no steady error.
 * ``"feedforward_pd"``: ``tau = tau_ff(t) + M0 (Kp e + Kd e')`` with the constant
   inertia ``M0 = M(q_d(t_start))``: a fixed-gain PD on top of the feed-forward.
   Where ``M(q)`` differs from ``M0`` the closed-loop poles move (on the paper's
@@ -55,7 +59,10 @@ from pipeweld.exceptions import ConfigError, ModelError
 Array = NDArray[np.float64]
 
 #: Torque laws understood by :func:`simulate`.
-LAWS = ("computed_torque", "feedforward_pd", "open_loop")
+LAWS = ("computed_torque", "computed_torque_pid", "feedforward_pd", "open_loop")
+
+#: Laws that compute the torque with RNEA of the measured state.
+_COMPUTED_TORQUE = ("computed_torque", "computed_torque_pid")
 
 #: ``desired(t) -> (q, dq, ddq)``, each (len(t), 6), or an object with ``q, dq, ddq``.
 Desired = Callable[[Array], Any]
@@ -89,6 +96,20 @@ class ControlGains:
     def kd(self) -> float:
         """Velocity gain 2 zeta wn [1/s]."""
         return 2.0 * self.damping_ratio * self.natural_frequency
+
+    def feedback_gains(self, law: str) -> tuple[float, float, float]:
+        """``(kp, kd, ki)`` of a torque law [1/s^2, 1/s, 1/s^3].
+
+        PD laws: ``s^2 + kd s + kp = s^2 + 2 zeta wn s + wn^2``. The PID law places
+        a third pole at -wn: ``s^3 + kd s^2 + kp s + ki = (s + wn)(s^2 + 2 zeta wn s + wn^2)``,
+        so ``kd = (2 zeta + 1) wn``, ``kp = (2 zeta + 1) wn^2``, ``ki = wn^3``. Open loop: 0.
+        """
+        wn, zeta = self.natural_frequency, self.damping_ratio
+        if law == "open_loop":
+            return 0.0, 0.0, 0.0
+        if law == "computed_torque_pid":
+            return (2.0 * zeta + 1.0) * wn**2, (2.0 * zeta + 1.0) * wn, wn**3
+        return self.kp, self.kd, 0.0
 
 
 @dataclass(frozen=True)
@@ -153,6 +174,8 @@ class SimulationResult:
         dt: the integration step [s].
         completed: False when the run stopped early (diverged).
         stop_reason: why it stopped early, else ``""``.
+        joint_error_integral: (N, 6) integral of the (measured) joint error from
+            t_start [m s, rad s] (the PID law's integrator state).
     """
 
     t: Array
@@ -168,6 +191,7 @@ class SimulationResult:
     dt: float
     completed: bool
     stop_reason: str = ""
+    joint_error_integral: Array | None = None
 
     @property
     def joint_error(self) -> Array:
@@ -272,12 +296,12 @@ def simulate(
     saturate = bool(np.isfinite(hi).any())
 
     cdata = model.createData()
-    kp, kd = (0.0, 0.0) if law == "open_loop" else (gains.kp, gains.kd)
+    kp, kd, ki = gains.feedback_gains(law)
     metric = None
     if law == "feedforward_pd":
         metric = pin.crba(model, cdata, sample_desired(desired, np.array([t_start]), nv).q[0])
         metric = np.triu(metric) + np.triu(metric, 1).T
-    x = np.empty((n + 1, 2, nv))
+    x = np.empty((n + 1, 3, nv))  # q, v and the integral of the joint error
     if x0 is None:
         start = sample_desired(desired, np.array([t_start]), nv)
         x[0, 0], x[0, 1] = start.q[0], start.dq[0]
@@ -285,7 +309,8 @@ def simulate(
         x0 = np.asarray(x0, dtype=float)
         if x0.shape != (2 * nv,):
             raise ModelError(f"x0 must have shape {(2 * nv,)}, got {x0.shape}")
-        x[0] = x0.reshape(2, nv)
+        x[0, :2] = x0.reshape(2, nv)
+    x[0, 2] = 0.0
     tau = np.empty((n + 1, nv))
     q_des = np.empty((n + 1, nv))
     dq_des = np.empty((n + 1, nv))
@@ -298,7 +323,7 @@ def simulate(
         noise[:, 1] = rng.normal(0.0, noise_rate_std, (n + 1, nv))
         noise[:, 2] = -(kp * noise[:, 0] + kd * noise[:, 1])
 
-    loop = _RK4Loop(pin, model, plant, h, kp, kd, law, lo, hi, saturate, metric)
+    loop = _RK4Loop(pin, model, plant, h, (kp, kd, ki), law, lo, hi, saturate, metric)
     steps, reason = 0, ""
     # The desired state and the control offsets are evaluated chunk by chunk (bounded
     # memory, and a diverging run stops early without evaluating the rest).
@@ -315,25 +340,27 @@ def simulate(
                 raise ModelError(f"feedforward(t) must be finite of shape {ref.q.shape}")
         else:
             # RNEA of the plan; computed torque needs it only at the step times (the record).
-            every = 2 if law == "computed_torque" else 1
+            every = 2 if law in _COMPUTED_TORQUE else 1
             tau_ff = np.full_like(ref.q, np.nan)
             for j in range(0, t_stage.size, every):
                 tau_ff[j] = pin.rnea(model, cdata, ref.q[j], ref.dq[j], ref.ddq[j])
         # The control input is offset + pd, where pd = -(kp q + kd v) of the measured state.
         # Computed torque: tau = RNEA(q, v, input); feed-forward + PD: tau = M0 input.
-        if law == "computed_torque":
+        if law in _COMPUTED_TORQUE:
             offset = ref.ddq + kd * ref.dq + kp * ref.q
         elif law == "feedforward_pd":
             offset = np.linalg.solve(metric, tau_ff.T).T + kd * ref.dq + kp * ref.q
         else:
             offset = np.clip(tau_ff, lo, hi) if saturate else tau_ff
+        # Per stage time: the control offset (open loop: the torque) and the desired q.
+        oq = np.stack([offset, ref.q], axis=1)
         q_des[a : b + 1] = ref.q[::2]
         dq_des[a : b + 1] = ref.dq[::2]
         tau_rec[a : b + 1] = tau_ff[::2]
         taken, reason = loop.run(
             x[a : b + 1],
             tau[a : b + 1],
-            offset,
+            oq,
             None if noise is None else noise[a : b + 1],
             ref.q[::2],
             divergence_threshold,
@@ -343,7 +370,7 @@ def simulate(
         if reason:
             # The loop stopped before the torque of its last state: record it too.
             tau[steps] = loop.torque_at(
-                x[steps], offset[2 * taken], None if noise is None else noise[steps]
+                x[steps], oq[2 * taken, 0], None if noise is None else noise[steps]
             )
             break
     t = t_start + h * np.arange(steps + 1)
@@ -363,41 +390,65 @@ def simulate(
         dt=h,
         completed=steps == n,
         stop_reason=reason,
+        joint_error_integral=x[: steps + 1, 2].copy(),
     )
 
 
-def rk4_tableau(h: float, kp: float = 0.0, kd: float = 0.0) -> tuple[Array, Array]:
-    """Classical RK4 for q'' = a(q, q') in Runge-Kutta-Nystrom matrix form.
+def rk4_tableau(
+    h: float, kp: float = 0.0, kd: float = 0.0, ki: float = 0.0
+) -> tuple[Array, Array]:
+    """Classical RK4 for q'' = a(q, q'), xi' = q_d - q in Runge-Kutta-Nystrom matrix form.
 
-    With ``Z = [q; v; a1; a2; a3; a4; u0; u1; u2]`` (rows; ``u0..u2`` the control
-    offsets at the step's start, middle and end), stage s evaluates the
-    acceleration at ``(q_s, v_s) = W[s, :2] @ Z``; ``W[s, 2] @ Z = u - (kp q_s + kd v_s)``
-    is the control input at the stage, and the step ends at ``(q, v)_new = W_end @ Z``. Since
-    q' = v is linear this is exactly the classical RK4 on x = (q, v)::
+    ``Z`` stacks (rows) ``q, v, xi`` (the integral of the joint error), the stage
+    accelerations ``a1..a4`` and, for the step's start, middle and end, the
+    control offset ``u`` and the desired ``q_d``::
+
+        Z = [q; v; xi; a1; a2; a3; a4; u0; qd0; u1; qd1; u2; qd2]
+
+    Stage s evaluates the acceleration at ``(q_s, v_s) = W[s, :2] @ Z``;
+    ``W[s, 2] @ Z = u_s - kp q_s - kd v_s + ki xi_s`` is its control input; the step
+    ends at ``(q, v, xi)_new = W_end @ Z``. Since q' = v is linear this is exactly the
+    classical RK4 on x = (q, v, xi)::
 
         v2 = v + h/2 a1, v3 = v + h/2 a2, v4 = v + h a3
         q_new = q + h/6 (v + 2 v2 + 2 v3 + v4) = q + h v + h^2/6 (a1 + a2 + a3)
         v_new = v + h/6 (a1 + 2 a2 + 2 a3 + a4)
+        e_s = qd_s - q_s, xi2 = xi + h/2 e1, xi3 = xi + h/2 e2, xi4 = xi + h e3
+        xi_new = xi + h/6 (e1 + 2 e2 + 2 e3 + e4)
 
     Args:
         h: step [s].
         kp: position gain [1/s^2].
         kd: velocity gain [1/s].
+        ki: integral gain [1/s^3].
 
     Returns:
-        ``W`` (4, 3, 9) and ``W_end`` (2, 9).
+        ``W`` (4, 3, 13) and ``W_end`` (3, 13).
     """
-    w = np.zeros((4, 3, 9))
-    w[:, 0, 0] = 1.0
-    w[:, 1, 1] = 1.0
-    w[1, 0, 1], w[1, 1, 2] = 0.5 * h, 0.5 * h
-    w[2, 0, 1], w[2, 0, 2], w[2, 1, 3] = 0.5 * h, 0.25 * h * h, 0.5 * h
-    w[3, 0, 1], w[3, 0, 3], w[3, 1, 4] = h, 0.5 * h * h, h
-    w[:, 2] = -(kp * w[:, 0] + kd * w[:, 1])
-    w[0, 2, 6] = w[1, 2, 7] = w[2, 2, 7] = w[3, 2, 8] = 1.0
-    w_end = np.zeros((2, 9))
-    w_end[0, :5] = (1.0, h, h * h / 6.0, h * h / 6.0, h * h / 6.0)
-    w_end[1, 1:6] = (1.0, h / 6.0, h / 3.0, h / 3.0, h / 6.0)
+    eye = np.eye(13)
+    q, v, xi = eye[0], eye[1], eye[2]
+    acc = eye[3:7]
+    u = (eye[7], eye[9], eye[9], eye[11])
+    qd = (eye[8], eye[10], eye[10], eye[12])
+    qs = (
+        q,
+        q + 0.5 * h * v,
+        q + 0.5 * h * v + 0.25 * h * h * acc[0],
+        q + h * v + 0.5 * h * h * acc[1],
+    )
+    vs = (v, v + 0.5 * h * acc[0], v + 0.5 * h * acc[1], v + h * acc[2])
+    err = [qd[s] - qs[s] for s in range(4)]
+    xis = (xi, xi + 0.5 * h * err[0], xi + 0.5 * h * err[1], xi + h * err[2])
+    w = np.stack(
+        [np.stack([qs[s], vs[s], u[s] - kp * qs[s] - kd * vs[s] + ki * xis[s]]) for s in range(4)]
+    )
+    w_end = np.stack(
+        [
+            q + h * v + h * h / 6.0 * (acc[0] + acc[1] + acc[2]),
+            v + h / 6.0 * (acc[0] + 2.0 * acc[1] + 2.0 * acc[2] + acc[3]),
+            xi + h / 6.0 * (err[0] + 2.0 * err[1] + 2.0 * err[2] + err[3]),
+        ]
+    )
     return w, w_end
 
 
@@ -410,24 +461,23 @@ class _RK4Loop:
         model: Any,
         plant: Any,
         h: float,
-        kp: float,
-        kd: float,
+        gains: tuple[float, float, float],
         law: str,
         lo: Array,
         hi: Array,
         saturate: bool,
         metric: Array | None,
     ) -> None:
-        self.pin, self.model, self.plant = pin, model, plant
-        self.w, self.w_end = rk4_tableau(h, kp, kd)
-        self.kp, self.kd = kp, kd
+        self.pin, self.model, self.plant, self.h = pin, model, plant, h
+        self.kp, self.kd, self.ki = gains
+        self.w, self.w_end = rk4_tableau(h, *gains)
         self.law, self.lo, self.hi, self.saturate, self.metric = law, lo, hi, saturate, metric
 
     def torque_at(self, x: Array, offset: Array, noise: Array | None) -> Array:
-        """The applied torque at one state ``x`` (2, nv), as the loop computes it at a stage.
+        """The applied torque at one state ``x`` (3, nv), as the loop computes it at a stage.
 
         Args:
-            x: the state (q, v).
+            x: the state (q, v, integral of the joint error).
             offset: the control offset (or the open-loop torque) at its time.
             noise: the (3, nv) measurement noise of its step, or None.
         """
@@ -436,8 +486,8 @@ class _RK4Loop:
         q, v = x[0], x[1]
         if noise is not None:
             q, v = q + noise[0], v + noise[1]
-        u = offset - self.kp * q - self.kd * v
-        if self.law == "computed_torque":
+        u = offset - self.kp * q - self.kd * v + self.ki * x[2]
+        if self.law in _COMPUTED_TORQUE:
             tq = self.pin.rnea(self.model, self.model.createData(), q, v, u)
         else:
             tq = self.metric @ u
@@ -447,19 +497,31 @@ class _RK4Loop:
         self,
         x: Array,
         tau: Array,
-        offset: Array,
+        oq: Array,
         noise: Array | None,
         q_desired_steps: Array,
         threshold: float,
         step0: int = 0,
     ) -> tuple[int, str]:
-        """Fill ``x`` (n+1, 2, nv) and ``tau`` (n+1, nv) in place from ``x[0]``.
+        """Fill ``x`` (n+1, 3, nv) and ``tau`` (n+1, nv) in place from ``x[0]``.
 
-        ``step0`` is the global index of ``x[0]`` (for the messages only).
+        Args:
+            x: states (q, v, integral of the joint error); ``x[0]`` is the start.
+            tau: applied torques, filled.
+            oq: (2n+1, 2, nv) control offset (open loop: the torque) and desired q
+                at the stage times.
+            noise: (n+1, 3, nv) measurement noise per step (q, v, PD term), or None.
+            q_desired_steps: (n+1, nv) desired q at the steps (divergence check).
+            threshold: divergence threshold on the joint error [m, rad].
+            step0: global index of ``x[0]`` (for the messages only).
 
         Returns:
             The number of steps taken and the reason for stopping early ("" if none).
         """
+        z = np.zeros((13, self.model.nv))  # see rk4_tableau
+        z[:3] = x[0]
+        if self.law in _COMPUTED_TORQUE and noise is None and not self.saturate:
+            return self._run_computed_torque(x, tau, oq, q_desired_steps, threshold, step0, z)
         aba, rnea, dot, add = self.pin.aba, self.pin.rnea, np.dot, np.add
         model, plant, w, w_end = self.model, self.plant, self.w, self.w_end
         lo, hi, saturate, metric = self.lo, self.hi, self.saturate, self.metric
@@ -467,42 +529,38 @@ class _RK4Loop:
         nv = model.nv
         n = x.shape[0] - 1
         closed = self.law != "open_loop"
-        ctl = self.law == "computed_torque"
-        z = np.zeros((9, nv))  # q, v, a1..a4, control offsets u0..u2
-        st = np.empty((3, nv))  # stage q_s, v_s, pd_s
-        sq, sv, spd = st[0], st[1], st[2]
+        ctl = self.law in _COMPUTED_TORQUE
+        st = np.empty((3, nv))  # stage q_s, v_s, control input u_s
+        sq, sv, su = st[0], st[1], st[2]
         meas = np.empty((3, nv))  # measured stage state (with noise)
-        mq, mv, mpd = meas[0], meas[1], meas[2]
+        mq, mv, mu = meas[0], meas[1], meas[2]
         sat = np.empty(nv)
-        rows = (z[2], z[3], z[4], z[5])
+        rows = (z[3], z[4], z[5], z[6])
         stages = ((0, 0), (1, 1), (2, 1), (3, 2))  # (stage, offset of the desired index)
+        # The integrator integrates the measured error: xi_s picks up -c_s * (q noise).
+        c_int = (0.0, -0.5 * self.h * self.ki, -0.5 * self.h * self.ki, -self.h * self.ki)
         noise_i = None
-        z[:2] = x[0]
-        if ctl and noise is None and not saturate:
-            return self._run_computed_torque(x, tau, offset, q_desired_steps, threshold, step0, z)
         for i in range(n + 1):
             if noise is not None:
                 noise_i = noise[i]
             j = 2 * i
-            if closed:
-                z[6:] = offset[j : j + 3] if i < n else offset[j]
+            z[7:] = oq[j : j + 3].reshape(6, nv) if i < n else np.tile(oq[j], (3, 1))
             for s, dj in stages:
                 dot(w[s], z, out=st)
                 if closed:
-                    qm, vm, u = sq, sv, spd
+                    qm, vm, u = sq, sv, su
                     if noise_i is not None:
                         add(st, noise_i, out=meas)
-                        qm, vm, u = mq, mv, mpd
-                    if ctl:
-                        tq = rnea(model, cdata, qm, vm, u)
-                    else:
-                        tq = dot(metric, u)
+                        if c_int[s]:
+                            mu += c_int[s] * noise_i[0]
+                        qm, vm, u = mq, mv, mu
+                    tq = rnea(model, cdata, qm, vm, u) if ctl else dot(metric, u)
+                    if saturate:
+                        np.minimum(tq, hi, out=sat)
+                        np.maximum(sat, lo, out=sat)
+                        tq = sat
                 else:
-                    tq = offset[j + dj]
-                if saturate and closed:
-                    np.minimum(tq, hi, out=sat)
-                    np.maximum(sat, lo, out=sat)
-                    tq = sat
+                    tq = oq[j + dj, 0]
                 if s == 0:
                     tau[i] = tq
                     if i == n:  # the torque at the final state, for a complete record
@@ -510,23 +568,20 @@ class _RK4Loop:
                 rows[s][:] = aba(plant, pdata, sq, sv, tq)
             xi = x[i + 1]
             dot(w_end, z, out=xi)
-            z[:2] = xi
+            if noise_i is not None and closed:
+                xi[2] -= self.h * noise_i[0]  # the integral of the measured error
+            z[:3] = xi
             if i % 16 == 15 or i == n - 1:
-                if not np.all(np.isfinite(xi)):
-                    return i + 1, f"state not finite at step {step0 + i + 1}"
-                err = float(np.max(np.abs(xi[0] - q_desired_steps[i + 1])))
-                if err > threshold:
-                    return i + 1, (
-                        f"joint error {err:.3g} > divergence threshold {threshold:g} "
-                        f"at step {step0 + i + 1}"
-                    )
+                reason = _diverged(xi, q_desired_steps[i + 1], threshold, step0 + i + 1)
+                if reason:
+                    return i + 1, reason
         return n, ""  # pragma: no cover (the loop returns at i == n)
 
     def _run_computed_torque(
         self,
         x: Array,
         tau: Array,
-        offset: Array,
+        oq: Array,
         q_desired_steps: Array,
         threshold: float,
         step0: int,
@@ -540,12 +595,15 @@ class _RK4Loop:
         model, plant, w_end = self.model, self.plant, self.w_end
         w0, w1, w2, w3 = self.w
         pdata, cdata = plant.createData(), model.createData()
+        nv = model.nv
         n = x.shape[0] - 1
-        st = np.empty((3, model.nv))
+        st = np.empty((3, nv))
         sq, sv, su = st[0], st[1], st[2]
-        a1, a2, a3, a4 = z[2], z[3], z[4], z[5]
+        a1, a2, a3, a4 = z[3], z[4], z[5], z[6]
+        tail = z[7:]
+        oq2 = oq.reshape(-1, nv)  # rows u, qd of every stage time, interleaved
         for i in range(n):
-            z[6:] = offset[2 * i : 2 * i + 3]
+            tail[:] = oq2[4 * i : 4 * i + 6]
             dot(w0, z, out=st)
             tq = rnea(model, cdata, sq, sv, su)
             tau[i] = tq
@@ -558,20 +616,25 @@ class _RK4Loop:
             a4[:] = aba(plant, pdata, sq, sv, rnea(model, cdata, sq, sv, su))
             xi = x[i + 1]
             dot(w_end, z, out=xi)
-            z[:2] = xi
+            z[:3] = xi
             if i & 15 == 15 or i == n - 1:
-                if not np.all(np.isfinite(xi)):
-                    return i + 1, f"state not finite at step {step0 + i + 1}"
-                err = float(np.max(np.abs(xi[0] - q_desired_steps[i + 1])))
-                if err > threshold:
-                    return i + 1, (
-                        f"joint error {err:.3g} > divergence threshold {threshold:g} "
-                        f"at step {step0 + i + 1}"
-                    )
-        z[6:] = offset[2 * n]
+                reason = _diverged(xi, q_desired_steps[i + 1], threshold, step0 + i + 1)
+                if reason:
+                    return i + 1, reason
+        z[7:9] = oq[2 * n]
         dot(w0, z, out=st)
         tau[n] = rnea(model, cdata, sq, sv, su)  # the torque at the final state, for the record
         return n, ""
+
+
+def _diverged(x: Array, q_desired: Array, threshold: float, step: int) -> str:
+    """Why the state ``x`` counts as diverged at ``step``, or "" if it does not."""
+    if not np.all(np.isfinite(x)):
+        return f"state not finite at step {step}"
+    err = float(np.max(np.abs(x[0] - q_desired)))
+    if err > threshold:
+        return f"joint error {err:.3g} > divergence threshold {threshold:g} at step {step}"
+    return ""
 
 
 @dataclass(frozen=True)

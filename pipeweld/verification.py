@@ -306,6 +306,8 @@ def verification_summary(run: VerificationRun, cfg: Any) -> dict[str, Any]:
     v = cfg.verify
     gains = closed.simulation.gains
     out = _run_summary(closed)
+    if gains is not None:
+        kp, kd, ki = gains.feedback_gains(closed.simulation.law)
     out.update(
         {
             "gains": None
@@ -313,8 +315,9 @@ def verification_summary(run: VerificationRun, cfg: Any) -> dict[str, Any]:
             else {
                 "natural_frequency": gains.natural_frequency,
                 "damping_ratio": gains.damping_ratio,
-                "kp": gains.kp,
-                "kd": gains.kd,
+                "kp": kp,
+                "kd": kd,
+                "ki": ki,
             },
             "torque_limit": v.torque_limit,
             "force_limit": v.force_limit,

@@ -210,8 +210,9 @@ def test_saturation_clips_every_applied_torque(model):
     assert np.max(np.abs(res.joint_error)) > 1e-3  # saturation costs tracking
 
 
-def test_sensor_noise_is_seeded_and_perturbs_tracking(model):
-    kwargs = {"dt": 0.01, "noise_std": 1e-4, "noise_rate_std": 1e-3}
+@pytest.mark.parametrize("law", ["computed_torque", "computed_torque_pid"])
+def test_sensor_noise_is_seeded_and_perturbs_tracking(model, law):
+    kwargs = {"dt": 0.01, "noise_std": 1e-4, "noise_rate_std": 1e-3, "law": law}
     a = simulate(model, sine_desired, 0.0, 2.0, seed=1, **kwargs)
     b = simulate(model, sine_desired, 0.0, 2.0, seed=1, **kwargs)
     c = simulate(model, sine_desired, 0.0, 2.0, seed=2, **kwargs)
@@ -235,13 +236,20 @@ def test_bad_settings_raise_errors_that_name_the_field(model):
         simulate(model, lambda t: (np.zeros((t.size, 5)),) * 3, 0.0, 1.0)
 
 
-def test_unrolled_computed_torque_loop_matches_the_general_loop(model):
-    """The fast path (no noise, no saturation) and the general loop give the same run."""
+@pytest.mark.parametrize("law", ["computed_torque", "computed_torque_pid"])
+def test_unrolled_computed_torque_loop_matches_the_general_loop(model, law):
+    """The fast path (no noise, no saturation) and the general loop give the same run,
+    whatever the chunking."""
     x0 = np.concatenate([Q0 + 0.01, np.zeros(6)])
-    fast = simulate(model, sine_desired, 0.0, 1.0, dt=0.01, x0=x0, chunk_steps=37)
-    general = simulate(model, sine_desired, 0.0, 1.0, dt=0.01, x0=x0, torque_limit=1e12)
+    kw = {"dt": 0.01, "x0": x0, "law": law}
+    fast = simulate(model, sine_desired, 0.0, 1.0, chunk_steps=37, **kw)
+    general = simulate(model, sine_desired, 0.0, 1.0, torque_limit=1e12, **kw)
     np.testing.assert_allclose(fast.q, general.q, rtol=0, atol=1e-14)
     np.testing.assert_allclose(fast.tau, general.tau, rtol=1e-13, atol=1e-12)
+    np.testing.assert_allclose(
+        fast.joint_error_integral, general.joint_error_integral, rtol=0, atol=1e-15
+    )
+    assert np.max(np.abs(fast.joint_error_integral)) > 1e-4
 
 
 @pytest.mark.parametrize(
@@ -260,3 +268,28 @@ def test_a_diverged_run_records_the_torque_of_its_last_state(model, law, extra):
         assert np.max(np.abs(res.tau[:, 1:])) <= extra["torque_limit"]
     if law == "open_loop":
         np.testing.assert_array_equal(res.tau, res.tau_feedforward)
+
+
+def test_computed_torque_pid_error_is_the_triple_pole_response(model):
+    """e''' + 3 wn e'' + 3 wn^2 e' + wn^3 e = 0 (zeta = 1): e = (c0 + c1 t + c2 t^2) exp(-wn t)."""
+    wn = 5.0
+    gains = ControlGains(natural_frequency=wn, damping_ratio=1.0)
+    kp, kd, ki = gains.feedback_gains("computed_torque_pid")
+    assert (kp, kd, ki) == (3 * wn**2, 3 * wn, wn**3)
+    e0 = np.array([0.0, 0.02, -0.03, 0.01, 0.02, -0.01])
+    de0 = np.array([0.0, 0.05, 0.0, -0.02, 0.0, 0.03])
+    q, dq, _ = sine_desired(np.array([0.0]))
+    x0 = np.concatenate([q[0] - e0, dq[0] - de0])
+    res = simulate(model, sine_desired, 0.0, 3.0, dt=0.002, law="computed_torque_pid",
+                   gains=gains, x0=x0)  # fmt: skip
+    dde0 = -(kd * de0 + kp * e0)  # the integral starts at 0
+    c0, c1 = e0, de0 + wn * e0
+    c2 = 0.5 * (dde0 + 2 * wn * c1 - wn**2 * c0)
+    t = res.t[:, None]
+    expected = (c0 + c1 * t + c2 * t**2) * np.exp(-wn * t)
+    np.testing.assert_allclose(res.joint_error, expected, rtol=0, atol=1e-9)
+    # The integrator state is the integral of the error (trapezoid check).
+    trapezoid = np.concatenate(
+        [np.zeros((1, 6)), np.cumsum(0.5 * (expected[1:] + expected[:-1]) * 0.002, axis=0)]
+    )
+    np.testing.assert_allclose(res.joint_error_integral, trapezoid, rtol=0, atol=1e-7)

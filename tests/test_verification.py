@@ -137,7 +137,9 @@ def test_summary_table_report_and_plot_of_the_paper_weld(paper_cfg, paper_run):
     assert s["peak_tool_angle_error"] == ver.peak_tool_angle_error
     assert s["integrator"] == "rk4" and s["step"] == ver.simulation.dt
     assert s["control_law"] == "computed_torque"
-    assert s["gains"] == {"natural_frequency": 10.0, "damping_ratio": 1.0, "kp": 100.0, "kd": 20.0}
+    assert s["gains"] == {
+        "natural_frequency": 10.0, "damping_ratio": 1.0, "kp": 100.0, "kd": 20.0, "ki": 0.0
+    }
     assert s["standoff_tolerance"] == STANDOFF_TOLERANCE
     assert s["tool_angle_tolerance"] == TOOL_ANGLE_TOLERANCE
     assert s["on_seam"] is True and s["completed"] is True
@@ -266,3 +268,20 @@ def test_plan_torques_drive_the_arm_along_the_seam_open_loop_at_4th_order(
     assert peaks[0] < 1e-6  # [m]
     order = np.polyfit(np.log(steps), np.log(peaks), 1)[0]
     assert 3.5 < order < 4.6, (order, peaks)
+
+
+def test_integral_action_removes_the_payload_error(paper_cfg, model, paper_plan):
+    """The same 4 g unknown payload: PD keeps a steady standoff error, PID integrates it out."""
+    overrides = {"verify.payload_error": 0.004, "weld.travel_speed": 0.05, "verify.dt": 0.02}
+    peaks = {}
+    for law in ("computed_torque", "computed_torque_pid"):
+        cfg = paper_cfg.replace(**overrides, **{"verify.law": law})
+        ver = verify_weld(cfg, model, paper_plan.joint_path, time_law_from_config(cfg))
+        assert ver.simulation.completed
+        late = ver.t > 10.0  # [s], after the integrator has settled (poles at -10 rad/s)
+        peaks[law] = np.max(np.abs(ver.standoff_error[late]))
+    assert peaks["computed_torque"] > 5e-4  # [m]
+    assert peaks["computed_torque_pid"] < 0.05 * peaks["computed_torque"]
+    assert peaks["computed_torque_pid"] < STANDOFF_TOLERANCE
+    s = verification_summary(VerificationRun(ver), cfg)
+    assert s["gains"]["ki"] == 1000.0 and s["control_law"] == "computed_torque_pid"

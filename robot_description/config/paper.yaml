@@ -53,9 +53,9 @@ structure:
   stations: 41              # evaluation stations along each link [-]
 verify:
   enabled: true             # pipeweld weld simulates the weld through the forward dynamics (ABA, RK4)
-  law: computed_torque      # torque law: computed_torque, feedforward_pd or open_loop
+  law: computed_torque      # torque law: computed_torque, computed_torque_pid, feedforward_pd or open_loop
   dt: 0.01                  # RK4 integration step [s]
-  natural_frequency: 10.0   # wn of every joint's error dynamics, Kp = wn^2 [rad/s]
+  natural_frequency: 10.0   # wn of every joint's error dynamics, Kp = wn^2 (PID: a third pole at -wn) [rad/s]
   damping_ratio: 1.0        # zeta of the error dynamics, Kd = 2 zeta wn; 1 = critically damped [-]
   torque_limit: 0.0         # saturation of the revolute joint torques, 0 = none [N m]
   force_limit: 0.0          # saturation of the plinth force, 0 = none [N]
