@@ -28,7 +28,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.config import Config
-from pipeweld.exceptions import ModelError
+from pipeweld.exceptions import InfeasiblePath
 from pipeweld.timing import TimeLaw, time_law_from_config
 
 Array = NDArray[np.float64]
@@ -495,14 +495,20 @@ class _SilentStages:
         return result
 
 
-def _check_path(path: Any, law: TimeLaw, cfg: Config) -> None:
-    """Check that the planner's joint path covers the seam of the time law."""
+def _check_path(path: Any, law: TimeLaw) -> None:
+    """Check that the planner's joint path covers the seam of the time law.
+
+    Raises:
+        InfeasiblePath: when its seam-angle range differs from the weld's by > 1e-9 rad.
+    """
     jp = path.joint_path
-    tol = 1e-9
+    tol = 1e-9  # [rad]
     if abs(jp.phi_start - law.phi_start) > tol or abs(jp.phi_end - law.phi_end) > tol:
-        raise ModelError(
-            f"joint path covers phi [{jp.phi_start!r}, {jp.phi_end!r}] rad, the weld "
-            f"[{law.phi_start!r}, {law.phi_end!r}] rad"
+        raise InfeasiblePath(
+            "the planned joint path does not cover the weld seam",
+            phi=float(jp.phi_start),
+            value=[float(jp.phi_start), float(jp.phi_end)],
+            valid=f"the seam [{law.phi_start!r}, {law.phi_end!r}] rad",
         )
 
 
@@ -548,7 +554,7 @@ def run_weld(
     robot = run.stage("robot model", load_model, cfg)
     workcell = run.stage("workcell urdf", render_workcell_urdf, cfg)
     path = long("plan weld path", plan, cfg)
-    _check_path(path, law, cfg)
+    _check_path(path, law)
     joints = run.stage("joint trajectory", joint_trajectory, path.joint_path, law, t)
     traj = run.stage("dynamics", weld_trajectory, joints, robot.model, cfg)
     # Later stages (motors, structure, verification) go here, before the summary.

@@ -455,3 +455,17 @@ def test_long_stage_shows_progress_then_its_time(capsys):
     quiet = Progress(quiet=True)
     assert quiet.long_stage("nap", lambda: 1, every=0.01) == 1
     assert capsys.readouterr().out == ""
+
+
+def test_a_path_that_does_not_cover_the_seam_is_refused(fast_cfg):
+    from pipeweld.exceptions import InfeasiblePath
+
+    @dataclass(frozen=True)
+    class Short:
+        phi_start: float
+        phi_end: float
+
+    law = time_law_from_config(fast_cfg)
+    short = Short(law.phi_start, law.phi_end - 0.1)
+    with pytest.raises(InfeasiblePath, match="does not cover the weld seam"):
+        run_weld(fast_cfg, plan=lambda cfg: StandInWeldPath(short))
