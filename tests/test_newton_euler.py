@@ -187,3 +187,14 @@ def test_chain_constants_of_the_paper_arm(models, paper_cfg):
         assert jt.mass == pytest.approx(paper_cfg.robot.link_mass(length), rel=1e-12)
         np.testing.assert_allclose(jt.com, [length / 2.0, 0.0, 0.0], atol=1e-15)
     np.testing.assert_array_equal(chain.gravity_in_world, [0.0, 0.0, -9.81])
+
+
+def test_robot_locator_finds_the_arms_and_names_what_exists():
+    from pipeweld.robots import available_robots, robot_urdf_path, robots_dir
+
+    assert robots_dir().name == "robots" and robots_dir().parent.name == "example-robot-data"
+    assert robot_urdf_path("ur5").name == "ur5_robot.urdf"
+    assert {"ur_description", "panda_description"} <= set(available_robots())
+    with pytest.raises(ModelError, match="no_such_arm.*known names: ur3.*ur_description"):
+        robot_urdf_path("no_such_arm")
+    assert load_robot_model("ur5").nv == 6
