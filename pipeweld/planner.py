@@ -165,7 +165,7 @@ def _ladder_settings(cfg: Config, sigma: float, winding: int) -> LadderSettings:
         clearance_target=max(pl.clearance_target, pl.clearance_margin),
         min_elbow_sine=pl.min_elbow_sine,
         max_step=3.0 * pl.max_joint_rate * (2.0 * math.pi / n),
-        soft_step=0.9 * pl.max_joint_rate * (2.0 * math.pi / n),
+        soft_step=0.8 * pl.max_joint_rate * (2.0 * math.pi / n),
         step_weight=10.0,
         clearance_weight=10.0,
     )
@@ -218,9 +218,10 @@ def _smooth(
     spline = fit_free_angles(ladder.phi, ladder.link_angles[:, :2], pl.knot_spacing)
     failure: InfeasiblePath | None = None
     # Penalty continuation: each stage starts from the previous spline, with stiffer hinges.
-    for nfev, stiffness in ((0, 0.0), (30, 100.0), (40, 300.0), (60, 1000.0)):
+    stages = ((0, 0.0, 0.0), (30, 100.0, 0.1), (40, 300.0, 0.05), (60, 1000.0, 0.02))
+    for nfev, stiffness, headroom in stages:
         if nfev:
-            settings = _refine_settings(cfg, sigma, stiffness)
+            settings = _refine_settings(cfg, sigma, stiffness, headroom)
             spline = refine_free_angles(spline, seam, cfg.robot.lengths, settings, nfev)
         path = _joint_path(cfg, seam, ladder, sigma, spline)
         check = verify_joint_path(cfg, path, winding, fine)
@@ -231,7 +232,9 @@ def _smooth(
 
 
 # --------------------------------------------------------------------------- smoothing
-def _refine_settings(cfg: Config, sigma: float, stiffness: float) -> RefineSettings:
+def _refine_settings(
+    cfg: Config, sigma: float, stiffness: float, headroom: float = 0.1
+) -> RefineSettings:
     pl = cfg.planner
     return RefineSettings(
         sigma=sigma,
@@ -243,6 +246,7 @@ def _refine_settings(cfg: Config, sigma: float, stiffness: float) -> RefineSetti
         min_elbow_sine=pl.min_elbow_sine,
         sample_spacing=2.0 * pl.sample_spacing,
         stiffness=stiffness,
+        headroom=headroom,
     )
 
 

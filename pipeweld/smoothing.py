@@ -185,6 +185,8 @@ class RefineSettings:
         min_elbow_sine: smallest |sin theta5|.
         sample_spacing: seam-angle spacing of the penalty samples [rad].
         stiffness: weight of the hard hinges (margins, rate limit, singularity).
+        headroom: the hard hinges act from this fraction inside the rate limit and
+            from ``margin + headroom * 0.2 m`` on the clearances.
     """
 
     sigma: float
@@ -196,6 +198,7 @@ class RefineSettings:
     min_elbow_sine: float
     sample_spacing: float
     stiffness: float = 100.0
+    headroom: float = 0.1
 
 
 def _residual_terms(
@@ -226,8 +229,8 @@ def _residual_terms(
     margins = np.asarray(s.margins)
     soft = np.maximum(s.clearance_target - obst, 0.0) / s.clearance_target
     w = s.stiffness
-    hard = np.maximum(margins + 0.02 - obst, 0.0) * w
-    fast = np.maximum(np.abs(rate) - 0.9 * s.max_joint_rate, 0.0) * w
+    hard = np.maximum(margins + 0.2 * s.headroom - obst, 0.0) * w
+    fast = np.maximum(np.abs(rate) - (1.0 - s.headroom) * s.max_joint_rate, 0.0) * w
     sine = np.maximum(2.0 * s.min_elbow_sine - np.abs(ik.elbow_sine), 0.0) * w
     sine = np.where(ik.valid, sine, w)
     return np.column_stack([0.03 * rate, fast, soft, hard, sine[:, None]])
@@ -240,7 +243,7 @@ def refine_free_angles(
 
     Minimises, by sparse least squares over the B-spline coefficients, the
     joint rates |dq/dphi| plus hinge barriers on the clearances, on rates above
-    0.9 max_joint_rate and on the elbow singularity, at samples spaced
+    (1 - headroom) max_joint_rate and on the elbow singularity, at samples spaced
     ``s.sample_spacing``.
 
     Args:

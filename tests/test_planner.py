@@ -145,11 +145,11 @@ def test_column_needs_distance_beyond_link6(cfg):
     [
         {"pipe.distance": 5.0},
         {"pipe.distance": 7.0},
-        # At 3.5 m the start of the seam needs joint rates just above 1 rad/rad.
-        {"pipe.distance": 3.5, "planner.max_joint_rate": 1.5},
+        {"pipe.distance": 3.5},
         {"pipe.distance": 0.8, "planner.plinth_obstacle": False},
         {"pipe.distance": 1.5, "planner.plinth_obstacle": False},
         {"pipe.diameter": 0.3, "pipe.distance": 3.0},
+        # The big pipe needs joint rates just above 1 rad/rad over the top of the pipe.
         {"pipe.diameter": 1.5, "pipe.distance": 5.0, "planner.max_joint_rate": 1.5},
         {"weld.direction": "cw", "weld.overlap": 0.2},
     ],
