@@ -171,7 +171,7 @@ class PlannerConfig:
     )
     elbow: str = spec("auto", one_of("auto", "up", "down"), "3R elbow branch of joints 4..6")
     clearance_target: float = spec(
-        0.4, positive, "search penalises poses closer than this to any obstacle [m]"
+        0.6, positive, "search penalises poses closer than this to any obstacle [m]"
     )
     min_elbow_sine: float = spec(
         0.05, in_range(0.0, 0.9), "smallest |sin theta5| (keeps the 3R elbow off its singularity)"

@@ -36,7 +36,7 @@ planner:
   sample_spacing: 0.008726646259971648  # seam-angle spacing of the planner samples, 0.5 deg [rad]
   grid_step: 0.06981317007977318        # grid step of the free link angles in the search, 4 deg [rad]
   elbow: auto               # 3R elbow branch of joints 4..6: auto, up or down
-  clearance_target: 0.4     # the search penalises poses closer than this to any obstacle [m]
+  clearance_target: 0.6     # the search penalises poses closer than this to any obstacle [m]
   min_elbow_sine: 0.05      # smallest |sin theta5|: keeps the 3R elbow off its singularity [-]
   max_joint_rate: 1.0       # largest |dq/dphi| of joints 2..6: 0.5 deg per 0.5 deg of seam [rad/rad]
   knot_spacing: 0.3490658503988659  # seam-angle knot spacing of the smoothing splines, 20 deg [rad]
