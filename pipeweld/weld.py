@@ -237,8 +237,8 @@ def joint_statistics(traj: WeldTrajectory, cfg: Config) -> dict[str, dict[str, A
     """Per-joint peaks, RMS and limits, keyed "q1".."q6" (SI units).
 
     Each entry has the keys of :data:`JOINT_STATISTICS` plus the position range,
-    the peak horizontal/vertical joint forces, the joint's velocity and effort
-    limits and whether the peaks are within them.
+    the peak horizontal/vertical joint forces, the joint's position, velocity and
+    effort limits (as in the URDF) and whether the motion stays within them.
     """
     effort = np.asarray(traj.dynamics.effort)
     force = np.asarray(traj.dynamics.force_in_world)
@@ -249,8 +249,13 @@ def joint_statistics(traj: WeldTrajectory, cfg: Config) -> dict[str, dict[str, A
     for j in range(6):
         v_limit = r.plinth_velocity_limit if j == 0 else r.velocity_limit
         e_limit = r.plinth_effort_limit if j == 0 else r.effort_limit
+        if j == 0:
+            lo, hi = r.plinth_travel
+        else:
+            lo, hi = -r.joint_limit, r.joint_limit
         peak_v = float(np.max(np.abs(traj.dq[:, j])))
         peak_e = float(np.max(np.abs(effort[:, j])))
+        q_min, q_max = float(np.min(traj.q[:, j])), float(np.max(traj.q[:, j]))
         out[f"q{j + 1}"] = {
             "peak_abs_effort": peak_e,
             "rms_effort": float(rms[j]),
@@ -258,12 +263,14 @@ def joint_statistics(traj: WeldTrajectory, cfg: Config) -> dict[str, dict[str, A
             "peak_abs_acceleration": float(np.max(np.abs(traj.ddq[:, j]))),
             "peak_abs_power": float(np.max(power[:, j])),
             "time_of_peak_effort": float(traj.t[int(np.argmax(np.abs(effort[:, j])))]),
-            "min_position": float(np.min(traj.q[:, j])),
-            "max_position": float(np.max(traj.q[:, j])),
+            "min_position": q_min,
+            "max_position": q_max,
             "peak_abs_force_x": float(np.max(np.abs(force[:, j, 0]))),
             "peak_abs_force_z": float(np.max(np.abs(force[:, j, 2]))),
             "velocity_limit": v_limit,
             "effort_limit": e_limit,
+            "position_limits": [lo, hi],
+            "within_position_limits": lo <= q_min and q_max <= hi,
             "within_velocity_limit": peak_v <= v_limit,
             "within_effort_limit": peak_e <= e_limit,
         }
@@ -290,7 +297,8 @@ def weld_summary(
         float(getattr(path, "max_tool_angle_error", 0.0)),
     )
     within_limits = all(
-        s["within_velocity_limit"] and s["within_effort_limit"] for s in joints.values()
+        s["within_position_limits"] and s["within_velocity_limit"] and s["within_effort_limit"]
+        for s in joints.values()
     )
     summary: dict[str, Any] = {
         "config": cfg.name,
@@ -399,7 +407,9 @@ def report_sections(summary: dict[str, Any]) -> list[tuple[str, str]]:
     for j in range(1, 7):
         st = s[f"q{j}"]
         e_unit, v_unit, a_unit = ("N", "m/s", "m/s²") if j == 1 else ("N·m", "rad/s", "rad/s²")
-        ok = "yes" if st["within_velocity_limit"] and st["within_effort_limit"] else "**no**"
+        ok = all(st[k] for k in ("within_position_limits", "within_velocity_limit",
+                                 "within_effort_limit"))
+        ok = "yes" if ok else "**no**"
         rows.append(
             f"| q{j} | {st['peak_abs_effort']:.4g} {e_unit} | {st['rms_effort']:.4g} {e_unit} "
             f"| {st['peak_abs_velocity']:.4g} {v_unit} "

@@ -349,6 +349,11 @@ def test_summary_json_has_all_keys_and_matches_the_trajectory(stand_in_job, fast
         assert np.mean(np.abs(effort)) * 0.99 <= stats["rms_effort"] <= stats["peak_abs_effort"]
     assert set(summary["timings"]) >= {"time law", "plan weld path", "dynamics"}
     assert summary["q1"]["peak_abs_velocity"] == 0.0
+    assert summary["q1"]["position_limits"] == list(fast_cfg.robot.plinth_travel)
+    for j in range(2, 7):
+        stats = summary[f"q{j}"]
+        inside = max(abs(stats["min_position"]), abs(stats["max_position"])) <= 4 * np.pi
+        assert stats["within_position_limits"] is inside
 
 
 def test_output_folder_contents_and_report(stand_in_job):
