@@ -11,8 +11,9 @@ Rows, for the paper's arm and the UR5, all measured in the same run:
 * ``newton_euler, + world axes``: the same with the world-axes wrenches.
 
 Targets: the hand recursion <= 0.5 µs per sample; ``trajectory_dynamics`` <=
-1.5 x the rnea loop. The machine may be shared: the table gives the median and
-the best of the repeats.
+1.5 x the rnea loop. The machine may be shared: the cases are timed in
+interleaved rounds; the table gives the median and best µs per sample and the
+median over rounds of the ratio to the same round's rnea loop.
 
 Run: ``.venv/bin/python benchmarks/bench_dynamics.py [--samples N] [--repeats R]``.
 """
@@ -28,13 +29,21 @@ TARGET_RECURSION_US = 0.5  # [µs per sample]
 TARGET_RATIO = 1.5  # trajectory_dynamics / rnea loop
 
 
-def _times(func, repeats: int) -> list[float]:
-    func()  # warm-up
-    out = []
+def _rounds(cases, repeats: int) -> list[list[float]]:
+    """Per case, the µs per sample of each round; every round times each case once.
+
+    Interleaving the cases round by round, rather than timing each case
+    ``repeats`` times in a row, keeps a shared machine's load changes out of the
+    ratios: each round's ratio compares runs made seconds apart.
+    """
+    for _, func, _ in cases:
+        func()  # warm-up (imports, caches)
+    out: list[list[float]] = [[] for _ in cases]
     for _ in range(repeats):
-        start = time.perf_counter()
-        func()
-        out.append(time.perf_counter() - start)
+        for k, (_, func, count) in enumerate(cases):
+            start = time.perf_counter()
+            func()
+            out[k].append((time.perf_counter() - start) / count * 1e6)
     return out
 
 
@@ -58,7 +67,7 @@ def main(argv: list[str] | None = None) -> int:
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     print(
         f"N = {n} random states, {args.repeats} repeats; µs per sample (median / best); "
-        f"ratio = median / median of the rnea loop; load average {load:.2f} on "
+        f"ratio = median over rounds of (case / rnea loop); load average {load:.2f} on "
         f"{os.cpu_count()} CPUs"
     )
     header = f"{'robot':10s} {'method':42s} {'median':>8s} {'best':>8s} {'ratio':>7s}"
@@ -105,17 +114,16 @@ def main(argv: list[str] | None = None) -> int:
                 n,
             ),
         ]
-        base = None
+        rounds = _rounds(cases, args.repeats)
         results = {}
-        for label, func, count in cases:
-            ts = _times(func, args.repeats)
-            med = statistics.median(ts) / count * 1e6
-            best = min(ts) / count * 1e6
-            base = med if base is None else base
-            results[label] = med
-            print(f"{name:10s} {label:42s} {med:8.3f} {best:8.3f} {med / base:6.2f}x")
-        ratio = results["trajectory_dynamics"] / base
-        recursion = results["newton_euler, efforts + data.f"]
+        for (label, _, _), us in zip(cases, rounds, strict=True):
+            ratio = statistics.median(u / b for u, b in zip(us, rounds[0], strict=True))
+            results[label] = (statistics.median(us), ratio)
+            print(
+                f"{name:10s} {label:42s} {statistics.median(us):8.3f} {min(us):8.3f} {ratio:6.2f}x"
+            )
+        ratio = results["trajectory_dynamics"][1]
+        recursion = results["newton_euler, efforts + data.f"][0]
         verdicts.append(
             f"{name}: recursion {recursion:.3f} µs/sample (target <= {TARGET_RECURSION_US}) "
             f"{'met' if recursion <= TARGET_RECURSION_US else 'NOT met'}; "
