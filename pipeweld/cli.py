@@ -219,8 +219,8 @@ def _add_weld(sub: argparse._SubParsersAction) -> None:
 def _run_weld(args: argparse.Namespace) -> int:
     import math as _math
 
+    from pipeweld.animation_html import write_animation
     from pipeweld.exceptions import OutputPathError
-    from pipeweld.viewer import write_animation
     from pipeweld.weld import run_weld, write_weld_outputs
 
     extra: dict = {}
@@ -344,7 +344,7 @@ def _animate_inputs(args: argparse.Namespace) -> tuple[Config, object, object, s
 def _run_animate(args: argparse.Namespace) -> int:
     import math as _math
 
-    from pipeweld.viewer import live_viewer, play, wait_for_browser
+    from pipeweld.meshcat_server import live_viewer, play, wait_for_browser
 
     if not (args.speed > 0.0 and _math.isfinite(args.speed)):
         raise ConfigError("--speed", args.speed, "a finite number > 0")
