@@ -89,10 +89,18 @@ def check_geometry(cfg: Config, seam: Seam, phi: Array) -> None:
     """Raise InfeasiblePath for impossibilities that no search can overcome.
 
     Raises:
-        InfeasiblePath: out of reach, link 6 through the plinth column, or the
-            wrist circle below the floor margin.
+        InfeasiblePath: joint 2 in the pipe, out of reach, link 6 through the
+            plinth column, or the wrist circle below the floor margin.
     """
     lengths = cfg.robot.lengths
+    gap = float(np.hypot(*(seam.joint2_in_world - seam.centre_in_world))) - cfg.pipe.radius
+    if gap < cfg.planner.clearance_margin:
+        raise InfeasiblePath(
+            "joint 2 (top of the plinth) is inside the pipe or within the clearance margin of it",
+            phi=float(phi[0]),
+            value=cfg.pipe.distance,
+            valid=f"pipe.distance >= {cfg.pipe.radius + cfg.planner.clearance_margin:.4g} m",
+        )
     reach = float(sum(lengths[:4]))
     p6 = seam_points(seam, phi).joint6_position_in_world
     dist = np.hypot(*(p6 - seam.joint2_in_world).T)

@@ -158,3 +158,48 @@ def test_column_needs_distance_beyond_link6(cfg):
 def test_range_feasible(cfg, overrides):
     c = cfg.replace(**overrides)
     check_path(c, plan_weld_path(c))
+
+
+def test_joint2_inside_pipe_is_reported(cfg):
+    c = cfg.replace(**{"pipe.distance": 0.3, "planner.plinth_obstacle": False})
+    with pytest.raises(InfeasiblePath, match="joint 2"):
+        plan_weld_path(c)
+
+
+@pytest.mark.slow
+def test_forced_elbow_branch(cfg, path):
+    other = "up" if path.branch == "down" else "down"
+    try:
+        forced = plan_weld_path(cfg.replace(**{"planner.elbow": other}))
+    except InfeasiblePath as exc:  # a branch may be infeasible, but must say so clearly
+        assert exc.phi is not None and exc.reason
+        return
+    assert forced.branch == other
+    sine = forced.joint_path.evaluate(forced.phi).elbow_sine
+    assert np.all(np.sign(sine) == (1.0 if other == "down" else -1.0))
+    check_path(cfg, forced)
+
+
+def test_cli_plan_writes_path_csv_and_poses(tmp_path, path):
+    from pipeweld.cli import main
+    from pipeweld.writers import read_csv_columns
+
+    out = tmp_path / "plan"
+    assert main(["plan", "-o", str(out), "--quiet"]) == 0
+    cols = read_csv_columns(out / "path.csv")
+    header = (out / "path.csv").read_text().splitlines()[0]
+    assert header == "phi,q1,q2,q3,q4,q5,q6,clearance"
+    np.testing.assert_array_equal(cols["phi"], path.phi)
+    np.testing.assert_array_equal(np.column_stack([cols[f"q{i}"] for i in range(1, 7)]), path.q)
+    np.testing.assert_array_equal(cols["clearance"], path.clearance)
+    assert (out / "poses.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_cli_plan_infeasible_exits_2_and_writes_nothing(tmp_path, capsys):
+    from pipeweld.cli import main
+
+    out = tmp_path / "plan"
+    assert main(["plan", "--set", "pipe.distance=9", "-o", str(out), "--quiet"]) == 2
+    assert not out.exists()
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "out of reach" in err[0] and "phi=0" in err[0]
