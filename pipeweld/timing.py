@@ -111,8 +111,8 @@ class TimeLaw:
             raise ConfigError(
                 "weld.ramp_time",
                 self.ramp_time,
-                f"less than half the weld duration {self.duration:.6g} s "
-                f"(the arc takes {self.arc_length / self.travel_speed:.6g} s at weld.travel_speed)",
+                f"less than {self.arc_length / self.travel_speed:.6g} s, the seam length over "
+                "weld.travel_speed, so that both ramps fit in the weld",
             )
 
     @property

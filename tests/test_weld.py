@@ -474,3 +474,27 @@ def test_a_path_that_does_not_cover_the_seam_is_refused(fast_cfg):
     short = Short(law.phi_start, law.phi_end - 0.1)
     with pytest.raises(InfeasiblePath, match="does not cover the weld seam"):
         run_weld(fast_cfg, plan=lambda cfg: StandInWeldPath(short))
+
+
+def test_failure_while_writing_leaves_the_previous_folder(stand_in_job, tmp_path, monkeypatch):
+    import pipeweld.writers
+
+    result, _ = stand_in_job
+    out = tmp_path / "job"
+    write_weld_outputs(result, out)
+    before = {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()}
+    real = pipeweld.writers.atomic_write_bytes
+    calls = []
+
+    def failing(path, data):
+        calls.append(path)
+        if len(calls) == 3:
+            raise OSError(28, "No space left on device")
+        return real(path, data)
+
+    monkeypatch.setattr(pipeweld.writers, "atomic_write_bytes", failing)
+    with pytest.raises(OSError, match="No space"):
+        write_weld_outputs(result, out)
+    assert len(calls) == 3
+    assert {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()} == before
+    assert [p.name for p in tmp_path.iterdir()] == ["job"]  # no temporary folder left
