@@ -420,7 +420,7 @@ def test_paper_weld_chain_rule_matches_central_differences(paper_job):
     np.testing.assert_allclose((p.dq - m.dq) / (2 * h), a.ddq, rtol=0, atol=1e-6 * scale_a)
 
 
-def test_cli_weld_end_to_end_fast(tmp_path, capsys):
+def test_cli_weld_end_to_end_fast(tmp_path, capsys, monkeypatch):
     from pipeweld.cli import main
     from pipeweld.writers import read_csv_columns
 
@@ -440,9 +440,12 @@ def test_cli_weld_end_to_end_fast(tmp_path, capsys):
     cols = read_csv_columns(out / "trajectory.csv")
     assert len(cols["t"]) == summary["samples"]
     assert cols["t"][-1] == summary["duration"]
-    assert main(["weld", "--quiet", "--speed-mm-min", "3000", "--set", "verify.enabled=false",
-                 "-o", str(out)]) == 0
+    # Quiet, and the default folder out/<config name>/ (created with its parent).
+    monkeypatch.chdir(tmp_path)
+    assert main(["weld", "--quiet", "--speed-mm-min", "3000", "--set", "verify.enabled=false"]) == 0
     assert capsys.readouterr().out == ""
+    again = read_csv_columns(tmp_path / "out" / "paper" / "trajectory.csv")
+    np.testing.assert_array_equal(again["q4"], cols["q4"])  # deterministic
 
 
 def test_long_stage_shows_progress_then_its_time(capsys):
