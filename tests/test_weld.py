@@ -501,3 +501,14 @@ def test_failure_while_writing_leaves_the_previous_folder(stand_in_job, tmp_path
     assert len(calls) == 3
     assert {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()} == before
     assert [p.name for p in tmp_path.iterdir()] == ["job"]  # no temporary folder left
+
+
+def test_time_weighted_rms_closed_form():
+    from pipeweld.weld import _rms_in_time
+
+    t = np.concatenate([np.linspace(0.0, 7.0, 2001), [7.05]])  # a short last interval
+    values = np.column_stack([np.sin(2 * np.pi * t / 7.05), np.full_like(t, -3.0), t])
+    rms = _rms_in_time(t, values)
+    np.testing.assert_allclose(rms[0], 1 / np.sqrt(2), rtol=1e-5)
+    np.testing.assert_allclose(rms[1], 3.0, rtol=1e-12)
+    np.testing.assert_allclose(rms[2], 7.05 / np.sqrt(3), rtol=1e-5)  # sqrt(int t^2 dt / T)
