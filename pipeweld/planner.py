@@ -5,22 +5,28 @@ The planner resolves them in three steps (the paper's Sec. 4.1 "sub functions"
 made explicit):
 
 1. **Search** (:mod:`pipeweld.ladder`): dynamic programming over a periodic grid
-   of the absolute angles of links 2 and 3 at rungs spaced ``grid_step`` along
-   the seam, joints 4..6 in closed form, every node checked for reach,
-   clearance from the pipe, the floor and the plinth column, and the winding of
-   the chain about the pipe. The arm ends wound once more about the pipe than it
-   started: its winding angle is ``phi - pi + 2 pi k`` with k fixed.
-2. **Smoothing** (:mod:`pipeweld.smoothing`): cubic B-splines Theta2(phi),
-   Theta3(phi) fitted to the search path; the knots are refined until the path
-   passes step 3.
-3. **Verification** on a grid ten times finer than ``sample_spacing``: tip
-   and tool errors by forward kinematics, every clearance, the winding, joint
-   limits and the largest joint rate. A path that fails raises
-   :class:`~pipeweld.exceptions.InfeasiblePath`; the planner never returns a
-   wrong path.
+   (``grid_step``) of the absolute angles of links 2 and 3 at rungs spaced
+   ``grid_step`` along the seam, joints 4..6 in closed form, every node checked
+   for reach, elbow singularity, clearance from the pipe, the floor and the
+   plinth column, and the winding of the chain about the pipe. The arm ends
+   wound once more about the pipe than it started: its winding angle is
+   ``phi - pi + 2 pi k`` with k fixed (the k needing the least wrap is tried
+   first). Both elbow branches are searched when ``elbow`` is 'auto'; a branch
+   never switches. Then a second search on a 4x finer grid within a window
+   about that path resolves the joint rates.
+2. **Smoothing** (:mod:`pipeweld.smoothing`): cubic (C2) B-splines
+   Theta2(phi), Theta3(phi) fitted to the search path, refined if needed by
+   sparse least squares under hinge barriers (clearances, joint rate,
+   singularity) with stiffening continuation.
+3. **Verification** (:mod:`pipeweld.path_checks`) on a grid ten times finer
+   than ``sample_spacing``: tip and tool errors by forward kinematics, every
+   clearance, the winding, joint limits and the joint rate. A path that fails
+   is not returned: the next branch is tried, else
+   :class:`~pipeweld.exceptions.InfeasiblePath` is raised with the reason and
+   the seam angle.
 
-Geometric impossibilities (out of reach, link 6 through the column, the wrist
-circle below the floor) are reported before any search.
+Geometric impossibilities (joint 2 in the pipe, out of reach, link 6 through
+the column, the wrist circle below the floor) are reported before any search.
 """
 
 from __future__ import annotations
@@ -34,9 +40,9 @@ from numpy.typing import NDArray
 from pipeweld.config import Config
 from pipeweld.exceptions import InfeasiblePath
 from pipeweld.ik import ELBOW_SIGN
-from pipeweld.kinematics import forward_kinematics, wrap_angle
 from pipeweld.ladder import LadderPath, LadderSettings, refine_ladder, search_ladder
-from pipeweld.seam import Seam, seam_angles, seam_from_config, seam_points
+from pipeweld.path_checks import Verification, check_geometry, verify_joint_path
+from pipeweld.seam import Seam, seam_angles, seam_from_config
 from pipeweld.smoothing import JointPath, RefineSettings, fit_free_angles, refine_free_angles
 
 Array = NDArray[np.float64]
@@ -82,71 +88,6 @@ class WeldPath:
     min_fine_clearance: float
     feasible: bool
     joint_path: JointPath
-
-
-# --------------------------------------------------------------------------- pre-checks
-def check_geometry(cfg: Config, seam: Seam, phi: Array) -> None:
-    """Raise InfeasiblePath for impossibilities that no search can overcome.
-
-    Raises:
-        InfeasiblePath: joint 2 in the pipe, out of reach, link 6 through the
-            plinth column, or the wrist circle below the floor margin.
-    """
-    lengths = cfg.robot.lengths
-    gap = float(np.hypot(*(seam.joint2_in_world - seam.centre_in_world))) - cfg.pipe.radius
-    if gap < cfg.planner.clearance_margin:
-        raise InfeasiblePath(
-            "joint 2 (top of the plinth) is inside the pipe or within the clearance margin of it",
-            phi=float(phi[0]),
-            value=cfg.pipe.distance,
-            valid=f"pipe.distance >= {cfg.pipe.radius + cfg.planner.clearance_margin:.4g} m",
-        )
-    reach = float(sum(lengths[:4]))
-    p6 = seam_points(seam, phi).joint6_position_in_world
-    dist = np.hypot(*(p6 - seam.joint2_in_world).T)
-    far = dist > reach
-    if far.any():
-        i = int(np.argmax(far))
-        raise InfeasiblePath(
-            "out of reach: joint 6 is farther from joint 2 than L2+L3+L4+L5",
-            phi=float(phi[i]),
-            value=float(dist[i]),
-            valid=f"<= {reach:.4g} m (pipe.distance <= {reach - seam.wrist_radius:.4g} m)",
-        )
-    longest = max(lengths[:4])
-    inner = 2.0 * longest - reach
-    near = dist < inner
-    if near.any():
-        i = int(np.argmax(near))
-        raise InfeasiblePath(
-            "too close: joint 6 is nearer joint 2 than links 2..5 can fold",
-            phi=float(phi[i]),
-            value=float(dist[i]),
-            valid=f">= {inner:.4g} m",
-        )
-    pl = cfg.planner
-    if pl.plinth_obstacle:
-        gap = cfg.pipe.distance - seam.wrist_radius
-        if gap < pl.plinth_margin:
-            # phi where the tip faces the plinth: pi modulo 2 pi, within the weld range.
-            k = math.ceil((min(seam.phi_start, seam.phi_end) - math.pi) / (2.0 * math.pi))
-            raise InfeasiblePath(
-                "link 6 sweeps through the plinth column when the tip faces the plinth "
-                "(pipe.distance must exceed R + standoff + L6 + plinth_margin, "
-                "or set planner.plinth_obstacle: false for a layered arm)",
-                phi=math.pi + 2.0 * math.pi * k,
-                value=cfg.pipe.distance,
-                valid=f"pipe.distance >= {seam.wrist_radius + pl.plinth_margin:.4g} m",
-            )
-    low = cfg.pipe.centre_height - seam.wrist_radius
-    if low < pl.floor_margin:
-        k = math.ceil((min(seam.phi_start, seam.phi_end) - 1.5 * math.pi) / (2.0 * math.pi))
-        raise InfeasiblePath(
-            "joint 6 goes below the floor margin when the tip is under the pipe",
-            phi=1.5 * math.pi + 2.0 * math.pi * k,
-            value=float(low),
-            valid=f"pipe.centre_height >= {seam.wrist_radius + pl.floor_margin:.4g} m",
-        )
 
 
 def _winding_candidates(seam: Seam) -> list[int]:
@@ -291,103 +232,6 @@ def _joint_path(cfg: Config, seam: Seam, ladder: LadderPath, sigma: float, splin
         column_height=cfg.pipe.centre_height if cfg.planner.plinth_obstacle else None,
         reference_phi=fine[order],
         reference_theta45=theta45[order],
-    )
-
-
-# --------------------------------------------------------------------------- verification
-@dataclass(frozen=True)
-class Verification:
-    """Result of checking a joint path on a fine grid.
-
-    Attributes:
-        failure: None when every check passes, else the first failure.
-        max_tip_error: largest tip position error by FK [m].
-        max_tool_angle_error: largest tool-direction error by FK [rad].
-        max_joint_rate: largest |dq/dphi| of joints 2..6 (finite steps on the grid).
-        min_clearance: smallest pipe clearance of links 2..5 [m].
-    """
-
-    failure: InfeasiblePath | None
-    max_tip_error: float
-    max_tool_angle_error: float
-    max_joint_rate: float
-    min_clearance: float
-
-
-def verify_joint_path(cfg: Config, path: JointPath, winding: int, phi: Array) -> Verification:
-    """Check a joint path at seam angles ``phi`` against every requirement of the weld."""
-    pl = cfg.planner
-    seam = path.seam
-    sample = path.evaluate(phi)
-    q = sample.q
-    pose = forward_kinematics(q, cfg.robot.lengths)
-    target = seam_points(seam, phi)
-    tip_err = np.hypot(*(pose.tip_position_in_world - target.tip_position_in_world).T)
-    tool_err = np.abs(wrap_angle(pose.tool_angle - target.tool_angle))
-    clear = path.clearances(phi)
-    wind = path.winding(phi)
-    j2 = seam.joint2_in_world - seam.centre_in_world
-    expected = phi - math.atan2(j2[1], j2[0]) + 2.0 * math.pi * winding
-    rate = np.abs(np.diff(q[:, 1:], axis=0)) / np.abs(np.diff(phi))[:, None]
-    rate_max = rate.max(axis=1)
-    checks = [
-        ("tip off the seam by forward kinematics", tip_err, tip_err <= 1e-9, "<= 1e-9 m"),
-        ("electrode not radial by forward kinematics", tool_err, tool_err <= 1e-9, "<= 1e-9 rad"),
-        (
-            "3R elbow too close to its singularity",
-            np.abs(sample.elbow_sine),
-            np.abs(sample.elbow_sine) >= 0.5 * pl.min_elbow_sine,
-            f"|sin theta5| >= {0.5 * pl.min_elbow_sine:g}",
-        ),
-        (
-            "link 2..5 too close to the pipe",
-            clear.pipe_min,
-            clear.pipe_min >= pl.clearance_margin,
-            f">= planner.clearance_margin {pl.clearance_margin:g} m",
-        ),
-        (
-            "joint too close to the floor",
-            clear.floor_min,
-            clear.floor_min >= pl.floor_margin,
-            f">= planner.floor_margin {pl.floor_margin:g} m",
-        ),
-        (
-            "link 3..6 too close to the plinth column",
-            clear.plinth_min,
-            clear.plinth_min >= pl.plinth_margin,
-            f">= planner.plinth_margin {pl.plinth_margin:g} m",
-        ),
-        (
-            "arm wound about the pipe inconsistently (a link passed through it)",
-            wind - expected,
-            np.abs(wind - expected) < 1e-6,
-            "0 rad",
-        ),
-        (
-            "joint limit exceeded",
-            np.abs(q[:, 1:]).max(axis=1),
-            np.abs(q[:, 1:]).max(axis=1) <= cfg.robot.joint_limit,
-            f"|theta| <= robot.joint_limit {cfg.robot.joint_limit:g} rad",
-        ),
-        (
-            "joint moves too fast along the seam",
-            np.append(rate_max, 0.0),
-            np.append(rate_max, 0.0) <= pl.max_joint_rate,
-            f"|dq/dphi| <= planner.max_joint_rate {pl.max_joint_rate:g}",
-        ),
-    ]
-    failure = None
-    for reason, value, ok, valid in checks:
-        if not ok.all():
-            i = int(np.argmin(ok))
-            failure = InfeasiblePath(reason, phi=float(phi[i]), value=float(value[i]), valid=valid)
-            break
-    return Verification(
-        failure=failure,
-        max_tip_error=float(tip_err.max()),
-        max_tool_angle_error=float(tool_err.max()),
-        max_joint_rate=float(rate_max.max()),
-        min_clearance=float(clear.pipe_min.min()),
     )
 
 
