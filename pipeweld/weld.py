@@ -315,6 +315,8 @@ def weld_summary(
         "phi_start": law.phi_start,
         "phi_end": law.phi_end,
         "arc_length": law.arc_length,
+        "ramp_arc_length": 0.5 * law.travel_speed * law.ramp_time,
+        "peak_tangential_acceleration": law.peak_tangential_acceleration,
         "duration": law.duration,
         "samples": int(len(traj.t)),
         "plinth_height": float(traj.q[0, 0]),
@@ -382,7 +384,9 @@ def report_sections(summary: dict[str, Any]) -> list[tuple[str, str]]:
             f"{math.degrees(s['phi_start']):.4g} deg |",
             f"| seam sweep | {math.degrees(abs(s['phi_end'] - s['phi_start'])):.4g} deg, "
             f"{s['arc_length']:.6g} m |",
-            f"| ramps | {s['ramp_time']:.4g} s each |",
+            f"| ramps | {s['ramp_time']:.4g} s each, over {s['ramp_arc_length'] * 1000.0:.3g} mm "
+            f"of seam below full speed; peak tangential acceleration "
+            f"{s['peak_tangential_acceleration'] * 1000.0:.3g} mm/s² |",
             f"| duration, samples | {s['duration']:.6g} s, {s['samples']} at dt {s['dt']:.4g} s |",
         ]
     )

@@ -333,6 +333,8 @@ def test_summary_json_has_all_keys_and_matches_the_trajectory(stand_in_job, fast
     assert summary["duration"] == pytest.approx(tr.t[-1], rel=1e-15)
     assert summary["pipe_centre"] == [fast_cfg.pipe.distance, fast_cfg.pipe.centre_height]
     assert summary["travel_speed"] == 0.05 and summary["standoff"] == 0.005
+    assert summary["ramp_arc_length"] == pytest.approx(0.05 * 3.0 / 2)  # V T_r / 2
+    assert summary["peak_tangential_acceleration"] == pytest.approx(15 * 0.05 / (8 * 3.0))
     assert summary["max_tip_error"] < 1e-9
     assert summary["min_clearance"] == np.min(tr.clearance)
     assert summary["min_floor_clearance"] == np.min(tr.floor_clearance)
