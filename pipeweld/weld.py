@@ -369,7 +369,7 @@ def report_sections(summary: dict[str, Any]) -> list[tuple[str, str]]:
     """Sections of report.md as (heading, markdown body); later stages append theirs."""
     s = summary
     verdict = "**feasible**" if s["feasible"] else "**NOT feasible**"
-    limits = "within" if s["within_limits"] else "**exceeds**"
+    limits = "stay within" if s["within_limits"] else "**do not stay within**"
     config = "\n".join(
         [
             "| quantity | value |",
@@ -392,7 +392,8 @@ def report_sections(summary: dict[str, Any]) -> list[tuple[str, str]]:
     )
     feasibility = "\n".join(
         [
-            f"The weld path is {verdict}; the joint peaks are {limits} the URDF limits.",
+            f"The weld path is {verdict}; the joints {limits} the URDF position, velocity "
+            "and effort limits.",
             "",
             f"- minimum clearance of links 2..5: {s['min_clearance'] * 1000.0:.2f} mm "
             f"at seam angle {math.degrees(s['min_clearance_phi']):.1f} deg, "
