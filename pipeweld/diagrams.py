@@ -85,54 +85,34 @@ def joint_figure(traj: Any, joint: int) -> Any:
     return fig
 
 
-def draw_workcell(ax: Any, cfg: Config, q_top: float, x_range: tuple[float, float]) -> None:
-    """Draw the floor over ``x_range`` [m], the plinth column up to joint 2, pipe and seam."""
-    from matplotlib.patches import Circle, Rectangle
-
-    cx, cz, R = cfg.pipe.distance, cfg.pipe.centre_height, cfg.pipe.radius
-    x0, x1 = x_range
-    ax.axhline(0.0, color="k", lw=1.5)
-    ax.add_patch(Rectangle((x0, -0.3), x1 - x0, 0.3, color="0.85", zorder=0))
-    col = max(2 * cfg.robot.width, 0.08)
-    ax.add_patch(Rectangle((-col / 2, 0.0), col, q_top, color="0.5", zorder=1, label="plinth"))
-    ax.add_patch(Circle((cx, cz), R, color="0.75", ec="0.3", zorder=1, label="pipe"))
-    ax.add_patch(Circle((cx, cz), cfg.seam_radius, fill=False, ls="--", ec="C1", lw=1.0,
-                        zorder=2, label="seam (R + standoff)"))
-
-
 def overview_poses_figure(traj: Any, cfg: Config, poses: int = STROBE_POSES) -> Any:
-    """Stroboscopic picture of the arm at ``poses`` moments of the weld, with the workcell."""
+    """Stroboscopic picture of the arm at ``poses`` moments of the weld, with the workcell.
+
+    The arm, pipe, seam, plinth column and floor are drawn by
+    :func:`pipeweld.plots.plot_poses`; the poses are evenly spaced in time and
+    coloured by time, and the tip path is added.
+    """
     from matplotlib import colormaps
     from matplotlib.cm import ScalarMappable
     from matplotlib.colors import Normalize
 
-    from pipeweld.kinematics import forward_kinematics
+    from pipeweld.plots import plot_poses
 
     t = np.asarray(traj.t)
     idx = np.unique(np.linspace(0, len(t) - 1, poses).round().astype(int))
-    pose = forward_kinematics(traj.q[idx], cfg.robot.lengths)
-    pts_all = pose.joint_positions_in_world.reshape(-1, 2)
-    lo = np.minimum(pts_all.min(axis=0), [-0.5, 0.0]) - 0.5
-    hi = np.maximum(pts_all.max(axis=0), [cfg.pipe.distance + cfg.pipe.radius, 0.0]) + 0.5
     fig = _figure(OVERVIEW_FIGSIZE)
     ax = fig.subplots()
-    draw_workcell(ax, cfg, float(np.max(traj.q[:, 0])), (float(lo[0]), float(hi[0])))
-    cmap = colormaps["viridis"]
-    norm = Normalize(t[0], t[-1] if t[-1] > t[0] else t[0] + 1.0)
-    for k, i in enumerate(idx):
-        pts = pose.joint_positions_in_world[k]
-        pts = np.vstack([[0.0, traj.q[i, 0]], pts])
-        ax.plot(pts[:, 0], pts[:, 1], "-o", color=cmap(norm(t[i])), lw=1.5, ms=3, zorder=3)
+    plot_poses(ax, cfg, traj.q[idx], cmap="viridis")
     tip = np.asarray(traj.tip_position_in_world)
     ax.plot(tip[:, 0], tip[:, 1], color="C3", lw=1.0, zorder=4, label="tip path")
-    fig.colorbar(ScalarMappable(norm=norm, cmap=cmap), ax=ax, label="time t [s]")
-    ax.set_aspect("equal")
+    t0, t1 = float(t[idx[0]]), float(t[idx[-1]])
+    norm = Normalize(t0, t1 if t1 > t0 else t0 + 1.0)
+    fig.colorbar(ScalarMappable(norm=norm, cmap=colormaps["viridis"]), ax=ax,
+                 label="time t [s] of each pose")
     ax.set_xlabel("x [m] (from the plinth axis toward the pipe)")
     ax.set_ylabel("z [m] (up from the floor)")
     ax.legend(loc="upper left", fontsize="small")
-    ax.set_title(f"The arm at {len(idx)} moments of the weld")
-    ax.set_xlim(lo[0], hi[0])
-    ax.set_ylim(-0.3, hi[1])
+    ax.set_title(f"The arm at {len(idx)} moments of the weld (seam dashed)")
     return fig
 
 
