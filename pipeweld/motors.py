@@ -210,8 +210,9 @@ class JointMotorSizing:
         if self.motor is not None:
             return f"{self.motor} (margin {self.margin:.3g})"
         if self.required_ratio is None or not math.isfinite(self.required_ratio):
-            return (f"none fits at any ratio up to {MAX_RATIO_FACTOR * self.gear_ratio:.3g}: "
-                    "need a bigger motor")
+            return (f"none fits at any ratio from {self.gear_ratio:.3g} to "
+                    f"{MAX_RATIO_FACTOR * self.gear_ratio:.3g} (too fast or too heavy for the "
+                    "catalogue)")
         return (f"none fits, need ratio >= {self.required_ratio:.4g} "
                 f"(then {self.required_ratio_motor})")
 
