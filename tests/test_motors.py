@@ -124,3 +124,16 @@ def test_uses_the_trajectory_dynamics_when_present(paper_cfg):
                            dynamics=SimpleNamespace(effort=effort))
     res = size_motors(traj, paper_cfg)
     np.testing.assert_allclose([j.peak_effort for j in res.joints], effort[0])
+
+
+def test_too_fast_for_every_motor_says_no_ratio_works(paper_cfg):
+    cfg = paper_cfg.replace(**{"motors.gear_ratios": [1.0, 10.0, 1, 1, 1, 1],
+                               "motors.efficiencies": [1.0] * 6})
+    cat = (_motor("a", 1.0),)  # curve ends at 500 rpm
+    t = np.linspace(0, 1, 11)
+    rate = np.full(11, 100.0 / RAD_S_TO_RPM)  # 100 rpm at the joint -> 1000 rpm at the motor
+    res = size_joint(2, t, np.full(11, 0.1), rate, 0.0, cfg, cat)
+    assert res.motor is None and res.required_ratio == math.inf
+    assert "none fits at any ratio from 10" in res.verdict
+    json.dumps(res.to_dict())  # inf becomes null
+    assert res.to_dict()["required_ratio"] is None
