@@ -270,7 +270,7 @@ def search_ladder(
     theta4 += theta3[0] + _wrap(theta4[0] - theta3[0]) - theta4[0]
     theta5 = np.unwrap(raw5)
     theta5 += theta4[0] + _wrap(theta5[0] - theta4[0]) - theta5[0]
-    angles = np.column_stack([theta2, theta3, theta4, theta5, phi + np.pi])
+    angles = np.column_stack([theta2, theta3, theta4, theta5, phi + np.pi + seam.tool_offset])
     clear = nodes.clearance[rows, idx_path[:, 0], idx_path[:, 1]]
     return LadderPath(phi=phi, link_angles=angles, min_clearance=clear, cost=total)
 
@@ -355,6 +355,6 @@ def refine_ladder(
     theta4 += theta3[0] + _wrap(theta4[0] - theta3[0]) - theta4[0]
     theta5 = np.unwrap(th5[rows, idx])
     theta5 += theta4[0] + _wrap(theta5[0] - theta4[0]) - theta5[0]
-    angles = np.column_stack([theta2, theta3, theta4, theta5, phi + np.pi])
+    angles = np.column_stack([theta2, theta3, theta4, theta5, phi + np.pi + seam.tool_offset])
     clear = nodes.clearance.reshape(rungs, k)[rows, idx]
     return LadderPath(phi=phi, link_angles=angles, min_clearance=clear, cost=total)

@@ -32,6 +32,7 @@ the column, the wrist circle below the floor) are reported before any search.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -97,7 +98,7 @@ def _winding_candidates(seam: Seam) -> list[int]:
     mid = 0.5 * (seam.phi_start + seam.phi_end) - j2_angle
     k0 = -mid / (2.0 * math.pi)
     base = math.floor(k0)
-    return sorted({base, base + 1}, key=lambda k: abs(k - k0))
+    return sorted({base, base + 1}, key=lambda k: (round(abs(k - k0), 9), k))
 
 
 def _ladder_settings(cfg: Config, sigma: float, winding: int) -> LadderSettings:
@@ -120,23 +121,24 @@ def _ladder_settings(cfg: Config, sigma: float, winding: int) -> LadderSettings:
     )
 
 
-def _search(cfg: Config, seam: Seam) -> list[tuple[LadderPath, float, int]]:
-    """Run the ladder search on each allowed branch and winding.
+def _search(cfg: Config, seam: Seam) -> Iterator[tuple[LadderPath, float, int]]:
+    """Run the ladder search on each allowed branch and winding, lazily.
 
-    Returns:
-        The coarse paths found, cheapest first, as (path, elbow sign, winding k);
-        windings that need less wrap come first and the next is tried only when
-        the first has no path.
+    Yields:
+        Coarse paths as (path, elbow sign, winding k): windings that need less
+        wrap first, and within a winding the cheapest branch first. The next
+        winding is searched only when the caller asks for more.
 
     Raises:
         InfeasiblePath: when no branch and winding has a path (the failure that
-            got farthest along the seam).
+            got farthest along the seam), after the last yield.
     """
     pl = cfg.planner
     n = max(12, int(round(2.0 * math.pi / pl.grid_step)))
     rungs = seam_angles(seam, 2.0 * math.pi / n)
     branches = ["down", "up"] if pl.elbow == "auto" else [pl.elbow]
     failure: InfeasiblePath | None = None
+    any_found = False
     for k in _winding_candidates(seam):
         found: list[tuple[LadderPath, float, int]] = []
         for name in branches:
@@ -151,9 +153,10 @@ def _search(cfg: Config, seam: Seam) -> list[tuple[LadderPath, float, int]]:
                     failure = exc
                 continue
             found.append((path, sigma, k))
-        if found:
-            return sorted(found, key=lambda item: item[0].cost)
-    raise failure if failure is not None else InfeasiblePath("no ladder search ran")
+        any_found = any_found or bool(found)
+        yield from sorted(found, key=lambda item: item[0].cost)
+    if not any_found:
+        raise failure if failure is not None else InfeasiblePath("no ladder search ran")
 
 
 def _smooth(
@@ -170,7 +173,7 @@ def _smooth(
     stages = ((0, 0.0, 0.0), (30, 100.0, 0.1), (40, 300.0, 0.05), (60, 1000.0, 0.02))
     for nfev, stiffness, headroom in stages:
         if nfev:
-            settings = _refine_settings(cfg, sigma, stiffness, headroom)
+            settings = _refine_settings(cfg, sigma, winding, stiffness, headroom)
             spline = refine_free_angles(spline, seam, cfg.robot.lengths, settings, nfev)
         path = _joint_path(cfg, seam, ladder, sigma, spline)
         check = verify_joint_path(cfg, path, winding, fine)
@@ -182,7 +185,7 @@ def _smooth(
 
 # --------------------------------------------------------------------------- smoothing
 def _refine_settings(
-    cfg: Config, sigma: float, stiffness: float, headroom: float = 0.1
+    cfg: Config, sigma: float, winding: int, stiffness: float, headroom: float = 0.1
 ) -> RefineSettings:
     pl = cfg.planner
     return RefineSettings(
@@ -196,6 +199,7 @@ def _refine_settings(
         sample_spacing=2.0 * pl.sample_spacing,
         stiffness=stiffness,
         headroom=headroom,
+        winding=winding,
     )
 
 
@@ -258,7 +262,7 @@ def plan_weld_path(cfg: Config) -> WeldPath:
         path, check = _smooth(cfg, seam, coarse, sigma, winding, fine)
         if isinstance(check, Verification):
             break
-        failure = check
+        failure = failure or check  # report the cheapest path's failure
     else:
         raise failure
     sample = path.evaluate(phi)

@@ -7,7 +7,9 @@ toward +z. The electrode tip target is::
     centre   = (pipe.distance, pipe.centre_height)
 
 and the electrode points at the centre, so the tool angle (absolute angle of
-link 6) is ``phi + pi`` (continuous, never wrapped). Joint 6 then always lies on
+link 6) is ``phi + pi`` (continuous, never wrapped), less a whole number of
+turns that puts the start tool angle in (-pi, pi] (none for the default start
+angle 0; joints then start within one turn, away from their limits). Joint 6 then always lies on
 the circle of radius ``R + standoff + L6`` about the centre, on the same radius
 as the tip ("the wrist circle").
 
@@ -39,6 +41,7 @@ class Seam:
         phi_start: seam angle of the first weld point [rad].
         phi_end: seam angle of the last weld point [rad].
         joint2_in_world: (2,) x, z of joint 2 (top of the plinth) [m].
+        tool_offset: whole turns [rad] added to phi + pi so the start tool angle is in (-pi, pi].
     """
 
     centre_in_world: Array
@@ -47,6 +50,7 @@ class Seam:
     phi_start: float
     phi_end: float
     joint2_in_world: Array
+    tool_offset: float = 0.0
 
     @property
     def sign(self) -> float:
@@ -71,6 +75,7 @@ def seam_from_config(cfg: Config) -> Seam:
         phi_start=phi0,
         phi_end=phi0 + sign * span,
         joint2_in_world=np.array([0.0, cfg.pipe.centre_height]),
+        tool_offset=-2.0 * math.pi * math.ceil(phi0 / (2.0 * math.pi)),
     )
 
 
@@ -100,7 +105,7 @@ class SeamPoints:
     Attributes:
         phi: (N,) seam angles [rad].
         tip_position_in_world: (N, 2) x, z of the electrode tip target [m].
-        tool_angle: (N,) electrode direction phi + pi [rad] (unwrapped).
+        tool_angle: (N,) electrode direction phi + pi + tool_offset [rad] (unwrapped).
         joint6_position_in_world: (N, 2) x, z of joint 6 [m], on the wrist circle.
     """
 
@@ -117,6 +122,6 @@ def seam_points(seam: Seam, phi: ArrayLike) -> SeamPoints:
     return SeamPoints(
         phi=phi,
         tip_position_in_world=seam.centre_in_world + seam.radius * radial,
-        tool_angle=phi + math.pi,
+        tool_angle=phi + math.pi + seam.tool_offset,
         joint6_position_in_world=seam.centre_in_world + seam.wrist_radius * radial,
     )

@@ -187,6 +187,8 @@ class RefineSettings:
         stiffness: weight of the hard hinges (margins, rate limit, singularity).
         headroom: the hard hinges act from this fraction inside the rate limit and
             from ``margin + headroom * 0.2 m`` on the clearances.
+        winding: k of the path; a chain wound otherwise (a link jumped through the
+            pipe) is penalised, so that no refinement step tunnels through it.
     """
 
     sigma: float
@@ -199,6 +201,7 @@ class RefineSettings:
     sample_spacing: float
     stiffness: float = 100.0
     headroom: float = 0.1
+    winding: int = 0
 
 
 def _residual_terms(
@@ -229,11 +232,15 @@ def _residual_terms(
     margins = np.asarray(s.margins)
     soft = np.maximum(s.clearance_target - obst, 0.0) / s.clearance_target
     w = s.stiffness
-    hard = np.maximum(margins + 0.2 * s.headroom - obst, 0.0) * w
+    hard = np.maximum(margins + 0.2 * s.headroom - obst, 0.0) * (10.0 * w)  # safety first
     fast = np.maximum(np.abs(rate) - (1.0 - s.headroom) * s.max_joint_rate, 0.0) * w
     sine = np.maximum(2.0 * s.min_elbow_sine - np.abs(ik.elbow_sine), 0.0) * w
     sine = np.where(ik.valid, sine, w)
-    return np.column_stack([0.03 * rate, fast, soft, hard, sine[:, None]])
+    wind = chain_winding(pose.joint_positions_in_world, seam.centre_in_world)
+    j2 = seam.joint2_in_world - seam.centre_in_world
+    expected = phi - np.arctan2(j2[1], j2[0]) + 2.0 * np.pi * s.winding
+    tunnel = np.abs(wind - expected) * w
+    return np.column_stack([0.03 * rate, fast, soft, hard, sine[:, None], tunnel[:, None]])
 
 
 def refine_free_angles(

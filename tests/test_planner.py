@@ -152,6 +152,7 @@ def test_column_needs_distance_beyond_link6(cfg):
         # The big pipe needs joint rates just above 1 rad/rad over the top of the pipe.
         {"pipe.diameter": 1.5, "pipe.distance": 5.0, "planner.max_joint_rate": 1.5},
         {"weld.direction": "cw", "weld.overlap": 0.2},
+        {"weld.start_angle": math.pi},  # start facing the plinth: wound the other way
     ],
     ids=lambda o: ",".join(f"{k.split('.')[-1]}={v}" for k, v in o.items()),
 )

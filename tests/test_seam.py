@@ -63,3 +63,15 @@ def test_sample_count_full_circle(cfg):
     assert len(phi) == 721
     with pytest.raises(ValueError):
         seam_angles(seam_from_config(cfg), 0.0)
+
+
+@pytest.mark.parametrize("start", [0.0, 1.0, math.pi, -math.pi / 2, 7.0])
+def test_start_tool_angle_within_one_turn(cfg, start):
+    seam = seam_from_config(cfg.replace(**{"weld.start_angle": start}))
+    tool0 = seam_points(seam, [start]).tool_angle[0]
+    assert -math.pi < tool0 <= math.pi
+    assert (tool0 - (start + math.pi)) / (2 * math.pi) == pytest.approx(
+        round((tool0 - (start + math.pi)) / (2 * math.pi)), abs=1e-12
+    )
+    if start == 0.0:
+        assert tool0 == math.pi  # the paper's start: exactly phi + pi
