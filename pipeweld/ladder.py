@@ -175,11 +175,23 @@ def _nodes(
     return _Rungs(th4, th5, ok, penalty, clear)
 
 
-def _node_grids(seam: Seam, phi: Array, lengths: tuple, radius: float, s: LadderSettings) -> _Rungs:
-    """Evaluate every node of the periodic (Theta2, Theta3) grid on every rung: (S, n, n)."""
+def _node_grids(
+    seam: Seam, phi: Array, lengths: tuple, radius: float, s: LadderSettings, block: int = 16
+) -> _Rungs:
+    """Evaluate every node of the periodic (Theta2, Theta3) grid on every rung: (S, n, n).
+
+    Rungs are evaluated ``block`` at a time, which bounds the temporaries' memory.
+    """
     n = s.grid_count
     grid = -np.pi + 2.0 * np.pi * np.arange(n) / n
-    return _nodes(seam, phi, grid[None, :, None], grid[None, None, :], lengths, radius, s)
+    parts = [
+        _nodes(seam, phi[i : i + block], grid[None, :, None], grid[None, None, :], lengths,
+               radius, s)  # fmt: skip
+        for i in range(0, len(phi), block)
+    ]
+    return _Rungs(
+        *(np.concatenate([getattr(p, f) for p in parts]) for f in _Rungs.__dataclass_fields__)
+    )
 
 
 def search_ladder(
