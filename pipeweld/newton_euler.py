@@ -42,11 +42,12 @@ planar arm or an axis-permutation placement costs only the non-zero terms.
 The outputs are filled in contiguous (..., N) buffers and returned as views
 with the samples first.
 
-Performance note (measured on the project's 2-core VM): for N = 10,000 up to
-about 40 % of the time is page faults on fresh memory, ~2500 per call: the
-outputs alone are 6 MB, and glibc trims and regrows its heap for the
-temporaries. Running with e.g. ``MALLOC_TOP_PAD_=67108864`` roughly halves the
-time; the library leaves the allocator alone.
+Memory. Run directly on (N,) arrays, the recursion makes a few hundred
+temporaries per call; on the project's VM their page faults cost about as much
+as the arithmetic. From :data:`TAPE_MIN_SAMPLES` samples on, the same code is
+run once on recording symbols instead, and the recorded numpy operations are
+replayed over blocks of samples into a small reused workspace (see
+:func:`_replay`); the results are bit for bit those of the direct run.
 """
 
 from __future__ import annotations
@@ -146,19 +147,28 @@ class NewtonEulerResult:
 def _snap(x: Array, rotation: bool = False) -> Array:
     """Copy of ``x`` with rounding noise snapped to 0 (and to +-1 for a rotation)."""
     x = np.array(x, dtype=float)
-    scale = 1.0 if rotation else float(np.max(np.abs(x), initial=0.0))
-    x[np.abs(x) <= SNAP_TOLERANCE * scale] = 0.0
+    mag = np.abs(x)
+    scale = 1.0 if rotation else float(mag.max())
+    x[mag <= SNAP_TOLERANCE * scale] = 0.0
     if rotation:
-        ones = np.abs(np.abs(x) - 1.0) <= SNAP_TOLERANCE
-        x[ones] = np.sign(x[ones])
+        ones = np.abs(mag - 1.0) <= SNAP_TOLERANCE
+        x[ones] = np.copysign(1.0, x[ones])
     return x
+
+
+#: Aligned bases of the +x, +y, +z axes: columns (e_{k+1}, e_{k+2}, e_k), right-handed.
+_PERMUTATION_BASES = (
+    ((0.0, 0.0, 1.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)),
+    ((0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (1.0, 0.0, 0.0)),
+    ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)),
+)
 
 
 def _aligned_basis(axis: Array) -> Array:
     """A right-handed orthonormal basis whose third column is the unit ``axis``."""
     k = int(np.argmax(np.abs(axis)))
     if abs(axis[k]) == 1.0:  # +-x, +-y or +-z: a signed cyclic permutation, exact
-        b = np.roll(np.eye(3), k - 2, axis=0)  # columns e_{k+1}, e_{k+2}, e_k
+        b = np.array(_PERMUTATION_BASES[k])
         b[:, 1:] *= axis[k]
         return b
     z = axis / np.linalg.norm(axis)
@@ -351,11 +361,52 @@ def newton_euler(
 def newton_euler_unchecked(
     chain: Chain, q: Array, dq: Array, ddq: Array, world: bool = True
 ) -> NewtonEulerResult:
-    """:func:`newton_euler` on float arrays of shape (N, nv) already checked by the caller."""
-    nv = chain.nv
-    # Transposed views, (nv, N): row i is joint i over the samples (no copy).
+    """:func:`newton_euler` on float arrays of shape (N, nv) already checked by the caller.
+
+    From :data:`TAPE_MIN_SAMPLES` samples on, the recursion is recorded once as
+    a tape of numpy operations and replayed over blocks of samples into
+    reused buffers (:func:`_replay`); below, it runs directly on the arrays.
+    Both give the same floating-point operations, hence the same results.
+    """
+    n = q.shape[0]
+    # Transposed views, (nv, N): row i is coordinate i over the samples (no copy).
     qt, dqt, ddqt = q.T, dq.T, ddq.T
-    n = qt.shape[1]
+    nj = len(chain.joints)
+    effort = np.empty((chain.nv, n))
+    local = np.empty((nj, 6, n))
+    fw = np.empty((nj, 3, n)) if world else None
+    mw = np.empty((nj, 3, n)) if world else None
+    rows = [*effort, *local.reshape(-1, n)]
+    if world:
+        rows += [*fw.reshape(-1, n), *mw.reshape(-1, n)]
+    if n >= TAPE_MIN_SAMPLES:
+        _replay(chain, world, [*qt, *dqt, *ddqt], rows)
+    else:
+        trig = {
+            jt.idx_v: (np.cos(qt[jt.idx_v]), np.sin(qt[jt.idx_v]))
+            for jt in chain.joints
+            if jt.revolute
+        }
+        for row, comp in zip(rows, _recursion(chain, qt, dqt, ddqt, trig, world), strict=True):
+            row[...] = comp
+    # Outputs are contiguous (..., N) buffers, returned as views with the samples first.
+    return NewtonEulerResult(
+        effort=effort.T,
+        spatial_force_local=local.transpose(2, 0, 1),
+        force_in_world=None if fw is None else fw.transpose(2, 0, 1),
+        moment_in_world=None if mw is None else mw.transpose(2, 0, 1),
+    )
+
+
+def _recursion(chain: Chain, qt, dqt, ddqt, trig: dict, world: bool) -> list[Comp]:
+    """Craig's recursion on components; returns the output components in order.
+
+    ``qt``, ``dqt``, ``ddqt`` are indexed by coordinate and ``trig`` maps a
+    revolute coordinate to (cos q, sin q); their entries are (N,) arrays, or
+    tape symbols when the recursion is being recorded. Returns the efforts
+    (nv), the joint-frame wrenches (nj x 6) and, if ``world``, the world-axes
+    forces and moments (nj x 3 each), as flat lists of components.
+    """
     nj = len(chain.joints)
     zero: Vec = (0.0, 0.0, 0.0)
     # Base (Craig): at rest, its origin accelerating at -g, which puts the weight into F.
@@ -366,7 +417,6 @@ def newton_euler_unchecked(
     alpha: list[Vec] = []  # angular acceleration of link i, frame i' [rad/s^2]
     accel: list[Vec] = []  # linear acceleration of the origin of i' minus g, frame i' [m/s^2]
     axes: list[tuple[Vec, Vec, Vec]] = []  # world x, y, z axes expressed in frame i'
-    trig: list[tuple[Array, Array] | None] = []
     waiting = [0] * nj  # children of each joint not yet visited
     for jt in chain.joints:
         if jt.parent >= 0:
@@ -397,10 +447,9 @@ def newton_euler_unchecked(
         rot = [_matvec(ct, x) for x in (w_p, dw_p, u)]
         ax = [_matvec(ct, x) for x in ax_p] if world else []
         if jt.revolute:
-            c, s = np.cos(qt[i]), np.sin(qt[i])
+            c, s = trig[i]
             rot = [_rotz_t(x, c, s) for x in rot]
             ax = [_rotz_t(x, c, s) for x in ax]
-            trig.append((c, s))
             w_r, dw_r, a = rot
             # (17) line 1: w = R w_p + qd Z.
             w = (w_r[0], w_r[1], _add(w_r[2], qd))
@@ -411,7 +460,6 @@ def newton_euler_unchecked(
                 _add(dw_r[2], qdd),
             )
         else:
-            trig.append(None)
             w, dw, a_r = rot
             # Prismatic (not in the paper): a = R(...) + 2 w x qd Z + qdd Z.
             a = (
@@ -433,12 +481,10 @@ def newton_euler_unchecked(
         force.append(f_net)
         moment.append(_vadd(n_net, _cross(com, f_net)))  # (18)'s P_c x F_i, added here
 
-    # Outputs are filled row by row in contiguous (..., N) buffers and returned as
-    # transposed views with the samples first (strided column writes are slower).
-    effort = np.empty((nv, n))
-    local = np.empty((nj, 6, n))
-    fw = np.empty((nj, 3, n)) if world else None
-    mw = np.empty((nj, 3, n)) if world else None
+    effort: list[Comp] = [0.0] * chain.nv
+    local: list[Comp] = [0.0] * (6 * nj)
+    fw: list[Comp] = [0.0] * (3 * nj)
+    mw: list[Comp] = [0.0] * (3 * nj)
     # (18), inward from the tip: f_i = F_i + sum_children R f_child,
     # n_i = N_i + P_c x F_i + sum_children (R n_child + P_child x R f_child).
     for j in range(nj - 1, -1, -1):
@@ -449,26 +495,164 @@ def newton_euler_unchecked(
         tau = m[2] if jt.revolute else f[2]
         effort[jt.idx_v] = _add(tau, _mul(ddqt[jt.idx_v], jt.armature))
         basis = _floats(jt.basis)
-        for r, comp in enumerate(_matvec(basis, f) + _matvec(basis, m)):
-            local[j, r] = comp
+        local[6 * j : 6 * j + 6] = _matvec(basis, f) + _matvec(basis, m)
         if world:
-            for b in range(3):
-                fw[j, b] = _dot(axes[j][b], f)
-                mw[j, b] = _dot(axes[j][b], m)
+            fw[3 * j : 3 * j + 3] = [_dot(axes[j][b], f) for b in range(3)]
+            mw[3 * j : 3 * j + 3] = [_dot(axes[j][b], m) for b in range(3)]
         if jt.parent >= 0:
-            if trig[j] is not None:
-                f, m = _rotz(f, *trig[j]), _rotz(m, *trig[j])
+            if jt.revolute:
+                f, m = _rotz(f, *trig[jt.idx_v]), _rotz(m, *trig[jt.idx_v])
             cm = _floats(jt.rotation_from_parent)
             f, m = _matvec(cm, f), _matvec(cm, m)
             k = jt.parent
             force[k] = _vadd(force[k], f)
             moment[k] = _vadd(_vadd(moment[k], m), _cross(origin[j], f))
-    return NewtonEulerResult(
-        effort=effort.T,
-        spatial_force_local=local.transpose(2, 0, 1),
-        force_in_world=None if fw is None else fw.transpose(2, 0, 1),
-        moment_in_world=None if mw is None else mw.transpose(2, 0, 1),
-    )
+    return effort + local + (fw + mw if world else [])
+
+
+# --------------------------------------------------------------------------- tape replay
+# Run directly on (N,) arrays, the recursion allocates a few hundred temporaries
+# per call; on the project's VM their page faults (glibc trims and regrows its
+# heap) cost about as much as the arithmetic (measured: ~2500 faults per call
+# for N = 10,000). So, for large N, the recursion is run once on symbols that
+# record each numpy operation (constants already folded by the sparse helpers),
+# every temporary gets a row of a small workspace that is reused as soon as the
+# value is dead, and the tape is replayed block by block of samples with
+# ``out=`` into those rows. Same operations in the same order: same bits.
+
+#: From this many samples on, :func:`newton_euler_unchecked` replays a tape.
+TAPE_MIN_SAMPLES = 512
+#: Most samples per replayed block: the workspace (a few tens of rows) stays in cache.
+TAPE_BLOCK = 4096
+
+
+class _Sym:
+    """A value of the recorded recursion: an input row or a temporary."""
+
+    __slots__ = ("tape", "id")
+
+    def __init__(self, tape: list, ident: int) -> None:
+        self.tape = tape
+        self.id = ident
+
+    def _op(self, func, a, b) -> _Sym:
+        out = _Sym(self.tape, -len(self.tape) - 1)  # temporaries get negative ids
+        self.tape.append((func, out, a, b))
+        return out
+
+    def __add__(self, other):
+        return self._op(np.add, self, other)
+
+    def __radd__(self, other):
+        return self._op(np.add, other, self)
+
+    def __sub__(self, other):
+        return self._op(np.subtract, self, other)
+
+    def __rsub__(self, other):
+        return self._op(np.subtract, other, self)
+
+    def __mul__(self, other):
+        return self._op(np.multiply, self, other)
+
+    def __rmul__(self, other):
+        return self._op(np.multiply, other, self)
+
+    def __neg__(self):
+        return self._op(np.multiply, self, -1.0)  # exact, as np.negative
+
+    def apply(self, func) -> _Sym:
+        """Record a unary ufunc, e.g. ``np.cos``."""
+        return self._op(func, self, None)
+
+
+def _replay(chain: Chain, world: bool, inputs: list[Array], outputs: list[Array]) -> None:
+    """Record the recursion on symbols, then replay it over blocks of samples.
+
+    Args:
+        chain: the chain.
+        world: include the world-axes outputs.
+        inputs: rows q (nv), dq (nv), ddq (nv); cos q and sin q are computed per block.
+        outputs: rows to fill, in the order :func:`_recursion` returns them.
+    """
+    nv = chain.nv
+    tape: list = []
+    syms = [_Sym(tape, k) for k in range(len(inputs))]
+    trig = {
+        jt.idx_v: (syms[jt.idx_v].apply(np.cos), syms[jt.idx_v].apply(np.sin))
+        for jt in chain.joints
+        if jt.revolute
+    }
+    results = _recursion(chain, syms[:nv], syms[nv : 2 * nv], syms[2 * nv :], trig, world)
+
+    # Storage: inputs are rows of the caller's arrays; a temporary that is an
+    # output is computed straight into its output row; any other temporary takes
+    # a workspace row, given back when its last reader has run (liveness).
+    n_in, n_out = len(inputs), len(outputs)
+    slot: dict[int, int] = {}
+    for k, r in enumerate(results):
+        if type(r) is _Sym and r.id < 0:
+            slot.setdefault(r.id, k)
+    last: dict[int, int] = {}
+    for step, (_, _, a, b) in enumerate(tape):
+        for x in (a, b):
+            if type(x) is _Sym and x.id < 0:
+                last[x.id] = step
+    where: dict[int, int] = {}  # temporary id -> index into the per-block rows list
+    free: list[int] = []
+    n_rows = 0
+    program = []
+    for step, (func, out, a, b) in enumerate(tape):
+        if out.id not in slot and out.id not in last:
+            continue  # never read and not an output
+        ra, rb = _ref(a, where), _ref(b, where)
+        for x in (a, b):  # operands read for the last time give their row back first
+            if type(x) is _Sym and last.get(x.id) == step and x.id in where:
+                if x.id not in slot:
+                    free.append(where.pop(x.id))
+        if out.id in slot:
+            where[out.id] = n_in + slot[out.id]
+        else:
+            if not free:
+                free.append(n_in + n_out + n_rows)
+                n_rows += 1
+            where[out.id] = free.pop()
+        program.append((func, ra, rb, where[out.id]))
+    copies = [
+        (k, _ref(r, where))
+        for k, r in enumerate(results)
+        if not (type(r) is _Sym and r.id < 0 and slot[r.id] == k)
+    ]
+
+    n = inputs[0].shape[0]
+    blocks = -(-n // TAPE_BLOCK)
+    block = -(-n // blocks)  # equal blocks of at most TAPE_BLOCK samples
+    work = np.empty((n_rows, block))
+    for start in range(0, n, block):
+        stop = min(start + block, n)
+        rows = [x[start:stop] for x in inputs]
+        rows += [x[start:stop] for x in outputs]
+        rows += [w[: stop - start] for w in work]
+        for func, a, b, o in program:
+            if b is None:
+                func(rows[a], out=rows[o])
+            else:
+                func(
+                    a if type(a) is float else rows[a],
+                    b if type(b) is float else rows[b],
+                    out=rows[o],
+                )
+        for k, ref in copies:
+            rows[n_in + k][...] = ref if type(ref) is float else rows[ref]
+
+
+def _ref(x, where: dict[int, int]):
+    """Operand reference: a float constant, or an index into the per-block rows."""
+    if x is None:
+        return None
+    if type(x) is not _Sym:
+        return float(x)
+    return x.id if x.id >= 0 else where[x.id]
 
 
 def newton_euler_from_model(
