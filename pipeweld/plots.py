@@ -57,7 +57,7 @@ def plot_poses(
     zs = np.concatenate([pts[..., 1].ravel(), [0.0, cfg.pipe.centre_height + cfg.pipe.radius]])
     pad = 0.5
     lo, hi = xs.min() - pad, xs.max() + pad
-    ax.fill_between([lo, hi], [-0.3, -0.3], [0.0, 0.0], color="0.55", zorder=0)
+    ax.axhspan(-1.0, 0.0, color="0.55", zorder=0)  # the floor, across any later x limits
     ax.axhline(0.0, color="0.2", lw=1.0)
     ax.set_xlim(lo, hi)
     ax.set_ylim(-0.3, zs.max() + pad)
