@@ -520,8 +520,9 @@ def _recursion(chain: Chain, qt, dqt, ddqt, trig: dict, world: bool) -> list[Com
 # value is dead, and the tape is replayed block by block of samples with
 # ``out=`` into those rows. Same operations in the same order: same bits.
 
-#: From this many samples on, :func:`newton_euler_unchecked` replays a tape.
-TAPE_MIN_SAMPLES = 512
+#: From this many samples on, :func:`newton_euler_unchecked` replays a tape (recording and
+#: allocating it costs ~0.5-2 ms, about a direct run of 1000-3000 samples).
+TAPE_MIN_SAMPLES = 2048
 #: Most samples per replayed block: the workspace (a few tens of rows) stays in cache.
 TAPE_BLOCK = 4096
 
