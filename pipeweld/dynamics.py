@@ -12,8 +12,9 @@ that each joint carries (its Figs. 9-11, used to pick the motors). Here:
   :func:`gravity_torques`, :func:`nonlinear_effort` and
   :func:`static_dynamics` (holding loads at rest).
 
-Joint wrenches. Collecting ``data.f`` and ``data.oMi`` from Python costs
-about 8 µs per sample, several times the ``rnea`` call itself. So, by default,
+Joint wrenches. Reading ``data.f`` and ``data.oMi`` from Python per sample
+costs ~20 µs per sample, ~15 times the ``rnea`` call itself
+(benchmarks/bench_dynamics.py). So, by default,
 the wrenches come from the vectorised Newton-Euler recursion of
 :mod:`pipeweld.newton_euler` run once over all samples (the same quantities as
 ``data.f``; the tests hold them equal to 1e-10), and its efforts are checked
