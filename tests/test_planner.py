@@ -204,3 +204,25 @@ def test_cli_plan_infeasible_exits_2_and_writes_nothing(tmp_path, capsys):
     assert not out.exists()
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "out of reach" in err[0] and "phi=0" in err[0]
+
+
+def test_path_on_seam_in_the_urdf_model_by_pinocchio(cfg, path):
+    """Independent of pipeweld.kinematics: the URDF's electrode_tip frame, by Pinocchio."""
+    import pinocchio as pin
+
+    from pipeweld.model import load_model
+
+    robot = load_model(cfg)
+    data = robot.model.createData()
+    tips, axes = [], []
+    for q in path.q[::10]:
+        pin.framesForwardKinematics(robot.model, data, q)
+        frame = data.oMf[robot.tip_frame_id]
+        tips.append(frame.translation.copy())
+        axes.append(frame.rotation[:, 0].copy())  # local x = along link 6, the electrode
+    tips, axes = np.array(tips), np.array(axes)
+    phi = path.phi[::10]
+    np.testing.assert_allclose(tips[:, [0, 2]], seam_target(cfg, phi), atol=1e-9)
+    np.testing.assert_allclose(tips[:, 1], 0.0, atol=1e-12)
+    radial = np.column_stack([np.cos(phi), np.sin(phi)])
+    np.testing.assert_allclose(axes[:, [0, 2]], -radial, atol=1e-9)  # points at the pipe centre
