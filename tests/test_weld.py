@@ -514,3 +514,22 @@ def test_time_weighted_rms_closed_form():
     np.testing.assert_allclose(rms[0], 1 / np.sqrt(2), rtol=1e-5)
     np.testing.assert_allclose(rms[1], 3.0, rtol=1e-12)
     np.testing.assert_allclose(rms[2], 7.05 / np.sqrt(3), rtol=1e-5)  # sqrt(int t^2 dt / T)
+
+
+def test_cw_weld_with_overlap_follows_the_seam_backwards():
+    cfg = load_config(None, {"weld.travel_speed": 0.08, "weld.ramp_time": 1.0,
+                             "weld.direction": "cw", "weld.start_angle": 2.0,
+                             "weld.overlap": 0.3})
+    law = time_law_from_config(cfg)
+    tr = joint_trajectory(StandInPath(cfg), law, law.sample_times(cfg.weld.dt))
+    assert tr.phi[0] == 2.0 and tr.phi[-1] == pytest.approx(2.0 - 2 * np.pi - 0.3, abs=1e-12)
+    assert np.all(np.diff(tr.phi) < 0) and np.all(tr.dphi <= 0)
+    twist = np.einsum("nij,nj->ni", task_jacobian(tr.q, cfg.robot.lengths), tr.dq)
+    commanded = cfg.seam_radius * tr.dphi[:, None] * _n(tr.phi)
+    np.testing.assert_allclose(twist[:, :2], commanded, rtol=0, atol=1e-9)
+    cruise = (tr.t >= law.ramp_time) & (tr.t <= law.duration - law.ramp_time)
+    np.testing.assert_allclose(np.linalg.norm(twist[cruise, :2], axis=1), 0.08, atol=1e-9)
+    # Clockwise seen from -y: the tip velocity is the negative tangent (sin phi, -cos phi).
+    tangent = np.stack([np.sin(tr.phi), -np.cos(tr.phi)], axis=-1)
+    np.testing.assert_allclose(np.sum(twist[cruise, :2] * tangent[cruise], axis=1), 0.08,
+                               atol=1e-9)
