@@ -8,13 +8,8 @@ import pytest
 
 from pipeweld.exceptions import ModelError
 from pipeweld.model import load_model
-from pipeweld.newton_euler import (
-    TAPE_BLOCK,
-    TAPE_MIN_SAMPLES,
-    chain_from_model,
-    newton_euler,
-    newton_euler_from_model,
-)
+from pipeweld.newton_euler import chain_from_model, newton_euler, newton_euler_from_model
+from pipeweld.op_tape import TAPE_BLOCK, TAPE_MIN_SAMPLES
 from pipeweld.robots import load_robot_model
 
 N_SAMPLES = 40
