@@ -34,6 +34,9 @@ def main(argv: list[str] | None = None) -> int:
     import numpy as np
     import pinocchio as pin
 
+    import pipeweld.desired_trajectory as desired_mod
+    import pipeweld.integrators as rk4_mod
+    import pipeweld.seam_errors as seam_mod
     import pipeweld.simulate as sim_mod
     import pipeweld.verification as ver_mod
     from pipeweld.config import load_config
@@ -48,9 +51,9 @@ def main(argv: list[str] | None = None) -> int:
         warnings.simplefilter("ignore", RuntimeWarning)
         path = plan_weld_path(cfg)
 
-    # Time the RK4 loop alone by wrapping the (internal) loop runner of pipeweld.simulate.
+    # Time the RK4 loop alone by wrapping the loop runner of pipeweld.integrators.
     loop_time = [0.0]
-    original_run = sim_mod._RK4Loop.run
+    original_run = rk4_mod.RK4Loop.run
 
     def timed_run(self, *a, **k):
         start = time.perf_counter()
@@ -59,7 +62,7 @@ def main(argv: list[str] | None = None) -> int:
         finally:
             loop_time[0] += time.perf_counter() - start
 
-    sim_mod._RK4Loop.run = timed_run
+    rk4_mod.RK4Loop.run = timed_run
 
     def run(law_name: str, t_end: float | None = None):
         loop_time[0] = 0.0
@@ -67,15 +70,16 @@ def main(argv: list[str] | None = None) -> int:
         if t_end is None:
             ver = ver_mod.verify_weld(cfg, model, path.joint_path, law, law=law_name)
         else:
-            desired = ver_mod.desired_from_plan(path.joint_path, law)
+            desired = desired_mod.desired_from_plan(path.joint_path, law)
             res = sim_mod.simulate(model, desired, 0.0, t_end, dt=cfg.verify.dt, law=law_name)
-            ver = ver_mod.seam_errors(res, ver_mod.SeamCircle.from_config(cfg), cfg.robot.lengths)
+            seam = seam_mod.SeamCircle.from_config(cfg)
+            ver = seam_mod.seam_errors(res, seam, cfg.robot.lengths)
         return time.perf_counter() - start, loop_time[0], ver
 
     run("computed_torque", 5.0)  # warm-up (imports, caches)
     closed = [run("computed_torque") for _ in range(max(args.runs, 1))]
     opened = [run("open_loop", 5.0) for _ in range(max(args.runs, 1))]
-    sim_mod._RK4Loop.run = original_run
+    rk4_mod.RK4Loop.run = original_run
 
     # Bare calls at a state of the weld, measured in the same run.
     data = model.createData()
