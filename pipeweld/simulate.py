@@ -20,7 +20,8 @@ four stages; torque saturation (optional) clips every stage. The plant and the
 controller may use different models (a model-mismatch what-if).
 
 The seam checks (standoff and tool-angle errors of the simulated electrode)
-and the weld job's outputs are in :mod:`pipeweld.verification`.
+are in :mod:`pipeweld.seam_errors`, the weld job's verification runs in
+:mod:`pipeweld.verification` and their outputs in :mod:`pipeweld.verification_report`.
 """
 
 from __future__ import annotations

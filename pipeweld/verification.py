@@ -2,183 +2,58 @@
 
 :func:`verify_weld` runs :func:`pipeweld.simulate.simulate` over the whole
 planned weld (the desired state is the planner's joint path at the seam angle
-of the time law, with analytic rates) and measures the simulated electrode
-against the seam circle:
-
-* standoff error: ``|tip - centre| - (R + standoff)`` [m], positive = too far;
-* tool-angle error: the tool angle minus the direction from the simulated tip
-  to the pipe centre, wrapped [rad] (the electrode must point at the axis);
-* tracking error: distance of the simulated tip from the planned tip at the
-  same time [m] (includes any lag along the seam).
+of the time law, with analytic rates: :func:`pipeweld.desired_trajectory.desired_from_plan`)
+and measures the simulated electrode against the seam circle
+(:func:`pipeweld.seam_errors.seam_errors`: standoff, tool-angle and tracking errors).
 
 :func:`run_verification` is the weld job's stage: the closed-loop run of the
 ``verify`` config section and, if asked, the open-loop run of the plan's
 feed-forward torques (which drifts off: the arm is unstable under gravity).
-:func:`verification_summary`, :func:`verification_report`,
-:func:`verification_table` and :func:`verification_xy_png` give the
-summary.json key, the report.md section, verification.csv and
-plots/verification_xy.png; none of them touches a file.
+Its outputs (summary.json key, report.md section, verification.csv,
+plots/verification_xy.png) are in :mod:`pipeweld.verification_report`; they and
+the seam-error names are importable from here too.
 """
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
-import numpy as np
-from numpy.typing import ArrayLike, NDArray
-
-from pipeweld.kinematics import forward_kinematics, wrap_angle
-from pipeweld.simulate import ControlGains, Desired, SimulationResult, simulate
-
-Array = NDArray[np.float64]
-
-#: Issue 8's acceptance limits on the simulated weld.
-STANDOFF_TOLERANCE = 1e-4  # peak |standoff error| [m] (0.1 mm)
-TOOL_ANGLE_TOLERANCE = math.radians(0.1)  # peak |tool-angle error| [rad] (0.1 deg)
-
-#: Columns of verification.csv, in order (SI units, world frame).
-VERIFICATION_COLUMNS: tuple[str, ...] = (
-    "t",
-    *(f"q{i}" for i in range(1, 7)),
-    "tip_x",
-    "tip_z",
-    "standoff_error",
-    "tool_angle_error",
-    *(f"tau{i}" for i in range(1, 7)),
+from pipeweld.control import ControlGains
+from pipeweld.desired_trajectory import desired_from_plan
+from pipeweld.seam_errors import (
+    STANDOFF_TOLERANCE,
+    TOOL_ANGLE_TOLERANCE,
+    SeamCircle,
+    WeldVerification,
+    seam_errors,
+)
+from pipeweld.simulate import simulate
+from pipeweld.verification_report import (
+    VERIFICATION_COLUMNS,
+    verification_report,
+    verification_summary,
+    verification_table,
+    verification_xy_png,
 )
 
-
-@dataclass(frozen=True)
-class SeamCircle:
-    """The circle the electrode tip must trace.
-
-    Attributes:
-        centre_in_world: (2,) x, z of the pipe centre [m].
-        radius: R + standoff [m].
-    """
-
-    centre_in_world: Array
-    radius: float
-
-    @classmethod
-    def from_config(cls, cfg: Any) -> SeamCircle:
-        """The seam circle of a :class:`~pipeweld.config.Config`."""
-        centre = np.array([cfg.pipe.distance, cfg.pipe.centre_height])
-        return cls(centre_in_world=centre, radius=cfg.seam_radius)
-
-
-@dataclass(frozen=True)
-class WeldVerification:
-    """A simulated weld checked against the seam.
-
-    Attributes:
-        simulation: the forward-dynamics run.
-        seam: the seam circle.
-        tip_position_in_world: (N, 2) simulated electrode tip x, z [m].
-        tool_angle: (N,) simulated tool angle Theta_6 [rad].
-        standoff_error: (N,) radial deviation |tip - centre| - (R + standoff) [m];
-            positive = too far from the pipe.
-        tool_angle_error: (N,) tool angle minus the direction from the simulated
-            tip to the pipe centre, wrapped to [-pi, pi) [rad].
-        tracking_error: (N,) distance of the simulated tip from the planned tip
-            at the same time [m] (lag along the seam included).
-        peak_standoff_error: max |standoff_error| [m].
-        peak_tool_angle_error: max |tool_angle_error| [rad].
-        peak_tracking_error: max tracking_error [m].
-    """
-
-    simulation: SimulationResult
-    seam: SeamCircle
-    tip_position_in_world: Array
-    tool_angle: Array
-    standoff_error: Array
-    tool_angle_error: Array
-    tracking_error: Array
-    peak_standoff_error: float = field(init=False)
-    peak_tool_angle_error: float = field(init=False)
-    peak_tracking_error: float = field(init=False)
-
-    def __post_init__(self) -> None:
-        """Compute the peak values."""
-        object.__setattr__(self, "peak_standoff_error", float(np.max(np.abs(self.standoff_error))))
-        object.__setattr__(
-            self, "peak_tool_angle_error", float(np.max(np.abs(self.tool_angle_error)))
-        )
-        object.__setattr__(self, "peak_tracking_error", float(np.max(self.tracking_error)))
-
-    @property
-    def t(self) -> Array:
-        """(N,) step times [s]."""
-        return self.simulation.t
-
-    @property
-    def q(self) -> Array:
-        """(N, 6) simulated joint positions."""
-        return self.simulation.q
-
-    @property
-    def dq(self) -> Array:
-        """(N, 6) simulated joint velocities."""
-        return self.simulation.dq
-
-    @property
-    def tau(self) -> Array:
-        """(N, 6) applied torques [N, N m]."""
-        return self.simulation.tau
-
-    def first_time_exceeding(self, standoff: float) -> float | None:
-        """First time [s] the |standoff error| exceeds ``standoff`` [m], or None."""
-        idx = np.flatnonzero(np.abs(self.standoff_error) > standoff)
-        return float(self.t[idx[0]]) if idx.size else None
-
-
-def seam_errors(
-    simulation: SimulationResult, seam: SeamCircle, link_lengths: ArrayLike
-) -> WeldVerification:
-    """Measure the simulated electrode against the seam circle (closed-form FK).
-
-    Args:
-        simulation: a forward-dynamics run.
-        seam: the seam circle.
-        link_lengths: L2..L6 [m].
-    """
-    pose = forward_kinematics(simulation.q, link_lengths)
-    tip = pose.tip_position_in_world
-    rel = tip - seam.centre_in_world
-    standoff = np.hypot(rel[:, 0], rel[:, 1]) - seam.radius
-    pointing = np.arctan2(-rel[:, 1], -rel[:, 0])
-    tool_err = wrap_angle(pose.tool_angle - pointing)
-    planned = forward_kinematics(simulation.q_desired, link_lengths).tip_position_in_world
-    return WeldVerification(
-        simulation=simulation,
-        seam=seam,
-        tip_position_in_world=tip,
-        tool_angle=pose.tool_angle,
-        standoff_error=standoff,
-        tool_angle_error=tool_err,
-        tracking_error=np.linalg.norm(tip - planned, axis=1),
-    )
-
-
-def desired_from_plan(joint_path: Any, time_law: Any) -> Desired:
-    """The planned weld as a function of time: q_d(phi(t)) and its analytic rates.
-
-    Args:
-        joint_path: the planner's C² joint path ``q(phi)`` (``evaluate(phi)`` with
-            ``q, dq_dphi, d2q_dphi2``).
-        time_law: the seam time law (:class:`pipeweld.timing.TimeLaw`).
-
-    Returns:
-        ``desired(t) -> JointTrajectory`` (attributes ``q, dq, ddq``), vectorised in t [s].
-    """
-    from pipeweld.weld import joint_trajectory
-
-    def desired(t: Array) -> Any:
-        return joint_trajectory(joint_path, time_law, np.asarray(t, dtype=float))
-
-    return desired
+__all__ = [
+    "STANDOFF_TOLERANCE",
+    "TOOL_ANGLE_TOLERANCE",
+    "VERIFICATION_COLUMNS",
+    "SeamCircle",
+    "VerificationRun",
+    "WeldVerification",
+    "desired_from_plan",
+    "plant_model_of",
+    "run_verification",
+    "seam_errors",
+    "verification_report",
+    "verification_summary",
+    "verification_table",
+    "verification_xy_png",
+    "verify_weld",
+]
 
 
 def verify_weld(
@@ -244,7 +119,6 @@ def plant_model_of(cfg: Any) -> Any:
     return load_model(cfg.replace(**{"robot.torch_mass": mass})).model
 
 
-# --------------------------------------------------------------------------- the weld job's stage
 @dataclass(frozen=True)
 class VerificationRun:
     """The weld job's verification: the closed-loop run and, optionally, the open-loop one.
@@ -273,222 +147,3 @@ def run_verification(cfg: Any, model: Any, joint_path: Any, time_law: Any) -> Ve
     if cfg.verify.open_loop and cfg.verify.law != "open_loop":
         opened = verify_weld(cfg, model, joint_path, time_law, law="open_loop", plant_model=plant)
     return VerificationRun(closed_loop=closed, open_loop=opened)
-
-
-def _run_summary(ver: WeldVerification) -> dict[str, Any]:
-    sim = ver.simulation
-    return {
-        "control_law": sim.law,
-        "integrator": sim.integrator,
-        "step": sim.dt,
-        "steps": int(sim.t.size - 1),
-        "completed": bool(sim.completed),
-        "stop_reason": sim.stop_reason,
-        "simulated_time": float(sim.t[-1] - sim.t[0]),
-        "peak_standoff_error": ver.peak_standoff_error,
-        "peak_tool_angle_error": ver.peak_tool_angle_error,
-        "peak_tracking_error": ver.peak_tracking_error,
-        "peak_joint_error": float(np.max(np.abs(sim.joint_error))),
-        "first_time_standoff_error_exceeds_tolerance": ver.first_time_exceeding(
-            STANDOFF_TOLERANCE
-        ),
-    }
-
-
-def verification_summary(run: VerificationRun, cfg: Any) -> dict[str, Any]:
-    """The ``verification`` key of summary.json (SI units: m, rad, s).
-
-    Args:
-        run: the verification.
-        cfg: the configuration (its ``verify`` section is recorded).
-    """
-    closed = run.closed_loop
-    v = cfg.verify
-    gains = closed.simulation.gains
-    out = _run_summary(closed)
-    if gains is not None:
-        kp, kd, ki = gains.feedback_gains(closed.simulation.law)
-    out.update(
-        {
-            "gains": None
-            if gains is None
-            else {
-                "natural_frequency": gains.natural_frequency,
-                "damping_ratio": gains.damping_ratio,
-                "kp": kp,
-                "kd": kd,
-                "ki": ki,
-            },
-            "torque_limit": v.torque_limit,
-            "force_limit": v.force_limit,
-            "noise_std": v.noise_std,
-            "noise_rate_std": v.noise_rate_std,
-            "seed": v.seed,
-            "payload_error": v.payload_error,
-            "standoff_tolerance": STANDOFF_TOLERANCE,
-            "tool_angle_tolerance": TOOL_ANGLE_TOLERANCE,
-            "on_seam": bool(
-                closed.simulation.completed
-                and closed.peak_standoff_error <= STANDOFF_TOLERANCE
-                and closed.peak_tool_angle_error <= TOOL_ANGLE_TOLERANCE
-            ),
-            "open_loop": None if run.open_loop is None else _run_summary(run.open_loop),
-        }
-    )
-    return out
-
-
-def _what_if_text(s: dict[str, Any]) -> str:
-    """The what-if settings of a run, as a sentence (empty when there are none)."""
-    parts = []
-    if s.get("payload_error", 0.0) > 0.0:
-        parts.append(f"an unmodelled tip payload of {s['payload_error'] * 1000.0:.4g} g")
-    if s["torque_limit"] > 0.0 or s["force_limit"] > 0.0:
-        parts.append(
-            f"torque saturation at {s['torque_limit']:.4g} N m / {s['force_limit']:.4g} N "
-            "(0 = none)"
-        )
-    if s["noise_std"] > 0.0 or s["noise_rate_std"] > 0.0:
-        parts.append(
-            f"sensor noise of std {s['noise_std']:.3g} rad and {s['noise_rate_std']:.3g} rad/s "
-            f"(seed {s['seed']})"
-        )
-    return (" What-if: " + "; ".join(parts) + ".") if parts else ""
-
-
-def verification_report(summary: dict[str, Any]) -> str:
-    """The report.md section (markdown body) from the ``verification`` summary key."""
-    s = summary
-    verdict = "**stays on the seam**" if s["on_seam"] else "**leaves the seam**"
-    law = s["control_law"].replace("_", " ")
-    gains = s["gains"]
-    gain_text = (
-        ""
-        if gains is None
-        else f", wn = {gains['natural_frequency']:.4g} rad/s, zeta = {gains['damping_ratio']:.3g}"
-    )
-    lines = [
-        f"The planned weld was simulated through the forward dynamics (Pinocchio ABA, "
-        f"{s['integrator'].upper()} at dt = {s['step'] * 1000.0:.4g} ms, {s['steps']} steps) "
-        f"under {law} control{gain_text}. The electrode {verdict} "
-        f"(limits {s['standoff_tolerance'] * 1000.0:.2g} mm, "
-        f"{math.degrees(s['tool_angle_tolerance']):.2g} deg)." + _what_if_text(s),
-        "",
-        "| run | simulated | peak standoff error | peak tool-angle error | peak tip tracking "
-        "error |",
-        "|---|---|---|---|---|",
-    ]
-    runs = [(law, s)]
-    if s.get("open_loop") is not None:
-        runs.append(("open loop (feed-forward only)", s["open_loop"]))
-    for name, r in runs:
-        span = f"{r['simulated_time']:.4g} s" + ("" if r["completed"] else " (stopped)")
-        lines.append(
-            f"| {name} | {span} | {r['peak_standoff_error'] * 1000.0:.3g} mm "
-            f"| {math.degrees(r['peak_tool_angle_error']):.3g} deg "
-            f"| {r['peak_tracking_error'] * 1000.0:.3g} mm |"
-        )
-    if s.get("open_loop") is not None:
-        o = s["open_loop"]
-        first = o["first_time_standoff_error_exceeds_tolerance"]
-        when = "never" if first is None else f"after {first:.3g} s"
-        lines += [
-            "",
-            f"Without feedback the plan's own torques lose the seam {when} "
-            f"({o['stop_reason'] or 'ran to the end'}): the arm is an inverted multi-pendulum "
-            "under gravity, so integration and round-off errors grow exponentially. The "
-            "verification needs the feedback; it checks the model, the torques and the "
-            "path together.",
-        ]
-    lines += ["", "Files: verification.csv, plots/verification_xy.png (or the --format given)."]
-    return "\n".join(lines)
-
-
-def verification_table(ver: WeldVerification) -> tuple[tuple[str, ...], list[Array]]:
-    """verification.csv: the names of :data:`VERIFICATION_COLUMNS` and their arrays."""
-    columns = [
-        ver.t,
-        *ver.q.T,
-        ver.tip_position_in_world[:, 0],
-        ver.tip_position_in_world[:, 1],
-        ver.standoff_error,
-        ver.tool_angle_error,
-        *ver.tau.T,
-    ]
-    return VERIFICATION_COLUMNS, columns
-
-
-def verification_xy_png(
-    run: VerificationRun, pipe_radius: float, dpi: int = 110, fmt: str = "png"
-) -> bytes:
-    """plots/verification_xy.png: the simulated tip path against the seam circle.
-
-    Left, the x-z plane: the pipe, the ideal seam circle, the closed-loop tip
-    path and (dashed) the open-loop one until it stopped. Right, the magnitude of
-    the standoff error against time [mm], log scale, with the limit dotted.
-    Rendered with the Agg backend (no display).
-
-    Args:
-        run: the verification.
-        pipe_radius: outer radius R of the pipe [m] (drawn).
-        dpi: resolution.
-        fmt: image format for matplotlib (``png``, ``pdf``, ``svg``).
-
-    Returns:
-        The image file's bytes.
-    """
-    import io
-
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    closed = run.closed_loop
-    seam = closed.seam
-    cx, cz = seam.centre_in_world
-    fig = Figure(figsize=(11.0, 5.0))
-    FigureCanvasAgg(fig)
-    ax, ax_err = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1.0, 1.3]})
-    a = np.linspace(0.0, 2.0 * np.pi, 721)
-    ax.fill(cx + pipe_radius * np.cos(a), cz + pipe_radius * np.sin(a), color="0.85",
-            label="pipe")  # fmt: skip
-    ax.plot(cx + seam.radius * np.cos(a), cz + seam.radius * np.sin(a), color="k", lw=2.5,
-            label=f"seam circle R + standoff = {seam.radius:.4g} m")  # fmt: skip
-    tip = closed.tip_position_in_world
-    ax.plot(tip[:, 0], tip[:, 1], color="tab:red", lw=1.0,
-            label=f"simulated tip, {closed.simulation.law.replace('_', ' ')}")  # fmt: skip
-    if run.open_loop is not None:
-        tip_o = run.open_loop.tip_position_in_world
-        ax.plot(tip_o[:, 0], tip_o[:, 1], color="tab:blue", lw=1.0, ls="--",
-                label=f"open loop (until t = {run.open_loop.t[-1]:.3g} s)")  # fmt: skip
-    pad = 0.3 * seam.radius
-    ax.set_xlim(cx - seam.radius - pad, cx + seam.radius + pad)
-    ax.set_ylim(cz - seam.radius - pad, cz + seam.radius + pad)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("z [m]")
-    ax.set_title("electrode tip path (forward dynamics)")
-    ax.legend(loc="lower left", fontsize=7)
-    floor = 1e-12  # [mm], so that an exact zero shows on the log axis
-
-    def magnitude_mm(err: Array) -> Array:
-        return np.maximum(np.abs(err) * 1000.0, floor)
-
-    ax_err.semilogy(closed.t, magnitude_mm(closed.standoff_error), color="tab:red", lw=1.0,
-                    label=closed.simulation.law.replace("_", " "))  # fmt: skip
-    if run.open_loop is not None:
-        o = run.open_loop
-        ax_err.semilogy(o.t, magnitude_mm(o.standoff_error), color="tab:blue", lw=1.0, ls="--",
-                        label="open loop")  # fmt: skip
-    ax_err.axhline(STANDOFF_TOLERANCE * 1000.0, color="0.4", lw=0.8, ls=":")
-    ax_err.set_xlabel("t [s]")
-    ax_err.set_ylabel("|standoff error| [mm]")
-    ax_err.set_title(
-        f"peak {closed.peak_standoff_error * 1000.0:.3g} mm "
-        f"(limit {STANDOFF_TOLERANCE * 1000.0:.2g} mm, dotted)"
-    )
-    ax_err.legend(loc="upper right", fontsize=7)
-    ax_err.grid(True, alpha=0.3)
-    fig.tight_layout()
-    buf = io.BytesIO()
-    fig.savefig(buf, format=fmt, dpi=dpi)
-    return buf.getvalue()
