@@ -1,19 +1,21 @@
-"""Tests of the seam verification (pipeweld.verification): errors, the paper weld, outputs."""
+"""Tests of the seam verification (pipeweld.verification): the paper weld closed and open loop,
+what-ifs, the weld job's stage.
+
+The seam errors are in tests/test_seam_errors.py, the outputs in
+tests/test_verification_report.py.
+"""
 
 from __future__ import annotations
 
-import json
 import math
 import warnings
 
 import numpy as np
 import pytest
 
-from pipeweld.simulate import ControlGains, SimulationResult
 from pipeweld.timing import time_law_from_config
 from pipeweld.verification import (
     STANDOFF_TOLERANCE,
-    TOOL_ANGLE_TOLERANCE,
     VERIFICATION_COLUMNS,
     SeamCircle,
     VerificationRun,
@@ -21,8 +23,6 @@ from pipeweld.verification import (
     seam_errors,
     verification_report,
     verification_summary,
-    verification_table,
-    verification_xy_png,
     verify_weld,
 )
 
@@ -32,52 +32,6 @@ def model(paper_robot):
     return paper_robot.model
 
 
-# --------------------------------------------------------------------------- seam errors
-def test_seam_errors_of_a_plinth_offset_match_hand_geometry(paper_cfg):
-    """Raise the plinth by d on an exact seam pose: the tip moves up by d, the tool keeps
-    its angle; the standoff and tool-angle errors follow from plane geometry."""
-    seam = SeamCircle.from_config(paper_cfg)
-    rho = seam.radius
-    phi = np.linspace(0.0, 2 * np.pi, 13)
-    tip = seam.centre_in_world + rho * np.column_stack([np.cos(phi), np.sin(phi)])
-    lengths = np.array(paper_cfg.robot.lengths)
-    # An exact pose for each phi: a fixed wrist (links 4..6) and a 2R solve for links 2, 3.
-    q = np.empty((phi.size, 6))
-    for k, (p, ph) in enumerate(zip(tip, phi, strict=True)):
-        ang6 = ph + np.pi
-        w = p - lengths[4] * np.array([np.cos(ang6), np.sin(ang6)])
-        w = w - lengths[3] * np.array([np.cos(ph), np.sin(ph)]) - lengths[2] * np.array([0, 1.0])
-        d = w - np.array([0.0, paper_cfg.pipe.centre_height])
-        r = np.hypot(*d)
-        a2 = np.arctan2(d[1], d[0]) + np.arccos((lengths[0] ** 2 + r**2 - lengths[1] ** 2)
-                                                / (2 * lengths[0] * r))  # fmt: skip
-        v = d - lengths[0] * np.array([np.cos(a2), np.sin(a2)])
-        a3 = np.arctan2(v[1], v[0])
-        absolute = np.array([a2, a3, np.pi / 2, ph, ang6])
-        q[k] = [paper_cfg.pipe.centre_height, *np.diff(absolute, prepend=0.0)]
-    offset = 0.002  # [m]
-    q_sim = q.copy()
-    q_sim[:, 0] += offset
-    sim = SimulationResult(
-        t=np.arange(phi.size, dtype=float), q=q_sim, dq=np.zeros_like(q), tau=np.zeros_like(q),
-        q_desired=q, dq_desired=np.zeros_like(q), tau_feedforward=np.zeros_like(q),
-        law="computed_torque", gains=ControlGains(), integrator="rk4", dt=1.0, completed=True,
-    )  # fmt: skip
-    ver = seam_errors(sim, seam, lengths)
-    np.testing.assert_allclose(ver.tracking_error, offset, rtol=1e-9)
-    moved = rho * np.column_stack([np.cos(phi), np.sin(phi) + offset / rho])
-    np.testing.assert_allclose(ver.standoff_error, np.hypot(*moved.T) - rho, atol=1e-12)
-    # Tool axis (cos, sin)(phi + pi) against the unit vector from the tip to the centre.
-    to_centre = -moved / np.hypot(*moved.T)[:, None]
-    axis = -np.column_stack([np.cos(phi), np.sin(phi)])
-    sin_err = axis[:, 1] * to_centre[:, 0] - axis[:, 0] * to_centre[:, 1]
-    np.testing.assert_allclose(ver.tool_angle_error, np.arcsin(sin_err), atol=1e-12)
-    assert ver.peak_standoff_error == pytest.approx(np.max(np.abs(ver.standoff_error)))
-    assert ver.first_time_exceeding(0.9 * offset) is not None
-    assert ver.first_time_exceeding(2 * offset) is None
-
-
-# --------------------------------------------------------------------------- the weld
 @pytest.fixture(scope="module")
 def paper_plan(paper_cfg):
     from pipeweld.planner import plan_weld_path
@@ -127,61 +81,6 @@ def test_paper_weld_open_loop_drifts_within_seconds(paper_run):
     assert ver.peak_standoff_error > 1e-2
 
 
-# --------------------------------------------------------------------------- outputs
-def test_summary_table_report_and_plot_of_the_paper_weld(paper_cfg, paper_run):
-    from pipeweld.writers import csv_text, json_text, read_csv_columns
-
-    s = verification_summary(paper_run, paper_cfg)
-    ver = paper_run.closed_loop
-    assert s["peak_standoff_error"] == ver.peak_standoff_error
-    assert s["peak_tool_angle_error"] == ver.peak_tool_angle_error
-    assert s["integrator"] == "rk4" and s["step"] == ver.simulation.dt
-    assert s["control_law"] == "computed_torque"
-    assert s["gains"] == {
-        "natural_frequency": 10.0, "damping_ratio": 1.0, "kp": 100.0, "kd": 20.0, "ki": 0.0
-    }
-    assert s["standoff_tolerance"] == STANDOFF_TOLERANCE
-    assert s["tool_angle_tolerance"] == TOOL_ANGLE_TOLERANCE
-    assert s["on_seam"] is True and s["completed"] is True
-    assert s["open_loop"]["completed"] is False
-    assert s["open_loop"]["first_time_standoff_error_exceeds_tolerance"] < 30.0
-    assert json.loads(json_text(s)) == json.loads(json.dumps(s))
-
-    header, columns = verification_table(ver)
-    assert header == VERIFICATION_COLUMNS and len(header) == 17
-    assert list(header[:7]) == ["t", "q1", "q2", "q3", "q4", "q5", "q6"]
-
-    report = verification_report(s)
-    assert "stays on the seam" in report and "open loop" in report
-    assert "verification.csv" in report
-
-    png = verification_xy_png(paper_run, paper_cfg.pipe.radius)
-    assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 20_000
-
-    # A short CSV round trip (repr floats are exact).
-    short = [c[:50] for c in columns]
-    import tempfile
-    from pathlib import Path
-
-    with tempfile.TemporaryDirectory() as tmp:
-        path = Path(tmp) / "verification.csv"
-        path.write_text(csv_text(header, short))
-        back = read_csv_columns(path)
-    np.testing.assert_array_equal(back["standoff_error"], ver.standoff_error[:50])
-    np.testing.assert_array_equal(back["tau3"], ver.tau[:50, 2])
-
-
-def test_a_saturated_arm_leaves_the_seam_and_the_report_says_so(paper_cfg, model, paper_plan):
-    cfg = paper_cfg.replace(**{"verify.torque_limit": 5.0, "verify.open_loop": False})
-    run = run_verification(cfg, model, paper_plan.joint_path, time_law_from_config(cfg))
-    assert isinstance(run, VerificationRun) and run.open_loop is None
-    s = verification_summary(run, cfg)
-    assert s["on_seam"] is False and s["torque_limit"] == 5.0
-    assert np.max(np.abs(run.closed_loop.tau[:, 1:])) <= 5.0
-    assert "leaves the seam" in verification_report(s)
-
-
-# --------------------------------------------------------------------------- the weld job
 class _WithClearance:
     """The planner's joint path, with ``clearance(phi)`` if it lacks one (interface drift)."""
 
@@ -285,3 +184,20 @@ def test_integral_action_removes_the_payload_error(paper_cfg, model, paper_plan)
     assert peaks["computed_torque_pid"] < STANDOFF_TOLERANCE
     s = verification_summary(VerificationRun(ver), cfg)
     assert s["gains"]["ki"] == 1000.0 and s["control_law"] == "computed_torque_pid"
+
+
+def test_the_old_names_still_import_from_pipeweld_verification():
+    """The module was split; its callers (weld.py, the benchmark) import these from here."""
+    import pipeweld.desired_trajectory as desired_trajectory
+    import pipeweld.seam_errors as errors
+    import pipeweld.verification as ver
+    import pipeweld.verification_report as report
+
+    for name in ("STANDOFF_TOLERANCE", "TOOL_ANGLE_TOLERANCE", "SeamCircle", "WeldVerification",
+                 "seam_errors"):  # fmt: skip
+        assert getattr(ver, name) is getattr(errors, name)
+    for name in ("VERIFICATION_COLUMNS", "verification_summary", "verification_report",
+                 "verification_table", "verification_xy_png"):  # fmt: skip
+        assert getattr(ver, name) is getattr(report, name)
+    assert ver.desired_from_plan is desired_trajectory.desired_from_plan
+    assert set(ver.__all__) <= set(dir(ver))
