@@ -6,6 +6,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from pipeweld.config import load_config
 from pipeweld.exceptions import ConfigError
@@ -168,3 +170,27 @@ def test_no_ramp_is_constant_speed():
     np.testing.assert_allclose(s.speed, law.travel_speed, atol=1e-15)
     np.testing.assert_allclose(s.accel, 0.0, atol=1e-15)
     np.testing.assert_allclose(s.arc[-1], law.arc_length, rtol=1e-14)
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    speed=st.floats(1e-4, 1.0),
+    radius=st.floats(0.01, 5.0),
+    sweep=st.floats(0.1, 2 * math.pi + math.pi),
+    ramp_fraction=st.floats(0.0, 0.99),
+    ccw=st.booleans(),
+    start=st.floats(-10.0, 10.0),
+)
+def test_time_law_properties(speed, radius, sweep, ramp_fraction, ccw, start):
+    arc_time = radius * sweep / speed
+    law = TimeLaw(start, start + (sweep if ccw else -sweep), radius, speed,
+                  ramp_fraction * arc_time)
+    t = law.sample_times(law.duration / 997.3)
+    s = law.evaluate(t)
+    assert t[0] == 0.0 and t[-1] == law.duration
+    assert np.all(np.diff(s.arc) >= -1e-12 * law.arc_length)
+    assert s.arc[0] == 0.0 and s.arc[-1] == pytest.approx(law.arc_length, rel=1e-12)
+    assert s.phi[-1] == pytest.approx(law.phi_end, abs=1e-12 * (1 + abs(law.phi_end)))
+    assert np.all(s.speed <= speed * (1 + 1e-12)) and np.all(s.speed >= 0.0)
+    assert np.all(np.abs(s.accel) <= law.peak_tangential_acceleration * (1 + 1e-12))
+    assert np.all(np.sign(s.dphi[s.speed > 0]) == (1.0 if ccw else -1.0))
