@@ -189,13 +189,24 @@ def test_gravity_is_configurable(paper_robot):
     np.testing.assert_allclose(dyn.effort[:, 0], 0.0, atol=1e-12)  # q1 slides along z
 
 
-def test_single_sample_shapes(paper_robot):
+def test_single_sample_equals_the_batched_row(paper_robot):
+    """A single (6,) sample gives the shapes of one sample and the values of the batch."""
     model = paper_robot.model
     q = outstretched(paper_robot.cfg)
-    assert gravity_torques(model, q).shape == (6,)
-    assert mass_matrix(model, q).shape == (6, 6)
-    assert forward_dynamics(model, q, np.zeros(6), np.zeros(6)).shape == (6,)
-    assert trajectory_dynamics(model, q, np.zeros(6), np.zeros(6)).effort.shape == (1, 6)
+    q2, dq2, tau2 = random_states(6, seed=7, n=2)
+    q2[0] = q
+    g = gravity_torques(model, q)
+    assert g.shape == (6,)
+    np.testing.assert_array_equal(g, gravity_torques(model, q2)[0])
+    m = mass_matrix(model, q)
+    assert m.shape == (6, 6)
+    np.testing.assert_array_equal(m, mass_matrix(model, q2)[0])
+    ddq = forward_dynamics(model, q, dq2[0], tau2[0])
+    assert ddq.shape == (6,)
+    np.testing.assert_allclose(ddq, forward_dynamics(model, q2, dq2, tau2)[0], rtol=1e-12)
+    effort = trajectory_dynamics(model, q, np.zeros(6), np.zeros(6)).effort
+    assert effort.shape == (1, 6)
+    np.testing.assert_allclose(effort[0], g, rtol=1e-12, atol=1e-12)  # at rest: gravity
 
 
 def test_peak_effort(paper_robot):
