@@ -20,8 +20,11 @@ def test_point_segment_distance_against_dense_sampling():
     for _ in range(50):
         p, a, b = rng.uniform(-3, 3, (3, 2))
         ref = np.min(np.linalg.norm(dense(a, b) - p, axis=1))
-        assert point_segment_distance(p, a, b) == np.float64(point_segment_distance(p, a, b))
-        np.testing.assert_allclose(point_segment_distance(p, a, b), ref, atol=2e-3)
+        d = point_segment_distance(p, a, b)
+        assert np.ndim(d) == 0
+        # Sampling only over-estimates the distance, by at most half a sample spacing.
+        half_spacing = 0.5 * np.linalg.norm(b - a) / 4000
+        assert -1e-12 <= ref - d <= half_spacing + 1e-12
     # Degenerate segment = point distance.
     np.testing.assert_allclose(point_segment_distance([3.0, 4.0], [0.0, 0.0], [0.0, 0.0]), 5.0)
 
@@ -33,7 +36,9 @@ def test_segment_segment_and_column_distance_against_dense_sampling():
     for i in range(0, 300, 15):
         pa, pc = dense(a[i], b[i], 401), dense(c[i], d[i], 401)
         ref = np.min(np.linalg.norm(pa[:, None] - pc[None], axis=2))
-        np.testing.assert_allclose(dist[i], ref, atol=1.5e-2)
+        # Both segments sampled: over-estimate by at most half of each sample spacing.
+        bound = 0.5 * (np.linalg.norm(b[i] - a[i]) + np.linalg.norm(d[i] - c[i])) / 400
+        assert -1e-12 <= ref - dist[i] <= bound + 1e-12
     crossing = segment_segment_distance([-1.0, 0.0], [1.0, 0.0], [0.0, -1.0], [0.0, 1.0])
     assert crossing == 0.0
     # Specialised column distance == generic segment distance to (0,0)-(0,h).
