@@ -22,6 +22,24 @@ def paper_robot(paper_cfg: Config) -> RobotModel:
 
 
 @pytest.fixture(scope="session")
+def paper_plan(paper_cfg: Config):
+    """The paper's weld path, planned once per session (a few seconds)."""
+    from pipeweld.planner import plan_weld_path
+
+    return plan_weld_path(paper_cfg)
+
+
+@pytest.fixture(scope="session")
+def paper_run(paper_cfg: Config, paper_robot: RobotModel, paper_plan):
+    """The weld job's verification of the paper weld: closed loop and open loop."""
+    from pipeweld.timing import time_law_from_config
+    from pipeweld.verification import run_verification
+
+    law = time_law_from_config(paper_cfg)
+    return run_verification(paper_cfg, paper_robot.model, paper_plan.joint_path, law)
+
+
+@pytest.fixture(scope="session")
 def other_cfg(paper_cfg: Config) -> Config:
     """A different configuration: other lengths, density, section and a torch payload."""
     return paper_cfg.replace(

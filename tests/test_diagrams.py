@@ -118,30 +118,13 @@ def test_renders_without_display_or_pyplot(tmp_path):
 
 def test_weld_job_writes_plots_motors_and_structure(tmp_path):
     """run_weld with plot_format: DIR/plots/, summary.json keys and report.md sections."""
-    import dataclasses
     import json
 
     from pipeweld.config import load_config
-    from pipeweld.planner import plan_weld_path
     from pipeweld.weld import run_weld, write_weld_outputs
 
-    def plan(cfg):
-        path = plan_weld_path(cfg)
-        if hasattr(path.joint_path, "clearance"):
-            return path
-        order = np.argsort(path.phi)  # stand-in until JointPath.clearance(phi) exists
-
-        class WithClearance:
-            def __getattr__(self, name):
-                return getattr(path.joint_path, name)
-
-            def clearance(self, phi):
-                return np.interp(phi, path.phi[order], path.clearance[order])
-
-        return dataclasses.replace(path, joint_path=WithClearance())
-
     cfg = load_config(None, {"weld.travel_speed": 0.05, "weld.ramp_time": 3.0})
-    result = run_weld(cfg, plan=plan, plot_format="png")
+    result = run_weld(cfg, plot_format="png")
     out = write_weld_outputs(result, tmp_path / "job")
     plots = {p.name for p in (out / "plots").iterdir()}  # other stages may add theirs
     assert plots >= {f"{n}.png" for n in NAMES + ["structure"]}

@@ -19,8 +19,8 @@ def cfg():
 
 
 @pytest.fixture(scope="module")
-def path(cfg):
-    return plan_weld_path(cfg)
+def path(paper_plan):
+    return paper_plan
 
 
 def seam_target(cfg, phi):

@@ -8,7 +8,6 @@ tests/test_verification_report.py.
 from __future__ import annotations
 
 import math
-import warnings
 
 import numpy as np
 import pytest
@@ -19,7 +18,6 @@ from pipeweld.verification import (
     VERIFICATION_COLUMNS,
     SeamCircle,
     VerificationRun,
-    run_verification,
     seam_errors,
     verification_report,
     verification_summary,
@@ -30,22 +28,6 @@ from pipeweld.verification import (
 @pytest.fixture(scope="module")
 def model(paper_robot):
     return paper_robot.model
-
-
-@pytest.fixture(scope="module")
-def paper_plan(paper_cfg):
-    from pipeweld.planner import plan_weld_path
-
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)
-        return plan_weld_path(paper_cfg)
-
-
-@pytest.fixture(scope="module")
-def paper_run(paper_cfg, model, paper_plan):
-    """The weld job's verification of the paper weld: closed loop and open loop."""
-    law = time_law_from_config(paper_cfg)
-    return run_verification(paper_cfg, model, paper_plan.joint_path, law)
 
 
 def test_paper_weld_with_computed_torque_stays_on_the_seam(paper_cfg, paper_run):

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import warnings
 
 import numpy as np
 import pytest
@@ -23,22 +22,6 @@ from pipeweld.verification_report import (
 @pytest.fixture(scope="module")
 def model(paper_robot):
     return paper_robot.model
-
-
-@pytest.fixture(scope="module")
-def paper_plan(paper_cfg):
-    from pipeweld.planner import plan_weld_path
-
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)
-        return plan_weld_path(paper_cfg)
-
-
-@pytest.fixture(scope="module")
-def paper_run(paper_cfg, model, paper_plan):
-    """The weld job's verification of the paper weld: closed loop and open loop."""
-    law = time_law_from_config(paper_cfg)
-    return run_verification(paper_cfg, model, paper_plan.joint_path, law)
 
 
 def test_summary_table_report_and_plot_of_the_paper_weld(paper_cfg, paper_run):
