@@ -205,38 +205,31 @@ def _refine_settings(
 
 def _joint_path(cfg: Config, seam: Seam, ladder: LadderPath, sigma: float, spline) -> JointPath:
     """Build a JointPath of the free-angle spline whose Theta4, Theta5 unwrap continuously."""
+    column_height = cfg.pipe.centre_height if cfg.planner.plinth_obstacle else None
+
+    def path(reference_phi: Array, reference_theta45: Array) -> JointPath:
+        return JointPath(
+            phi_start=seam.phi_start,
+            phi_end=seam.phi_end,
+            q1=cfg.pipe.centre_height,
+            sigma=sigma,
+            link_lengths=cfg.robot.lengths,
+            seam=seam,
+            free_angles=spline,
+            pipe_radius=cfg.pipe.radius,
+            column_height=column_height,
+            reference_phi=reference_phi,
+            reference_theta45=reference_theta45,
+        )
+
     order = np.argsort(ladder.phi)
-    coarse = JointPath(
-        phi_start=seam.phi_start,
-        phi_end=seam.phi_end,
-        q1=cfg.pipe.centre_height,
-        sigma=sigma,
-        link_lengths=cfg.robot.lengths,
-        seam=seam,
-        free_angles=spline,
-        pipe_radius=cfg.pipe.radius,
-        column_height=cfg.pipe.centre_height if cfg.planner.plinth_obstacle else None,
-        reference_phi=ladder.phi[order],
-        reference_theta45=ladder.link_angles[order][:, 2:4],
-    )
+    coarse = path(ladder.phi[order], ladder.link_angles[order][:, 2:4])
     fine = seam_angles(seam, cfg.planner.sample_spacing / FINE_FACTOR)
     angles = np.cumsum(coarse.evaluate(fine).q[:, 1:], axis=1)
     theta45 = np.unwrap(angles[:, 2:4], axis=0)
     theta45 += np.round((angles[0, 2:4] - theta45[0]) / (2.0 * np.pi)) * 2.0 * np.pi
     order = np.argsort(fine)
-    return JointPath(
-        phi_start=seam.phi_start,
-        phi_end=seam.phi_end,
-        q1=cfg.pipe.centre_height,
-        sigma=sigma,
-        link_lengths=cfg.robot.lengths,
-        seam=seam,
-        free_angles=spline,
-        pipe_radius=cfg.pipe.radius,
-        column_height=cfg.pipe.centre_height if cfg.planner.plinth_obstacle else None,
-        reference_phi=fine[order],
-        reference_theta45=theta45[order],
-    )
+    return path(fine[order], theta45[order])
 
 
 # --------------------------------------------------------------------------- planner
