@@ -212,10 +212,10 @@ def test_output_folder_contents_and_report(stand_in_job):
 
 # --------------------------------------------------------------------------- the real planner
 @pytest.fixture(scope="module")
-def paper_job():
-    """The paper's weld at its 300 mm/min, with the real planner and dynamics."""
+def paper_job(paper_plan):
+    """The paper's weld at its 300 mm/min, with the real planner (planned once per session)."""
     cfg = load_config(None, {"verify.enabled": False})
-    return run_weld(cfg, plot_format=None)
+    return run_weld(cfg, plan=lambda _: paper_plan, plot_format=None)
 
 
 def test_paper_weld_is_feasible_exact_and_clear(paper_job):
