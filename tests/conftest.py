@@ -40,6 +40,31 @@ def paper_run(paper_cfg: Config, paper_robot: RobotModel, paper_plan):
 
 
 @pytest.fixture(scope="session")
+def paper_urdf(paper_cfg: Config) -> str:
+    """The paper robot's URDF text, rendered from the configuration."""
+    from pipeweld.description import render_robot_urdf
+
+    return render_robot_urdf(paper_cfg)
+
+
+@pytest.fixture(scope="session")
+def paper_weld(paper_cfg: Config):
+    """The paper's weld, planned and timed (no dynamics): t [s], phi [rad], q."""
+    from tests.viewer_support import planned_weld
+
+    return planned_weld(paper_cfg)
+
+
+@pytest.fixture(scope="session")
+def paper_html(paper_cfg: Config, paper_weld, paper_urdf: str) -> str:
+    """The paper weld's self-contained animation page."""
+    from pipeweld.animation_html import animation_html
+
+    t, _, q = paper_weld
+    return animation_html(paper_cfg, t, q, paper_urdf)
+
+
+@pytest.fixture(scope="session")
 def other_cfg(paper_cfg: Config) -> Config:
     """A different configuration: other lengths, density, section and a torch payload."""
     return paper_cfg.replace(

@@ -8,15 +8,8 @@ import numpy as np
 import pytest
 
 from pipeweld.animation_frames import BEAD_SEGMENT, bead_segments, resample_frames
-from pipeweld.config import Config
 from pipeweld.exceptions import ConfigError
-from tests.viewer_support import planned_weld, synthetic_q
-
-
-@pytest.fixture(scope="module")
-def paper_weld(paper_cfg: Config):
-    """The paper's weld, planned and timed (no dynamics): t [s], phi [rad], q."""
-    return planned_weld(paper_cfg)
+from tests.viewer_support import synthetic_q
 
 
 # --------------------------------------------------------------------------- frames

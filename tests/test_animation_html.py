@@ -17,37 +17,17 @@ import umsgpack
 
 from pipeweld.animation_html import animation_html, write_animation
 from pipeweld.browser import chromium_page
-from pipeweld.config import Config
-from pipeweld.description import render_robot_urdf
 from pipeweld.meshcat_server import start_server
 from pipeweld.viewer import build_scene
 from tests.viewer_support import (
     browser_or_skip,
     colour_masks,
     decoded_commands,
-    planned_weld,
     png_pixels,
     synthetic_q,
 )
 
 pytestmark = pytest.mark.filterwarnings("ignore:zmq.eventloop.ioloop:DeprecationWarning")
-
-
-@pytest.fixture(scope="module")
-def paper_weld(paper_cfg: Config):
-    """The paper's weld, planned and timed (no dynamics): t [s], phi [rad], q."""
-    return planned_weld(paper_cfg)
-
-
-@pytest.fixture(scope="module")
-def paper_urdf(paper_cfg: Config) -> str:
-    return render_robot_urdf(paper_cfg)
-
-
-@pytest.fixture(scope="module")
-def paper_html(paper_cfg: Config, paper_weld, paper_urdf) -> str:
-    t, _, q = paper_weld
-    return animation_html(paper_cfg, t, q, paper_urdf)
 
 
 # --------------------------------------------------------------------------- static HTML

@@ -20,18 +20,11 @@ import yaml
 from pipeweld import meshcat_server
 from pipeweld.browser import chromium_page
 from pipeweld.cli import main
-from pipeweld.config import Config
-from pipeweld.description import render_robot_urdf
 from pipeweld.writers import csv_text
 from tests.viewer_support import browser_or_skip, colour_masks, png_pixels, synthetic_q
 
 ROOT = Path(__file__).resolve().parent.parent
 pytestmark = pytest.mark.filterwarnings("ignore:zmq.eventloop.ioloop:DeprecationWarning")
-
-
-@pytest.fixture(scope="module")
-def paper_urdf(paper_cfg: Config) -> str:
-    return render_robot_urdf(paper_cfg)
 
 
 # --------------------------------------------------------------------------- live server

@@ -3,17 +3,9 @@
 from __future__ import annotations
 
 import numpy as np
-import pytest
 
-from pipeweld.config import Config
-from pipeweld.description import render_robot_urdf
 from pipeweld.kinematics import forward_kinematics
 from pipeweld.robot_geometry import geometry_poses, robot_geometry
-
-
-@pytest.fixture(scope="module")
-def paper_urdf(paper_cfg: Config) -> str:
-    return render_robot_urdf(paper_cfg)
 
 
 # --------------------------------------------------------------------------- robot geometry

@@ -7,29 +7,10 @@ import pytest
 
 from pipeweld.animation_frames import DEFAULT_SPEED, MAX_FRAMES, bead_segments, resample_frames
 from pipeweld.animation_html import animation_html
-from pipeweld.config import Config
-from pipeweld.description import render_robot_urdf
 from pipeweld.kinematics import forward_kinematics
-from tests.viewer_support import decoded_commands, planned_weld, synthetic_q
+from tests.viewer_support import decoded_commands, synthetic_q
 
 pytestmark = pytest.mark.filterwarnings("ignore:zmq.eventloop.ioloop:DeprecationWarning")
-
-
-@pytest.fixture(scope="module")
-def paper_weld(paper_cfg: Config):
-    """The paper's weld, planned and timed (no dynamics): t [s], phi [rad], q."""
-    return planned_weld(paper_cfg)
-
-
-@pytest.fixture(scope="module")
-def paper_urdf(paper_cfg: Config) -> str:
-    return render_robot_urdf(paper_cfg)
-
-
-@pytest.fixture(scope="module")
-def paper_html(paper_cfg: Config, paper_weld, paper_urdf) -> str:
-    t, _, q = paper_weld
-    return animation_html(paper_cfg, t, q, paper_urdf)
 
 
 # --------------------------------------------------------------------------- bead
