@@ -93,10 +93,12 @@ def structure_report_markdown(check: StructureCheck) -> str:
     else:
         lines.append("Stability OK: no lateral-torsional or Euler buckling.")
     if not check.linear_theory_valid:
+        from pipeweld.structure import SMALL_DEFLECTION_RATIO  # structure imports this module
+
         lines.append(
             "Small-deflection beam theory is outside its range here (a link deflects more "
-            "than 10 % of its length): read these deflections as 'cannot be built like "
-            "this', not as a prediction of the sagged shape."
+            f"than {SMALL_DEFLECTION_RATIO * 100:g} % of its length): read these deflections "
+            "as 'cannot be built like this', not as a prediction of the sagged shape."
         )
     lines.append(
         f"Smallest width (same thickness, loads recomputed with the heavier links) for a "
