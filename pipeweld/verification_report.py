@@ -162,16 +162,33 @@ def verification_report(summary: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def verification_table(ver: WeldVerification) -> tuple[tuple[str, ...], list[Array]]:
-    """verification.csv: the names of :data:`VERIFICATION_COLUMNS` and their arrays."""
+def verification_table(
+    ver: WeldVerification, period: float | None = None
+) -> tuple[tuple[str, ...], list[Array]]:
+    """verification.csv: the names of :data:`VERIFICATION_COLUMNS` and their arrays.
+
+    Args:
+        ver: the verification run.
+        period: keep one simulated step per ``period`` seconds (and the last step),
+            e.g. the trajectory's ``weld.dt``, so the file is not ten times the
+            trajectory's size; ``None`` keeps every integrator step. The peaks
+            reported in summary.json are over every step either way.
+    """
+    rows = np.arange(ver.t.size)
+    if period is not None and ver.t.size > 1:
+        step = float(ver.t[1] - ver.t[0])
+        stride = max(1, int(round(period / step)))
+        rows = rows[::stride]
+        if rows[-1] != ver.t.size - 1:
+            rows = np.append(rows, ver.t.size - 1)
     columns = [
-        ver.t,
-        *ver.q.T,
-        ver.tip_position_in_world[:, 0],
-        ver.tip_position_in_world[:, 1],
-        ver.standoff_error,
-        ver.tool_angle_error,
-        *ver.tau.T,
+        ver.t[rows],
+        *ver.q[rows].T,
+        ver.tip_position_in_world[rows, 0],
+        ver.tip_position_in_world[rows, 1],
+        ver.standoff_error[rows],
+        ver.tool_angle_error[rows],
+        *ver.tau[rows].T,
     ]
     return VERIFICATION_COLUMNS, columns
 

@@ -265,7 +265,8 @@ def output_files(result: WeldResult) -> dict[str, str | bytes]:
     if result.verification is not None:
         from pipeweld.verification import verification_table
 
-        files["verification.csv"] = csv_text(*verification_table(result.verification.closed_loop))
+        table = verification_table(result.verification.closed_loop, period=result.cfg.weld.dt)
+        files["verification.csv"] = csv_text(*table)
     return files
 
 

@@ -45,6 +45,12 @@ def test_summary_table_report_and_plot_of_the_paper_weld(paper_cfg, paper_run):
 
     header, columns = verification_table(ver)
     assert header == VERIFICATION_COLUMNS and len(header) == 17
+    # thinned to one row per 10 steps, keeping the last step
+    _, thin = verification_table(ver, period=10 * (ver.t[1] - ver.t[0]))
+    rows = np.arange(ver.t.size)[::10]
+    rows = rows if rows[-1] == ver.t.size - 1 else np.append(rows, ver.t.size - 1)
+    np.testing.assert_array_equal(thin[0], ver.t[rows])
+    np.testing.assert_array_equal(thin[9], ver.standoff_error[rows])
     assert list(header[:7]) == ["t", "q1", "q2", "q3", "q4", "q5", "q6"]
 
     report = verification_report(s)
