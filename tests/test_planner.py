@@ -169,16 +169,18 @@ def test_joint2_inside_pipe_is_reported(cfg):
 
 @pytest.mark.slow
 def test_forced_elbow_branch(cfg, path):
-    other = "up" if path.branch == "down" else "down"
-    try:
-        forced = plan_weld_path(cfg.replace(**{"planner.elbow": other}))
-    except InfeasiblePath as exc:  # a branch may be infeasible, but must say so clearly
-        assert exc.phi is not None and exc.reason
-        return
-    assert forced.branch == other
+    # The paper's weld: auto picks "down"; "up" brings links 2..5 too close to the pipe.
+    assert path.branch == "down"
+    with pytest.raises(InfeasiblePath, match="too close to the pipe") as exc:
+        plan_weld_path(cfg.replace(**{"planner.elbow": "up"}))
+    assert exc.value.phi is not None
+    # At pipe.distance 5 m auto picks "up" (checked when written); "down" is feasible too.
+    far = cfg.replace(**{"pipe.distance": 5.0})
+    forced = plan_weld_path(far.replace(**{"planner.elbow": "down"}))
+    assert forced.branch == "down"
     sine = forced.joint_path.evaluate(forced.phi).elbow_sine
-    assert np.all(np.sign(sine) == (1.0 if other == "down" else -1.0))
-    check_path(cfg, forced)
+    assert np.all(np.sign(sine) == 1.0)
+    check_path(far, forced)
 
 
 def test_cli_plan_writes_path_csv_and_poses(tmp_path, path):
