@@ -4,9 +4,14 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from hypothesis import settings
 
 from pipeweld.config import Config, load_config
 from pipeweld.model import RobotModel, load_model
+
+# Property tests draw the same examples on every run (seeded), and keep no example database.
+settings.register_profile("pipeweld", derandomize=True, database=None)
+settings.load_profile("pipeweld")
 
 
 @pytest.fixture(scope="session")
