@@ -324,6 +324,11 @@ def _coerce(name: str, value: Any, hint: Any) -> Any:
             raise ConfigError(name, value, "true or false")
         return value
     if hint is float:
+        if isinstance(value, str):  # YAML 1.1 reads 1e-9, 1e300 and inf as strings
+            try:
+                value = float(value.strip())
+            except ValueError:
+                raise ConfigError(name, value, "a number") from None
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise ConfigError(name, value, "a number")
         v = float(value)

@@ -91,6 +91,19 @@ def test_overrides_parse_as_yaml(paper_cfg):
     assert cfg.robot.width == paper_cfg.robot.width
 
 
+def test_exponent_numbers_that_yaml_reads_as_strings(tmp_path):
+    """YAML 1.1 reads 1e-3 (no dot) and inf as strings; they are numbers all the same."""
+    cfg = load_config(None, {"weld.dt": "1e-1", "robot.density": "1.18e3"})
+    assert cfg.weld.dt == 0.1 and cfg.robot.density == 1180.0
+    path = tmp_path / "exp.yaml"
+    path.write_text("weld:\n  standoff: 5e-3\n")
+    assert load_config(path).weld.standoff == 0.005
+    with pytest.raises(ConfigError, match=r"weld\.dt: invalid value inf .*finite"):
+        load_config(None, {"weld.dt": "inf"})
+    with pytest.raises(ConfigError, match=r"robot\.density: .*'1e3kg'.*a number"):
+        load_config(None, {"robot.density": "1e3kg"})
+
+
 def test_plinth_travel_must_contain_the_pipe_height():
     with pytest.raises(ConfigError, match="pipe.centre_height"):
         config_from_dict({"robot": {"plinth_travel": [0.0, 2.0]}})
