@@ -73,7 +73,8 @@ def render_xacro(path: Path, args: dict[str, str]) -> str:
     try:
         doc = xacro.process_file(str(path), mappings=dict(args))
     except Exception as exc:  # xacro raises many kinds; report them as one
-        raise ModelError(f"xacro failed on {path.name}: {exc}") from None
+        reason = " ".join(str(exc).split())  # xacro's messages span lines; the CLI prints one
+        raise ModelError(f"xacro failed on {path.name}: {reason}") from None
     finally:
         xacro.all_includes = []
         xacro.init_stacks(None)

@@ -223,3 +223,12 @@ def test_joint_types_axes_and_limits(paper_cfg):
     model = build_model(render_robot_urdf(paper_cfg))
     assert model.nq == model.nv == 6
     np.testing.assert_allclose(model.upperPositionLimit[1:], paper_cfg.robot.joint_limit)
+
+
+def test_a_xacro_failure_is_one_line_naming_the_file(paper_cfg):
+    from pipeweld.exceptions import ModelError
+
+    huge = paper_cfg.replace(**{"robot.thickness": 1e300})  # the inertia overflows in xacro
+    with pytest.raises(ModelError, match=r"xacro failed on pipeweld\.urdf\.xacro: .*range") as exc:
+        render_robot_urdf(huge)
+    assert len(str(exc.value).splitlines()) == 1
