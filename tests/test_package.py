@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+import importlib
 import importlib.metadata
 import subprocess
 import sys
+
+import pytest
 
 import pipeweld
 
@@ -13,6 +16,15 @@ def test_all_is_sorted_and_every_name_exists():
     assert pipeweld.__all__ == sorted(pipeweld.__all__)
     for name in pipeweld.__all__:
         assert hasattr(pipeweld, name), name
+    # Every lazily loaded name is the object its module defines, and each is public.
+    assert set(pipeweld._LAZY) <= set(pipeweld.__all__)
+    for name, module in pipeweld._LAZY.items():
+        assert getattr(pipeweld, name) is getattr(importlib.import_module(module), name), name
+    assert "plan_weld_path" in dir(pipeweld)
+    # A public name that is also a submodule stays the function after the submodule loads.
+    assert pipeweld.simulate is importlib.import_module("pipeweld.simulate").simulate
+    with pytest.raises(AttributeError, match="no attribute 'no_such_name'"):
+        pipeweld.no_such_name  # noqa: B018
 
 
 def test_one_version():
@@ -21,7 +33,7 @@ def test_one_version():
 
 def test_import_does_not_load_the_heavy_libraries():
     code = ("import sys, pipeweld, pipeweld.cli; "
-            "print(sorted(m for m in ('pinocchio', 'matplotlib', 'meshcat', 'xacro') "
+            "print(sorted(m for m in ('pinocchio', 'matplotlib', 'meshcat', 'xacro', 'scipy') "
             "if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
