@@ -65,7 +65,7 @@ def resample_frames(
 
     Args:
         t: (N,) strictly increasing times [s].
-        q: (N, 6) joint positions; interpolated linearly (q must be unwrapped).
+        q: (N, 6) joint positions [m, rad]; interpolated linearly (q must be unwrapped).
         max_frames: most frames (>= 2).
         speed: weld seconds per playback second (> 0).
 

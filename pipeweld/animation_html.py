@@ -152,7 +152,7 @@ def animation_html(
     Args:
         cfg: the configuration.
         t: (N,) weld times [s].
-        q: (N, 6) joint positions.
+        q: (N, 6) joint positions [m, rad].
         urdf: robot URDF text; ``None`` renders it from ``cfg``.
         speed: weld seconds per playback second (default: 10 min in 20 s).
         max_frames: most frames (the weld is resampled in time).

@@ -87,8 +87,8 @@ def link_loads(
 
     Args:
         q: (N, 6) or (6,) joint positions (q1 [m], q2..q6 [rad]).
-        dq: same shape, joint speeds.
-        ddq: same shape, joint accelerations.
+        dq: same shape, joint speeds [m/s, rad/s].
+        ddq: same shape, joint accelerations [m/s², rad/s²].
         cfg: configuration (link lengths, section, density, torch mass, L1).
         width: link width w [m]; default ``cfg.robot.width``.
         youngs_modulus: E [Pa]; default that of ``cfg.structure.material``.

@@ -152,7 +152,7 @@ class RK4Loop:
 
         Args:
             x: states (q, v, integral of the joint error); ``x[0]`` is the start.
-            tau: applied torques, filled.
+            tau: applied efforts [N, N m], filled.
             oq: (2n+1, 2, nv) control offset (open loop: the torque) and desired q
                 at the stage times.
             noise: (n+1, 3, nv) measurement noise per step (q, v, PD term), or None.

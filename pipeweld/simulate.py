@@ -291,8 +291,8 @@ def mechanical_energy(model: Any, q: ArrayLike, dq: ArrayLike) -> MechanicalEner
 
     Args:
         model: ``pin.Model``; the potential uses ``model.gravity``.
-        q: (N, nq) joint positions.
-        dq: (N, nv) joint velocities.
+        q: (N, nq) joint positions [m, rad].
+        dq: (N, nv) joint velocities [m/s, rad/s].
     """
     import pinocchio as pin
 

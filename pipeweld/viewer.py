@@ -260,7 +260,7 @@ def build_scene(
         vis: a meshcat ``Visualizer`` (live or recording).
         cfg: the configuration (pipe, seam, link lengths).
         t: (N,) weld times [s].
-        q: (N, 6) joint positions.
+        q: (N, 6) joint positions [m, rad].
         urdf: robot URDF text; ``None`` renders it from ``cfg``.
         speed: weld seconds per playback second.
         max_frames: most animation frames.
