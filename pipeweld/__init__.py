@@ -26,10 +26,6 @@ from pipeweld.exceptions import (
     PipeweldError,
 )
 
-# pipeweld.simulate is both a submodule and a function: bound here, once, so that importing
-# the submodule later cannot replace the function (numpy only, ~0.1 s).
-from pipeweld.simulate import SimulationResult, simulate
-
 if TYPE_CHECKING:  # the names below load on first use (PEP 562): `import pipeweld` stays light
     from pipeweld.config import Config, load_config, resize_pipe
     from pipeweld.description import render_robot_urdf, render_workcell_urdf
@@ -39,6 +35,7 @@ if TYPE_CHECKING:  # the names below load on first use (PEP 562): `import pipewe
     from pipeweld.motors import MotorSizing, size_motors
     from pipeweld.newton_euler import NewtonEulerResult, newton_euler_from_model
     from pipeweld.planner import WeldPath, plan_weld_path
+    from pipeweld.simulate import SimulationResult
     from pipeweld.smoothing import JointPath, JointPathSample
     from pipeweld.structure import StructureCheck, check_structure
     from pipeweld.timing import TimeLaw, time_law_from_config
@@ -68,6 +65,7 @@ _LAZY = types.MappingProxyType(
         "newton_euler_from_model": "pipeweld.newton_euler",
         "WeldPath": "pipeweld.planner",
         "plan_weld_path": "pipeweld.planner",
+        "SimulationResult": "pipeweld.simulate",
         "JointPath": "pipeweld.smoothing",
         "JointPathSample": "pipeweld.smoothing",
         "StructureCheck": "pipeweld.structure",
@@ -117,7 +115,6 @@ __all__ = [
     "render_workcell_urdf",
     "resize_pipe",
     "run_weld",
-    "simulate",
     "size_motors",
     "task_jacobian",
     "time_law_from_config",

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import importlib
 import importlib.metadata
+import importlib.util
 import subprocess
 import sys
 
@@ -21,8 +22,9 @@ def test_all_is_sorted_and_every_name_exists():
     for name, module in pipeweld._LAZY.items():
         assert getattr(pipeweld, name) is getattr(importlib.import_module(module), name), name
     assert "plan_weld_path" in dir(pipeweld)
-    # A public name that is also a submodule stays the function after the submodule loads.
-    assert pipeweld.simulate is importlib.import_module("pipeweld.simulate").simulate
+    # No public name shadows a submodule (`import pipeweld.simulate as sim` is the module).
+    for name in pipeweld.__all__:
+        assert importlib.util.find_spec(f"pipeweld.{name}") is None, name
     with pytest.raises(AttributeError, match="no attribute 'no_such_name'"):
         pipeweld.no_such_name  # noqa: B018
 
