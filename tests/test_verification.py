@@ -63,27 +63,10 @@ def test_paper_weld_open_loop_drifts_within_seconds(paper_run):
     assert ver.peak_standoff_error > 1e-2
 
 
-class _WithClearance:
-    """The planner's joint path, with ``clearance(phi)`` if it lacks one (interface drift)."""
-
-    def __init__(self, joint_path):
-        self._jp = joint_path
-
-    def __getattr__(self, name):
-        return getattr(self._jp, name)
-
-    def clearance(self, phi):
-        if hasattr(self._jp, "clearance"):
-            return self._jp.clearance(phi)
-        return np.full(np.shape(phi), 1.0)  # [m], a stand-in
-
-
 @pytest.mark.parametrize("enabled", [True, False])
 def test_weld_job_runs_the_verification_unless_disabled(
     paper_cfg, paper_plan, enabled, monkeypatch
 ):
-    import dataclasses
-
     import pipeweld.diagrams
     from pipeweld.cli import build_parser
     from pipeweld.weld import output_files, run_weld
@@ -94,8 +77,7 @@ def test_weld_job_runs_the_verification_unless_disabled(
     args = build_parser().parse_args(["weld"] + ([] if enabled else ["--no-verify"]))
     assert args.no_verify is (not enabled)
     cfg = paper_cfg.replace(**{"verify.enabled": enabled, "verify.open_loop": False})
-    plan = dataclasses.replace(paper_plan, joint_path=_WithClearance(paper_plan.joint_path))
-    result = run_weld(cfg, plan=lambda _cfg: plan, plot_format="png")
+    result = run_weld(cfg, plan=lambda _cfg: paper_plan, plot_format="png")
     files = output_files(result)
     assert ("verification.csv" in files) is enabled
     assert ("plots/verification_xy.png" in files) is enabled
@@ -106,7 +88,14 @@ def test_weld_job_runs_the_verification_unless_disabled(
         assert s["on_seam"] and s["open_loop"] is None
         assert s["peak_standoff_error"] <= STANDOFF_TOLERANCE
         assert files["verification.csv"].splitlines()[0] == ",".join(VERIFICATION_COLUMNS)
-        assert len(files["verification.csv"].splitlines()) == s["steps"] + 2
+        # One row every whole number of RK4 steps nearest weld.dt (the steps divide the
+        # weld evenly, so slightly under 0.01 s each), and the last step.
+        t = [float(line.split(",", 1)[0]) for line in files["verification.csv"].splitlines()[1:]]
+        assert t[0] == 0.0 and t[-1] == pytest.approx(s["simulated_time"], abs=1e-12)
+        step = s["simulated_time"] / s["steps"]  # [s]
+        period = round(cfg.weld.dt / step) * step
+        np.testing.assert_allclose(np.diff(t[:-1]), period, rtol=0, atol=1e-9)
+        assert 0.0 < t[-1] - t[-2] <= period + 1e-9
         assert "verification" in result.timings
 
 
