@@ -219,7 +219,6 @@ def _add_weld(sub: argparse._SubParsersAction) -> None:
 def _run_weld(args: argparse.Namespace) -> int:
     import math as _math
 
-    from pipeweld.animation_html import write_animation
     from pipeweld.exceptions import OutputPathError
     from pipeweld.weld import run_weld, write_weld_outputs
 
@@ -235,13 +234,8 @@ def _run_weld(args: argparse.Namespace) -> int:
     if out.exists() and not out.is_dir():
         raise OutputPathError(out, "exists and is not a folder")
     progress = Progress(args.quiet)
-    result = run_weld(cfg, progress, plot_format=args.plot_format)
+    result = run_weld(cfg, progress, plot_format=args.plot_format, animation=True)
     progress.stage("write outputs", write_weld_outputs, result, out)
-    traj = result.trajectory
-    progress.stage(
-        "animation.html", write_animation, out / "animation.html", cfg, traj.t, traj.q,
-        result.robot_urdf,
-    )
     s = result.summary
     progress.say(
         f"[pipeweld] {'feasible' if s['feasible'] else 'NOT FEASIBLE'}: "

@@ -51,7 +51,7 @@ def in_range(lo: float, hi: float) -> Check:
     """Return a check of a finite number in the closed interval [lo, hi]."""
 
     def check(value: float) -> str | None:
-        return None if lo <= value <= hi else f"a number in [{lo}, {hi}]"
+        return None if lo <= value <= hi else f"a number in [{lo:.6g}, {hi:.6g}]"
 
     return check
 
@@ -80,6 +80,14 @@ def each(check: Check, length: int | None = None) -> Check:
         return None
 
     return check_all
+
+
+def known_material(name: str) -> str | None:
+    """Check a material name against the packaged table pipeweld/data/materials.yaml."""
+    from pipeweld.materials import load_materials
+
+    names = load_materials()
+    return None if name in names else "one of " + ", ".join(repr(n) for n in names)
 
 
 def spec(default: Any, check: Check | None = None, doc: str = "") -> Any:
@@ -163,11 +171,17 @@ class PlannerConfig:
     floor_margin: float = spec(0.05, non_negative, "min height of joints and links above floor [m]")
     plinth_margin: float = spec(0.05, non_negative, "min distance of links 3..6 to the column [m]")
     plinth_obstacle: bool = spec(True, None, "the plinth column stands in the arm plane")
+    # Bounded: a finer setting multiplies the search's time and memory (a 2 deg grid
+    # already takes ~15 s and 0.8 GB on 2 cores).
     sample_spacing: float = spec(
-        math.radians(0.5), positive, "seam-angle spacing of the planner's samples [rad]"
+        math.radians(0.5),
+        in_range(math.radians(0.05), math.radians(5.0)),
+        "seam-angle spacing of the planner's samples [rad]",
     )
     grid_step: float = spec(
-        math.radians(4.0), positive, "grid step of the free link angles in the search [rad]"
+        math.radians(4.0),
+        in_range(math.radians(1.0), math.radians(15.0)),
+        "grid step of the free link angles in the search [rad]",
     )
     elbow: str = spec("auto", one_of("auto", "up", "down"), "3R elbow branch of joints 4..6")
     clearance_target: float = spec(
@@ -180,7 +194,9 @@ class PlannerConfig:
         1.0, positive, "largest |dq/dphi| of joints 2..6 along the seam [rad/rad]"
     )
     knot_spacing: float = spec(
-        math.radians(20.0), positive, "seam-angle knot spacing of the smoothing splines [rad]"
+        math.radians(20.0),
+        in_range(math.radians(2.0), math.radians(90.0)),
+        "seam-angle knot spacing of the smoothing splines [rad]",
     )
 
 
@@ -212,7 +228,9 @@ class MotorsConfig:
 class StructureConfig:
     """Structural check of links 2..6 as beams bending in the arm plane (pipeweld.structure)."""
 
-    material: str = spec("pmma", None, "link material, a key of pipeweld/data/materials.yaml")
+    material: str = spec(
+        "pmma", known_material, "link material, a key of pipeweld/data/materials.yaml"
+    )
     deflection_limit: float = spec(
         0.0, non_negative, "max arm tip deflection [m]; 0 = weld.standoff"
     )

@@ -100,7 +100,7 @@ class TimeLaw:
         if not (self.travel_speed > 0.0 and math.isfinite(self.travel_speed)):
             raise ConfigError("weld.travel_speed", self.travel_speed, "a finite number > 0")
         if not (self.seam_radius > 0.0 and math.isfinite(self.seam_radius)):
-            raise ConfigError("weld.standoff", self.seam_radius, "a seam radius R + standoff > 0")
+            raise ConfigError("seam_radius", self.seam_radius, "R + standoff > 0 [m]")
         if not (self.ramp_time >= 0.0 and math.isfinite(self.ramp_time)):
             raise ConfigError("weld.ramp_time", self.ramp_time, "a finite number >= 0")
         if not (math.isfinite(self.phi_start) and math.isfinite(self.phi_end)):

@@ -37,8 +37,10 @@ from pipeweld.trajectory import (
     weld_trajectory,
 )
 from pipeweld.weld_report import (
+    BASE_OUTPUTS,
     JOINT_STATISTICS,
     joint_statistics,
+    outputs_section,
     report_sections,
     weld_report,
     weld_summary,
@@ -87,6 +89,8 @@ class WeldResult:
         plots: diagram file contents keyed ``plots/<name>.<fmt>`` (pipeweld.diagrams).
         verification: the forward-dynamics verification (pipeweld.verification), or
             None when ``verify.enabled`` is false.
+        animation_html: the self-contained meshcat page (pipeweld.animation_html), or
+            None when not asked for.
     """
 
     cfg: Config
@@ -102,6 +106,7 @@ class WeldResult:
     structure: Any = None  # pipeweld.structure.StructureCheck
     plots: dict[str, bytes] = field(default_factory=dict)  # plots/<name>.<fmt> contents
     verification: Any = None  # pipeweld.verification.VerificationRun
+    animation_html: str | None = None
 
 
 class StageRunner(Protocol):
@@ -161,6 +166,7 @@ def run_weld(
     stages: StageRunner | None = None,
     plan: Callable[[Config], Any] | None = None,
     plot_format: str | None = None,
+    animation: bool = False,
 ) -> WeldResult:
     """Run the weld job on ``cfg``: every stage in order, no file written.
 
@@ -172,6 +178,7 @@ def run_weld(
             :func:`pipeweld.planner.plan_weld_path`.
         plot_format: format of the diagrams in ``plots/`` (``png``, ``pdf``, ``svg``);
             ``None`` (the default) renders none; the CLI asks for png.
+        animation: also build ``animation.html`` (the CLI does).
 
     Returns:
         The result; ``summary["feasible"]`` tells whether the path is feasible.
@@ -195,7 +202,6 @@ def run_weld(
     _check_path(path, law)
     joints = run.stage("joint trajectory", joint_trajectory, path.joint_path, law, t)
     traj = run.stage("dynamics", weld_trajectory, joints, robot.model, cfg)
-    # Later stages (motors, structure, verification) go here, before the summary.
     from pipeweld.motors import size_motors
     from pipeweld.structure import check_structure
 
@@ -227,6 +233,14 @@ def run_weld(
         sections[-2:-2] = [
             ("Forward-dynamics verification", ver.verification_report(summary["verification"]))
         ]
+    page = None
+    if animation:
+        from pipeweld.animation_html import animation_html
+
+        page = run.stage("animation", animation_html, cfg, traj.t, traj.q, robot.urdf)
+    files = [*BASE_OUTPUTS, *(["verification.csv"] if verification is not None else [])]
+    files += [*(["animation.html"] if page is not None else []), *sorted(plots)]
+    sections = [(h, outputs_section(files) if h == "Outputs" else b) for h, b in sections]
     report = weld_report(summary, sections)
     return WeldResult(
         cfg=cfg,
@@ -242,6 +256,7 @@ def run_weld(
         structure=structure,
         plots={f"plots/{name}": data for name, data in plots.items()},
         verification=verification,
+        animation_html=page,
     )
 
 
@@ -267,6 +282,8 @@ def output_files(result: WeldResult) -> dict[str, str | bytes]:
 
         table = verification_table(result.verification.closed_loop, period=result.cfg.weld.dt)
         files["verification.csv"] = csv_text(*table)
+    if result.animation_html is not None:
+        files["animation.html"] = result.animation_html
     return files
 
 

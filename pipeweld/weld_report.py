@@ -97,10 +97,10 @@ def weld_summary(
     """
     i_min = int(np.argmin(traj.clearance))
     joints = joint_statistics(traj, cfg)
-    tip_error = max(float(np.max(traj.tip_error)), float(getattr(path, "max_tip_error", 0.0)))
+    tip_error = max(float(np.max(traj.tip_error)), float(path.max_tip_error))
     tool_error = max(
         float(np.max(np.abs(traj.tool_angle_error))),
-        float(getattr(path, "max_tool_angle_error", 0.0)),
+        float(path.max_tool_angle_error),
     )
     within_limits = all(
         s["within_position_limits"] and s["within_velocity_limit"] and s["within_effort_limit"]
@@ -135,8 +135,8 @@ def weld_summary(
         "max_tip_error": tip_error,
         "max_tool_angle_error": tool_error,
         "max_tip_speed_error": _max_tip_speed_error(traj, law, cfg),
-        "branch": _plain(getattr(path, "branch", None)),
-        "winding": _plain(getattr(path, "winding", None)),
+        "branch": _plain(path.branch),
+        "winding": _plain(path.winding),
         **joints,
         "timings": {k: float(v) for k, v in timings.items()},
     }
@@ -228,10 +228,7 @@ def report_sections(summary: dict[str, Any]) -> list[tuple[str, str]]:
             f"| {st['peak_abs_power']:.4g} W | {ok} |"
         )
     timing = ", ".join(f"{k} {v:.2f} s" for k, v in s["timings"].items())
-    outputs = (
-        "trajectory.csv (one row per sample, SI, world frame), summary.json, robot.urdf, "
-        "workcell.urdf, config.yaml (the configuration used)."
-    )
+    outputs = outputs_section(BASE_OUTPUTS)
     return [
         ("Configuration", config),
         ("Feasibility", feasibility),
@@ -239,6 +236,31 @@ def report_sections(summary: dict[str, Any]) -> list[tuple[str, str]]:
         ("Outputs", outputs),
         ("Timings", timing),
     ]
+
+
+#: Files every weld job writes; verification.csv, animation.html and plots/ come on top.
+BASE_OUTPUTS = ("report.md", "trajectory.csv", "summary.json", "robot.urdf", "workcell.urdf",
+                "config.yaml")
+
+_OUTPUT_NOTES = {
+    "report.md": "this report",
+    "trajectory.csv": "one row per sample, SI, world frame",
+    "summary.json": "the numbers of this report",
+    "robot.urdf": "the robot",
+    "workcell.urdf": "robot, pipe, seam frame, floor",
+    "config.yaml": "the configuration used",
+    "verification.csv": "the simulated weld, one row per dt",
+    "animation.html": "the weld in meshcat; open it in a browser",
+}
+
+
+def outputs_section(files: Any) -> str:
+    """The report's Outputs section: one line per file written, with what it holds."""
+    lines = []
+    for name in files:
+        note = _OUTPUT_NOTES.get(name, "diagram" if name.startswith("plots/") else "")
+        lines.append(f"- `{name}`" + (f": {note}" if note else ""))
+    return "\n".join(lines)
 
 
 def weld_report(summary: dict[str, Any], sections: list[tuple[str, str]] | None = None) -> str:

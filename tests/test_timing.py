@@ -141,7 +141,7 @@ def test_paper_config_law():
         ({"travel_speed": 0.0}, "weld.travel_speed"),
         ({"travel_speed": -1.0}, "weld.travel_speed"),
         ({"ramp_time": -1.0}, "weld.ramp_time"),
-        ({"seam_radius": 0.0}, "weld.standoff"),
+        ({"seam_radius": 0.0}, "seam_radius"),
     ],
 )
 def test_bad_law_raises_config_error_naming_field(kwargs, field):

@@ -228,7 +228,17 @@ def test_paper_weld_is_feasible_exact_and_clear(paper_job):
     assert np.max(tr.tip_error) <= 1e-9
     assert s["min_clearance"] >= cfg.planner.clearance_margin
     assert s["max_tip_speed_error"] <= 1e-9
-    assert s["min_clearance"] == pytest.approx(np.min(tr.clearance))
+    # independent of the code under test: distance from the pipe centre to each of the
+    # segments of links 2..5 (joints 2..6 from the CSV's q by Eq. (4)), minus R
+    pts = forward_kinematics(tr.q, cfg.robot.link_lengths).joint_positions_in_world
+    centre = np.array([cfg.pipe.distance, cfg.pipe.centre_height])
+    a, b = pts[:, :4, :], pts[:, 1:5, :]
+    u = np.clip(np.einsum("nki,nki->nk", centre - a, b - a) / np.einsum(
+        "nki,nki->nk", b - a, b - a), 0.0, 1.0)
+    nearest = a + u[..., None] * (b - a)
+    by_hand = np.linalg.norm(nearest - centre, axis=-1).min(axis=1) - cfg.pipe.radius
+    np.testing.assert_allclose(tr.clearance, by_hand, atol=1e-12)
+    assert s["min_clearance"] == pytest.approx(by_hand.min(), abs=1e-12)
     jp = paper_job.path.joint_path
     assert (jp.phi_start, jp.phi_end) == (pytest.approx(law.phi_start), pytest.approx(law.phi_end))
     np.testing.assert_array_equal(tr.q[:, 0], cfg.pipe.centre_height)
