@@ -14,10 +14,9 @@ The stages, each a module of pure functions on arrays and dataclasses:
 * :mod:`pipeweld.weld` — the whole job, as ``pipeweld weld`` runs it.
 """
 
-import importlib
-import types
-from typing import TYPE_CHECKING
-
+from pipeweld.config import Config, load_config, resize_pipe
+from pipeweld.description import render_robot_urdf, render_workcell_urdf
+from pipeweld.dynamics import TrajectoryDynamics, forward_dynamics, trajectory_dynamics
 from pipeweld.exceptions import (
     ConfigError,
     InfeasiblePath,
@@ -25,61 +24,18 @@ from pipeweld.exceptions import (
     OutputPathError,
     PipeweldError,
 )
-
-if TYPE_CHECKING:  # the names below load on first use (PEP 562): `import pipeweld` stays light
-    from pipeweld.config import Config, load_config, resize_pipe
-    from pipeweld.description import render_robot_urdf, render_workcell_urdf
-    from pipeweld.dynamics import TrajectoryDynamics, forward_dynamics, trajectory_dynamics
-    from pipeweld.kinematics import PlanarPose, forward_kinematics, task_jacobian
-    from pipeweld.model import RobotModel, load_model
-    from pipeweld.motors import MotorSizing, size_motors
-    from pipeweld.newton_euler import NewtonEulerResult, newton_euler_from_model
-    from pipeweld.planner import WeldPath, plan_weld_path
-    from pipeweld.simulate import SimulationResult
-    from pipeweld.smoothing import JointPath, JointPathSample
-    from pipeweld.structure import StructureCheck, check_structure
-    from pipeweld.timing import TimeLaw, time_law_from_config
-    from pipeweld.trajectory import WeldTrajectory
-    from pipeweld.verification import verify_weld
-    from pipeweld.weld import WeldResult, run_weld, write_weld_outputs
-
-#: Public name -> the module that defines it, imported on first access.
-_LAZY = types.MappingProxyType(
-    {
-        "Config": "pipeweld.config",
-        "load_config": "pipeweld.config",
-        "resize_pipe": "pipeweld.config",
-        "render_robot_urdf": "pipeweld.description",
-        "render_workcell_urdf": "pipeweld.description",
-        "TrajectoryDynamics": "pipeweld.dynamics",
-        "forward_dynamics": "pipeweld.dynamics",
-        "trajectory_dynamics": "pipeweld.dynamics",
-        "PlanarPose": "pipeweld.kinematics",
-        "forward_kinematics": "pipeweld.kinematics",
-        "task_jacobian": "pipeweld.kinematics",
-        "RobotModel": "pipeweld.model",
-        "load_model": "pipeweld.model",
-        "MotorSizing": "pipeweld.motors",
-        "size_motors": "pipeweld.motors",
-        "NewtonEulerResult": "pipeweld.newton_euler",
-        "newton_euler_from_model": "pipeweld.newton_euler",
-        "WeldPath": "pipeweld.planner",
-        "plan_weld_path": "pipeweld.planner",
-        "SimulationResult": "pipeweld.simulate",
-        "JointPath": "pipeweld.smoothing",
-        "JointPathSample": "pipeweld.smoothing",
-        "StructureCheck": "pipeweld.structure",
-        "check_structure": "pipeweld.structure",
-        "TimeLaw": "pipeweld.timing",
-        "time_law_from_config": "pipeweld.timing",
-        "WeldTrajectory": "pipeweld.trajectory",
-        "verify_weld": "pipeweld.verification",
-        "WeldResult": "pipeweld.weld",
-        "run_weld": "pipeweld.weld",
-        "write_weld_outputs": "pipeweld.weld",
-    }
-)
-
+from pipeweld.kinematics import PlanarPose, forward_kinematics, task_jacobian
+from pipeweld.model import RobotModel, load_model
+from pipeweld.motors import MotorSizing, size_motors
+from pipeweld.newton_euler import NewtonEulerResult, newton_euler_from_model
+from pipeweld.planner import WeldPath, plan_weld_path
+from pipeweld.simulate import SimulationResult
+from pipeweld.smoothing import JointPath, JointPathSample
+from pipeweld.structure import StructureCheck, check_structure
+from pipeweld.timing import TimeLaw, time_law_from_config
+from pipeweld.trajectory import WeldTrajectory
+from pipeweld.verification import verify_weld
+from pipeweld.weld import WeldResult, run_weld, write_weld_outputs
 
 __version__ = "0.1.0"
 
@@ -122,15 +78,3 @@ __all__ = [
     "verify_weld",
     "write_weld_outputs",
 ]
-
-
-def __getattr__(name: str) -> object:
-    """Import a public name's module on first use (PEP 562)."""
-    module = _LAZY.get(name)
-    if module is None:
-        raise AttributeError(f"module 'pipeweld' has no attribute {name!r}")
-    return getattr(importlib.import_module(module), name)
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(__all__))

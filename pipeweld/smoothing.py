@@ -10,14 +10,17 @@ construction, and their derivatives come from implicit differentiation of the
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.interpolate import BSpline, make_lsq_spline
 
 from pipeweld.clearance import ChainClearance, chain_clearance, chain_winding
 from pipeweld.exceptions import InfeasiblePath
 from pipeweld.ik import arm_ik, normal, relative_from_absolute, unit, wrist_derivatives
+
+if TYPE_CHECKING:  # scipy loads when a path is fitted, not at import
+    from scipy.interpolate import BSpline
 from pipeweld.kinematics import forward_kinematics
 from pipeweld.seam import Seam, seam_points
 
@@ -168,6 +171,8 @@ def fit_free_angles(phi: ArrayLike, theta23: ArrayLike, knot_spacing: float) -> 
     pieces = min(pieces, max(1, (len(x) - 4) // 2))
     inner = np.linspace(lo, hi, pieces + 1)[1:-1]
     knots = np.concatenate([[lo] * 4, inner, [hi] * 4])
+    from scipy.interpolate import make_lsq_spline
+
     return make_lsq_spline(x, y, knots, k=3)
 
 
@@ -208,6 +213,8 @@ def _residual_terms(
     coef: Array, knots: Array, phi: Array, seam: Seam, lengths: tuple, s: RefineSettings
 ) -> Array:
     """Residuals (N, 15) of the smoothing objective at seam angles ``phi``."""
+    from scipy.interpolate import BSpline
+
     spline = BSpline(knots, coef, 3, extrapolate=False)
     t23, d23, dd23 = spline(phi), spline(phi, 1), spline(phi, 2)
     pts = seam_points(seam, phi)
@@ -263,6 +270,7 @@ def refine_free_angles(
     Returns:
         The refined spline on the same knots.
     """
+    from scipy.interpolate import BSpline
     from scipy.optimize import least_squares
     from scipy.sparse import lil_matrix
 

@@ -8,8 +8,6 @@ import importlib.util
 import subprocess
 import sys
 
-import pytest
-
 import pipeweld
 
 
@@ -17,16 +15,15 @@ def test_all_is_sorted_and_every_name_exists():
     assert pipeweld.__all__ == sorted(pipeweld.__all__)
     for name in pipeweld.__all__:
         assert hasattr(pipeweld, name), name
-    # Every lazily loaded name is the object its module defines, and each is public.
-    assert set(pipeweld._LAZY) <= set(pipeweld.__all__)
-    for name, module in pipeweld._LAZY.items():
-        assert getattr(pipeweld, name) is getattr(importlib.import_module(module), name), name
-    assert "plan_weld_path" in dir(pipeweld)
+    # Every public name is the object its defining module holds.
+    for name in pipeweld.__all__:
+        obj = getattr(pipeweld, name)
+        module = getattr(obj, "__module__", None)
+        if module is not None and module.startswith("pipeweld."):
+            assert getattr(importlib.import_module(module), name) is obj, name
     # No public name shadows a submodule (`import pipeweld.simulate as sim` is the module).
     for name in pipeweld.__all__:
         assert importlib.util.find_spec(f"pipeweld.{name}") is None, name
-    with pytest.raises(AttributeError, match="no attribute 'no_such_name'"):
-        pipeweld.no_such_name  # noqa: B018
 
 
 def test_one_version():
