@@ -1,4 +1,4 @@
-"""The ``pipeweld`` command line.
+"""pipeweld: design, analyse and simulate a pipe-welding robot with a fixed plinth.
 
 Each subcommand has an ``_add_<name>`` function that declares its arguments and
 a ``_run_<name>`` function that does the work. Errors that pipeweld raises on
