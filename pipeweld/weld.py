@@ -239,7 +239,8 @@ def run_weld(
 
         page = run.stage("animation", animation_html, cfg, traj.t, traj.q, robot.urdf)
     files = [*BASE_OUTPUTS, *(["verification.csv"] if verification is not None else [])]
-    files += [*(["animation.html"] if page is not None else []), *sorted(plots)]
+    files += ["animation.html"] if page is not None else []
+    files += sorted(f"plots/{name}" for name in plots)
     sections = [(h, outputs_section(files) if h == "Outputs" else b) for h, b in sections]
     report = weld_report(summary, sections)
     return WeldResult(

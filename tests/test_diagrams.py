@@ -138,3 +138,8 @@ def test_weld_job_writes_plots_motors_and_structure(tmp_path):
     report = (out / "report.md").read_text()
     assert "## Motor sizing" in report and "## Structural check of the links" in report
     assert "would break" in report
+    # the report's Outputs section lists exactly the files in the folder
+    section = report[report.index("## Outputs"):report.index("## Timings")]
+    listed = {line.split("`")[1] for line in section.splitlines() if line.startswith("- `")}
+    written = {str(p.relative_to(out)) for p in out.rglob("*") if p.is_file()}
+    assert listed == written
