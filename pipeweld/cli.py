@@ -178,8 +178,9 @@ def _add_weld(sub: argparse._SubParsersAction) -> None:
         help="run the weld job: plan the path, time it, joint trajectories, dynamics, outputs",
         description="Plan the weld path around the pipe, time it at the travel speed with "
         "smooth start/stop ramps, compute the joint trajectories and the dynamics, and write "
-        "robot.urdf, workcell.urdf, trajectory.csv, summary.json, report.md and config.yaml "
-        "into the output folder (atomically: a failed run leaves the folder as it was). "
+        "report.md, trajectory.csv, summary.json, robot.urdf, workcell.urdf, config.yaml, "
+        "plots/, verification.csv and animation.html into the output folder (atomically: a "
+        "failed run leaves the folder as it was). "
         "Exit status 0 when the path is feasible, 1 when the outputs are written but the "
         "path is infeasible, 2 on bad input.",
     )
@@ -217,14 +218,12 @@ def _add_weld(sub: argparse._SubParsersAction) -> None:
 
 
 def _run_weld(args: argparse.Namespace) -> int:
-    import math as _math
-
     from pipeweld.exceptions import OutputPathError
     from pipeweld.weld import run_weld, write_weld_outputs
 
     extra: dict = {}
     if args.speed_mm_min is not None:
-        if not (args.speed_mm_min > 0.0 and _math.isfinite(args.speed_mm_min)):
+        if not (args.speed_mm_min > 0.0 and math.isfinite(args.speed_mm_min)):
             raise ConfigError("--speed-mm-min", args.speed_mm_min, "a finite number > 0")
         extra["weld.travel_speed"] = args.speed_mm_min / 60000.0
     if args.no_verify:
@@ -250,7 +249,7 @@ def _run_weld(args: argparse.Namespace) -> int:
             f"{v['integrator'].upper()} dt {v['step']:.3g} s): "
             f"{'on the seam' if v['on_seam'] else 'OFF THE SEAM'}, peak standoff error "
             f"{v['peak_standoff_error'] * 1000.0:.2g} mm, peak tool-angle error "
-            f"{_math.degrees(v['peak_tool_angle_error']):.2g} deg"
+            f"{math.degrees(v['peak_tool_angle_error']):.2g} deg"
         )
     progress.say(f"[pipeweld] outputs in {out}/ (read {out / 'report.md'} first)")
     if not s["feasible"]:
@@ -336,15 +335,13 @@ def _animate_inputs(args: argparse.Namespace) -> tuple[Config, object, object, s
 
 
 def _run_animate(args: argparse.Namespace) -> int:
-    import math as _math
-
     from pipeweld.meshcat_server import live_viewer, play, wait_for_browser
 
-    if not (args.speed > 0.0 and _math.isfinite(args.speed)):
+    if not (args.speed > 0.0 and math.isfinite(args.speed)):
         raise ConfigError("--speed", args.speed, "a finite number > 0")
     if args.frames < 2:
         raise ConfigError("--frames", args.frames, "an integer >= 2")
-    if not (args.wait >= 0.0 and _math.isfinite(args.wait)):
+    if not (args.wait >= 0.0 and math.isfinite(args.wait)):
         raise ConfigError("--wait", args.wait, "a finite number >= 0")
     progress = Progress()
     cfg, t, q, urdf = progress.stage("weld trajectory", _animate_inputs, args)
@@ -397,8 +394,6 @@ def _add_plan(sub: argparse._SubParsersAction) -> None:
 
 
 def _run_plan(args: argparse.Namespace) -> int:
-    import math as _math
-
     from pipeweld.planner import plan_weld_path
     from pipeweld.plots import figure_png, poses_figure
     from pipeweld.writers import atomic_output_dir, atomic_write_bytes, atomic_write_text, csv_text
@@ -418,7 +413,7 @@ def _run_plan(args: argparse.Namespace) -> int:
         f"[pipeweld] feasible: elbow {path.branch}, winding {path.winding}, "
         f"{len(path.phi)} samples, min clearance {path.min_fine_clearance * 1000.0:.1f} mm, "
         f"max |dq/dphi| {path.max_joint_rate:.3f}, max tip error {path.max_tip_error:.2g} m, "
-        f"max tool error {_math.degrees(path.max_tool_angle_error):.2g} deg"
+        f"max tool error {math.degrees(path.max_tool_angle_error):.2g} deg"
     )
     progress.say(f"[pipeweld] wrote {args.output}/path.csv and poses.png")
     return 0
