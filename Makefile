@@ -42,7 +42,7 @@ docs-images: $(VENV)/.installed
 docs-animation: dev chromium
 	$(BIN)/pipeweld weld --config $(CONFIG) -o out/docs --quiet
 	mkdir -p docs
-	$(BIN)/python -m pipeweld.browser out/docs/animation.html docs/animation.png
+	$(BIN)/python -m tests.browser_support out/docs/animation.html docs/animation.png
 
 # Headless Chromium for the browser tests (issue 7): Debian's package, installed when
 # missing (as root, else with sudo -n); without it the browser tests skip (fail if CI=true).

@@ -57,10 +57,11 @@ def main(argv: list[str] | None = None) -> int:
     import pinocchio as pin
 
     from pipeweld.config import load_config
-    from pipeweld.dynamics import trajectory_dynamics
-    from pipeweld.model import load_model
-    from pipeweld.newton_euler import chain_from_model, newton_euler
-    from pipeweld.robots import load_robot_model
+    from pipeweld.dynamics.chain import chain_from_model
+    from pipeweld.dynamics.newton_euler import newton_euler
+    from pipeweld.dynamics.rigid_body import trajectory_dynamics
+    from pipeweld.robot.model import load_model
+    from pipeweld.robot.reference_arms import load_robot_model
 
     n = args.samples
     robots = {"paper arm": load_model(load_config()).model, "UR5": load_robot_model("ur5")}

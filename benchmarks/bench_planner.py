@@ -30,7 +30,7 @@ def main(argv: list[str] | None = None) -> int:
     import warnings
 
     from pipeweld.config import load_config
-    from pipeweld.planner import plan_weld_path
+    from pipeweld.planning.planner import plan_weld_path
 
     warnings.simplefilter("ignore", RuntimeWarning)
     cfg = load_config()

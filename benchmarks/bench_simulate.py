@@ -34,15 +34,15 @@ def main(argv: list[str] | None = None) -> int:
     import numpy as np
     import pinocchio as pin
 
-    import pipeweld.desired_trajectory as desired_mod
-    import pipeweld.integrators as rk4_mod
-    import pipeweld.seam_errors as seam_mod
-    import pipeweld.simulate as sim_mod
-    import pipeweld.verification as ver_mod
+    import pipeweld.simulation.desired_trajectory as desired_mod
+    import pipeweld.simulation.integrators as rk4_mod
+    import pipeweld.simulation.seam_errors as seam_mod
+    import pipeweld.simulation.simulator as sim_mod
+    import pipeweld.simulation.verification as ver_mod
     from pipeweld.config import load_config
-    from pipeweld.model import load_model
-    from pipeweld.planner import plan_weld_path
-    from pipeweld.timing import time_law_from_config
+    from pipeweld.motion.time_law import time_law_from_config
+    from pipeweld.planning.planner import plan_weld_path
+    from pipeweld.robot.model import load_model
 
     cfg = load_config()
     model = load_model(cfg).model
@@ -51,7 +51,7 @@ def main(argv: list[str] | None = None) -> int:
         warnings.simplefilter("ignore", RuntimeWarning)
         path = plan_weld_path(cfg)
 
-    # Time the RK4 loop alone by wrapping the loop runner of pipeweld.integrators.
+    # Time the RK4 loop alone by wrapping the loop runner of pipeweld.simulation.integrators.
     loop_time = [0.0]
     original_run = rk4_mod.RK4Loop.run
 

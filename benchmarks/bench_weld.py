@@ -31,7 +31,7 @@ def _issue5_run(out: Path) -> tuple[float, dict[str, float]]:
     """One run of the issue-5 pipeline; returns the wall time [s] and seconds per stage."""
     from pipeweld.cli import Progress
     from pipeweld.config import load_config
-    from pipeweld.weld import run_weld, write_weld_outputs
+    from pipeweld.job import run_weld, write_weld_outputs
 
     start = time.perf_counter()
     progress = Progress(quiet=True)

@@ -1,22 +1,14 @@
 """pipeweld: design, analyse and simulate a pipe-welding robot with a fixed plinth.
 
-The stages, each a module of pure functions on arrays and dataclasses:
-
-* :mod:`pipeweld.config` — the YAML configuration (SI units), validated.
-* :mod:`pipeweld.description`, :mod:`pipeweld.model` — xacro → URDF → Pinocchio.
-* :mod:`pipeweld.kinematics` — the closed-form FK of the paper's Eq. (4).
-* :mod:`pipeweld.planner` — the collision-free 360° joint path q(phi).
-* :mod:`pipeweld.timing`, :mod:`pipeweld.trajectory` — constant-speed time law, q(t).
-* :mod:`pipeweld.dynamics`, :mod:`pipeweld.newton_euler` — RNEA/ABA and Eq. (17)-(18).
-* :mod:`pipeweld.motors`, :mod:`pipeweld.structure`, :mod:`pipeweld.diagrams` — sizing.
-* :mod:`pipeweld.simulate`, :mod:`pipeweld.verification` — the weld simulated with ABA.
-* :mod:`pipeweld.animation_html`, :mod:`pipeweld.meshcat_server` — meshcat animation.
-* :mod:`pipeweld.weld` — the whole job, as ``pipeweld weld`` runs it.
+The stages are subpackages, each a layer that imports only the layers below it
+(README, "How it works"): geometry, robot, dynamics, planning, motion, sizing,
+simulation, then reports, plots and animation; :mod:`pipeweld.job` runs them in
+order and :mod:`pipeweld.cli` is the command line.
 """
 
 from pipeweld.config import Config, load_config, resize_pipe
-from pipeweld.description import render_robot_urdf, render_workcell_urdf
-from pipeweld.dynamics import TrajectoryDynamics, forward_dynamics, trajectory_dynamics
+from pipeweld.dynamics.newton_euler import NewtonEulerResult, newton_euler_from_model
+from pipeweld.dynamics.rigid_body import TrajectoryDynamics, forward_dynamics, trajectory_dynamics
 from pipeweld.exceptions import (
     ConfigError,
     InfeasiblePath,
@@ -24,18 +16,18 @@ from pipeweld.exceptions import (
     OutputPathError,
     PipeweldError,
 )
-from pipeweld.kinematics import PlanarPose, forward_kinematics, task_jacobian
-from pipeweld.model import RobotModel, load_model
-from pipeweld.motors import MotorSizing, size_motors
-from pipeweld.newton_euler import NewtonEulerResult, newton_euler_from_model
-from pipeweld.planner import WeldPath, plan_weld_path
-from pipeweld.simulate import SimulationResult
-from pipeweld.smoothing import JointPath, JointPathSample
-from pipeweld.structure import StructureCheck, check_structure
-from pipeweld.timing import TimeLaw, time_law_from_config
-from pipeweld.trajectory import WeldTrajectory
-from pipeweld.verification import verify_weld
-from pipeweld.weld import WeldResult, run_weld, write_weld_outputs
+from pipeweld.geometry.kinematics import PlanarPose, forward_kinematics, task_jacobian
+from pipeweld.job import WeldResult, run_weld, write_weld_outputs
+from pipeweld.motion.time_law import TimeLaw, time_law_from_config
+from pipeweld.motion.trajectory import WeldTrajectory
+from pipeweld.planning.planner import WeldPath, plan_weld_path
+from pipeweld.planning.smoothing import JointPath, JointPathSample
+from pipeweld.robot.description import render_robot_urdf, render_workcell_urdf
+from pipeweld.robot.model import RobotModel, load_model
+from pipeweld.simulation.simulator import SimulationResult
+from pipeweld.simulation.verification import verify_weld
+from pipeweld.sizing.motors import MotorSizing, size_motors
+from pipeweld.sizing.structure import StructureCheck, check_structure
 
 __version__ = "0.1.0"
 

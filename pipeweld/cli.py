@@ -153,8 +153,8 @@ def _urdf_config(args: argparse.Namespace) -> Config:
 
 
 def _run_urdf(args: argparse.Namespace) -> int:
-    from pipeweld.description import model_summary, render_robot_urdf, render_workcell_urdf
-    from pipeweld.writers import atomic_write_text, check_output_file
+    from pipeweld.files import atomic_write_text, check_output_file
+    from pipeweld.robot.description import model_summary, render_robot_urdf, render_workcell_urdf
 
     cfg = _urdf_config(args)
     check_output_file(args.output)
@@ -219,7 +219,7 @@ def _add_weld(sub: argparse._SubParsersAction) -> None:
 
 def _run_weld(args: argparse.Namespace) -> int:
     from pipeweld.exceptions import OutputPathError
-    from pipeweld.weld import run_weld, write_weld_outputs
+    from pipeweld.job import run_weld, write_weld_outputs
 
     extra: dict = {}
     if args.speed_mm_min is not None:
@@ -301,12 +301,12 @@ def _animate_inputs(args: argparse.Namespace) -> tuple[Config, object, object, s
 
     import numpy as np
 
-    from pipeweld.writers import read_csv_columns
+    from pipeweld.files import read_csv_columns
 
     if args.from_dir is None:
-        from pipeweld.planner import plan_weld_path
-        from pipeweld.timing import time_law_from_config
-        from pipeweld.weld import joint_trajectory
+        from pipeweld.motion.time_law import time_law_from_config
+        from pipeweld.motion.trajectory import joint_trajectory
+        from pipeweld.planning.planner import plan_weld_path
 
         cfg = config_from_args(args)
         law = time_law_from_config(cfg)
@@ -335,7 +335,7 @@ def _animate_inputs(args: argparse.Namespace) -> tuple[Config, object, object, s
 
 
 def _run_animate(args: argparse.Namespace) -> int:
-    from pipeweld.meshcat_server import live_viewer, play, wait_for_browser
+    from pipeweld.animation.live_server import live_viewer, play, wait_for_browser
 
     if not (args.speed > 0.0 and math.isfinite(args.speed)):
         raise ConfigError("--speed", args.speed, "a finite number > 0")
@@ -394,9 +394,9 @@ def _add_plan(sub: argparse._SubParsersAction) -> None:
 
 
 def _run_plan(args: argparse.Namespace) -> int:
-    from pipeweld.planner import plan_weld_path
-    from pipeweld.plots import figure_png, poses_figure
-    from pipeweld.writers import atomic_output_dir, atomic_write_bytes, atomic_write_text, csv_text
+    from pipeweld.files import atomic_output_dir, atomic_write_bytes, atomic_write_text, csv_text
+    from pipeweld.planning.planner import plan_weld_path
+    from pipeweld.plots.workcell import figure_png, poses_figure
 
     if not 1 <= args.poses <= 24:
         raise ConfigError("--poses", args.poses, "an integer in [1, 24]")

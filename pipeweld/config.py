@@ -22,13 +22,10 @@ from typing import Any, get_args, get_origin, get_type_hints
 import yaml
 
 from pipeweld.exceptions import ConfigError
+from pipeweld.resources import paper_config_path
 
 Check = Callable[[Any], "str | None"]
 
-#: The paper's configuration, shipped with the robot description.
-PAPER_CONFIG_PATH = (
-    Path(__file__).resolve().parent.parent / "robot_description" / "config" / "paper.yaml"
-)
 
 
 # --------------------------------------------------------------------------- checks
@@ -202,7 +199,7 @@ class PlannerConfig:
 
 @dataclass(frozen=True)
 class MotorsConfig:
-    """Drive trains of the six joints, for the stepper-motor sizing (pipeweld.motors).
+    """Drive trains of the six joints, for the stepper-motor sizing (pipeweld.sizing.motors).
 
     Revolute joint k: motor speed = ratio * joint speed, motor torque = torque / (ratio * eff).
     Prismatic q1 (lead screw): motor speed = ratio * 2 pi * v / screw_lead,
@@ -226,7 +223,7 @@ class MotorsConfig:
 
 @dataclass(frozen=True)
 class StructureConfig:
-    """Structural check of links 2..6 as beams bending in the arm plane (pipeweld.structure)."""
+    """Structural check of links 2..6 as beams bending in the arm plane (sizing.structure)."""
 
     material: str = spec(
         "pmma", known_material, "link material, a key of pipeweld/data/materials.yaml"
@@ -240,7 +237,7 @@ class StructureConfig:
 
 @dataclass(frozen=True)
 class VerifyConfig:
-    """Forward-dynamics verification of the weld (pipeweld.simulate)."""
+    """Forward-dynamics verification of the weld (pipeweld.simulation.simulator)."""
 
     enabled: bool = spec(True, None, "pipeweld weld simulates the weld closed loop (--no-verify)")
     law: str = spec(
@@ -452,7 +449,7 @@ def load_config(
     Raises:
         ConfigError: on a missing or malformed file, an unknown key or a bad value.
     """
-    path = Path(path) if path is not None else PAPER_CONFIG_PATH
+    path = Path(path) if path is not None else paper_config_path()
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as exc:

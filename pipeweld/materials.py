@@ -1,7 +1,7 @@
 """Link materials: the packaged table ``pipeweld/data/materials.yaml`` (SI units).
 
 Each entry gives the density, Young's modulus, Poisson's ratio and the strength
-the structural check (:mod:`pipeweld.structure`) measures its safety factor
+the structural check (:mod:`pipeweld.sizing.structure`) measures its safety factor
 against, with the source of the values.
 """
 

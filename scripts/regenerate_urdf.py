@@ -20,9 +20,9 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from pipeweld.config import PIPE_PLACEMENTS, load_config, parse_override, resize_pipe
-from pipeweld.description import render_robot_urdf, render_workcell_urdf
 from pipeweld.exceptions import PipeweldError
-from pipeweld.writers import atomic_output_dir
+from pipeweld.files import atomic_output_dir
+from pipeweld.robot.description import render_robot_urdf, render_workcell_urdf
 
 DEFAULT_OUTPUT = Path("out/urdf")
 

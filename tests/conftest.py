@@ -7,7 +7,7 @@ import pytest
 from hypothesis import settings
 
 from pipeweld.config import Config, load_config
-from pipeweld.model import RobotModel, load_model
+from pipeweld.robot.model import RobotModel, load_model
 
 # Property tests draw the same examples on every run (seeded), and keep no example database.
 settings.register_profile("pipeweld", derandomize=True, database=None)
@@ -29,7 +29,7 @@ def paper_robot(paper_cfg: Config) -> RobotModel:
 @pytest.fixture(scope="session")
 def paper_plan(paper_cfg: Config):
     """The paper's weld path, planned once per session (a few seconds)."""
-    from pipeweld.planner import plan_weld_path
+    from pipeweld.planning.planner import plan_weld_path
 
     return plan_weld_path(paper_cfg)
 
@@ -37,8 +37,8 @@ def paper_plan(paper_cfg: Config):
 @pytest.fixture(scope="session")
 def paper_run(paper_cfg: Config, paper_robot: RobotModel, paper_plan):
     """The weld job's verification of the paper weld: closed loop and open loop."""
-    from pipeweld.timing import time_law_from_config
-    from pipeweld.verification import run_verification
+    from pipeweld.motion.time_law import time_law_from_config
+    from pipeweld.simulation.verification import run_verification
 
     law = time_law_from_config(paper_cfg)
     return run_verification(paper_cfg, paper_robot.model, paper_plan.joint_path, law)
@@ -47,7 +47,7 @@ def paper_run(paper_cfg: Config, paper_robot: RobotModel, paper_plan):
 @pytest.fixture(scope="session")
 def paper_urdf(paper_cfg: Config) -> str:
     """The paper robot's URDF text, rendered from the configuration."""
-    from pipeweld.description import render_robot_urdf
+    from pipeweld.robot.description import render_robot_urdf
 
     return render_robot_urdf(paper_cfg)
 
@@ -63,7 +63,7 @@ def paper_weld(paper_cfg: Config):
 @pytest.fixture(scope="session")
 def paper_html(paper_cfg: Config, paper_weld, paper_urdf: str) -> str:
     """The paper weld's self-contained animation page."""
-    from pipeweld.animation_html import animation_html
+    from pipeweld.animation.html_page import animation_html
 
     t, _, q = paper_weld
     return animation_html(paper_cfg, t, q, paper_urdf)

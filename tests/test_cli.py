@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from pipeweld.cli import main
-from pipeweld.description import render_robot_urdf, render_workcell_urdf
+from pipeweld.robot.description import render_robot_urdf, render_workcell_urdf
 
 ROOT = Path(__file__).resolve().parent.parent
 

@@ -7,7 +7,6 @@ import math
 import pytest
 
 from pipeweld.config import (
-    PAPER_CONFIG_PATH,
     apply_overrides,
     config_from_dict,
     load_config,
@@ -15,6 +14,7 @@ from pipeweld.config import (
     resize_pipe,
 )
 from pipeweld.exceptions import ConfigError
+from pipeweld.resources import paper_config_path
 
 
 def test_paper_values(paper_cfg):
@@ -29,7 +29,7 @@ def test_paper_values(paper_cfg):
 
 
 def test_every_paper_yaml_value_has_a_comment():
-    for line in PAPER_CONFIG_PATH.read_text().splitlines():
+    for line in paper_config_path().read_text().splitlines():
         if ":" in line and not line.strip().startswith("#") and line.startswith("  "):
             assert "#" in line, f"no comment on {line!r}"
 

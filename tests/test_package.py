@@ -21,7 +21,7 @@ def test_all_is_sorted_and_every_name_exists():
         module = getattr(obj, "__module__", None)
         if module is not None and module.startswith("pipeweld."):
             assert getattr(importlib.import_module(module), name) is obj, name
-    # No public name shadows a submodule (`import pipeweld.simulate as sim` is the module).
+    # No public name shadows a submodule (`import pipeweld.simulation as s` is the package).
     for name in pipeweld.__all__:
         assert importlib.util.find_spec(f"pipeweld.{name}") is None, name
 

@@ -18,8 +18,8 @@ import numpy as np
 import pytest
 import umsgpack
 
-from pipeweld.browser import CHROMIUM
 from pipeweld.config import Config
+from tests.browser_support import CHROMIUM
 
 
 def synthetic_q(t: np.ndarray, height: float = 3.45) -> np.ndarray:
@@ -41,9 +41,9 @@ def planned_weld(cfg: Config) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
     Cached: several test modules use the paper's weld, which takes seconds to plan.
     """
-    from pipeweld.planner import plan_weld_path
-    from pipeweld.timing import time_law_from_config
-    from pipeweld.weld import joint_trajectory
+    from pipeweld.motion.time_law import time_law_from_config
+    from pipeweld.motion.trajectory import joint_trajectory
+    from pipeweld.planning.planner import plan_weld_path
 
     law = time_law_from_config(cfg)
     path = plan_weld_path(cfg)

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from pipeweld.config import Config
-from pipeweld.timing import time_law_from_config
+from pipeweld.motion.time_law import time_law_from_config
 
 
 def unit(a):

@@ -1,0 +1,201 @@
+"""The weld animation as one self-contained HTML page: no server, no network.
+
+The meshcat commands of the scene (:func:`pipeweld.animation.scene.build_scene`) are
+recorded by an in-process stand-in for meshcat's server (the same commands its
+``static_html()`` returns; a test checks this) and written into one HTML page
+with the viewer's JavaScript inline and every command as base64 text, replayed
+in order when the page loads; the page loads nothing from the network. A caption
+shows the weld time; ``window.pipeweld.seek(t)`` jumps to weld time ``t`` [s]
+(paused), ``window.pipeweld.play()`` / ``.pause()`` / ``.weldTime()`` drive it
+from the browser console or a test.
+"""
+
+from __future__ import annotations
+
+import base64
+import json
+from typing import Any
+
+from numpy.typing import ArrayLike
+
+from pipeweld.animation.frames import DEFAULT_SPEED, MAX_FRAMES
+from pipeweld.animation.scene import build_scene
+from pipeweld.config import Config
+
+
+class _RecordingWindow:
+    """In-process stand-in for meshcat's server: keeps the scene as the server would.
+
+    ``meshcat.Visualizer(window=_RecordingWindow())`` sends every command here
+    instead of to a server; :meth:`commands` returns them packed with msgpack,
+    in the order the server's ``static_html()`` would replay them, animations last.
+    """
+
+    def __init__(self) -> None:
+        from meshcat.servers.tree import SceneTree
+
+        self.tree = SceneTree()
+        self.web_url = None
+
+    def send(self, command: Any) -> None:
+        import umsgpack
+        from meshcat.servers.tree import SceneTree, find_node
+
+        data = command.lower()
+        path = [p for p in data["path"].split("/") if p]
+        # Single-precision floats halve the animation's size; 1e-7 relative is ample.
+        packed = umsgpack.packb(data, force_float_precision="single")
+        node = find_node(self.tree, path)
+        kind = data["type"]
+        if kind == "set_transform":
+            node.transform = packed
+        elif kind == "set_object":
+            node.object = packed
+            node.properties = []
+        elif kind == "set_property":
+            node.properties.append(packed)
+        elif kind == "set_animation":
+            node.animation = packed
+        elif kind == "delete":
+            if path:
+                find_node(self.tree, path[:-1]).pop(path[-1], None)
+            else:
+                self.tree = SceneTree()
+
+    def commands(self) -> list[bytes]:
+        """The packed commands that rebuild the scene, animations last."""
+        from meshcat.servers.tree import walk
+
+        out: list[bytes] = []
+        animations: list[bytes] = []
+        for node in walk(self.tree):
+            if node.object is not None:
+                out.append(node.object)
+            out.extend(node.properties)
+            if node.transform is not None:
+                out.append(node.transform)
+            if node.animation is not None:
+                animations.append(node.animation)
+        return out + animations
+
+
+_HTML = """<!DOCTYPE html>
+<html>
+<head><meta charset="utf-8"><title>{title}</title>
+<style>
+body {{ margin: 0; }}
+#meshcat-pane {{ width: 100vw; height: 100vh; overflow: hidden; }}
+#pipeweld-caption {{ position: fixed; left: 12px; bottom: 12px; padding: 6px 10px;
+  font: 15px sans-serif; color: #111; background: rgba(255, 255, 255, 0.8);
+  border-radius: 4px; pointer-events: none; }}
+</style></head>
+<body>
+<div id="meshcat-pane"></div>
+<div id="pipeweld-caption">{title}</div>
+<script>
+{viewer_js}
+</script>
+<script>
+var viewer = new MeshCat.Viewer(document.getElementById("meshcat-pane"));
+(function () {{
+  var commands = {commands};
+  for (var i = 0; i < commands.length; i++) {{
+    var s = atob(commands[i]), bytes = new Uint8Array(s.length);
+    for (var j = 0; j < s.length; j++) bytes[j] = s.charCodeAt(j);
+    viewer.handle_command_bytearray(bytes);
+  }}
+}})();
+window.pipeweld = (function (info) {{
+  var a = viewer.animator;
+  function playbackTime() {{
+    return a.actions.reduce(function (m, x) {{ return Math.max(m, x.time); }}, 0);
+  }}
+  info.weldTime = function () {{ return info.weld_start + playbackTime() * info.speed; }};
+  info.seek = function (t) {{ a.pause(); a.seek((t - info.weld_start) / info.speed); }};
+  info.play = function () {{ a.play(); }};
+  info.pause = function () {{ a.pause(); }};
+  var caption = document.getElementById("pipeweld-caption");
+  function show() {{
+    caption.textContent = info.title + ": weld time " + info.weldTime().toFixed(1) + " s of "
+      + info.weld_end.toFixed(1) + " s, played " + info.speed + "x faster than real time";
+  }}
+  setInterval(show, 100);
+  show();
+  return info;
+}})({info});
+</script>
+</body>
+</html>
+"""
+
+
+def _viewer_js() -> str:
+    import os
+
+    import meshcat
+
+    path = os.path.join(os.path.dirname(meshcat.__file__), "viewer", "dist", "main.min.js")
+    with open(path, encoding="utf-8") as fh:
+        return fh.read()
+
+
+def animation_html(
+    cfg: Config,
+    t: ArrayLike,
+    q: ArrayLike,
+    urdf: str | None = None,
+    speed: float = DEFAULT_SPEED,
+    max_frames: int = MAX_FRAMES,
+) -> str:
+    """Return a self-contained HTML page that plays the weld (no server, no network).
+
+    Args:
+        cfg: the configuration.
+        t: (N,) weld times [s].
+        q: (N, 6) joint positions [m, rad].
+        urdf: robot URDF text; ``None`` renders it from ``cfg``.
+        speed: weld seconds per playback second (default: 10 min in 20 s).
+        max_frames: most frames (the weld is resampled in time).
+
+    Returns:
+        The HTML text: meshcat's viewer inline, the scene and its animation
+        (autoplaying once, with meshcat's scrubber under Open Controls >
+        Animations), and a caption with the weld time.
+    """
+    import meshcat
+
+    window = _RecordingWindow()
+    vis = meshcat.Visualizer(window=window)
+    scene = build_scene(vis, cfg, t, q, urdf, speed, max_frames)
+    frames = scene.frames
+    vis.set_animation(scene.animation, play=True, repetitions=1)
+    commands = [base64.b64encode(c).decode("ascii") for c in window.commands()]
+    info = {
+        "title": f"pipeweld: {cfg.name} weld",
+        "weld_start": float(frames.weld_time[0]),
+        "weld_end": float(frames.weld_time[-1]),
+        "speed": float(speed),
+        "frames": int(frames.weld_time.size),
+        "duration": float(frames.playback_time[-1]),
+    }
+    return _HTML.format(
+        title=info["title"],
+        viewer_js=_viewer_js(),
+        commands=json.dumps(commands).replace(",", ",\n"),
+        info=json.dumps(info),
+    )
+
+
+def write_animation(
+    path: Any,
+    cfg: Config,
+    t: ArrayLike,
+    q: ArrayLike,
+    urdf: str | None = None,
+    speed: float = DEFAULT_SPEED,
+    max_frames: int = MAX_FRAMES,
+) -> Any:
+    """Write :func:`animation_html` to ``path`` atomically; return the path."""
+    from pipeweld.files import atomic_write_text
+
+    return atomic_write_text(path, animation_html(cfg, t, q, urdf, speed, max_frames))

@@ -1,0 +1,12 @@
+"""Rigid-body dynamics: Pinocchio RNEA/ABA/CRBA and the hand-coded Newton-Euler recursion.
+
+Layer 3 of the package: it may import the base modules and geometry, robot.
+"""
+
+__all__ = [
+    "chain",
+    "newton_euler",
+    "op_tape",
+    "rigid_body",
+    "sparse_vectors",
+]

@@ -1,0 +1,320 @@
+"""The weld job: plan, time law, joint trajectories, dynamics, summary and report.
+
+:func:`run_weld` runs the stages in order and returns a :class:`WeldResult`;
+:func:`output_files` turns it into the contents of the output folder and
+:func:`write_weld_outputs` writes them atomically. Only the latter touches files.
+The trajectories are in :mod:`pipeweld.motion.trajectory` (chain rule on the planner's
+path), summary.json and report.md in :mod:`pipeweld.reports.weld_report`; their names
+are re-exported here.
+
+To add a stage (motors, structure, verification, plots): compute it in
+:func:`run_weld` after the dynamics, keep its result in a new ``WeldResult``
+field, add its summary key and report section in :func:`run_weld` (or in
+:func:`pipeweld.reports.weld_report.weld_summary` / ``report_sections``) and its files
+in :func:`output_files`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pipeweld.config import Config
+from pipeweld.exceptions import InfeasiblePath
+from pipeweld.motion.time_law import TimeLaw, time_law_from_config
+from pipeweld.motion.trajectory import (
+    TRAJECTORY_COLUMNS,
+    JointPathLike,
+    JointTrajectory,
+    WeldTrajectory,
+    joint_trajectory,
+    trajectory_table,
+    weld_trajectory,
+)
+from pipeweld.reports.weld_report import (
+    BASE_OUTPUTS,
+    JOINT_STATISTICS,
+    joint_statistics,
+    outputs_section,
+    report_sections,
+    weld_report,
+    weld_summary,
+)
+
+Array = NDArray[np.float64]
+
+__all__ = [
+    "JOINT_STATISTICS",
+    "TRAJECTORY_COLUMNS",
+    "JointPathLike",
+    "JointTrajectory",
+    "StageRunner",
+    "WeldResult",
+    "WeldTrajectory",
+    "joint_statistics",
+    "joint_trajectory",
+    "output_files",
+    "report_sections",
+    "run_weld",
+    "trajectory_table",
+    "weld_report",
+    "weld_summary",
+    "weld_trajectory",
+    "write_weld_outputs",
+]
+
+
+# --------------------------------------------------------------------------- the job
+@dataclass(frozen=True)
+class WeldResult:
+    """Everything the weld job computed.
+
+    Attributes:
+        cfg: the configuration.
+        robot_urdf: robot URDF text.
+        workcell_urdf: workcell URDF text.
+        path: the planner's WeldPath.
+        time_law: the seam time law.
+        trajectory: the weld trajectory with its dynamics.
+        summary: summary.json data.
+        report: report.md text.
+        timings: seconds per stage.
+        motors: stepper-motor sizing (pipeweld.sizing.motors).
+        structure: structural check of the links (pipeweld.sizing.structure).
+        plots: diagram file contents keyed ``plots/<name>.<fmt>`` (pipeweld.plots.diagrams).
+        verification: the forward-dynamics verification (pipeweld.simulation.verification), or
+            None when ``verify.enabled`` is false.
+        animation_html: the self-contained meshcat page (pipeweld.animation.html_page), or
+            None when not asked for.
+    """
+
+    cfg: Config
+    robot_urdf: str
+    workcell_urdf: str
+    path: Any
+    time_law: TimeLaw
+    trajectory: WeldTrajectory
+    summary: dict[str, Any]
+    report: str
+    timings: dict[str, float] = field(default_factory=dict)
+    motors: Any = None  # pipeweld.sizing.motors.MotorSizing
+    structure: Any = None  # pipeweld.sizing.structure.StructureCheck
+    plots: dict[str, bytes] = field(default_factory=dict)  # plots/<name>.<fmt> contents
+    verification: Any = None  # pipeweld.simulation.verification.VerificationRun
+    animation_html: str | None = None
+
+
+class StageRunner(Protocol):
+    """Runs a named stage and records its time (pipeweld.cli.Progress is one).
+
+    A runner may also have ``long_stage`` (same signature) that shows progress
+    while a long stage runs; :func:`run_weld` uses it for the planner, the
+    diagrams and the verification.
+    """
+
+    timings: dict[str, float]
+
+    def stage(self, name: str, func: Callable, *args: Any, **kwargs: Any) -> Any:
+        """Run ``func(*args, **kwargs)`` as the stage ``name``."""
+
+
+class _SilentStages:
+    """A quiet StageRunner: records each stage's wall time [s]."""
+
+    def __init__(self) -> None:
+        self.timings: dict[str, float] = {}
+
+    def stage(self, name: str, func: Callable, *args: Any, **kwargs: Any) -> Any:
+        import time
+
+        start = time.perf_counter()
+        result = func(*args, **kwargs)
+        self.timings[name] = time.perf_counter() - start
+        return result
+
+
+def _check_path(path: Any, law: TimeLaw) -> None:
+    """Check that the planner's joint path covers the seam of the time law.
+
+    Raises:
+        InfeasiblePath: when its seam-angle range differs from the weld's by > 1e-9 rad.
+    """
+    jp = path.joint_path
+    tol = 1e-9  # [rad]
+    if abs(jp.phi_start - law.phi_start) > tol or abs(jp.phi_end - law.phi_end) > tol:
+        raise InfeasiblePath(
+            "the planned joint path does not cover the weld seam",
+            phi=float(jp.phi_start),
+            value=[float(jp.phi_start), float(jp.phi_end)],
+            valid=f"the seam [{law.phi_start!r}, {law.phi_end!r}] rad",
+        )
+
+
+def _time_law_and_samples(cfg: Config) -> tuple[TimeLaw, Array]:
+    """The time law of ``cfg`` and its sample times [s] (validates the weld settings)."""
+    law = time_law_from_config(cfg)
+    return law, law.sample_times(cfg.weld.dt)
+
+
+def run_weld(
+    cfg: Config,
+    stages: StageRunner | None = None,
+    plan: Callable[[Config], Any] | None = None,
+    plot_format: str | None = None,
+    animation: bool = False,
+) -> WeldResult:
+    """Run the weld job on ``cfg``: every stage in order, no file written.
+
+    Args:
+        cfg: the configuration.
+        stages: runs and times each stage (e.g. ``pipeweld.cli.Progress``);
+            ``None`` runs them silently.
+        plan: the planner, ``cfg -> WeldPath``; ``None`` is
+            :func:`pipeweld.planning.planner.plan_weld_path`.
+        plot_format: format of the diagrams in ``plots/`` (``png``, ``pdf``, ``svg``);
+            ``None`` (the default) renders none; the CLI asks for png.
+        animation: also build ``animation.html`` (the CLI does).
+
+    Returns:
+        The result; ``summary["feasible"]`` tells whether the path is feasible.
+
+    Raises:
+        ConfigError: on a bad weld setting (e.g. ramps longer than the weld).
+        InfeasiblePath: when the planner finds no path at all.
+    """
+    from pipeweld.robot.description import render_workcell_urdf
+    from pipeweld.robot.model import load_model
+
+    run = stages if stages is not None else _SilentStages()
+    long = getattr(run, "long_stage", run.stage)  # shows progress while it runs, if it can
+    # Cheap checks first, so that a bad setting fails before the planner runs.
+    law, t = run.stage("time law", _time_law_and_samples, cfg)
+    if plan is None:
+        from pipeweld.planning.planner import plan_weld_path as plan
+    robot = run.stage("robot model", load_model, cfg)
+    workcell = run.stage("workcell urdf", render_workcell_urdf, cfg)
+    path = long("plan weld path", plan, cfg)
+    _check_path(path, law)
+    joints = run.stage("joint trajectory", joint_trajectory, path.joint_path, law, t)
+    traj = run.stage("dynamics", weld_trajectory, joints, robot.model, cfg)
+    from pipeweld.sizing.motors import size_motors
+    from pipeweld.sizing.structure import check_structure
+
+    motors = run.stage("motor sizing", size_motors, traj, cfg)
+    structure = run.stage("structural check", check_structure, traj, cfg)
+    plots: dict[str, bytes] = {}
+    if plot_format is not None:
+        from pipeweld.plots.diagrams import render_diagrams
+
+        plots = long("diagrams", render_diagrams, traj, cfg, plot_format, structure)
+    verification = None
+    if cfg.verify.enabled:
+        from pipeweld.simulation import verification as ver
+
+        verification = long(
+            "verification", ver.run_verification, cfg, robot.model, path.joint_path, law
+        )
+        if plot_format is not None:
+            plots["verification_xy." + plot_format] = ver.verification_xy_png(
+                verification, cfg.pipe.radius, fmt=plot_format
+            )
+    summary = run.stage("summary", weld_summary, cfg, path, law, traj, dict(run.timings))
+    summary["motors"] = motors.to_dict()
+    summary["structure"] = structure.to_dict()
+    sections = report_sections(summary)
+    sections[-2:-2] = [motors.report_section(), structure.report_section()]
+    if verification is not None:
+        summary["verification"] = ver.verification_summary(verification, cfg)
+        sections[-2:-2] = [
+            ("Forward-dynamics verification", ver.verification_report(summary["verification"]))
+        ]
+    page = None
+    if animation:
+        from pipeweld.animation.html_page import animation_html
+
+        page = run.stage("animation", animation_html, cfg, traj.t, traj.q, robot.urdf)
+    files = [*BASE_OUTPUTS, *(["verification.csv"] if verification is not None else [])]
+    files += ["animation.html"] if page is not None else []
+    files += sorted(f"plots/{name}" for name in plots)
+    sections = [(h, outputs_section(files) if h == "Outputs" else b) for h, b in sections]
+    report = weld_report(summary, sections)
+    return WeldResult(
+        cfg=cfg,
+        robot_urdf=robot.urdf,
+        workcell_urdf=workcell,
+        path=path,
+        time_law=law,
+        trajectory=traj,
+        summary=summary,
+        report=report,
+        timings=dict(run.timings),
+        motors=motors,
+        structure=structure,
+        plots={f"plots/{name}": data for name, data in plots.items()},
+        verification=verification,
+        animation_html=page,
+    )
+
+
+# --------------------------------------------------------------------------- outputs
+def output_files(result: WeldResult) -> dict[str, str | bytes]:
+    """Contents of the output folder, keyed by relative path (e.g. ``plots/q.png``)."""
+    import yaml
+
+    from pipeweld.files import csv_text, json_text
+
+    header, columns = trajectory_table(result.trajectory)
+    files: dict[str, str | bytes] = {
+        "robot.urdf": result.robot_urdf,
+        "workcell.urdf": result.workcell_urdf,
+        "trajectory.csv": csv_text(header, columns),
+        "summary.json": json_text(result.summary),
+        "report.md": result.report,
+        "config.yaml": yaml.safe_dump(result.cfg.to_dict(), sort_keys=False),
+        **result.plots,
+    }
+    if result.verification is not None:
+        from pipeweld.reports.verification_report import verification_table
+
+        table = verification_table(result.verification.closed_loop, period=result.cfg.weld.dt)
+        files["verification.csv"] = csv_text(*table)
+    if result.animation_html is not None:
+        files["animation.html"] = result.animation_html
+    return files
+
+
+def write_weld_outputs(result: WeldResult, out_dir: str | Path) -> Path:
+    """Write the output folder atomically: built in a temporary folder, then swapped in.
+
+    Args:
+        result: the weld result.
+        out_dir: the output folder; its parent folders are created.
+
+    Returns:
+        The output folder.
+
+    Raises:
+        OutputPathError: when ``out_dir`` exists and is not a folder.
+    """
+    from pipeweld.exceptions import OutputPathError
+    from pipeweld.files import atomic_output_dir, atomic_write_bytes
+
+    out_dir = Path(out_dir)
+    files = output_files(result)
+    try:
+        out_dir.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        reason = f"cannot create its parent folder ({exc.strerror})"
+        raise OutputPathError(out_dir, reason) from None
+    with atomic_output_dir(out_dir) as tmp:
+        for name, content in files.items():
+            target = tmp / name
+            target.parent.mkdir(parents=True, exist_ok=True)
+            data = content if isinstance(content, bytes) else content.encode("utf-8")
+            atomic_write_bytes(target, data)
+    return out_dir

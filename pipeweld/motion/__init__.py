@@ -1,0 +1,9 @@
+"""Motion in time: the seam time law and the timed joint trajectories with their dynamics.
+
+Layer 5 of the package: it may import the base modules and geometry, robot, dynamics, planning.
+"""
+
+__all__ = [
+    "time_law",
+    "trajectory",
+]

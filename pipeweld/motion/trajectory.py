@@ -1,0 +1,205 @@
+"""Timed joint trajectories of the weld: the chain rule on the planner's path q(phi).
+
+The joint trajectory follows the planner's C² joint path ``q(phi)`` at the
+seam angle ``phi(t)`` of the time law (:mod:`pipeweld.motion.time_law`), by the chain
+rule, not by differencing::
+
+    dq/dt   = q'(phi) phi_dot
+    d2q/dt2 = q''(phi) phi_dot^2 + q'(phi) phi_ddot
+
+:func:`weld_trajectory` adds the tip from the forward kinematics, its errors
+against the seam, the clearances and the inverse dynamics;
+:func:`trajectory_table` gives the columns of trajectory.csv.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pipeweld.config import Config
+from pipeweld.motion.time_law import TimeLaw
+
+Array = NDArray[np.float64]
+
+#: Columns of trajectory.csv, in order (SI units, world frame).
+TRAJECTORY_COLUMNS: tuple[str, ...] = (
+    "t", "phi", "tip_x", "tip_z", "tool_angle",
+    *(f"q{i}" for i in range(1, 7)),
+    *(f"dq{i}" for i in range(1, 7)),
+    *(f"ddq{i}" for i in range(1, 7)),
+    *(f"tau{i}" for i in range(1, 7)),
+    *(f"fx{i}" for i in range(1, 7)),
+    *(f"fz{i}" for i in range(1, 7)),
+    "clearance",
+)  # fmt: skip
+
+class JointPathLike(Protocol):
+    """What the weld job needs of the planner's joint path (see pipeweld.planning.planner)."""
+
+    phi_start: float
+    phi_end: float
+
+    def evaluate(self, phi: Array) -> Any:
+        """Return an object with ``q``, ``dq_dphi``, ``d2q_dphi2``, each (N, 6)."""
+
+
+
+@dataclass(frozen=True)
+class JointTrajectory:
+    """Joint positions, velocities and accelerations at the sample times.
+
+    Attributes:
+        t: (N,) time [s].
+        phi: (N,) seam angle [rad]; dphi [rad/s] and ddphi [rad/s^2] its rates.
+        q: (N, 6) q1 [m], q2..q6 [rad].
+        dq: (N, 6) joint velocities [m/s, rad/s].
+        ddq: (N, 6) joint accelerations [m/s^2, rad/s^2].
+    """
+
+    t: Array
+    phi: Array
+    dphi: Array
+    ddphi: Array
+    q: Array
+    dq: Array
+    ddq: Array
+
+
+def joint_trajectory(joint_path: JointPathLike, law: TimeLaw, t: Array) -> JointTrajectory:
+    """Compose the joint path with the time law by the chain rule.
+
+    Args:
+        joint_path: smooth path q(phi) with analytic derivatives.
+        law: the seam-angle time law.
+        t: (N,) sample times [s].
+
+    Returns:
+        The joint trajectory at ``t``.
+    """
+    timed = law.evaluate(t)
+    sample = joint_path.evaluate(timed.phi)
+    dphi = timed.dphi[:, None]
+    dq = sample.dq_dphi * dphi
+    ddq = sample.d2q_dphi2 * dphi**2 + sample.dq_dphi * timed.ddphi[:, None]
+    return JointTrajectory(
+        t=timed.t,
+        phi=timed.phi,
+        dphi=timed.dphi,
+        ddphi=timed.ddphi,
+        q=np.asarray(sample.q, dtype=float),
+        dq=dq,
+        ddq=ddq,
+    )
+
+
+@dataclass(frozen=True)
+class WeldTrajectory:
+    """The timed weld: motion, tip, clearance and dynamics at every sample.
+
+    Attributes:
+        t: (N,) time [s].
+        phi: (N,) seam angle [rad]; dphi [rad/s], ddphi [rad/s^2] its rates.
+        q, dq, ddq: (N, 6) joint positions, velocities, accelerations (SI).
+        tip_position_in_world: (N, 2) x, z of the electrode tip from the FK of q [m].
+        tool_angle: (N,) absolute angle of link 6 from the FK of q [rad] (unwrapped).
+        tip_error: (N,) distance of the tip from its seam target [m].
+        tool_angle_error: (N,) tool angle minus its target phi + pi, wrapped [rad].
+        clearance: (N,) min obstacle distance of links 2..5 [m] (to the pipe).
+        dynamics: inverse dynamics along the trajectory (pipeweld.dynamics).
+        floor_clearance: (N,) lowest height of the arm above the floor [m], if known.
+        plinth_clearance: (N,) min distance of links 3..6 to the plinth column [m]
+            (+inf when the column is no obstacle), if known.
+    """
+
+    t: Array
+    phi: Array
+    dphi: Array
+    ddphi: Array
+    q: Array
+    dq: Array
+    ddq: Array
+    tip_position_in_world: Array
+    tool_angle: Array
+    tip_error: Array
+    tool_angle_error: Array
+    clearance: Array
+    dynamics: Any
+    floor_clearance: Array | None = None
+    plinth_clearance: Array | None = None
+
+    @property
+    def power(self) -> Array:
+        """(N, 6) mechanical power of each joint actuator, effort * velocity [W]."""
+        return self.dynamics.effort * self.dq
+
+
+def weld_trajectory(joints: JointTrajectory, model: Any, cfg: Config) -> WeldTrajectory:
+    """Add the tip, the errors against the seam, the clearances and the dynamics.
+
+    The clearances are computed from the forward kinematics of the sampled q
+    (:func:`pipeweld.geometry.clearance.chain_clearance`, as the planner does), so they
+    check the timed trajectory itself.
+
+    Args:
+        joints: joint trajectory from :func:`joint_trajectory`.
+        model: ``pinocchio.Model`` of the robot.
+        cfg: the configuration (link lengths, seam, obstacles).
+
+    Returns:
+        The weld trajectory.
+    """
+    from pipeweld.dynamics.rigid_body import trajectory_dynamics
+    from pipeweld.geometry.clearance import chain_clearance
+    from pipeweld.geometry.kinematics import forward_kinematics, wrap_angle
+    from pipeweld.geometry.seam import seam_from_config, seam_points
+
+    pose = forward_kinematics(joints.q, cfg.robot.lengths)
+    seam = seam_from_config(cfg)
+    target = seam_points(seam, joints.phi)
+    tip = pose.tip_position_in_world
+    column = joints.q[:, 0] if cfg.planner.plinth_obstacle else None
+    clear = chain_clearance(
+        pose.joint_positions_in_world, seam.centre_in_world, cfg.pipe.radius, column
+    )
+    dynamics = trajectory_dynamics(model, joints.q, joints.dq, joints.ddq)
+    return WeldTrajectory(
+        t=joints.t,
+        phi=joints.phi,
+        dphi=joints.dphi,
+        ddphi=joints.ddphi,
+        q=joints.q,
+        dq=joints.dq,
+        ddq=joints.ddq,
+        tip_position_in_world=tip,
+        tool_angle=pose.tool_angle,
+        tip_error=np.linalg.norm(tip - target.tip_position_in_world, axis=-1),
+        tool_angle_error=wrap_angle(pose.tool_angle - target.tool_angle),
+        clearance=clear.pipe_min,
+        dynamics=dynamics,
+        floor_clearance=clear.floor_min,
+        plinth_clearance=clear.plinth_min,
+    )
+
+
+def trajectory_table(traj: WeldTrajectory) -> tuple[tuple[str, ...], list[Array]]:
+    """Columns of trajectory.csv: the names of :data:`TRAJECTORY_COLUMNS` and their arrays."""
+    force = traj.dynamics.force_in_world
+    columns = [
+        traj.t,
+        traj.phi,
+        traj.tip_position_in_world[:, 0],
+        traj.tip_position_in_world[:, 1],
+        traj.tool_angle,
+        *traj.q.T,
+        *traj.dq.T,
+        *traj.ddq.T,
+        *np.asarray(traj.dynamics.effort).T,
+        *force[:, :, 0].T,
+        *force[:, :, 2].T,
+        traj.clearance,
+    ]
+    return TRAJECTORY_COLUMNS, columns

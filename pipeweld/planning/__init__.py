@@ -1,0 +1,11 @@
+"""The weld-path planner: ladder search over the free angles, C2 smoothing, path checks.
+
+Layer 4 of the package: it may import the base modules and geometry, robot, dynamics.
+"""
+
+__all__ = [
+    "ladder",
+    "path_checks",
+    "planner",
+    "smoothing",
+]

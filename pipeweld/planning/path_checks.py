@@ -1,0 +1,188 @@
+"""Checks of a weld path: geometric impossibilities before a search, and a path's verification.
+
+:func:`check_geometry` rejects seams no search can follow (joint 2 in the pipe,
+out of reach, link 6 through the plinth column, the wrist circle below the
+floor). :func:`verify_joint_path` checks a smooth joint path on a fine grid
+against every requirement of the weld, by forward kinematics: tip and tool
+errors, the elbow singularity, every clearance, the winding about the pipe,
+joint limits and the joint rate along the seam. The planner never returns a
+path that fails it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pipeweld.config import Config
+from pipeweld.exceptions import InfeasiblePath
+from pipeweld.geometry.kinematics import forward_kinematics, wrap_angle
+from pipeweld.geometry.seam import Seam, seam_points
+from pipeweld.planning.smoothing import JointPath
+
+Array = NDArray[np.float64]
+
+
+# --------------------------------------------------------------------------- pre-checks
+def check_geometry(cfg: Config, seam: Seam, phi: Array) -> None:
+    """Raise InfeasiblePath for impossibilities that no search can overcome.
+
+    Raises:
+        InfeasiblePath: joint 2 in the pipe, out of reach, link 6 through the
+            plinth column, or the wrist circle below the floor margin.
+    """
+    lengths = cfg.robot.lengths
+    gap = float(np.hypot(*(seam.joint2_in_world - seam.centre_in_world))) - cfg.pipe.radius
+    if gap < cfg.planner.clearance_margin:
+        raise InfeasiblePath(
+            "joint 2 (top of the plinth) is inside the pipe or within the clearance margin of it",
+            phi=float(phi[0]),
+            value=cfg.pipe.distance,
+            valid=f"pipe.distance >= {cfg.pipe.radius + cfg.planner.clearance_margin:.4g} m",
+        )
+    reach = float(sum(lengths[:4]))
+    p6 = seam_points(seam, phi).joint6_position_in_world
+    dist = np.hypot(*(p6 - seam.joint2_in_world).T)
+    far = dist > reach
+    if far.any():
+        i = int(np.argmax(far))
+        raise InfeasiblePath(
+            "out of reach: joint 6 is farther from joint 2 than L2+L3+L4+L5",
+            phi=float(phi[i]),
+            value=float(dist[i]),
+            valid=f"<= {reach:.4g} m (pipe.distance <= {reach - seam.wrist_radius:.4g} m)",
+        )
+    longest = max(lengths[:4])
+    inner = 2.0 * longest - reach
+    near = dist < inner
+    if near.any():
+        i = int(np.argmax(near))
+        raise InfeasiblePath(
+            "too close: joint 6 is nearer joint 2 than links 2..5 can fold",
+            phi=float(phi[i]),
+            value=float(dist[i]),
+            valid=f">= {inner:.4g} m",
+        )
+    pl = cfg.planner
+    if pl.plinth_obstacle:
+        gap = cfg.pipe.distance - seam.wrist_radius
+        if gap < pl.plinth_margin:
+            # phi where the tip faces the plinth: pi modulo 2 pi, within the weld range.
+            k = math.ceil((min(seam.phi_start, seam.phi_end) - math.pi) / (2.0 * math.pi))
+            raise InfeasiblePath(
+                "link 6 sweeps through the plinth column when the tip faces the plinth "
+                "(pipe.distance must exceed R + standoff + L6 + plinth_margin, "
+                "or set planner.plinth_obstacle: false for a layered arm)",
+                phi=math.pi + 2.0 * math.pi * k,
+                value=cfg.pipe.distance,
+                valid=f"pipe.distance >= {seam.wrist_radius + pl.plinth_margin:.4g} m",
+            )
+    low = cfg.pipe.centre_height - seam.wrist_radius
+    if low < pl.floor_margin:
+        k = math.ceil((min(seam.phi_start, seam.phi_end) - 1.5 * math.pi) / (2.0 * math.pi))
+        raise InfeasiblePath(
+            "joint 6 goes below the floor margin when the tip is under the pipe",
+            phi=1.5 * math.pi + 2.0 * math.pi * k,
+            value=float(low),
+            valid=f"pipe.centre_height >= {seam.wrist_radius + pl.floor_margin:.4g} m",
+        )
+
+
+# --------------------------------------------------------------------------- verification
+@dataclass(frozen=True)
+class Verification:
+    """Result of checking a joint path on a fine grid.
+
+    Attributes:
+        failure: None when every check passes, else the first failure.
+        max_tip_error: largest tip position error by FK [m].
+        max_tool_angle_error: largest tool-direction error by FK [rad].
+        max_joint_rate: largest |dq/dphi| of joints 2..6 (finite steps on the grid).
+        min_clearance: smallest pipe clearance of links 2..5 [m].
+    """
+
+    failure: InfeasiblePath | None
+    max_tip_error: float
+    max_tool_angle_error: float
+    max_joint_rate: float
+    min_clearance: float
+
+
+def verify_joint_path(cfg: Config, path: JointPath, winding: int, phi: Array) -> Verification:
+    """Check a joint path at seam angles ``phi`` against every requirement of the weld."""
+    pl = cfg.planner
+    seam = path.seam
+    sample = path.evaluate(phi)
+    q = sample.q
+    pose = forward_kinematics(q, cfg.robot.lengths)
+    target = seam_points(seam, phi)
+    tip_err = np.hypot(*(pose.tip_position_in_world - target.tip_position_in_world).T)
+    tool_err = np.abs(wrap_angle(pose.tool_angle - target.tool_angle))
+    clear = path.clearances(phi)
+    wind = path.winding(phi)
+    j2 = seam.joint2_in_world - seam.centre_in_world
+    expected = phi - math.atan2(j2[1], j2[0]) + 2.0 * math.pi * winding
+    rate = np.abs(np.diff(q[:, 1:], axis=0)) / np.abs(np.diff(phi))[:, None]
+    rate_max = rate.max(axis=1)
+    checks = [
+        ("tip off the seam by forward kinematics", tip_err, tip_err <= 1e-9, "<= 1e-9 m"),
+        ("electrode not radial by forward kinematics", tool_err, tool_err <= 1e-9, "<= 1e-9 rad"),
+        (
+            "3R elbow too close to its singularity",
+            np.abs(sample.elbow_sine),
+            np.abs(sample.elbow_sine) >= 0.5 * pl.min_elbow_sine,
+            f"|sin theta5| >= {0.5 * pl.min_elbow_sine:g}",
+        ),
+        (
+            "link 2..5 too close to the pipe",
+            clear.pipe_min,
+            clear.pipe_min >= pl.clearance_margin,
+            f">= planner.clearance_margin {pl.clearance_margin:g} m",
+        ),
+        (
+            "joint too close to the floor",
+            clear.floor_min,
+            clear.floor_min >= pl.floor_margin,
+            f">= planner.floor_margin {pl.floor_margin:g} m",
+        ),
+        (
+            "link 3..6 too close to the plinth column",
+            clear.plinth_min,
+            clear.plinth_min >= pl.plinth_margin,
+            f">= planner.plinth_margin {pl.plinth_margin:g} m",
+        ),
+        (
+            "arm wound about the pipe inconsistently (a link passed through it)",
+            wind - expected,
+            np.abs(wind - expected) < 1e-6,
+            "0 rad",
+        ),
+        (
+            "joint limit exceeded",
+            np.abs(q[:, 1:]).max(axis=1),
+            np.abs(q[:, 1:]).max(axis=1) <= cfg.robot.joint_limit,
+            f"|theta| <= robot.joint_limit {cfg.robot.joint_limit:g} rad",
+        ),
+        (
+            "joint moves too fast along the seam",
+            np.append(rate_max, 0.0),
+            np.append(rate_max, 0.0) <= pl.max_joint_rate,
+            f"|dq/dphi| <= planner.max_joint_rate {pl.max_joint_rate:g}",
+        ),
+    ]
+    failure = None
+    for reason, value, ok, valid in checks:
+        if not ok.all():
+            i = int(np.argmin(ok))
+            failure = InfeasiblePath(reason, phi=float(phi[i]), value=float(value[i]), valid=valid)
+            break
+    return Verification(
+        failure=failure,
+        max_tip_error=float(tip_err.max()),
+        max_tool_angle_error=float(tool_err.max()),
+        max_joint_rate=float(rate_max.max()),
+        min_clearance=float(clear.pipe_min.min()),
+    )

@@ -1,0 +1,296 @@
+"""The smooth joint path q(phi): C2 splines of the free angles, closed form for the rest.
+
+The free absolute angles Theta2(phi), Theta3(phi) are cubic B-splines of the
+seam angle (C2). Joints 4..6 follow from the closed form of :mod:`pipeweld.geometry.ik`
+for one elbow branch, so the tip is on the seam and the electrode radial by
+construction, and their derivatives come from implicit differentiation of the
+2R chain (no finite differences). q1 is constant.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from pipeweld.exceptions import InfeasiblePath
+from pipeweld.geometry.clearance import ChainClearance, chain_clearance, chain_winding
+from pipeweld.geometry.ik import arm_ik, normal, relative_from_absolute, unit, wrist_derivatives
+
+if TYPE_CHECKING:  # scipy loads when a path is fitted, not at import
+    from scipy.interpolate import BSpline
+from pipeweld.geometry.kinematics import forward_kinematics
+from pipeweld.geometry.seam import Seam, seam_points
+
+Array = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class JointPathSample:
+    """Joint path and its derivatives along the seam angle at N seam angles.
+
+    Attributes:
+        phi: (N,) seam angles [rad].
+        q: (N, 6) q1 [m], q2..q6 [rad].
+        dq_dphi: (N, 6) dq/dphi [m/rad, rad/rad].
+        d2q_dphi2: (N, 6) d2q/dphi2 [m/rad^2, rad/rad^2].
+        elbow_sine: (N,) sin(theta5), away from 0 on a planned path.
+    """
+
+    phi: Array
+    q: Array
+    dq_dphi: Array
+    d2q_dphi2: Array
+    elbow_sine: Array
+
+
+def _wrap(a: Array) -> Array:
+    return (a + np.pi) % (2.0 * np.pi) - np.pi
+
+
+@dataclass(frozen=True)
+class JointPath:
+    """A smooth (C2) joint path as a function of the seam angle.
+
+    Attributes:
+        phi_start: seam angle of the first weld point [rad].
+        phi_end: seam angle of the last weld point [rad] (< phi_start for cw).
+        q1: plinth height = pipe.centre_height [m].
+        sigma: elbow sign of the 3R closed form (+1 'down', -1 'up').
+        link_lengths: L2..L6 [m].
+        seam: the seam geometry.
+        free_angles: cubic B-spline of (Theta2, Theta3) [rad] over increasing phi.
+        reference_phi: (F,) increasing seam angles of the unwrapping reference [rad].
+        reference_theta45: (F, 2) continuous Theta4, Theta5 there [rad].
+        pipe_radius: R [m], for the clearances.
+        column_height: top of the plinth column [m], or None when it is no obstacle.
+    """
+
+    phi_start: float
+    phi_end: float
+    q1: float
+    sigma: float
+    link_lengths: tuple[float, ...]
+    seam: Seam
+    free_angles: BSpline
+    reference_phi: Array
+    reference_theta45: Array
+    pipe_radius: float
+    column_height: float | None
+
+    def evaluate(self, phi: ArrayLike) -> JointPathSample:
+        """q, dq/dphi and d2q/dphi2 at seam angles ``phi`` [rad] within the path.
+
+        Raises:
+            ValueError: when an angle lies outside [phi_start, phi_end].
+            InfeasiblePath: when the closed form has no solution there (never on a
+                verified path).
+        """
+        phi = np.atleast_1d(np.asarray(phi, dtype=float))
+        lo, hi = sorted((self.phi_start, self.phi_end))
+        tol = 1e-9
+        if phi.size and (phi.min() < lo - tol or phi.max() > hi + tol):
+            raise ValueError(f"seam angles must lie in [{lo}, {hi}] rad")
+        phi_c = np.clip(phi, lo, hi)
+        t23 = self.free_angles(phi_c)
+        d23 = self.free_angles(phi_c, 1)
+        dd23 = self.free_angles(phi_c, 2)
+        pts = seam_points(self.seam, phi)
+        ik = arm_ik(
+            t23[:, 0],
+            t23[:, 1],
+            pts.joint6_position_in_world,
+            pts.tool_angle,
+            self.link_lengths,
+            self.seam.joint2_in_world,
+            self.sigma,
+        )
+        if not ik.valid.all():
+            bad = int(np.argmin(ik.valid))
+            raise InfeasiblePath("joint 6 out of reach of links 4 and 5", phi=float(phi[bad]))
+        angles = ik.link_angles.copy()
+        for k in (0, 1):
+            ref = np.interp(phi_c, self.reference_phi, self.reference_theta45[:, k])
+            angles[:, 2 + k] = ref + _wrap(angles[:, 2 + k] - ref)
+        rho = self.seam.wrist_radius
+        der = wrist_derivatives(
+            angles,
+            d23,
+            dd23,
+            rho * normal(phi),
+            -rho * unit(phi),
+            1.0,
+            0.0,
+            self.link_lengths,
+        )
+        n = phi.shape[0]
+        q = np.column_stack([np.full(n, self.q1), relative_from_absolute(angles)])
+        dq = np.column_stack([np.zeros(n), relative_from_absolute(der.d1)])
+        ddq = np.column_stack([np.zeros(n), relative_from_absolute(der.d2)])
+        return JointPathSample(phi=phi, q=q, dq_dphi=dq, d2q_dphi2=ddq, elbow_sine=ik.elbow_sine)
+
+    def clearances(self, phi: ArrayLike) -> ChainClearance:
+        """Per-link clearances from the pipe, the floor and the column at ``phi`` [rad]."""
+        pose = forward_kinematics(self.evaluate(phi).q, self.link_lengths)
+        return chain_clearance(
+            pose.joint_positions_in_world,
+            self.seam.centre_in_world,
+            self.pipe_radius,
+            self.column_height,
+        )
+
+    def clearance(self, phi: ArrayLike) -> Array:
+        """(N,) smallest distance of links 2..5 to the pipe surface at ``phi`` [m]."""
+        return self.clearances(phi).pipe_min
+
+    def winding(self, phi: ArrayLike) -> Array:
+        """Angle [rad] the chain joint 2 -> joint 6 sweeps about the pipe centre at ``phi``."""
+        pose = forward_kinematics(self.evaluate(phi).q, self.link_lengths)
+        return chain_winding(pose.joint_positions_in_world, self.seam.centre_in_world)
+
+
+def fit_free_angles(phi: ArrayLike, theta23: ArrayLike, knot_spacing: float) -> BSpline:
+    """Least-squares cubic B-spline of (Theta2, Theta3) [rad] over the seam angle.
+
+    Args:
+        phi: (S,) seam angles of the ladder path [rad] (any monotonic order).
+        theta23: (S, 2) unwrapped Theta2, Theta3 there [rad].
+        knot_spacing: target spacing of the interior knots [rad].
+
+    Returns:
+        A C2 spline over increasing phi, clamped at both ends.
+    """
+    phi = np.asarray(phi, dtype=float)
+    y = np.asarray(theta23, dtype=float)
+    order = np.argsort(phi)
+    x, y = phi[order], y[order]
+    lo, hi = float(x[0]), float(x[-1])
+    pieces = max(1, int(round((hi - lo) / knot_spacing)))
+    pieces = min(pieces, max(1, (len(x) - 4) // 2))
+    inner = np.linspace(lo, hi, pieces + 1)[1:-1]
+    knots = np.concatenate([[lo] * 4, inner, [hi] * 4])
+    from scipy.interpolate import make_lsq_spline
+
+    return make_lsq_spline(x, y, knots, k=3)
+
+
+@dataclass(frozen=True)
+class RefineSettings:
+    """Weights and limits of :func:`refine_free_angles`.
+
+    Attributes:
+        sigma: elbow sign.
+        pipe_radius: R [m].
+        column_height: top of the plinth column [m], or None (no column obstacle).
+        clearance_target: clearance below which the barrier acts [m].
+        margins: (pipe, floor, plinth) hard margins [m].
+        max_joint_rate: largest |dq/dphi| of joints 2..6.
+        min_elbow_sine: smallest |sin theta5|.
+        sample_spacing: seam-angle spacing of the penalty samples [rad].
+        stiffness: weight of the hard hinges (margins, rate limit, singularity).
+        headroom: the hard hinges act from this fraction inside the rate limit and
+            from ``margin + headroom * 0.2 m`` on the clearances.
+        winding: k of the path; a chain wound otherwise (a link jumped through the
+            pipe) is penalised, so that no refinement step tunnels through it.
+    """
+
+    sigma: float
+    pipe_radius: float
+    column_height: float | None
+    clearance_target: float
+    margins: tuple[float, float, float]
+    max_joint_rate: float
+    min_elbow_sine: float
+    sample_spacing: float
+    stiffness: float = 100.0
+    headroom: float = 0.1
+    winding: int = 0
+
+
+def _residual_terms(
+    coef: Array, knots: Array, phi: Array, seam: Seam, lengths: tuple, s: RefineSettings
+) -> Array:
+    """Residuals (N, 15) of the smoothing objective at seam angles ``phi``."""
+    from scipy.interpolate import BSpline
+
+    spline = BSpline(knots, coef, 3, extrapolate=False)
+    t23, d23, dd23 = spline(phi), spline(phi, 1), spline(phi, 2)
+    pts = seam_points(seam, phi)
+    ik = arm_ik(
+        t23[:, 0], t23[:, 1], pts.joint6_position_in_world, pts.tool_angle, lengths,
+        seam.joint2_in_world, s.sigma,
+    )  # fmt: skip
+    rho = seam.wrist_radius
+    der = wrist_derivatives(
+        ik.link_angles, d23, dd23, rho * normal(phi), -rho * unit(phi), 1.0, 0.0, lengths
+    )
+    rate = relative_from_absolute(der.d1)
+    rate = np.where(np.isfinite(rate), rate, 1e3)
+    q = np.column_stack(
+        [np.full(len(phi), seam.joint2_in_world[1]), relative_from_absolute(ik.link_angles)]
+    )
+    pose = forward_kinematics(q, lengths)
+    clear = chain_clearance(
+        pose.joint_positions_in_world, seam.centre_in_world, s.pipe_radius, s.column_height
+    )
+    obst = np.column_stack([clear.pipe_min, clear.floor_min, np.minimum(clear.plinth_min, 1e3)])
+    margins = np.asarray(s.margins)
+    soft = np.maximum(s.clearance_target - obst, 0.0) / s.clearance_target
+    w = s.stiffness
+    hard = np.maximum(margins + 0.2 * s.headroom - obst, 0.0) * (10.0 * w)  # safety first
+    fast = np.maximum(np.abs(rate) - (1.0 - s.headroom) * s.max_joint_rate, 0.0) * w
+    sine = np.maximum(2.0 * s.min_elbow_sine - np.abs(ik.elbow_sine), 0.0) * w
+    sine = np.where(ik.valid, sine, w)
+    wind = chain_winding(pose.joint_positions_in_world, seam.centre_in_world)
+    j2 = seam.joint2_in_world - seam.centre_in_world
+    expected = phi - np.arctan2(j2[1], j2[0]) + 2.0 * np.pi * s.winding
+    tunnel = np.abs(wind - expected) * w
+    return np.column_stack([0.03 * rate, fast, soft, hard, sine[:, None], tunnel[:, None]])
+
+
+def refine_free_angles(
+    spline: BSpline, seam: Seam, lengths: tuple, s: RefineSettings, max_nfev: int = 30
+) -> BSpline:
+    """Improve the free-angle splines: low joint rates, away from obstacles and singularity.
+
+    Minimises, by sparse least squares over the B-spline coefficients, the
+    joint rates |dq/dphi| plus hinge barriers on the clearances, on rates above
+    (1 - headroom) max_joint_rate and on the elbow singularity, at samples spaced
+    ``s.sample_spacing``.
+
+    Args:
+        spline: the initial cubic spline of (Theta2, Theta3), e.g. from :func:`fit_free_angles`.
+        seam: the seam.
+        lengths: L2..L6 [m].
+        s: the settings.
+        max_nfev: largest number of objective evaluations.
+
+    Returns:
+        The refined spline on the same knots.
+    """
+    from scipy.interpolate import BSpline
+    from scipy.optimize import least_squares
+    from scipy.sparse import lil_matrix
+
+    knots = spline.t
+    lo, hi = knots[3], knots[-4]
+    count = max(8, int(np.ceil((hi - lo) / s.sample_spacing)) + 1)
+    phi = np.linspace(lo, hi, count)
+    ncoef = spline.c.shape[0]
+    terms = _residual_terms(spline.c, knots, phi[:1], seam, lengths, s).shape[1]
+    spans = np.clip(np.searchsorted(knots, phi, side="right") - 1, 3, ncoef - 1)
+    sparsity = lil_matrix((count * terms, 2 * ncoef), dtype=int)
+    for j, span in enumerate(spans):
+        for i in range(span - 3, span + 1):
+            sparsity[j * terms : (j + 1) * terms, 2 * i : 2 * i + 2] = 1
+
+    def fun(x: Array) -> Array:
+        return _residual_terms(x.reshape(ncoef, 2), knots, phi, seam, lengths, s).ravel()
+
+    res = least_squares(
+        fun, spline.c.ravel(), jac_sparsity=sparsity, method="trf", max_nfev=max_nfev,
+        x_scale=0.02, diff_step=1e-6,
+    )  # fmt: skip
+    return BSpline(knots, res.x.reshape(ncoef, 2), 3)

@@ -1,0 +1,11 @@
+"""summary.json and report.md sections of the weld job, from the stages' results.
+
+Layer 8 of the package (beside reports, plots and animation, which do not import each
+other): it may import the base modules and every layer from geometry to simulation.
+"""
+
+__all__ = [
+    "structure_report",
+    "verification_report",
+    "weld_report",
+]

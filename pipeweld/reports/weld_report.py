@@ -1,0 +1,272 @@
+"""summary.json and report.md of the weld job: per-joint peaks, limits, clearances.
+
+:func:`weld_summary` gathers the numbers (SI units; the README lists the keys),
+:func:`report_sections` turns them into report.md sections (heading, markdown)
+that later stages extend, and :func:`weld_report` assembles the text.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pipeweld.config import Config
+from pipeweld.motion.time_law import TimeLaw
+from pipeweld.motion.trajectory import WeldTrajectory
+
+Array = NDArray[np.float64]
+
+#: Per-joint statistics in summary.json, under "q1".."q6".
+JOINT_STATISTICS = (
+    "peak_abs_effort",
+    "rms_effort",
+    "peak_abs_velocity",
+    "peak_abs_acceleration",
+    "peak_abs_power",
+)
+
+
+
+def rms_in_time(t: Array, values: Array) -> Array:
+    """Time-weighted RMS (trapezoid rule) of each column of ``values`` over ``t``."""
+    if len(t) < 2:
+        return np.sqrt(np.mean(values**2, axis=0))
+    sq = values**2
+    integral = np.sum(0.5 * (sq[1:] + sq[:-1]) * np.diff(t)[:, None], axis=0)
+    return np.sqrt(integral / (t[-1] - t[0]))
+
+
+def joint_statistics(traj: WeldTrajectory, cfg: Config) -> dict[str, dict[str, Any]]:
+    """Per-joint peaks, RMS and limits, keyed "q1".."q6" (SI units).
+
+    Each entry has the keys of :data:`JOINT_STATISTICS` plus the position range,
+    the peak horizontal/vertical joint forces, the joint's position, velocity and
+    effort limits (as in the URDF) and whether the motion stays within them.
+    """
+    effort = np.asarray(traj.dynamics.effort)
+    force = np.asarray(traj.dynamics.force_in_world)
+    rms = rms_in_time(traj.t, effort)
+    power = np.abs(effort * traj.dq)
+    out: dict[str, dict[str, Any]] = {}
+    r = cfg.robot
+    for j in range(6):
+        v_limit = r.plinth_velocity_limit if j == 0 else r.velocity_limit
+        e_limit = r.plinth_effort_limit if j == 0 else r.effort_limit
+        if j == 0:
+            lo, hi = r.plinth_travel
+        else:
+            lo, hi = -r.joint_limit, r.joint_limit
+        peak_v = float(np.max(np.abs(traj.dq[:, j])))
+        peak_e = float(np.max(np.abs(effort[:, j])))
+        q_min, q_max = float(np.min(traj.q[:, j])), float(np.max(traj.q[:, j]))
+        out[f"q{j + 1}"] = {
+            "peak_abs_effort": peak_e,
+            "rms_effort": float(rms[j]),
+            "peak_abs_velocity": peak_v,
+            "peak_abs_acceleration": float(np.max(np.abs(traj.ddq[:, j]))),
+            "peak_abs_power": float(np.max(power[:, j])),
+            "time_of_peak_effort": float(traj.t[int(np.argmax(np.abs(effort[:, j])))]),
+            "min_position": q_min,
+            "max_position": q_max,
+            "peak_abs_force_x": float(np.max(np.abs(force[:, j, 0]))),
+            "peak_abs_force_z": float(np.max(np.abs(force[:, j, 2]))),
+            "velocity_limit": v_limit,
+            "effort_limit": e_limit,
+            "position_limits": [lo, hi],
+            "within_position_limits": lo <= q_min and q_max <= hi,
+            "within_velocity_limit": peak_v <= v_limit,
+            "within_effort_limit": peak_e <= e_limit,
+        }
+    return out
+
+
+def weld_summary(
+    cfg: Config, path: Any, law: TimeLaw, traj: WeldTrajectory, timings: dict[str, float]
+) -> dict[str, Any]:
+    """The summary.json data (SI units; the README lists them).
+
+    Args:
+        cfg: the configuration.
+        path: the planner's WeldPath.
+        law: the time law.
+        traj: the weld trajectory.
+        timings: seconds per stage so far.
+    """
+    i_min = int(np.argmin(traj.clearance))
+    joints = joint_statistics(traj, cfg)
+    tip_error = max(float(np.max(traj.tip_error)), float(path.max_tip_error))
+    tool_error = max(
+        float(np.max(np.abs(traj.tool_angle_error))),
+        float(path.max_tool_angle_error),
+    )
+    within_limits = all(
+        s["within_position_limits"] and s["within_velocity_limit"] and s["within_effort_limit"]
+        for s in joints.values()
+    )
+    summary: dict[str, Any] = {
+        "config": cfg.name,
+        "feasible": bool(path.feasible),
+        "within_limits": within_limits,
+        "pipe_diameter": cfg.pipe.diameter,
+        "pipe_centre": [cfg.pipe.distance, cfg.pipe.centre_height],
+        "seam_radius": cfg.seam_radius,
+        "travel_speed": cfg.weld.travel_speed,
+        "standoff": cfg.weld.standoff,
+        "ramp_time": cfg.weld.ramp_time,
+        "dt": cfg.weld.dt,
+        "direction": cfg.weld.direction,
+        "phi_start": law.phi_start,
+        "phi_end": law.phi_end,
+        "arc_length": law.arc_length,
+        "ramp_arc_length": 0.5 * law.travel_speed * law.ramp_time,
+        "peak_tangential_acceleration": law.peak_tangential_acceleration,
+        "duration": law.duration,
+        "samples": int(len(traj.t)),
+        "plinth_height": float(traj.q[0, 0]),
+        "min_clearance": float(traj.clearance[i_min]),
+        "min_clearance_phi": float(traj.phi[i_min]),
+        "min_clearance_time": float(traj.t[i_min]),
+        "clearance_margin": cfg.planner.clearance_margin,
+        "min_floor_clearance": _min_or_none(traj.floor_clearance),
+        "min_plinth_clearance": _min_or_none(traj.plinth_clearance),
+        "max_tip_error": tip_error,
+        "max_tool_angle_error": tool_error,
+        "max_tip_speed_error": _max_tip_speed_error(traj, law, cfg),
+        "branch": _plain(path.branch),
+        "winding": _plain(path.winding),
+        **joints,
+        "timings": {k: float(v) for k, v in timings.items()},
+    }
+    return summary
+
+
+def _max_tip_speed_error(traj: WeldTrajectory, law: TimeLaw, cfg: Config) -> float:
+    """Largest |tip speed from J(q) dq - the time law's speed| over the samples [m/s]."""
+    from pipeweld.geometry.kinematics import task_jacobian
+
+    twist = np.einsum("nij,nj->ni", task_jacobian(traj.q, cfg.robot.lengths), traj.dq)
+    speed = np.linalg.norm(twist[:, :2], axis=1)
+    return float(np.max(np.abs(speed - law.evaluate(traj.t).speed)))
+
+
+def _min_or_none(values: Array | None) -> float | None:
+    """Smallest value (None when unknown or +inf, i.e. no such obstacle)."""
+    if values is None:
+        return None
+    low = float(np.min(values))
+    return low if math.isfinite(low) else None
+
+
+def _plain(value: Any) -> Any:
+    """A JSON-friendly copy of a planner attribute (numpy values to Python)."""
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, (str, int, float, bool, list, tuple, dict)) or value is None:
+        return value
+    return str(value)
+
+
+def report_sections(summary: dict[str, Any]) -> list[tuple[str, str]]:
+    """Sections of report.md as (heading, markdown body); later stages append theirs."""
+    s = summary
+    verdict = "**feasible**" if s["feasible"] else "**NOT feasible**"
+    limits = "stay within" if s["within_limits"] else "**do not stay within**"
+    config = "\n".join(
+        [
+            "| quantity | value |",
+            "|---|---|",
+            f"| pipe diameter | {s['pipe_diameter']:.4g} m |",
+            f"| pipe centre (x, z) | ({s['pipe_centre'][0]:.4g}, {s['pipe_centre'][1]:.4g}) m |",
+            f"| seam radius (R + standoff) | {s['seam_radius']:.6g} m |",
+            f"| travel speed | {s['travel_speed'] * 60000.0:.4g} mm/min "
+            f"({s['travel_speed']:.6g} m/s) |",
+            f"| standoff | {s['standoff'] * 1000.0:.4g} mm |",
+            f"| direction, start angle | {s['direction']}, "
+            f"{math.degrees(s['phi_start']):.4g} deg |",
+            f"| seam sweep | {math.degrees(abs(s['phi_end'] - s['phi_start'])):.4g} deg, "
+            f"{s['arc_length']:.6g} m |",
+            f"| ramps | {s['ramp_time']:.4g} s each, over {s['ramp_arc_length'] * 1000.0:.3g} mm "
+            f"of seam below full speed; peak tangential acceleration "
+            f"{s['peak_tangential_acceleration'] * 1000.0:.3g} mm/s² |",
+            f"| duration, samples | {s['duration']:.6g} s, {s['samples']} at dt {s['dt']:.4g} s |",
+        ]
+    )
+    feasibility = "\n".join(
+        [
+            f"The weld path is {verdict}; the joints {limits} the URDF position, velocity "
+            "and effort limits.",
+            "",
+            f"- minimum clearance of links 2..5: {s['min_clearance'] * 1000.0:.2f} mm "
+            f"at seam angle {math.degrees(s['min_clearance_phi']):.1f} deg, "
+            f"t = {s['min_clearance_time']:.1f} s "
+            f"(margin {s['clearance_margin'] * 1000.0:.0f} mm)",
+            f"- largest tip error: {s['max_tip_error']:.3g} m; "
+            f"largest tool-angle error: {s['max_tool_angle_error']:.3g} rad",
+            f"- plinth (q1) held at {s['plinth_height']:.4g} m",
+        ]
+    )
+    rows = [
+        "| joint | peak abs effort | rms effort | peak abs velocity | peak abs acceleration "
+        "| peak abs power | limits ok |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for j in range(1, 7):
+        st = s[f"q{j}"]
+        e_unit, v_unit, a_unit = ("N", "m/s", "m/s²") if j == 1 else ("N·m", "rad/s", "rad/s²")
+        ok = all(st[k] for k in ("within_position_limits", "within_velocity_limit",
+                                 "within_effort_limit"))
+        ok = "yes" if ok else "**no**"
+        rows.append(
+            f"| q{j} | {st['peak_abs_effort']:.4g} {e_unit} | {st['rms_effort']:.4g} {e_unit} "
+            f"| {st['peak_abs_velocity']:.4g} {v_unit} "
+            f"| {st['peak_abs_acceleration']:.4g} {a_unit} "
+            f"| {st['peak_abs_power']:.4g} W | {ok} |"
+        )
+    timing = ", ".join(f"{k} {v:.2f} s" for k, v in s["timings"].items())
+    outputs = outputs_section(BASE_OUTPUTS)
+    return [
+        ("Configuration", config),
+        ("Feasibility", feasibility),
+        ("Joint peaks", "\n".join(rows)),
+        ("Outputs", outputs),
+        ("Timings", timing),
+    ]
+
+
+#: Files every weld job writes; verification.csv, animation.html and plots/ come on top.
+BASE_OUTPUTS = ("report.md", "trajectory.csv", "summary.json", "robot.urdf", "workcell.urdf",
+                "config.yaml")
+
+_OUTPUT_NOTES = {
+    "report.md": "this report",
+    "trajectory.csv": "one row per sample, SI, world frame",
+    "summary.json": "the numbers of this report",
+    "robot.urdf": "the robot",
+    "workcell.urdf": "robot, pipe, seam frame, floor",
+    "config.yaml": "the configuration used",
+    "verification.csv": "the simulated weld, one row per dt",
+    "animation.html": "the weld in meshcat; open it in a browser",
+}
+
+
+def outputs_section(files: Any) -> str:
+    """The report's Outputs section: one line per file written, with what it holds."""
+    lines = []
+    for name in files:
+        note = _OUTPUT_NOTES.get(name, "diagram" if name.startswith("plots/") else "")
+        lines.append(f"- `{name}`" + (f": {note}" if note else ""))
+    return "\n".join(lines)
+
+
+def weld_report(summary: dict[str, Any], sections: list[tuple[str, str]] | None = None) -> str:
+    """report.md text: a title and the sections of :func:`report_sections`."""
+    sections = report_sections(summary) if sections is None else sections
+    parts = [f"# Weld report: {summary['config']}", ""]
+    for heading, body in sections:
+        parts += [f"## {heading}", "", body, ""]
+    return "\n".join(parts)

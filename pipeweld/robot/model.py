@@ -1,0 +1,83 @@
+"""Pinocchio model of the robot, built from the rendered URDF string.
+
+Joints 1..6 of the Pinocchio model are ``joint1`` (prismatic along world z)
+to ``joint6``; ``nq == nv == 6`` and ``q`` is ordered q1..q6 as in the paper.
+The frame ``electrode_tip`` is the tool frame at L6 on link 6. Gravity is
+``-9.81 z`` unless given.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from pipeweld.config import Config
+from pipeweld.exceptions import ModelError
+from pipeweld.robot.description import JOINT_NAMES, TIP_FRAME, render_robot_urdf
+
+STANDARD_GRAVITY = 9.81  # [m/s^2]
+
+
+def build_model(urdf: str, gravity_in_world: Any = (0.0, 0.0, -STANDARD_GRAVITY)) -> Any:
+    """Build a ``pinocchio.Model`` from a URDF string and check it is the pipeweld arm.
+
+    Args:
+        urdf: URDF text (from :func:`pipeweld.robot.description.render_robot_urdf`).
+        gravity_in_world: linear gravity acceleration [m/s^2], world frame.
+
+    Returns:
+        The Pinocchio model, with ``nq == nv == 6``.
+
+    Raises:
+        ModelError: when the URDF lacks a joint or frame pipeweld needs.
+    """
+    import pinocchio as pin
+
+    model = pin.buildModelFromXML(urdf)
+    names = tuple(model.names[1:])
+    if names != JOINT_NAMES or model.nq != 6 or model.nv != 6:
+        raise ModelError(
+            f"expected joints {JOINT_NAMES} with nq = nv = 6, got {names} "
+            f"(nq = {model.nq}, nv = {model.nv})"
+        )
+    if not model.existFrame(TIP_FRAME):
+        raise ModelError(f"URDF has no frame {TIP_FRAME!r}")
+    model.gravity = pin.Motion(np.asarray(gravity_in_world, dtype=float), np.zeros(3))
+    return model
+
+
+@dataclass(frozen=True)
+class RobotModel:
+    """The robot of one configuration: its URDF and its Pinocchio model.
+
+    Attributes:
+        cfg: the configuration it was built from.
+        urdf: the robot URDF text.
+        model: ``pinocchio.Model`` (joints q1..q6, gravity -9.81 z by default).
+        tip_frame_id: id of the ``electrode_tip`` frame in ``model``.
+    """
+
+    cfg: Config
+    urdf: str
+    model: Any
+    tip_frame_id: int
+
+    @property
+    def total_mass(self) -> float:
+        """Total mass of the moving links 1..6 and the torch [kg]."""
+        return float(sum(self.model.inertias[j].mass for j in range(1, self.model.njoints)))
+
+    def neutral(self) -> np.ndarray:
+        """The zero configuration with the plinth at the pipe-centre height, shape (6,)."""
+        q = np.zeros(6)
+        q[0] = self.cfg.pipe.centre_height
+        return q
+
+
+def load_model(cfg: Config, gravity_in_world: Any = (0.0, 0.0, -STANDARD_GRAVITY)) -> RobotModel:
+    """Render the URDF of ``cfg`` and build its Pinocchio model."""
+    urdf = render_robot_urdf(cfg)
+    model = build_model(urdf, gravity_in_world)
+    return RobotModel(cfg=cfg, urdf=urdf, model=model, tip_frame_id=model.getFrameId(TIP_FRAME))

@@ -1,0 +1,13 @@
+"""Sizing of the arm: stepper motors, link section loads, beams and the structural check.
+
+Layer 6 of the package: it may import the base modules and every layer from geometry
+to motion.
+"""
+
+__all__ = [
+    "beams",
+    "link_loads",
+    "motors",
+    "section_sizing",
+    "structure",
+]

@@ -1,0 +1,187 @@
+"""Section loads along links 2..6 from a planar Newton-Euler recursion, vectorised.
+
+Each link k = 2..6 is a uniform beam of length L_k, width w (in the arm plane,
+the bending direction) and thickness t (along the joint axes), clamped at
+joint k (the joints are taken as rigid) and loaded by
+
+* its own distributed d'Alembert load per metre ``mu (g - a(s))`` with
+  ``mu = rho w t`` and ``a(s)`` the acceleration of the section at distance s
+  from joint k (gravity, and the inertial loads of the motion),
+* the distributed rotary inertia ``-mu w^2/12 alpha`` per metre,
+* the wrench passed on at joint k+1 by the links outboard of it (and the
+  torch point mass at the tip).
+
+The loads are computed here by a planar recursion on (q, dq, ddq) with the
+section as parameters, rather than read from ``TrajectoryDynamics``, so that a
+width search can rebuild them for another width (mass and loads grow with w).
+The joint efforts of this recursion are the same quantity as
+``TrajectoryDynamics.effort`` (the tests hold them to Pinocchio's RNEA).
+
+Sign convention: a scalar planar moment or angle is positive about the
+world -y axis (turning +x toward +z). ``M(s)`` is the moment, about the section
+at s, of every load outboard of that section; with v the deflection along
+the link's normal n = (-sin Theta, cos Theta), ``EI v'' = M(s)``.
+Small-deflection (linear) beam theory is used for the deflections.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from pipeweld.config import Config
+from pipeweld.geometry.kinematics import absolute_angles
+from pipeweld.materials import get_material
+from pipeweld.robot.model import STANDARD_GRAVITY
+from pipeweld.sizing.beams import cantilever_end_deflection
+
+Array = NDArray[np.float64]
+LINK_NAMES = ("link2", "link3", "link4", "link5", "link6")  # axis 1 of the (N, 5, ...) loads
+
+
+@dataclass(frozen=True)
+class LinkLoads:
+    """Section loads of links 2..6 along a trajectory (N samples, S stations per link).
+
+    Attributes:
+        stations: (5, S) distance of each station from joint k along link k [m].
+        bending_moment: (N, 5, S) M(s) of the loads outboard of the section [N m].
+        axial_force: (N, 5, S) tension (positive) at the section [N].
+        shear_force: (N, 5, S) normal force of the outboard loads [N].
+        end_deflection: (N, 5) deflection of each link's end as a cantilever [m].
+        end_slope: (N, 5) rotation of each link's end [rad].
+        tip_deflection_in_world: (N, 2) x, z displacement of the electrode tip [m].
+        joint_effort: (N, 6) q1 force [N], q2..q6 torques [N m] of this recursion.
+        width: link width used [m].
+    """
+
+    stations: Array
+    bending_moment: Array
+    axial_force: Array
+    shear_force: Array
+    end_deflection: Array
+    end_slope: Array
+    tip_deflection_in_world: Array
+    joint_effort: Array
+    width: float
+
+
+def _cross(a: Array, b: Array) -> Array:
+    """Planar cross product a x b (the moment about world -y), shape (...)."""
+    return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+
+
+def link_loads(
+    q: ArrayLike,
+    dq: ArrayLike,
+    ddq: ArrayLike,
+    cfg: Config,
+    width: float | None = None,
+    youngs_modulus: float | None = None,
+    stations: int | None = None,
+    thickness: float | None = None,
+) -> LinkLoads:
+    """Planar Newton-Euler loads, section moments and deflections of links 2..6.
+
+    Args:
+        q: (N, 6) or (6,) joint positions (q1 [m], q2..q6 [rad]).
+        dq: same shape, joint speeds [m/s, rad/s].
+        ddq: same shape, joint accelerations [m/s², rad/s²].
+        cfg: configuration (link lengths, section, density, torch mass, L1).
+        width: link width w [m]; default ``cfg.robot.width``.
+        youngs_modulus: E [Pa]; default that of ``cfg.structure.material``.
+        stations: stations per link; default ``cfg.structure.stations``.
+        thickness: link thickness t [m]; default ``cfg.robot.thickness``.
+
+    Returns:
+        The section loads and deflections.
+    """
+    q, dq, ddq = (np.atleast_2d(np.asarray(v, dtype=float)) for v in (q, dq, ddq))
+    if q.shape[-1] != 6 or q.shape != dq.shape or q.shape != ddq.shape:
+        raise ValueError(f"q, dq, ddq must be (N, 6), got {q.shape}, {dq.shape}, {ddq.shape}")
+    r = cfg.robot
+    w = float(r.width if width is None else width)
+    t = float(r.thickness if thickness is None else thickness)
+    if youngs_modulus is None:
+        youngs_modulus = get_material(cfg.structure.material).youngs_modulus
+    E = float(youngs_modulus)
+    ns = int(cfg.structure.stations if stations is None else stations)
+    L = np.asarray(r.lengths, dtype=float)  # (5,)
+    mu = r.density * w * t  # mass per metre [kg/m]
+    m = mu * L
+    i_com = m * (L**2 + w**2) / 12.0  # about the COM, about the joint axis [kg m^2]
+    g = np.array([0.0, -STANDARD_GRAVITY])
+
+    # absolute link angles Theta_k; their rates are the same cumulative sums of dq, ddq
+    theta, omega, alpha = (absolute_angles(v) for v in (q, dq, ddq))
+    e = np.stack([np.cos(theta), np.sin(theta)], axis=-1)  # (N,5,2)
+    n = np.stack([-np.sin(theta), np.cos(theta)], axis=-1)
+    rel = alpha[..., None] * n - (omega**2)[..., None] * e  # accel per metre along the link
+    a_joint = np.zeros((q.shape[0], 6, 2))
+    a_joint[:, 0, 1] = ddq[:, 0]
+    p_joint = np.zeros((q.shape[0], 6, 2))
+    p_joint[:, 0, 1] = q[:, 0]
+    for j in range(5):
+        a_joint[:, j + 1] = a_joint[:, j] + L[j] * rel[:, j]
+        p_joint[:, j + 1] = p_joint[:, j] + L[j] * e[:, j]
+
+    # Backward recursion: d'Alembert wrench of everything outboard of joint j+1, about it.
+    f_end = np.zeros((q.shape[0], 5, 2))
+    m_end = np.zeros((q.shape[0], 5))
+    m_root = np.zeros((q.shape[0], 5))
+    f_out = r.torch_mass * (g - a_joint[:, 5])
+    m_out = np.zeros(q.shape[0])
+    for j in range(4, -1, -1):
+        f_end[:, j], m_end[:, j] = f_out, m_out
+        f_link = m[j] * (g - a_joint[:, j] - 0.5 * L[j] * rel[:, j])
+        m_out = (_cross(0.5 * L[j] * e[:, j], f_link) - i_com[j] * alpha[:, j]
+                 + _cross(L[j] * e[:, j], f_out) + m_out)
+        f_out = f_out + f_link
+        m_root[:, j] = m_out
+    effort = np.zeros_like(q)
+    effort[:, 1:] = -m_root  # the motor torque balances the outboard loads: tau_k = -M_k(0)
+    carriage_mass = r.density * cfg.pipe.centre_height * w * t  # link1, as in the URDF
+    effort[:, 0] = -f_out[:, 1] + carriage_mass * (STANDARD_GRAVITY + ddq[:, 0])
+
+    s = np.linspace(0.0, 1.0, ns)[None, :] * L[:, None]  # (5,S)
+    u = L[:, None] - s
+    gn = np.einsum("nji,nji->nj", g - a_joint[:, :5], n)  # (g - a_j).n
+    ge = np.einsum("nji,nji->nj", g - a_joint[:, :5], e)
+    A = (mu * gn)[..., None]
+    B = (mu * alpha)[..., None]
+    C = (mu * w**2 / 12.0 * alpha)[..., None]
+    P = np.einsum("nji,nji->nj", f_end, n)[..., None]
+    Q = np.einsum("nji,nji->nj", f_end, e)[..., None]
+    moment = A * u**2 / 2 - B * (u**3 / 3 + s * u**2 / 2) - C * u + P * u + m_end[..., None]
+    axial = mu * ge[..., None] * u + mu * (omega**2)[..., None] * (L[:, None] ** 2 - s**2) / 2 + Q
+    shear = A * u - B * (L[:, None] ** 2 - s**2) / 2 + P
+
+    inertia = t * w**3 / 12.0
+    tip = cantilever_end_deflection(L, E * inertia, mu * gn, -mu * alpha,
+                                    -mu * w**2 / 12.0 * alpha, P[..., 0], m_end)
+    lever = p_joint[:, 5:6] - p_joint[:, 1:6]  # tip minus the outer end of link j
+    perp = np.stack([-lever[..., 1], lever[..., 0]], axis=-1)
+    tip_disp = np.sum(tip.deflection[..., None] * n + tip.slope[..., None] * perp, axis=1)
+    return LinkLoads(stations=s, bending_moment=moment, axial_force=axial, shear_force=shear,
+                     end_deflection=tip.deflection, end_slope=tip.slope,
+                     tip_deflection_in_world=tip_disp, joint_effort=effort, width=w)
+
+
+def section_stress(loads: LinkLoads, thickness: float) -> Array:
+    """(N, 5, S) peak normal stress |M| c / I + |N| / A at each station [Pa].
+
+    c = w/2 and I = t w^3 / 12 (bending in the arm plane, about the joint axis).
+    """
+    w = loads.width
+    inertia = thickness * w**3 / 12.0
+    return (np.abs(loads.bending_moment) * (0.5 * w) / inertia
+            + np.abs(loads.axial_force) / (w * thickness))
+
+
+def outstretched_q(cfg: Config) -> Array:
+    """The arm held straight out horizontally toward the pipe, plinth at L1, shape (6,)."""
+    q = np.zeros(6)
+    q[0] = cfg.pipe.centre_height
+    return q

@@ -1,0 +1,127 @@
+"""Sizing the link section: buckling factors, and the smallest width or section scale.
+
+The searches rebuild the loads of :func:`pipeweld.sizing.link_loads.link_loads` at
+every trial section (heavier links carry more load) and log-bisect on a metric
+that decreases as the section grows: the peak stress, the peak tip deflection,
+or minus the lowest buckling factor. To keep them cheap they run on the
+samples that bound the metric (:func:`worst_samples`).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pipeweld.config import Config
+from pipeweld.materials import Material
+from pipeweld.sizing.beams import euler_buckling_load, lateral_buckling_moment
+from pipeweld.sizing.link_loads import LinkLoads, link_loads, section_stress
+
+Array = NDArray[np.float64]
+
+
+def buckling_factors(loads: LinkLoads, lengths: Array, thickness: float,
+                     material: Material) -> tuple[Array, Array]:
+    """(5,) lateral-torsional and (5,) Euler buckling factors of links 2..6 [-].
+
+    Lateral: buckling moment / peak |M| over time and length; Euler: buckling
+    load / peak axial compression (inf when a link is never compressed). The
+    width is that of ``loads``.
+    """
+    w = loads.width
+    lateral = (lateral_buckling_moment(lengths, w, thickness, material)
+               / np.abs(loads.bending_moment).max(axis=(0, 2)))
+    compression = np.maximum(0.0, -loads.axial_force.min(axis=(0, 2)))
+    with np.errstate(divide="ignore"):
+        euler = euler_buckling_load(lengths, w, thickness, material) / compression
+    return lateral, euler
+
+
+def solve_width(metric: Callable[[float], float], limit: float, width: float,
+                rel_tol: float = 1e-6) -> float:
+    """Smallest width w with ``metric(w) <= limit``, for a metric that decreases with w.
+
+    Log-bisection in [width/1000, width*1000], the loads recomputed at every
+    width by ``metric``.
+
+    Args:
+        metric: function of the width [m] (e.g. peak stress [Pa]).
+        limit: the value to reach.
+        width: the current width [m], the centre of the bracket.
+        rel_tol: relative tolerance on w.
+
+    Returns:
+        The width [m], or ``inf`` when even 1000 times the width does not reach the limit.
+    """
+    lo, hi = width / 1000.0, width * 1000.0
+    if metric(hi) > limit:
+        return math.inf
+    if metric(lo) <= limit:
+        return lo
+    while hi / lo > 1.0 + rel_tol:
+        mid = math.sqrt(lo * hi)
+        lo, hi = (lo, mid) if metric(mid) <= limit else (mid, hi)
+    return hi
+
+
+def worst_samples(stress: Array, tip_norm: Array, keep: int = 64) -> Array:
+    """Indices of the samples that bound the width search: worst per link and for the tip.
+
+    The loads scale with w the same way at every sample (up to the torch mass and
+    the small w^2 rotary-inertia term), so the worst samples at the current
+    width stay the worst; a margin of ``keep`` samples per criterion guards that.
+
+    Args:
+        stress: (N, 5, S) section stress [Pa].
+        tip_norm: (N,) tip deflection magnitude [m].
+        keep: samples kept per criterion.
+
+    Returns:
+        Sorted unique sample indices.
+    """
+    per_link = stress.max(axis=2)  # (N, 5)
+    idx = [np.argsort(per_link[:, j])[-keep:] for j in range(5)]
+    idx.append(np.argsort(tip_norm)[-keep:])
+    return np.unique(np.concatenate(idx))
+
+
+def width_for_stress(q: Array, dq: Array, ddq: Array, cfg: Config, youngs_modulus: float,
+                     limit: float) -> float:
+    """Smallest width [m] (thickness kept) with the peak section stress <= ``limit`` [Pa]."""
+    def peak_stress(w: float) -> float:
+        loads = link_loads(q, dq, ddq, cfg, w, youngs_modulus)
+        return float(section_stress(loads, cfg.robot.thickness).max())
+
+    return solve_width(peak_stress, limit, cfg.robot.width)
+
+
+def width_for_deflection(q: Array, dq: Array, ddq: Array, cfg: Config, youngs_modulus: float,
+                         limit: float) -> float:
+    """Smallest width [m] (thickness kept) with the peak tip deflection <= ``limit`` [m]."""
+    def peak_tip_deflection(w: float) -> float:
+        tip = link_loads(q, dq, ddq, cfg, w, youngs_modulus, stations=3).tip_deflection_in_world
+        return float(np.linalg.norm(tip, axis=-1).max())
+
+    return solve_width(peak_tip_deflection, limit, cfg.robot.width)
+
+
+def section_scale_for_stability(q: Array, dq: Array, ddq: Array, cfg: Config,
+                                material: Material, target: float) -> float:
+    """Smallest factor k on both w and t with both buckling factors >= ``target`` [-].
+
+    The aspect of the section is kept and the loads recomputed at k w x k t;
+    ``inf`` when even k = 1000 does not reach the target.
+    """
+    r = cfg.robot
+    lengths = np.asarray(r.lengths)
+
+    def instability(k: float) -> float:  # -(lowest buckling factor), decreases with k
+        w, t = k * r.width, k * r.thickness
+        loads = link_loads(q, dq, ddq, cfg, w, material.youngs_modulus, None, t)
+        lateral, euler = buckling_factors(loads, lengths, t, material)
+        return -float(min(lateral.min(), euler.min()))
+
+    return solve_width(instability, -target, 1.0)

@@ -1,0 +1,329 @@
+"""Structural check of links 2..6 along a trajectory: stress, deflection, buckling, width.
+
+Each link is a beam clamped at its inner joint (the joints are taken as rigid),
+bending in the arm plane under its own weight and inertia and the wrench of the
+outer links; the section loads come from the planar recursion of
+:mod:`pipeweld.sizing.link_loads`, the closed forms from :mod:`pipeweld.sizing.beams`, the
+material from :mod:`pipeweld.materials` and the width searches from
+:mod:`pipeweld.sizing.section_sizing`; :mod:`pipeweld.reports.structure_report` writes the
+report.md section. The joint efforts of the recursion are the same quantity as
+``TrajectoryDynamics.effort``; :func:`check_structure` reports the largest
+difference as a self-check.
+
+Small-deflection (linear) beam theory is used; when a link's deflection
+exceeds 10 % of its length the result says that the theory is outside its range.
+
+Out of the arm plane each link is also checked for stability as a cantilever
+clamped at its inner joint (the bearing holds every motion but the joint
+rotation) and free at the outer end: lateral-torsional buckling under the
+in-plane bending moment, and Euler buckling under axial compression, both
+about the weak axis ``I_y = w t^3 / 12`` (t is along the joint axes).
+
+The names of the modules split out of this one stay importable from here.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pipeweld.config import Config
+from pipeweld.materials import Material, get_material, load_materials
+from pipeweld.reports.structure_report import structure_report_markdown
+from pipeweld.robot.model import STANDARD_GRAVITY
+from pipeweld.sizing.beams import (
+    LATERAL_BUCKLING_COEFFICIENT,
+    CantileverDeflection,
+    cantilever_end_deflection,
+    euler_buckling_load,
+    lateral_buckling_moment,
+    torsion_constant,
+)
+from pipeweld.sizing.link_loads import (
+    LINK_NAMES,
+    LinkLoads,
+    link_loads,
+    outstretched_q,
+    section_stress,
+)
+from pipeweld.sizing.section_sizing import (
+    buckling_factors,
+    section_scale_for_stability,
+    solve_width,
+    width_for_deflection,
+    width_for_stress,
+    worst_samples,
+)
+
+__all__ = [
+    "LATERAL_BUCKLING_COEFFICIENT",
+    "LINK_NAMES",
+    "SMALL_DEFLECTION_RATIO",
+    "STANDARD_GRAVITY",
+    "CantileverDeflection",
+    "LinkLoads",
+    "Material",
+    "StructureCheck",
+    "cantilever_end_deflection",
+    "check_structure",
+    "euler_buckling_load",
+    "get_material",
+    "lateral_buckling_moment",
+    "link_loads",
+    "load_materials",
+    "outstretched_q",
+    "section_stress",
+    "solve_width",
+    "torsion_constant",
+]
+
+Array = NDArray[np.float64]
+SMALL_DEFLECTION_RATIO = 0.1  # link deflection / length beyond which linear theory is invalid
+
+
+@dataclass(frozen=True)
+class StructureCheck:
+    """Result of the structural check of links 2..6 over a trajectory.
+
+    Attributes:
+        material: the link material.
+        width: link width w, in the arm plane [m].
+        thickness: link thickness t [m].
+        peak_moment: (5,) max |M| over time and length [N m].
+        peak_moment_station: (5,) where along the link (from joint k) it sits [m].
+        peak_moment_time: (5,) when [s].
+        peak_stress: (5,) max |M| c/I + |N|/A [Pa].
+        peak_bending_stress: (5,) max |M| c/I [Pa].
+        safety_factor: (5,) strength / peak stress [-].
+        peak_link_deflection: (5,) max |end deflection| of each link as a cantilever [m].
+        peak_tip_deflection: max |tip displacement| of the whole arm [m].
+        peak_tip_deflection_time: when [s].
+        tip_deflection_range: max distance between two tip displacements of the
+            trajectory, the part a static calibration cannot remove [m].
+        peak_tool_angle_error: max |sum of link end slopes| [rad].
+        deflection_limit: allowed tip deflection [m].
+        target_factor: the safety factor the width search aims at [-].
+        width_for_target_factor: smallest w reaching ``target_factor`` [m] (inf: none).
+        width_for_deflection_limit: smallest w with the tip deflection within the limit [m].
+        outstretched_root_stress: link 2 root stress, arm straight out, static [Pa].
+        outstretched_tip_deflection: tip deflection, arm straight out, static [m].
+        self_weight_deflection: (5,) each link alone, horizontal, under its own weight,
+            q L^4 / (8 E I) [m].
+        lateral_buckling_factor: (5,) lateral-torsional buckling moment / peak |M| [-].
+        euler_buckling_factor: (5,) Euler load / peak axial compression [-] (inf: none).
+        section_scale_for_stability: smallest factor k on both w and t (aspect kept,
+            loads recomputed) with both buckling factors at ``target_factor`` [-] (inf: none).
+        effort_mismatch: max |joint effort of this recursion - trajectory dynamics|
+            [N or N m], None when the trajectory carries no dynamics.
+        stress_history: (N, 5) peak stress along each link at each sample [Pa].
+        tip_deflection_history: (N, 2) tip displacement x, z at each sample [m].
+        t: (N,) sample times [s].
+        link_lengths: L2..L6 [m].
+    """
+
+    material: Material
+    width: float
+    thickness: float
+    peak_moment: Array
+    peak_moment_station: Array
+    peak_moment_time: Array
+    peak_stress: Array
+    peak_bending_stress: Array
+    safety_factor: Array
+    peak_link_deflection: Array
+    peak_tip_deflection: float
+    peak_tip_deflection_time: float
+    tip_deflection_range: float
+    peak_tool_angle_error: float
+    deflection_limit: float
+    target_factor: float
+    width_for_target_factor: float
+    width_for_deflection_limit: float
+    outstretched_root_stress: float
+    outstretched_tip_deflection: float
+    self_weight_deflection: Array
+    lateral_buckling_factor: Array
+    euler_buckling_factor: Array
+    section_scale_for_stability: float
+    effort_mismatch: float | None
+    stress_history: Array
+    tip_deflection_history: Array
+    t: Array
+    link_lengths: tuple[float, ...]
+
+    @property
+    def fails_strength(self) -> bool:
+        """True when a link's safety factor is below 1 (it breaks)."""
+        return bool(np.min(self.safety_factor) < 1.0)
+
+    @property
+    def fails_stability(self) -> bool:
+        """True when a link buckles (lateral-torsional or Euler factor below 1)."""
+        return bool(min(np.min(self.lateral_buckling_factor),
+                        np.min(self.euler_buckling_factor)) < 1.0)
+
+    @property
+    def fails_deflection(self) -> bool:
+        """True when the tip deflection exceeds the limit (the standoff by default)."""
+        return self.peak_tip_deflection > self.deflection_limit
+
+    @property
+    def linear_theory_valid(self) -> bool:
+        """False when a link deflects more than 10 % of its length (linear theory invalid)."""
+        lengths = np.asarray(self.link_lengths)
+        return bool(np.all(self.peak_link_deflection <= SMALL_DEFLECTION_RATIO * lengths))
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-able summary (SI units), the ``structure`` key of summary.json."""
+        links = []
+        for j, name in enumerate(LINK_NAMES):
+            links.append({
+                "link": name,
+                "peak_moment_N_m": float(self.peak_moment[j]),
+                "peak_moment_station_m": float(self.peak_moment_station[j]),
+                "peak_moment_time_s": float(self.peak_moment_time[j]),
+                "peak_stress_Pa": float(self.peak_stress[j]),
+                "peak_bending_stress_Pa": float(self.peak_bending_stress[j]),
+                "safety_factor": float(self.safety_factor[j]),
+                "peak_end_deflection_m": float(self.peak_link_deflection[j]),
+                "lateral_buckling_factor": _finite_or_none(self.lateral_buckling_factor[j]),
+                "euler_buckling_factor": _finite_or_none(self.euler_buckling_factor[j]),
+            })
+        return {
+            "material": self.material.name,
+            "strength_Pa": self.material.strength,
+            "strength_kind": self.material.strength_kind,
+            "youngs_modulus_Pa": self.material.youngs_modulus,
+            "width_m": self.width,
+            "thickness_m": self.thickness,
+            "links": links,
+            "min_safety_factor": float(np.min(self.safety_factor)),
+            "peak_tip_deflection_m": self.peak_tip_deflection,
+            "peak_tip_deflection_time_s": self.peak_tip_deflection_time,
+            "tip_deflection_range_m": self.tip_deflection_range,
+            "peak_tool_angle_error_rad": self.peak_tool_angle_error,
+            "deflection_limit_m": self.deflection_limit,
+            "fails_strength": self.fails_strength,
+            "fails_deflection": self.fails_deflection,
+            "fails_stability": self.fails_stability,
+            "section_scale_for_stability": _finite_or_none(self.section_scale_for_stability),
+            "linear_theory_valid": self.linear_theory_valid,
+            "target_factor": self.target_factor,
+            "width_for_target_factor_m": _finite_or_none(self.width_for_target_factor),
+            "width_for_deflection_limit_m": _finite_or_none(self.width_for_deflection_limit),
+            "outstretched_root_stress_Pa": self.outstretched_root_stress,
+            "outstretched_tip_deflection_m": self.outstretched_tip_deflection,
+            "self_weight_deflection_m": [float(v) for v in self.self_weight_deflection],
+            "effort_mismatch": self.effort_mismatch,
+        }
+
+    def report_section(self) -> tuple[str, str]:
+        """(heading, markdown body) of the report.md section, as pipeweld.job assembles them."""
+        text = self.report_markdown()
+        head, _, body = text.partition("\n\n")
+        return head.removeprefix("## "), body.strip()
+
+    def report_markdown(self) -> str:
+        """The "Structural check" section of report.md (pipeweld.reports.structure_report)."""
+        return structure_report_markdown(self)
+
+
+def _finite_or_none(x: float) -> float | None:
+    return float(x) if math.isfinite(x) else None
+
+
+def check_structure(traj: Any, cfg: Config) -> StructureCheck:
+    """Check links 2..6 along a trajectory: stress, safety factor, deflection, width needed.
+
+    Args:
+        traj: a ``WeldTrajectory`` (or any object with ``t`` (N,), ``q``, ``dq``,
+            ``ddq`` (N, 6), and optionally ``dynamics.effort`` (N, 6)).
+        cfg: the configuration (robot section, ``structure`` and ``weld.standoff``).
+
+    Returns:
+        The structural check.
+
+    Raises:
+        ConfigError: when ``structure.material`` is unknown.
+    """
+    mat = get_material(cfg.structure.material)
+    q, dq, ddq = (np.atleast_2d(np.asarray(v, dtype=float)) for v in (traj.q, traj.dq, traj.ddq))
+    t = np.asarray(traj.t, dtype=float).reshape(-1)
+    r = cfg.robot
+    loads = link_loads(q, dq, ddq, cfg, youngs_modulus=mat.youngs_modulus)
+    stress = section_stress(loads, r.thickness)
+    absm = np.abs(loads.bending_moment)
+    bending = absm * (0.5 * r.width) / (r.thickness * r.width**3 / 12)
+    flat = absm.transpose(1, 0, 2).reshape(5, -1).argmax(axis=1)
+    i_t, i_s = np.unravel_index(flat, (q.shape[0], absm.shape[2]))
+    tip = loads.tip_deflection_in_world
+    tip_norm = np.linalg.norm(tip, axis=-1)
+    tip_range = _diameter(tip)
+    limit = cfg.structure.deflection_limit or cfg.weld.standoff
+    peak = stress.max(axis=(0, 2))
+    sel = worst_samples(stress, tip_norm)
+    target = cfg.structure.target_factor
+    w_strength = width_for_stress(q[sel], dq[sel], ddq[sel], cfg, mat.youngs_modulus,
+                                  mat.strength / target)
+    w_deflection = (width_for_deflection(q[sel], dq[sel], ddq[sel], cfg, mat.youngs_modulus,
+                                         limit) if limit > 0 else math.inf)
+    L = np.asarray(r.lengths)
+    lateral, euler = buckling_factors(loads, L, r.thickness, mat)
+    k_stable = section_scale_for_stability(q[sel], dq[sel], ddq[sel], cfg, mat, target)
+    q0 = outstretched_q(cfg)[None]
+    straight = link_loads(q0, 0 * q0, 0 * q0, cfg, youngs_modulus=mat.youngs_modulus)
+    mismatch = None
+    dyn = getattr(traj, "dynamics", None)
+    if dyn is not None and getattr(dyn, "effort", None) is not None:
+        mismatch = float(np.abs(np.asarray(dyn.effort) - loads.joint_effort).max())
+    return StructureCheck(
+        material=mat, width=r.width, thickness=r.thickness,
+        peak_moment=absm[i_t, np.arange(5), i_s], peak_moment_station=loads.stations[
+            np.arange(5), i_s], peak_moment_time=t[i_t] if len(t) == len(q) else i_t * 0.0,
+        peak_stress=peak, peak_bending_stress=bending.max(axis=(0, 2)),
+        safety_factor=mat.strength / peak,
+        peak_link_deflection=np.abs(loads.end_deflection).max(axis=0),
+        peak_tip_deflection=float(tip_norm.max()),
+        peak_tip_deflection_time=float(t[int(tip_norm.argmax())]) if len(t) == len(q) else 0.0,
+        tip_deflection_range=tip_range,
+        peak_tool_angle_error=float(np.abs(loads.end_slope.sum(axis=1)).max()),
+        deflection_limit=float(limit), target_factor=target,
+        width_for_target_factor=w_strength, width_for_deflection_limit=w_deflection,
+        outstretched_root_stress=float(section_stress(straight, r.thickness)[0, 0, 0]),
+        outstretched_tip_deflection=float(np.linalg.norm(straight.tip_deflection_in_world)),
+        self_weight_deflection=(r.density * r.width * r.thickness * STANDARD_GRAVITY * L**4
+                                / (8.0 * mat.youngs_modulus * r.thickness * r.width**3 / 12.0)),
+        lateral_buckling_factor=lateral, euler_buckling_factor=euler,
+        section_scale_for_stability=k_stable,
+        effort_mismatch=mismatch, stress_history=stress.max(axis=2),
+        tip_deflection_history=tip, t=t, link_lengths=tuple(r.lengths),
+    )
+
+
+def _diameter(points: Array) -> float:
+    """Largest distance between two of the (N, 2) points [m], over their convex hull.
+
+    Exact for up to 400 hull vertices; above, the largest extent over 1440 directions
+    (relative error below 3e-6).
+    """
+    pts = np.asarray(points, dtype=float)
+    if len(pts) > 16:
+        from scipy.spatial import ConvexHull, QhullError
+
+        try:
+            pts = pts[ConvexHull(pts).vertices]
+        except (QhullError, ValueError):  # collinear or repeated: extent along the line
+            d = pts - pts.mean(axis=0)
+            proj = d @ np.linalg.svd(d, full_matrices=False)[2][0]
+            return float(proj.max() - proj.min())
+    if len(pts) < 2:
+        return 0.0
+    if len(pts) <= 400:
+        return float(np.linalg.norm(pts[:, None, :] - pts[None, :, :], axis=-1).max())
+    ang = np.linspace(0.0, np.pi, 1440, endpoint=False)
+    proj = pts @ np.stack([np.cos(ang), np.sin(ang)])
+    return float(np.max(proj.max(axis=0) - proj.min(axis=0)))

@@ -1,0 +1,77 @@
+import math
+
+import numpy as np
+import pytest
+
+from pipeweld.config import load_config
+from pipeweld.geometry.seam import seam_angles, seam_from_config, seam_points
+
+
+@pytest.fixture(scope="module")
+def cfg():
+    return load_config()
+
+
+def test_tip_on_circle_and_tool_radial(cfg):
+    seam = seam_from_config(cfg)
+    rng = np.random.default_rng(1)
+    phi = rng.uniform(-7.0, 7.0, 200)
+    pts = seam_points(seam, phi)
+    centre = np.array([cfg.pipe.distance, cfg.pipe.centre_height])
+    rel = pts.tip_position_in_world - centre
+    np.testing.assert_allclose(np.hypot(rel[:, 0], rel[:, 1]), cfg.pipe.radius + 0.005, atol=1e-12)
+    np.testing.assert_allclose(
+        np.arctan2(rel[:, 1], rel[:, 0]), np.angle(np.exp(1j * phi)), atol=1e-12
+    )
+    # The electrode points at the centre: tool direction = -(radial direction), unwrapped phi + pi.
+    np.testing.assert_allclose(pts.tool_angle, phi + math.pi, atol=0)
+    tool = np.column_stack([np.cos(pts.tool_angle), np.sin(pts.tool_angle)])
+    np.testing.assert_allclose(tool, -rel / np.linalg.norm(rel, axis=1)[:, None], atol=1e-12)
+    # Joint 6 is L6 behind the tip along the electrode, on the wrist circle R + standoff + L6.
+    back = pts.tip_position_in_world - cfg.robot.lengths[4] * tool
+    np.testing.assert_allclose(pts.joint6_position_in_world, back, atol=1e-12)
+    w = pts.joint6_position_in_world - centre
+    np.testing.assert_allclose(np.hypot(w[:, 0], w[:, 1]), 2.805, atol=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("direction", "start", "overlap", "end"),
+    [
+        ("ccw", 0.0, 0.0, 2 * math.pi),
+        ("cw", 0.0, 0.0, -2 * math.pi),
+        ("ccw", 1.0, 0.3, 1.3 + 2 * math.pi),
+        ("cw", 0.5, 0.2, 0.3 - 2 * math.pi),
+    ],
+)
+def test_direction_start_and_overlap(cfg, direction, start, overlap, end):
+    c = cfg.replace(
+        **{"weld.direction": direction, "weld.start_angle": start, "weld.overlap": overlap}
+    )
+    seam = seam_from_config(c)
+    assert seam.phi_start == start
+    assert seam.phi_end == pytest.approx(end, abs=1e-12)
+    assert seam.sign == (1.0 if direction == "ccw" else -1.0)
+    phi = seam_angles(seam, math.radians(0.5))
+    assert phi[0] == start and phi[-1] == seam.phi_end
+    steps = np.diff(phi) * seam.sign
+    assert np.all(steps > 0) and steps.max() <= math.radians(0.5) + 1e-12
+    np.testing.assert_allclose(steps, steps[0], rtol=1e-9)
+
+
+def test_sample_count_full_circle(cfg):
+    phi = seam_angles(seam_from_config(cfg), math.radians(0.5))
+    assert len(phi) == 721
+    with pytest.raises(ValueError):
+        seam_angles(seam_from_config(cfg), 0.0)
+
+
+@pytest.mark.parametrize("start", [0.0, 1.0, math.pi, -math.pi / 2, 7.0])
+def test_start_tool_angle_within_one_turn(cfg, start):
+    seam = seam_from_config(cfg.replace(**{"weld.start_angle": start}))
+    tool0 = seam_points(seam, [start]).tool_angle[0]
+    assert -math.pi < tool0 <= math.pi
+    assert (tool0 - (start + math.pi)) / (2 * math.pi) == pytest.approx(
+        round((tool0 - (start + math.pi)) / (2 * math.pi)), abs=1e-12
+    )
+    if start == 0.0:
+        assert tool0 == math.pi  # the paper's start: exactly phi + pi

@@ -1,0 +1,111 @@
+"""Tests of motion.trajectory: the chain rule on an exact stand-in path, tip velocity,
+the plinth, the CSV columns, a cw weld."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from pipeweld.config import Config, load_config
+from pipeweld.geometry.kinematics import forward_kinematics, task_jacobian
+from pipeweld.motion.time_law import time_law_from_config
+from pipeweld.motion.trajectory import TRAJECTORY_COLUMNS, joint_trajectory
+from tests.weld_support import StandInPath
+from tests.weld_support import normal as _n
+from tests.weld_support import unit as _u
+
+
+@pytest.fixture(scope="module")
+def fast_cfg() -> Config:
+    return load_config(None, {"weld.travel_speed": 0.05, "weld.ramp_time": 3.0})
+
+
+# --------------------------------------------------------------------------- stand-in sanity
+def test_stand_in_path_is_exact_and_its_derivatives_are_right(fast_cfg):
+    path = StandInPath(fast_cfg)
+    phi = np.linspace(path.phi_start, path.phi_end, 721)
+    s = path.evaluate(phi)
+    pose = forward_kinematics(s.q, fast_cfg.robot.lengths)
+    target = np.array([3.0, 3.45]) + fast_cfg.seam_radius * _u(phi)
+    np.testing.assert_allclose(pose.tip_position_in_world, target, atol=1e-12)
+    np.testing.assert_allclose(pose.tool_angle, phi + np.pi, atol=1e-12)
+    h = 1e-5
+    sp, sm = path.evaluate(phi + h), path.evaluate(phi - h)
+    np.testing.assert_allclose((sp.q - sm.q) / (2 * h), s.dq_dphi, atol=1e-7)
+    np.testing.assert_allclose((sp.dq_dphi - sm.dq_dphi) / (2 * h), s.d2q_dphi2, atol=1e-6)
+    assert np.max(np.abs(np.diff(s.q, axis=0))) < 0.1  # continuous, no 2 pi jumps
+
+
+# --------------------------------------------------------------------------- chain rule
+@pytest.fixture(scope="module")
+def fast_joints(fast_cfg):
+    law = time_law_from_config(fast_cfg)
+    t = law.sample_times(fast_cfg.weld.dt)
+    return law, joint_trajectory(StandInPath(fast_cfg), law, t)
+
+
+def test_chain_rule_matches_central_differences(fast_cfg, fast_joints):
+    law, tr = fast_joints
+    path = StandInPath(fast_cfg)
+    rng = np.random.default_rng(5)
+    t = np.concatenate([rng.uniform(0.0, law.duration, 300), rng.uniform(0, law.ramp_time, 50)])
+    h = 1e-3  # [s]
+    a, p, m = (joint_trajectory(path, law, x) for x in (t, t + h, t - h))
+    scale_v = np.max(np.abs(tr.dq))
+    scale_a = np.max(np.abs(tr.ddq))
+    np.testing.assert_allclose((p.q - m.q) / (2 * h), a.dq, rtol=0, atol=1e-6 * scale_v)
+    np.testing.assert_allclose((p.dq - m.dq) / (2 * h), a.ddq, rtol=0, atol=1e-6 * scale_a)
+    # Second differences of q itself (not of dq) agree too, to the O(h^2) truncation.
+    np.testing.assert_allclose((p.q - 2 * a.q + m.q) / h**2, a.ddq, rtol=0, atol=1e-4 * scale_a)
+
+
+def test_jacobian_times_dq_is_commanded_tip_velocity(fast_cfg, fast_joints):
+    law, tr = fast_joints
+    jac = task_jacobian(tr.q, fast_cfg.robot.lengths)
+    twist = np.einsum("nij,nj->ni", jac, tr.dq)
+    rho = fast_cfg.seam_radius
+    commanded = rho * tr.dphi[:, None] * _n(tr.phi)
+    np.testing.assert_allclose(twist[:, :2], commanded, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(twist[:, 2], tr.dphi, rtol=0, atol=1e-9)
+    cruise = (tr.t >= law.ramp_time) & (tr.t <= law.duration - law.ramp_time)
+    assert cruise.sum() > 100
+    speed = np.linalg.norm(twist[cruise, :2], axis=1)
+    np.testing.assert_allclose(speed, fast_cfg.weld.travel_speed, rtol=0, atol=1e-9)
+
+
+def test_plinth_is_held_and_ends_are_at_rest(fast_cfg, fast_joints):
+    _, tr = fast_joints
+    np.testing.assert_array_equal(tr.q[:, 0], fast_cfg.pipe.centre_height)
+    np.testing.assert_array_equal(tr.dq[:, 0], 0.0)
+    np.testing.assert_array_equal(tr.ddq[:, 0], 0.0)
+    np.testing.assert_allclose(tr.dq[[0, -1]], 0.0, atol=1e-15)
+    np.testing.assert_allclose(tr.ddq[[0, -1]], 0.0, atol=1e-15)
+    assert tr.t[-1] == time_law_from_config(fast_cfg).duration
+
+
+def test_trajectory_columns_are_the_issues():
+    expected = ["t", "phi", "tip_x", "tip_z", "tool_angle"]
+    for name in ("q", "dq", "ddq", "tau", "fx", "fz"):
+        expected += [f"{name}{i}" for i in range(1, 7)]
+    expected.append("clearance")
+    assert list(TRAJECTORY_COLUMNS) == expected
+    assert len(TRAJECTORY_COLUMNS) == 42
+
+
+def test_cw_weld_with_overlap_follows_the_seam_backwards():
+    cfg = load_config(None, {"weld.travel_speed": 0.08, "weld.ramp_time": 1.0,
+                             "weld.direction": "cw", "weld.start_angle": 2.0,
+                             "weld.overlap": 0.3})
+    law = time_law_from_config(cfg)
+    tr = joint_trajectory(StandInPath(cfg), law, law.sample_times(cfg.weld.dt))
+    assert tr.phi[0] == 2.0 and tr.phi[-1] == pytest.approx(2.0 - 2 * np.pi - 0.3, abs=1e-12)
+    assert np.all(np.diff(tr.phi) < 0) and np.all(tr.dphi <= 0)
+    twist = np.einsum("nij,nj->ni", task_jacobian(tr.q, cfg.robot.lengths), tr.dq)
+    commanded = cfg.seam_radius * tr.dphi[:, None] * _n(tr.phi)
+    np.testing.assert_allclose(twist[:, :2], commanded, rtol=0, atol=1e-9)
+    cruise = (tr.t >= law.ramp_time) & (tr.t <= law.duration - law.ramp_time)
+    np.testing.assert_allclose(np.linalg.norm(twist[cruise, :2], axis=1), 0.08, atol=1e-9)
+    # Clockwise seen from -y: the tip velocity is the negative tangent (sin phi, -cos phi).
+    tangent = np.stack([np.sin(tr.phi), -np.cos(tr.phi)], axis=-1)
+    np.testing.assert_allclose(np.sum(twist[cruise, :2] * tangent[cruise], axis=1), 0.08,
+                               atol=1e-9)

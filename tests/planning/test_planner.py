@@ -1,0 +1,230 @@
+import math
+import time
+
+import numpy as np
+import pytest
+
+from pipeweld.config import load_config
+from pipeweld.exceptions import InfeasiblePath
+from pipeweld.geometry.clearance import point_segment_distance, segment_segment_distance
+from pipeweld.geometry.kinematics import forward_kinematics, wrap_angle
+from pipeweld.planning.planner import plan_weld_path
+
+HALF_DEG = math.radians(0.5)
+
+
+@pytest.fixture(scope="module")
+def cfg():
+    return load_config()
+
+
+@pytest.fixture(scope="module")
+def path(paper_plan):
+    return paper_plan
+
+
+def seam_target(cfg, phi):
+    c = np.array([cfg.pipe.distance, cfg.pipe.centre_height])
+    return c + cfg.seam_radius * np.column_stack([np.cos(phi), np.sin(phi)])
+
+
+def check_path(cfg, p, fine_factor=10):
+    """Every acceptance check, recomputed independently of the planner's own verification."""
+    pl = cfg.planner
+    lengths = cfg.robot.lengths
+    # Samples: weld order, sample spacing, start and end of the seam.
+    sign = 1.0 if cfg.weld.direction == "ccw" else -1.0
+    assert p.phi[0] == cfg.weld.start_angle
+    assert p.phi[-1] == pytest.approx(p.phi[0] + sign * (2 * math.pi + cfg.weld.overlap), abs=1e-12)
+    assert np.all(sign * np.diff(p.phi) <= pl.sample_spacing + 1e-12)
+    pose = forward_kinematics(p.q, lengths)
+    tip_err = np.linalg.norm(pose.tip_position_in_world - seam_target(cfg, p.phi), axis=1)
+    assert tip_err.max() <= 1e-9
+    assert np.abs(wrap_angle(pose.tool_angle - (p.phi + math.pi))).max() <= 1e-9
+    assert p.max_tip_error <= 1e-9 and p.max_tool_angle_error <= 1e-9
+    np.testing.assert_array_equal(p.q[:, 0], cfg.pipe.centre_height)
+    assert np.abs(p.q[:, 1:]).max() <= cfg.robot.joint_limit
+    # Fine grid: pipe (links 2..5), floor (all joints), column (links 3..6), by sampling links.
+    jp = p.joint_path
+    lo, hi = sorted((jp.phi_start, jp.phi_end))
+    fine = np.linspace(lo, hi, fine_factor * (len(p.phi) - 1) + 1)
+    s = jp.evaluate(fine)
+    pts = forward_kinematics(s.q, lengths).joint_positions_in_world
+    centre = np.array([cfg.pipe.distance, cfg.pipe.centre_height])
+    d_pipe = point_segment_distance(centre, pts[:, 0:4], pts[:, 1:5]) - cfg.pipe.radius
+    assert d_pipe.min() >= pl.clearance_margin
+    np.testing.assert_allclose(jp.clearance(fine), d_pipe.min(axis=1), atol=1e-12)
+    assert pts[..., 1].min() >= pl.floor_margin
+    if pl.plinth_obstacle:
+        top = np.array([0.0, cfg.pipe.centre_height])
+        d_col = segment_segment_distance(pts[:, 1:5], pts[:, 2:6], np.zeros(2), top)
+        assert d_col.min() >= pl.plinth_margin
+    # Smooth: steps at 0.5 deg spacing <= rate * 0.5 deg, and no jump on the fine grid either.
+    step = np.abs(np.diff(p.q[:, 1:], axis=0)).max()
+    assert step <= pl.max_joint_rate * pl.sample_spacing + 1e-12
+    fine_step = np.abs(np.diff(s.q[:, 1:], axis=0)).max()
+    assert fine_step <= pl.max_joint_rate * (fine[1] - fine[0]) + 1e-12
+    # Wound once more about the pipe at the end than at the start.
+    rel = pts[:, :5] - centre
+    ang = np.arctan2(rel[..., 1], rel[..., 0])
+    wind = wrap_angle(np.diff(ang, axis=1)).sum(axis=1)
+    assert np.abs(np.diff(wind)).max() < 0.1
+    assert wind[-1] - wind[0] == pytest.approx(hi - lo, abs=1e-9)  # fine grid is increasing
+
+
+def test_paper_acceptance(cfg, path):
+    check_path(cfg, path)
+    assert path.feasible
+    assert path.branch in ("up", "down")
+    assert path.winding == 0
+    # Joint steps at the 0.5 deg planner spacing are at most 0.5 deg.
+    assert np.abs(np.diff(path.q[:, 1:], axis=0)).max() <= HALF_DEG
+    assert path.clearance.min() >= 0.05
+    assert path.pipe_clearance.shape == (len(path.phi), 4)
+    assert path.clearance.min() >= 0.15  # a comfortable margin, not just the limit
+
+
+def test_tool_angle_unwrapped_and_csv_shape(path):
+    np.testing.assert_allclose(path.q[:, 1:].sum(axis=1), path.phi + math.pi, atol=1e-12)
+    assert path.q.shape == (721, 6)
+
+
+def test_joint_path_evaluate_exact_and_derivatives(cfg, path):
+    jp = path.joint_path
+    np.testing.assert_allclose(jp.evaluate(path.phi).q, path.q, atol=1e-12)
+    rng = np.random.default_rng(7)
+    phi = np.sort(rng.uniform(jp.phi_start + 1e-3, jp.phi_end - 1e-3, 400))
+    s = jp.evaluate(phi)
+    tip = forward_kinematics(s.q, cfg.robot.lengths).tip_position_in_world
+    assert np.linalg.norm(tip - seam_target(cfg, phi), axis=1).max() <= 1e-9
+    h = 1e-5
+    fd1 = (jp.evaluate(phi + h).q - jp.evaluate(phi - h).q) / (2 * h)
+    np.testing.assert_allclose(s.dq_dphi, fd1, atol=1e-6)
+    fd2 = (jp.evaluate(phi + h).dq_dphi - jp.evaluate(phi - h).dq_dphi) / (2 * h)
+    np.testing.assert_allclose(s.d2q_dphi2, fd2, atol=1e-5)
+    np.testing.assert_array_equal(s.dq_dphi[:, 0], 0.0)
+    np.testing.assert_allclose(s.dq_dphi[:, 1:].sum(axis=1), 1.0, atol=1e-12)  # tool turns with phi
+    with pytest.raises(ValueError):
+        jp.evaluate([jp.phi_end + 0.01])
+
+
+def test_same_inputs_identical_output(cfg, path):
+    again = plan_weld_path(cfg)
+    np.testing.assert_array_equal(again.q, path.q)
+    np.testing.assert_array_equal(again.clearance, path.clearance)
+    phi = np.linspace(0.0, 2 * math.pi, 777)
+    np.testing.assert_array_equal(
+        again.joint_path.evaluate(phi).d2q_dphi2, path.joint_path.evaluate(phi).d2q_dphi2
+    )
+
+
+def test_out_of_reach_fails_fast_with_reason_and_sample(cfg):
+    start = time.perf_counter()
+    with pytest.raises(InfeasiblePath) as info:
+        plan_weld_path(cfg.replace(**{"pipe.distance": 9.0}))
+    assert time.perf_counter() - start < 1.0
+    err = info.value
+    assert "out of reach" in err.reason and err.phi == 0.0
+    assert err.value == pytest.approx(9.0 + 2.805)
+    assert "phi=0" in str(err)
+
+
+def test_column_needs_distance_beyond_link6(cfg):
+    start = time.perf_counter()
+    with pytest.raises(InfeasiblePath) as info:
+        plan_weld_path(cfg.replace(**{"pipe.distance": 2.7}))
+    assert time.perf_counter() - start < 1.0
+    assert "plinth column" in info.value.reason
+    assert info.value.phi == pytest.approx(math.pi)
+    assert "2.855" in str(info.value)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "overrides",
+    [
+        {"pipe.distance": 5.0},
+        {"pipe.distance": 7.0},
+        {"pipe.distance": 3.5},
+        {"pipe.distance": 0.8, "planner.plinth_obstacle": False},
+        {"pipe.distance": 1.5, "planner.plinth_obstacle": False},
+        {"pipe.diameter": 0.3, "pipe.distance": 3.0},
+        # The big pipe needs joint rates just above 1 rad/rad over the top of the pipe.
+        {"pipe.diameter": 1.5, "pipe.distance": 5.0, "planner.max_joint_rate": 1.5},
+        {"weld.direction": "cw", "weld.overlap": 0.2},
+        {"weld.start_angle": math.pi},  # start facing the plinth: wound the other way
+    ],
+    ids=lambda o: ",".join(f"{k.split('.')[-1]}={v}" for k, v in o.items()),
+)
+def test_range_feasible(cfg, overrides):
+    c = cfg.replace(**overrides)
+    check_path(c, plan_weld_path(c))
+
+
+def test_joint2_inside_pipe_is_reported(cfg):
+    c = cfg.replace(**{"pipe.distance": 0.3, "planner.plinth_obstacle": False})
+    with pytest.raises(InfeasiblePath, match="joint 2"):
+        plan_weld_path(c)
+
+
+@pytest.mark.slow
+def test_forced_elbow_branch(cfg, path):
+    # The paper's weld: auto picks "down"; "up" brings links 2..5 too close to the pipe.
+    assert path.branch == "down"
+    with pytest.raises(InfeasiblePath, match="too close to the pipe") as exc:
+        plan_weld_path(cfg.replace(**{"planner.elbow": "up"}))
+    assert exc.value.phi is not None
+    # At pipe.distance 5 m auto picks "up" (checked when written); "down" is feasible too.
+    far = cfg.replace(**{"pipe.distance": 5.0})
+    forced = plan_weld_path(far.replace(**{"planner.elbow": "down"}))
+    assert forced.branch == "down"
+    sine = forced.joint_path.evaluate(forced.phi).elbow_sine
+    assert np.all(np.sign(sine) == 1.0)
+    check_path(far, forced)
+
+
+def test_cli_plan_writes_path_csv_and_poses(tmp_path, path):
+    from pipeweld.cli import main
+    from pipeweld.files import read_csv_columns
+
+    out = tmp_path / "plan"
+    assert main(["plan", "-o", str(out), "--quiet"]) == 0
+    cols = read_csv_columns(out / "path.csv")
+    header = (out / "path.csv").read_text().splitlines()[0]
+    assert header == "phi,q1,q2,q3,q4,q5,q6,clearance"
+    np.testing.assert_array_equal(cols["phi"], path.phi)
+    np.testing.assert_array_equal(np.column_stack([cols[f"q{i}"] for i in range(1, 7)]), path.q)
+    np.testing.assert_array_equal(cols["clearance"], path.clearance)
+    assert (out / "poses.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_cli_plan_infeasible_exits_2_and_writes_nothing(tmp_path, capsys):
+    from pipeweld.cli import main
+
+    out = tmp_path / "plan"
+    assert main(["plan", "--set", "pipe.distance=9", "-o", str(out), "--quiet"]) == 2
+    assert not out.exists()
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "out of reach" in err[0] and "phi=0" in err[0]
+
+
+def test_path_on_seam_in_the_urdf_model_by_pinocchio(cfg, path):
+    """Independent of pipeweld.geometry.kinematics: the URDF's electrode_tip frame, by Pinocchio."""
+    import pinocchio as pin
+
+    from pipeweld.robot.model import load_model
+
+    robot = load_model(cfg)
+    data = robot.model.createData()
+    tips, axes = [], []
+    for q in path.q[::10]:
+        pin.framesForwardKinematics(robot.model, data, q)
+        frame = data.oMf[robot.tip_frame_id]
+        tips.append(frame.translation.copy())
+        axes.append(frame.rotation[:, 0].copy())  # local x = along link 6, the electrode
+    tips, axes = np.array(tips), np.array(axes)
+    phi = path.phi[::10]
+    np.testing.assert_allclose(tips[:, [0, 2]], seam_target(cfg, phi), atol=1e-9)
+    np.testing.assert_allclose(tips[:, 1], 0.0, atol=1e-12)
+    radial = np.column_stack([np.cos(phi), np.sin(phi)])
+    np.testing.assert_allclose(axes[:, [0, 2]], -radial, atol=1e-9)  # points at the pipe centre

@@ -1,0 +1,94 @@
+"""Tests of the forward-dynamics run (pipeweld.simulation.simulator): open loop against the plan,
+divergence, bad settings.
+
+The integrator is in tests/test_integrators.py, the torque laws in
+tests/test_control.py, the weld verification against the seam in
+tests/test_verification.py.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from pipeweld.exceptions import ConfigError, ModelError
+from pipeweld.simulation.control import ControlGains
+from pipeweld.simulation.simulator import simulate
+from tests.simulate_support import sine_desired
+
+
+@pytest.fixture(scope="module")
+def model(paper_robot):
+    return paper_robot.model
+
+
+def test_open_loop_follows_plan_on_short_segment_and_error_shrinks_with_dt(model):
+    steps = np.array([0.02, 0.01, 0.005])  # [s]
+    err = []
+    for h in steps:
+        res = simulate(model, sine_desired, 0.0, 1.5, dt=h, law="open_loop")
+        assert res.completed and res.gains is None
+        err.append(np.max(np.abs(res.joint_error)))
+        # The applied torques are the plan's RNEA torques.
+        np.testing.assert_array_equal(res.tau, res.tau_feedforward)
+    err = np.array(err)
+    assert err[0] < 1e-4
+    order = np.polyfit(np.log(steps), np.log(err), 1)[0]
+    assert 3.5 < order < 4.5, (order, err)
+
+
+def test_open_loop_drifts_off_under_gravity_but_computed_torque_holds(model):
+    """The arm is unstable under gravity: open loop diverges, feedback keeps it on the plan."""
+    open_loop = simulate(model, sine_desired, 0.0, 30.0, dt=0.01, law="open_loop")
+    assert not open_loop.completed
+    assert "divergence threshold" in open_loop.stop_reason
+    assert open_loop.t[-1] < 10.0
+    closed = simulate(model, sine_desired, 0.0, 30.0, dt=0.01, law="computed_torque")
+    assert closed.completed and closed.t[-1] == 30.0
+    assert np.max(np.abs(closed.joint_error)) < 1e-8
+
+
+@pytest.mark.parametrize(
+    "law, extra",
+    [
+        ("open_loop", {}),
+        ("computed_torque", {"torque_limit": 5.0}),
+        ("feedforward_pd", {"noise_std": 1e-3, "torque_limit": 5.0}),
+    ],
+)
+def test_a_diverged_run_records_the_torque_of_its_last_state(model, law, extra):
+    res = simulate(model, sine_desired, 0.0, 60.0, dt=0.01, law=law, **extra)
+    assert not res.completed and res.t[-1] < 60.0
+    assert res.tau.shape == res.q.shape and np.all(np.isfinite(res.tau))
+    if "torque_limit" in extra:
+        assert np.max(np.abs(res.tau[:, 1:])) <= extra["torque_limit"]
+    if law == "open_loop":
+        np.testing.assert_array_equal(res.tau, res.tau_feedforward)
+
+
+def test_bad_settings_raise_errors_that_name_the_field(model):
+    with pytest.raises(ConfigError, match="verify.law"):
+        simulate(model, sine_desired, 0.0, 1.0, law="bang_bang")
+    with pytest.raises(ConfigError, match="verify.dt"):
+        simulate(model, sine_desired, 0.0, 1.0, dt=0.0)
+    with pytest.raises(ConfigError, match="verify.torque_limit"):
+        simulate(model, sine_desired, 0.0, 1.0, torque_limit=-1.0)
+    with pytest.raises(ConfigError, match="verify.natural_frequency"):
+        ControlGains(natural_frequency=float("nan"))
+    with pytest.raises(ModelError, match="shape"):
+        simulate(model, lambda t: (np.zeros((t.size, 5)),) * 3, 0.0, 1.0)
+
+
+def test_the_old_names_still_import_from_pipeweld_simulate():
+    """The module was split; its callers import these from here."""
+    import pipeweld.simulation.control as control
+    import pipeweld.simulation.desired_trajectory as desired_trajectory
+    import pipeweld.simulation.integrators as integrators
+    import pipeweld.simulation.simulator as sim
+
+    for name in ("LAWS", "ControlGains"):
+        assert getattr(sim, name) is getattr(control, name)
+    for name in ("Desired", "DesiredSample", "sample_desired"):
+        assert getattr(sim, name) is getattr(desired_trajectory, name)
+    assert sim.rk4_tableau is integrators.rk4_tableau
+    assert set(sim.__all__) <= set(dir(sim))

@@ -1,0 +1,125 @@
+"""Tests of sizing.structure: the check along trajectories, its verdicts and report."""
+
+from __future__ import annotations
+
+import json
+import math
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from pipeweld.sizing.link_loads import link_loads, outstretched_q
+from pipeweld.sizing.structure import check_structure
+
+
+def _trajectory(cfg, n=300, seed=9):
+    rng = np.random.default_rng(seed)
+    t = np.linspace(0.0, 30.0, n)
+    base = rng.uniform(-2.0, 2.0, size=5)
+    q = np.zeros((n, 6))
+    q[:, 0] = cfg.pipe.centre_height
+    q[:, 1:] = base + 0.3 * np.sin(0.2 * t[:, None] + rng.uniform(0, 6, size=5))
+    dq = np.gradient(q, t, axis=0)
+    ddq = np.gradient(dq, t, axis=0)
+    return SimpleNamespace(t=t, q=q, dq=dq, ddq=ddq)
+
+
+def test_check_paper_links_fail_and_width_scales_as_one_over_w(paper_cfg):
+    """No torch: every load grows as w (up to the w^2 rotary inertia), I as w^3: sigma ~ 1/w."""
+    traj = _trajectory(paper_cfg)
+    res = check_structure(traj, paper_cfg)
+    assert res.outstretched_root_stress == pytest.approx(222e6, rel=0.01)
+    # each link alone under its own weight: hundreds of mm (link 6: 170 mm, link 2: 654 mm)
+    np.testing.assert_allclose(res.self_weight_deflection[[0, 4]], [0.654, 0.170], rtol=5e-3)
+    worst = float(np.max(res.peak_stress))
+    # bending dominates: sigma ~ 1/w up to the axial stress N/A, which does not change with w
+    expected_w = paper_cfg.robot.width * worst * res.target_factor / res.material.strength
+    assert res.width_for_target_factor == pytest.approx(expected_w, rel=1e-2)
+    # deflection ~ load / EI ~ w / w^3
+    expected_d = paper_cfg.robot.width * math.sqrt(res.peak_tip_deflection / res.deflection_limit)
+    assert res.width_for_deflection_limit == pytest.approx(expected_d, rel=1e-3)
+    wider = check_structure(traj, paper_cfg.replace(**{"robot.width": res.width_for_target_factor}))
+    assert float(np.min(wider.safety_factor)) == pytest.approx(res.target_factor, rel=1e-3)
+    # the peak reported is the max over the whole history
+    assert np.max(res.stress_history) == pytest.approx(worst)
+    assert res.deflection_limit == paper_cfg.weld.standoff
+    text = res.report_markdown()
+    if res.fails_strength:
+        assert "FAILS" in text and "would break" in text
+    assert "FAILS: the tip deflection" in text  # hundreds of mm against a 5 mm standoff
+    json.dumps(res.to_dict())
+
+
+def test_check_strong_links_pass(paper_cfg):
+    cfg = paper_cfg.replace(**{"structure.material": "al6061_t6", "robot.density": 2700.0,
+                               "robot.width": 0.3, "robot.thickness": 0.05,
+                               "robot.link_lengths": [0.8, 0.7, 0.6, 0.5, 0.4],
+                               "structure.deflection_limit": 0.01})
+    res = check_structure(_trajectory(cfg, n=50), cfg)
+    assert not res.fails_strength and not res.fails_deflection and res.linear_theory_valid
+    text = res.report_markdown()
+    assert "FAILS" not in text and "Strength OK" in text
+
+
+def test_peak_can_sit_inside_a_link(paper_cfg):
+    """Among seeded random moving states some have the peak |M| well inside a link: found."""
+    rng = np.random.default_rng(11)
+    q = rng.uniform(-np.pi, np.pi, size=(400, 6))
+    q[:, 0] = 3.45
+    dq, ddq = 0.5 * rng.normal(size=(400, 6)), 0.5 * rng.normal(size=(400, 6))
+    dense = link_loads(q, dq, ddq, paper_cfg, stations=401)
+    where = np.abs(dense.bending_moment).argmax(axis=2)
+    interior = np.argwhere((where > 40) & (where < 360))
+    assert len(interior) > 0
+    n, j = interior[0]
+    one = SimpleNamespace(t=np.zeros(1), q=q[n:n + 1], dq=dq[n:n + 1], ddq=ddq[n:n + 1])
+    res = check_structure(one, paper_cfg.replace(**{"structure.stations": 401}))
+    L = paper_cfg.robot.lengths[j]
+    assert 0.1 * L < res.peak_moment_station[j] < 0.9 * L
+    assert res.peak_moment[j] == pytest.approx(np.abs(dense.bending_moment[n, j]).max())
+
+
+def test_tip_deflection_range_is_the_point_set_diameter():
+    from pipeweld.sizing.structure import _diameter
+
+    rng = np.random.default_rng(13)
+    for n in (2, 7, 300):
+        p = rng.normal(size=(n, 2))
+        brute = np.linalg.norm(p[:, None] - p[None], axis=-1).max()
+        assert _diameter(p) == pytest.approx(brute, rel=1e-12)
+    line = np.outer(np.linspace(0.0, 1.0, 5000), [1.0, 2.0])  # collinear: no hull
+    assert _diameter(line) == pytest.approx(math.sqrt(5.0), rel=1e-12)
+    ring = 0.3 * np.stack([np.cos(np.linspace(0, 7, 5000)), np.sin(np.linspace(0, 7, 5000))], 1)
+    assert _diameter(ring) == pytest.approx(0.6, rel=3e-6)  # 5000 hull vertices
+
+
+def test_paper_links_buckle_and_the_section_scale_is_sqrt_of_the_factor(paper_cfg):
+    """Static, no torch: loads ~ k^2 (w t), M_cr ~ k^4 and P_cr ~ k^4: factors ~ k^2."""
+    q = np.tile(outstretched_q(paper_cfg), (3, 1))
+    q[1, 1:] = [np.pi / 2, 0, 0, 0, 0]  # straight up: compression
+    q[2, 1:] = [np.pi / 2, -np.pi / 2, 0.3, -0.4, 0.2]
+    traj = SimpleNamespace(t=np.arange(3.0), q=q, dq=0 * q, ddq=0 * q)
+    res = check_structure(traj, paper_cfg)
+    assert res.fails_stability
+    low = min(res.lateral_buckling_factor.min(), res.euler_buckling_factor.min())
+    assert res.section_scale_for_stability == pytest.approx(math.sqrt(2.0 / low), rel=1e-4)
+    assert "buckle sideways" in res.report_markdown()
+
+
+def test_split_out_names_stay_importable_from_structure():
+    """Callers import these from pipeweld.sizing.structure; they are the split modules' objects."""
+    import pipeweld.materials as materials
+    import pipeweld.robot.model as model
+    import pipeweld.sizing.beams as beams
+    import pipeweld.sizing.link_loads as beam_loads
+    import pipeweld.sizing.section_sizing as section_sizing
+    import pipeweld.sizing.structure as structure
+
+    for mod in (beam_loads, beams, materials, section_sizing, model):
+        for name in structure.__all__:
+            if hasattr(mod, name) and name != "Array":
+                assert getattr(structure, name) is getattr(mod, name), name
+    assert structure.link_loads is beam_loads.link_loads
+    assert structure.LINK_NAMES == ("link2", "link3", "link4", "link5", "link6")
+    assert structure.STANDARD_GRAVITY == model.STANDARD_GRAVITY == 9.81

@@ -1,0 +1,348 @@
+"""Tests of the weld job (pipeweld.job): CLI bad input, the output folder and its files,
+the paper's weld with the real planner, progress, atomic writing.
+
+Most output tests use the exact analytic stand-in path of tests.weld_support, so
+they do not depend on the planner; the paper-job tests run the real one.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+
+import numpy as np
+import pytest
+
+from pipeweld.config import Config, load_config
+from pipeweld.geometry.kinematics import forward_kinematics, task_jacobian
+from pipeweld.job import run_weld, write_weld_outputs
+from pipeweld.motion.time_law import time_law_from_config
+from pipeweld.motion.trajectory import TRAJECTORY_COLUMNS, joint_trajectory
+from pipeweld.reports.weld_report import JOINT_STATISTICS
+from tests.weld_support import StandInPath, StandInWeldPath
+from tests.weld_support import normal as _n
+from tests.weld_support import unit as _u
+
+
+@pytest.fixture(scope="module")
+def fast_cfg() -> Config:
+    return load_config(None, {"weld.travel_speed": 0.05, "weld.ramp_time": 3.0})
+
+
+# --------------------------------------------------------------------------- CLI bad input
+@pytest.mark.parametrize(
+    ("argv", "field"),
+    [
+        (["--set", "weld.travel_speed=0"], "weld.travel_speed"),
+        (["--set", "weld.travel_speed=-0.01"], "weld.travel_speed"),
+        (["--speed-mm-min", "0"], "--speed-mm-min"),
+        (["--set", "weld.standoff=-0.001"], "weld.standoff"),
+        (["--set", "weld.ramp_time=700"], "weld.ramp_time"),
+        (["--set", "weld.travel_speed=0.1", "--set", "weld.ramp_time=40"], "weld.ramp_time"),
+        (["--set", "weld.dt=0"], "weld.dt"),
+        (["--set", "weld.dt=-0.1"], "weld.dt"),
+        (["--set", "weld.bogus=1"], "weld.bogus"),
+        (["--set", "nosuch.key=1"], "nosuch"),
+    ],
+)
+def test_bad_input_exits_2_with_one_line_and_writes_nothing(tmp_path, capsys, argv, field):
+    from pipeweld.cli import main
+
+    out = tmp_path / "job"
+    assert main(["weld", *argv, "-o", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("pipeweld weld: error: ")
+    assert field in err
+    assert not out.exists()
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_bad_input_leaves_an_existing_folder_unchanged(tmp_path, capsys):
+    from pipeweld.cli import main
+
+    out = tmp_path / "job"
+    out.mkdir()
+    (out / "keep.txt").write_text("previous run")
+    assert main(["weld", "--set", "weld.ramp_time=1000", "-o", str(out)]) == 2
+    assert "weld.ramp_time" in capsys.readouterr().err
+    assert [p.name for p in out.iterdir()] == ["keep.txt"]
+    assert (out / "keep.txt").read_text() == "previous run"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["job"]
+
+
+def test_output_path_that_is_a_file_is_refused(tmp_path, capsys):
+    from pipeweld.cli import main
+
+    target = tmp_path / "file"
+    target.write_text("x")
+    assert main(["weld", "-o", str(target)]) == 2
+    assert "is not a folder" in capsys.readouterr().err
+    assert target.read_text() == "x"
+
+
+SUMMARY_KEYS = (
+    "feasible", "pipe_diameter", "pipe_centre", "travel_speed", "standoff", "duration",
+    "samples", "min_clearance", "max_tip_error", "max_tool_angle_error", "timings",
+)  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def stand_in_job(fast_cfg, tmp_path_factory):
+    result = run_weld(fast_cfg, plan=lambda cfg: StandInWeldPath(StandInPath(cfg)))
+    out = write_weld_outputs(result, tmp_path_factory.mktemp("weld") / "nested" / "job")
+    return result, out
+
+
+def test_trajectory_csv_header_and_full_precision_round_trip(stand_in_job):
+    from pipeweld.files import read_csv_columns
+
+    result, out = stand_in_job
+    tr = result.trajectory
+    header = (out / "trajectory.csv").read_text().splitlines()[0].split(",")
+    assert header == list(TRAJECTORY_COLUMNS)
+    cols = read_csv_columns(out / "trajectory.csv")
+    assert len(cols["t"]) == len(tr.t) == result.summary["samples"]
+    np.testing.assert_array_equal(cols["t"], tr.t)
+    np.testing.assert_array_equal(cols["phi"], tr.phi)
+    np.testing.assert_array_equal(cols["tip_x"], tr.tip_position_in_world[:, 0])
+    np.testing.assert_array_equal(cols["tool_angle"], tr.tool_angle)
+    for i in range(6):
+        np.testing.assert_array_equal(cols[f"q{i + 1}"], tr.q[:, i])
+        np.testing.assert_array_equal(cols[f"dq{i + 1}"], tr.dq[:, i])
+        np.testing.assert_array_equal(cols[f"ddq{i + 1}"], tr.ddq[:, i])
+        np.testing.assert_array_equal(cols[f"tau{i + 1}"], tr.dynamics.effort[:, i])
+        np.testing.assert_array_equal(cols[f"fx{i + 1}"], tr.dynamics.force_in_world[:, i, 0])
+        np.testing.assert_array_equal(cols[f"fz{i + 1}"], tr.dynamics.force_in_world[:, i, 2])
+    np.testing.assert_array_equal(cols["clearance"], tr.clearance)
+
+
+def test_csv_is_consistent_with_the_model(stand_in_job, fast_cfg):
+    """Recompute from the CSV alone: FK tip on the seam, RNEA efforts, static joint-1 force."""
+    import pinocchio as pin
+
+    from pipeweld.files import read_csv_columns
+    from pipeweld.robot.model import build_model
+
+    result, out = stand_in_job
+    cols = read_csv_columns(out / "trajectory.csv")
+    q = np.column_stack([cols[f"q{i}"] for i in range(1, 7)])
+    dq = np.column_stack([cols[f"dq{i}"] for i in range(1, 7)])
+    ddq = np.column_stack([cols[f"ddq{i}"] for i in range(1, 7)])
+    tau = np.column_stack([cols[f"tau{i}"] for i in range(1, 7)])
+    pose = forward_kinematics(q, fast_cfg.robot.lengths)
+    centre = np.array([fast_cfg.pipe.distance, fast_cfg.pipe.centre_height])
+    target = centre + fast_cfg.seam_radius * _u(cols["phi"])
+    np.testing.assert_allclose(pose.tip_position_in_world, target, atol=1e-9)
+    np.testing.assert_allclose(np.column_stack([cols["tip_x"], cols["tip_z"]]), target, atol=1e-9)
+    np.testing.assert_allclose(cols["tool_angle"], cols["phi"] + np.pi, atol=1e-9)
+    model = build_model((out / "robot.urdf").read_text())
+    data = model.createData()
+    rng = np.random.default_rng(3)
+    for k in rng.choice(len(q), 25, replace=False):
+        expected = pin.rnea(model, data, q[k], dq[k], ddq[k])
+        np.testing.assert_allclose(tau[k], expected, rtol=1e-9, atol=1e-9)
+    # Clearance of links 2..5 to the pipe, by dense sampling of every link (20 rows).
+    u = np.linspace(0.0, 1.0, 4001)[:, None]
+    for k in rng.choice(len(q), 20, replace=False):
+        joints = pose.joint_positions_in_world[k]
+        points = np.concatenate([joints[i] + u * (joints[i + 1] - joints[i]) for i in range(4)])
+        dense = np.min(np.linalg.norm(points - centre, axis=1)) - fast_cfg.pipe.radius
+        assert cols["clearance"][k] == pytest.approx(dense, abs=1e-5)  # sampling: 0.75 mm
+    # At rest (first and last samples) joint 1 carries the weight of the whole arm.
+    weight = 9.81 * sum(model.inertias[j].mass for j in range(1, model.njoints))
+    for k in (0, -1):
+        assert cols["fz1"][k] == pytest.approx(weight, rel=1e-9)
+        assert cols["tau1"][k] == pytest.approx(weight, rel=1e-9)
+        assert cols["fx1"][k] == pytest.approx(0.0, abs=1e-9 * weight)
+
+
+def test_summary_json_has_all_keys_and_matches_the_trajectory(stand_in_job, fast_cfg):
+    result, out = stand_in_job
+    summary = json.loads((out / "summary.json").read_text())
+    for key in SUMMARY_KEYS:
+        assert key in summary, key
+    tr = result.trajectory
+    assert summary["samples"] == len(tr.t)
+    assert summary["duration"] == pytest.approx(tr.t[-1], rel=1e-15)
+    assert summary["pipe_centre"] == [fast_cfg.pipe.distance, fast_cfg.pipe.centre_height]
+    assert summary["travel_speed"] == 0.05 and summary["standoff"] == 0.005
+    assert summary["ramp_arc_length"] == pytest.approx(0.05 * 3.0 / 2)  # V T_r / 2
+    assert summary["peak_tangential_acceleration"] == pytest.approx(15 * 0.05 / (8 * 3.0))
+    assert summary["max_tip_error"] < 1e-9
+    assert summary["min_clearance"] == np.min(tr.clearance)
+    assert summary["min_floor_clearance"] == np.min(tr.floor_clearance)
+    for j in range(6):
+        stats = summary[f"q{j + 1}"]
+        for key in JOINT_STATISTICS:
+            assert isinstance(stats[key], float), (j, key)
+        effort = tr.dynamics.effort[:, j]
+        assert stats["peak_abs_effort"] == np.max(np.abs(effort))
+        assert stats["peak_abs_velocity"] == np.max(np.abs(tr.dq[:, j]))
+        assert stats["peak_abs_acceleration"] == np.max(np.abs(tr.ddq[:, j]))
+        assert stats["peak_abs_power"] == pytest.approx(np.max(np.abs(effort * tr.dq[:, j])))
+        # rms lies between the mean absolute effort and the peak.
+        assert np.mean(np.abs(effort)) * 0.99 <= stats["rms_effort"] <= stats["peak_abs_effort"]
+    assert set(summary["timings"]) >= {"time law", "plan weld path", "dynamics"}
+    assert summary["q1"]["peak_abs_velocity"] == 0.0
+    assert summary["q1"]["position_limits"] == list(fast_cfg.robot.plinth_travel)
+    for j in range(2, 7):
+        stats = summary[f"q{j}"]
+        inside = max(abs(stats["min_position"]), abs(stats["max_position"])) <= 4 * np.pi
+        assert stats["within_position_limits"] is inside
+
+
+def test_output_folder_contents_and_report(stand_in_job):
+    result, out = stand_in_job
+    names = {p.name for p in out.iterdir()}
+    assert names >= {"robot.urdf", "workcell.urdf", "trajectory.csv", "summary.json",
+                     "report.md", "config.yaml"}
+    assert (out / "robot.urdf").read_text() == result.robot_urdf
+    report = (out / "report.md").read_text()
+    for heading in ("## Configuration", "## Feasibility", "## Joint peaks"):
+        assert heading in report
+    assert "| q6 |" in report and "minimum clearance" in report
+    assert not any(p.name.startswith(".") for p in out.parent.iterdir())  # no temp folders left
+    reloaded = load_config(out / "config.yaml")
+    assert reloaded.to_dict() == result.cfg.to_dict()
+
+
+# --------------------------------------------------------------------------- the real planner
+@pytest.fixture(scope="module")
+def paper_job(paper_plan):
+    """The paper's weld at its 300 mm/min, with the real planner (planned once per session)."""
+    cfg = load_config(None, {"verify.enabled": False})
+    return run_weld(cfg, plan=lambda _: paper_plan, plot_format=None)
+
+
+def test_paper_weld_is_feasible_exact_and_clear(paper_job):
+    cfg, s, tr = paper_job.cfg, paper_job.summary, paper_job.trajectory
+    law = paper_job.time_law
+    assert s["feasible"] is True
+    assert s["samples"] == len(tr.t) == 6368
+    assert tr.t[-1] == law.duration and s["duration"] == law.duration
+    assert s["max_tip_error"] <= 1e-9 and s["max_tool_angle_error"] <= 1e-9
+    assert np.max(tr.tip_error) <= 1e-9
+    assert s["min_clearance"] >= cfg.planner.clearance_margin
+    assert s["max_tip_speed_error"] <= 1e-9
+    # independent of the code under test: distance from the pipe centre to each of the
+    # segments of links 2..5 (joints 2..6 from the CSV's q by Eq. (4)), minus R
+    pts = forward_kinematics(tr.q, cfg.robot.link_lengths).joint_positions_in_world
+    centre = np.array([cfg.pipe.distance, cfg.pipe.centre_height])
+    a, b = pts[:, :4, :], pts[:, 1:5, :]
+    u = np.clip(np.einsum("nki,nki->nk", centre - a, b - a) / np.einsum(
+        "nki,nki->nk", b - a, b - a), 0.0, 1.0)
+    nearest = a + u[..., None] * (b - a)
+    by_hand = np.linalg.norm(nearest - centre, axis=-1).min(axis=1) - cfg.pipe.radius
+    np.testing.assert_allclose(tr.clearance, by_hand, atol=1e-12)
+    assert s["min_clearance"] == pytest.approx(by_hand.min(), abs=1e-12)
+    jp = paper_job.path.joint_path
+    assert (jp.phi_start, jp.phi_end) == (pytest.approx(law.phi_start), pytest.approx(law.phi_end))
+    np.testing.assert_array_equal(tr.q[:, 0], cfg.pipe.centre_height)
+    np.testing.assert_array_equal(tr.dq[:, 0], 0.0)
+
+
+def test_paper_weld_tip_velocity_and_speed(paper_job):
+    cfg, tr, law = paper_job.cfg, paper_job.trajectory, paper_job.time_law
+    twist = np.einsum("nij,nj->ni", task_jacobian(tr.q, cfg.robot.lengths), tr.dq)
+    commanded = cfg.seam_radius * tr.dphi[:, None] * _n(tr.phi)
+    np.testing.assert_allclose(twist[:, :2], commanded, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(twist[:, 2], tr.dphi, rtol=0, atol=1e-9)
+    cruise = (tr.t >= law.ramp_time) & (tr.t <= law.duration - law.ramp_time)
+    speed = np.linalg.norm(twist[cruise, :2], axis=1)
+    np.testing.assert_allclose(speed, cfg.weld.travel_speed, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(np.linalg.norm(twist[[0, -1], :2], axis=1), 0.0, atol=1e-15)
+
+
+def test_paper_weld_chain_rule_matches_central_differences(paper_job):
+    law, jp, tr = paper_job.time_law, paper_job.path.joint_path, paper_job.trajectory
+    rng = np.random.default_rng(11)
+    h = 5e-4  # [s]; truncation h^2/6 * jerk of the ramps stays below 1e-6 of the peaks
+    t = np.concatenate([rng.uniform(h, law.duration - h, 200), rng.uniform(h, law.ramp_time, 20),
+                        law.duration - rng.uniform(h, law.ramp_time, 20)])
+    a, p, m = (joint_trajectory(jp, law, x) for x in (t, t + h, t - h))
+    scale_v, scale_a = np.max(np.abs(tr.dq)), np.max(np.abs(tr.ddq))
+    np.testing.assert_allclose((p.q - m.q) / (2 * h), a.dq, rtol=0, atol=1e-6 * scale_v)
+    np.testing.assert_allclose((p.dq - m.dq) / (2 * h), a.ddq, rtol=0, atol=1e-6 * scale_a)
+
+
+def test_cli_weld_end_to_end_fast(tmp_path, capsys, monkeypatch):
+    from pipeweld.cli import main
+    from pipeweld.files import read_csv_columns
+
+    out = tmp_path / "fast"
+    status = main(["weld", "--speed-mm-min", "3000", "--set", "verify.enabled=false",
+                   "-o", str(out)])
+    assert status == 0
+    printed = capsys.readouterr().out
+    for stage in ("time law", "plan weld path", "dynamics", "write outputs"):
+        assert f"[pipeweld] {stage} ..." in printed
+    assert f"outputs in {out}/" in printed
+    names = {p.name for p in out.iterdir()}
+    assert names >= {"robot.urdf", "workcell.urdf", "trajectory.csv", "summary.json",
+                     "report.md"}
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["travel_speed"] == pytest.approx(0.05, rel=1e-15)
+    cols = read_csv_columns(out / "trajectory.csv")
+    assert len(cols["t"]) == summary["samples"]
+    assert cols["t"][-1] == summary["duration"]
+    # Quiet, and the default folder out/<config name>/ (created with its parent).
+    monkeypatch.chdir(tmp_path)
+    assert main(["weld", "--quiet", "--speed-mm-min", "3000", "--set", "verify.enabled=false"]) == 0
+    assert capsys.readouterr().out == ""
+    again = read_csv_columns(tmp_path / "out" / "paper" / "trajectory.csv")
+    np.testing.assert_array_equal(again["q4"], cols["q4"])  # deterministic
+
+
+def test_long_stage_shows_progress_then_its_time(capsys):
+    import time
+
+    from pipeweld.cli import Progress
+
+    progress = Progress()
+    assert progress.long_stage("nap", lambda x: time.sleep(0.3) or x, 7, every=0.05) == 7
+    line = capsys.readouterr().out
+    assert line.startswith("[pipeweld] nap ...") and line.endswith(" s\n")
+    beats = line.removeprefix("[pipeweld] nap ...").rsplit(" ", 2)[0]
+    assert len(beats) >= 3 and set(beats) == {"."}  # heartbeats, then " 0.30 s"
+    assert "nap" in progress.timings and progress.timings["nap"] >= 0.3
+    quiet = Progress(quiet=True)
+    assert quiet.long_stage("nap", lambda: 1, every=0.01) == 1
+    assert capsys.readouterr().out == ""
+
+
+def test_a_path_that_does_not_cover_the_seam_is_refused(fast_cfg):
+    from pipeweld.exceptions import InfeasiblePath
+
+    @dataclass(frozen=True)
+    class Short:
+        phi_start: float
+        phi_end: float
+
+    law = time_law_from_config(fast_cfg)
+    short = Short(law.phi_start, law.phi_end - 0.1)
+    with pytest.raises(InfeasiblePath, match="does not cover the weld seam"):
+        run_weld(fast_cfg, plan=lambda cfg: StandInWeldPath(short))
+
+
+def test_failure_while_writing_leaves_the_previous_folder(stand_in_job, tmp_path, monkeypatch):
+    import pipeweld.files
+
+    result, _ = stand_in_job
+    out = tmp_path / "job"
+    write_weld_outputs(result, out)
+    before = {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()}
+    real = pipeweld.files.atomic_write_bytes
+    calls = []
+
+    def failing(path, data):
+        calls.append(path)
+        if len(calls) == 3:
+            raise OSError(28, "No space left on device")
+        return real(path, data)
+
+    monkeypatch.setattr(pipeweld.files, "atomic_write_bytes", failing)
+    with pytest.raises(OSError, match="No space"):
+        write_weld_outputs(result, out)
+    assert len(calls) == 3
+    assert {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()} == before
+    assert [p.name for p in tmp_path.iterdir()] == ["job"]  # no temporary folder left
