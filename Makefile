@@ -58,6 +58,7 @@ lint: dev
 
 test: dev chromium
 	$(BIN)/ruff check .
+	$(BIN)/lint-imports
 	$(BIN)/python -m pytest
 
 bench: dev

@@ -16,8 +16,25 @@ import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
+from pipeweld import __version__
+from pipeweld.animation.live_server import live_viewer, play, wait_for_browser
 from pipeweld.config import Config, load_config, parse_override, resize_pipe
-from pipeweld.exceptions import ConfigError, PipeweldError
+from pipeweld.exceptions import ConfigError, OutputPathError, PipeweldError
+from pipeweld.files import (
+    atomic_output_dir,
+    atomic_write_bytes,
+    atomic_write_text,
+    check_output_file,
+    csv_text,
+    read_csv_columns,
+)
+from pipeweld.job import run_weld, write_weld_outputs
+from pipeweld.motion.time_law import time_law_from_config
+from pipeweld.motion.trajectory import joint_trajectory
+from pipeweld.planning.planner import plan_weld_path
+from pipeweld.plots.workcell import figure_png, poses_figure
+from pipeweld.robot.description import render_robot_urdf, render_workcell_urdf
+from pipeweld.robot.model import model_summary
 
 EXIT_USAGE = 2
 
@@ -153,9 +170,6 @@ def _urdf_config(args: argparse.Namespace) -> Config:
 
 
 def _run_urdf(args: argparse.Namespace) -> int:
-    from pipeweld.files import atomic_write_text, check_output_file
-    from pipeweld.robot.description import model_summary, render_robot_urdf, render_workcell_urdf
-
     cfg = _urdf_config(args)
     check_output_file(args.output)
     if args.workcell is not None:
@@ -218,9 +232,6 @@ def _add_weld(sub: argparse._SubParsersAction) -> None:
 
 
 def _run_weld(args: argparse.Namespace) -> int:
-    from pipeweld.exceptions import OutputPathError
-    from pipeweld.job import run_weld, write_weld_outputs
-
     extra: dict = {}
     if args.speed_mm_min is not None:
         if not (args.speed_mm_min > 0.0 and math.isfinite(args.speed_mm_min)):
@@ -301,13 +312,8 @@ def _animate_inputs(args: argparse.Namespace) -> tuple[Config, object, object, s
 
     import numpy as np
 
-    from pipeweld.files import read_csv_columns
 
     if args.from_dir is None:
-        from pipeweld.motion.time_law import time_law_from_config
-        from pipeweld.motion.trajectory import joint_trajectory
-        from pipeweld.planning.planner import plan_weld_path
-
         cfg = config_from_args(args)
         law = time_law_from_config(cfg)
         path = plan_weld_path(cfg)
@@ -335,8 +341,6 @@ def _animate_inputs(args: argparse.Namespace) -> tuple[Config, object, object, s
 
 
 def _run_animate(args: argparse.Namespace) -> int:
-    from pipeweld.animation.live_server import live_viewer, play, wait_for_browser
-
     if not (args.speed > 0.0 and math.isfinite(args.speed)):
         raise ConfigError("--speed", args.speed, "a finite number > 0")
     if args.frames < 2:
@@ -394,10 +398,6 @@ def _add_plan(sub: argparse._SubParsersAction) -> None:
 
 
 def _run_plan(args: argparse.Namespace) -> int:
-    from pipeweld.files import atomic_output_dir, atomic_write_bytes, atomic_write_text, csv_text
-    from pipeweld.planning.planner import plan_weld_path
-    from pipeweld.plots.workcell import figure_png, poses_figure
-
     if not 1 <= args.poses <= 24:
         raise ConfigError("--poses", args.poses, "an integer in [1, 24]")
     cfg = config_from_args(args)
@@ -431,8 +431,6 @@ _SUBCOMMANDS: tuple[Callable[[argparse._SubParsersAction], None], ...] = (
 
 def build_parser() -> argparse.ArgumentParser:
     """Return the argument parser of the ``pipeweld`` command."""
-    from pipeweld import __version__
-
     parser = _Parser(prog="pipeweld", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"pipeweld {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)

@@ -22,6 +22,7 @@ from typing import Any, get_args, get_origin, get_type_hints
 import yaml
 
 from pipeweld.exceptions import ConfigError
+from pipeweld.materials import load_materials
 from pipeweld.resources import paper_config_path
 
 Check = Callable[[Any], "str | None"]
@@ -81,8 +82,6 @@ def each(check: Check, length: int | None = None) -> Check:
 
 def known_material(name: str) -> str | None:
     """Check a material name against the packaged table pipeweld/data/materials.yaml."""
-    from pipeweld.materials import load_materials
-
     names = load_materials()
     return None if name in names else "one of " + ", ".join(repr(n) for n in names)
 

@@ -24,47 +24,48 @@ from typing import Any, Protocol
 import numpy as np
 from numpy.typing import NDArray
 
+from pipeweld.animation.html_page import animation_html
 from pipeweld.config import Config
-from pipeweld.exceptions import InfeasiblePath
+from pipeweld.exceptions import InfeasiblePath, OutputPathError
+from pipeweld.files import atomic_output_dir, atomic_write_bytes, csv_text, json_text
 from pipeweld.motion.time_law import TimeLaw, time_law_from_config
 from pipeweld.motion.trajectory import (
-    TRAJECTORY_COLUMNS,
-    JointPathLike,
-    JointTrajectory,
     WeldTrajectory,
     joint_trajectory,
     trajectory_table,
     weld_trajectory,
 )
+from pipeweld.planning.planner import plan_weld_path
+from pipeweld.plots.diagrams import render_diagrams
+from pipeweld.plots.verification_plot import verification_xy_png
+from pipeweld.reports.markdown import split_section
+from pipeweld.reports.motor_report import motor_report_markdown
+from pipeweld.reports.structure_report import structure_report_markdown
+from pipeweld.reports.verification_report import (
+    verification_report,
+    verification_summary,
+    verification_table,
+)
 from pipeweld.reports.weld_report import (
     BASE_OUTPUTS,
-    JOINT_STATISTICS,
-    joint_statistics,
     outputs_section,
     report_sections,
     weld_report,
     weld_summary,
 )
+from pipeweld.robot.description import render_workcell_urdf
+from pipeweld.robot.model import load_model
+from pipeweld.simulation.verification import run_verification
+from pipeweld.sizing.motors import size_motors
+from pipeweld.sizing.structure import check_structure
 
 Array = NDArray[np.float64]
 
 __all__ = [
-    "JOINT_STATISTICS",
-    "TRAJECTORY_COLUMNS",
-    "JointPathLike",
-    "JointTrajectory",
     "StageRunner",
     "WeldResult",
-    "WeldTrajectory",
-    "joint_statistics",
-    "joint_trajectory",
     "output_files",
-    "report_sections",
     "run_weld",
-    "trajectory_table",
-    "weld_report",
-    "weld_summary",
-    "weld_trajectory",
     "write_weld_outputs",
 ]
 
@@ -187,56 +188,47 @@ def run_weld(
         ConfigError: on a bad weld setting (e.g. ramps longer than the weld).
         InfeasiblePath: when the planner finds no path at all.
     """
-    from pipeweld.robot.description import render_workcell_urdf
-    from pipeweld.robot.model import load_model
-
     run = stages if stages is not None else _SilentStages()
     long = getattr(run, "long_stage", run.stage)  # shows progress while it runs, if it can
     # Cheap checks first, so that a bad setting fails before the planner runs.
     law, t = run.stage("time law", _time_law_and_samples, cfg)
-    if plan is None:
-        from pipeweld.planning.planner import plan_weld_path as plan
+    plan = plan_weld_path if plan is None else plan
     robot = run.stage("robot model", load_model, cfg)
     workcell = run.stage("workcell urdf", render_workcell_urdf, cfg)
     path = long("plan weld path", plan, cfg)
     _check_path(path, law)
     joints = run.stage("joint trajectory", joint_trajectory, path.joint_path, law, t)
     traj = run.stage("dynamics", weld_trajectory, joints, robot.model, cfg)
-    from pipeweld.sizing.motors import size_motors
-    from pipeweld.sizing.structure import check_structure
 
     motors = run.stage("motor sizing", size_motors, traj, cfg)
     structure = run.stage("structural check", check_structure, traj, cfg)
     plots: dict[str, bytes] = {}
     if plot_format is not None:
-        from pipeweld.plots.diagrams import render_diagrams
-
         plots = long("diagrams", render_diagrams, traj, cfg, plot_format, structure)
     verification = None
     if cfg.verify.enabled:
-        from pipeweld.simulation import verification as ver
-
         verification = long(
-            "verification", ver.run_verification, cfg, robot.model, path.joint_path, law
+            "verification", run_verification, cfg, robot.model, path.joint_path, law
         )
         if plot_format is not None:
-            plots["verification_xy." + plot_format] = ver.verification_xy_png(
+            plots["verification_xy." + plot_format] = verification_xy_png(
                 verification, cfg.pipe.radius, fmt=plot_format
             )
     summary = run.stage("summary", weld_summary, cfg, path, law, traj, dict(run.timings))
     summary["motors"] = motors.to_dict()
     summary["structure"] = structure.to_dict()
     sections = report_sections(summary)
-    sections[-2:-2] = [motors.report_section(), structure.report_section()]
+    sections[-2:-2] = [
+        split_section(motor_report_markdown(motors)),
+        split_section(structure_report_markdown(structure)),
+    ]
     if verification is not None:
-        summary["verification"] = ver.verification_summary(verification, cfg)
+        summary["verification"] = verification_summary(verification, cfg)
         sections[-2:-2] = [
-            ("Forward-dynamics verification", ver.verification_report(summary["verification"]))
+            ("Forward-dynamics verification", verification_report(summary["verification"]))
         ]
     page = None
     if animation:
-        from pipeweld.animation.html_page import animation_html
-
         page = run.stage("animation", animation_html, cfg, traj.t, traj.q, robot.urdf)
     files = [*BASE_OUTPUTS, *(["verification.csv"] if verification is not None else [])]
     files += ["animation.html"] if page is not None else []
@@ -266,7 +258,6 @@ def output_files(result: WeldResult) -> dict[str, str | bytes]:
     """Contents of the output folder, keyed by relative path (e.g. ``plots/q.png``)."""
     import yaml
 
-    from pipeweld.files import csv_text, json_text
 
     header, columns = trajectory_table(result.trajectory)
     files: dict[str, str | bytes] = {
@@ -279,8 +270,6 @@ def output_files(result: WeldResult) -> dict[str, str | bytes]:
         **result.plots,
     }
     if result.verification is not None:
-        from pipeweld.reports.verification_report import verification_table
-
         table = verification_table(result.verification.closed_loop, period=result.cfg.weld.dt)
         files["verification.csv"] = csv_text(*table)
     if result.animation_html is not None:
@@ -301,9 +290,6 @@ def write_weld_outputs(result: WeldResult, out_dir: str | Path) -> Path:
     Raises:
         OutputPathError: when ``out_dir`` exists and is not a folder.
     """
-    from pipeweld.exceptions import OutputPathError
-    from pipeweld.files import atomic_output_dir, atomic_write_bytes
-
     out_dir = Path(out_dir)
     files = output_files(result)
     try:

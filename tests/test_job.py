@@ -326,6 +326,7 @@ def test_a_path_that_does_not_cover_the_seam_is_refused(fast_cfg):
 
 def test_failure_while_writing_leaves_the_previous_folder(stand_in_job, tmp_path, monkeypatch):
     import pipeweld.files
+    import pipeweld.job
 
     result, _ = stand_in_job
     out = tmp_path / "job"
@@ -340,7 +341,7 @@ def test_failure_while_writing_leaves_the_previous_folder(stand_in_job, tmp_path
             raise OSError(28, "No space left on device")
         return real(path, data)
 
-    monkeypatch.setattr(pipeweld.files, "atomic_write_bytes", failing)
+    monkeypatch.setattr(pipeweld.job, "atomic_write_bytes", failing)
     with pytest.raises(OSError, match="No space"):
         write_weld_outputs(result, out)
     assert len(calls) == 3

@@ -17,6 +17,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from pipeweld.config import Config
 from pipeweld.exceptions import ConfigError
+from pipeweld.geometry.kinematics import forward_kinematics
 
 Array = NDArray[np.float64]
 
@@ -108,8 +109,6 @@ def bead_segments(cfg: Config, t: ArrayLike, q: ArrayLike) -> Bead:
     pipe centre, unwrapped; a segment appears at the first sample where the
     swept angle reaches its far end.
     """
-    from pipeweld.geometry.kinematics import forward_kinematics
-
     t, q = _check_trajectory(t, q)
     tip = forward_kinematics(q, cfg.robot.lengths).tip_position_in_world
     rel = tip - np.array([cfg.pipe.distance, cfg.pipe.centre_height])

@@ -21,6 +21,7 @@ from numpy.typing import ArrayLike
 from pipeweld.animation.frames import DEFAULT_SPEED, MAX_FRAMES
 from pipeweld.animation.scene import build_scene
 from pipeweld.config import Config
+from pipeweld.files import atomic_write_text
 
 
 class _RecordingWindow:
@@ -196,6 +197,4 @@ def write_animation(
     max_frames: int = MAX_FRAMES,
 ) -> Any:
     """Write :func:`animation_html` to ``path`` atomically; return the path."""
-    from pipeweld.files import atomic_write_text
-
     return atomic_write_text(path, animation_html(cfg, t, q, urdf, speed, max_frames))

@@ -38,6 +38,8 @@ from pipeweld.animation.frames import (
 )
 from pipeweld.config import Config
 from pipeweld.exceptions import ModelError
+from pipeweld.geometry.kinematics import forward_kinematics
+from pipeweld.robot.description import render_robot_urdf
 from pipeweld.robot.visual_geometry import RobotGeometry, geometry_poses, robot_geometry
 
 Array = NDArray[np.float64]
@@ -88,8 +90,6 @@ def _colour(rgba: ArrayLike) -> int:
 # --------------------------------------------------------------------------- scene
 def scene_bounds(cfg: Config, frames: Frames) -> tuple[Array, Array]:
     """Lower and upper corners (x, z) [m] of the joints, tip, pipe and plinth over all frames."""
-    from pipeweld.geometry.kinematics import forward_kinematics
-
     pts = forward_kinematics(frames.q, cfg.robot.lengths).joint_positions_in_world.reshape(-1, 2)
     centre = np.array([cfg.pipe.distance, cfg.pipe.centre_height])
     r = cfg.pipe.radius
@@ -265,8 +265,6 @@ def build_scene(
         speed: weld seconds per playback second.
         max_frames: most animation frames.
     """
-    from pipeweld.robot.description import render_robot_urdf
-
     frames = resample_frames(t, q, max_frames, speed)
     robot = robot_geometry(urdf if urdf is not None else render_robot_urdf(cfg))
     bead = bead_segments(cfg, t, q)

@@ -51,7 +51,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from pipeweld.dynamics.chain import SNAP_TOLERANCE, Chain, ChainJoint, chain_from_model
+from pipeweld.dynamics.chain import Chain, chain_from_model
 from pipeweld.dynamics.op_tape import evaluate_rows
 from pipeweld.dynamics.sparse_vectors import (
     Z_AXIS,
@@ -68,11 +68,7 @@ from pipeweld.dynamics.sparse_vectors import (
 from pipeweld.exceptions import ModelError
 
 __all__ = [
-    "SNAP_TOLERANCE",
-    "Chain",
-    "ChainJoint",
     "NewtonEulerResult",
-    "chain_from_model",
     "newton_euler",
     "newton_euler_from_model",
     "newton_euler_unchecked",

@@ -3,7 +3,6 @@
 The joint trajectory follows the planner's C² joint path ``q(phi)`` at the
 seam angle ``phi(t)`` of the time law (:mod:`pipeweld.motion.time_law`), by the chain
 rule, not by differencing::
-
     dq/dt   = q'(phi) phi_dot
     d2q/dt2 = q''(phi) phi_dot^2 + q'(phi) phi_ddot
 
@@ -21,6 +20,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.config import Config
+from pipeweld.dynamics.rigid_body import trajectory_dynamics
+from pipeweld.geometry.clearance import chain_clearance
+from pipeweld.geometry.kinematics import forward_kinematics, wrap_angle
+from pipeweld.geometry.seam import seam_from_config, seam_points
 from pipeweld.motion.time_law import TimeLaw
 
 Array = NDArray[np.float64]
@@ -152,11 +155,6 @@ def weld_trajectory(joints: JointTrajectory, model: Any, cfg: Config) -> WeldTra
     Returns:
         The weld trajectory.
     """
-    from pipeweld.dynamics.rigid_body import trajectory_dynamics
-    from pipeweld.geometry.clearance import chain_clearance
-    from pipeweld.geometry.kinematics import forward_kinematics, wrap_angle
-    from pipeweld.geometry.seam import seam_from_config, seam_points
-
     pose = forward_kinematics(joints.q, cfg.robot.lengths)
     seam = seam_from_config(cfg)
     target = seam_points(seam, joints.phi)

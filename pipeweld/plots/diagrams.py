@@ -26,6 +26,10 @@ from typing import Any
 import numpy as np
 
 from pipeweld.config import Config
+from pipeweld.exceptions import ConfigError, OutputPathError
+from pipeweld.files import atomic_write_bytes
+from pipeweld.plots.workcell import plot_poses
+from pipeweld.sizing.link_loads import LOADED_LINK_NAMES
 
 #: Figure sizes [inch] and resolution [dpi]: a PNG is exactly size * dpi pixels.
 JOINT_FIGSIZE = (12.0, 9.0)
@@ -96,7 +100,6 @@ def overview_poses_figure(traj: Any, cfg: Config, poses: int = STROBE_POSES) -> 
     from matplotlib.cm import ScalarMappable
     from matplotlib.colors import Normalize
 
-    from pipeweld.plots.workcell import plot_poses
 
     t = np.asarray(traj.t)
     idx = np.unique(np.linspace(0, len(t) - 1, poses).round().astype(int))
@@ -176,11 +179,9 @@ def tip_path_figure(traj: Any, cfg: Config) -> Any:
 
 def structure_figure(check: Any) -> Any:
     """Peak stress of each link and the tip deflection against time (a StructureCheck)."""
-    from pipeweld.sizing.structure import LINK_NAMES
-
     fig = _figure(OVERVIEW_FIGSIZE)
     ax1, ax2 = fig.subplots(2, 1, sharex=True)
-    for j, name in enumerate(LINK_NAMES):
+    for j, name in enumerate(LOADED_LINK_NAMES):
         ax1.plot(check.t, check.stress_history[:, j] / 1e6, label=name)
     m = check.material
     ax1.axhline(m.strength / 1e6, color="k", ls="--", label=f"{m.strength_kind}")
@@ -224,8 +225,6 @@ def render_diagrams(traj: Any, cfg: Config, fmt: str = "png",
     Raises:
         ConfigError: on an unknown format.
     """
-    from pipeweld.exceptions import ConfigError
-
     if fmt not in FORMATS:
         raise ConfigError("--format", fmt, "one of " + ", ".join(FORMATS))
     figures = {f"joint_q{k}": (joint_figure, (traj, k)) for k in range(1, 7)}
@@ -255,9 +254,6 @@ def write_diagrams(traj: Any, cfg: Config, out_dir: str | Path, fmt: str = "png"
     Raises:
         OutputPathError: when ``out_dir`` cannot be created.
     """
-    from pipeweld.exceptions import OutputPathError
-    from pipeweld.files import atomic_write_bytes
-
     out_dir = Path(out_dir)
     if not out_dir.parent.is_dir():
         raise OutputPathError(out_dir, f"folder {str(out_dir.parent)!r} does not exist")

@@ -5,6 +5,8 @@ other): it may import the base modules and every layer from geometry to simulati
 """
 
 __all__ = [
+    "markdown",
+    "motor_report",
     "structure_report",
     "verification_report",
     "weld_report",

@@ -3,14 +3,11 @@
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
 
 import numpy as np
 
-from pipeweld.sizing.link_loads import LINK_NAMES
-
-if TYPE_CHECKING:
-    from pipeweld.sizing.structure import StructureCheck
+from pipeweld.sizing.link_loads import LOADED_LINK_NAMES
+from pipeweld.sizing.structure import SMALL_DEFLECTION_RATIO, StructureCheck
 
 
 def structure_report_markdown(check: StructureCheck) -> str:
@@ -40,7 +37,7 @@ def structure_report_markdown(check: StructureCheck) -> str:
         "| Euler buckling factor |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
-    for j, name in enumerate(LINK_NAMES):
+    for j, name in enumerate(LOADED_LINK_NAMES):
         lines.append(
             f"| {name} | {check.peak_moment[j]:.4g} | {check.peak_moment_station[j]:.3f} "
             f"| {check.peak_moment_time[j]:.1f} | {check.peak_stress[j] / 1e6:.4g} "
@@ -64,14 +61,14 @@ def structure_report_markdown(check: StructureCheck) -> str:
     ]
     worst = int(np.argmin(check.safety_factor))
     if check.fails_strength:
-        broken = [n for n, f in zip(LINK_NAMES, check.safety_factor, strict=True) if f < 1.0]
+        broken = [n for n, f in zip(LOADED_LINK_NAMES, check.safety_factor, strict=True) if f < 1.0]
         lines.append(
             f"**FAILS: {', '.join(broken)} would break** (lowest safety factor "
-            f"{check.safety_factor[worst]:.3g} on {LINK_NAMES[worst]})."
+            f"{check.safety_factor[worst]:.3g} on {LOADED_LINK_NAMES[worst]})."
         )
     else:
         lines.append(f"Strength OK: lowest safety factor {check.safety_factor[worst]:.3g} "
-                     f"on {LINK_NAMES[worst]}.")
+                     f"on {LOADED_LINK_NAMES[worst]}.")
     if check.fails_deflection:
         lines.append(
             f"**FAILS: the tip deflection {check.peak_tip_deflection * 1e3:.4g} mm exceeds "
@@ -93,8 +90,6 @@ def structure_report_markdown(check: StructureCheck) -> str:
     else:
         lines.append("Stability OK: no lateral-torsional or Euler buckling.")
     if not check.linear_theory_valid:
-        from pipeweld.sizing.structure import SMALL_DEFLECTION_RATIO
-
         lines.append(
             "Small-deflection beam theory is outside its range here (a link deflects more "
             f"than {SMALL_DEFLECTION_RATIO * 100:g} % of its length): read these deflections "

@@ -14,6 +14,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.config import Config
+from pipeweld.geometry.kinematics import task_jacobian
 from pipeweld.motion.time_law import TimeLaw
 from pipeweld.motion.trajectory import WeldTrajectory
 
@@ -145,8 +146,6 @@ def weld_summary(
 
 def _max_tip_speed_error(traj: WeldTrajectory, law: TimeLaw, cfg: Config) -> float:
     """Largest |tip speed from J(q) dq - the time law's speed| over the samples [m/s]."""
-    from pipeweld.geometry.kinematics import task_jacobian
-
     twist = np.einsum("nij,nj->ni", task_jacobian(traj.q, cfg.robot.lengths), traj.dq)
     speed = np.linalg.norm(twist[:, :2], axis=1)
     return float(np.max(np.abs(speed - law.evaluate(traj.t).speed)))

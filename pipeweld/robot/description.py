@@ -96,32 +96,3 @@ def render_robot_urdf(cfg: Config) -> str:
 def render_workcell_urdf(cfg: Config) -> str:
     """Render the workcell URDF: the robot, the pipe, the ``seam`` frame and the floor."""
     return render_xacro(urdf_dir() / WORKCELL_XACRO, xacro_args(cfg))
-
-
-def model_summary(cfg: Config, urdf: str | None = None) -> str:
-    """Return a human-readable summary of the robot: joints, link masses, total mass.
-
-    The masses are read back from the Pinocchio model built from ``urdf`` (rendered
-    from ``cfg`` when not given), so the summary shows what the URDF really holds.
-    """
-    from pipeweld.robot.model import build_model
-
-    urdf = render_robot_urdf(cfg) if urdf is None else urdf
-    model = build_model(urdf)
-    lines = [
-        f"pipeweld robot '{cfg.name}': {model.nq} joints, pipe D = {cfg.pipe.diameter:g} m "
-        f"at x = {cfg.pipe.distance:g} m, z = {cfg.pipe.centre_height:g} m",
-        f"{'joint':8s} {'type':10s} {'link':6s} {'length [m]':>11s} {'mass [kg]':>10s}",
-    ]
-    lengths = (cfg.pipe.centre_height, *cfg.robot.link_lengths)
-    for k, name in enumerate(JOINT_NAMES):
-        jid = model.getJointId(name)
-        kind = "prismatic" if k == 0 else "revolute"
-        lines.append(
-            f"{name:8s} {kind:10s} {LINK_NAMES[k]:6s} {lengths[k]:11.3f} "
-            f"{model.inertias[jid].mass:10.4f}"
-        )
-    total = sum(model.inertias[j].mass for j in range(1, model.njoints))
-    lines.append(f"torch payload at the tip: {cfg.robot.torch_mass:.4f} kg (included in link6)")
-    lines.append(f"total moving mass: {total:.4f} kg")
-    return "\n".join(lines)

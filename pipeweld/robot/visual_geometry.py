@@ -14,6 +14,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pipeweld.exceptions import ModelError
+from pipeweld.robot.description import TIP_FRAME
+from pipeweld.robot.model import build_model
 
 Array = NDArray[np.float64]
 
@@ -46,8 +48,6 @@ def robot_geometry(urdf: str) -> RobotGeometry:
     """
     import pinocchio as pin
 
-    from pipeweld.robot.description import TIP_FRAME
-    from pipeweld.robot.model import build_model
 
     model = build_model(urdf)
     visual = pin.buildGeomFromUrdfString(model, urdf, pin.GeometryType.VISUAL)

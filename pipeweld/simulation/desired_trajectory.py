@@ -17,6 +17,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pipeweld.exceptions import ModelError
+from pipeweld.motion.trajectory import joint_trajectory
 
 Array = NDArray[np.float64]
 
@@ -79,7 +80,6 @@ def desired_from_plan(joint_path: Any, time_law: Any) -> Desired:
     Returns:
         ``desired(t) -> JointTrajectory`` (attributes ``q, dq, ddq``), vectorised in t [s].
     """
-    from pipeweld.motion.trajectory import joint_trajectory
 
     def desired(t: Array) -> Any:
         return joint_trajectory(joint_path, time_law, np.asarray(t, dtype=float))

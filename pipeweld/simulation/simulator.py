@@ -39,7 +39,6 @@ from pipeweld.dynamics.rigid_body import mass_matrix, rnea_effort
 from pipeweld.exceptions import ConfigError, ModelError
 from pipeweld.simulation.control import (
     COMPUTED_TORQUE_LAWS,
-    LAWS,
     ControlGains,
     check_law,
     check_noise,
@@ -47,19 +46,13 @@ from pipeweld.simulation.control import (
     sensor_noise,
     torque_bounds,
 )
-from pipeweld.simulation.desired_trajectory import Desired, DesiredSample, sample_desired
-from pipeweld.simulation.integrators import RK4Loop, rk4_tableau
+from pipeweld.simulation.desired_trajectory import Desired, sample_desired
+from pipeweld.simulation.integrators import RK4Loop
 
 __all__ = [
-    "LAWS",
-    "ControlGains",
-    "Desired",
-    "DesiredSample",
     "MechanicalEnergy",
     "SimulationResult",
     "mechanical_energy",
-    "rk4_tableau",
-    "sample_desired",
     "simulate",
 ]
 

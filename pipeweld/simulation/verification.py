@@ -10,9 +10,9 @@ and measures the simulated electrode against the seam circle
 :func:`run_verification` is the weld job's stage: the closed-loop run of the
 ``verify`` config section and, if asked, the open-loop run of the plan's
 feed-forward torques (which drifts off: the arm is unstable under gravity).
-Its outputs (summary.json key, report.md section, verification.csv,
-plots/verification_xy.png) are in :mod:`pipeweld.reports.verification_report`; they and
-the seam-error names are importable from here too.
+Its outputs are in :mod:`pipeweld.reports.verification_report` (summary.json key,
+report.md section, verification.csv) and :mod:`pipeweld.plots.verification_plot`
+(plots/verification_xy.png).
 """
 
 from __future__ import annotations
@@ -20,41 +20,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from pipeweld.reports.verification_report import (
-    VERIFICATION_COLUMNS,
-    verification_report,
-    verification_summary,
-    verification_table,
-    verification_xy_png,
-)
+from pipeweld.robot.model import load_model
 from pipeweld.simulation.control import ControlGains
 from pipeweld.simulation.desired_trajectory import desired_from_plan
-from pipeweld.simulation.seam_errors import (
-    STANDOFF_TOLERANCE,
-    TOOL_ANGLE_TOLERANCE,
-    SeamCircle,
-    WeldVerification,
-    seam_errors,
-)
+from pipeweld.simulation.seam_errors import SeamCircle, WeldVerification, seam_errors
 from pipeweld.simulation.simulator import simulate
-
-__all__ = [
-    "STANDOFF_TOLERANCE",
-    "TOOL_ANGLE_TOLERANCE",
-    "VERIFICATION_COLUMNS",
-    "SeamCircle",
-    "VerificationRun",
-    "WeldVerification",
-    "desired_from_plan",
-    "plant_model_of",
-    "run_verification",
-    "seam_errors",
-    "verification_report",
-    "verification_summary",
-    "verification_table",
-    "verification_xy_png",
-    "verify_weld",
-]
 
 
 def verify_weld(
@@ -114,8 +84,6 @@ def plant_model_of(cfg: Any) -> Any:
     Returns:
         A ``pin.Model`` built from the configuration's URDF with the extra payload.
     """
-    from pipeweld.robot.model import load_model
-
     mass = cfg.robot.torch_mass + cfg.verify.payload_error
     return load_model(cfg.replace(**{"robot.torch_mass": mass})).model
 

@@ -38,7 +38,7 @@ from pipeweld.robot.model import STANDARD_GRAVITY
 from pipeweld.sizing.beams import cantilever_end_deflection
 
 Array = NDArray[np.float64]
-LINK_NAMES = ("link2", "link3", "link4", "link5", "link6")  # axis 1 of the (N, 5, ...) loads
+LOADED_LINK_NAMES = ("link2", "link3", "link4", "link5", "link6")  # axis 1 of the (N, 5, ...) loads
 
 
 @dataclass(frozen=True)

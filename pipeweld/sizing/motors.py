@@ -31,6 +31,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.config import Config
+from pipeweld.sizing.link_loads import link_loads
 
 Array = NDArray[np.float64]
 RAD_S_TO_RPM = 60.0 / (2.0 * math.pi)
@@ -331,46 +332,6 @@ class MotorSizing:
             ],
         }
 
-    def report_section(self) -> tuple[str, str]:
-        """(heading, markdown body) of the report.md section, as pipeweld.job assembles them."""
-        text = self.report_markdown()
-        head, _, body = text.partition("\n\n")
-        return head.removeprefix("## "), body.strip()
-
-    def report_markdown(self) -> str:
-        """The "Motor sizing" section of report.md."""
-        lines = [
-            "## Motor sizing",
-            "",
-            f"Stepper motors from the packaged catalogue, safety factor "
-            f"{self.safety_factor:g} on the pull-out torque at speed and on the holding torque. "
-            "Holding effort: the largest static (gravity) effort over the poses of the weld. "
-            "q1 is a lead screw: motor torque = F lead / (2 pi G eta eta_screw).",
-            "",
-            "| joint | peak effort | RMS effort | holding | peak speed | peak power "
-            "| ratio, eff. | motor torque peak / hold [N m] | motor speed [rpm] | motor |",
-            "|---|---|---|---|---|---|---|---|---|---|",
-        ]
-        for j in self.joints:
-            e, v = ("N", "m/s") if j.prismatic else ("N m", "rad/s")
-            lines.append(
-                f"| q{j.joint} | {j.peak_effort:.4g} {e} | {j.rms_effort:.4g} {e} "
-                f"| {j.holding_effort:.4g} {e} | {j.peak_speed:.3g} {v} "
-                f"({j.peak_speed_rpm:.3g} rpm) | {j.peak_power:.3g} W "
-                f"| {j.gear_ratio:g}, {j.efficiency:.3g} "
-                f"| {j.motor_peak_torque:.3g} / {j.motor_holding_torque:.3g} "
-                f"| {j.motor_peak_speed_rpm:.3g} | {j.verdict} |"
-            )
-        lines += ["", "Catalogue:", ""]
-        for m in self.catalogue:
-            lines.append(f"- {m.name}: {m.manufacturer} {m.part_number}, holding "
-                         f"{m.holding_torque:g} N m, pull-out curve at {m.driver_voltage:g} V "
-                         f"({m.pullout_source}); {m.datasheet}")
-        lines += ["", "Pull-out curves marked 'estimate' are a typical shape anchored at the "
-                  "holding torque, not the vendor's curve (see pipeweld/data/motors.yaml): check "
-                  "the vendor curve before buying a choice that depends on one.", ""]
-        return "\n".join(lines)
-
 
 def size_motors(traj: Any, cfg: Config,
                 catalogue: tuple[StepperMotor, ...] | None = None) -> MotorSizing:
@@ -386,8 +347,6 @@ def size_motors(traj: Any, cfg: Config,
     Returns:
         The sizing of q1..q6.
     """
-    from pipeweld.sizing.link_loads import link_loads
-
     catalogue = load_catalogue() if catalogue is None else tuple(
         sorted(catalogue, key=lambda m: (m.holding_torque, m.mass)))
     t = np.asarray(traj.t, dtype=float).reshape(-1)

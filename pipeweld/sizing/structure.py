@@ -32,53 +32,21 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.config import Config
-from pipeweld.materials import Material, get_material, load_materials
-from pipeweld.reports.structure_report import structure_report_markdown
+from pipeweld.materials import Material, get_material
 from pipeweld.robot.model import STANDARD_GRAVITY
-from pipeweld.sizing.beams import (
-    LATERAL_BUCKLING_COEFFICIENT,
-    CantileverDeflection,
-    cantilever_end_deflection,
-    euler_buckling_load,
-    lateral_buckling_moment,
-    torsion_constant,
-)
-from pipeweld.sizing.link_loads import (
-    LINK_NAMES,
-    LinkLoads,
-    link_loads,
-    outstretched_q,
-    section_stress,
-)
+from pipeweld.sizing.link_loads import LOADED_LINK_NAMES, link_loads, outstretched_q, section_stress
 from pipeweld.sizing.section_sizing import (
     buckling_factors,
     section_scale_for_stability,
-    solve_width,
     width_for_deflection,
     width_for_stress,
     worst_samples,
 )
 
 __all__ = [
-    "LATERAL_BUCKLING_COEFFICIENT",
-    "LINK_NAMES",
     "SMALL_DEFLECTION_RATIO",
-    "STANDARD_GRAVITY",
-    "CantileverDeflection",
-    "LinkLoads",
-    "Material",
     "StructureCheck",
-    "cantilever_end_deflection",
     "check_structure",
-    "euler_buckling_load",
-    "get_material",
-    "lateral_buckling_moment",
-    "link_loads",
-    "load_materials",
-    "outstretched_q",
-    "section_stress",
-    "solve_width",
-    "torsion_constant",
 ]
 
 Array = NDArray[np.float64]
@@ -180,7 +148,7 @@ class StructureCheck:
     def to_dict(self) -> dict[str, Any]:
         """JSON-able summary (SI units), the ``structure`` key of summary.json."""
         links = []
-        for j, name in enumerate(LINK_NAMES):
+        for j, name in enumerate(LOADED_LINK_NAMES):
             links.append({
                 "link": name,
                 "peak_moment_N_m": float(self.peak_moment[j]),
@@ -220,16 +188,6 @@ class StructureCheck:
             "self_weight_deflection_m": [float(v) for v in self.self_weight_deflection],
             "effort_mismatch": self.effort_mismatch,
         }
-
-    def report_section(self) -> tuple[str, str]:
-        """(heading, markdown body) of the report.md section, as pipeweld.job assembles them."""
-        text = self.report_markdown()
-        head, _, body = text.partition("\n\n")
-        return head.removeprefix("## "), body.strip()
-
-    def report_markdown(self) -> str:
-        """The "Structural check" section of report.md (pipeweld.reports.structure_report)."""
-        return structure_report_markdown(self)
 
 
 def _finite_or_none(x: float) -> float | None:

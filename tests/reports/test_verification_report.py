@@ -8,12 +8,12 @@ import numpy as np
 import pytest
 
 from pipeweld.motion.time_law import time_law_from_config
+from pipeweld.plots.verification_plot import verification_xy_png
 from pipeweld.reports.verification_report import (
     VERIFICATION_COLUMNS,
     verification_report,
     verification_summary,
     verification_table,
-    verification_xy_png,
 )
 from pipeweld.simulation.seam_errors import STANDOFF_TOLERANCE, TOOL_ANGLE_TOLERANCE
 from pipeweld.simulation.verification import VerificationRun, run_verification

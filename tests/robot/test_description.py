@@ -19,11 +19,10 @@ from pipeweld.resources import paper_config_path, urdf_dir
 from pipeweld.robot.description import (
     ROBOT_XACRO,
     WORKCELL_XACRO,
-    model_summary,
     render_robot_urdf,
     render_workcell_urdf,
 )
-from pipeweld.robot.model import build_model
+from pipeweld.robot.model import build_model, model_summary
 
 BIN = Path(sys.executable).parent
 LINKS = ("link1", "link2", "link3", "link4", "link5", "link6")

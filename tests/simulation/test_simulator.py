@@ -77,18 +77,3 @@ def test_bad_settings_raise_errors_that_name_the_field(model):
         ControlGains(natural_frequency=float("nan"))
     with pytest.raises(ModelError, match="shape"):
         simulate(model, lambda t: (np.zeros((t.size, 5)),) * 3, 0.0, 1.0)
-
-
-def test_the_old_names_still_import_from_pipeweld_simulate():
-    """The module was split; its callers import these from here."""
-    import pipeweld.simulation.control as control
-    import pipeweld.simulation.desired_trajectory as desired_trajectory
-    import pipeweld.simulation.integrators as integrators
-    import pipeweld.simulation.simulator as sim
-
-    for name in ("LAWS", "ControlGains"):
-        assert getattr(sim, name) is getattr(control, name)
-    for name in ("Desired", "DesiredSample", "sample_desired"):
-        assert getattr(sim, name) is getattr(desired_trajectory, name)
-    assert sim.rk4_tableau is integrators.rk4_tableau
-    assert set(sim.__all__) <= set(dir(sim))

@@ -152,20 +152,3 @@ def test_integral_action_removes_the_payload_error(paper_cfg, model, paper_plan)
     assert peaks["computed_torque_pid"] < STANDOFF_TOLERANCE
     s = verification_summary(VerificationRun(ver), cfg)
     assert s["gains"]["ki"] == 1000.0 and s["control_law"] == "computed_torque_pid"
-
-
-def test_the_old_names_still_import_from_pipeweld_verification():
-    """The module was split; its callers (weld.py, the benchmark) import these from here."""
-    import pipeweld.reports.verification_report as report
-    import pipeweld.simulation.desired_trajectory as desired_trajectory
-    import pipeweld.simulation.seam_errors as errors
-    import pipeweld.simulation.verification as ver
-
-    for name in ("STANDOFF_TOLERANCE", "TOOL_ANGLE_TOLERANCE", "SeamCircle", "WeldVerification",
-                 "seam_errors"):  # fmt: skip
-        assert getattr(ver, name) is getattr(errors, name)
-    for name in ("VERIFICATION_COLUMNS", "verification_summary", "verification_report",
-                 "verification_table", "verification_xy_png"):  # fmt: skip
-        assert getattr(ver, name) is getattr(report, name)
-    assert ver.desired_from_plan is desired_trajectory.desired_from_plan
-    assert set(ver.__all__) <= set(dir(ver))

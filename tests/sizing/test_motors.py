@@ -9,6 +9,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
+from pipeweld.reports.motor_report import motor_report_markdown
 from pipeweld.robot.model import STANDARD_GRAVITY
 from pipeweld.sizing.link_loads import outstretched_q
 from pipeweld.sizing.motors import (
@@ -114,7 +115,7 @@ def test_holding_effort_of_the_outstretched_arm(paper_cfg):
         res.joints[0].holding_effort * cfg.motors.screw_lead
         / (2 * math.pi * cfg.motors.gear_ratios[0] * d1.efficiency))
     json.dumps(res.to_dict())
-    text = res.report_markdown()
+    text = motor_report_markdown(res)
     assert "## Motor sizing" in text and "q6" in text
 
 

@@ -9,6 +9,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
+from pipeweld.reports.structure_report import structure_report_markdown
 from pipeweld.sizing.link_loads import link_loads, outstretched_q
 from pipeweld.sizing.structure import check_structure
 
@@ -44,7 +45,7 @@ def test_check_paper_links_fail_and_width_scales_as_one_over_w(paper_cfg):
     # the peak reported is the max over the whole history
     assert np.max(res.stress_history) == pytest.approx(worst)
     assert res.deflection_limit == paper_cfg.weld.standoff
-    text = res.report_markdown()
+    text = structure_report_markdown(res)
     if res.fails_strength:
         assert "FAILS" in text and "would break" in text
     assert "FAILS: the tip deflection" in text  # hundreds of mm against a 5 mm standoff
@@ -58,7 +59,7 @@ def test_check_strong_links_pass(paper_cfg):
                                "structure.deflection_limit": 0.01})
     res = check_structure(_trajectory(cfg, n=50), cfg)
     assert not res.fails_strength and not res.fails_deflection and res.linear_theory_valid
-    text = res.report_markdown()
+    text = structure_report_markdown(res)
     assert "FAILS" not in text and "Strength OK" in text
 
 
@@ -104,22 +105,4 @@ def test_paper_links_buckle_and_the_section_scale_is_sqrt_of_the_factor(paper_cf
     assert res.fails_stability
     low = min(res.lateral_buckling_factor.min(), res.euler_buckling_factor.min())
     assert res.section_scale_for_stability == pytest.approx(math.sqrt(2.0 / low), rel=1e-4)
-    assert "buckle sideways" in res.report_markdown()
-
-
-def test_split_out_names_stay_importable_from_structure():
-    """Callers import these from pipeweld.sizing.structure; they are the split modules' objects."""
-    import pipeweld.materials as materials
-    import pipeweld.robot.model as model
-    import pipeweld.sizing.beams as beams
-    import pipeweld.sizing.link_loads as beam_loads
-    import pipeweld.sizing.section_sizing as section_sizing
-    import pipeweld.sizing.structure as structure
-
-    for mod in (beam_loads, beams, materials, section_sizing, model):
-        for name in structure.__all__:
-            if hasattr(mod, name) and name != "Array":
-                assert getattr(structure, name) is getattr(mod, name), name
-    assert structure.link_loads is beam_loads.link_loads
-    assert structure.LINK_NAMES == ("link2", "link3", "link4", "link5", "link6")
-    assert structure.STANDARD_GRAVITY == model.STANDARD_GRAVITY == 9.81
+    assert "buckle sideways" in structure_report_markdown(res)

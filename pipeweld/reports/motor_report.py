@@ -1,0 +1,40 @@
+"""The "Motor sizing" section of report.md, from a MotorSizing."""
+
+from __future__ import annotations
+
+from pipeweld.sizing.motors import MotorSizing
+
+
+def motor_report_markdown(sizing: MotorSizing) -> str:
+    """The "Motor sizing" section of report.md (a level-2 heading, then the body)."""
+    lines = [
+        "## Motor sizing",
+        "",
+        f"Stepper motors from the packaged catalogue, safety factor "
+        f"{sizing.safety_factor:g} on the pull-out torque at speed and on the holding torque. "
+        "Holding effort: the largest static (gravity) effort over the poses of the weld. "
+        "q1 is a lead screw: motor torque = F lead / (2 pi G eta eta_screw).",
+        "",
+        "| joint | peak effort | RMS effort | holding | peak speed | peak power "
+        "| ratio, eff. | motor torque peak / hold [N m] | motor speed [rpm] | motor |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for j in sizing.joints:
+        e, v = ("N", "m/s") if j.prismatic else ("N m", "rad/s")
+        lines.append(
+            f"| q{j.joint} | {j.peak_effort:.4g} {e} | {j.rms_effort:.4g} {e} "
+            f"| {j.holding_effort:.4g} {e} | {j.peak_speed:.3g} {v} "
+            f"({j.peak_speed_rpm:.3g} rpm) | {j.peak_power:.3g} W "
+            f"| {j.gear_ratio:g}, {j.efficiency:.3g} "
+            f"| {j.motor_peak_torque:.3g} / {j.motor_holding_torque:.3g} "
+            f"| {j.motor_peak_speed_rpm:.3g} | {j.verdict} |"
+        )
+    lines += ["", "Catalogue:", ""]
+    for m in sizing.catalogue:
+        lines.append(f"- {m.name}: {m.manufacturer} {m.part_number}, holding "
+                     f"{m.holding_torque:g} N m, pull-out curve at {m.driver_voltage:g} V "
+                     f"({m.pullout_source}); {m.datasheet}")
+    lines += ["", "Pull-out curves marked 'estimate' are a typical shape anchored at the "
+              "holding torque, not the vendor's curve (see pipeweld/data/motors.yaml): check "
+              "the vendor curve before buying a choice that depends on one.", ""]
+    return "\n".join(lines)
