@@ -6,6 +6,7 @@ simulation, then reports, plots and animation; :mod:`pipeweld.job` runs them in
 order and :mod:`pipeweld.cli` is the command line.
 """
 
+from pipeweld.animation.live_server import LiveViewer, live_viewer
 from pipeweld.config import Config, load_config, resize_pipe
 from pipeweld.dynamics.newton_euler import NewtonEulerResult, newton_euler_from_model
 from pipeweld.dynamics.rigid_body import TrajectoryDynamics, forward_dynamics, trajectory_dynamics
@@ -19,7 +20,7 @@ from pipeweld.exceptions import (
 from pipeweld.geometry.kinematics import PlanarPose, forward_kinematics, task_jacobian
 from pipeweld.job import WeldResult, run_weld, write_weld_outputs
 from pipeweld.motion.time_law import TimeLaw, time_law_from_config
-from pipeweld.motion.trajectory import WeldTrajectory
+from pipeweld.motion.trajectory import JointTrajectory, WeldTrajectory, joint_trajectory
 from pipeweld.planning.planner import WeldPath, plan_weld_path
 from pipeweld.planning.smoothing import JointPath, JointPathSample
 from pipeweld.robot.description import render_robot_urdf, render_workcell_urdf
@@ -37,6 +38,8 @@ __all__ = [
     "InfeasiblePath",
     "JointPath",
     "JointPathSample",
+    "JointTrajectory",
+    "LiveViewer",
     "ModelError",
     "MotorSizing",
     "NewtonEulerResult",
@@ -55,6 +58,8 @@ __all__ = [
     "check_structure",
     "forward_dynamics",
     "forward_kinematics",
+    "joint_trajectory",
+    "live_viewer",
     "load_config",
     "load_model",
     "newton_euler_from_model",
