@@ -17,7 +17,8 @@
   mid-length, box inertia about the COM. Visual and collision are the same box.
   link1 is the plinth carriage: a vertical box of the same section, of length L1
   (the pipe-centre height), hanging from joint 2 down to the floor; mass rho*L1*w*t.
-  base_link is the fixed foot of the plinth on the floor (no mass: it never moves).
+  base_link is the fixed foot of the plinth on the floor (0 kg, written: it never moves).
+  electrode_tip holds the torch payload torch_mass [kg] as a point mass (0 kg written too).
 
   Limits: revolute joints +-joint_limit (default 4 pi: the weld winds some joints
   past +-180 deg; `continuous` is avoided because Pinocchio makes it two
@@ -63,6 +64,17 @@
     </link>
   </xacro:macro>
 
+  <!-- A point mass at the link frame origin. Every link has an <inertial>, also when
+       massless: PyBullet gives a link without one 1 kg (and MuJoCo would take its mass from
+       its geoms), while Pinocchio and urdfdom take 0 kg. -->
+  <xacro:macro name="pipeweld_point_mass" params="mass">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <mass value="${mass}"/>
+      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+    </inertial>
+  </xacro:macro>
+
   <xacro:macro name="pipeweld_revolute" params="name parent child xyz rpy">
     <joint name="${name}" type="revolute">
       <parent link="${parent}"/>
@@ -82,6 +94,8 @@
       <origin xyz="0 0 0" rpy="0 0 0"/>
     </joint>
     <link name="base_link">
+      <!-- explicitly massless: without <inertial> PyBullet gives a link 1 kg -->
+      <xacro:pipeweld_point_mass mass="0.0"/>
       <visual>
         <origin xyz="0 0 0.01" rpy="0 0 0"/>
         <geometry><box size="0.3 0.3 0.02"/></geometry>
@@ -116,14 +130,8 @@
       <origin xyz="${L6} 0 0" rpy="0 0 0"/>
     </joint>
     <link name="electrode_tip">
-      <xacro:if value="${torch_mass > 0.0}">
-        <!-- the torch payload, a point mass at the tip -->
-        <inertial>
-          <origin xyz="0 0 0" rpy="0 0 0"/>
-          <mass value="${torch_mass}"/>
-          <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
-        </inertial>
-      </xacro:if>
+      <!-- the torch payload, a point mass at the tip; written even when it is 0 kg -->
+      <xacro:pipeweld_point_mass mass="${torch_mass}"/>
     </link>
   </xacro:macro>
 </robot>

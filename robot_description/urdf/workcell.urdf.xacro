@@ -8,6 +8,12 @@
 <robot name="pipeweld_workcell" xmlns:xacro="http://www.ros.org/wiki/xacro">
   <xacro:include filename="pipeweld_params.xacro"/>
   <xacro:include filename="pipeweld_macro.xacro"/>
+  <!-- MuJoCo reads this element from a URDF (other parsers ignore it): keep the bodies of
+       fixed joints (base_link, electrode_tip) instead of fusing them into their parents, so
+       the tool frame is a MuJoCo body, and keep the visual geoms (group 1, no contacts). -->
+  <mujoco>
+    <compiler fusestatic="false" discardvisual="false"/>
+  </mujoco>
   <link name="world"/>
   <xacro:pipeweld_arm parent="world"/>
 
@@ -18,6 +24,7 @@
     <origin xyz="${pipe_distance} 0 ${L1}" rpy="${pi/2} 0 0"/>
   </joint>
   <link name="pipe">
+    <xacro:pipeweld_point_mass mass="0.0"/>  <!-- fixed to the world: its mass is not needed -->
     <visual>
       <geometry><cylinder radius="${pipe_radius}" length="${pipe_length}"/></geometry>
       <material name="pipe_steel"><color rgba="0.20 0.35 0.75 1"/></material>
@@ -32,7 +39,9 @@
     <child link="seam"/>
     <origin xyz="${pipe_distance} 0 ${L1}" rpy="0 0 0"/>
   </joint>
-  <link name="seam"/>
+  <link name="seam">
+    <xacro:pipeweld_point_mass mass="0.0"/>
+  </link>
 
   <joint name="floor_joint" type="fixed">
     <parent link="world"/>
@@ -40,6 +49,7 @@
     <origin xyz="${0.5 * pipe_distance} 0 -0.01" rpy="0 0 0"/>
   </joint>
   <link name="floor">
+    <xacro:pipeweld_point_mass mass="0.0"/>
     <visual>
       <geometry><box size="${pipe_distance + 2 * (L2 + L3 + L4 + L5 + L6)} 4.0 0.02"/></geometry>
       <material name="floor_grey"><color rgba="0.80 0.80 0.78 1"/></material>
