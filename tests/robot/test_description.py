@@ -167,6 +167,8 @@ def inertial_values(urdf: str) -> dict[str, str]:
          {f"link {n} {t} {a}" for n in LINKS for t, a in
           [("mass", "value"), ("inertia", "ixx"), ("inertia", "iyy"), ("inertia", "izz"),
            ("box", "size")]}),
+        # the torch is electrode_tip's point mass, whose <inertial> is there also at 0 kg
+        ({"robot.torch_mass": 0.5}, {"link electrode_tip mass value"}),
         # the pipe does not change the robot except through the plinth height (carriage)
         ({"pipe.diameter": 1.4}, set()),
     ],
