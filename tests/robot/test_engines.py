@@ -30,7 +30,13 @@ import pytest
 import yourdfpy
 
 from pipeweld.config import Config
-from pipeweld.robot.description import JOINT_NAMES, LINK_NAMES, TIP_FRAME, render_robot_urdf
+from pipeweld.robot.description import (
+    JOINT_NAMES,
+    LINK_NAMES,
+    TIP_FRAME,
+    render_robot_urdf,
+    render_workcell_urdf,
+)
 from pipeweld.robot.model import STANDARD_GRAVITY as G
 from pipeweld.robot.model import build_model
 
@@ -326,6 +332,19 @@ def test_tip_frame_is_at_pinocchios_position(other_arm, pinocchio_arm, cfg, whic
         atol = max(POSITION_ATOL, other_arm.position_rtol * reach(cfg))
         np.testing.assert_allclose(other_arm.tip_position(q), ref, rtol=0.0, atol=atol,
                                    err_msg=f"{which} q = {q}")
+
+
+@pytest.mark.parametrize("engine", ["pinocchio", "mujoco", "pybullet", "yourdfpy"])
+def test_workcell_links_have_the_robots_masses_and_the_fixed_ones_none(engine, paper_cfg,
+                                                                        tmp_path_factory):
+    """The pipe, seam and floor weigh 0 kg everywhere (PyBullet would say 1, MuJoCo tonnes)."""
+    arms = loaded(engine, render_workcell_urdf(paper_cfg), tmp_path_factory)
+    masses = next(arms).link_masses()
+    expected = {**hand_link_masses(paper_cfg), "pipe": 0.0, "seam": 0.0, "floor": 0.0}
+    assert masses.keys() == expected.keys()
+    for name, mass in expected.items():
+        assert masses[name] == pytest.approx(mass, rel=RTOL, abs=0.0), name
+    next(arms, None)  # PyBullet disconnects
 
 
 def test_mujoco_keeps_every_urdf_link_as_a_body(urdf):
