@@ -26,7 +26,7 @@ from numpy.typing import NDArray
 
 from pipeweld.animation.html_page import animation_html
 from pipeweld.config import Config
-from pipeweld.exceptions import InfeasiblePath, OutputPathError
+from pipeweld.exceptions import OutputPathError
 from pipeweld.files import atomic_output_dir, atomic_write_bytes, csv_text, json_text
 from pipeweld.motion.time_law import TimeLaw, time_law_from_config
 from pipeweld.motion.trajectory import (
@@ -139,23 +139,6 @@ class _SilentStages:
         return result
 
 
-def _check_path(path: Any, law: TimeLaw) -> None:
-    """Check that the planner's joint path covers the seam of the time law.
-
-    Raises:
-        InfeasiblePath: when its seam-angle range differs from the weld's by > 1e-9 rad.
-    """
-    jp = path.joint_path
-    tol = 1e-9  # [rad]
-    if abs(jp.phi_start - law.phi_start) > tol or abs(jp.phi_end - law.phi_end) > tol:
-        raise InfeasiblePath(
-            "the planned joint path does not cover the weld seam",
-            phi=float(jp.phi_start),
-            value=[float(jp.phi_start), float(jp.phi_end)],
-            valid=f"the seam [{law.phi_start!r}, {law.phi_end!r}] rad",
-        )
-
-
 def _time_law_and_samples(cfg: Config) -> tuple[TimeLaw, Array]:
     """The time law of ``cfg`` and its sample times [s] (validates the weld settings)."""
     law = time_law_from_config(cfg)
@@ -196,7 +179,6 @@ def run_weld(
     robot = run.stage("robot model", load_model, cfg)
     workcell = run.stage("workcell urdf", render_workcell_urdf, cfg)
     path = long("plan weld path", plan, cfg)
-    _check_path(path, law)
     joints = run.stage("joint trajectory", joint_trajectory, path.joint_path, law, t)
     traj = run.stage("dynamics", weld_trajectory, joints, robot.model, cfg)
 

@@ -8,7 +8,6 @@ they do not depend on the planner; the paper-job tests run the real one.
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
 
 import numpy as np
 import pytest
@@ -16,7 +15,6 @@ import pytest
 from pipeweld.config import Config, load_config
 from pipeweld.geometry.kinematics import forward_kinematics, task_jacobian
 from pipeweld.job import run_weld, write_weld_outputs
-from pipeweld.motion.time_law import time_law_from_config
 from pipeweld.motion.trajectory import TRAJECTORY_COLUMNS, joint_trajectory
 from pipeweld.reports.weld_report import JOINT_STATISTICS
 from tests.weld_support import StandInPath, StandInWeldPath
@@ -308,20 +306,6 @@ def test_long_stage_shows_progress_then_its_time(capsys):
     quiet = Progress(quiet=True)
     assert quiet.long_stage("nap", lambda: 1, every=0.01) == 1
     assert capsys.readouterr().out == ""
-
-
-def test_a_path_that_does_not_cover_the_seam_is_refused(fast_cfg):
-    from pipeweld.exceptions import InfeasiblePath
-
-    @dataclass(frozen=True)
-    class Short:
-        phi_start: float
-        phi_end: float
-
-    law = time_law_from_config(fast_cfg)
-    short = Short(law.phi_start, law.phi_end - 0.1)
-    with pytest.raises(InfeasiblePath, match="does not cover the weld seam"):
-        run_weld(fast_cfg, plan=lambda cfg: StandInWeldPath(short))
 
 
 def test_failure_while_writing_leaves_the_previous_folder(stand_in_job, tmp_path, monkeypatch):

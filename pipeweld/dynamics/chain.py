@@ -15,11 +15,16 @@ recursion can skip the products it makes identically zero.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.exceptions import ModelError
+from pipeweld.robot.model import RobotModel, pinocchio_model
+
+if TYPE_CHECKING:
+    import pinocchio as pin
 
 Array = NDArray[np.float64]
 
@@ -117,7 +122,7 @@ def _aligned_basis(axis: Array) -> Array:
     return _snap(np.column_stack([x, np.cross(z, x), z]), rotation=True)
 
 
-def _joint_axis(jmodel, name: str) -> tuple[bool, Array]:
+def _joint_axis(jmodel: pin.JointModel, name: str) -> tuple[bool, Array]:
     """(revolute?, unit axis in the Pinocchio joint frame) of a supported joint."""
     kind = jmodel.shortname()
     if kind in _REVOLUTE_AXES:
@@ -134,11 +139,12 @@ def _joint_axis(jmodel, name: str) -> tuple[bool, Array]:
     )
 
 
-def chain_from_model(model) -> Chain:
+def chain_from_model(robot_model: pin.Model | RobotModel) -> Chain:
     """Read the joint constants of a Pinocchio model into a :class:`Chain`.
 
     Args:
-        model: ``pinocchio.Model`` whose joints are all 1-DoF revolute or prismatic.
+        robot_model: ``pinocchio.Model`` (or the :class:`RobotModel` holding it) whose
+            joints are all 1-DoF revolute or prismatic.
 
     Returns:
         The chain, in joint-aligned frames.
@@ -146,6 +152,7 @@ def chain_from_model(model) -> Chain:
     Raises:
         ModelError: on an unsupported joint type or when nq != nv.
     """
+    model = pinocchio_model(robot_model)
     bases = [np.eye(3)]  # the universe frame is the world frame
     joints = []
     for j in range(1, model.njoints):

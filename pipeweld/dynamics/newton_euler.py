@@ -47,6 +47,7 @@ returned as views with the samples first.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -66,6 +67,10 @@ from pipeweld.dynamics.sparse_vectors import (
     mul,
 )
 from pipeweld.exceptions import ModelError
+from pipeweld.robot.model import RobotModel
+
+if TYPE_CHECKING:
+    import pinocchio as pin
 
 __all__ = [
     "NewtonEulerResult",
@@ -125,9 +130,16 @@ def newton_euler(
 
 
 def newton_euler_from_model(
-    model, q: ArrayLike, dq: ArrayLike, ddq: ArrayLike, world: bool = True
+    model: pin.Model | RobotModel,
+    q: ArrayLike,
+    dq: ArrayLike,
+    ddq: ArrayLike,
+    world: bool = True,
 ) -> NewtonEulerResult:
-    """Convenience: :func:`newton_euler` on :func:`chain_from_model` of a Pinocchio model."""
+    """Convenience: :func:`newton_euler` on :func:`chain_from_model` of a Pinocchio model.
+
+    ``model`` is a ``pinocchio.Model`` or the :class:`RobotModel` holding one.
+    """
     return newton_euler(chain_from_model(model), q, dq, ddq, world=world)
 
 
@@ -138,10 +150,11 @@ def newton_euler_unchecked(
     n, nv, nj = q.shape[0], chain.nv, len(chain.joints)
     effort = np.empty((nv, n))
     local = np.empty((nj, 6, n))
-    fw = np.empty((nj, 3, n)) if world else None
-    mw = np.empty((nj, 3, n)) if world else None
     rows = [*effort, *local.reshape(-1, n)]
+    fw: Array | None = None
+    mw: Array | None = None
     if world:
+        fw, mw = np.empty((nj, 3, n)), np.empty((nj, 3, n))
         rows += [*fw.reshape(-1, n), *mw.reshape(-1, n)]
 
     def program(x: list) -> list[Comp]:
@@ -167,7 +180,7 @@ def _recursion(chain: Chain, q: list, dq: list, ddq: list, world: bool) -> list[
     """
     # Base (Craig): at rest, its origin accelerating at -g, which puts the weight into F.
     a_base = Vec3.const(-chain.gravity_in_world + 0.0)
-    axes_base = (Vec3(1.0, 0.0, 0.0), Vec3(0.0, 1.0, 0.0), Vec3(0.0, 0.0, 1.0))
+    axes_base: tuple[Vec3, ...] = (Vec3(1.0, 0.0, 0.0), Vec3(0.0, 1.0, 0.0), Vec3(0.0, 0.0, 1.0))
 
     omega: list[Vec3] = []  # ω_i: angular velocity of link i, frame i' [rad/s]
     alpha: list[Vec3] = []  # ω̇_i: angular acceleration of link i, frame i' [rad/s^2]
@@ -237,8 +250,9 @@ def _recursion(chain: Chain, q: list, dq: list, ddq: list, world: bool) -> list[
             fw[3 * j : 3 * j + 3] = [dot(x, f) for x in axes[j]]
             mw[3 * j : 3 * j + 3] = [dot(x, m) for x in axes[j]]
         if jt.parent >= 0:  # to the parent' frame: ⁱ_{i+1}R = C Rz(q)
-            if rz[j] is not None:
-                f, m = rz[j] @ f, rz[j] @ m
+            rz_j = rz[j]
+            if rz_j is not None:
+                f, m = rz_j @ f, rz_j @ m
             c = ConstMat3(jt.rotation_from_parent)
             f, m = c @ f, c @ m
             k = jt.parent

@@ -28,7 +28,7 @@ revolute (effort = torque [N m]). World x horizontal toward the pipe, z up.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -36,6 +36,10 @@ from numpy.typing import ArrayLike, NDArray
 from pipeweld.dynamics.chain import chain_from_model
 from pipeweld.dynamics.newton_euler import newton_euler_unchecked
 from pipeweld.exceptions import ModelError
+from pipeweld.robot.model import RobotModel, pinocchio_model
+
+if TYPE_CHECKING:
+    import pinocchio as pin
 
 Array = NDArray[np.float64]
 
@@ -82,7 +86,7 @@ class TrajectoryDynamics:
         return np.max(np.abs(self.effort), axis=0)
 
 
-def _samples(model: Any, name: str, x: ArrayLike, n: int | None = None) -> Array:
+def _samples(model: pin.Model, name: str, x: ArrayLike, n: int | None = None) -> Array:
     """(N, nv) float array, or raise ModelError naming the argument."""
     x = np.asarray(x, dtype=float)
     if x.ndim == 1:
@@ -104,14 +108,15 @@ def _shape_back(x: Array, one: bool) -> Array:
     return x[0] if one else x
 
 
-def with_gravity(model: Any, gravity_in_world: ArrayLike) -> Any:
+def with_gravity(model: pin.Model | RobotModel, gravity_in_world: ArrayLike) -> pin.Model:
     """Return a copy of a Pinocchio model with another gravity vector.
 
     Args:
-        model: ``pinocchio.Model``.
+        model: ``pinocchio.Model``, or the :class:`RobotModel` holding it.
         gravity_in_world: (3,) linear gravity acceleration, world frame [m/s^2],
             e.g. ``(0, 0, -9.81)``; zeros switch gravity off.
     """
+    model = pinocchio_model(model)
     import pinocchio as pin
 
     g = np.asarray(gravity_in_world, dtype=float)
@@ -122,14 +127,17 @@ def with_gravity(model: Any, gravity_in_world: ArrayLike) -> Any:
     return out
 
 
-def rnea_effort(model: Any, q: ArrayLike, dq: ArrayLike, ddq: ArrayLike) -> Array:
+def rnea_effort(
+    model: pin.Model | RobotModel, q: ArrayLike, dq: ArrayLike, ddq: ArrayLike
+) -> Array:
     """Joint efforts tau = M(q) ddq + C(q, dq) dq + g(q) by ``pin.rnea``, (N, nv) [N, N m]."""
+    model = pinocchio_model(model)
     q = _samples(model, "q", q)
     n = q.shape[0]
     return _rnea_loop(model, q, _samples(model, "dq", dq, n), _samples(model, "ddq", ddq, n))
 
 
-def _rnea_loop(model: Any, q: Array, dq: Array, ddq: Array) -> Array:
+def _rnea_loop(model: pin.Model, q: Array, dq: Array, ddq: Array) -> Array:
     import pinocchio as pin
 
     n = q.shape[0]
@@ -141,7 +149,9 @@ def _rnea_loop(model: Any, q: Array, dq: Array, ddq: Array) -> Array:
     return tau
 
 
-def _wrenches_from_rnea(model: Any, q: Array, dq: Array, ddq: Array):
+def _wrenches_from_rnea(
+    model: pin.Model, q: Array, dq: Array, ddq: Array
+) -> tuple[Array, Array, Array]:
     """Per-sample ``data.f`` and ``data.oMi`` (slow path, for checks)."""
     import pinocchio as pin
 
@@ -160,13 +170,18 @@ def _wrenches_from_rnea(model: Any, q: Array, dq: Array, ddq: Array):
 
 
 def trajectory_dynamics(
-    model: Any, q: ArrayLike, dq: ArrayLike, ddq: ArrayLike, wrenches: str = "recursion"
+    model: pin.Model | RobotModel,
+    q: ArrayLike,
+    dq: ArrayLike,
+    ddq: ArrayLike,
+    wrenches: str = "recursion",
 ) -> TrajectoryDynamics:
     """Joint efforts and joint reaction wrenches along a trajectory.
 
     Args:
         model: ``pinocchio.Model`` of 1-DoF revolute/prismatic joints (the arm:
-            joint1 prismatic z, joint2..joint6 revolute).
+            joint1 prismatic z, joint2..joint6 revolute), or the :class:`RobotModel`
+            holding it.
         q: (N, nv) joint positions [m, rad].
         dq: (N, nv) joint velocities [m/s, rad/s].
         ddq: (N, nv) joint accelerations [m/s^2, rad/s^2].
@@ -180,6 +195,7 @@ def trajectory_dynamics(
         ModelError: on arrays of the wrong shape or non-finite values, an
             unsupported joint type, or when the recursion disagrees with rnea.
     """
+    model = pinocchio_model(model)
     if wrenches not in ("recursion", "rnea"):
         raise ModelError(f"wrenches={wrenches!r}; expected 'recursion' or 'rnea'")
     q = _samples(model, "q", q)
@@ -198,7 +214,9 @@ def trajectory_dynamics(
                 f"Newton-Euler recursion and pin.rnea disagree by {err:.3g} "
                 f"(largest effort {scale:.3g}); the model is not one the recursion reads right"
             )
-        local, fw, mw = ne.spatial_force_local, ne.force_in_world, ne.moment_in_world
+        # world=True fills the world-axes wrenches (None only for world=False).
+        local = ne.spatial_force_local
+        fw, mw = cast("Array", ne.force_in_world), cast("Array", ne.moment_in_world)
     return TrajectoryDynamics(
         effort=effort,
         force_in_world=fw,
@@ -208,18 +226,22 @@ def trajectory_dynamics(
     )
 
 
-def static_dynamics(model: Any, q: ArrayLike) -> TrajectoryDynamics:
+def static_dynamics(model: pin.Model | RobotModel, q: ArrayLike) -> TrajectoryDynamics:
     """Holding loads at rest (dq = ddq = 0): gravity efforts and joint reaction wrenches."""
+    model = pinocchio_model(model)
     q = _samples(model, "q", q)
     zero = np.zeros_like(q)
     return trajectory_dynamics(model, q, zero, zero)
 
 
-def forward_dynamics(model: Any, q: ArrayLike, dq: ArrayLike, tau: ArrayLike) -> Array:
+def forward_dynamics(
+    model: pin.Model | RobotModel, q: ArrayLike, dq: ArrayLike, tau: ArrayLike
+) -> Array:
     """Joint accelerations ddq = ``aba``(q, dq, tau), (N, nv) [m/s^2, rad/s^2].
 
     A single (nv,) sample gives an (nv,) result.
     """
+    model = pinocchio_model(model)
     import pinocchio as pin
 
     one = np.ndim(q) == 1
@@ -234,11 +256,12 @@ def forward_dynamics(model: Any, q: ArrayLike, dq: ArrayLike, tau: ArrayLike) ->
     return _shape_back(ddq, one)
 
 
-def mass_matrix(model: Any, q: ArrayLike) -> Array:
+def mass_matrix(model: pin.Model | RobotModel, q: ArrayLike) -> Array:
     """Joint-space inertia matrix M(q) by ``crba``, symmetric, (N, nv, nv) [kg, kg m, kg m^2].
 
     A single (nv,) sample gives an (nv, nv) result.
     """
+    model = pinocchio_model(model)
     import pinocchio as pin
 
     one = np.ndim(q) == 1
@@ -251,13 +274,14 @@ def mass_matrix(model: Any, q: ArrayLike) -> Array:
     return _shape_back(out, one)
 
 
-def gravity_torques(model: Any, q: ArrayLike) -> Array:
+def gravity_torques(model: pin.Model | RobotModel, q: ArrayLike) -> Array:
     """Efforts that hold the arm still against gravity, g(q), (N, nv) [N, N m].
 
     Torques [N m] of the revolute joints; the prismatic q1 entry is a force [N].
 
     A single (nv,) sample gives an (nv,) result.
     """
+    model = pinocchio_model(model)
     import pinocchio as pin
 
     one = np.ndim(q) == 1
@@ -269,8 +293,9 @@ def gravity_torques(model: Any, q: ArrayLike) -> Array:
     return _shape_back(out, one)
 
 
-def nonlinear_effort(model: Any, q: ArrayLike, dq: ArrayLike) -> Array:
+def nonlinear_effort(model: pin.Model | RobotModel, q: ArrayLike, dq: ArrayLike) -> Array:
     """Coriolis, centrifugal and gravity efforts C(q, dq) dq + g(q), (N, nv) [N, N m]."""
+    model = pinocchio_model(model)
     import pinocchio as pin
 
     one = np.ndim(q) == 1

@@ -30,6 +30,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from pipeweld.config import Config
 from pipeweld.exceptions import ConfigError
+from pipeweld.geometry.seam import seam_from_config
 
 Array = NDArray[np.float64]
 
@@ -44,13 +45,13 @@ def smoothstep(u: ArrayLike) -> tuple[Array, Array, Array, Array]:
         ``(H, h, dh, d2h)``: the integral ``H(u) = int_0^u h`` (``H(1) = 1/2``),
         the smoothstep ``h``, and its first and second derivatives in ``u``.
     """
-    u = np.clip(np.asarray(u, dtype=float), 0.0, 1.0)
-    u2 = u * u
-    u3 = u2 * u
-    big_h = u3 * u * (2.5 - 3.0 * u + u2)
-    h = u3 * (10.0 - 15.0 * u + 6.0 * u2)
-    dh = 30.0 * u2 * (1.0 - u) ** 2
-    d2h = 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u)
+    x = np.clip(np.asarray(u, dtype=float), 0.0, 1.0)
+    x2 = x * x
+    x3 = x2 * x
+    big_h = x3 * x * (2.5 - 3.0 * x + x2)
+    h = x3 * (10.0 - 15.0 * x + 6.0 * x2)
+    dh = 30.0 * x2 * (1.0 - x) ** 2
+    d2h = 60.0 * x * (1.0 - x) * (1.0 - 2.0 * x)
     return big_h, h, dh, d2h
 
 
@@ -196,24 +197,21 @@ class TimeLaw:
         )
 
 
-def seam_angle_range(cfg: Config) -> tuple[float, float]:
-    """Start and end seam angles [rad] of the weld: start_angle to start ± (2 pi + overlap)."""
-    sweep = 2.0 * math.pi + cfg.weld.overlap
-    sign = 1.0 if cfg.weld.direction == "ccw" else -1.0
-    return cfg.weld.start_angle, cfg.weld.start_angle + sign * sweep
-
-
 def time_law_from_config(cfg: Config) -> TimeLaw:
     """Build the time law of the configured weld.
+
+    The seam angles and radius are those of :func:`pipeweld.geometry.seam.seam_from_config`
+    (the seam the planner follows), so the time law and the planned path cover the
+    same seam by construction.
 
     Raises:
         ConfigError: on a bad travel speed or a ramp as long as half the weld.
     """
-    phi_start, phi_end = seam_angle_range(cfg)
+    seam = seam_from_config(cfg)
     return TimeLaw(
-        phi_start=phi_start,
-        phi_end=phi_end,
-        seam_radius=cfg.seam_radius,
+        phi_start=seam.phi_start,
+        phi_end=seam.phi_end,
+        seam_radius=seam.radius,
         travel_speed=cfg.weld.travel_speed,
         ramp_time=cfg.weld.ramp_time,
     )

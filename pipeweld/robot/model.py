@@ -9,18 +9,24 @@ The frame ``electrode_tip`` is the tool frame at L6 on link 6. Gravity is
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from pipeweld.config import Config
 from pipeweld.exceptions import ModelError
 from pipeweld.robot.description import JOINT_NAMES, LINK_NAMES, TIP_FRAME, render_robot_urdf
 
+if TYPE_CHECKING:
+    import pinocchio as pin
+
 STANDARD_GRAVITY = 9.81  # [m/s^2]
 
 
-def build_model(urdf: str, gravity_in_world: Any = (0.0, 0.0, -STANDARD_GRAVITY)) -> Any:
+def build_model(
+    urdf: str, gravity_in_world: ArrayLike = (0.0, 0.0, -STANDARD_GRAVITY)
+) -> pin.Model:
     """Build a ``pinocchio.Model`` from a URDF string and check it is the pipeweld arm.
 
     Args:
@@ -61,7 +67,7 @@ class RobotModel:
 
     cfg: Config
     urdf: str
-    model: Any
+    model: pin.Model
     tip_frame_id: int
 
     @property
@@ -76,7 +82,17 @@ class RobotModel:
         return q
 
 
-def load_model(cfg: Config, gravity_in_world: Any = (0.0, 0.0, -STANDARD_GRAVITY)) -> RobotModel:
+def pinocchio_model(model: pin.Model | RobotModel) -> pin.Model:
+    """The ``pinocchio.Model`` of ``model``: itself, or the one a :class:`RobotModel` holds.
+
+    Every pipeweld function that runs Pinocchio on a model takes either, through this.
+    """
+    return model.model if isinstance(model, RobotModel) else model
+
+
+def load_model(
+    cfg: Config, gravity_in_world: ArrayLike = (0.0, 0.0, -STANDARD_GRAVITY)
+) -> RobotModel:
     """Render the URDF of ``cfg`` and build its Pinocchio model."""
     urdf = render_robot_urdf(cfg)
     model = build_model(urdf, gravity_in_world)

@@ -19,9 +19,12 @@ from __future__ import annotations
 import importlib.metadata
 import sys
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING
 
 from pipeweld.exceptions import ModelError
+
+if TYPE_CHECKING:
+    import pinocchio as pin
 
 #: Robots folder relative to a cmeel prefix.
 ROBOTS_SUBDIR = Path("share") / "example-robot-data" / "robots"
@@ -106,7 +109,7 @@ def robot_urdf_path(name: str) -> Path:
     return path
 
 
-def load_robot_model(name: str) -> Any:
+def load_robot_model(name: str) -> pin.Model:
     """Build the fixed-base Pinocchio model (no geometry) of an example-robot-data arm.
 
     Args:

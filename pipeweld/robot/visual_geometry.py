@@ -8,7 +8,7 @@ electrode tip, each attached to the box of the link it moves with.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -16,6 +16,9 @@ from numpy.typing import ArrayLike, NDArray
 from pipeweld.exceptions import ModelError
 from pipeweld.robot.description import TIP_FRAME
 from pipeweld.robot.model import build_model
+
+if TYPE_CHECKING:
+    import pinocchio as pin
 
 Array = NDArray[np.float64]
 
@@ -33,8 +36,8 @@ class RobotGeometry:
             joint and tip spheres.
     """
 
-    model: Any
-    visual: Any
+    model: pin.Model
+    visual: pin.GeometryModel
     names: tuple[str, ...]
     moving: tuple[int, ...]
     markers: tuple[tuple[int, Array, str], ...]

@@ -11,7 +11,8 @@ from hypothesis import strategies as st
 
 from pipeweld.config import load_config
 from pipeweld.exceptions import ConfigError
-from pipeweld.motion.time_law import TimeLaw, seam_angle_range, smoothstep, time_law_from_config
+from pipeweld.geometry.seam import seam_angles, seam_from_config
+from pipeweld.motion.time_law import TimeLaw, smoothstep, time_law_from_config
 
 
 def _law(**kw) -> TimeLaw:
@@ -102,13 +103,35 @@ def test_ramps_are_c2_at_their_joints():
 def test_cw_direction_decreases_phi():
     cfg = load_config(None, {"weld.direction": "cw", "weld.start_angle": 1.0,
                              "weld.overlap": 0.2})
-    lo, hi = seam_angle_range(cfg)
-    assert (lo, hi) == (1.0, pytest.approx(1.0 - 2 * math.pi - 0.2))
     law = time_law_from_config(cfg)
+    lo, hi = law.phi_start, law.phi_end
+    assert (lo, hi) == (1.0, pytest.approx(1.0 - 2 * math.pi - 0.2))
     s = law.evaluate(np.linspace(0, law.duration, 101))
     assert np.all(np.diff(s.phi) < 0)
     assert s.phi[-1] == pytest.approx(hi, abs=1e-12)
     assert law.arc_length == pytest.approx(cfg.seam_radius * (2 * math.pi + 0.2), rel=1e-14)
+
+
+@pytest.mark.parametrize(
+    "direction, start, overlap",
+    [("ccw", 0.0, 0.0), ("cw", 1.0, 0.2), ("ccw", -2.5, 0.35), ("cw", 7.0, 0.01)],
+)
+def test_time_law_and_seam_cover_the_same_seam(direction, start, overlap):
+    # One source: the law's angles and radius are the seam's, bit for bit, so the law
+    # runs the tip over exactly the angles the planner samples (first and last included).
+    cfg = load_config(None, {"weld.direction": direction, "weld.start_angle": start,
+                             "weld.overlap": overlap})
+    law, seam = time_law_from_config(cfg), seam_from_config(cfg)
+    assert (law.phi_start, law.phi_end, law.seam_radius) == (
+        seam.phi_start, seam.phi_end, seam.radius)
+    assert law.sign == seam.sign
+    assert law.arc_length == pytest.approx(seam.radius * seam.span, rel=1e-15)
+    planned = seam_angles(seam, cfg.planner.sample_spacing)
+    ends = law.evaluate([0.0, law.duration]).phi
+    assert (ends[0], ends[1]) == (planned[0], pytest.approx(planned[-1], abs=1e-12))
+    # The independent statement of the seam: start_angle, then +-(2 pi + overlap).
+    sign = 1.0 if direction == "ccw" else -1.0
+    assert law.phi_end - law.phi_start == pytest.approx(sign * (2 * math.pi + overlap), abs=1e-12)
 
 
 def test_sample_times_include_exact_end():

@@ -1,0 +1,113 @@
+# Minimal type stubs for the part of Pinocchio (PyPI `pin` 4.1) that pipeweld uses.
+#
+# `pin` ships a compiled Boost.Python module without type information (no py.typed,
+# no .pyi). With `ignore_missing_imports` every `pin.Model` annotation would silently
+# be `Any`; these stubs let mypy check the attributes pipeweld reads (e.g. `model.nv`
+# on a RobotModel is an error). Only what pipeweld calls is declared; extend as needed.
+# Read by mypy through `mypy_path = "typings"` in pyproject.toml; never shipped.
+
+from typing import Any, overload
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+_Array = NDArray[np.float64]
+
+class SE3:
+    rotation: _Array
+    translation: _Array
+    @property
+    def homogeneous(self) -> _Array: ...
+    def inverse(self) -> SE3: ...
+    def __mul__(self, other: SE3) -> SE3: ...
+
+class Motion:
+    linear: _Array
+    angular: _Array
+    vector: _Array
+    def __init__(self, linear: ArrayLike, angular: ArrayLike) -> None: ...
+
+class Force:
+    linear: _Array
+    angular: _Array
+    vector: _Array
+
+class Inertia:
+    mass: float
+    lever: _Array
+    inertia: _Array
+
+class JointModel:
+    idx_q: int
+    idx_v: int
+    def shortname(self) -> str: ...
+    def extract(self) -> Any: ...  # the concrete joint model (e.g. .axis of a *Unaligned joint)
+
+class Frame:
+    name: str
+    parentJoint: int
+    placement: SE3
+
+class Data:
+    f: list[Force]
+    oMi: list[SE3]
+    oMf: list[SE3]
+
+class Model:
+    nq: int
+    nv: int
+    njoints: int
+    names: list[str]
+    inertias: list[Inertia]
+    joints: list[JointModel]
+    jointPlacements: list[SE3]
+    parents: list[int]
+    frames: list[Frame]
+    idx_vs: list[int]
+    armature: _Array
+    gravity: Motion
+    @overload
+    def __init__(self) -> None: ...
+    @overload
+    def __init__(self, other: Model) -> None: ...
+    def createData(self) -> Data: ...
+    def getFrameId(self, name: str) -> int: ...
+    def getJointId(self, name: str) -> int: ...
+    def existFrame(self, name: str) -> bool: ...
+
+class GeometryObject:
+    name: str
+    parentJoint: int
+
+class GeometryModel:
+    ngeoms: int
+    geometryObjects: list[GeometryObject]
+
+class GeometryData:
+    oMg: list[SE3]
+    def __init__(self, geometry_model: GeometryModel) -> None: ...
+
+class GeometryType:
+    VISUAL: GeometryType
+    COLLISION: GeometryType
+
+def buildModelFromXML(xml: str) -> Model: ...
+def buildModelFromUrdf(filename: str) -> Model: ...
+def buildGeomFromUrdfString(
+    model: Model, xml: str, geometry_type: GeometryType
+) -> GeometryModel: ...
+def neutral(model: Model) -> _Array: ...
+def forwardKinematics(
+    model: Model, data: Data, q: ArrayLike, v: ArrayLike = ..., a: ArrayLike = ...
+) -> None: ...
+def updateFramePlacements(model: Model, data: Data) -> None: ...
+def updateGeometryPlacements(
+    model: Model, data: Data, geometry_model: GeometryModel, geometry_data: GeometryData
+) -> None: ...
+def rnea(model: Model, data: Data, q: ArrayLike, v: ArrayLike, a: ArrayLike) -> _Array: ...
+def aba(model: Model, data: Data, q: ArrayLike, v: ArrayLike, tau: ArrayLike) -> _Array: ...
+def crba(model: Model, data: Data, q: ArrayLike) -> _Array: ...
+def computeGeneralizedGravity(model: Model, data: Data, q: ArrayLike) -> _Array: ...
+def nonLinearEffects(model: Model, data: Data, q: ArrayLike, v: ArrayLike) -> _Array: ...
+def computeKineticEnergy(model: Model, data: Data, q: ArrayLike, v: ArrayLike) -> float: ...
+def computePotentialEnergy(model: Model, data: Data, q: ArrayLike) -> float: ...
