@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cache
+from typing import Any
 
 from pipeweld.exceptions import ConfigError
 
@@ -51,10 +52,12 @@ def load_materials() -> dict[str, Material]:
 
     data = yaml.safe_load(_materials_text())
     numeric = ("density", "youngs_modulus", "strength", "poisson_ratio")
-    return {
-        k: Material(name=k, **{f: float(v) if f in numeric else str(v) for f, v in d.items()})
-        for k, d in data.items()
-    }
+    table = {}
+    for k, d in data.items():
+        # Parsed YAML: the fields are dynamic until Material checks their names.
+        fields: dict[str, Any] = {f: float(v) if f in numeric else str(v) for f, v in d.items()}
+        table[k] = Material(name=k, **fields)
+    return table
 
 
 def get_material(name: str) -> Material:

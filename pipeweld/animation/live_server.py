@@ -14,9 +14,9 @@ import io
 import subprocess
 import sys
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Generator
 from dataclasses import dataclass
-from typing import Any
+from typing import IO, Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -63,7 +63,7 @@ class Server:
         web_url: the page to open in a browser (``http://127.0.0.1:PORT/static/``).
     """
 
-    process: Any
+    process: subprocess.Popen[bytes]
     zmq_url: str
     web_url: str
 
@@ -81,12 +81,18 @@ class Server:
                 stream.close()
 
 
-def _lines(process: Any, stream: Any, timeout: float) -> Iterator[bytes]:
+def _lines(
+    process: subprocess.Popen[bytes], stream: IO[bytes] | None, timeout: float
+) -> Generator[bytes, None, None]:
     """Yield the lines ``process`` writes on ``stream`` until ``timeout`` [s], its exit or EOF.
 
-    ``stream`` must be unbuffered, so that ``select()`` sees every line not read yet.
+    ``stream`` must be unbuffered, so that ``select()`` sees every line not read yet;
+    ``None`` (a stream that was not piped) yields nothing.
     """
     import selectors
+
+    if stream is None:
+        return
 
     deadline = time.monotonic() + max(timeout, 0.0)
     with selectors.DefaultSelector() as sel:
@@ -244,7 +250,7 @@ def play(
                 sleep(delay)
             pose_robot(root, robot, poses[f], robot.moving)
             now = bead.appear_weld_time <= frames.weld_time[f]
-            for k in np.flatnonzero(now & ~visible):
+            for k in np.flatnonzero(now & ~visible).tolist():
                 bead_node(root, k).set_property("visible", True)
             visible |= now
             shown += 1

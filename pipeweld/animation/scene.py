@@ -83,7 +83,8 @@ def _translation(x: float, y: float, z: float) -> Array:
 
 
 def _colour(rgba: ArrayLike) -> int:
-    r, g, b = (int(round(255 * min(max(float(c), 0.0), 1.0))) for c in list(rgba)[:3])
+    rgb = np.asarray(rgba, dtype=float)[:3]
+    r, g, b = (int(round(255 * min(max(float(c), 0.0), 1.0))) for c in rgb)
     return (r << 16) | (g << 8) | b
 
 

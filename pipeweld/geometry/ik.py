@@ -135,7 +135,7 @@ def arm_ik(
     Returns:
         The absolute link angles and validity.
     """
-    l2, l3, l4, l5, _ = (float(v) for v in link_lengths)
+    l2, l3, l4, l5, _ = (float(v) for v in np.asarray(link_lengths, dtype=float))
     theta2 = np.asarray(theta2, dtype=float)
     theta3 = np.asarray(theta3, dtype=float)
     p4 = joint4_position(joint2_in_world, theta2, theta3, l2, l3)
@@ -189,7 +189,7 @@ def wrist_derivatives(
     Returns:
         Derivatives of all five absolute angles.
     """
-    l2, l3, l4, l5, _ = (float(v) for v in link_lengths)
+    l2, l3, l4, l5, _ = (float(v) for v in np.asarray(link_lengths, dtype=float))
     th = np.asarray(link_angles, dtype=float)
     d23 = np.asarray(d_theta23, dtype=float)
     dd23 = np.asarray(d2_theta23, dtype=float)

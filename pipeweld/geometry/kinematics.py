@@ -119,5 +119,17 @@ def task_jacobian(q: ArrayLike, link_lengths: ArrayLike) -> Array:
 
 
 def wrap_angle(angle: ArrayLike) -> Array:
-    """Wrap angles [rad] to [-pi, pi)."""
+    """Wrap angles [rad] to [-pi, pi) (as float64): the one angle wrap of pipeweld."""
     return (np.asarray(angle, dtype=float) + np.pi) % (2.0 * np.pi) - np.pi
+
+
+def wrap_angle_float32(angle: NDArray[np.float32]) -> NDArray[np.float32]:
+    """Wrap float32 angles [rad] to [-pi, pi], staying in float32: the ladder search's fast path.
+
+    The dynamic-programming search (:mod:`pipeweld.planning.ladder`) wraps millions of
+    angle differences per rung in float32; :func:`wrap_angle` would upcast them to
+    float64 (twice the memory traffic). This subtracts the nearest whole turn, so an
+    odd multiple of pi may come out as +pi (``wrap_angle`` gives -pi), and the result
+    carries float32 rounding (~1e-7 rad), which the search's costs tolerate.
+    """
+    return angle - np.float32(2.0 * np.pi) * np.rint(angle * np.float32(0.5 / np.pi))

@@ -5,5 +5,6 @@ Layer 5 of the package: it may import the base modules and geometry, robot, dyna
 
 __all__ = [
     "time_law",
+    "time_series",
     "trajectory",
 ]

@@ -14,17 +14,21 @@ against the seam, the clearances and the inverse dynamics;
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Protocol
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.config import Config
-from pipeweld.dynamics.rigid_body import trajectory_dynamics
+from pipeweld.dynamics.rigid_body import TrajectoryDynamics, trajectory_dynamics
 from pipeweld.geometry.clearance import chain_clearance
 from pipeweld.geometry.kinematics import forward_kinematics, wrap_angle
 from pipeweld.geometry.seam import seam_from_config, seam_points
 from pipeweld.motion.time_law import TimeLaw
+from pipeweld.robot.model import RobotModel
+
+if TYPE_CHECKING:
+    import pinocchio as pin
 
 Array = NDArray[np.float64]
 
@@ -40,15 +44,71 @@ TRAJECTORY_COLUMNS: tuple[str, ...] = (
     "clearance",
 )  # fmt: skip
 
+class JointPathSampleLike(Protocol):
+    """A joint path sampled at N seam angles (as pipeweld.planning.smoothing.JointPathSample)."""
+
+    @property
+    def q(self) -> Array:
+        """(N, 6) joint positions [m, rad]."""
+        ...
+
+    @property
+    def dq_dphi(self) -> Array:
+        """(N, 6) first derivative in the seam angle [m/rad, 1]."""
+        ...
+
+    @property
+    def d2q_dphi2(self) -> Array:
+        """(N, 6) second derivative in the seam angle [m/rad^2, 1/rad]."""
+        ...
+
+
 class JointPathLike(Protocol):
-    """What the weld job needs of the planner's joint path (see pipeweld.planning.planner)."""
+    """What the weld job needs of the planner's joint path (see pipeweld.planning.planner).
 
-    phi_start: float
-    phi_end: float
+    Read-only properties, so that frozen dataclasses (the planner's ``JointPath``) satisfy it.
+    """
 
-    def evaluate(self, phi: Array) -> Any:
-        """Return an object with ``q``, ``dq_dphi``, ``d2q_dphi2``, each (N, 6)."""
+    @property
+    def phi_start(self) -> float:
+        """Seam angle of the first weld point [rad]."""
+        ...
 
+    @property
+    def phi_end(self) -> float:
+        """Seam angle of the last weld point [rad]."""
+        ...
+
+    def evaluate(self, phi: Array) -> JointPathSampleLike:
+        """Return the path and its first two seam-angle derivatives at ``phi`` [rad]."""
+        ...
+
+
+class SampledMotion(Protocol):
+    """Joint motion at N sample times: what the sizing reads of a trajectory.
+
+    :class:`JointTrajectory` and :class:`WeldTrajectory` satisfy it.
+    """
+
+    @property
+    def t(self) -> Array:
+        """(N,) time [s]."""
+        ...
+
+    @property
+    def q(self) -> Array:
+        """(N, 6) joint positions [m, rad]."""
+        ...
+
+    @property
+    def dq(self) -> Array:
+        """(N, 6) joint velocities [m/s, rad/s]."""
+        ...
+
+    @property
+    def ddq(self) -> Array:
+        """(N, 6) joint accelerations [m/s^2, rad/s^2]."""
+        ...
 
 
 @dataclass(frozen=True)
@@ -130,7 +190,7 @@ class WeldTrajectory:
     tip_error: Array
     tool_angle_error: Array
     clearance: Array
-    dynamics: Any
+    dynamics: TrajectoryDynamics
     floor_clearance: Array | None = None
     plinth_clearance: Array | None = None
 
@@ -140,7 +200,9 @@ class WeldTrajectory:
         return self.dynamics.effort * self.dq
 
 
-def weld_trajectory(joints: JointTrajectory, model: Any, cfg: Config) -> WeldTrajectory:
+def weld_trajectory(
+    joints: JointTrajectory, model: pin.Model | RobotModel, cfg: Config
+) -> WeldTrajectory:
     """Add the tip, the errors against the seam, the clearances and the dynamics.
 
     The clearances are computed from the forward kinematics of the sampled q
@@ -149,7 +211,7 @@ def weld_trajectory(joints: JointTrajectory, model: Any, cfg: Config) -> WeldTra
 
     Args:
         joints: joint trajectory from :func:`joint_trajectory`.
-        model: ``pinocchio.Model`` of the robot.
+        model: ``pinocchio.Model`` of the robot, or the :class:`RobotModel` holding it.
         cfg: the configuration (link lengths, seam, obstacles).
 
     Returns:

@@ -26,6 +26,7 @@ from numpy.typing import NDArray
 from pipeweld.exceptions import InfeasiblePath
 from pipeweld.geometry.clearance import column_distance, pipe_distance, subtended_angle
 from pipeweld.geometry.ik import solve_two_link, unit
+from pipeweld.geometry.kinematics import wrap_angle, wrap_angle_float32
 from pipeweld.geometry.seam import Seam, seam_points
 
 Array = NDArray[np.float64]
@@ -91,15 +92,6 @@ class _Rungs:
     feasible: NDArray[np.bool_]
     penalty: Array
     clearance: Array
-
-
-def _wrap(a: Array) -> Array:
-    return (a + np.pi) % (2.0 * np.pi) - np.pi
-
-
-def _wrap32(a: NDArray[np.float32]) -> NDArray[np.float32]:
-    """Wrap float32 angle differences to [-pi, pi] (fast path of the search)."""
-    return a - np.float32(2.0 * np.pi) * np.rint(a * np.float32(0.5 / np.pi))
 
 
 def _nodes(
@@ -229,8 +221,8 @@ def search_ladder(
 
     base_cost = d2**2 + (d3 - d2) ** 2 + wsoft * (over(d2) + over(d3 - d2))
     base_big = np.maximum(np.abs(d2), np.abs(d3 - d2))
-    theta4 = nodes.theta4.reshape(len(phi), n * n).astype(np.float32)
-    theta5 = nodes.theta5.reshape(len(phi), n * n).astype(np.float32)
+    theta4_32 = nodes.theta4.reshape(len(phi), n * n).astype(np.float32)
+    theta5_32 = nodes.theta5.reshape(len(phi), n * n).astype(np.float32)
     feasible = nodes.feasible.reshape(len(phi), n * n)
     penalty = nodes.penalty.reshape(len(phi), n * n)
     if not feasible[0].any():
@@ -243,8 +235,8 @@ def search_ladder(
     back = np.zeros((len(phi), n * n), dtype=np.int16)
     cols = np.arange(n * n)
     for r in range(1, len(phi)):
-        d4 = _wrap32(theta4[r][None] - theta4[r - 1][gather])
-        d5 = _wrap32(theta5[r][None] - theta5[r - 1][gather])
+        d4 = wrap_angle_float32(theta4_32[r][None] - theta4_32[r - 1][gather])
+        d5 = wrap_angle_float32(theta5_32[r][None] - theta5_32[r - 1][gather])
         s4, s5, s6 = d4 - d3, d5 - d4, dphi - d5
         edge = base_cost + s4 * s4 + s5 * s5 + s6 * s6 + wsoft * (over(s4) + over(s5) + over(s6))
         big = np.maximum(np.maximum(base_big, np.abs(s4)), np.maximum(np.abs(s5), np.abs(s6)))
@@ -259,7 +251,7 @@ def search_ladder(
                 f"ladder search: {why} (elbow sigma {s.sigma:+.0f}, winding {s.winding})",
                 phi=float(phi[r]),
             )
-    back = back.reshape(len(phi), n, n)
+    back_ij = back.reshape(len(phi), n, n)
     flat = int(np.argmin(cost))
     total = float(cost.flat[flat])
     i, j = divmod(flat, n)
@@ -268,20 +260,20 @@ def search_ladder(
     for r in range(len(phi) - 1, -1, -1):
         idx_path[r] = (i, j)
         if r > 0:
-            a, b = offsets[back[r, i, j]]
+            a, b = offsets[back_ij[r, i, j]]
             shifts[r] = (a, b)
             i, j = (i - a) % n, (j - b) % n
     grid = -np.pi + h * np.arange(n)
     rows = np.arange(len(phi))
     theta2 = grid[idx_path[0, 0]] + h * np.cumsum(shifts[:, 0])
-    theta3_0 = theta2[0] + _wrap(grid[idx_path[0, 1]] - theta2[0])
+    theta3_0 = theta2[0] + wrap_angle(grid[idx_path[0, 1]] - theta2[0])
     theta3 = theta3_0 + h * np.cumsum(shifts[:, 1])
     raw4 = nodes.theta4[rows, idx_path[:, 0], idx_path[:, 1]]
     raw5 = nodes.theta5[rows, idx_path[:, 0], idx_path[:, 1]]
     theta4 = np.unwrap(raw4)
-    theta4 += theta3[0] + _wrap(theta4[0] - theta3[0]) - theta4[0]
+    theta4 += theta3[0] + wrap_angle(theta4[0] - theta3[0]) - theta4[0]
     theta5 = np.unwrap(raw5)
-    theta5 += theta4[0] + _wrap(theta5[0] - theta4[0]) - theta5[0]
+    theta5 += theta4[0] + wrap_angle(theta5[0] - theta4[0]) - theta5[0]
     angles = np.column_stack([theta2, theta3, theta4, theta5, phi + np.pi + seam.tool_offset])
     clear = nodes.clearance[rows, idx_path[:, 0], idx_path[:, 1]]
     return LadderPath(phi=phi, link_angles=angles, min_clearance=clear, cost=total)
@@ -344,8 +336,8 @@ def refine_ladder(
     for r in range(1, rungs):
         d2 = th2[r][None, :] - th2[r - 1][:, None]  # (from, to)
         d3 = th3[r][None, :] - th3[r - 1][:, None]
-        d4 = _wrap(th4[r][None, :] - th4[r - 1][:, None])
-        d5 = _wrap(th5[r][None, :] - th5[r - 1][:, None])
+        d4 = wrap_angle(th4[r][None, :] - th4[r - 1][:, None])
+        d5 = wrap_angle(th5[r][None, :] - th5[r - 1][:, None])
         steps = (d2, d3 - d2, d4 - d3, d5 - d4, dphi - d5)
         edge = sum(x * x + s.step_weight / dphi**2 * over(x) for x in steps)
         big = np.maximum.reduce([np.abs(x) for x in steps])
@@ -364,9 +356,9 @@ def refine_ladder(
     rows = np.arange(rungs)
     theta2, theta3 = th2[rows, idx], th3[rows, idx]
     theta4 = np.unwrap(th4[rows, idx])
-    theta4 += theta3[0] + _wrap(theta4[0] - theta3[0]) - theta4[0]
+    theta4 += theta3[0] + wrap_angle(theta4[0] - theta3[0]) - theta4[0]
     theta5 = np.unwrap(th5[rows, idx])
-    theta5 += theta4[0] + _wrap(theta5[0] - theta4[0]) - theta5[0]
+    theta5 += theta4[0] + wrap_angle(theta5[0] - theta4[0]) - theta5[0]
     angles = np.column_stack([theta2, theta3, theta4, theta5, phi + np.pi + seam.tool_offset])
     clear = nodes.clearance.reshape(rungs, k)[rows, idx]
     return LadderPath(phi=phi, link_angles=angles, min_clearance=clear, cost=total)

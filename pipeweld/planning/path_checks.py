@@ -1,8 +1,8 @@
-"""Checks of a weld path: geometric impossibilities before a search, and a path's verification.
+"""Checks of a weld path: geometric impossibilities before a search, and a path's check.
 
 :func:`check_geometry` rejects seams no search can follow (joint 2 in the pipe,
 out of reach, link 6 through the plinth column, the wrist circle below the
-floor). :func:`verify_joint_path` checks a smooth joint path on a fine grid
+floor). :func:`check_joint_path` checks a smooth joint path on a fine grid
 against every requirement of the weld, by forward kinematics: tip and tool
 errors, the elbow singularity, every clearance, the winding about the pipe,
 joint limits and the joint rate along the seam. The planner never returns a
@@ -91,9 +91,9 @@ def check_geometry(cfg: Config, seam: Seam, phi: Array) -> None:
         )
 
 
-# --------------------------------------------------------------------------- verification
+# --------------------------------------------------------------------------- path check
 @dataclass(frozen=True)
-class Verification:
+class PathCheck:
     """Result of checking a joint path on a fine grid.
 
     Attributes:
@@ -111,7 +111,7 @@ class Verification:
     min_clearance: float
 
 
-def verify_joint_path(cfg: Config, path: JointPath, winding: int, phi: Array) -> Verification:
+def check_joint_path(cfg: Config, path: JointPath, winding: int, phi: Array) -> PathCheck:
     """Check a joint path at seam angles ``phi`` against every requirement of the weld."""
     pl = cfg.planner
     seam = path.seam
@@ -179,7 +179,7 @@ def verify_joint_path(cfg: Config, path: JointPath, winding: int, phi: Array) ->
             i = int(np.argmin(ok))
             failure = InfeasiblePath(reason, phi=float(phi[i]), value=float(value[i]), valid=valid)
             break
-    return Verification(
+    return PathCheck(
         failure=failure,
         max_tip_error=float(tip_err.max()),
         max_tool_angle_error=float(tool_err.max()),

@@ -18,7 +18,7 @@ made explicit):
    Theta2(phi), Theta3(phi) fitted to the search path, refined if needed by
    sparse least squares under hinge barriers (clearances, joint rate,
    singularity) with stiffening continuation.
-3. **Verification** (:mod:`pipeweld.planning.path_checks`) on a grid ten times finer
+3. **Checks** (:mod:`pipeweld.planning.path_checks`) on a grid ten times finer
    than ``sample_spacing``: tip and tool errors by forward kinematics, every
    clearance, the winding, joint limits and the joint rate. A path that fails
    is not returned: the next branch is tried, else
@@ -43,7 +43,7 @@ from pipeweld.exceptions import InfeasiblePath
 from pipeweld.geometry.ik import ELBOW_SIGN
 from pipeweld.geometry.seam import Seam, seam_angles, seam_from_config
 from pipeweld.planning.ladder import LadderPath, LadderSettings, refine_ladder, search_ladder
-from pipeweld.planning.path_checks import Verification, check_geometry, verify_joint_path
+from pipeweld.planning.path_checks import PathCheck, check_geometry, check_joint_path
 from pipeweld.planning.smoothing import (
     JointPath,
     RefineSettings,
@@ -53,7 +53,7 @@ from pipeweld.planning.smoothing import (
 
 Array = NDArray[np.float64]
 
-#: Verification grid: this many samples per planner sample spacing.
+#: Path-check grid: this many samples per planner sample spacing.
 FINE_FACTOR = 10
 
 
@@ -126,6 +126,11 @@ def _ladder_settings(cfg: Config, sigma: float, winding: int) -> LadderSettings:
     )
 
 
+def _progress(exc: InfeasiblePath, seam: Seam) -> float:
+    """How far along the seam [rad] a failed search got (-1 when it gives no angle)."""
+    return -1.0 if exc.phi is None else abs(exc.phi - seam.phi_start)
+
+
 def _search(cfg: Config, seam: Seam) -> Iterator[tuple[LadderPath, float, int]]:
     """Run the ladder search on each allowed branch and winding, lazily.
 
@@ -153,8 +158,7 @@ def _search(cfg: Config, seam: Seam) -> Iterator[tuple[LadderPath, float, int]]:
                     seam, rungs, cfg.robot.lengths, cfg.pipe.radius, _ladder_settings(cfg, sigma, k)
                 )
             except InfeasiblePath as exc:
-                start = seam.phi_start
-                if failure is None or abs(exc.phi - start) > abs(failure.phi - start):
+                if failure is None or _progress(exc, seam) > _progress(failure, seam):
                     failure = exc
                 continue
             found.append((path, sigma, k))
@@ -166,14 +170,16 @@ def _search(cfg: Config, seam: Seam) -> Iterator[tuple[LadderPath, float, int]]:
 
 def _smooth(
     cfg: Config, seam: Seam, coarse: LadderPath, sigma: float, winding: int, fine: Array
-) -> tuple[JointPath, Verification | InfeasiblePath]:
-    """Refine the coarse path, fit and refine its splines until it verifies on ``fine``."""
+) -> tuple[JointPath, PathCheck]:
+    """Refine the coarse path, fit and refine its splines until it passes the check on ``fine``.
+
+    Returns the passing path and its check, else the last path tried and its failed check.
+    """
     pl = cfg.planner
     ladder = refine_ladder(
         seam, coarse, cfg.robot.lengths, cfg.pipe.radius, _ladder_settings(cfg, sigma, winding)
     )
     spline = fit_free_angles(ladder.phi, ladder.link_angles[:, :2], pl.knot_spacing)
-    failure: InfeasiblePath | None = None
     # Penalty continuation: each stage starts from the previous spline, with stiffer hinges.
     stages = ((0, 0.0, 0.0), (30, 100.0, 0.1), (40, 300.0, 0.05), (60, 1000.0, 0.02))
     for nfev, stiffness, headroom in stages:
@@ -181,11 +187,10 @@ def _smooth(
             settings = _refine_settings(cfg, sigma, winding, stiffness, headroom)
             spline = refine_free_angles(spline, seam, cfg.robot.lengths, settings, nfev)
         path = _joint_path(cfg, seam, ladder, sigma, spline)
-        check = verify_joint_path(cfg, path, winding, fine)
+        check = check_joint_path(cfg, path, winding, fine)
         if check.failure is None:
-            return path, check
-        failure = check.failure
-    return path, failure
+            break
+    return path, check
 
 
 # --------------------------------------------------------------------------- smoothing
@@ -258,11 +263,11 @@ def plan_weld_path(cfg: Config) -> WeldPath:
     failure: InfeasiblePath | None = None
     for coarse, sigma, winding in _search(cfg, seam):
         path, check = _smooth(cfg, seam, coarse, sigma, winding, fine)
-        if isinstance(check, Verification):
+        if check.failure is None:
             break
-        failure = failure or check  # report the cheapest path's failure
+        failure = failure or check.failure  # report the cheapest path's failure
     else:
-        raise failure
+        raise failure if failure is not None else InfeasiblePath("no candidate path to smooth")
     sample = path.evaluate(phi)
     clear = path.clearances(phi)
     return WeldPath(

@@ -21,7 +21,7 @@ from pipeweld.geometry.ik import arm_ik, normal, relative_from_absolute, unit, w
 
 if TYPE_CHECKING:  # scipy loads when a path is fitted, not at import
     from scipy.interpolate import BSpline
-from pipeweld.geometry.kinematics import forward_kinematics
+from pipeweld.geometry.kinematics import forward_kinematics, wrap_angle
 from pipeweld.geometry.seam import Seam, seam_points
 
 Array = NDArray[np.float64]
@@ -44,10 +44,6 @@ class JointPathSample:
     dq_dphi: Array
     d2q_dphi2: Array
     elbow_sine: Array
-
-
-def _wrap(a: Array) -> Array:
-    return (a + np.pi) % (2.0 * np.pi) - np.pi
 
 
 @dataclass(frozen=True)
@@ -113,7 +109,7 @@ class JointPath:
         angles = ik.link_angles.copy()
         for k in (0, 1):
             ref = np.interp(phi_c, self.reference_phi, self.reference_theta45[:, k])
-            angles[:, 2 + k] = ref + _wrap(angles[:, 2 + k] - ref)
+            angles[:, 2 + k] = ref + wrap_angle(angles[:, 2 + k] - ref)
         rho = self.seam.wrist_radius
         der = wrist_derivatives(
             angles,

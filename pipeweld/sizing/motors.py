@@ -31,6 +31,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.config import Config
+from pipeweld.motion.time_series import rms_in_time
+from pipeweld.motion.trajectory import SampledMotion
 from pipeweld.sizing.link_loads import link_loads
 
 Array = NDArray[np.float64]
@@ -131,15 +133,6 @@ def drive_train(cfg: Config, joint: int, gear_ratio: float | None = None) -> Dri
         return DriveTrain(mc.screw_lead / (2 * math.pi * g * eta), 2 * math.pi * g / mc.screw_lead,
                           g, eta)
     return DriveTrain(1.0 / (g * eta), g, g, eta)
-
-
-def _rms_in_time(t: Array, values: Array) -> Array:
-    """Time-weighted RMS (trapezoid rule) of each column of ``values`` over ``t``."""
-    if len(t) < 2 or t[-1] <= t[0]:
-        return np.sqrt(np.mean(values**2, axis=0))
-    sq = values**2
-    integral = np.sum(0.5 * (sq[1:] + sq[:-1]) * np.diff(t)[:, None], axis=0)
-    return np.sqrt(integral / (t[-1] - t[0]))
 
 
 def motor_margin(motor: StepperMotor, torque: Array, speed: Array, holding: float) -> float:
@@ -286,12 +279,12 @@ def size_joint(joint: int, t: Array, effort: Array, rate: Array, holding: float,
     return JointMotorSizing(
         joint=joint, prismatic=joint == 1,
         peak_effort=float(np.max(np.abs(effort))),
-        rms_effort=float(_rms_in_time(t, effort[:, None])[0]),
+        rms_effort=float(rms_in_time(t, effort[:, None])[0]),
         holding_effort=float(abs(holding)), peak_speed=peak_rate, peak_speed_rpm=turns,
         peak_power=float(np.max(np.abs(effort * rate))),
         gear_ratio=dt_.gear_ratio, efficiency=dt_.efficiency,
         motor_peak_torque=float(np.max(torque)),
-        motor_rms_torque=float(_rms_in_time(t, torque[:, None])[0]),
+        motor_rms_torque=float(rms_in_time(t, torque[:, None])[0]),
         motor_holding_torque=hold, motor_peak_speed=float(np.max(speed)),
         motor_peak_speed_rpm=float(np.max(speed)) * RAD_S_TO_RPM,
         motor=chosen, margin=margin, required_ratio=req, required_ratio_motor=req_motor,
@@ -333,14 +326,14 @@ class MotorSizing:
         }
 
 
-def size_motors(traj: Any, cfg: Config,
+def size_motors(traj: SampledMotion, cfg: Config,
                 catalogue: tuple[StepperMotor, ...] | None = None) -> MotorSizing:
     """Size the six joint motors along a trajectory.
 
     Args:
         traj: a ``WeldTrajectory`` (``t``, ``q``, ``dq``, ``ddq`` and ``dynamics.effort``);
-            without ``dynamics`` the efforts come from the planar recursion of
-            :func:`pipeweld.sizing.structure.link_loads`.
+            without ``dynamics`` (a ``JointTrajectory``) the efforts come from the
+            planar recursion of :func:`pipeweld.sizing.link_loads.link_loads`.
         cfg: the configuration (``cfg.motors``, and the robot for the holding effort).
         catalogue: motors to choose from; default the packaged catalogue.
 

@@ -33,6 +33,7 @@ from numpy.typing import NDArray
 
 from pipeweld.config import Config
 from pipeweld.materials import Material, get_material
+from pipeweld.motion.trajectory import SampledMotion
 from pipeweld.robot.model import STANDARD_GRAVITY
 from pipeweld.sizing.link_loads import LOADED_LINK_NAMES, link_loads, outstretched_q, section_stress
 from pipeweld.sizing.section_sizing import (
@@ -194,7 +195,7 @@ def _finite_or_none(x: float) -> float | None:
     return float(x) if math.isfinite(x) else None
 
 
-def check_structure(traj: Any, cfg: Config) -> StructureCheck:
+def check_structure(traj: SampledMotion, cfg: Config) -> StructureCheck:
     """Check links 2..6 along a trajectory: stress, safety factor, deflection, width needed.
 
     Args:

@@ -78,6 +78,8 @@ class Model:
 class GeometryObject:
     name: str
     parentJoint: int
+    geometry: Any  # an hpp-fcl shape (Box, Sphere, ...): its attributes depend on the shape
+    meshColor: _Array
 
 class GeometryModel:
     ngeoms: int
