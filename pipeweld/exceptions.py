@@ -7,6 +7,7 @@ single line that tells the user what to change.
 
 from __future__ import annotations
 
+import os
 from typing import Any
 
 
@@ -33,7 +34,7 @@ class ConfigError(PipeweldError, ValueError):
 class OutputPathError(PipeweldError, OSError):
     """An output path cannot be written (e.g. its folder does not exist)."""
 
-    def __init__(self, path: Any, reason: str) -> None:
+    def __init__(self, path: str | os.PathLike[str], reason: str) -> None:
         self.path = path
         self.reason = reason
         super().__init__(f"output path {str(path)!r}: {reason}")

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import base64
 import json
+from pathlib import Path
 from typing import Any
 
 from numpy.typing import ArrayLike
@@ -188,13 +189,13 @@ def animation_html(
 
 
 def write_animation(
-    path: Any,
+    path: str | Path,
     cfg: Config,
     t: ArrayLike,
     q: ArrayLike,
     urdf: str | None = None,
     speed: float = DEFAULT_SPEED,
     max_frames: int = MAX_FRAMES,
-) -> Any:
+) -> Path:
     """Write :func:`animation_html` to ``path`` atomically; return the path."""
     return atomic_write_text(path, animation_html(cfg, t, q, urdf, speed, max_frames))

@@ -17,14 +17,16 @@ operations instead of running them; nothing here depends on which.
 
 from __future__ import annotations
 
-from typing import Any
+from collections.abc import Iterable
+from typing import Any, SupportsFloat
 
 import numpy as np
 from numpy.typing import NDArray
 
 Array = NDArray[np.float64]
 #: One component over the N samples: an (N,) array, an exact float constant, or
-#: a tape symbol.
+#: a tape symbol (:mod:`pipeweld.dynamics.op_tape`). Any on purpose: the recursion is
+#: duck-typed over the three (a Union would need every mixed operator declared).
 Comp = Any
 
 
@@ -76,7 +78,7 @@ class Vec3:
         self.x, self.y, self.z = x, y, z
 
     @classmethod
-    def const(cls, values: Any) -> Vec3:
+    def const(cls, values: Iterable[SupportsFloat]) -> Vec3:
         """A constant vector from three numbers (e.g. a (3,) array), as exact floats."""
         x, y, z = (float(v) for v in values)
         return cls(x, y, z)

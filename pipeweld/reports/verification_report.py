@@ -19,7 +19,7 @@ from numpy.typing import NDArray
 from pipeweld.simulation.seam_errors import (
     STANDOFF_TOLERANCE,
     TOOL_ANGLE_TOLERANCE,
-    WeldVerification,
+    SeamErrors,
 )
 
 if TYPE_CHECKING:
@@ -39,7 +39,7 @@ VERIFICATION_COLUMNS: tuple[str, ...] = (
 )
 
 
-def _run_summary(ver: WeldVerification) -> dict[str, Any]:
+def _run_summary(ver: SeamErrors) -> dict[str, Any]:
     sim = ver.simulation
     return {
         "control_law": sim.law,
@@ -167,7 +167,7 @@ def verification_report(summary: dict[str, Any]) -> str:
 
 
 def verification_table(
-    ver: WeldVerification, period: float | None = None
+    ver: SeamErrors, period: float | None = None
 ) -> tuple[tuple[str, ...], list[Array]]:
     """verification.csv: the names of :data:`VERIFICATION_COLUMNS` and their arrays.
 

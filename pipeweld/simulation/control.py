@@ -35,12 +35,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-from pipeweld.exceptions import ConfigError
+from pipeweld.exceptions import ConfigError, ModelError
+from pipeweld.simulation.desired_trajectory import DesiredSample
 
 Array = NDArray[np.float64]
 
@@ -154,7 +154,7 @@ def sensor_noise(
 
 def control_offsets(
     law: str,
-    ref: Any,
+    ref: DesiredSample,
     tau_ff: Array,
     kp: float,
     kd: float,
@@ -179,9 +179,14 @@ def control_offsets(
     Returns:
         (N, nv): computed torque ``q_d'' + kd q_d' + kp q_d``; feed-forward + PD
         ``M0^-1 tau_ff + kd q_d' + kp q_d``; open loop the (saturated) torque itself.
+
+    Raises:
+        ModelError: for ``feedforward_pd`` without ``metric``.
     """
     if law in COMPUTED_TORQUE_LAWS:
         return ref.ddq + kd * ref.dq + kp * ref.q
     if law == "feedforward_pd":
+        if metric is None:
+            raise ModelError("the feedforward_pd law needs the constant inertia M0 (metric)")
         return np.linalg.solve(metric, tau_ff.T).T + kd * ref.dq + kp * ref.q
     return np.clip(tau_ff, lo, hi) if bool(np.isfinite(hi).any()) else tau_ff

@@ -11,18 +11,39 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Protocol, cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pipeweld.exceptions import ModelError
-from pipeweld.motion.trajectory import joint_trajectory
+from pipeweld.motion.time_law import TimeLaw
+from pipeweld.motion.trajectory import JointPathLike, JointTrajectory, joint_trajectory
 
 Array = NDArray[np.float64]
 
+
+class JointStates(Protocol):
+    """Joint positions, velocities and accelerations at N times (e.g. a JointTrajectory)."""
+
+    @property
+    def q(self) -> ArrayLike:
+        """(N, nv) [m, rad]."""
+        ...
+
+    @property
+    def dq(self) -> ArrayLike:
+        """(N, nv) [m/s, rad/s]."""
+        ...
+
+    @property
+    def ddq(self) -> ArrayLike:
+        """(N, nv) [m/s^2, rad/s^2]."""
+        ...
+
+
 #: ``desired(t) -> (q, dq, ddq)``, each (len(t), 6), or an object with ``q, dq, ddq``.
-Desired = Callable[[Array], Any]
+Desired = Callable[[Array], "JointStates | tuple[ArrayLike, ArrayLike, ArrayLike]"]
 
 
 @dataclass(frozen=True)
@@ -56,10 +77,12 @@ def sample_desired(desired: Desired, t: ArrayLike, nv: int = 6) -> DesiredSample
     """
     t = np.asarray(t, dtype=float)
     out = desired(t)
+    # mypy cannot narrow by hasattr: the casts state what the test found.
     if all(hasattr(out, a) for a in ("q", "dq", "ddq")):
-        q, dq, ddq = out.q, out.dq, out.ddq
+        states = cast(JointStates, out)
+        q, dq, ddq = states.q, states.dq, states.ddq
     else:
-        q, dq, ddq = out
+        q, dq, ddq = cast("tuple[ArrayLike, ArrayLike, ArrayLike]", out)
     arrays = [np.ascontiguousarray(a, dtype=float) for a in (q, dq, ddq)]
     for name, a in zip(("q", "dq", "ddq"), arrays, strict=True):
         if a.shape != (t.size, nv):
@@ -69,7 +92,7 @@ def sample_desired(desired: Desired, t: ArrayLike, nv: int = 6) -> DesiredSample
     return DesiredSample(t=t, q=arrays[0], dq=arrays[1], ddq=arrays[2])
 
 
-def desired_from_plan(joint_path: Any, time_law: Any) -> Desired:
+def desired_from_plan(joint_path: JointPathLike, time_law: TimeLaw) -> Desired:
     """The planned weld as a function of time: q_d(phi(t)) and its analytic rates.
 
     Args:
@@ -81,7 +104,7 @@ def desired_from_plan(joint_path: Any, time_law: Any) -> Desired:
         ``desired(t) -> JointTrajectory`` (attributes ``q, dq, ddq``), vectorised in t [s].
     """
 
-    def desired(t: Array) -> Any:
+    def desired(t: Array) -> JointTrajectory:
         return joint_trajectory(joint_path, time_law, np.asarray(t, dtype=float))
 
     return desired

@@ -16,12 +16,16 @@ in-place numpy operations per stage (see ``benchmarks/bench_simulate.py``).
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
 
+from pipeweld.exceptions import ModelError
 from pipeweld.simulation.control import COMPUTED_TORQUE_LAWS
+
+if TYPE_CHECKING:
+    import pinocchio as pin
 
 Array = NDArray[np.float64]
 
@@ -88,7 +92,6 @@ class RK4Loop:
     """The fixed-step RK4 loop on preallocated buffers (used by ``simulate``; not thread-safe).
 
     Args:
-        pin: the ``pinocchio`` module (imported lazily by the caller).
         model: the controller's ``pin.Model`` (RNEA of the computed-torque laws).
         plant: the simulated arm's ``pin.Model`` (ABA).
         h: step [s].
@@ -98,13 +101,15 @@ class RK4Loop:
         hi: (nv,) upper saturation bounds [N, N m].
         saturate: whether any bound is finite.
         metric: the constant inertia M0 of ``feedforward_pd``, else None.
+
+    Raises:
+        ModelError: for ``feedforward_pd`` without ``metric``.
     """
 
     def __init__(
         self,
-        pin: Any,
-        model: Any,
-        plant: Any,
+        model: pin.Model,
+        plant: pin.Model,
         h: float,
         gains: tuple[float, float, float],
         law: str,
@@ -113,10 +118,17 @@ class RK4Loop:
         saturate: bool,
         metric: Array | None,
     ) -> None:
-        self.pin, self.model, self.plant, self.h = pin, model, plant, h
+        import pinocchio
+
+        if law == "feedforward_pd" and metric is None:
+            raise ModelError("the feedforward_pd law needs the constant inertia M0 (metric)")
+        self.aba, self.rnea = pinocchio.aba, pinocchio.rnea
+        self.model, self.plant, self.h = model, plant, h
         self.kp, self.kd, self.ki = gains
         self.w, self.w_end = rk4_tableau(h, *gains)
-        self.law, self.lo, self.hi, self.saturate, self.metric = law, lo, hi, saturate, metric
+        self.law, self.lo, self.hi, self.saturate = law, lo, hi, saturate
+        # Read only by feedforward_pd (checked above); an empty matrix stands for "none".
+        self.metric: Array = np.zeros((0, 0)) if metric is None else metric
 
     def torque_at(self, x: Array, offset: Array, noise: Array | None) -> Array:
         """The applied torque at one state ``x`` (3, nv), as the loop computes it at a stage.
@@ -133,7 +145,7 @@ class RK4Loop:
             q, v = q + noise[0], v + noise[1]
         u = offset - self.kp * q - self.kd * v + self.ki * x[2]
         if self.law in COMPUTED_TORQUE_LAWS:
-            tq = self.pin.rnea(self.model, self.model.createData(), q, v, u)
+            tq = self.rnea(self.model, self.model.createData(), q, v, u)
         else:
             tq = self.metric @ u
         return np.clip(tq, self.lo, self.hi) if self.saturate else tq
@@ -167,7 +179,7 @@ class RK4Loop:
         z[:3] = x[0]
         if self.law in COMPUTED_TORQUE_LAWS and noise is None and not self.saturate:
             return self._run_computed_torque(x, tau, oq, q_desired_steps, threshold, step0, z)
-        aba, rnea, dot, add = self.pin.aba, self.pin.rnea, np.dot, np.add
+        aba, rnea, dot, add = self.aba, self.rnea, np.dot, np.add
         model, plant, w, w_end = self.model, self.plant, self.w, self.w_end
         lo, hi, saturate, metric = self.lo, self.hi, self.saturate, self.metric
         pdata, cdata = plant.createData(), model.createData()
@@ -236,7 +248,7 @@ class RK4Loop:
 
         Same arithmetic as the general loop, with the four stages written out.
         """
-        aba, rnea, dot = self.pin.aba, self.pin.rnea, np.dot
+        aba, rnea, dot = self.aba, self.rnea, np.dot
         model, plant, w_end = self.model, self.plant, self.w_end
         w0, w1, w2, w3 = self.w
         pdata, cdata = plant.createData(), model.createData()

@@ -15,11 +15,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from pipeweld.config import Config
 from pipeweld.geometry.kinematics import forward_kinematics, wrap_angle
 from pipeweld.geometry.seam import seam_from_config
 from pipeweld.simulation.simulator import SimulationResult
@@ -44,15 +44,15 @@ class SeamCircle:
     radius: float
 
     @classmethod
-    def from_config(cls, cfg: Any) -> SeamCircle:
+    def from_config(cls, cfg: Config) -> SeamCircle:
         """The seam circle of a :class:`~pipeweld.config.Config`."""
         seam = seam_from_config(cfg)
         return cls(centre_in_world=seam.centre_in_world, radius=seam.radius)
 
 
 @dataclass(frozen=True)
-class WeldVerification:
-    """A simulated weld checked against the seam.
+class SeamErrors:
+    """A simulated weld measured against the seam: its standoff, tool-angle and tracking errors.
 
     Attributes:
         simulation: the forward-dynamics run.
@@ -117,7 +117,7 @@ class WeldVerification:
 
 def seam_errors(
     simulation: SimulationResult, seam: SeamCircle, link_lengths: ArrayLike
-) -> WeldVerification:
+) -> SeamErrors:
     """Measure the simulated electrode against the seam circle (closed-form FK).
 
     Args:
@@ -132,7 +132,7 @@ def seam_errors(
     pointing = np.arctan2(-rel[:, 1], -rel[:, 0])
     tool_err = wrap_angle(pose.tool_angle - pointing)
     planned = forward_kinematics(simulation.q_desired, link_lengths).tip_position_in_world
-    return WeldVerification(
+    return SeamErrors(
         simulation=simulation,
         seam=seam,
         tip_position_in_world=tip,

@@ -30,13 +30,14 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pipeweld.dynamics.rigid_body import mass_matrix, rnea_effort
 from pipeweld.exceptions import ConfigError, ModelError
+from pipeweld.robot.model import RobotModel, pinocchio_model
 from pipeweld.simulation.control import (
     COMPUTED_TORQUE_LAWS,
     ControlGains,
@@ -48,6 +49,9 @@ from pipeweld.simulation.control import (
 )
 from pipeweld.simulation.desired_trajectory import Desired, sample_desired
 from pipeweld.simulation.integrators import RK4Loop
+
+if TYPE_CHECKING:
+    import pinocchio as pin
 
 __all__ = [
     "MechanicalEnergy",
@@ -117,7 +121,7 @@ def _check_step(t_start: float, t_end: float, dt: float) -> tuple[int, float]:
 
 
 def simulate(
-    model: Any,
+    model: pin.Model | RobotModel,
     desired: Desired,
     t_start: float,
     t_end: float,
@@ -130,7 +134,7 @@ def simulate(
     noise_std: float = 0.0,
     noise_rate_std: float = 0.0,
     seed: int = 0,
-    plant_model: Any = None,
+    plant_model: pin.Model | RobotModel | None = None,
     divergence_threshold: float = 1.0,
     x0: ArrayLike | None = None,
     feedforward: Callable[[Array], ArrayLike] | None = None,
@@ -139,8 +143,9 @@ def simulate(
     """Integrate the arm's forward dynamics with RK4 under a torque law.
 
     Args:
-        model: the controller's ``pin.Model`` (nq = nv); also the plant unless
-            ``plant_model`` is given. Gravity comes from ``model.gravity``.
+        model: the controller's ``pin.Model`` (nq = nv), or the :class:`RobotModel`
+            holding it; also the plant unless ``plant_model`` is given. Gravity comes
+            from ``model.gravity``.
         desired: desired trajectory, ``desired(t) -> (q, dq, ddq)`` (vectorised in t).
         t_start: start time [s]; the state starts on the plan there unless ``x0``.
         t_end: end time [s].
@@ -152,7 +157,8 @@ def simulate(
         noise_std: std of the joint position measurement noise [m, rad].
         noise_rate_std: std of the joint velocity measurement noise [m/s, rad/s].
         seed: seed of the noise generator.
-        plant_model: the simulated arm, if it differs from ``model``.
+        plant_model: the simulated arm (``pin.Model`` or :class:`RobotModel`), if it
+            differs from ``model``.
         divergence_threshold: stop when any joint error exceeds this [m, rad]
             or the state is not finite (checked every 16 steps).
         x0: initial state (q, dq) of shape (2 nv,), default the plan at t_start.
@@ -167,9 +173,8 @@ def simulate(
         ConfigError: on a bad step, law, gain, limit or noise value.
         ModelError: when a model has nq != nv or ``desired`` is malformed.
     """
-    import pinocchio as pin
-
-    plant = model if plant_model is None else plant_model
+    model = pinocchio_model(model)
+    plant = model if plant_model is None else pinocchio_model(plant_model)
     nv = model.nv
     if model.nq != nv or plant.nq != nv or plant.nv != nv:
         raise ModelError(f"simulate needs nq == nv for controller and plant, got {model.nq}, {nv}")
@@ -186,15 +191,17 @@ def simulate(
     start = None
     if law == "feedforward_pd" or x0 is None:
         start = sample_desired(desired, np.array([t_start]), nv)
-    metric = mass_matrix(model, start.q[0]) if law == "feedforward_pd" else None
+    metric = None
+    if start is not None and law == "feedforward_pd":
+        metric = mass_matrix(model, start.q[0])
     x = np.empty((n + 1, 3, nv))  # q, v and the integral of the joint error
-    if x0 is None:
+    if x0 is not None:
+        x_start = np.asarray(x0, dtype=float)
+        if x_start.shape != (2 * nv,):
+            raise ModelError(f"x0 must have shape {(2 * nv,)}, got {x_start.shape}")
+        x[0, :2] = x_start.reshape(2, nv)
+    elif start is not None:  # always, without x0
         x[0, 0], x[0, 1] = start.q[0], start.dq[0]
-    else:
-        x0 = np.asarray(x0, dtype=float)
-        if x0.shape != (2 * nv,):
-            raise ModelError(f"x0 must have shape {(2 * nv,)}, got {x0.shape}")
-        x[0, :2] = x0.reshape(2, nv)
     x[0, 2] = 0.0
     tau = np.empty((n + 1, nv))
     q_des = np.empty((n + 1, nv))
@@ -204,14 +211,14 @@ def simulate(
     if law != "open_loop" and (noise_std > 0.0 or noise_rate_std > 0.0):
         noise = sensor_noise(n + 1, nv, noise_std, noise_rate_std, seed, kp, kd)
 
-    loop = RK4Loop(pin, model, plant, h, (kp, kd, ki), law, lo, hi, saturate, metric)
+    loop = RK4Loop(model, plant, h, (kp, kd, ki), law, lo, hi, saturate, metric)
     steps, reason = 0, ""
     # The desired state and the control offsets are evaluated chunk by chunk (bounded
     # memory, and a diverging run stops early without evaluating the rest).
     for a in range(0, n, chunk_steps):
         b = min(n, a + chunk_steps)
         # Stage times of steps a..b-1 and the end: index 2k = t_(a+k), 2k+1 = t_(a+k) + h/2.
-        t_stage = t_start + h * (a + 0.5 * np.arange(2 * (b - a) + 1))
+        t_stage = t_start + h * (a + 0.5 * np.arange(2 * (b - a) + 1, dtype=float))
         if b == n:
             t_stage[-1] = t_end
         ref = sample_desired(desired, t_stage, nv)
@@ -246,7 +253,7 @@ def simulate(
                 x[steps], oq[2 * taken, 0], None if noise is None else noise[steps]
             )
             break
-    t = t_start + h * np.arange(steps + 1)
+    t = t_start + h * np.arange(steps + 1, dtype=float)
     if steps == n:
         t[-1] = t_end
     return SimulationResult(
@@ -280,16 +287,20 @@ class MechanicalEnergy:
         return self.kinetic + self.potential
 
 
-def mechanical_energy(model: Any, q: ArrayLike, dq: ArrayLike) -> MechanicalEnergy:
+def mechanical_energy(
+    model: pin.Model | RobotModel, q: ArrayLike, dq: ArrayLike
+) -> MechanicalEnergy:
     """Kinetic energy 1/2 q'^T M q' and gravity potential energy -sum m g.c [J].
 
     Args:
-        model: ``pin.Model``; the potential uses ``model.gravity``.
+        model: ``pin.Model`` or the :class:`RobotModel` holding it; the potential
+            uses ``model.gravity``.
         q: (N, nq) joint positions [m, rad].
         dq: (N, nv) joint velocities [m/s, rad/s].
     """
     import pinocchio as pin
 
+    model = pinocchio_model(model)
     q = np.atleast_2d(np.asarray(q, dtype=float))
     dq = np.atleast_2d(np.asarray(dq, dtype=float))
     data = model.createData()

@@ -18,25 +18,31 @@ report.md section, verification.csv) and :mod:`pipeweld.plots.verification_plot`
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING
 
-from pipeweld.robot.model import load_model
+from pipeweld.config import Config
+from pipeweld.motion.time_law import TimeLaw
+from pipeweld.motion.trajectory import JointPathLike
+from pipeweld.robot.model import RobotModel, load_model
 from pipeweld.simulation.control import ControlGains
 from pipeweld.simulation.desired_trajectory import desired_from_plan
-from pipeweld.simulation.seam_errors import SeamCircle, WeldVerification, seam_errors
+from pipeweld.simulation.seam_errors import SeamCircle, SeamErrors, seam_errors
 from pipeweld.simulation.simulator import simulate
+
+if TYPE_CHECKING:
+    import pinocchio as pin
 
 
 def verify_weld(
-    cfg: Any,
-    model: Any,
-    joint_path: Any,
-    time_law: Any,
+    cfg: Config,
+    model: pin.Model | RobotModel,
+    joint_path: JointPathLike,
+    time_law: TimeLaw,
     *,
     law: str | None = None,
     dt: float | None = None,
-    plant_model: Any = None,
-) -> WeldVerification:
+    plant_model: pin.Model | RobotModel | None = None,
+) -> SeamErrors:
     """Simulate the whole planned weld through the forward dynamics and measure the seam.
 
     Settings come from ``cfg.verify`` (law, step, gains, saturation, noise, payload
@@ -45,7 +51,7 @@ def verify_weld(
 
     Args:
         cfg: the configuration (seam, link lengths, ``verify`` section).
-        model: ``pin.Model`` of the robot (the controller's model).
+        model: ``pin.Model`` of the robot (the controller's model), or its :class:`RobotModel`.
         joint_path: the planner's joint path ``q(phi)``.
         time_law: the seam time law; the run covers ``[0, time_law.duration]``.
         law: torque law override, one of :data:`pipeweld.simulation.simulator.LAWS`.
@@ -78,7 +84,7 @@ def verify_weld(
     return seam_errors(sim, SeamCircle.from_config(cfg), cfg.robot.lengths)
 
 
-def plant_model_of(cfg: Any) -> Any:
+def plant_model_of(cfg: Config) -> pin.Model:
     """The simulated arm of the what-if: ``robot.torch_mass + verify.payload_error`` at the tip.
 
     Returns:
@@ -97,16 +103,18 @@ class VerificationRun:
         open_loop: the plan's feed-forward torques without feedback, or None.
     """
 
-    closed_loop: WeldVerification
-    open_loop: WeldVerification | None = None
+    closed_loop: SeamErrors
+    open_loop: SeamErrors | None = None
 
 
-def run_verification(cfg: Any, model: Any, joint_path: Any, time_law: Any) -> VerificationRun:
+def run_verification(
+    cfg: Config, model: pin.Model | RobotModel, joint_path: JointPathLike, time_law: TimeLaw
+) -> VerificationRun:
     """Simulate the weld closed loop (``cfg.verify``) and, if ``verify.open_loop``, open loop.
 
     Args:
         cfg: the configuration.
-        model: ``pin.Model`` of the robot.
+        model: ``pin.Model`` of the robot, or its :class:`RobotModel`.
         joint_path: the planner's joint path.
         time_law: the seam time law.
     """
