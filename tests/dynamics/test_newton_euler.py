@@ -223,3 +223,22 @@ def test_tape_replay_is_bitwise_the_direct_recursion_and_matches_rnea(models, na
     assert_rel(replayed.spatial_force_local[sub], local)
     assert_rel(replayed.force_in_world[sub], fw)
     assert_rel(replayed.moment_in_world[sub], mw)
+
+
+def test_a_robot_model_gives_the_numbers_of_its_pin_model(paper_robot):
+    rng = np.random.default_rng(5)
+    q, dq, ddq = (rng.uniform(-1.0, 1.0, (9, 6)) for _ in range(3))
+    a, b = chain_from_model(paper_robot), chain_from_model(paper_robot.model)
+    assert a.nv == b.nv and len(a.joints) == len(b.joints) == 6
+    np.testing.assert_array_equal(a.gravity_in_world, b.gravity_in_world)
+    for ja, jb in zip(a.joints, b.joints, strict=True):
+        np.testing.assert_array_equal(ja.inertia, jb.inertia)
+        np.testing.assert_array_equal(ja.origin_in_parent, jb.origin_in_parent)
+    by_robot = newton_euler_from_model(paper_robot, q, dq, ddq)
+    by_model = newton_euler_from_model(paper_robot.model, q, dq, ddq)
+    np.testing.assert_array_equal(by_robot.effort, by_model.effort)
+    np.testing.assert_array_equal(by_robot.force_in_world, by_model.force_in_world)
+    # ... and those are pin.rnea's efforts (an independent engine).
+    data = paper_robot.model.createData()
+    rnea = [pin.rnea(paper_robot.model, data, *x) for x in zip(q, dq, ddq, strict=True)]
+    np.testing.assert_allclose(by_robot.effort, rnea, atol=1e-9)

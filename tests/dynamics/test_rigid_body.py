@@ -246,3 +246,28 @@ def test_self_check_catches_a_recursion_that_disagrees_with_rnea(paper_robot, mo
     q, dq, ddq = random_states(6, seed=121, n=3)
     with pytest.raises(ModelError, match="disagree"):
         trajectory_dynamics(paper_robot.model, q, dq, ddq)
+
+
+# A RobotModel is accepted wherever a pin.Model is (the AttributeError 'nv' of issue 11).
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda m, q, dq, ddq: rnea_effort(m, q, dq, ddq),
+        lambda m, q, dq, ddq: trajectory_dynamics(m, q, dq, ddq).force_in_world,
+        lambda m, q, dq, ddq: trajectory_dynamics(m, q, dq, ddq, wrenches="rnea").effort,
+        lambda m, q, dq, ddq: static_dynamics(m, q).moment_in_world,
+        lambda m, q, dq, ddq: forward_dynamics(m, q, dq, ddq),
+        lambda m, q, dq, ddq: mass_matrix(m, q),
+        lambda m, q, dq, ddq: gravity_torques(m, q),
+        lambda m, q, dq, ddq: nonlinear_effort(m, q, dq),
+        lambda m, q, dq, ddq: rnea_effort(with_gravity(m, (1.0, 0.0, -3.0)), q, dq, ddq),
+    ],
+    ids=["rnea", "dynamics", "dynamics-rnea", "static", "aba", "crba", "gravity", "nle",
+         "with_gravity"],
+)
+def test_a_robot_model_gives_the_numbers_of_its_pin_model(call, paper_robot):
+    q, dq, ddq = random_states(6, seed=11, n=7)
+    q[:, 0] = 3.45
+    expected = call(paper_robot.model, q, dq, ddq)
+    np.testing.assert_array_equal(call(paper_robot, q, dq, ddq), expected)
+    assert np.all(np.isfinite(expected)) and np.any(expected != 0.0)

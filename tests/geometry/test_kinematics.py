@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import io
+import math
 
 import numpy as np
 import pinocchio as pin
@@ -99,3 +100,42 @@ def test_task_jacobian_equals_pinocchio_frame_jacobian(paper_robot):
 def test_fk_rejects_wrong_width():
     with pytest.raises(ValueError, match="6 columns"):
         forward_kinematics(np.zeros(5), [1, 1, 1, 1, 1])
+
+
+def _wrap_by_turns(a: float) -> float:
+    """Reference wrap: add or remove whole turns one at a time until a is in [-pi, pi)."""
+    while a >= math.pi:
+        a -= 2 * math.pi
+    while a < -math.pi:
+        a += 2 * math.pi
+    return a
+
+
+def test_wrap_angle_equals_wrapping_turn_by_turn():
+    rng = np.random.default_rng(21)
+    a = np.concatenate([rng.uniform(-40.0, 40.0, 2000),
+                        [0.0, -math.pi, math.pi, 3 * math.pi, -5 * math.pi, 1e-12, 2 * math.pi]])
+    w = wrap_angle(a)
+    ref = np.array([_wrap_by_turns(float(x)) for x in a])
+    np.testing.assert_allclose(w, ref, rtol=0, atol=1e-12)
+    assert np.all((w >= -math.pi) & (w < math.pi))
+    turns = (a - w) / (2 * math.pi)
+    np.testing.assert_allclose(turns, np.round(turns), rtol=0, atol=1e-12)
+    assert wrap_angle(math.pi) == -math.pi and wrap_angle(-math.pi) == -math.pi
+    assert wrap_angle(0.25).shape == ()
+
+
+def test_wrap_angle_float32_is_wrap_angle_in_float32():
+    from pipeweld.geometry.kinematics import wrap_angle_float32
+
+    rng = np.random.default_rng(22)
+    a = rng.uniform(-20.0, 20.0, 5000).astype(np.float32)
+    w = wrap_angle_float32(a)
+    assert w.dtype == np.float32
+    ref = np.array([_wrap_by_turns(float(x)) for x in a])
+    # Same angle modulo 2 pi, to float32 rounding; only +-pi may come out as +pi.
+    diff = wrap_angle(w.astype(float) - ref)
+    np.testing.assert_allclose(diff, 0.0, rtol=0, atol=1e-5)
+    assert np.all(np.abs(w) <= np.float32(math.pi))
+    near = np.abs(np.abs(ref) - math.pi) > 1e-4
+    np.testing.assert_allclose(w[near], ref[near], rtol=0, atol=1e-5)

@@ -109,3 +109,21 @@ def test_cw_weld_with_overlap_follows_the_seam_backwards():
     tangent = np.stack([np.sin(tr.phi), -np.cos(tr.phi)], axis=-1)
     np.testing.assert_allclose(np.sum(twist[cruise, :2] * tangent[cruise], axis=1), 0.08,
                                atol=1e-9)
+
+
+def test_weld_trajectory_takes_the_robot_model_and_the_real_joint_path(fast_cfg, paper_plan):
+    """A RobotModel gives the dynamics of its pin.Model; the planner's JointPath is a
+    JointPathLike (read-only phi_start/phi_end, the mypy protocol) at run time too."""
+    from pipeweld.motion.trajectory import weld_trajectory
+    from pipeweld.robot.model import load_model
+
+    robot = load_model(fast_cfg)
+    law = time_law_from_config(fast_cfg)
+    t = law.sample_times(fast_cfg.weld.dt)[::40]
+    joints = joint_trajectory(paper_plan.joint_path, law, t)
+    by_robot = weld_trajectory(joints, robot, fast_cfg)
+    by_model = weld_trajectory(joints, robot.model, fast_cfg)
+    np.testing.assert_array_equal(by_robot.dynamics.effort, by_model.dynamics.effort)
+    np.testing.assert_array_equal(by_robot.dynamics.force_in_world,
+                                  by_model.dynamics.force_in_world)
+    assert by_robot.tip_error.max() < 1e-8  # the planned path is on the seam

@@ -77,3 +77,19 @@ def test_bad_settings_raise_errors_that_name_the_field(model):
         ControlGains(natural_frequency=float("nan"))
     with pytest.raises(ModelError, match="shape"):
         simulate(model, lambda t: (np.zeros((t.size, 5)),) * 3, 0.0, 1.0)
+
+
+def test_a_robot_model_gives_the_run_of_its_pin_model(paper_robot):
+    """simulate and mechanical_energy take the RobotModel itself (controller and plant)."""
+    from pipeweld.simulation.simulator import mechanical_energy
+
+    kw = dict(dt=0.01, law="computed_torque", noise_std=1e-5, seed=3)
+    by_model = simulate(paper_robot.model, sine_desired, 0.0, 0.3, **kw)
+    by_robot = simulate(paper_robot, sine_desired, 0.0, 0.3, plant_model=paper_robot, **kw)
+    assert by_model.completed and by_robot.completed
+    for name in ("t", "q", "dq", "tau", "tau_feedforward"):
+        np.testing.assert_array_equal(getattr(by_robot, name), getattr(by_model, name))
+    e_robot = mechanical_energy(paper_robot, by_robot.q, by_robot.dq)
+    e_model = mechanical_energy(paper_robot.model, by_model.q, by_model.dq)
+    np.testing.assert_array_equal(e_robot.total, e_model.total)
+    assert np.all(e_robot.kinetic > 0.0)

@@ -152,3 +152,19 @@ def test_integral_action_removes_the_payload_error(paper_cfg, model, paper_plan)
     assert peaks["computed_torque_pid"] < STANDOFF_TOLERANCE
     s = verification_summary(VerificationRun(ver), cfg)
     assert s["gains"]["ki"] == 1000.0 and s["control_law"] == "computed_torque_pid"
+
+
+def test_a_robot_model_gives_the_verification_of_its_pin_model(paper_cfg, paper_robot, paper_plan):
+    """verify_weld takes the RobotModel; a 3 s piece of the weld keeps the run short."""
+    from pipeweld.motion.time_law import TimeLaw
+
+    full = time_law_from_config(paper_cfg)
+    law = TimeLaw(full.phi_start, full.phi_start + full.sign * 0.02, full.seam_radius,
+                  full.travel_speed, ramp_time=0.5)
+    path = paper_plan.joint_path
+    by_model = verify_weld(paper_cfg, paper_robot.model, path, law, dt=0.01)
+    by_robot = verify_weld(paper_cfg, paper_robot, path, law, dt=0.01, plant_model=paper_robot)
+    assert by_robot.simulation.completed and by_robot.t[-1] == law.duration
+    np.testing.assert_array_equal(by_robot.q, by_model.q)
+    np.testing.assert_array_equal(by_robot.standoff_error, by_model.standoff_error)
+    assert by_robot.peak_standoff_error <= STANDOFF_TOLERANCE
