@@ -84,16 +84,12 @@ class JointPathLike(Protocol):
         ...
 
 
-class SampledMotion(Protocol):
-    """Joint motion at N sample times: what the sizing reads of a trajectory.
+class JointStates(Protocol):
+    """Joint positions, velocities and accelerations at N times.
 
-    :class:`JointTrajectory` and :class:`WeldTrajectory` satisfy it.
+    :class:`JointTrajectory`, :class:`WeldTrajectory` (and the simulation's
+    ``DesiredSample``) satisfy it.
     """
-
-    @property
-    def t(self) -> Array:
-        """(N,) time [s]."""
-        ...
 
     @property
     def q(self) -> Array:
@@ -108,6 +104,15 @@ class SampledMotion(Protocol):
     @property
     def ddq(self) -> Array:
         """(N, 6) joint accelerations [m/s^2, rad/s^2]."""
+        ...
+
+
+class SampledMotion(JointStates, Protocol):
+    """Joint states with their sample times: what the sizing reads of a trajectory."""
+
+    @property
+    def t(self) -> Array:
+        """(N,) time [s]."""
         ...
 
 

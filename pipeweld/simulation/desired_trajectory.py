@@ -11,36 +11,21 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Protocol, cast
+from typing import cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pipeweld.exceptions import ModelError
 from pipeweld.motion.time_law import TimeLaw
-from pipeweld.motion.trajectory import JointPathLike, JointTrajectory, joint_trajectory
+from pipeweld.motion.trajectory import (
+    JointPathLike,
+    JointStates,
+    JointTrajectory,
+    joint_trajectory,
+)
 
 Array = NDArray[np.float64]
-
-
-class JointStates(Protocol):
-    """Joint positions, velocities and accelerations at N times (e.g. a JointTrajectory)."""
-
-    @property
-    def q(self) -> ArrayLike:
-        """(N, nv) [m, rad]."""
-        ...
-
-    @property
-    def dq(self) -> ArrayLike:
-        """(N, nv) [m/s, rad/s]."""
-        ...
-
-    @property
-    def ddq(self) -> ArrayLike:
-        """(N, nv) [m/s^2, rad/s^2]."""
-        ...
-
 
 #: ``desired(t) -> (q, dq, ddq)``, each (len(t), 6), or an object with ``q, dq, ddq``.
 Desired = Callable[[Array], "JointStates | tuple[ArrayLike, ArrayLike, ArrayLike]"]
@@ -78,6 +63,9 @@ def sample_desired(desired: Desired, t: ArrayLike, nv: int = 6) -> DesiredSample
     t = np.asarray(t, dtype=float)
     out = desired(t)
     # mypy cannot narrow by hasattr: the casts state what the test found.
+    q: ArrayLike
+    dq: ArrayLike
+    ddq: ArrayLike
     if all(hasattr(out, a) for a in ("q", "dq", "ddq")):
         states = cast(JointStates, out)
         q, dq, ddq = states.q, states.dq, states.ddq
