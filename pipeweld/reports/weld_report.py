@@ -16,6 +16,7 @@ from numpy.typing import NDArray
 from pipeweld.config import Config
 from pipeweld.geometry.kinematics import task_jacobian
 from pipeweld.motion.time_law import TimeLaw
+from pipeweld.motion.time_series import rms_in_time
 from pipeweld.motion.trajectory import WeldTrajectory
 
 Array = NDArray[np.float64]
@@ -28,16 +29,6 @@ JOINT_STATISTICS = (
     "peak_abs_acceleration",
     "peak_abs_power",
 )
-
-
-
-def rms_in_time(t: Array, values: Array) -> Array:
-    """Time-weighted RMS (trapezoid rule) of each column of ``values`` over ``t``."""
-    if len(t) < 2:
-        return np.sqrt(np.mean(values**2, axis=0))
-    sq = values**2
-    integral = np.sum(0.5 * (sq[1:] + sq[:-1]) * np.diff(t)[:, None], axis=0)
-    return np.sqrt(integral / (t[-1] - t[0]))
 
 
 def joint_statistics(traj: WeldTrajectory, cfg: Config) -> dict[str, dict[str, Any]]:
