@@ -5,7 +5,11 @@
 # be `Any`; these stubs let mypy check the attributes pipeweld reads (e.g. `model.nv`
 # on a RobotModel is an error). Only what pipeweld calls is declared; extend as needed.
 # Read by mypy through `mypy_path = "typings"` in pyproject.toml; never shipped.
+# Read-only at run time = @property here. Check against the installed pin with
+#   MYPYPATH=typings python -m mypy.stubtest pinocchio --ignore-missing-stub
+# (only "metaclass differs" remains: Boost.Python classes).
 
+from collections.abc import Sequence
 from typing import Any, overload
 
 import numpy as np
@@ -38,8 +42,10 @@ class Inertia:
     inertia: _Array
 
 class JointModel:
-    idx_q: int
-    idx_v: int
+    @property
+    def idx_q(self) -> int: ...
+    @property
+    def idx_v(self) -> int: ...
     def shortname(self) -> str: ...
     def extract(self) -> Any: ...  # the concrete joint model (e.g. .axis of a *Unaligned joint)
 
@@ -49,21 +55,29 @@ class Frame:
     placement: SE3
 
 class Data:
-    f: list[Force]
-    oMi: list[SE3]
-    oMf: list[SE3]
+    f: Sequence[Force]
+    oMi: Sequence[SE3]
+    oMf: Sequence[SE3]
 
 class Model:
-    nq: int
-    nv: int
-    njoints: int
-    names: list[str]
-    inertias: list[Inertia]
-    joints: list[JointModel]
-    jointPlacements: list[SE3]
-    parents: list[int]
-    frames: list[Frame]
-    idx_vs: list[int]
+    @property
+    def nq(self) -> int: ...
+    @property
+    def nv(self) -> int: ...
+    @property
+    def njoints(self) -> int: ...
+    @property
+    def names(self) -> Sequence[str]: ...
+    @property
+    def inertias(self) -> Sequence[Inertia]: ...
+    @property
+    def joints(self) -> Sequence[JointModel]: ...
+    jointPlacements: Sequence[SE3]
+    @property
+    def parents(self) -> Sequence[int]: ...
+    frames: Sequence[Frame]
+    @property
+    def idx_vs(self) -> Sequence[int]: ...
     armature: _Array
     gravity: Motion
     @overload
@@ -82,11 +96,13 @@ class GeometryObject:
     meshColor: _Array
 
 class GeometryModel:
-    ngeoms: int
-    geometryObjects: list[GeometryObject]
+    @property
+    def ngeoms(self) -> int: ...
+    @property
+    def geometryObjects(self) -> Sequence[GeometryObject]: ...
 
 class GeometryData:
-    oMg: list[SE3]
+    oMg: Sequence[SE3]
     def __init__(self, geometry_model: GeometryModel) -> None: ...
 
 class GeometryType:
