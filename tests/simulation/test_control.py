@@ -12,7 +12,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from pipeweld.exceptions import ConfigError
+from pipeweld.exceptions import ConfigError, ModelError
 from pipeweld.simulation.control import (
     COMPUTED_TORQUE_LAWS,
     ControlGains,
@@ -90,6 +90,8 @@ def test_control_offsets_of_each_law():
     assert np.any(clipped != tau_ff)
     with pytest.raises(ConfigError, match="verify.law"):
         check_law("bang_bang")
+    with pytest.raises(ModelError, match="feedforward_pd law needs the constant inertia"):
+        control_offsets("feedforward_pd", ref, tau_ff, kp, kd, None, lo, hi)
 
 
 @pytest.mark.parametrize("wn", [4.0, 10.0])
