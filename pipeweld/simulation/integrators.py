@@ -22,6 +22,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.exceptions import ModelError
+from pipeweld.robot.model import RobotModel, pinocchio_model
 from pipeweld.simulation.control import COMPUTED_TORQUE_LAWS
 
 if TYPE_CHECKING:
@@ -92,8 +93,9 @@ class RK4Loop:
     """The fixed-step RK4 loop on preallocated buffers (used by ``simulate``; not thread-safe).
 
     Args:
-        model: the controller's ``pin.Model`` (RNEA of the computed-torque laws).
-        plant: the simulated arm's ``pin.Model`` (ABA).
+        model: the controller's ``pin.Model`` or :class:`RobotModel` (RNEA of the
+            computed-torque laws).
+        plant: the simulated arm's ``pin.Model`` or :class:`RobotModel` (ABA).
         h: step [s].
         gains: ``(kp, kd, ki)`` of the law [1/s^2, 1/s, 1/s^3].
         law: one of :data:`pipeweld.simulation.control.LAWS`.
@@ -108,8 +110,8 @@ class RK4Loop:
 
     def __init__(
         self,
-        model: pin.Model,
-        plant: pin.Model,
+        model: pin.Model | RobotModel,
+        plant: pin.Model | RobotModel,
         h: float,
         gains: tuple[float, float, float],
         law: str,
@@ -123,7 +125,8 @@ class RK4Loop:
         if law == "feedforward_pd" and metric is None:
             raise ModelError("the feedforward_pd law needs the constant inertia M0 (metric)")
         self.aba, self.rnea = pinocchio.aba, pinocchio.rnea
-        self.model, self.plant, self.h = model, plant, h
+        self.model, self.plant = pinocchio_model(model), pinocchio_model(plant)
+        self.h = h
         self.kp, self.kd, self.ki = gains
         self.w, self.w_end = rk4_tableau(h, *gains)
         self.law, self.lo, self.hi, self.saturate = law, lo, hi, saturate
