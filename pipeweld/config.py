@@ -502,3 +502,17 @@ def apply_overrides(data: dict[str, Any], overrides: Mapping[str, Any]) -> None:
         if not isinstance(sec, dict):
             raise ConfigError(section, sec, "a mapping of keys to values")
         sec[name] = value
+
+
+def config_digest(cfg: Config) -> str:
+    """SHA-256 (hex) of the configuration's canonical JSON: equal iff the settings are equal.
+
+    The canonical form is ``json.dumps(cfg.to_dict())`` with sorted keys, no spaces and
+    ``repr`` floats, so the digest depends on the values only (not on the YAML layout,
+    the key order or ``cfg.name``).
+    """
+    import hashlib
+    import json
+
+    text = json.dumps(cfg.to_dict(), sort_keys=True, separators=(",", ":"), ensure_ascii=True)
+    return hashlib.sha256(text.encode("ascii")).hexdigest()

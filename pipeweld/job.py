@@ -17,7 +17,9 @@ in :func:`output_files`.
 from __future__ import annotations
 
 from collections.abc import Callable
+from contextlib import ExitStack
 from dataclasses import dataclass, field
+from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any, Protocol
 
@@ -36,8 +38,9 @@ from pipeweld.motion.trajectory import (
     weld_trajectory,
 )
 from pipeweld.planning.planner import plan_weld_path
-from pipeweld.plots.diagrams import render_diagrams
-from pipeweld.plots.verification_plot import verification_xy_png
+from pipeweld.plots.diagrams import diagram_tasks
+from pipeweld.plots.figure_pool import DEFAULT_WORKERS, FigurePool
+from pipeweld.plots.verification_plot import verification_xy_data, verification_xy_figure
 from pipeweld.reports.markdown import split_section
 from pipeweld.reports.motor_report import motor_report_markdown
 from pipeweld.reports.structure_report import structure_report_markdown
@@ -48,7 +51,10 @@ from pipeweld.reports.verification_report import (
 )
 from pipeweld.reports.weld_report import (
     BASE_OUTPUTS,
+    figures_section,
     outputs_section,
+    provenance,
+    provenance_section,
     report_sections,
     weld_report,
     weld_summary,
@@ -168,8 +174,16 @@ def run_weld(
     plan: Callable[[Config], Any] | None = None,
     plot_format: str | None = None,
     animation: bool = False,
+    plot_workers: int = DEFAULT_WORKERS,
 ) -> WeldResult:
-    """Run the weld job on ``cfg``: every stage in order, no file written.
+    """Run the weld job on ``cfg``: every stage, no file written.
+
+    The diagrams are rendered by a :class:`pipeweld.plots.figure_pool.FigurePool` of
+    ``plot_workers`` processes, started first (they import matplotlib while this
+    process plans the weld) and fed once the structural check is done, so that they
+    render while this process runs the verification and builds the animation; the
+    "diagrams" timing is the wait for them after that. The results do not depend on
+    ``plot_workers``.
 
     Args:
         cfg: the configuration.
@@ -180,61 +194,57 @@ def run_weld(
         plot_format: format of the diagrams in ``plots/`` (``png``, ``pdf``, ``svg``);
             ``None`` (the default) renders none; the CLI asks for png.
         animation: also build ``animation.html`` (the CLI does).
+        plot_workers: processes rendering the diagrams; 0 renders them in this process.
 
     Returns:
         The result; ``summary["feasible"]`` tells whether the path is feasible.
 
     Raises:
-        ConfigError: on a bad weld setting (e.g. ramps longer than the weld).
+        ConfigError: on a bad weld setting (e.g. ramps longer than the weld) or plot format.
         InfeasiblePath: when the planner finds no path at all.
     """
     run = stages if stages is not None else _SilentStages()
     long = getattr(run, "long_stage", run.stage)  # shows progress while it runs, if it can
     # Cheap checks first, so that a bad setting fails before the planner runs.
     law, t = run.stage("time law", _time_law_and_samples, cfg)
-    plan = plan_weld_path if plan is None else plan
-    robot = run.stage("robot model", load_model, cfg)
-    workcell = run.stage("workcell urdf", render_workcell_urdf, cfg)
-    path = long("plan weld path", plan, cfg)
-    _check_path(path, law)
-    joints = run.stage("joint trajectory", joint_trajectory, path.joint_path, law, t)
-    traj = run.stage("dynamics", weld_trajectory, joints, robot.model, cfg)
-
-    motors = run.stage("motor sizing", size_motors, traj, cfg)
-    structure = run.stage("structural check", check_structure, traj, cfg)
-    plots: dict[str, bytes] = {}
-    if plot_format is not None:
-        plots = long("diagrams", render_diagrams, traj, cfg, plot_format, structure)
-    verification = None
-    if cfg.verify.enabled:
-        verification = long(
-            "verification", run_verification, cfg, robot.model, path.joint_path, law
-        )
+    with ExitStack() as stack:
+        pool = None
         if plot_format is not None:
-            plots["verification_xy." + plot_format] = verification_xy_png(
-                verification, cfg.pipe.radius, fmt=plot_format
+            pool = stack.enter_context(FigurePool(plot_format, plot_workers))
+        plan = plan_weld_path if plan is None else plan
+        robot = run.stage("robot model", load_model, cfg)
+        workcell = run.stage("workcell urdf", render_workcell_urdf, cfg)
+        path = long("plan weld path", plan, cfg)
+        _check_path(path, law)
+        joints = run.stage("joint trajectory", joint_trajectory, path.joint_path, law, t)
+        traj = run.stage("dynamics", weld_trajectory, joints, robot.model, cfg)
+
+        motors = run.stage("motor sizing", size_motors, traj, cfg)
+        structure = run.stage("structural check", check_structure, traj, cfg)
+        if pool is not None:
+            run.stage("diagram tasks", pool.submit_all, diagram_tasks(traj, cfg, structure))
+        verification = None
+        if cfg.verify.enabled:
+            verification = long(
+                "verification", run_verification, cfg, robot.model, path.joint_path, law
             )
+            if pool is not None:
+                data = verification_xy_data(verification, cfg.pipe.radius)
+                pool.submit("verification_xy", (verification_xy_figure, (data,)))
+        page = None
+        if animation:
+            page = run.stage("animation", animation_html, cfg, traj.t, traj.q, robot.urdf)
+        plots = {} if pool is None else long("diagrams", pool.results)
     summary = run.stage("summary", weld_summary, cfg, path, law, traj, dict(run.timings))
     summary["motors"] = motors.to_dict()
     summary["structure"] = structure.to_dict()
-    sections = report_sections(summary)
-    sections[-2:-2] = [
-        split_section(motor_report_markdown(motors)),
-        split_section(structure_report_markdown(structure)),
-    ]
     if verification is not None:
         summary["verification"] = verification_summary(verification, cfg)
-        sections[-2:-2] = [
-            ("Forward-dynamics verification", verification_report(summary["verification"]))
-        ]
-    page = None
-    if animation:
-        page = run.stage("animation", animation_html, cfg, traj.t, traj.q, robot.urdf)
+    summary["provenance"] = provenance(cfg, datetime.now(UTC))
     files = [*BASE_OUTPUTS, *(["verification.csv"] if verification is not None else [])]
     files += ["animation.html"] if page is not None else []
     files += sorted(f"plots/{name}" for name in plots)
-    sections = [(h, outputs_section(files) if h == "Outputs" else b) for h, b in sections]
-    report = weld_report(summary, sections)
+    report = weld_report(summary, _report_sections(summary, motors, structure, files))
     return WeldResult(
         cfg=cfg,
         robot_urdf=robot.urdf,
@@ -253,11 +263,35 @@ def run_weld(
     )
 
 
+def _report_sections(
+    summary: dict[str, Any], motors: Any, structure: Any, files: list[str]
+) -> list[tuple[str, str]]:
+    """The report.md sections: the weld's, motors, structure, verification, then the rest."""
+    sections = report_sections(summary)
+    extra = [
+        split_section(motor_report_markdown(motors)),
+        split_section(structure_report_markdown(structure)),
+    ]
+    if "verification" in summary:
+        body = verification_report(summary["verification"])
+        extra.append(("Forward-dynamics verification", body))
+    at = [h for h, _ in sections].index("Outputs")
+    sections[at:at] = extra
+    out = []
+    for heading, body in sections:
+        if heading == "Outputs":
+            out.append((heading, outputs_section(files)))
+            out.append(("Figures", figures_section(files)))
+            out.append(("Provenance", provenance_section(summary["provenance"])))
+        else:
+            out.append((heading, body))
+    return out
+
+
 # --------------------------------------------------------------------------- outputs
 def output_files(result: WeldResult) -> dict[str, str | bytes]:
     """Contents of the output folder, keyed by relative path (e.g. ``plots/q.png``)."""
     import yaml
-
 
     header, columns = trajectory_table(result.trajectory)
     files: dict[str, str | bytes] = {

@@ -5,6 +5,10 @@ other): it may import the base modules and every layer from geometry to simulati
 """
 
 __all__ = [
+    "axes",
     "diagrams",
+    "figure_pool",
+    "rendering",
+    "verification_plot",
     "workcell",
 ]

@@ -2,20 +2,24 @@
 
 Matplotlib is imported lazily inside the functions (it is slow to import and
 needs a non-interactive backend for files). Nothing here writes files; callers
-save the returned figure through :mod:`pipeweld.files`.
+turn the returned figure into bytes with :func:`pipeweld.plots.rendering.figure_bytes`
+and save them through :mod:`pipeweld.files`.
 """
 
 from __future__ import annotations
 
-import io
 import math
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from pipeweld.config import Config
 from pipeweld.geometry.kinematics import forward_kinematics
+from pipeweld.plots.rendering import figure_bytes, new_figure
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 
 def plot_poses(
@@ -43,7 +47,8 @@ def plot_poses(
     centre = (cfg.pipe.distance, cfg.pipe.centre_height)
     ax.add_patch(Circle(centre, cfg.pipe.radius, color="0.75", zorder=1, label="pipe"))
     ax.add_patch(
-        Circle(centre, cfg.seam_radius, fill=False, ls="--", lw=0.8, color="tab:red", zorder=2)
+        Circle(centre, cfg.seam_radius, fill=False, ls="--", lw=1.2, color="tab:red", zorder=2,
+               label="seam circle")
     )
     top = float(q[0, 0])
     ax.plot([0.0, 0.0], [0.0, top], color="0.3", lw=4, solid_capstyle="butt", zorder=2,
@@ -52,7 +57,8 @@ def plot_poses(
     for i, p in enumerate(pts):
         label = labels[i] if labels is not None and i < len(labels) else None
         ax.plot(p[:, 0], p[:, 1], "-o", ms=2.5, lw=1.2, color=colours[i], zorder=3, label=label)
-        ax.plot(p[-1, 0], p[-1, 1], "x", ms=4, color="tab:red", zorder=4)
+        ax.plot(p[-1, 0], p[-1, 1], "x", ms=4, color="tab:red", zorder=4,
+                label="electrode tip" if i == 0 else None)
     xs = np.concatenate([pts[..., 0].ravel(), [0.0, cfg.pipe.distance + cfg.pipe.radius]])
     zs = np.concatenate([pts[..., 1].ravel(), [0.0, cfg.pipe.centre_height + cfg.pipe.radius]])
     pad = 0.5
@@ -68,7 +74,7 @@ def plot_poses(
 
 def poses_figure(
     cfg: Config, phi: ArrayLike, q_samples: ArrayLike, count: int = 10, columns: int = 5
-) -> Any:
+) -> Figure:
     """A strip of panels, one arm pose each, at ``count`` seam angles spread over the weld.
 
     Args:
@@ -81,13 +87,12 @@ def poses_figure(
     Returns:
         The matplotlib Figure (not saved).
     """
-    from matplotlib.figure import Figure
-
     phi = np.asarray(phi, dtype=float)
     q = np.atleast_2d(np.asarray(q_samples, dtype=float))
     idx = np.unique(np.linspace(0, len(phi) - 1, count).round().astype(int))
     rows = math.ceil(len(idx) / columns)
-    fig = Figure(figsize=(3.2 * columns, 3.0 * rows), layout="constrained")
+    fig = new_figure((3.2 * columns, 3.0 * rows))
+    fig.set_layout_engine("constrained")
     axes = fig.subplots(rows, columns, squeeze=False)
     for ax in axes.ravel()[len(idx):]:
         ax.set_axis_off()
@@ -106,8 +111,9 @@ def poses_figure(
     return fig
 
 
-def figure_png(fig: Any, dpi: int = 110) -> bytes:
-    """Render a matplotlib Figure to PNG bytes (for :func:`pipeweld.files.atomic_write_bytes`)."""
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=dpi)
-    return buf.getvalue()
+def figure_png(fig: Figure) -> bytes:
+    """PNG bytes of ``fig``: :func:`pipeweld.plots.rendering.figure_bytes` (kept for the CLI).
+
+    Deprecated: call ``figure_bytes(fig, "png")``; this name goes once pipeweld.cli does.
+    """
+    return figure_bytes(fig, "png")

@@ -16,11 +16,11 @@ def motor_report_markdown(sizing: MotorSizing) -> str:
         "q1 is a lead screw: motor torque = F lead / (2 pi G eta eta_screw).",
         "",
         "| joint | peak effort | RMS effort | holding | peak speed | peak power "
-        "| ratio, eff. | motor torque peak / hold [N m] | motor speed [rpm] | motor |",
+        "| ratio, eff. | motor torque peak / hold [N·m] | motor speed [rpm] | motor |",
         "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for j in sizing.joints:
-        e, v = ("N", "m/s") if j.prismatic else ("N m", "rad/s")
+        e, v = ("N", "m/s") if j.prismatic else ("N·m", "rad/s")
         lines.append(
             f"| q{j.joint} | {j.peak_effort:.4g} {e} | {j.rms_effort:.4g} {e} "
             f"| {j.holding_effort:.4g} {e} | {j.peak_speed:.3g} {v} "
@@ -32,7 +32,7 @@ def motor_report_markdown(sizing: MotorSizing) -> str:
     lines += ["", "Catalogue:", ""]
     for m in sizing.catalogue:
         lines.append(f"- {m.name}: {m.manufacturer} {m.part_number}, holding "
-                     f"{m.holding_torque:g} N m, pull-out curve at {m.driver_voltage:g} V "
+                     f"{m.holding_torque:g} N·m, pull-out curve at {m.driver_voltage:g} V "
                      f"({m.pullout_source}); {m.datasheet}")
     lines += ["", "Pull-out curves marked 'estimate' are a typical shape anchored at the "
               "holding torque, not the vendor's curve (see pipeweld/data/motors.yaml): check "

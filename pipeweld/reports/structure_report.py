@@ -32,7 +32,7 @@ def structure_report_markdown(check: StructureCheck) -> str:
         "outer links; bending in the arm plane, sigma = |M| c/I + |N|/A, "
         "c = w/2, I = t w^3/12.",
         "",
-        "| link | peak M [N m] | at s [m] | at t [s] | peak stress [MPa] "
+        "| link | peak M [N·m] | at s [m] | at t [s] | peak stress [MPa] "
         "| safety factor | end deflection [mm] | lateral buckling factor "
         "| Euler buckling factor |",
         "|---|---|---|---|---|---|---|---|---|",
@@ -104,7 +104,7 @@ def structure_report_markdown(check: StructureCheck) -> str:
     if check.effort_mismatch is not None:
         lines.append(
             f"Self-check: the joint efforts of this beam model differ from the trajectory "
-            f"dynamics by at most {check.effort_mismatch:.3g} (N or N m)."
+            f"dynamics by at most {check.effort_mismatch:.3g} (N or N·m)."
         )
     lines += ["", f"Material data: {m.source}", ""]
     return "\n".join(lines)

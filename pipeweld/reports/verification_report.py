@@ -107,7 +107,7 @@ def _what_if_text(s: dict[str, Any]) -> str:
         parts.append(f"an unmodelled tip payload of {s['payload_error'] * 1000.0:.4g} g")
     if s["torque_limit"] > 0.0 or s["force_limit"] > 0.0:
         parts.append(
-            f"torque saturation at {s['torque_limit']:.4g} N m / {s['force_limit']:.4g} N "
+            f"torque saturation at {s['torque_limit']:.4g} N·m / {s['force_limit']:.4g} N "
             "(0 = none)"
         )
     if s["noise_std"] > 0.0 or s["noise_rate_std"] > 0.0:

@@ -3,17 +3,24 @@
 :func:`weld_summary` gathers the numbers (SI units; the README lists the keys),
 :func:`report_sections` turns them into report.md sections (heading, markdown)
 that later stages extend, and :func:`weld_report` assembles the text.
+:func:`provenance` is the ``provenance`` key (pipeweld version, configuration digest,
+date) and :func:`figures_section` the report's embedded pictures.
+
+Units are written one way throughout report.md: ``N·m`` for torques and moments,
+``m/s²`` style exponents, ``deg`` for angles shown in degrees.
 """
 
 from __future__ import annotations
 
 import math
+from datetime import UTC, datetime
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-from pipeweld.config import Config
+from pipeweld.config import Config, config_digest
 from pipeweld.geometry.kinematics import task_jacobian
 from pipeweld.motion.time_law import TimeLaw
 from pipeweld.motion.trajectory import WeldTrajectory
@@ -269,3 +276,84 @@ def weld_report(summary: dict[str, Any], sections: list[tuple[str, str]] | None 
     for heading, body in sections:
         parts += [f"## {heading}", "", body, ""]
     return "\n".join(parts)
+
+
+#: Figures embedded as pictures in report.md, in this order (others are linked).
+KEY_FIGURES = ("overview_poses", "tip_path", "clearance", "structure", "verification_xy")
+_FIGURE_CAPTIONS = {
+    "overview_poses": "The arm at 12 moments of the weld, coloured by time",
+    "tip_path": "Tip path against the seam circle, with its radial and tool-angle errors",
+    "clearance": "Clearance of links 2..5 against the seam angle",
+    "structure": "Peak link stress and arm tip deflection against time",
+    "verification_xy": "Forward-dynamics verification: simulated tip and standoff error",
+}
+#: Formats a markdown viewer shows as a picture.
+_PICTURE_FORMATS = (".png", ".svg")
+
+
+def figures_section(files: Any) -> str:
+    """The report's Figures section: the key figures embedded, the per-joint ones linked.
+
+    Args:
+        files: the output files (relative paths); only ``plots/*`` ones are used, so
+            every link points to a file of the output folder.
+
+    Returns:
+        Markdown: one ``![caption](plots/name.ext)`` per key figure (a plain link for
+        PDF), then one line linking the per-joint diagrams; a note when there are none.
+    """
+    plots = {Path(n).stem: n for n in files if n.startswith("plots/")}
+    if not plots:
+        return "No figures (run with a plot format, e.g. the CLI's default png)."
+    lines = []
+    for stem in KEY_FIGURES:
+        if stem in plots:
+            name, caption = plots[stem], _FIGURE_CAPTIONS[stem]
+            image = "!" if name.endswith(_PICTURE_FORMATS) else ""
+            lines += [f"{image}[{caption}]({name})", ""]
+    joints = [f"[q{k}]({plots[f'joint_q{k}']})" for k in range(1, 7) if f"joint_q{k}" in plots]
+    if joints:
+        lines.append("Per joint, the paper's six diagrams (motion, forces and torque against "
+                     "time; ramps shaded): " + ", ".join(joints) + ".")
+    others = [f"[{stem}]({n})" for stem, n in sorted(plots.items())
+              if stem not in KEY_FIGURES and not stem.startswith("joint_q")]
+    if others:
+        lines.append("Other figures: " + ", ".join(others) + ".")
+    return "\n".join(lines).strip()
+
+
+def provenance(cfg: Config, created: datetime) -> dict[str, Any]:
+    """The ``provenance`` key of summary.json: what made these outputs, and when.
+
+    Args:
+        cfg: the configuration.
+        created: when the job ran (converted to UTC).
+
+    Returns:
+        ``pipeweld_version`` (of the installed distribution), ``config_sha256``
+        (:func:`pipeweld.config.config_digest`) and ``created_utc`` (ISO 8601, seconds,
+        ``Z``). The date differs from run to run, as the timings do.
+    """
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        pipeweld_version = version("pipeweld")
+    except PackageNotFoundError:  # run from a source tree that is not installed
+        pipeweld_version = "unknown (not installed)"
+    when = created.astimezone(UTC).replace(microsecond=0)
+    return {
+        "pipeweld_version": pipeweld_version,
+        "config_sha256": config_digest(cfg),
+        "created_utc": when.isoformat().replace("+00:00", "Z"),
+    }
+
+
+def provenance_section(prov: dict[str, Any]) -> str:
+    """The report's Provenance section from the ``provenance`` summary key."""
+    return "\n".join([
+        f"- pipeweld {prov['pipeweld_version']}",
+        f"- configuration sha256 `{prov['config_sha256']}` (of config.yaml's settings, "
+        "canonical JSON; equal digests mean equal settings)",
+        f"- run on {prov['created_utc']} (UTC); the date and the timings below change from "
+        "run to run, every other number of this report does not",
+    ])
