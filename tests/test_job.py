@@ -291,6 +291,68 @@ def test_cli_weld_end_to_end_fast(tmp_path, capsys, monkeypatch):
     assert capsys.readouterr().out == ""
     again = read_csv_columns(tmp_path / "out" / "paper" / "trajectory.csv")
     np.testing.assert_array_equal(again["q4"], cols["q4"])  # deterministic
+    _check_figures_provenance_and_units(out, tmp_path / "out" / "paper")
+
+
+def _check_figures_provenance_and_units(out, again):
+    """report.md's pictures exist; the provenance is right; a second run differs only in
+    the date and the timings; one spelling of N·m."""
+    import re
+    from datetime import datetime
+    from importlib.metadata import version
+
+    from pipeweld.config import config_digest
+
+    report = (out / "report.md").read_text()
+    links = re.findall(r"\]\((plots/[^)]+)\)", report)
+    images = re.findall(r"!\[[^]]*\]\((plots/[^)]+)\)", report)
+    assert {"plots/overview_poses.png", "plots/tip_path.png"} <= set(images) <= set(links)
+    assert len(links) >= 10 and all((out / link).is_file() for link in links)
+    assert not re.search(r"\bN m\b", report) and "N·m" in report
+    prov = json.loads((out / "summary.json").read_text())["provenance"]
+    assert prov["pipeweld_version"] == version("pipeweld")
+    assert prov["config_sha256"] == config_digest(load_config(out / "config.yaml"))
+    created = datetime.fromisoformat(prov["created_utc"].replace("Z", "+00:00"))
+    assert created.utcoffset().total_seconds() == 0.0
+    assert f"run on {prov['created_utc']} (UTC)" in report
+    # Everything else is the same bytes run to run (figures rendered by the worker pool);
+    # animation.html is not (meshcat names its objects with time-based uuid1s).
+    for path in sorted(p for p in out.rglob("*") if p.is_file()):
+        other = again / path.relative_to(out)
+        if path.name not in ("summary.json", "report.md", "animation.html"):
+            assert other.read_bytes() == path.read_bytes(), path.name
+    varying = re.compile(r"^- run on .*$|^## Timings\n\n.*$", re.M)
+    assert varying.sub("", (again / "report.md").read_text()) == varying.sub("", report)
+    a, b = (json.loads((d / "summary.json").read_text()) for d in (out, again))
+    for s in (a, b):
+        del s["timings"], s["provenance"]["created_utc"]
+    assert a == b
+
+
+@pytest.mark.slow
+def test_figures_in_workers_equal_figures_in_process(fast_cfg):
+    cfg = fast_cfg.replace(**{"verify.enabled": False})
+    plan = lambda _cfg: StandInWeldPath(StandInPath(_cfg))  # noqa: E731
+    pooled = run_weld(cfg, plan=plan, plot_format="svg")
+    local = run_weld(cfg, plan=plan, plot_format="svg", plot_workers=0)
+    assert len(pooled.plots) == 10 and pooled.plots == local.plots
+
+
+@pytest.mark.slow
+def test_a_failing_figure_worker_fails_the_job_with_its_error(fast_cfg, monkeypatch, tmp_path):
+    import multiprocessing
+
+    import pipeweld.job
+    from pipeweld.exceptions import ConfigError
+    from tests.plots.test_figure_pool import failing_figure
+
+    tasks = pipeweld.job.diagram_tasks
+    monkeypatch.setattr(pipeweld.job, "diagram_tasks",
+                        lambda *a: {**tasks(*a), "bad": (failing_figure, (-2.0,))})
+    cfg = fast_cfg.replace(**{"verify.enabled": False})
+    with pytest.raises(ConfigError, match="weld.ramp_time: invalid value -2.0"):
+        run_weld(cfg, plan=lambda c: StandInWeldPath(StandInPath(c)), plot_format="png")
+    assert not multiprocessing.active_children()
 
 
 def test_long_stage_shows_progress_then_its_time(capsys):

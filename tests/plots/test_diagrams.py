@@ -14,12 +14,12 @@ import pytest
 from pipeweld.exceptions import ConfigError, OutputPathError
 from pipeweld.geometry.kinematics import forward_kinematics
 from pipeweld.plots.diagrams import (
-    DPI,
     JOINT_FIGSIZE,
     OVERVIEW_FIGSIZE,
     render_diagrams,
     write_diagrams,
 )
+from pipeweld.plots.rendering import DPI
 
 NAMES = [f"joint_q{k}" for k in range(1, 7)] + ["overview_poses", "clearance", "tip_path"]
 
@@ -86,11 +86,14 @@ def test_every_png_has_the_expected_size(traj, paper_cfg, tmp_path):
 
 @pytest.mark.parametrize("fmt, magic", [("pdf", b"%PDF"), ("svg", b"<svg")])
 def test_vector_formats(traj, paper_cfg, fmt, magic):
-    from pipeweld.plots.diagrams import figure_bytes, joint_figure, tip_path_figure
+    from pipeweld.plots.diagrams import joint_figure, joint_series, tip_path_figure
+    from pipeweld.plots.rendering import figure_bytes
 
-    for fig in (joint_figure(traj, 6), tip_path_figure(traj, paper_cfg)):
-        data = figure_bytes(fig, fmt)
+    for make in (lambda: joint_figure(joint_series(traj, 6, 2.0)),
+                 lambda: tip_path_figure(traj, paper_cfg)):
+        data = figure_bytes(make(), fmt)
         assert len(data) > 1000 and magic in data[:400]
+        assert figure_bytes(make(), fmt) == data  # no creation date, fixed SVG ids
 
 
 def test_bad_format_and_bad_folder(traj, paper_cfg, tmp_path):
@@ -106,7 +109,8 @@ def test_renders_without_display_or_pyplot(tmp_path):
         "import sys, numpy as np\n"
         "from types import SimpleNamespace\n"
         "from pipeweld.config import load_config\n"
-        "from pipeweld.plots.diagrams import clearance_figure, figure_bytes\n"
+        "from pipeweld.plots.diagrams import clearance_figure\n"
+        "from pipeweld.plots.rendering import figure_bytes\n"
         "cfg = load_config()\n"
         "tr = SimpleNamespace(phi=np.linspace(0, 6, 50), clearance=np.linspace(0.1, 0.2, 50))\n"
         "assert figure_bytes(clearance_figure(tr, cfg))[:4] == b'\\x89PNG'\n"

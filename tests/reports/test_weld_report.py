@@ -94,3 +94,84 @@ def test_summary_and_report_flag_the_limits():
     assert "**do not stay within**" in text
     assert "| q6 |" in text and text.count("**no**") == 1  # only q6 breaks a limit
     assert "plan weld path 1.50 s" in text
+
+
+# --------------------------------------------------------------------------- provenance
+def _independent_digest(data):
+    import hashlib
+    import json
+
+    return hashlib.sha256(json.dumps(data, sort_keys=True, separators=(",", ":"))
+                          .encode()).hexdigest()
+
+
+def test_config_digest_changes_iff_the_config_changes(paper_cfg):
+    from pipeweld.config import config_digest, config_from_dict, load_config
+
+    digest = config_digest(paper_cfg)
+    assert digest == _independent_digest(paper_cfg.to_dict()) and len(digest) == 64
+    # the same settings: reloaded, rebuilt from a key-reversed dict, renamed
+    data = paper_cfg.to_dict()
+    shuffled = {k: dict(reversed(list(v.items()))) for k, v in reversed(list(data.items()))}
+    for same in (load_config(), config_from_dict(shuffled, name="other name"),
+                 paper_cfg.replace(**{"robot.density": paper_cfg.robot.density})):
+        assert config_digest(same) == digest
+    # any one setting changed: another digest (and each change its own)
+    changes = {"robot.density": 1180.0, "weld.dt": 0.05, "weld.travel_speed": 0.0051,
+               "pipe.diameter": 1.2, "verify.seed": 7, "planner.clearance_margin": 0.06}
+    digests = {key: config_digest(paper_cfg.replace(**{key: value}))
+               for key, value in changes.items()}
+    assert digest not in digests.values() and len(set(digests.values())) == len(changes)
+
+
+def test_provenance_has_version_digest_and_utc_date(paper_cfg):
+    from datetime import datetime, timedelta, timezone
+    from importlib.metadata import version
+
+    from pipeweld.config import config_digest
+    from pipeweld.reports.weld_report import provenance, provenance_section
+
+    when = datetime(2026, 12, 15, 23, 30, 5, 999_000, tzinfo=timezone(timedelta(hours=2)))
+    prov = provenance(paper_cfg, when)
+    assert prov == {"pipeweld_version": version("pipeweld"),
+                    "config_sha256": config_digest(paper_cfg),
+                    "created_utc": "2026-12-15T21:30:05Z"}
+    text = provenance_section(prov)
+    assert prov["config_sha256"] in text and "2026-12-15T21:30:05Z (UTC)" in text
+
+
+def test_figures_section_embeds_key_figures_that_exist_and_links_the_rest():
+    import re
+
+    from pipeweld.reports.weld_report import KEY_FIGURES, figures_section
+
+    files = ["report.md", "plots/tip_path.png", "plots/joint_q2.png", "plots/joint_q1.png",
+             "plots/overview_poses.png", "plots/extra.png"]
+    text = figures_section(files)
+    images = re.findall(r"!\[[^]]*\]\(([^)]+)\)", text)
+    links = re.findall(r"\]\(([^)]+)\)", text)
+    assert images == ["plots/overview_poses.png", "plots/tip_path.png"]  # KEY_FIGURES order
+    assert set(links) == {n for n in files if n.startswith("plots/")}
+    assert "[q1](plots/joint_q1.png), [q2](plots/joint_q2.png)" in text
+    pdf = figures_section([f"plots/{n}.pdf" for n in KEY_FIGURES])
+    assert "![" not in pdf and pdf.count("](plots/") == len(KEY_FIGURES)  # PDF: links only
+    assert "No figures" in figures_section(["report.md"])
+
+
+def test_report_sections_spell_newton_metre_one_way(paper_run, paper_cfg):
+    import re
+
+    from pipeweld.reports.motor_report import motor_report_markdown
+    from pipeweld.reports.structure_report import structure_report_markdown
+    from pipeweld.reports.verification_report import verification_report, verification_summary
+    from pipeweld.sizing.motors import size_motors
+    from pipeweld.sizing.structure import check_structure
+
+    tr = _synthetic(paper_cfg)
+    texts = [motor_report_markdown(size_motors(tr, paper_cfg)),
+             structure_report_markdown(check_structure(tr, paper_cfg)),
+             verification_report(verification_summary(paper_run, paper_cfg.replace(
+                 **{"verify.torque_limit": 5.0})))]
+    for text in texts:
+        assert not re.search(r"\bN m\b|\bNm\]", text), text[:60]
+    assert all("N·m" in text for text in texts)
