@@ -7,22 +7,37 @@ workcell.urdf, trajectory.csv, summary.json, report.md). That pipeline runs
 in process with the diagrams and the forward-dynamics verification off (the
 motor sizing and structural check always run; they are listed apart). The
 table gives the median over a few runs after one warm-up run that pays for
-the imports, each stage's share, the planner's share, then one in-process run
-of the full `pipeweld weld` (diagrams, verification, animation) for scale.
+the imports, each stage's share, the planner's share.
 
-Run: ``.venv/bin/python benchmarks/bench_weld.py [--runs N] [--no-full]``.
+Then the diagrams (issue 11 item 8): the old rendering path, i.e. pipeweld/plots/diagrams.py
+as of commit 82f5f45 (read with ``git show`` and loaded as a module, so the baseline is the
+code that shipped, measured in this same run on the same trajectory), against the new one
+rendered in this process and by the weld job's 2-process FigurePool (cold: includes
+starting the workers; warm: a second batch in the same pool). Last, the full
+``pipeweld weld`` (diagrams, verification, animation) as a subprocess, end to end with
+the imports, against the 5 s target, with its "diagrams" stage (the job's wait for the
+figures after the verification and the animation).
+
+Run: ``.venv/bin/python benchmarks/bench_weld.py [--runs N] [--no-full] [--no-diagrams]``.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import statistics
+import subprocess
 import sys
 import tempfile
 import time
+import types
 from pathlib import Path
 
 TARGET_S = 10.0  # issue 5: wall time for the issue's outputs on the paper's config [s]
+FULL_TARGET_S = 5.0  # issue 11 item 8: the whole `pipeweld weld` on 2 cores [s]
+DIAGRAMS_TARGET_S = 1.0  # issue 11 item 8: the diagrams stage [s]
+OLD_DIAGRAMS = "82f5f45:pipeweld/plots/diagrams.py"  # the rendering before issue 11
+REPO = Path(__file__).resolve().parent.parent
 PLANNER_STAGE = "plan weld path"
 OTHER_ISSUES = ("motor sizing", "structural check")  # always run, not issue 5's outputs
 
@@ -41,26 +56,80 @@ def _issue5_run(out: Path) -> tuple[float, dict[str, float]]:
     return time.perf_counter() - start, dict(progress.timings)
 
 
-def _full_cli_run(out: Path) -> float:
-    from pipeweld.cli import main
+def _full_cli_run(out: Path) -> tuple[float, dict[str, float]]:
+    """`pipeweld weld` in a fresh interpreter: wall time [s] and the stage timings."""
+    code = "import sys; from pipeweld.cli import main; sys.exit(main())"
+    start = time.perf_counter()
+    done = subprocess.run([sys.executable, "-c", code, "weld", "--quiet", "-o", str(out)])
+    wall = time.perf_counter() - start
+    if done.returncode not in (0, 1):
+        raise SystemExit(f"pipeweld weld failed with status {done.returncode}")
+    return wall, json.loads((out / "summary.json").read_text())["timings"]
+
+
+def _old_diagrams_module() -> types.ModuleType | None:
+    """pipeweld/plots/diagrams.py of commit 82f5f45 as a module, or None without git."""
+    try:
+        source = subprocess.run(["git", "-C", str(REPO), "show", OLD_DIAGRAMS], check=True,
+                                capture_output=True, text=True).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    module = types.ModuleType("bench_old_diagrams")
+    exec(compile(source, OLD_DIAGRAMS, "exec"), module.__dict__)
+    return module
+
+
+def _timed(func, *args) -> tuple[float, object]:
+    start = time.perf_counter()
+    value = func(*args)
+    return time.perf_counter() - start, value
+
+
+def _diagram_rows() -> list[tuple[str, float]]:
+    """Seconds to render every diagram of the paper's weld, old code and new, one run each."""
+    from pipeweld.config import load_config
+    from pipeweld.job import run_weld
+    from pipeweld.plots.diagrams import diagram_tasks, render_diagrams
+    from pipeweld.plots.figure_pool import FigurePool
+    from pipeweld.plots.rendering import figure_bytes, new_figure
+
+    cfg = load_config(None, {"verify.enabled": False})
+    result = run_weld(cfg)
+    traj, structure = result.trajectory, result.structure
+    figure_bytes(new_figure((1.0, 1.0)), "png")  # matplotlib imported for both
+    rows = []
+    old = _old_diagrams_module()
+    if old is not None:
+        rows.append(("old diagrams (82f5f45), this process",
+                     _timed(old.render_diagrams, traj, cfg, "png", structure)[0]))
+    rows.append(("new diagrams, this process",
+                 _timed(render_diagrams, traj, cfg, "png", structure)[0]))
+    tasks = diagram_tasks(traj, cfg, structure)
+
+    def pooled(pool: FigurePool) -> dict[str, bytes]:
+        pool.submit_all(tasks)
+        return pool.results()
 
     start = time.perf_counter()
-    status = main(["weld", "--quiet", "-o", str(out)])
-    if status not in (0, 1):
-        raise SystemExit(f"pipeweld weld failed with status {status}")
-    return time.perf_counter() - start
+    with FigurePool("png", workers=2) as pool:
+        pooled(pool)
+        rows.append(("new diagrams, 2 workers, cold (with start)", time.perf_counter() - start))
+        rows.append(("new diagrams, 2 workers, warm", _timed(pooled, pool)[0]))
+    return rows
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=3, help="timed runs of the issue-5 pipeline")
     parser.add_argument("--no-full", action="store_true", help="skip the full `pipeweld weld`")
+    parser.add_argument("--no-diagrams", action="store_true", help="skip the diagram timings")
     args = parser.parse_args(argv)
 
     with tempfile.TemporaryDirectory(prefix="bench_weld.") as tmp:
         out = Path(tmp) / "paper"
         first, _ = _issue5_run(out)
         runs = [_issue5_run(out) for _ in range(max(args.runs, 1))]
+        diagrams = [] if args.no_diagrams else _diagram_rows()
         full = None if args.no_full else _full_cli_run(Path(tmp) / "full")
 
     walls = [w for w, _ in runs]
@@ -85,11 +154,29 @@ def main(argv: list[str] | None = None) -> int:
           f"{TARGET_S:10.1f} {issue5 / TARGET_S:7.3f}")
     print(f"{'issue-5 pipeline as run (with them)':44s} {wall:9.3f} "
           f"{TARGET_S:10.1f} {wall / TARGET_S:7.3f}")
-    if full is not None:
-        print(f"{'full pipeweld weld (all outputs)':44s} {full:9.3f} "
-              f"{TARGET_S:10.1f} {full / TARGET_S:7.3f}")
     planner = median.get(PLANNER_STAGE, 0.0)
     print(f"planner share: {planner:.3f} s = {planner / issue5:.1%} of the issue-5 outputs")
+    if diagrams:
+        base = diagrams[0][1] if diagrams[0][0].startswith("old") else None
+        print()
+        print(f"{'diagrams of the paper weld (10 figures, png)':44s} {'time [s]':>9s} "
+              f"{'old / this':>10s}")
+        for name, seconds in diagrams:
+            ratio = f"{base / seconds:10.2f}" if base is not None else f"{'n/a':>10s}"
+            print(f"{name:44s} {seconds:9.3f} {ratio}")
+        if base is None:
+            print(f"(old diagrams: `git show {OLD_DIAGRAMS}` failed; no baseline)")
+    if full is not None:
+        wall, stages = full
+        print()
+        print(f"{'measure':44s} {'time [s]':>9s} {'target [s]':>10s} {'ratio':>7s}")
+        print(f"{'full pipeweld weld (subprocess, all outputs)':44s} {wall:9.3f} "
+              f"{FULL_TARGET_S:10.1f} {wall / FULL_TARGET_S:7.3f}")
+        d = stages.get("diagrams", float("nan"))
+        print(f"{'  its diagrams stage (wait for the pool)':44s} {d:9.3f} "
+              f"{DIAGRAMS_TARGET_S:10.1f} {d / DIAGRAMS_TARGET_S:7.3f}")
+        for name in ("plan weld path", "structural check", "verification", "animation"):
+            print(f"{'  its ' + name:44s} {stages.get(name, float('nan')):9.3f}")
     return 0
 
 

@@ -38,7 +38,7 @@ from pipeweld.motion.trajectory import (
     weld_trajectory,
 )
 from pipeweld.planning.planner import plan_weld_path
-from pipeweld.plots.diagrams import diagram_tasks
+from pipeweld.plots.diagrams import diagram_tasks, structure_task
 from pipeweld.plots.figure_pool import DEFAULT_WORKERS, FigurePool
 from pipeweld.plots.verification_plot import verification_xy_data, verification_xy_figure
 from pipeweld.reports.markdown import split_section
@@ -180,9 +180,9 @@ def run_weld(
 
     The diagrams are rendered by a :class:`pipeweld.plots.figure_pool.FigurePool` of
     ``plot_workers`` processes, started first (they import matplotlib while this
-    process plans the weld) and fed once the structural check is done, so that they
-    render while this process runs the verification and builds the animation; the
-    "diagrams" timing is the wait for them after that. The results do not depend on
+    process plans the weld) and fed once the dynamics are done, so that they render
+    while this process sizes the motors and links, runs the verification and builds the
+    animation; the "diagrams" timing is the wait for them after that. The results do not depend on
     ``plot_workers``.
 
     Args:
@@ -218,11 +218,13 @@ def run_weld(
         _check_path(path, law)
         joints = run.stage("joint trajectory", joint_trajectory, path.joint_path, law, t)
         traj = run.stage("dynamics", weld_trajectory, joints, robot.model, cfg)
+        if pool is not None:  # the workers render while this process goes on
+            run.stage("diagram tasks", pool.submit_all, diagram_tasks(traj, cfg))
 
         motors = run.stage("motor sizing", size_motors, traj, cfg)
         structure = run.stage("structural check", check_structure, traj, cfg)
         if pool is not None:
-            run.stage("diagram tasks", pool.submit_all, diagram_tasks(traj, cfg, structure))
+            pool.submit_all(structure_task(structure))
         verification = None
         if cfg.verify.enabled:
             verification = long(

@@ -306,19 +306,25 @@ def diagram_tasks(traj: Any, cfg: Config, structure: Any = None) -> dict[str, Fi
     """The diagrams of a weld as ``name -> (make, args)``, slowest first, e.g. ``joint_q6``.
 
     ``make(*args)`` builds the figure; the arguments are small picklable values (see
-    :class:`JointSeries`), so a task can run in another process.
+    :class:`JointSeries`), so a task can run in another process. ``structure`` adds
+    :func:`structure_task`.
     """
     ramp = cfg.weld.ramp_time
     tasks: dict[str, FigureTask] = {
         f"joint_q{k}": (joint_figure, (joint_series(traj, k, ramp),)) for k in range(1, 7)
     }
     data = overview_data(traj)
-    if structure is not None:
-        tasks["structure"] = (structure_figure, (structure,))
     tasks["tip_path"] = (tip_path_figure, (data, cfg))
     tasks["overview_poses"] = (overview_poses_figure, (data, cfg))
     tasks["clearance"] = (clearance_figure, (data, cfg))
+    if structure is not None:
+        tasks.update(structure_task(structure))
     return tasks
+
+
+def structure_task(structure: Any) -> dict[str, FigureTask]:
+    """The ``structure`` diagram of a :class:`pipeweld.sizing.structure.StructureCheck`."""
+    return {"structure": (structure_figure, (structure,))}
 
 
 def render_task(task: FigureTask, fmt: str) -> bytes:

@@ -12,13 +12,18 @@ parent as the same type with the same message and attributes (pipeweld's errors 
 not unpickle by themselves), with the worker's traceback as a note. On exit the
 pool always shuts down and joins its workers (queued tasks are cancelled when the
 block raised), so no process outlives the job. Nothing here writes files.
-With ``workers=0`` every task is rendered in this process instead.
+With ``workers=0`` every task is rendered in this process instead, and so are the
+remaining ones when the pool breaks (a worker killed, or a ``spawn`` that cannot
+re-import the caller's ``__main__`` because a script lacks its
+``if __name__ == "__main__":`` guard): the job then gives the results, or raises
+the error, of the code without a pool.
 """
 
 from __future__ import annotations
 
 import traceback
 from concurrent.futures import Future, ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from types import TracebackType
 from typing import Any
@@ -87,6 +92,7 @@ class FigurePool:
         self.workers = max(int(workers), 0)
         self._executor: ProcessPoolExecutor | None = None
         self._futures: dict[str, Future[bytes | _Failure]] = {}
+        self._tasks: dict[str, FigureTask] = {}
         self._done: dict[str, bytes] = {}
 
     def __enter__(self) -> FigurePool:
@@ -110,8 +116,12 @@ class FigurePool:
         """Queue the figure ``name`` (its file is ``<name>.<fmt>``)."""
         if self._executor is None:
             self._done[name] = render_task(task, self.fmt)
-        else:
+            return
+        self._tasks[name] = task
+        try:
             self._futures[name] = self._executor.submit(_render_portably, task, self.fmt)
+        except BrokenProcessPool:  # rendered here by results()
+            pass
 
     def submit_all(self, tasks: dict[str, FigureTask]) -> None:
         """Queue every task of ``tasks``, in its order."""
@@ -125,6 +135,12 @@ class FigurePool:
             Exception: the first failing figure's exception (in submission order).
         """
         done = dict(self._done)
-        for name, future in self._futures.items():
-            done[name] = _unwrap(future.result())
+        for name, task in self._tasks.items():
+            future = self._futures.get(name)
+            try:
+                if future is None:
+                    raise BrokenProcessPool("not submitted")
+                done[name] = _unwrap(future.result())
+            except BrokenProcessPool:
+                done[name] = render_task(task, self.fmt)
         return {f"{name}.{self.fmt}": done[name] for name in sorted(done)}

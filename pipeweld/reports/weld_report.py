@@ -224,9 +224,9 @@ def report_sections(summary: dict[str, Any]) -> list[tuple[str, str]]:
     for j in range(1, 7):
         st = s[f"q{j}"]
         e_unit, v_unit, a_unit = ("N", "m/s", "m/s²") if j == 1 else ("N·m", "rad/s", "rad/s²")
-        ok = all(st[k] for k in ("within_position_limits", "within_velocity_limit",
-                                 "within_effort_limit"))
-        ok = "yes" if ok else "**no**"
+        within = all(st[k] for k in ("within_position_limits", "within_velocity_limit",
+                                     "within_effort_limit"))
+        ok = "yes" if within else "**no**"
         rows.append(
             f"| q{j} | {st['peak_abs_effort']:.4g} {e_unit} | {st['rms_effort']:.4g} {e_unit} "
             f"| {st['peak_abs_velocity']:.4g} {v_unit} "

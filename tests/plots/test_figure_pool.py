@@ -19,6 +19,13 @@ def failing_figure(value: float):
     raise ConfigError("weld.ramp_time", value, "a positive number")
 
 
+def dying_in_a_worker(series):
+    """Kills its worker process; in the main process, draws the joint figure."""
+    if multiprocessing.parent_process() is not None:
+        os._exit(3)
+    return joint_figure(series)
+
+
 def _tasks(paper_cfg):
     t = np.linspace(0.0, 50.0, 501)
     s = np.sin(t / 5.0)
@@ -86,6 +93,18 @@ def test_an_error_in_the_job_cancels_the_queue_and_joins_the_workers(paper_cfg):
             raise RuntimeError("planner failed")
     assert not multiprocessing.active_children()
     assert not any(_alive(pid) for pid in pids)
+
+
+@pytest.mark.slow
+def test_a_killed_worker_falls_back_to_this_process_with_the_same_bytes(paper_cfg):
+    tasks = _tasks(paper_cfg)
+    with FigurePool("png", workers=1) as pool:
+        pool.submit("dies", (dying_in_a_worker, tasks["joint_q4"][1]))
+        pool.submit_all(tasks)
+        got = pool.results()
+    assert not multiprocessing.active_children()
+    assert got["dies.png"] == got["joint_q4.png"] == render_task(tasks["joint_q4"], "png")
+    assert got["clearance.png"] == render_task(tasks["clearance"], "png")
 
 
 def test_a_bad_format_fails_before_any_process_starts():
