@@ -12,11 +12,11 @@ the imports, each stage's share, the planner's share.
 Then the diagrams (issue 11 item 8): the old rendering path, i.e. pipeweld/plots/diagrams.py
 as of commit 82f5f45 (read with ``git show`` and loaded as a module, so the baseline is the
 code that shipped, measured in this same run on the same trajectory), against the new one
-rendered in this process and by the weld job's 2-process FigurePool (cold: includes
-starting the workers; warm: a second batch in the same pool). Last, the full
-``pipeweld weld`` (diagrams, verification, animation) as a subprocess, end to end with
-the imports, against the 5 s target, with its "diagrams" stage (the job's wait for the
-figures after the verification and the animation).
+rendered in this process and by a FigurePool of 1 (the job's default) and 2 worker
+processes (cold: includes starting the workers; warm: a second batch in the same pool).
+Last, the full ``pipeweld weld`` (diagrams, verification, animation) as a subprocess,
+end to end with the imports, against the 5 s target, with its "diagrams" stage (the
+job's wait for the figures after the verification and the animation).
 
 Run: ``.venv/bin/python benchmarks/bench_weld.py [--runs N] [--no-full] [--no-diagrams]``.
 """
@@ -110,11 +110,13 @@ def _diagram_rows() -> list[tuple[str, float]]:
         pool.submit_all(tasks)
         return pool.results()
 
-    start = time.perf_counter()
-    with FigurePool("png", workers=2) as pool:
-        pooled(pool)
-        rows.append(("new diagrams, 2 workers, cold (with start)", time.perf_counter() - start))
-        rows.append(("new diagrams, 2 workers, warm", _timed(pooled, pool)[0]))
+    for workers in (1, 2):
+        start = time.perf_counter()
+        with FigurePool("png", workers=workers) as pool:
+            pooled(pool)
+            rows.append((f"new diagrams, {workers} worker(s), cold (with start)",
+                         time.perf_counter() - start))
+            rows.append((f"new diagrams, {workers} worker(s), warm", _timed(pooled, pool)[0]))
     return rows
 
 

@@ -30,8 +30,10 @@ from typing import Any
 
 from pipeweld.plots.diagrams import FigureTask, check_format, render_task
 
-#: Worker processes of the weld job's pool (the project targets 2 cores).
-DEFAULT_WORKERS = 2
+#: Worker processes of the weld job's pool. The project targets 2 cores: the job's own
+#: process (planner, verification, animation) keeps one busy, one worker the other; a
+#: second worker only adds its ~1 s of imports (measured, benchmarks/bench_weld.py).
+DEFAULT_WORKERS = 1
 
 
 @dataclass(frozen=True)
