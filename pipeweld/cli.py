@@ -32,7 +32,8 @@ from pipeweld.job import run_weld, write_weld_outputs
 from pipeweld.motion.time_law import time_law_from_config
 from pipeweld.motion.trajectory import joint_trajectory
 from pipeweld.planning.planner import plan_weld_path
-from pipeweld.plots.workcell import figure_png, poses_figure
+from pipeweld.plots.rendering import figure_bytes
+from pipeweld.plots.workcell import poses_figure
 from pipeweld.robot.description import render_robot_urdf, render_workcell_urdf
 from pipeweld.robot.model import model_summary
 
@@ -408,7 +409,7 @@ def _run_plan(args: argparse.Namespace) -> int:
     with atomic_output_dir(args.output) as tmp:
         atomic_write_text(tmp / "path.csv", csv_text(header, columns))
         fig = progress.stage("poses.png", poses_figure, cfg, path.phi, path.q, args.poses)
-        atomic_write_bytes(tmp / "poses.png", figure_png(fig))
+        atomic_write_bytes(tmp / "poses.png", figure_bytes(fig, "png"))
     progress.say(
         f"[pipeweld] feasible: elbow {path.branch}, winding {path.winding}, "
         f"{len(path.phi)} samples, min clearance {path.min_fine_clearance * 1000.0:.1f} mm, "
