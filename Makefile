@@ -59,6 +59,7 @@ lint: dev
 test: dev chromium
 	$(BIN)/ruff check .
 	$(BIN)/lint-imports
+	$(BIN)/mypy
 	$(BIN)/python -m pytest
 
 bench: dev
