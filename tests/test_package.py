@@ -5,8 +5,10 @@ from __future__ import annotations
 import importlib
 import importlib.metadata
 import importlib.util
+import os
 import subprocess
 import sys
+from pathlib import Path
 
 import pipeweld
 
@@ -69,3 +71,51 @@ def test_no_import_cycles_between_modules():
         if m not in state:
             visit(m, [m])
     assert cycles == []
+
+
+def test_python_m_pipeweld_is_the_pipeweld_command(tmp_path):
+    """``python -m pipeweld`` runs pipeweld.cli.main, from any folder, with its exit status."""
+    env = {**os.environ, "COLUMNS": "100"}
+
+    def run(*cmd: str) -> subprocess.CompletedProcess[str]:
+        return subprocess.run(cmd, capture_output=True, text=True, cwd=tmp_path, env=env,
+                              timeout=120)
+
+    version = run(sys.executable, "-m", "pipeweld", "--version")
+    assert (version.returncode, version.stdout) == (0, f"pipeweld {pipeweld.__version__}\n")
+    helped = run(sys.executable, "-m", "pipeweld", "--help")
+    assert helped.returncode == 0 and helped.stderr == ""
+    assert helped.stdout.startswith("usage: pipeweld ")
+    for command in ("urdf", "plan", "weld", "animate"):
+        assert command in helped.stdout
+    # The same text as the console script that pip installs (the entry point).
+    script = run(str(Path(sys.executable).parent / "pipeweld"), "--help")
+    assert script.stdout == helped.stdout
+    # Bad input: exit status 2 and one line, through sys.exit(main()).
+    bad = run(sys.executable, "-m", "pipeweld", "urdf", "--set", "robot.density=0",
+              "-o", str(tmp_path / "x.urdf"))
+    assert bad.returncode == 2 and bad.stderr.count("\n") == 1
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_lower_bounds_are_the_lowest_constraints():
+    """Each runtime dependency's lower bound is its pin in constraints/lowest.txt, which CI runs."""
+    import re
+    import tomllib
+
+    root = Path(__file__).resolve().parent.parent
+    project = tomllib.loads((root / "pyproject.toml").read_text())["project"]
+    bounds = {}
+    for requirement in project["dependencies"]:
+        name, lowest = re.fullmatch(r"([A-Za-z0-9_.-]+)>=([0-9][0-9.]*)", requirement).groups()
+        bounds[name.lower()] = lowest
+    pins = {}
+    for line in (root / "constraints" / "lowest.txt").read_text().splitlines():
+        if line.strip() and not line.startswith("#"):
+            name, version = line.split("==")
+            pins[name.strip().lower()] = version.strip()
+    assert bounds == pins
+    # The reference arms (about 400 MB) and the test tools stay out of the runtime.
+    for heavy in ("example-robot-data", "yourdfpy", "playwright", "mujoco", "pybullet"):
+        assert heavy not in bounds
+        assert any(r.startswith(heavy) for r in project["optional-dependencies"]["test"])
