@@ -11,7 +11,10 @@ need not resolve.
 
 These arms are test and benchmark references for the dynamics code: a UR5
 (6 revolute joints, three axis directions) and a Panda (7 revolute joints and
-a prismatic finger pair, a kinematic tree).
+a prismatic finger pair, a kinematic tree). example-robot-data (about 400 MB)
+is in the ``test`` extra, not a runtime dependency: nothing here imports it,
+and without it :func:`robots_dir` raises a ModelError that says
+``pip install 'pipeweld[test]'``.
 """
 
 from __future__ import annotations
@@ -76,7 +79,8 @@ def robots_dir() -> Path:
     searched = ", ".join(str(c) for c in candidates[:4])
     raise ModelError(
         f"example-robot-data robots folder not found (searched {searched}, ...); "
-        "install it with: pip install 'example-robot-data>=4.1'"
+        "the reference arms are test data, not a runtime dependency: "
+        "install them with pip install 'pipeweld[test]'"
     )
 
 
