@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 CONFIG ?= robot_description/config/paper.yaml
 
-.PHONY: demo test lint bench venv dev clean docs docs-images docs-animation chromium
+.PHONY: demo test lint bench venv dev clean docs docs-images docs-animation chromium package-check
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -60,6 +60,12 @@ test: dev chromium
 	$(BIN)/ruff check .
 	$(BIN)/lint-imports
 	$(BIN)/python -m pytest
+
+# What users do (issue 11): build the wheel and check its files, install it (not editable)
+# in a fresh venv and run `pipeweld weld` outside the checkout, then run the test suite
+# against the lowest dependency versions (constraints/lowest.txt). About 5 minutes.
+package-check: dev chromium
+	PYTHON=$(PYTHON) bash .ci/package_checks.sh
 
 bench: dev
 	$(BIN)/python benchmarks/run_all.py
