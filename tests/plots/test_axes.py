@@ -46,9 +46,18 @@ def drawn():
 def test_ramp_shading_spans_exactly_the_ramps(drawn):
     _, fig, _ = drawn
     for ax in fig.axes:
-        spans = sorted((p.get_x(), p.get_x() + p.get_width()) for p in ax.patches
-                       if p.get_gid() == RAMP_GID)
+        spans = sorted(_x_span(p) for p in ax.patches if p.get_gid() == RAMP_GID)
         assert spans == [(0.0, RAMP), (T - RAMP, T)]
+
+
+def _x_span(patch) -> tuple[float, float]:
+    """(x_min, x_max) of an axvspan patch in data units.
+
+    matplotlib >= 3.9 draws axvspan as a Rectangle, 3.8 as a Polygon; both are a
+    path under a patch transform, in the axis's blended (data x) coordinates.
+    """
+    x = patch.get_patch_transform().transform(patch.get_path().vertices)[:, 0]
+    return float(x.min()), float(x.max())
 
 
 def test_no_offset_text_and_tick_labels_are_the_tick_values(drawn):
