@@ -173,7 +173,9 @@ class WeldTrajectory:
         phi: (N,) seam angle [rad]; dphi [rad/s], ddphi [rad/s^2] its rates.
         q, dq, ddq: (N, 6) joint positions, velocities, accelerations (SI).
         tip_position_in_world: (N, 2) x, z of the electrode tip from the FK of q [m].
-        tool_angle: (N,) absolute angle of link 6 from the FK of q [rad] (unwrapped).
+        tool_angle: (N,) absolute angle of link 6 from the FK of q [rad], from +x toward
+            +z: continuous over the weld, starting in (-pi, pi], equal to ``phi + pi``
+            modulo 2 pi on the seam (see :func:`seam_tool_angle`).
         tip_error: (N,) distance of the tip from its seam target [m].
         tool_angle_error: (N,) tool angle minus its target phi + pi, wrapped [rad].
         clearance: (N,) min obstacle distance of links 2..5 [m] (to the pipe).
@@ -231,6 +233,7 @@ def weld_trajectory(
         pose.joint_positions_in_world, seam.centre_in_world, cfg.pipe.radius, column
     )
     dynamics = trajectory_dynamics(model, joints.q, joints.dq, joints.ddq)
+    tool_angle = seam_tool_angle(pose.tool_angle, target.tool_angle)
     return WeldTrajectory(
         t=joints.t,
         phi=joints.phi,
@@ -240,7 +243,7 @@ def weld_trajectory(
         dq=joints.dq,
         ddq=joints.ddq,
         tip_position_in_world=tip,
-        tool_angle=pose.tool_angle,
+        tool_angle=tool_angle,
         tip_error=np.linalg.norm(tip - target.tip_position_in_world, axis=-1),
         tool_angle_error=wrap_angle(pose.tool_angle - target.tool_angle),
         clearance=clear.pipe_min,
@@ -248,6 +251,33 @@ def weld_trajectory(
         floor_clearance=clear.floor_min,
         plinth_clearance=clear.plinth_min,
     )
+
+
+def seam_tool_angle(link6_angle: Array, target_tool_angle: Array) -> Array:
+    """The tool angle of trajectory.csv: link 6's angle in the turns of the seam's target.
+
+    The joint sum Θ6 = θ2+…+θ6 is the absolute angle of link 6, continuous in time, but
+    it counts the arm's winding, which a joint path need not share with the seam. The
+    seam's tool angle (:func:`pipeweld.geometry.seam.seam_points`: ``phi + pi`` plus the
+    whole turns that start it in (-pi, pi]) fixes the count: one whole-turn shift, taken
+    at the first sample, puts Θ6 on it. The planner's paths are already there (no
+    shift); a path wound otherwise (a stand-in ``plan``) is brought there.
+
+    Args:
+        link6_angle: (N,) Θ6 from the forward kinematics [rad].
+        target_tool_angle: (N,) the seam's tool angle at the same samples [rad].
+
+    Returns:
+        (N,) ``link6_angle - 2 pi k``, k the whole number of turns that brings the first
+        sample nearest its target [rad]: continuous, starting in (-pi, pi] (up to the
+        tool-angle error), equal to ``phi + pi`` modulo 2 pi on the seam.
+    """
+    link6_angle = np.asarray(link6_angle, dtype=float)
+    turn = 2.0 * np.pi
+    turns = np.round((link6_angle[0] - float(np.asarray(target_tool_angle)[0])) / turn)
+    if turns == 0.0:
+        return link6_angle  # bit for bit what the FK gave (every planned path)
+    return link6_angle - turn * turns
 
 
 def trajectory_table(traj: WeldTrajectory) -> tuple[tuple[str, ...], list[Array]]:

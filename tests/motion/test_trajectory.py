@@ -127,3 +127,58 @@ def test_weld_trajectory_takes_the_robot_model_and_the_real_joint_path(fast_cfg,
     np.testing.assert_array_equal(by_robot.dynamics.force_in_world,
                                   by_model.dynamics.force_in_world)
     assert by_robot.tip_error.max() < 1e-8  # the planned path is on the seam
+
+
+# --------------------------------------------------------------------------- tool angle
+def _tool_angle_by_atan2(q, cfg):
+    """Independent tool angle: atan2 of link 6's direction (tip minus joint 6, from the
+    FK positions), unwrapped along the weld by numpy (starts in (-pi, pi])."""
+    points = forward_kinematics(q, cfg.robot.lengths).joint_positions_in_world
+    d = points[:, -1] - points[:, -2]
+    return np.unwrap(np.arctan2(d[:, 1], d[:, 0]))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("start_angle", [None, -100.0, 0.0, 7.0])
+def test_tool_angle_is_link6_atan2_unwrapped(fast_cfg, paper_cfg, paper_plan, start_angle):
+    """tool_angle is link 6's absolute angle: atan2 of its direction, np.unwrap'ed, from
+    (-pi, pi] at the first sample; phi + pi modulo 2 pi on the seam, whole turns from phi + pi
+    when phi starts outside (-2 pi, 0] (15 turns at -100 rad, as the README now says).
+    None is the paper weld at its own speed (every 10th sample). 1.5708 rad is refused by
+    the planner (links 2..5 within the clearance margin), so it is not here."""
+    from pipeweld.geometry.kinematics import wrap_angle
+    from pipeweld.motion.trajectory import weld_trajectory
+    from pipeweld.planning.planner import plan_weld_path
+    from pipeweld.robot.model import load_model
+
+    if start_angle is None:
+        cfg, path = paper_cfg, paper_plan
+    else:
+        cfg = fast_cfg.replace(**{"weld.start_angle": start_angle})
+        path = plan_weld_path(cfg)
+    law = time_law_from_config(cfg)
+    t = law.sample_times(cfg.weld.dt)[:: 10 if start_angle is None else 1]
+    traj = weld_trajectory(joint_trajectory(path.joint_path, law, t), load_model(cfg), cfg)
+    expected = _tool_angle_by_atan2(traj.q, cfg)
+    np.testing.assert_allclose(traj.tool_angle, expected, rtol=0, atol=1e-9)
+    assert -np.pi - 1e-9 < traj.tool_angle[0] <= np.pi + 1e-9
+    np.testing.assert_allclose(wrap_angle(traj.tool_angle - traj.phi - np.pi + 1.0), 1.0,
+                               rtol=0, atol=1e-8)  # +1 keeps the wrap away from its cut
+    turns = (traj.tool_angle[0] - traj.phi[0] - np.pi) / (2 * np.pi)
+    expected_turns = -np.ceil(traj.phi[0] / (2 * np.pi))  # e.g. 15 at -100 rad
+    np.testing.assert_allclose(turns, expected_turns, rtol=0, atol=1e-9)
+
+
+def test_seam_tool_angle_shifts_whole_turns_only():
+    """A joint path wound 15 turns away from the seam target is shifted by exactly 15
+    turns, taken at the first sample and kept for every sample; one already on it is
+    returned as it is."""
+    from pipeweld.motion.trajectory import seam_tool_angle
+
+    rng = np.random.default_rng(12)
+    target = np.cumsum(rng.uniform(-0.1, 0.1, 50)) - 2.6
+    link6 = target + 2 * np.pi * 15 + rng.uniform(-1e-3, 1e-3, 50)
+    np.testing.assert_allclose(seam_tool_angle(link6, target), link6 - 30 * np.pi,
+                               rtol=0, atol=1e-12)
+    on_it = target + 1e-3
+    assert np.array_equal(seam_tool_angle(on_it, target), on_it)
