@@ -393,3 +393,37 @@ def test_failure_while_writing_leaves_the_previous_folder(stand_in_job, tmp_path
     assert len(calls) == 3
     assert {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()} == before
     assert [p.name for p in tmp_path.iterdir()] == ["job"]  # no temporary folder left
+
+
+def test_cli_weld_beyond_the_urdf_limits_exits_1_with_outputs_and_reasons(tmp_path, capsys):
+    """feasible = collision-free with the margins AND within the URDF limits: a 1e6 kg torch
+    breaks the effort limits, so exit 1, every output written, and the reasons (checked here
+    against the efforts of trajectory.csv) in summary.json, report.md and on stderr."""
+    from pipeweld.cli import main
+    from pipeweld.files import read_csv_columns
+
+    out = tmp_path / "heavy"
+    status = main(["weld", "--quiet", "--speed-mm-min", "3000", "--set", "verify.enabled=false",
+                   "--set", "robot.torch_mass=1e6", "--format", "svg", "-o", str(out)])
+    assert status == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "the weld is not feasible: q1 peak |effort|" in err[0]
+    assert {"report.md", "summary.json", "trajectory.csv", "animation.html"} <= {
+        p.name for p in out.iterdir()}
+    s = json.loads((out / "summary.json").read_text())
+    assert s["feasible"] is False and s["within_limits"] is False and s["collision_free"]
+    cols = read_csv_columns(out / "trajectory.csv")
+    cfg = load_config(out / "config.yaml")
+    broken = set()
+    for j in range(1, 7):
+        tau = np.abs(cols[f"tau{j}"])
+        limit = cfg.robot.plinth_effort_limit if j == 1 else cfg.robot.effort_limit
+        if tau.max() > limit:
+            broken.add(f"q{j}")
+            (r,) = [r for r in s["reasons"] if r["subject"] == f"q{j}"]
+            assert r["check"] == "effort_limit" and r["limit"] == limit
+            assert r["value"] == tau.max() and r["time"] == cols["t"][np.argmax(tau)]
+    assert broken == {r["subject"] for r in s["reasons"]} and "q2" in broken
+    report = (out / "report.md").read_text()
+    assert "The weld is **NOT feasible** (6 reasons below)" in report
+    assert "- **q2 peak |effort| " in report and "above its URDF limit 2000 N·m at t = " in report

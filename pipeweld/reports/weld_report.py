@@ -25,6 +25,7 @@ from pipeweld.geometry.kinematics import task_jacobian
 from pipeweld.motion.time_law import TimeLaw
 from pipeweld.motion.time_series import rms_in_time
 from pipeweld.motion.trajectory import WeldTrajectory
+from pipeweld.reports.feasibility import infeasibility_reasons
 
 Array = NDArray[np.float64]
 
@@ -105,10 +106,16 @@ def weld_summary(
         s["within_position_limits"] and s["within_velocity_limit"] and s["within_effort_limit"]
         for s in joints.values()
     )
+    reasons = infeasibility_reasons(traj, cfg, joints)
+    collision_free = bool(path.feasible) and not any(
+        r["check"].endswith("_clearance") for r in reasons
+    )
     summary: dict[str, Any] = {
         "config": cfg.name,
-        "feasible": bool(path.feasible),
+        "feasible": collision_free and within_limits,
         "within_limits": within_limits,
+        "collision_free": collision_free,
+        "reasons": reasons,
         "pipe_diameter": cfg.pipe.diameter,
         "pipe_centre": [cfg.pipe.distance, cfg.pipe.centre_height],
         "seam_radius": cfg.seam_radius,
@@ -168,11 +175,22 @@ def _plain(value: Any) -> Any:
     return str(value)
 
 
+def verdict_sentence(summary: dict[str, Any]) -> str:
+    """The report's first words on feasibility: the verdict and what it means."""
+    if summary["feasible"]:
+        return ("The weld is **feasible**: collision-free with the margins and within the "
+                "URDF limits of every joint.")
+    n = len(summary["reasons"])
+    return (f"The weld is **NOT feasible** ({n} reason{'s' if n != 1 else ''} below): "
+            "feasible means collision-free with the margins and within the URDF limits "
+            "of every joint.")
+
+
 def report_sections(summary: dict[str, Any]) -> list[tuple[str, str]]:
     """Sections of report.md as (heading, markdown body); later stages append theirs."""
     s = summary
-    verdict = "**feasible**" if s["feasible"] else "**NOT feasible**"
     limits = "stay within" if s["within_limits"] else "**do not stay within**"
+    clear = "keeps" if s["collision_free"] else "**does not keep**"
     config = "\n".join(
         [
             "| quantity | value |",
@@ -195,8 +213,12 @@ def report_sections(summary: dict[str, Any]) -> list[tuple[str, str]]:
     )
     feasibility = "\n".join(
         [
-            f"The weld path is {verdict}; the joints {limits} the URDF position, velocity "
-            "and effort limits.",
+            verdict_sentence(s),
+            "",
+            f"The arm {clear} its clearance margins to the pipe, the floor and the plinth "
+            f"column; the joints {limits} the URDF position, velocity and effort limits.",
+            *([""] if s["reasons"] else []),
+            *[f"- **{r['message']}**" for r in s["reasons"]],
             "",
             f"- minimum clearance of links 2..5: {s['min_clearance'] * 1000.0:.2f} mm "
             f"at seam angle {math.degrees(s['min_clearance_phi']):.1f} deg, "

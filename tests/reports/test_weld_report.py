@@ -83,7 +83,18 @@ def test_summary_and_report_flag_the_limits():
     path = SimpleNamespace(feasible=True, max_tip_error=1e-12, max_tool_angle_error=0.0,
                            branch="up", winding=np.int64(1))
     s = weld_summary(cfg, path, time_law_from_config(cfg), tr, {"plan weld path": 1.5})
-    assert s["within_limits"] is False and s["feasible"] is True
+    # feasible = collision-free with the margins AND within the URDF limits: q6 breaks them
+    assert s["within_limits"] is False and s["collision_free"] is True
+    assert s["feasible"] is False
+    w = 2 * np.pi / 10.0
+    got = {(r["check"], r["subject"], r["limit"]): (r["value"], r["time"]) for r in s["reasons"]}
+    assert got == {
+        ("position_limit", "q6", 4 * np.pi): (pytest.approx(13.0), pytest.approx(2.5)),
+        ("position_limit", "q6", -4 * np.pi): (pytest.approx(-13.0), pytest.approx(7.5)),
+        ("velocity_limit", "q6", 1.0): (pytest.approx(13.0 * w), 0.0),
+        ("effort_limit", "q6", 2000.0): (pytest.approx(3000.0), 0.0),
+    }
+    assert all(r["phi"] == pytest.approx(w * r["time"]) for r in s["reasons"])
     assert s["min_clearance"] == pytest.approx(0.1) and s["min_clearance_time"] == 5.0
     assert s["min_plinth_clearance"] is None and s["min_floor_clearance"] == 1.0
     assert s["winding"] == 1 and isinstance(s["winding"], int)
@@ -92,6 +103,8 @@ def test_summary_and_report_flag_the_limits():
     text = weld_report(s)
     assert text.startswith("# Weld report: paper\n")
     assert "**do not stay within**" in text
+    assert "The weld is **NOT feasible** (4 reasons below)" in text
+    assert "- **q6 peak |effort| 3000 N·m above its URDF limit 2000 N·m at t = 0 s**" in text
     assert "| q6 |" in text and text.count("**no**") == 1  # only q6 breaks a limit
     assert "plan weld path 1.50 s" in text
 
@@ -175,3 +188,35 @@ def test_report_sections_spell_newton_metre_one_way(paper_run, paper_cfg):
     for text in texts:
         assert not re.search(r"\bN m\b|\bNm\]", text), text[:60]
     assert all("N·m" in text for text in texts)
+
+
+def test_clearance_below_a_margin_is_a_reason_and_not_collision_free():
+    """A sample 1 mm inside the pipe margin (an independent minimum: at t = 5 s, the
+    cosine's trough) makes the weld not collision-free, hence not feasible."""
+    import dataclasses
+    from types import SimpleNamespace
+
+    from pipeweld.config import load_config
+    from pipeweld.motion.time_law import time_law_from_config
+    from pipeweld.reports.weld_report import weld_summary
+
+    cfg = load_config()
+    tr = _synthetic(cfg)
+    q = tr.q.copy()
+    q[:, 5] *= 0.5  # 6.5 rad, within +-4 pi; slowed (0.41 rad/s) and at 1500 N m, q6
+    slow = dataclasses.replace(tr, q=q, dq=tr.dq * 0.05,  # is then within every limit
+                               dynamics=SimpleNamespace(effort=tr.dynamics.effort * 0.5,
+                                                        force_in_world=tr.dynamics.force_in_world))
+    path = SimpleNamespace(feasible=True, max_tip_error=0.0, max_tool_angle_error=0.0,
+                           branch="up", winding=0)
+    law = time_law_from_config(cfg)
+    ok = weld_summary(cfg, path, law, slow, {})
+    assert ok["feasible"] is True and ok["reasons"] == [] and ok["collision_free"] is True
+    margin = cfg.planner.clearance_margin
+    near = dataclasses.replace(slow, clearance=margin - 0.001 + 0.1 * (1 + np.cos(
+        2 * np.pi * slow.t / 10.0)))
+    s = weld_summary(cfg, path, law, near, {})
+    assert s["within_limits"] is True and s["collision_free"] is False and s["feasible"] is False
+    (r,) = s["reasons"]
+    assert r["check"] == "pipe_clearance" and r["limit"] == margin
+    assert r["value"] == pytest.approx(margin - 0.001, abs=1e-12) and r["time"] == 5.0

@@ -1,0 +1,158 @@
+"""What "feasible" means for a weld, and why a weld is not: the ``reasons`` of summary.json.
+
+A weld is **feasible** when both parts hold:
+
+* it is *collision-free with the margins*: at every sample of the timed trajectory,
+  links 2..5 keep ``planner.clearance_margin`` from the pipe, the arm keeps
+  ``planner.floor_margin`` above the floor and links 3..6 keep ``planner.plinth_margin``
+  from the plinth column (when it is an obstacle). The planner guarantees this on its
+  own grid, or refuses the seam (:class:`pipeweld.exceptions.InfeasiblePath`, exit 2);
+  here it is checked again on the samples that trajectory.csv holds;
+* it is *within the URDF limits*: every joint stays within its position range, and its
+  peak velocity and peak effort stay within the URDF's velocity and effort limits
+  (:func:`pipeweld.reports.weld_report.joint_statistics`).
+
+:func:`infeasibility_reasons` lists every broken part as a plain dict (JSON-ready), one
+per joint and limit or per obstacle, with the value, the limit, and when; an empty list
+means feasible. The CLI's exit status follows it (0 feasible, 1 not).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pipeweld.config import Config
+from pipeweld.motion.trajectory import WeldTrajectory
+
+Array = NDArray[np.float64]
+
+#: Units of joint 1 (prismatic plinth) and of joints 2..6 (revolute), per quantity.
+_UNITS = {
+    "position": ("m", "rad"),
+    "velocity": ("m/s", "rad/s"),
+    "effort": ("N", "N·m"),
+}
+
+
+def _reason(check: str, subject: str, value: float, limit: float, t: float | None,
+            phi: float, message: str) -> dict[str, Any]:
+    """One reason: what was checked, on what, value against limit, when (SI units)."""
+    return {
+        "check": check,
+        "subject": subject,
+        "value": float(value),
+        "limit": float(limit),
+        "time": None if t is None else float(t),
+        "phi": float(phi),
+        "message": message,
+    }
+
+
+def _when(t: Array | None, phi: Array, i: int) -> str:
+    """Where sample ``i`` is, for a message: its time, or its seam angle on a path."""
+    return f"t = {t[i]:.4g} s" if t is not None else f"phi = {phi[i]:.4g} rad"
+
+
+def position_limit_reasons(
+    q: Array, t: Array | None, phi: Array, limits: list[tuple[float, float]]
+) -> list[dict[str, Any]]:
+    """The URDF position ranges that joint positions leave.
+
+    Args:
+        q: (N, 6) joint positions [m, rad].
+        t: (N,) times [s], or None for a path in the seam angle alone.
+        phi: (N,) seam angles [rad].
+        limits: the six (lower, upper) position limits [m, rad], as the URDF's.
+
+    Returns:
+        One reason per joint and side broken, at the farthest sample (see
+        :func:`infeasibility_reasons`; ``time`` is None without ``t``).
+    """
+    out: list[dict[str, Any]] = []
+    for j, (lo, hi) in enumerate(limits):
+        name, unit = f"q{j + 1}", _UNITS["position"][0 if j == 0 else 1]
+        for value, limit, side in ((q[:, j], hi, "above"), (-q[:, j], lo, "below")):
+            i = int(np.argmax(value))
+            if value[i] > (limit if side == "above" else -limit):
+                qi = float(q[i, j])
+                out.append(_reason(
+                    "position_limit", name, qi, limit, None if t is None else t[i], phi[i],
+                    f"{name} position {qi:.4g} {unit} {side} its URDF limit "
+                    f"{limit:.4g} {unit} at {_when(t, phi, i)}",
+                ))
+    return out
+
+
+def joint_position_limits(cfg: Config) -> list[tuple[float, float]]:
+    """The six joints' position limits as the URDF has them [m, rad]."""
+    r = cfg.robot
+    lo, hi = r.plinth_travel
+    return [(float(lo), float(hi))] + [(-r.joint_limit, r.joint_limit)] * 5
+
+
+def _limit_reasons(traj: WeldTrajectory, joints: dict[str, dict[str, Any]]) -> list[dict]:
+    """The URDF limits each joint breaks (position, velocity, effort), from its statistics."""
+    effort = np.asarray(traj.dynamics.effort)
+    limits = [tuple(joints[f"q{j + 1}"]["position_limits"]) for j in range(6)]
+    out = position_limit_reasons(traj.q, traj.t, traj.phi, limits)
+    for j in range(6):
+        name, st = f"q{j + 1}", joints[f"q{j + 1}"]
+        unit = {k: v[0 if j == 0 else 1] for k, v in _UNITS.items()}
+        for check, series, limit in (("velocity", traj.dq[:, j], st["velocity_limit"]),
+                                     ("effort", effort[:, j], st["effort_limit"])):
+            i = int(np.argmax(np.abs(series)))
+            peak = abs(float(series[i]))
+            if peak > limit:
+                out.append(_reason(
+                    f"{check}_limit", name, peak, limit, traj.t[i], traj.phi[i],
+                    f"{name} peak |{check}| {peak:.4g} {unit[check]} above its URDF limit "
+                    f"{limit:.4g} {unit[check]} at t = {traj.t[i]:.4g} s",
+                ))
+    return out
+
+
+def _clearance_reasons(traj: WeldTrajectory, cfg: Config) -> list[dict[str, Any]]:
+    """The obstacle margins the sampled trajectory breaks (pipe, floor, plinth column)."""
+    pl = cfg.planner
+    checks = [("pipe_clearance", "links 2..5 to the pipe", traj.clearance,
+               pl.clearance_margin, "planner.clearance_margin")]
+    if traj.floor_clearance is not None:
+        checks.append(("floor_clearance", "the arm above the floor", traj.floor_clearance,
+                       pl.floor_margin, "planner.floor_margin"))
+    if traj.plinth_clearance is not None and pl.plinth_obstacle:
+        checks.append(("plinth_clearance", "links 3..6 to the plinth column",
+                       traj.plinth_clearance, pl.plinth_margin, "planner.plinth_margin"))
+    out: list[dict[str, Any]] = []
+    for check, what, values, margin, field in checks:
+        i = int(np.argmin(values))
+        if values[i] < margin:
+            out.append(_reason(
+                check, what, values[i], margin, traj.t[i], traj.phi[i],
+                f"clearance of {what} {values[i] * 1000.0:.4g} mm below {field} "
+                f"{margin * 1000.0:.4g} mm at t = {traj.t[i]:.4g} s",
+            ))
+    return out
+
+
+def infeasibility_reasons(
+    traj: WeldTrajectory, cfg: Config, joints: dict[str, dict[str, Any]]
+) -> list[dict[str, Any]]:
+    """Why the weld is not feasible: every broken margin and URDF limit; empty if feasible.
+
+    Args:
+        traj: the weld trajectory.
+        cfg: the configuration (margins).
+        joints: :func:`pipeweld.reports.weld_report.joint_statistics` of ``traj`` (limits).
+
+    Returns:
+        Reasons, clearances first, then the position limits of q1..q6, then their
+        velocity and effort limits, each a
+        dict with ``check`` (e.g. ``effort_limit``, ``pipe_clearance``), ``subject``
+        (``q2``, or the obstacle), ``value`` (the peak or the smallest clearance, SI),
+        ``limit`` (SI), ``time`` [s] and ``phi`` [rad] where it happens, and ``message``
+        (one line for a person).
+    """
+    return _clearance_reasons(traj, cfg) + _limit_reasons(traj, joints)
