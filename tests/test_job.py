@@ -313,11 +313,11 @@ def _check_figures_provenance_and_units(out, again):
     created = datetime.fromisoformat(prov["created_utc"].replace("Z", "+00:00"))
     assert created.utcoffset().total_seconds() == 0.0
     assert f"run on {prov['created_utc']} (UTC)" in report
-    # Everything else is the same bytes run to run (figures rendered by the worker pool);
-    # animation.html is not (meshcat names its objects with time-based uuid1s).
+    # Everything else is the same bytes run to run (figures rendered by the worker pool),
+    # animation.html too (its meshcat ids are derived from the scene, not the clock).
     for path in sorted(p for p in out.rglob("*") if p.is_file()):
         other = again / path.relative_to(out)
-        if path.name not in ("summary.json", "report.md", "animation.html"):
+        if path.name not in ("summary.json", "report.md"):
             assert other.read_bytes() == path.read_bytes(), path.name
     varying = re.compile(r"^- run on .*$|^## Timings\n\n.*$", re.M)
     assert varying.sub("", (again / "report.md").read_text()) == varying.sub("", report)

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import base64
 import json
+import uuid
 from pathlib import Path
 from typing import Any
 
@@ -24,6 +25,49 @@ from pipeweld.animation.scene import build_scene
 from pipeweld.config import Config
 from pipeweld.files import atomic_write_text
 
+#: Namespace of the page's object ids (uuid5 of the object's path and its rank).
+_ID_NAMESPACE = uuid.UUID("8a6f2a7e-2d0c-5b8e-9f4e-70697065776c")
+
+
+class _StableIds:
+    """Replaces meshcat's time-based object ids by ids derived from the scene alone.
+
+    meshcat names every geometry, material and object with a fresh ``uuid1`` (clock and
+    host), so two identical runs gave different pages. Each id met is renamed, in the
+    order met, to ``uuid5(namespace, "<meshcat path>#<rank>")``; references to an id
+    (an object's ``geometry``, ``material``) follow it. Nothing of meshcat is patched:
+    the renaming is on the commands this page records, one map per page.
+    """
+
+    def __init__(self) -> None:
+        self.ids: dict[str, str] = {}
+
+    def rename(self, data: Any, path: str) -> Any:
+        """``data`` (a lowered meshcat command) with every object id replaced."""
+        self._collect(data, path)
+        return self._replace(data)
+
+    def _collect(self, data: Any, path: str) -> None:
+        if isinstance(data, dict):
+            found = data.get("uuid")
+            if isinstance(found, str) and found not in self.ids:
+                stable = uuid.uuid5(_ID_NAMESPACE, f"{path}#{len(self.ids)}")
+                self.ids[found] = str(stable)
+            for value in data.values():
+                self._collect(value, path)
+        elif isinstance(data, list):
+            for value in data:
+                self._collect(value, path)
+
+    def _replace(self, data: Any) -> Any:
+        if isinstance(data, dict):
+            return {k: self._replace(v) for k, v in data.items()}
+        if isinstance(data, list):
+            return [self._replace(v) for v in data]
+        if isinstance(data, str):
+            return self.ids.get(data, data)
+        return data
+
 
 class _RecordingWindow:
     """In-process stand-in for meshcat's server: keeps the scene as the server would.
@@ -31,6 +75,7 @@ class _RecordingWindow:
     ``meshcat.Visualizer(window=_RecordingWindow())`` sends every command here
     instead of to a server; :meth:`commands` returns them packed with msgpack,
     in the order the server's ``static_html()`` would replay them, animations last.
+    Object ids are renamed by :class:`_StableIds`, so the same scene gives the same bytes.
     """
 
     def __init__(self) -> None:
@@ -38,12 +83,14 @@ class _RecordingWindow:
 
         self.tree = SceneTree()
         self.web_url = None
+        self.ids = _StableIds()
 
     def send(self, command: Any) -> None:
         import umsgpack
         from meshcat.servers.tree import SceneTree, find_node
 
         data = command.lower()
+        data = self.ids.rename(data, str(data.get("path", "")))
         path = [p for p in data["path"].split("/") if p]
         # Single-precision floats halve the animation's size; 1e-7 relative is ample.
         packed = umsgpack.packb(data, force_float_precision="single")

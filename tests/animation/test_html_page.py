@@ -138,3 +138,52 @@ def test_recorded_scene_equals_meshcat_servers_static_html(paper_cfg, paper_urdf
 
     for a, b in zip(sorted(theirs, key=key), sorted(ours, key=key), strict=True):
         _same(a, b, f"{a['type']} {a['path']}")
+
+
+# --------------------------------------------------------------------------- determinism
+_BUILD = """
+import sys
+import numpy as np
+from pipeweld.animation.html_page import animation_html
+from pipeweld.config import load_config
+from tests.viewer_support import synthetic_q
+
+t = np.linspace(0.0, 30.0, 61)
+sys.stdout.write(animation_html(load_config(), t, synthetic_q(t), max_frames=20))
+"""
+
+
+def test_animation_html_is_the_same_bytes_run_to_run_and_process_to_process(paper_cfg):
+    """Two builds in this process and one in each of two fresh processes give the same
+    bytes (meshcat's ids were uuid1s of the clock, different every run)."""
+    import subprocess
+    import sys
+
+    t = np.linspace(0.0, 30.0, 61)
+    first = animation_html(paper_cfg, t, synthetic_q(t), max_frames=20)
+    second = animation_html(paper_cfg, t, synthetic_q(t), max_frames=20)
+    assert first == second
+    root = Path(__file__).resolve().parents[2]
+    for _ in range(2):
+        run = subprocess.run([sys.executable, "-c", _BUILD], cwd=root, capture_output=True,
+                             check=True, timeout=120)
+        assert run.stdout == first.encode("utf-8")
+
+
+def test_object_ids_are_derived_unique_and_their_references_resolve(paper_cfg):
+    """Every geometry, material and object id is a uuid5 of the page's namespace, no two
+    alike, and each object's geometry and material name one defined beside it."""
+    import uuid
+
+    t = np.linspace(0.0, 30.0, 61)
+    commands = decoded_commands(animation_html(paper_cfg, t, synthetic_q(t), max_frames=20))
+    objects = [c["object"] for c in commands if c["type"] == "set_object"]
+    assert len(objects) > 20
+    seen: set[str] = set()
+    for obj in objects:
+        ids = [g["uuid"] for g in obj["geometries"]] + [m["uuid"] for m in obj["materials"]]
+        for i in ids + [obj["object"]["uuid"]]:
+            assert uuid.UUID(i).version == 5
+        assert obj["object"]["geometry"] in ids and obj["object"]["material"] in ids
+        assert obj["object"]["uuid"] not in seen
+        seen.add(obj["object"]["uuid"])
