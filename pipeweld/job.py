@@ -180,7 +180,9 @@ def run_weld(
         plot_workers: processes rendering the diagrams; 0 renders them in this process.
 
     Returns:
-        The result; ``summary["feasible"]`` tells whether the path is feasible.
+        The result; ``summary["feasible"]`` tells whether the weld is feasible:
+        collision-free with the margins and within the URDF limits
+        (:mod:`pipeweld.reports.feasibility`); ``summary["reasons"]`` says why not.
 
     Raises:
         ConfigError: on a bad weld setting (e.g. ramps longer than the weld) or plot format.
