@@ -34,7 +34,6 @@ from pipeweld.motion.trajectory import joint_trajectory
 from pipeweld.planning.planner import plan_weld_path
 from pipeweld.plots.rendering import figure_bytes
 from pipeweld.plots.workcell import poses_figure
-from pipeweld.reports.feasibility import joint_position_limits, position_limit_reasons
 from pipeweld.robot.description import render_robot_urdf, render_workcell_urdf
 from pipeweld.robot.model import model_summary
 
@@ -396,9 +395,9 @@ def _add_plan(sub: argparse._SubParsersAction) -> None:
         description="Plan a collision-free, smooth joint path that keeps the electrode on the "
         "seam and radial to the pipe, verify it on a grid ten times finer, and write "
         "path.csv (phi, q1..q6, clearance at the planner's sample spacing) and poses.png "
-        "into the output folder (atomically). Exit status 1 when the path is written but "
-        "leaves a joint's URDF position range (one line: which joint, how far, where), 2 "
-        "with one line when the path is infeasible (reason and seam angle).",
+        "into the output folder (atomically). Exit status 2 with one line when the path is "
+        "infeasible (reason and seam angle), a joint's URDF position limit included; the "
+        "velocity and effort limits need the time law: `pipeweld weld` checks them.",
     )
     _add_config_args(p)
     p.add_argument("-o", "--output", type=Path, required=True, metavar="DIR", help="output folder")
@@ -419,20 +418,13 @@ def _run_plan(args: argparse.Namespace) -> int:
         atomic_write_text(tmp / "path.csv", csv_text(header, columns))
         fig = progress.stage("poses.png", poses_figure, cfg, path.phi, path.q, args.poses)
         atomic_write_bytes(tmp / "poses.png", figure_bytes(fig, "png"))
-    reasons = position_limit_reasons(path.q, None, path.phi, joint_position_limits(cfg))
     progress.say(
-        f"[pipeweld] {'NOT FEASIBLE' if reasons else 'feasible'}: elbow {path.branch}, "
-        f"winding {path.winding}, "
+        f"[pipeweld] feasible: elbow {path.branch}, winding {path.winding}, "
         f"{len(path.phi)} samples, min clearance {path.min_fine_clearance * 1000.0:.1f} mm, "
         f"max |dq/dphi| {path.max_joint_rate:.3f}, max tip error {path.max_tip_error:.2g} m, "
         f"max tool error {math.degrees(path.max_tool_angle_error):.2g} deg"
     )
     progress.say(f"[pipeweld] wrote {args.output}/path.csv and poses.png")
-    if reasons:
-        more = f" (and {len(reasons) - 1} more)" if len(reasons) > 1 else ""
-        print(f"pipeweld plan: the path is not feasible: {reasons[0]['message']}{more}",
-              file=sys.stderr)
-        return EXIT_NOT_FEASIBLE
     return 0
 
 

@@ -427,3 +427,26 @@ def test_cli_weld_beyond_the_urdf_limits_exits_1_with_outputs_and_reasons(tmp_pa
     report = (out / "report.md").read_text()
     assert "The weld is **NOT feasible** (6 reasons below)" in report
     assert "- **q2 peak |effort| " in report and "above its URDF limit 2000 N·m at t = " in report
+
+
+def test_a_joint_path_beyond_the_position_limits_is_not_feasible(fast_cfg):
+    """The planner refuses such a path itself; a path from elsewhere (the stand-in, with
+    the revolute limits cut to 1 rad) is reported with each joint's farthest position.
+    The stand-in ignores the obstacles too (it passes through the pipe): not collision-free,
+    with the smallest pipe clearance of the samples as the reason."""
+    cfg = fast_cfg.replace(**{"robot.joint_limit": 1.0, "verify.enabled": False})
+    result = run_weld(cfg, plan=lambda c: StandInWeldPath(StandInPath(c)))
+    s, tr = result.summary, result.trajectory
+    assert s["feasible"] is False and s["within_limits"] is False
+    assert s["collision_free"] is False
+    (pipe,) = [r for r in s["reasons"] if r["check"] == "pipe_clearance"]
+    assert pipe["value"] == tr.clearance.min() < 0.0 and pipe["limit"] == 0.05
+    positions = [r for r in s["reasons"] if r["check"] == "position_limit"]
+    assert positions and {r["limit"] for r in positions} <= {-1.0, 1.0}
+    for r in positions:
+        j = int(r["subject"][1:]) - 1
+        far = tr.q[:, j].max() if r["limit"] > 0 else tr.q[:, j].min()
+        assert r["value"] == far and abs(far) > 1.0
+        assert r["time"] == tr.t[np.flatnonzero(tr.q[:, j] == far)[0]]
+    beyond = {f"q{j + 1}" for j in range(1, 6) if np.abs(tr.q[:, j]).max() > 1.0}
+    assert {r["subject"] for r in positions} == beyond
