@@ -76,7 +76,7 @@ def position_limit_reasons(
         name, unit = f"q{j + 1}", _UNITS["position"][0 if j == 0 else 1]
         for value, limit, side in ((q[:, j], hi, "above"), (-q[:, j], lo, "below")):
             i = int(np.argmax(value))
-            if value[i] > (limit if side == "above" else -limit):
+            if not value[i] <= (limit if side == "above" else -limit):  # NaN breaks it
                 qi = float(q[i, j])
                 out.append(_reason(
                     "position_limit", name, qi, limit, None if t is None else t[i], phi[i],
@@ -105,7 +105,7 @@ def _limit_reasons(traj: WeldTrajectory, joints: dict[str, dict[str, Any]]) -> l
                                      ("effort", effort[:, j], st["effort_limit"])):
             i = int(np.argmax(np.abs(series)))
             peak = abs(float(series[i]))
-            if peak > limit:
+            if not peak <= limit:  # a NaN peak breaks the limit too
                 out.append(_reason(
                     f"{check}_limit", name, peak, limit, traj.t[i], traj.phi[i],
                     f"{name} peak |{check}| {peak:.4g} {unit[check]} above its URDF limit "
@@ -128,7 +128,7 @@ def _clearance_reasons(traj: WeldTrajectory, cfg: Config) -> list[dict[str, Any]
     out: list[dict[str, Any]] = []
     for check, what, values, margin, field in checks:
         i = int(np.argmin(values))
-        if values[i] < margin:
+        if not values[i] >= margin:  # argmin finds a NaN first; it breaks the margin
             out.append(_reason(
                 check, what, values[i], margin, traj.t[i], traj.phi[i],
                 f"clearance of {what} {values[i] * 1000.0:.4g} mm below {field} "

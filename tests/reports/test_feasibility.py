@@ -36,3 +36,15 @@ def test_joint_position_limits_are_the_urdfs(paper_cfg, paper_urdf):
     urdf = [(float(j.find("limit").get("lower")), float(j.find("limit").get("upper")))
             for j in root.iter("joint") if j.get("type") in ("prismatic", "revolute")]
     np.testing.assert_allclose(joint_position_limits(paper_cfg), urdf, rtol=1e-12)
+
+
+def test_a_nan_breaks_a_limit_it_does_not_pass_it():
+    """A NaN position is a reason (argmax finds it; NaN <= limit is false)."""
+    from pipeweld.reports.feasibility import position_limit_reasons
+
+    phi = np.linspace(0.0, 1.0, 11)
+    q = np.zeros((11, 6))
+    q[4, 3] = np.nan
+    reasons = position_limit_reasons(q, phi, phi, [(-1.0, 1.0)] * 6)
+    assert [r["subject"] for r in reasons] == ["q4", "q4"]
+    assert all(np.isnan(r["value"]) and r["time"] == 0.4 for r in reasons)
