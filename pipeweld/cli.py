@@ -38,6 +38,8 @@ from pipeweld.robot.description import render_robot_urdf, render_workcell_urdf
 from pipeweld.robot.model import model_summary
 
 EXIT_USAGE = 2
+#: Exit status of a weld whose outputs are written but that is not feasible.
+EXIT_NOT_FEASIBLE = 1
 
 
 class _Parser(argparse.ArgumentParser):
@@ -196,8 +198,10 @@ def _add_weld(sub: argparse._SubParsersAction) -> None:
         "report.md, trajectory.csv, summary.json, robot.urdf, workcell.urdf, config.yaml, "
         "plots/, verification.csv and animation.html into the output folder (atomically: a "
         "failed run leaves the folder as it was). "
-        "Exit status 0 when the path is feasible, 1 when the outputs are written but the "
-        "path is infeasible, 2 on bad input.",
+        "Exit status 0 when the weld is feasible (collision-free with the margins and "
+        "within the URDF position, velocity and effort limits), 1 when the outputs are "
+        "written but it is not (report.md and summary.json 'reasons' say why), 2 on bad "
+        "input or a seam the planner cannot follow.",
     )
     _add_config_args(p)
     p.add_argument(
@@ -265,9 +269,12 @@ def _run_weld(args: argparse.Namespace) -> int:
         )
     progress.say(f"[pipeweld] outputs in {out}/ (read {out / 'report.md'} first)")
     if not s["feasible"]:
-        report = out / "report.md"
-        print(f"pipeweld weld: the weld path is infeasible; see {report}", file=sys.stderr)
-        return 1
+        reasons = s["reasons"]
+        more = f" (and {len(reasons) - 1} more)" if len(reasons) > 1 else ""
+        why = reasons[0]["message"] + more if reasons else "see the report"
+        print(f"pipeweld weld: the weld is not feasible: {why}; outputs in {out}/, "
+              f"read {out / 'report.md'}", file=sys.stderr)
+        return EXIT_NOT_FEASIBLE
     return 0
 
 
@@ -389,7 +396,8 @@ def _add_plan(sub: argparse._SubParsersAction) -> None:
         "seam and radial to the pipe, verify it on a grid ten times finer, and write "
         "path.csv (phi, q1..q6, clearance at the planner's sample spacing) and poses.png "
         "into the output folder (atomically). Exit status 2 with one line when the path is "
-        "infeasible (reason and seam angle).",
+        "infeasible (reason and seam angle), a joint's URDF position limit included; the "
+        "velocity and effort limits need the time law: `pipeweld weld` checks them.",
     )
     _add_config_args(p)
     p.add_argument("-o", "--output", type=Path, required=True, metavar="DIR", help="output folder")

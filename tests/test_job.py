@@ -313,11 +313,11 @@ def _check_figures_provenance_and_units(out, again):
     created = datetime.fromisoformat(prov["created_utc"].replace("Z", "+00:00"))
     assert created.utcoffset().total_seconds() == 0.0
     assert f"run on {prov['created_utc']} (UTC)" in report
-    # Everything else is the same bytes run to run (figures rendered by the worker pool);
-    # animation.html is not (meshcat names its objects with time-based uuid1s).
+    # Everything else is the same bytes run to run (figures rendered by the worker pool),
+    # animation.html too (its meshcat ids are derived from the scene, not the clock).
     for path in sorted(p for p in out.rglob("*") if p.is_file()):
         other = again / path.relative_to(out)
-        if path.name not in ("summary.json", "report.md", "animation.html"):
+        if path.name not in ("summary.json", "report.md"):
             assert other.read_bytes() == path.read_bytes(), path.name
     varying = re.compile(r"^- run on .*$|^## Timings\n\n.*$", re.M)
     assert varying.sub("", (again / "report.md").read_text()) == varying.sub("", report)
@@ -393,3 +393,60 @@ def test_failure_while_writing_leaves_the_previous_folder(stand_in_job, tmp_path
     assert len(calls) == 3
     assert {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()} == before
     assert [p.name for p in tmp_path.iterdir()] == ["job"]  # no temporary folder left
+
+
+def test_cli_weld_beyond_the_urdf_limits_exits_1_with_outputs_and_reasons(tmp_path, capsys):
+    """feasible = collision-free with the margins AND within the URDF limits: a 1e6 kg torch
+    breaks the effort limits, so exit 1, every output written, and the reasons (checked here
+    against the efforts of trajectory.csv) in summary.json, report.md and on stderr."""
+    from pipeweld.cli import main
+    from pipeweld.files import read_csv_columns
+
+    out = tmp_path / "heavy"
+    status = main(["weld", "--quiet", "--speed-mm-min", "3000", "--set", "verify.enabled=false",
+                   "--set", "robot.torch_mass=1e6", "--format", "svg", "-o", str(out)])
+    assert status == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "the weld is not feasible: q1 peak |effort|" in err[0]
+    assert {"report.md", "summary.json", "trajectory.csv", "animation.html"} <= {
+        p.name for p in out.iterdir()}
+    s = json.loads((out / "summary.json").read_text())
+    assert s["feasible"] is False and s["within_limits"] is False and s["collision_free"]
+    cols = read_csv_columns(out / "trajectory.csv")
+    cfg = load_config(out / "config.yaml")
+    broken = set()
+    for j in range(1, 7):
+        tau = np.abs(cols[f"tau{j}"])
+        limit = cfg.robot.plinth_effort_limit if j == 1 else cfg.robot.effort_limit
+        if tau.max() > limit:
+            broken.add(f"q{j}")
+            (r,) = [r for r in s["reasons"] if r["subject"] == f"q{j}"]
+            assert r["check"] == "effort_limit" and r["limit"] == limit
+            assert r["value"] == tau.max() and r["time"] == cols["t"][np.argmax(tau)]
+    assert broken == {r["subject"] for r in s["reasons"]} and "q2" in broken
+    report = (out / "report.md").read_text()
+    assert "The weld is **NOT feasible** (6 reasons below)" in report
+    assert "- **q2 peak |effort| " in report and "above its URDF limit 2000 N·m at t = " in report
+
+
+def test_a_joint_path_beyond_the_position_limits_is_not_feasible(fast_cfg):
+    """The planner refuses such a path itself; a path from elsewhere (the stand-in, with
+    the revolute limits cut to 1 rad) is reported with each joint's farthest position.
+    The stand-in ignores the obstacles too (it passes through the pipe): not collision-free,
+    with the smallest pipe clearance of the samples as the reason."""
+    cfg = fast_cfg.replace(**{"robot.joint_limit": 1.0, "verify.enabled": False})
+    result = run_weld(cfg, plan=lambda c: StandInWeldPath(StandInPath(c)))
+    s, tr = result.summary, result.trajectory
+    assert s["feasible"] is False and s["within_limits"] is False
+    assert s["collision_free"] is False
+    (pipe,) = [r for r in s["reasons"] if r["check"] == "pipe_clearance"]
+    assert pipe["value"] == tr.clearance.min() < 0.0 and pipe["limit"] == 0.05
+    positions = [r for r in s["reasons"] if r["check"] == "position_limit"]
+    assert positions and {r["limit"] for r in positions} <= {-1.0, 1.0}
+    for r in positions:
+        j = int(r["subject"][1:]) - 1
+        far = tr.q[:, j].max() if r["limit"] > 0 else tr.q[:, j].min()
+        assert r["value"] == far and abs(far) > 1.0
+        assert r["time"] == tr.t[np.flatnonzero(tr.q[:, j] == far)[0]]
+    beyond = {f"q{j + 1}" for j in range(1, 6) if np.abs(tr.q[:, j]).max() > 1.0}
+    assert {r["subject"] for r in positions} == beyond
