@@ -14,6 +14,7 @@ from __future__ import annotations
 import copy
 import dataclasses
 import math
+import os
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -24,9 +25,23 @@ import yaml
 from pipeweld.exceptions import ConfigError
 from pipeweld.materials import load_materials
 from pipeweld.resources import paper_config_path
+from pipeweld.workload import (
+    WorkEstimate,
+    WorkInputs,
+    WorkLimits,
+    check_rk4_step,
+    check_work,
+    estimate_work,
+)
 
 Check = Callable[[Any], "str | None"]
 
+#: Largest |weld.start_angle| [rad], about 159 turns: seam angles stay exact to ~1e-13 rad
+#: (1e300 would swallow the 2 pi span, an empty seam).
+MAX_START_ANGLE = 1000.0
+#: Smallest weld.dt and verify.dt [s]: at a weld's 1e3 s a step below ~1e-13 s no longer
+#: moves the clock (float64); anything near this is refused by the work limits anyway.
+MIN_STEP = 1e-12
 
 
 # --------------------------------------------------------------------------- checks
@@ -45,11 +60,22 @@ def finite(value: float) -> str | None:
     return None if math.isfinite(value) else "a finite number"
 
 
-def in_range(lo: float, hi: float) -> Check:
-    """Return a check of a finite number in the closed interval [lo, hi]."""
+def in_range(lo: float, hi: float, low_open: bool = False) -> Check:
+    """Return a check of a finite number in [lo, hi] (in (lo, hi] when ``low_open``)."""
 
     def check(value: float) -> str | None:
-        return None if lo <= value <= hi else f"a number in [{lo:.6g}, {hi:.6g}]"
+        above = value > lo if low_open else value >= lo
+        ok = above and value <= hi and math.isfinite(value)
+        return None if ok else f"a number in {'(' if low_open else '['}{lo:.6g}, {hi:.6g}]"
+
+    return check
+
+
+def at_least(lo: float) -> Check:
+    """Return a check of a finite number >= lo."""
+
+    def check(value: float) -> str | None:
+        return None if value >= lo and math.isfinite(value) else f"a finite number >= {lo:.6g}"
 
     return check
 
@@ -64,7 +90,11 @@ def one_of(*choices: str) -> Check:
 
 
 def each(check: Check, length: int | None = None) -> Check:
-    """Return a check applied to every element of a list (of a given length)."""
+    """Return a check applied to every element of a list (of a given length).
+
+    The returned check carries ``element``, the check of one element, so that
+    validation names the failing element (``robot.link_lengths[0]``).
+    """
 
     def check_all(values: tuple) -> str | None:
         if length is not None and len(values) != length:
@@ -77,6 +107,8 @@ def each(check: Check, length: int | None = None) -> Check:
                 return "a list of " + err.removeprefix("a ").removeprefix("an ")
         return None
 
+    check_all.element = check  # type: ignore[attr-defined]
+    check_all.length = length  # type: ignore[attr-defined]
     return check_all
 
 
@@ -100,22 +132,34 @@ class RobotConfig:
     """The arm: link lengths, section and material (uniform Plexiglas boxes)."""
 
     link_lengths: tuple[float, ...] = spec(
-        (3.22, 2.99, 2.76, 2.53, 2.30), each(positive, 5), "L2..L6 [m]"
+        (3.22, 2.99, 2.76, 2.53, 2.30), each(in_range(0.01, 100.0), 5), "L2..L6 [m]"
     )
-    width: float = spec(0.030, positive, "section, in the arm plane [m]")
-    thickness: float = spec(0.004, positive, "section, along the joint axes [m]")
-    density: float = spec(1190.0, positive, "link material density (Plexiglas) [kg/m^3]")
-    torch_mass: float = spec(0.0, non_negative, "payload at the electrode tip [kg]")
+    width: float = spec(0.030, in_range(1e-3, 2.0), "section, in the arm plane [m]")
+    thickness: float = spec(0.004, in_range(1e-4, 2.0), "section, along the joint axes [m]")
+    density: float = spec(
+        1190.0, in_range(1.0, 25000.0), "link material density (Plexiglas) [kg/m^3]"
+    )
+    torch_mass: float = spec(0.0, in_range(0.0, 1e4), "payload at the electrode tip [kg]")
     joint_limit: float = spec(
-        4.0 * math.pi, positive, "revolute joints 2..6 move in [-joint_limit, +joint_limit] [rad]"
+        4.0 * math.pi,
+        in_range(1e-3, 1e3),
+        "revolute joints 2..6 move in [-joint_limit, +joint_limit] [rad]",
     )
-    velocity_limit: float = spec(1.0, positive, "revolute joint speed limit [rad/s]")
-    effort_limit: float = spec(2000.0, positive, "revolute joint torque limit [N m]")
+    velocity_limit: float = spec(
+        1.0, in_range(0.0, 1e3, True), "revolute joint speed limit [rad/s]"
+    )
+    effort_limit: float = spec(
+        2000.0, in_range(0.0, 1e9, True), "revolute joint torque limit [N m]"
+    )
     plinth_travel: tuple[float, ...] = spec(
-        (0.0, 10.0), each(non_negative, 2), "prismatic joint 1 range [m], min and max"
+        (0.0, 10.0), each(in_range(0.0, 1e3), 2), "prismatic joint 1 range [m], min and max"
     )
-    plinth_velocity_limit: float = spec(0.1, positive, "prismatic joint speed limit [m/s]")
-    plinth_effort_limit: float = spec(5000.0, positive, "prismatic joint force limit [N]")
+    plinth_velocity_limit: float = spec(
+        0.1, in_range(0.0, 1e3, True), "prismatic joint speed limit [m/s]"
+    )
+    plinth_effort_limit: float = spec(
+        5000.0, in_range(0.0, 1e9, True), "prismatic joint force limit [N]"
+    )
 
     @property
     def lengths(self) -> tuple[float, float, float, float, float]:
@@ -131,12 +175,14 @@ class RobotConfig:
 class PipeConfig:
     """The pipe: its size and where it lies relative to the plinth."""
 
-    diameter: float = spec(1.0, positive, "outer diameter of the pipe [m]")
+    diameter: float = spec(1.0, in_range(0.01, 100.0), "outer diameter of the pipe [m]")
     centre_height: float = spec(
-        3.45, positive, "pipe axis above the floor = L1, the plinth setting [m]"
+        3.45, in_range(0.0, 1e3, True), "pipe axis above the floor = L1, the plinth setting [m]"
     )
-    distance: float = spec(3.0, positive, "plinth axis to pipe axis, horizontal [m]")
-    length: float = spec(2.0, positive, "length of the pipe body drawn along its axis [m]")
+    distance: float = spec(3.0, in_range(0.01, 1e3), "plinth axis to pipe axis, horizontal [m]")
+    length: float = spec(
+        2.0, in_range(0.01, 1e3), "length of the pipe body drawn along its axis [m]"
+    )
 
     @property
     def radius(self) -> float:
@@ -148,24 +194,45 @@ class PipeConfig:
 class WeldConfig:
     """The seam and the time law along it."""
 
-    travel_speed: float = spec(0.005, positive, "electrode tip speed along the seam [m/s]")
-    standoff: float = spec(0.005, non_negative, "electrode tip to pipe surface distance [m]")
-    ramp_time: float = spec(2.0, non_negative, "duration of the C2 start and stop ramps [s]")
+    travel_speed: float = spec(
+        0.005, in_range(0.0, 10.0, True), "electrode tip speed along the seam [m/s]"
+    )
+    standoff: float = spec(0.005, in_range(0.0, 1.0), "electrode tip to pipe surface distance [m]")
+    ramp_time: float = spec(2.0, in_range(0.0, 1e6), "duration of the C2 start and stop ramps [s]")
     start_angle: float = spec(
-        0.0, finite, "seam angle of the start, from +x toward +z about the pipe centre [rad]"
+        0.0,
+        in_range(-MAX_START_ANGLE, MAX_START_ANGLE),
+        "seam angle of the start, from +x toward +z about the pipe centre [rad]",
     )
     direction: str = spec("ccw", one_of("ccw", "cw"), "ccw: seam angle increases")
     overlap: float = spec(0.0, in_range(0.0, math.pi), "weld past 360 deg by this angle [rad]")
-    dt: float = spec(0.1, positive, "sample period of the trajectory [s]")
+    dt: float = spec(0.1, at_least(MIN_STEP), "sample period of the trajectory [s]")
+    max_samples: int = spec(
+        1_000_000, in_range(1, 10**12), "most trajectory samples a job may ask for [-]"
+    )
+    # 2 deg: linear interpolation between rows then leaves the seam arc by at most
+    # rho * step^2 / 8 (77 um on the paper's pipe, 1.5 % of the standoff), and joints
+    # move at most planner.max_joint_rate * 2 deg between rows.
+    max_angle_step: float = spec(
+        math.radians(2.0),
+        in_range(0.0, math.pi, True),
+        "largest seam-angle step per sample, travel_speed * dt / seam radius [rad]",
+    )
 
 
 @dataclass(frozen=True)
 class PlannerConfig:
     """Settings of the weld-path planner (redundancy resolution and clearance)."""
 
-    clearance_margin: float = spec(0.05, non_negative, "min distance of links 2..5 to the pipe [m]")
-    floor_margin: float = spec(0.05, non_negative, "min height of joints and links above floor [m]")
-    plinth_margin: float = spec(0.05, non_negative, "min distance of links 3..6 to the column [m]")
+    clearance_margin: float = spec(
+        0.05, in_range(0.0, 100.0), "min distance of links 2..5 to the pipe [m]"
+    )
+    floor_margin: float = spec(
+        0.05, in_range(0.0, 100.0), "min height of joints and links above floor [m]"
+    )
+    plinth_margin: float = spec(
+        0.05, in_range(0.0, 100.0), "min distance of links 3..6 to the column [m]"
+    )
     plinth_obstacle: bool = spec(True, None, "the plinth column stands in the arm plane")
     # Bounded: a finer setting multiplies the search's time and memory (a 2 deg grid
     # already takes ~15 s and 0.8 GB on 2 cores).
@@ -181,13 +248,15 @@ class PlannerConfig:
     )
     elbow: str = spec("auto", one_of("auto", "up", "down"), "3R elbow branch of joints 4..6")
     clearance_target: float = spec(
-        0.6, positive, "search penalises poses closer than this to any obstacle [m]"
+        0.6,
+        in_range(0.0, 100.0, True),
+        "search penalises poses closer than this to any obstacle [m]",
     )
     min_elbow_sine: float = spec(
         0.05, in_range(0.0, 0.9), "smallest |sin theta5| (keeps the 3R elbow off its singularity)"
     )
     max_joint_rate: float = spec(
-        1.0, positive, "largest |dq/dphi| of joints 2..6 along the seam [rad/rad]"
+        1.0, in_range(0.0, 100.0, True), "largest |dq/dphi| of joints 2..6 along the seam [rad/rad]"
     )
     knot_spacing: float = spec(
         math.radians(20.0),
@@ -207,7 +276,7 @@ class MotorsConfig:
 
     gear_ratios: tuple[float, ...] = spec(
         (1.0, 100.0, 100.0, 100.0, 50.0, 50.0),
-        each(positive, 6),
+        each(in_range(0.0, 1e6, True), 6),
         "motor turns per joint turn, q1..q6 (q1: motor turns per screw turn) [-]",
     )
     efficiencies: tuple[float, ...] = spec(
@@ -215,9 +284,13 @@ class MotorsConfig:
         each(in_range(0.01, 1.0), 6),
         "gearbox efficiency q1..q6 [-]",
     )
-    screw_lead: float = spec(0.005, positive, "q1 lead screw: carriage travel per screw turn [m]")
+    screw_lead: float = spec(
+        0.005, in_range(1e-6, 1.0), "q1 lead screw: carriage travel per screw turn [m]"
+    )
     screw_efficiency: float = spec(0.9, in_range(0.01, 1.0), "q1 lead screw efficiency [-]")
-    safety_factor: float = spec(2.0, positive, "motor torque available / required [-]")
+    safety_factor: float = spec(
+        2.0, in_range(0.0, 1e3, True), "motor torque available / required [-]"
+    )
 
 
 @dataclass(frozen=True)
@@ -228,9 +301,11 @@ class StructureConfig:
         "pmma", known_material, "link material, a key of pipeweld/data/materials.yaml"
     )
     deflection_limit: float = spec(
-        0.0, non_negative, "max arm tip deflection [m]; 0 = weld.standoff"
+        0.0, in_range(0.0, 100.0), "max arm tip deflection [m]; 0 = weld.standoff"
     )
-    target_factor: float = spec(2.0, positive, "safety factor the width search aims at [-]")
+    target_factor: float = spec(
+        2.0, in_range(0.0, 1e3, True), "safety factor the width search aims at [-]"
+    )
     stations: int = spec(41, in_range(3, 10001), "evaluation stations along each link [-]")
 
 
@@ -244,20 +319,42 @@ class VerifyConfig:
         one_of("computed_torque", "computed_torque_pid", "feedforward_pd", "open_loop"),
         "torque law of the verification run",
     )
-    dt: float = spec(0.01, positive, "RK4 integration step [s]")
-    natural_frequency: float = spec(10.0, positive, "wn of the joint error dynamics [rad/s]")
-    damping_ratio: float = spec(1.0, positive, "zeta of the joint error dynamics [-]")
-    torque_limit: float = spec(0.0, non_negative, "saturation of joints 2..6 [N m]; 0 = none")
-    force_limit: float = spec(0.0, non_negative, "saturation of the plinth joint 1 [N]; 0 = none")
-    noise_std: float = spec(0.0, non_negative, "joint position sensor noise std [rad, m for q1]")
+    dt: float = spec(0.01, in_range(MIN_STEP, 10.0), "RK4 integration step [s]")
+    max_steps: int = spec(
+        2_000_000, in_range(1, 10**12), "most RK4 steps of one verification run [-]"
+    )
+    natural_frequency: float = spec(
+        10.0, in_range(0.0, 1e6, True), "wn of the joint error dynamics [rad/s]"
+    )
+    damping_ratio: float = spec(
+        1.0, in_range(0.0, 1e3, True), "zeta of the joint error dynamics [-]"
+    )
+    torque_limit: float = spec(0.0, in_range(0.0, 1e9), "saturation of joints 2..6 [N m]; 0 = none")
+    force_limit: float = spec(
+        0.0, in_range(0.0, 1e9), "saturation of the plinth joint 1 [N]; 0 = none"
+    )
+    noise_std: float = spec(
+        0.0, in_range(0.0, 1.0), "joint position sensor noise std [rad, m for q1]"
+    )
     noise_rate_std: float = spec(
-        0.0, non_negative, "joint velocity sensor noise std [rad/s, m/s for q1]"
+        0.0, in_range(0.0, 100.0), "joint velocity sensor noise std [rad/s, m/s for q1]"
     )
     seed: int = spec(0, in_range(0, 2**32 - 1), "seed of the sensor noise [-]")
     open_loop: bool = spec(True, None, "also run the plan's torques without feedback (drift)")
     payload_error: float = spec(
-        0.0, non_negative, "extra tip payload of the simulated arm, unknown to the controller [kg]"
+        0.0,
+        in_range(0.0, 1e4),
+        "extra tip payload of the simulated arm, unknown to the controller [kg]",
     )
+
+
+@dataclass(frozen=True)
+class JobConfig:
+    """Resources of the whole job (pipeweld.workload estimates them from the other sections)."""
+
+    # 4 GB: ten times the paper job's estimate (its peak RSS is 0.32 GB), and a quarter of
+    # a 16 GB machine, so that a few jobs can run side by side.
+    max_memory: float = spec(4e9, in_range(1e6, 1e15), "largest estimated peak memory of a job [B]")
 
 
 @dataclass(frozen=True)
@@ -271,6 +368,7 @@ class Config:
     motors: MotorsConfig = field(default_factory=MotorsConfig)
     structure: StructureConfig = field(default_factory=StructureConfig)
     verify: VerifyConfig = field(default_factory=VerifyConfig)
+    job: JobConfig = field(default_factory=JobConfig)
     name: str = "config"
 
     @property
@@ -365,6 +463,21 @@ def _coerce(name: str, value: Any, hint: Any) -> Any:
     raise TypeError(f"unsupported config type {hint!r} for {name}")  # programming error
 
 
+def _check_value(dotted: str, value: Any, check: Check) -> None:
+    """Run a field's check; a list's failing element is named ``field[i]``."""
+    element = getattr(check, "element", None)
+    err = check(value)
+    if err is None:
+        return
+    length = getattr(check, "length", None)
+    if element is not None and len(value) > 0 and length in (None, len(value)):
+        for i, v in enumerate(value):
+            elem_err = element(v)
+            if elem_err is not None:
+                raise ConfigError(f"{dotted}[{i}]", v, elem_err)
+    raise ConfigError(dotted, list(value) if isinstance(value, tuple) else value, err)
+
+
 def _section_from_dict(cls: type, data: Any, prefix: str) -> Any:
     if data is None:
         data = {}
@@ -385,9 +498,7 @@ def _section_from_dict(cls: type, data: Any, prefix: str) -> Any:
         value = _coerce(dotted, data[name], hints[name])
         check = f.metadata.get("check")
         if check is not None:
-            err = check(value)
-            if err is not None:
-                raise ConfigError(dotted, list(value) if isinstance(value, tuple) else value, err)
+            _check_value(dotted, value, check)
         kwargs[name] = value
     return cls(**kwargs)
 
@@ -412,6 +523,8 @@ def config_from_dict(data: Any, name: str = "config") -> Config:
     kwargs = {k: _section_from_dict(hints[k], data.get(k), k) for k in sections}
     cfg = Config(name=name, **kwargs)
     validate_geometry(cfg)
+    validate_derived(cfg)
+    validate_steps(cfg)
     return cfg
 
 
@@ -433,6 +546,82 @@ def validate_geometry(cfg: Config) -> None:
         )
 
 
+def validate_derived(cfg: Config) -> None:
+    """Check that the quantities derived from the bounded inputs are finite and positive.
+
+    The field ranges keep link masses below ~1e7 kg and inertias below ~1e11 kg m^2;
+    this guards the products themselves (a NaN or inf here would reach the JSON).
+
+    Raises:
+        ConfigError: naming the robot field when a link mass or inertia is not finite.
+    """
+    r = cfg.robot
+    for i, length in enumerate(r.link_lengths):
+        mass = r.link_mass(length)
+        inertia = mass * (length * length + r.width * r.width) / 12.0 + r.torch_mass * length**2
+        if not (math.isfinite(mass) and mass > 0.0 and math.isfinite(inertia)):
+            raise ConfigError(
+                f"robot.link_lengths[{i}]",
+                length,
+                f"a link whose mass density * L * width * thickness is finite and > 0 (got {mass})",
+            )
+
+
+def work_inputs(cfg: Config) -> WorkInputs:
+    """The numbers of ``cfg`` that size the job (see :mod:`pipeweld.workload`)."""
+    w, v = cfg.weld, cfg.verify
+    sign = 1.0 if w.direction == "ccw" else -1.0
+    phi_end = w.start_angle + sign * (2.0 * math.pi + w.overlap)  # as geometry.seam computes
+    runs = 0
+    if v.enabled:
+        runs = 1 + int(v.open_loop and v.law != "open_loop")
+    return WorkInputs(
+        seam_radius=cfg.seam_radius,
+        seam_angle_span=abs(phi_end - w.start_angle),
+        travel_speed=w.travel_speed,
+        ramp_time=w.ramp_time,
+        weld_dt=w.dt,
+        verify_runs=runs,
+        verify_dt=v.dt,
+        grid_step=cfg.planner.grid_step,
+        sample_spacing=cfg.planner.sample_spacing,
+        branches=2 if cfg.planner.elbow == "auto" else 1,
+        stations=cfg.structure.stations,
+    )
+
+
+def work_estimate(cfg: Config) -> WorkEstimate:
+    """The samples, RK4 steps, ladder nodes, memory [B] and time [s] that ``cfg`` implies."""
+    return estimate_work(work_inputs(cfg))
+
+
+def validate_steps(cfg: Config) -> None:
+    """Check the work the configuration implies and that its fixed steps are sound.
+
+    Runs before anything is allocated (every Config built from data passes here):
+    trajectory samples, RK4 steps and estimated memory against ``weld.max_samples``,
+    ``verify.max_steps`` and ``job.max_memory``; the seam-angle step per sample against
+    ``weld.max_angle_step``; and, with the verification on, ``verify.natural_frequency
+    * verify.dt`` against RK4's stability bound of the error dynamics
+    (:func:`pipeweld.workload.rk4_stability_limit`).
+
+    Raises:
+        ConfigError: naming the field that causes the excess, its value and the limit.
+    """
+    limits = WorkLimits(
+        max_samples=cfg.weld.max_samples,
+        max_steps=cfg.verify.max_steps,
+        max_memory=cfg.job.max_memory,
+        max_angle_step=cfg.weld.max_angle_step,
+    )
+    paper = Config()
+    v = cfg.verify
+    if v.enabled:
+        reference = (paper.verify.natural_frequency, paper.verify.damping_ratio, paper.verify.dt)
+        check_rk4_step(v.law, v.natural_frequency, v.damping_ratio, v.dt, reference)
+    check_work(work_inputs(cfg), limits, work_inputs(paper))
+
+
 def load_config(
     path: str | Path | None = None, overrides: Mapping[str, Any] | None = None
 ) -> Config:
@@ -440,7 +629,8 @@ def load_config(
 
     Args:
         path: YAML file; ``None`` loads the paper's configuration.
-        overrides: e.g. ``{"robot.density": 1180.0}``; values may be YAML strings.
+        overrides: e.g. ``{"robot.density": 1180.0}``; values as parsed (a number field
+            also takes a numeric string such as ``"1e-3"``).
 
     Returns:
         The validated configuration, named after the file's stem.
@@ -448,11 +638,36 @@ def load_config(
     Raises:
         ConfigError: on a missing or malformed file, an unknown key or a bad value.
     """
+    if path is not None and not isinstance(path, (str, os.PathLike)):
+        raise ConfigError("--config", path, "a path to a YAML file (a str or a Path)")
     path = Path(path) if path is not None else paper_config_path()
+    data = _read_yaml_mapping(path)
+    if overrides:
+        apply_overrides(data, overrides)
+    return config_from_dict(data, name=path.stem)
+
+
+def _read_yaml_mapping(path: Path) -> dict[str, Any]:
+    """Read a UTF-8 YAML file whose top level is a mapping of sections.
+
+    Raises:
+        ConfigError: naming the file when it cannot be read, is not UTF-8 (with the
+            byte offset), is not well-formed YAML, or is empty, a list or a scalar.
+    """
     try:
-        text = path.read_text(encoding="utf-8")
+        raw = path.read_bytes()
     except OSError as exc:
         raise ConfigError("--config", str(path), f"a readable YAML file ({exc.strerror})") from None
+    except ValueError as exc:  # e.g. an embedded NUL in the path
+        raise ConfigError("--config", str(path), f"a valid file name ({exc})") from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ConfigError(
+            "--config",
+            str(path),
+            f"UTF-8 text (byte {exc.start} is 0x{raw[exc.start]:02x}: {exc.reason})",
+        ) from None
     try:
         data = yaml.safe_load(text)
     except yaml.YAMLError as exc:
@@ -460,16 +675,25 @@ def load_config(
         where = f" line {mark.line + 1}" if mark is not None else ""
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
         raise ConfigError(f"{path.name}{where}", problem, "well-formed YAML") from None
-    data = copy.deepcopy(data) if data is not None else {}
-    if overrides:
-        if not isinstance(data, dict):
-            raise ConfigError("<top level>", data, "a mapping of sections")
-        apply_overrides(data, overrides)
-    return config_from_dict(data, name=path.stem)
+    except RecursionError:
+        raise ConfigError(path.name, "nesting too deep", "well-formed YAML") from None
+    sections = ", ".join(f.name for f in dataclasses.fields(Config) if f.name != "name")
+    if data is None:
+        raise ConfigError("--config", str(path), f"a mapping of sections ({sections}), not empty")
+    if not isinstance(data, dict):
+        raise ConfigError(
+            "--config",
+            str(path),
+            f"a mapping of sections ({sections}), not a {type(data).__name__}",
+        )
+    return copy.deepcopy(data)
 
 
 def parse_override(text: str) -> tuple[str, Any]:
-    """Parse a ``key=value`` override from the CLI; the value is parsed as YAML.
+    """Parse a ``key=value`` override from the CLI; the value is parsed as YAML, once.
+
+    A quoted value stays a string (``structure.stations="'41'"`` is the string
+    ``'41'``, which then fails the field's type check).
 
     Raises:
         ConfigError: when the text has no ``=`` or the key is not dotted.
@@ -480,22 +704,22 @@ def parse_override(text: str) -> tuple[str, Any]:
         raise ConfigError("--set", text, "section.key=value, e.g. robot.density=1180")
     try:
         value = yaml.safe_load(raw)
-    except yaml.YAMLError:
+    except (yaml.YAMLError, RecursionError):
         raise ConfigError(key, raw, "a YAML scalar or list") from None
     return key, value
 
 
 def apply_overrides(data: dict[str, Any], overrides: Mapping[str, Any]) -> None:
-    """Apply dotted-key overrides in place; unknown keys are caught by validation later."""
+    """Apply dotted-key overrides in place; unknown keys are caught by validation later.
+
+    Values are taken as given, not parsed again: the CLI parses ``--set`` values as
+    YAML once (:func:`parse_override`). A string for a number field is read as a
+    number all the same (YAML 1.1 reads ``1e-9`` as a string).
+    """
     for key, value in overrides.items():
         section, _, name = key.partition(".")
         if not name or "." in name:
             raise ConfigError(key, value, "a key of the form section.key")
-        if isinstance(value, str):
-            try:
-                value = yaml.safe_load(value)
-            except yaml.YAMLError:
-                raise ConfigError(key, value, "a YAML scalar or list") from None
         sec = data.setdefault(section, {})
         if sec is None:
             sec = data[section] = {}

@@ -28,6 +28,8 @@ weld:
   direction: ccw            # ccw: the seam angle increases (over the top first, seen from -y)
   overlap: 0.0              # weld past 360 deg by this angle [rad]
   dt: 0.1                   # trajectory sample period [s]
+  max_samples: 1000000      # refuse a job of more trajectory samples (the paper's has 6368) [-]
+  max_angle_step: 0.03490658503988659  # largest seam-angle step per sample, travel_speed * dt / seam radius, 2 deg [rad]
 planner:
   clearance_margin: 0.05    # min distance of links 2..5 to the pipe surface [m]
   floor_margin: 0.05        # min height of every joint and link above the floor [m]
@@ -55,6 +57,7 @@ verify:
   enabled: true             # pipeweld weld simulates the weld through the forward dynamics (ABA, RK4)
   law: computed_torque      # torque law: computed_torque, computed_torque_pid, feedforward_pd or open_loop
   dt: 0.01                  # RK4 integration step [s]
+  max_steps: 2000000        # refuse a verification run of more RK4 steps (the paper's has 63660) [-]
   natural_frequency: 10.0   # wn of every joint's error dynamics, Kp = wn^2 (PID: a third pole at -wn) [rad/s]
   damping_ratio: 1.0        # zeta of the error dynamics, Kd = 2 zeta wn; 1 = critically damped [-]
   torque_limit: 0.0         # saturation of the revolute joint torques, 0 = none [N m]
@@ -64,3 +67,5 @@ verify:
   seed: 0                   # seed of the sensor noise [-]
   open_loop: true           # also run the plan's feed-forward torques without feedback, to report the drift
   payload_error: 0.0        # what-if: extra tip payload of the simulated arm that the controller does not know [kg]
+job:
+  max_memory: 4.0e9         # refuse a job whose estimated peak memory is above this (pipeweld.workload) [B]
