@@ -681,11 +681,8 @@ def _read_yaml_mapping(path: Path) -> dict[str, Any]:
     if data is None:
         raise ConfigError("--config", str(path), f"a mapping of sections ({sections}), not empty")
     if not isinstance(data, dict):
-        raise ConfigError(
-            "--config",
-            str(path),
-            f"a mapping of sections ({sections}), not a {type(data).__name__}",
-        )
+        kind = {list: "a list", str: "a string", bool: "true or false"}.get(type(data), "a number")
+        raise ConfigError("--config", str(path), f"a mapping of sections ({sections}), not {kind}")
     return copy.deepcopy(data)
 
 

@@ -95,3 +95,71 @@ def test_regenerate_script_writes_every_size(tmp_path, paper_cfg):
                           str(tmp_path / "b")], capture_output=True, text=True)
     assert bad.returncode == 2 and "pipe.diameter" in bad.stderr
     assert not (tmp_path / "b").exists()
+
+
+# --------------------------------------------------------------------------- input limits
+@pytest.mark.parametrize(
+    ("args", "field", "value"),
+    [
+        (["--set", "weld.travel_speed=1e-7"], "weld.travel_speed", "1e-07"),
+        (["--set", "weld.travel_speed=1e-12"], "weld.travel_speed", "1e-12"),
+        (["--set", "weld.dt=1e-7"], "weld.dt", "1e-07"),
+        (["--set", "verify.dt=1e-9"], "verify.dt", "1e-09"),
+        (["--speed-mm-min", "1e-300"], "weld.travel_speed", "1.6666666666666668e-305"),
+        (["--set", "robot.density=1e300"], "robot.density", "1e+300"),
+        (["--set", "verify.dt=0.2", "--set", "verify.natural_frequency=100"], "verify.dt", "0.2"),
+        (["--set", "robot.width=1e-300"], "robot.width", "1e-300"),
+        (["--set", "weld.start_angle=1e300"], "weld.start_angle", "1e+300"),
+        (["--set", "robot.link_lengths=[1e300, 2.99, 2.76, 2.53, 2.3]"],
+         "robot.link_lengths[0]", "1e+300"),
+        (["--set", "structure.stations='41'"], "structure.stations", "'41'"),
+        (["--set", "weld.dt=1e6"], "weld.dt", "1000000.0"),
+        (["--set", "structure.stations=10001"], "structure.stations", "10001"),
+    ],
+)
+def test_weld_refuses_before_any_work(tmp_path, capsys, monkeypatch, args, field, value):
+    import pipeweld.cli
+
+    def no_job(*a, **k):
+        raise AssertionError("the job ran")
+
+    monkeypatch.setattr(pipeweld.cli, "run_weld", no_job)
+    out = tmp_path / "out"
+    assert main(["weld", *args, "-o", str(out), "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"pipeweld weld: error: {field}: invalid value {value} ")
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("command", ["plan", "animate", "urdf"])
+def test_every_command_checks_the_work(tmp_path, capsys, command):
+    args = [command, "--set", "weld.travel_speed=1e-12"]
+    args += ["-o", str(tmp_path / "x")] if command != "animate" else ["--wait", "0"]
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert "weld.travel_speed: invalid value 1e-12" in err and "weld.max_samples" in err
+    assert len(err.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize(
+    ("content", "needle"),
+    [
+        ("robot:\n  density: 1190 # Plexiglas \xe0 1.19 g/cm\xb3\n".encode("latin-1"),
+         "UTF-8 text (byte 35 is 0xe0"),  # 7 + 28 bytes before the \xe0
+        (bytes(range(256)), "UTF-8 text (byte 128 is 0x80"),
+        (b"", "not empty"),
+        (b"# only a comment\n", "not empty"),
+        (b"- robot\n- pipe\n", "not a list"),
+        (b"42\n", "not a number"),
+        (b"paper\n", "not a string"),
+    ],
+)
+def test_bad_config_files_name_the_file(tmp_path, capsys, content, needle):
+    path = tmp_path / "bad.yaml"
+    path.write_bytes(content)
+    assert main(["plan", "--config", str(path), "-o", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err
+    assert f"--config: invalid value {str(path)!r}" in err and needle in err
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+    assert not (tmp_path / "out").exists()
