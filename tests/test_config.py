@@ -124,3 +124,72 @@ def test_resize_pipe_keeps_surface_or_centre(paper_cfg):
     assert (same.pipe.centre_height, same.pipe.distance) == (3.45, 3.0)
     with pytest.raises(ConfigError, match="pipe.diameter"):
         resize_pipe(paper_cfg, -1.0)
+
+
+# --------------------------------------------------------------------------- issue 12
+def test_load_config_of_a_non_path_is_a_config_error():
+    with pytest.raises(ConfigError) as info:
+        load_config(123)
+    assert info.value.field == "--config" and info.value.value == 123
+
+
+def test_set_values_are_parsed_once():
+    key, value = parse_override("structure.stations='41'")
+    assert (key, value) == ("structure.stations", "41")  # a quoted string stays a string
+    with pytest.raises(ConfigError) as info:
+        load_config(None, {key: value})
+    assert info.value.field == "structure.stations" and info.value.value == "41"
+    assert "an integer" in str(info.value)
+    data: dict = {}
+    apply_overrides(data, {"planner.elbow": "'up'", "verify.law": "open_loop"})
+    assert data == {"planner": {"elbow": "'up'"}, "verify": {"law": "open_loop"}}  # as given
+
+
+@pytest.mark.parametrize(
+    ("key", "value", "field"),
+    [
+        ("robot.density", 1e300, "robot.density"),
+        ("robot.width", 1e-300, "robot.width"),
+        ("robot.thickness", 1e300, "robot.thickness"),
+        ("robot.link_lengths", [3.22, 2.99, 2.76, 1e300, 2.3], "robot.link_lengths[3]"),
+        ("robot.plinth_travel", [0.0, math.inf], "robot.plinth_travel[1]"),
+        ("weld.start_angle", 1e300, "weld.start_angle"),
+        ("weld.start_angle", -1001.0, "weld.start_angle"),
+        ("weld.travel_speed", 11.0, "weld.travel_speed"),
+        ("weld.dt", 1e-13, "weld.dt"),
+        ("verify.dt", 1e-13, "verify.dt"),
+        ("pipe.diameter", 1e300, "pipe.diameter"),
+        ("motors.gear_ratios", [1.0, 1e300, 1.0, 1.0, 1.0, 1.0], "motors.gear_ratios[1]"),
+        ("job.max_memory", 0.0, "job.max_memory"),
+        ("weld.max_samples", 0, "weld.max_samples"),
+    ],
+)
+def test_physical_inputs_are_bounded_naming_the_field(key, value, field):
+    with pytest.raises(ConfigError) as info:
+        load_config(None, {key: value})
+    assert info.value.field == field
+    assert repr(value if "[" not in field else value[int(field[-2])]) in str(info.value)
+
+
+def test_ranges_hold_the_extremes_they_name():
+    """The ends of a range are accepted; the test-suite configurations fit inside."""
+    cfg = load_config(None, {"weld.start_angle": -1000.0, "robot.density": 25000.0,
+                             "robot.link_lengths": [3.22, 2.99, 2.76, 2.53, 2.3]})
+    assert cfg.weld.start_angle == -1000.0 and cfg.robot.density == 25000.0
+    assert cfg.robot.link_mass(3.22) == pytest.approx(25000.0 * 3.22 * 0.03 * 0.004)
+
+
+def test_sample_period_must_resolve_the_seam():
+    """weld.max_angle_step bounds travel_speed * dt / seam radius: 2 deg at dt <= 3.53 s."""
+    largest = math.radians(2.0) * 0.505 / 0.005  # [s] on the paper's seam
+    assert load_config(None, {"weld.dt": 0.999 * largest}).weld.dt == 0.999 * largest
+    with pytest.raises(ConfigError) as info:
+        load_config(None, {"weld.dt": 1.001 * largest})
+    assert info.value.field == "weld.dt" and "weld.max_angle_step" in str(info.value)
+    with pytest.raises(ConfigError) as info:
+        load_config(None, {"weld.dt": 1e6})  # 2 rows, 9900 rad between them
+    assert "9.9e+03 rad" in str(info.value)
+    coarse = load_config(None, {"weld.dt": 300.0, "weld.max_angle_step": math.pi})  # 2.97 rad
+    assert coarse.weld.dt == 300.0
+    with pytest.raises(ConfigError, match="weld.max_angle_step"):  # at most pi per sample
+        load_config(None, {"weld.dt": 300.0, "weld.max_angle_step": 4.0})

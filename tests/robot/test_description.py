@@ -230,7 +230,12 @@ def test_joint_types_axes_and_limits(paper_cfg):
 def test_a_xacro_failure_is_one_line_naming_the_file(paper_cfg):
     from pipeweld.exceptions import ModelError
 
-    huge = paper_cfg.replace(**{"robot.thickness": 1e300})  # the inertia overflows in xacro
+    import dataclasses
+
+    # The config refuses robot.thickness 1e300 (its range); built past validation, the
+    # inertia overflows in xacro, and render_robot_urdf still fails in one line.
+    robot = dataclasses.replace(paper_cfg.robot, thickness=1e300)
+    huge = dataclasses.replace(paper_cfg, robot=robot)
     with pytest.raises(ModelError, match=r"xacro failed on pipeweld\.urdf\.xacro: .*range") as exc:
         render_robot_urdf(huge)
     assert len(str(exc.value).splitlines()) == 1
