@@ -193,3 +193,31 @@ def test_sample_period_must_resolve_the_seam():
     assert coarse.weld.dt == 300.0
     with pytest.raises(ConfigError, match="weld.max_angle_step"):  # at most pi per sample
         load_config(None, {"weld.dt": 300.0, "weld.max_angle_step": 4.0})
+
+
+def test_readme_input_limits_table_has_every_range():
+    """Each ranged field's row in README "Input limits" shows the range the check enforces."""
+    import dataclasses
+    from pathlib import Path
+    from typing import get_type_hints
+
+    from pipeweld.config import Config
+
+    text = (Path(__file__).resolve().parent.parent / "README.md").read_text(encoding="utf-8")
+    table = text.split("### Input limits", 1)[1].split("\n## ", 1)[0]
+    rows = [line for line in table.splitlines() if line.startswith("| `")]
+    hints = get_type_hints(Config)
+    checked = 0
+    for sec in (f for f in dataclasses.fields(Config) if f.name != "name"):
+        for f in dataclasses.fields(hints[sec.name]):
+            check = f.metadata.get("check")
+            check = getattr(check, "element", check)
+            desc = check(math.nan) if check is not None else ""
+            if not desc.startswith(("a number in ", "a finite number >= ")):
+                continue  # choices and switches: the section table lists them
+            bound = desc.removeprefix("a number in ").removeprefix("a finite number ")
+            row = [r for r in rows if f"`{sec.name}.{f.name}`" in r.split("|")[1]]
+            assert len(row) == 1, f"{sec.name}.{f.name} has no row"
+            assert bound in row[0], (f"{sec.name}.{f.name}", bound, row[0])
+            checked += 1
+    assert checked > 50

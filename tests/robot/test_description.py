@@ -228,9 +228,9 @@ def test_joint_types_axes_and_limits(paper_cfg):
 
 
 def test_a_xacro_failure_is_one_line_naming_the_file(paper_cfg):
-    from pipeweld.exceptions import ModelError
-
     import dataclasses
+
+    from pipeweld.exceptions import ModelError
 
     # The config refuses robot.thickness 1e300 (its range); built past validation, the
     # inertia overflows in xacro, and render_robot_urdf still fails in one line.
