@@ -4,7 +4,14 @@ The YAML file (``robot_description/config/paper.yaml`` holds the paper's
 robot) has one section per concern. Every value is in SI units. Each section
 is a frozen dataclass below; each field declares its check, so that a bad
 value fails with a :class:`~pipeweld.exceptions.ConfigError` that names the
-dotted field and the value.
+dotted field and the value. Every number has a range (README, "Input limits")
+that keeps what is derived from it finite and the geometry meaningful.
+
+:func:`config_from_dict`, which every loaded or overridden configuration passes,
+then checks across fields: the pipe within the plinth's travel, finite link
+masses, and the work the configuration implies (:mod:`pipeweld.workload`:
+trajectory samples, RK4 steps, memory, the seam-angle step per sample and RK4's
+stability), all before anything is allocated.
 
 Overrides use dotted keys, as on the CLI: ``--set robot.density=1180``.
 """
