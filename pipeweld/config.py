@@ -450,6 +450,8 @@ def _coerce(name: str, value: Any, hint: Any) -> Any:
                 raise ConfigError(name, value, "a number") from None
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise ConfigError(name, value, "a number")
+        if isinstance(value, int) and abs(value) > 2**1023:  # float() would overflow
+            raise ConfigError(name, _digits(value), "a number within float range (1.8e308)")
         v = float(value)
         if math.isnan(v):
             raise ConfigError(name, value, "a number, not NaN")
@@ -457,6 +459,8 @@ def _coerce(name: str, value: Any, hint: Any) -> Any:
     if hint is int:
         if isinstance(value, bool) or not isinstance(value, int):
             raise ConfigError(name, value, "an integer")
+        if abs(value) >= 2**63:
+            raise ConfigError(name, _digits(value), "an integer below 2^63")
         return value
     if hint is str:
         if not isinstance(value, str):
@@ -483,6 +487,11 @@ def _check_value(dotted: str, value: Any, check: Check) -> None:
             if elem_err is not None:
                 raise ConfigError(f"{dotted}[{i}]", v, elem_err)
     raise ConfigError(dotted, list(value) if isinstance(value, tuple) else value, err)
+
+
+def _digits(value: int) -> str:
+    """A short stand-in for a huge integer in an error message."""
+    return f"an integer of {len(str(abs(value)))} digits"
 
 
 def _section_from_dict(cls: type, data: Any, prefix: str) -> Any:
@@ -647,6 +656,8 @@ def load_config(
     """
     if path is not None and not isinstance(path, (str, os.PathLike)):
         raise ConfigError("--config", path, "a path to a YAML file (a str or a Path)")
+    if overrides is not None and not isinstance(overrides, Mapping):
+        raise ConfigError("overrides", overrides, "a mapping of dotted keys to values")
     path = Path(path) if path is not None else paper_config_path()
     data = _read_yaml_mapping(path)
     if overrides:
@@ -682,8 +693,8 @@ def _read_yaml_mapping(path: Path) -> dict[str, Any]:
         where = f" line {mark.line + 1}" if mark is not None else ""
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
         raise ConfigError(f"{path.name}{where}", problem, "well-formed YAML") from None
-    except RecursionError:
-        raise ConfigError(path.name, "nesting too deep", "well-formed YAML") from None
+    except (RecursionError, ValueError) as exc:  # deep nesting; an int of > 4300 digits
+        raise ConfigError(path.name, str(exc)[:80], "well-formed YAML") from None
     sections = ", ".join(f.name for f in dataclasses.fields(Config) if f.name != "name")
     if data is None:
         raise ConfigError("--config", str(path), f"a mapping of sections ({sections}), not empty")
@@ -708,8 +719,8 @@ def parse_override(text: str) -> tuple[str, Any]:
         raise ConfigError("--set", text, "section.key=value, e.g. robot.density=1180")
     try:
         value = yaml.safe_load(raw)
-    except (yaml.YAMLError, RecursionError):
-        raise ConfigError(key, raw, "a YAML scalar or list") from None
+    except (yaml.YAMLError, RecursionError, ValueError):
+        raise ConfigError(key, raw[:80], "a YAML scalar or list") from None
     return key, value
 
 

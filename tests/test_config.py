@@ -221,3 +221,21 @@ def test_readme_input_limits_table_has_every_range():
             assert bound in row[0], (f"{sec.name}.{f.name}", bound, row[0])
             checked += 1
     assert checked > 50
+
+
+def test_huge_integers_deep_nesting_and_bad_paths_are_config_errors(tmp_path):
+    with pytest.raises(ConfigError) as info:
+        load_config(None, {"robot.density": 10**400})  # float() would overflow
+    assert info.value.field == "robot.density" and info.value.value == "an integer of 401 digits"
+    with pytest.raises(ConfigError, match=r"structure\.stations.*below 2\^63"):
+        load_config(None, {"structure.stations": 10**30})
+    with pytest.raises(ConfigError, match="robot.density"):
+        parse_override("robot.density=" + "9" * 5000)  # Python refuses ints of > 4300 digits
+    for name, text in (("digits.yaml", "robot: {density: " + "9" * 5000 + "}\n"),
+                       ("deep.yaml", "[" * 100000 + "]" * 100000 + "\n")):
+        (tmp_path / name).write_text(text)
+        with pytest.raises(ConfigError) as info:
+            load_config(tmp_path / name)
+        assert info.value.field.startswith(name) and len(str(info.value).splitlines()) == 1
+    with pytest.raises(ConfigError, match="--config"):
+        load_config("bad\0name.yaml")
