@@ -49,6 +49,8 @@ MAX_START_ANGLE = 1000.0
 #: Smallest weld.dt and verify.dt [s]: at a weld's 1e3 s a step below ~1e-13 s no longer
 #: moves the clock (float64); anything near this is refused by the work limits anyway.
 MIN_STEP = 1e-12
+#: Largest tip payload [kg]: robot.torch_mass, and with verify.payload_error the what-if arm's.
+MAX_TIP_MASS = 1e4
 
 
 # --------------------------------------------------------------------------- checks
@@ -146,7 +148,7 @@ class RobotConfig:
     density: float = spec(
         1190.0, in_range(1.0, 25000.0), "link material density (Plexiglas) [kg/m^3]"
     )
-    torch_mass: float = spec(0.0, in_range(0.0, 1e4), "payload at the electrode tip [kg]")
+    torch_mass: float = spec(0.0, in_range(0.0, MAX_TIP_MASS), "payload at the electrode tip [kg]")
     joint_limit: float = spec(
         4.0 * math.pi,
         in_range(1e-3, 1e3),
@@ -572,6 +574,14 @@ def validate_derived(cfg: Config) -> None:
         ConfigError: naming the robot field when a link mass or inertia is not finite.
     """
     r = cfg.robot
+    plant_mass = r.torch_mass + cfg.verify.payload_error  # the what-if arm's tip payload
+    if plant_mass > MAX_TIP_MASS:
+        raise ConfigError(
+            "verify.payload_error",
+            cfg.verify.payload_error,
+            f"at most {MAX_TIP_MASS - r.torch_mass:.6g} kg, so that robot.torch_mass plus it "
+            f"stays within {MAX_TIP_MASS:.6g} kg",
+        )
     for i, length in enumerate(r.link_lengths):
         mass = r.link_mass(length)
         inertia = mass * (length * length + r.width * r.width) / 12.0 + r.torch_mass * length**2

@@ -239,3 +239,12 @@ def test_huge_integers_deep_nesting_and_bad_paths_are_config_errors(tmp_path):
         assert info.value.field.startswith(name) and len(str(info.value).splitlines()) == 1
     with pytest.raises(ConfigError, match="--config"):
         load_config("bad\0name.yaml")
+
+
+def test_the_what_if_payload_stays_within_the_tip_mass_range():
+    """plant_model_of puts robot.torch_mass + verify.payload_error at the tip: both bounded."""
+    cfg = load_config(None, {"robot.torch_mass": 6000.0, "verify.payload_error": 4000.0})
+    assert cfg.robot.torch_mass + cfg.verify.payload_error == 1e4
+    with pytest.raises(ConfigError) as info:
+        load_config(None, {"robot.torch_mass": 6000.0, "verify.payload_error": 5000.0})
+    assert info.value.field == "verify.payload_error" and "at most 4000 kg" in str(info.value)
