@@ -37,18 +37,18 @@ def test_every_paper_yaml_value_has_a_comment():
 @pytest.mark.parametrize(
     ("key", "value", "expected"),
     [
-        ("robot.density", -1.0, "> 0"),
-        ("robot.density", 0.0, "> 0"),
+        ("robot.density", -1.0, "[1, 25000]"),
+        ("robot.density", 0.0, "[1, 25000]"),
         ("robot.density", math.nan, "NaN"),
         ("robot.density", "heavy", "a number"),
-        ("robot.width", 0, "> 0"),
-        ("robot.thickness", -0.004, "> 0"),
-        ("robot.link_lengths", [3.22, 2.99, -2.76, 2.53, 2.30], "> 0"),
+        ("robot.width", 0, "[0.001, 2]"),
+        ("robot.thickness", -0.004, "[0.0001, 2]"),
+        ("robot.link_lengths", [3.22, 2.99, -2.76, 2.53, 2.30], "[0.01, 100]"),
         ("robot.link_lengths", [3.22, 2.99, 2.76, 2.53], "5 values"),
         ("robot.link_lengths", [3.22, 2.99, math.nan, 2.53, 2.3], "NaN"),
-        ("robot.torch_mass", -0.1, ">= 0"),
-        ("pipe.diameter", 0.0, "> 0"),
-        ("pipe.centre_height", math.inf, "> 0"),
+        ("robot.torch_mass", -0.1, "[0, 10000]"),
+        ("pipe.diameter", 0.0, "[0.01, 100]"),
+        ("pipe.centre_height", math.inf, "(0, 1000]"),
         ("weld.direction", "up", "'ccw'"),
         ("robot.colour", "red", "known key"),
         ("planner.plinth_obstacle", "maybe", "true or false"),
@@ -124,3 +124,127 @@ def test_resize_pipe_keeps_surface_or_centre(paper_cfg):
     assert (same.pipe.centre_height, same.pipe.distance) == (3.45, 3.0)
     with pytest.raises(ConfigError, match="pipe.diameter"):
         resize_pipe(paper_cfg, -1.0)
+
+
+# --------------------------------------------------------------------------- issue 12
+def test_load_config_of_a_non_path_is_a_config_error():
+    with pytest.raises(ConfigError) as info:
+        load_config(123)
+    assert info.value.field == "--config" and info.value.value == 123
+
+
+def test_set_values_are_parsed_once():
+    key, value = parse_override("structure.stations='41'")
+    assert (key, value) == ("structure.stations", "41")  # a quoted string stays a string
+    with pytest.raises(ConfigError) as info:
+        load_config(None, {key: value})
+    assert info.value.field == "structure.stations" and info.value.value == "41"
+    assert "an integer" in str(info.value)
+    data: dict = {}
+    apply_overrides(data, {"planner.elbow": "'up'", "verify.law": "open_loop"})
+    assert data == {"planner": {"elbow": "'up'"}, "verify": {"law": "open_loop"}}  # as given
+
+
+@pytest.mark.parametrize(
+    ("key", "value", "field"),
+    [
+        ("robot.density", 1e300, "robot.density"),
+        ("robot.width", 1e-300, "robot.width"),
+        ("robot.thickness", 1e300, "robot.thickness"),
+        ("robot.link_lengths", [3.22, 2.99, 2.76, 1e300, 2.3], "robot.link_lengths[3]"),
+        ("robot.plinth_travel", [0.0, math.inf], "robot.plinth_travel[1]"),
+        ("weld.start_angle", 1e300, "weld.start_angle"),
+        ("weld.start_angle", -1001.0, "weld.start_angle"),
+        ("weld.travel_speed", 11.0, "weld.travel_speed"),
+        ("weld.dt", 1e-13, "weld.dt"),
+        ("verify.dt", 1e-13, "verify.dt"),
+        ("pipe.diameter", 1e300, "pipe.diameter"),
+        ("motors.gear_ratios", [1.0, 1e300, 1.0, 1.0, 1.0, 1.0], "motors.gear_ratios[1]"),
+        ("job.max_memory", 0.0, "job.max_memory"),
+        ("weld.max_samples", 0, "weld.max_samples"),
+    ],
+)
+def test_physical_inputs_are_bounded_naming_the_field(key, value, field):
+    with pytest.raises(ConfigError) as info:
+        load_config(None, {key: value})
+    assert info.value.field == field
+    assert repr(value if "[" not in field else value[int(field[-2])]) in str(info.value)
+
+
+def test_ranges_hold_the_extremes_they_name():
+    """The ends of a range are accepted; the test-suite configurations fit inside."""
+    cfg = load_config(None, {"weld.start_angle": -1000.0, "robot.density": 25000.0,
+                             "robot.link_lengths": [3.22, 2.99, 2.76, 2.53, 2.3]})
+    assert cfg.weld.start_angle == -1000.0 and cfg.robot.density == 25000.0
+    assert cfg.robot.link_mass(3.22) == pytest.approx(25000.0 * 3.22 * 0.03 * 0.004)
+
+
+def test_sample_period_must_resolve_the_seam():
+    """weld.max_angle_step bounds travel_speed * dt / seam radius: 2 deg at dt <= 3.53 s."""
+    largest = math.radians(2.0) * 0.505 / 0.005  # [s] on the paper's seam
+    assert load_config(None, {"weld.dt": 0.999 * largest}).weld.dt == 0.999 * largest
+    with pytest.raises(ConfigError) as info:
+        load_config(None, {"weld.dt": 1.001 * largest})
+    assert info.value.field == "weld.dt" and "weld.max_angle_step" in str(info.value)
+    with pytest.raises(ConfigError) as info:
+        load_config(None, {"weld.dt": 1e6})  # 2 rows, 9900 rad between them
+    assert "9.9e+03 rad" in str(info.value)
+    coarse = load_config(None, {"weld.dt": 300.0, "weld.max_angle_step": math.pi})  # 2.97 rad
+    assert coarse.weld.dt == 300.0
+    with pytest.raises(ConfigError, match="weld.max_angle_step"):  # at most pi per sample
+        load_config(None, {"weld.dt": 300.0, "weld.max_angle_step": 4.0})
+
+
+def test_readme_input_limits_table_has_every_range():
+    """Each ranged field's row in README "Input limits" shows the range the check enforces."""
+    import dataclasses
+    from pathlib import Path
+    from typing import get_type_hints
+
+    from pipeweld.config import Config
+
+    text = (Path(__file__).resolve().parent.parent / "README.md").read_text(encoding="utf-8")
+    table = text.split("### Input limits", 1)[1].split("\n## ", 1)[0]
+    rows = [line for line in table.splitlines() if line.startswith("| `")]
+    hints = get_type_hints(Config)
+    checked = 0
+    for sec in (f for f in dataclasses.fields(Config) if f.name != "name"):
+        for f in dataclasses.fields(hints[sec.name]):
+            check = f.metadata.get("check")
+            check = getattr(check, "element", check)
+            desc = check(math.nan) if check is not None else ""
+            if not desc.startswith(("a number in ", "a finite number >= ")):
+                continue  # choices and switches: the section table lists them
+            bound = desc.removeprefix("a number in ").removeprefix("a finite number ")
+            row = [r for r in rows if f"`{sec.name}.{f.name}`" in r.split("|")[1]]
+            assert len(row) == 1, f"{sec.name}.{f.name} has no row"
+            assert bound in row[0], (f"{sec.name}.{f.name}", bound, row[0])
+            checked += 1
+    assert checked > 50
+
+
+def test_huge_integers_deep_nesting_and_bad_paths_are_config_errors(tmp_path):
+    with pytest.raises(ConfigError) as info:
+        load_config(None, {"robot.density": 10**400})  # float() would overflow
+    assert info.value.field == "robot.density" and info.value.value == "an integer of 401 digits"
+    with pytest.raises(ConfigError, match=r"structure\.stations.*below 2\^63"):
+        load_config(None, {"structure.stations": 10**30})
+    with pytest.raises(ConfigError, match="robot.density"):
+        parse_override("robot.density=" + "9" * 5000)  # Python refuses ints of > 4300 digits
+    for name, text in (("digits.yaml", "robot: {density: " + "9" * 5000 + "}\n"),
+                       ("deep.yaml", "[" * 100000 + "]" * 100000 + "\n")):
+        (tmp_path / name).write_text(text)
+        with pytest.raises(ConfigError) as info:
+            load_config(tmp_path / name)
+        assert info.value.field.startswith(name) and len(str(info.value).splitlines()) == 1
+    with pytest.raises(ConfigError, match="--config"):
+        load_config("bad\0name.yaml")
+
+
+def test_the_what_if_payload_stays_within_the_tip_mass_range():
+    """plant_model_of puts robot.torch_mass + verify.payload_error at the tip: both bounded."""
+    cfg = load_config(None, {"robot.torch_mass": 6000.0, "verify.payload_error": 4000.0})
+    assert cfg.robot.torch_mass + cfg.verify.payload_error == 1e4
+    with pytest.raises(ConfigError) as info:
+        load_config(None, {"robot.torch_mass": 6000.0, "verify.payload_error": 5000.0})
+    assert info.value.field == "verify.payload_error" and "at most 4000 kg" in str(info.value)
