@@ -19,18 +19,18 @@ from pathlib import Path
 from pipeweld import __version__
 from pipeweld.animation.live_server import live_viewer, play, wait_for_browser
 from pipeweld.config import Config, load_config, parse_override, resize_pipe
-from pipeweld.exceptions import ConfigError, OutputPathError, PipeweldError
+from pipeweld.exceptions import ConfigError, PipeweldError
 from pipeweld.files import (
     atomic_output_dir,
     atomic_write_bytes,
     atomic_write_text,
-    check_output_file,
     csv_text,
     read_csv_columns,
 )
 from pipeweld.job import run_weld, write_weld_outputs
 from pipeweld.motion.time_law import time_law_from_config
 from pipeweld.motion.trajectory import joint_trajectory
+from pipeweld.output_location import check_output_dir, check_output_file
 from pipeweld.planning.planner import plan_weld_path
 from pipeweld.plots.rendering import figure_bytes
 from pipeweld.plots.workcell import poses_figure
@@ -152,8 +152,8 @@ def _add_urdf(sub: argparse._SubParsersAction) -> None:
         metavar="K",
         help="multiply every link length L2..L6 by K (explicit scaling for a new pipe size)",
     )
-    p.add_argument("-o", "--output", type=Path, required=True, help="robot URDF to write")
-    p.add_argument("--workcell", type=Path, default=None, help="also write the workcell URDF here")
+    p.add_argument("-o", "--output", required=True, help="robot URDF to write")
+    p.add_argument("--workcell", default=None, help="also write the workcell URDF here")
     p.add_argument("--quiet", action="store_true", help="print nothing but errors")
     p.set_defaults(func=_run_urdf)
 
@@ -172,17 +172,16 @@ def _urdf_config(args: argparse.Namespace) -> Config:
 
 def _run_urdf(args: argparse.Namespace) -> int:
     cfg = _urdf_config(args)
-    check_output_file(args.output)
-    if args.workcell is not None:
-        check_output_file(args.workcell)
+    robot_out = check_output_file(args.output, "-o")
+    cell_out = None if args.workcell is None else check_output_file(args.workcell, "--workcell")
     robot = render_robot_urdf(cfg)
-    workcell = render_workcell_urdf(cfg) if args.workcell is not None else None
-    atomic_write_text(args.output, robot)
-    if workcell is not None:
-        atomic_write_text(args.workcell, workcell)
+    workcell = render_workcell_urdf(cfg) if cell_out is not None else None
+    atomic_write_text(robot_out, robot)
+    if cell_out is not None and workcell is not None:
+        atomic_write_text(cell_out, workcell)
     if not args.quiet:
         print(model_summary(cfg, robot))
-        print(f"wrote {args.output}" + (f" and {args.workcell}" if workcell else ""))
+        print(f"wrote {robot_out}" + (f" and {cell_out}" if workcell else ""))
     return 0
 
 
@@ -210,10 +209,9 @@ def _add_weld(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "-o",
         "--output",
-        type=Path,
         default=None,
         metavar="DIR",
-        help="output folder (default: out/<config name>/)",
+        help="output folder (default: out/<config name>/; missing parent folders are created)",
     )
     p.add_argument(
         "--format",
@@ -241,12 +239,12 @@ def _run_weld(args: argparse.Namespace) -> int:
     if args.no_verify:
         extra["verify.enabled"] = False
     cfg = config_from_args(args, extra)
-    out = args.output if args.output is not None else Path("out") / cfg.name
-    if out.exists() and not out.is_dir():
-        raise OutputPathError(out, "exists and is not a folder")
+    out = check_output_dir(
+        args.output if args.output is not None else Path("out") / cfg.name, "-o", parents=True
+    )
     progress = Progress(args.quiet)
     result = run_weld(cfg, progress, plot_format=args.plot_format, animation=True)
-    progress.stage("write outputs", write_weld_outputs, result, out)
+    progress.stage("write outputs", write_weld_outputs, result, out, "-o")
     s = result.summary
     progress.say(
         f"[pipeweld] {'feasible' if s['feasible'] else 'NOT FEASIBLE'}: "
@@ -392,7 +390,7 @@ def _add_plan(sub: argparse._SubParsersAction) -> None:
         "infeasible (reason and seam angle).",
     )
     _add_config_args(p)
-    p.add_argument("-o", "--output", type=Path, required=True, metavar="DIR", help="output folder")
+    p.add_argument("-o", "--output", required=True, metavar="DIR", help="output folder")
     p.add_argument("--poses", type=int, default=10, metavar="N", help="poses drawn (default 10)")
     p.add_argument("--quiet", action="store_true", help="print nothing but errors")
     p.set_defaults(func=_run_plan)
@@ -402,21 +400,24 @@ def _run_plan(args: argparse.Namespace) -> int:
     if not 1 <= args.poses <= 24:
         raise ConfigError("--poses", args.poses, "an integer in [1, 24]")
     cfg = config_from_args(args)
+    out = check_output_dir(args.output, "-o")
     progress = Progress(args.quiet)
     path = progress.stage("plan weld path", plan_weld_path, cfg)
     header = ["phi"] + [f"q{i}" for i in range(1, 7)] + ["clearance"]
     columns = [path.phi] + [path.q[:, i] for i in range(6)] + [path.clearance]
-    with atomic_output_dir(args.output) as tmp:
-        atomic_write_text(tmp / "path.csv", csv_text(header, columns))
-        fig = progress.stage("poses.png", poses_figure, cfg, path.phi, path.q, args.poses)
-        atomic_write_bytes(tmp / "poses.png", figure_bytes(fig, "png"))
+    table = csv_text(header, columns, "path.csv")
+    fig = progress.stage("poses.png", poses_figure, cfg, path.phi, path.q, args.poses)
+    png = figure_bytes(fig, "png")
+    with atomic_output_dir(out, "-o") as tmp:  # everything made first: nothing half-written
+        atomic_write_text(tmp / "path.csv", table)
+        atomic_write_bytes(tmp / "poses.png", png)
     progress.say(
         f"[pipeweld] feasible: elbow {path.branch}, winding {path.winding}, "
         f"{len(path.phi)} samples, min clearance {path.min_fine_clearance * 1000.0:.1f} mm, "
         f"max |dq/dphi| {path.max_joint_rate:.3f}, max tip error {path.max_tip_error:.2g} m, "
         f"max tool error {math.degrees(path.max_tool_angle_error):.2g} deg"
     )
-    progress.say(f"[pipeweld] wrote {args.output}/path.csv and poses.png")
+    progress.say(f"[pipeweld] wrote {out}/path.csv and poses.png")
     return 0
 
 

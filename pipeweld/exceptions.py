@@ -31,13 +31,48 @@ class ConfigError(PipeweldError, ValueError):
         super().__init__(f"{field}: invalid value {value!r} (expected {expected})")
 
 
-class OutputPathError(PipeweldError, OSError):
-    """An output path cannot be written (e.g. its folder does not exist)."""
+def _shown_path(path: str | os.PathLike[str]) -> str:
+    """``path`` quoted for a one-line message; a path of more than 160 characters is cut."""
+    text = os.fspath(path)
+    text = text if isinstance(text, str) else os.fsdecode(text)
+    if len(text) <= 160:
+        return repr(text)
+    return f"{text[:60] + '...' + text[-60:]!r} ({len(text)} characters)"
 
-    def __init__(self, path: str | os.PathLike[str], reason: str) -> None:
+
+class OutputPathError(PipeweldError, OSError):
+    """An output path cannot be written (e.g. its folder does not exist).
+
+    Attributes:
+        path: the path as given.
+        reason: why it cannot be written.
+        option: the command-line option that gave it (e.g. ``-o``), if any.
+    """
+
+    def __init__(
+        self, path: str | os.PathLike[str], reason: str, option: str | None = None
+    ) -> None:
         self.path = path
         self.reason = reason
-        super().__init__(f"output path {str(path)!r}: {reason}")
+        self.option = option
+        where = f"{option}: " if option else ""
+        super().__init__(f"{where}output path {_shown_path(path)}: {reason}")
+
+
+class NonFiniteValueError(PipeweldError, ValueError):
+    """An output would hold NaN or an infinity; pipeweld never writes one.
+
+    Attributes:
+        document: the output (e.g. ``summary.json``).
+        where: the key path (``motors.q2.peak``) or the column and row of the value.
+        value: the non-finite value.
+    """
+
+    def __init__(self, document: str, where: str, value: Any) -> None:
+        self.document = document
+        self.where = where
+        self.value = value
+        super().__init__(f"{document}: {where} is {value!r} (expected a finite number)")
 
 
 class InfeasiblePath(PipeweldError):

@@ -2,15 +2,28 @@
 
 A file is written to a temporary sibling and renamed over the target. A whole
 output folder is built in a temporary sibling folder and swapped in at the end,
-so a failed job leaves the previous folder (or none) in place.
+so a failed job leaves the previous folder (or none) in place; its location is
+checked first by :mod:`pipeweld.output_location`. :func:`json_text` and
+:func:`csv_text` refuse NaN and infinities, naming the key or the column and row.
+
+What a user may find after a run killed by ``kill -9`` or a power cut (no code runs
+then, so nothing can clean up): hidden siblings of the output folder ``DIR`` named
+``.DIR.<random>.tmp``, a half-built folder (the run died while writing; ``DIR`` is
+the previous folder, untouched), or ``.DIR.<random>.old``, whose ``previous/`` is the
+previous folder (the run died in the microseconds between moving it aside and
+renaming the new one in). pipeweld never reads them: the names start with a dot and
+end in ``.tmp``/``.old``, never a name pipeweld writes. They may be deleted. On any
+other failure, Ctrl-C included, they are removed and ``DIR`` is as it was.
 """
 
 from __future__ import annotations
 
 import contextlib
 import csv
+import errno
 import io
 import json
+import math
 import os
 import shutil
 import tempfile
@@ -20,7 +33,11 @@ from typing import Any
 
 import numpy as np
 
-from pipeweld.exceptions import OutputPathError
+from pipeweld.exceptions import NonFiniteValueError, OutputPathError
+from pipeweld.output_location import check_output_dir
+
+#: Most bytes of the output's name kept in a temporary sibling's name (NAME_MAX is 255).
+_TEMP_NAME_BYTES = 200
 
 
 def _umask_mode(base: int) -> int:
@@ -30,37 +47,40 @@ def _umask_mode(base: int) -> int:
     return base & ~mask
 
 
-def check_output_file(path: str | Path) -> Path:
-    """Return ``path`` as a Path after checking that its folder exists.
-
-    Raises:
-        OutputPathError: when the parent folder is missing or the path is a folder.
-    """
-    path = Path(path)
-    parent = path.parent if str(path.parent) else Path(".")
-    if not parent.is_dir():
-        raise OutputPathError(path, f"folder {str(parent)!r} does not exist")
-    if path.is_dir():
-        raise OutputPathError(path, "is a folder, expected a file name")
-    return path
+def _temp_prefix(name: str) -> str:
+    """``.<name>.`` for a temporary sibling, the name cut so the sibling's stays < NAME_MAX."""
+    while len(os.fsencode(name)) > _TEMP_NAME_BYTES:
+        name = name[:-1]
+    return f".{name}."
 
 
 def atomic_write_bytes(path: str | Path, data: bytes) -> Path:
     """Write ``data`` to ``path`` atomically (temporary file + rename).
 
+    Only the folder is checked (it must exist); callers check the location up front
+    with :func:`check_output_file`.
+
     Raises:
-        OutputPathError: when the folder is missing.
+        OutputPathError: when the folder is missing, ``path`` is a folder, or writing fails.
     """
-    path = check_output_file(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
+    path = Path(path)
+    if not str(path) or path.is_dir():
+        raise OutputPathError(path, "is a folder, expected a file name")
+    if not path.parent.is_dir():
+        raise OutputPathError(path, f"folder {str(path.parent)!r} does not exist")
+    tmp = None
     try:
+        fd, tmp = tempfile.mkstemp(prefix=_temp_prefix(path.name), suffix=".tmp", dir=path.parent)
         with os.fdopen(fd, "wb") as fh:
             fh.write(data)
         os.chmod(tmp, _umask_mode(0o666))  # mkstemp makes 0600; outputs are for everyone
         os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(tmp)
+    except BaseException as exc:
+        if tmp is not None:
+            with contextlib.suppress(FileNotFoundError):
+                os.unlink(tmp)
+        if isinstance(exc, OSError) and not isinstance(exc, OutputPathError):
+            raise OutputPathError(path, f"writing failed ({exc.strerror})") from exc
         raise
     return path
 
@@ -70,8 +90,42 @@ def atomic_write_text(path: str | Path, text: str) -> Path:
     return atomic_write_bytes(path, text.encode("utf-8"))
 
 
-def json_text(data: Any) -> str:
-    """Serialise ``data`` (with numpy scalars and arrays) as indented JSON text."""
+def _non_finite(data: Any, where: str = "") -> tuple[str, Any] | None:
+    """The key path (``a.b[2]``) and value of the first NaN or infinity in ``data``, or None."""
+    if isinstance(data, (float, np.floating)):
+        return None if math.isfinite(data) else (where, float(data))
+    if isinstance(data, np.ndarray):
+        if data.dtype.kind not in "fc" or np.isfinite(data).all():
+            return None
+        index = tuple(int(i) for i in np.argwhere(~np.isfinite(data))[0])
+        return where + "".join(f"[{i}]" for i in index), data[index].item()
+    if isinstance(data, dict):
+        items: Any = ((f"{where}.{k}" if where else str(k), v) for k, v in data.items())
+    elif isinstance(data, (list, tuple)):
+        items = ((f"{where}[{i}]", v) for i, v in enumerate(data))
+    else:
+        return None
+    for key, value in items:
+        found = _non_finite(value, key)
+        if found is not None:
+            return found
+    return None
+
+
+def json_text(data: Any, name: str = "JSON") -> str:
+    """Serialise ``data`` (with numpy scalars and arrays) as indented JSON text.
+
+    Args:
+        data: dicts, lists, numbers, strings, numpy scalars and arrays, Paths.
+        name: the document's name for the error (e.g. ``summary.json``).
+
+    Raises:
+        NonFiniteValueError: naming the key path of the first NaN or infinity (JSON has
+            none; ``json.dumps`` would write ``NaN``, which no strict reader takes).
+    """
+    found = _non_finite(data)
+    if found is not None:
+        raise NonFiniteValueError(name, f"key {found[0]!r}", found[1])
 
     def default(obj: Any) -> Any:
         if isinstance(obj, np.ndarray):
@@ -85,21 +139,31 @@ def json_text(data: Any) -> str:
     return json.dumps(data, indent=2, default=default, allow_nan=False) + "\n"
 
 
-def csv_text(header: Sequence[str], columns: Sequence[np.ndarray]) -> str:
+def csv_text(header: Sequence[str], columns: Sequence[np.ndarray], name: str = "CSV") -> str:
     """Return CSV text: a header row and one row per sample, floats in full precision (repr).
 
     Args:
         header: column names.
         columns: one 1-D array per column, all of the same length.
+        name: the document's name for the error (e.g. ``trajectory.csv``).
+
+    Raises:
+        ValueError: when there are not as many names as columns.
+        NonFiniteValueError: naming the column and row of the first NaN or infinity.
     """
     if len(header) != len(columns):
         raise ValueError(f"{len(header)} names for {len(columns)} columns")
     matrix = np.column_stack([np.asarray(c, dtype=float) for c in columns])
+    finite = np.isfinite(matrix)
+    if not finite.all():
+        row, col = (int(i) for i in np.argwhere(~finite)[0])
+        where = f"column {header[col]!r}, row {row} (line {row + 2}, after the header)"
+        raise NonFiniteValueError(name, where, float(matrix[row, col]))
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow(header)
-    for row in matrix:
-        writer.writerow([repr(float(v)) for v in row])
+    for row_values in matrix:
+        writer.writerow([repr(float(v)) for v in row_values])
     return buf.getvalue()
 
 
@@ -114,35 +178,75 @@ def read_csv_columns(path: str | Path) -> dict[str, np.ndarray]:
 
 
 @contextlib.contextmanager
-def atomic_output_dir(final_dir: str | Path) -> Iterator[Path]:
+def atomic_output_dir(final_dir: str | Path, option: str | None = None) -> Iterator[Path]:
     """Build an output folder in a temporary sibling, then swap it in on success.
 
-    On an exception the temporary folder is removed and ``final_dir`` is left
-    as it was.
+    The location is checked first (:func:`check_output_dir`; its parent must exist).
+    On any exception, Ctrl-C included, the temporary folder is removed and
+    ``final_dir`` is left as it was. Concurrent runs into one folder leave one run's
+    complete folder (the last to finish).
+
+    Args:
+        final_dir: the output folder.
+        option: the option that named it, for the error (e.g. ``-o``).
 
     Yields:
         The temporary folder to write into.
 
     Raises:
-        OutputPathError: when the parent of ``final_dir`` does not exist.
+        OutputPathError: when the location is refused, or writing or swapping fails
+            (an OSError in the body becomes one, with its reason).
     """
-    final_dir = Path(final_dir)
-    parent = final_dir.parent
-    if not parent.is_dir():
-        raise OutputPathError(final_dir, f"folder {str(parent)!r} does not exist")
-    if final_dir.exists() and not final_dir.is_dir():
-        raise OutputPathError(final_dir, "exists and is not a folder")
-    tmp = Path(tempfile.mkdtemp(prefix=f".{final_dir.name}.", suffix=".tmp", dir=parent))
-    os.chmod(tmp, _umask_mode(0o777))  # mkdtemp makes 0700
+    final_dir = check_output_dir(final_dir, option)
+    prefix = _temp_prefix(final_dir.name)
     try:
+        tmp = Path(tempfile.mkdtemp(prefix=prefix, suffix=".tmp", dir=final_dir.parent))
+    except OSError as exc:
+        reason = f"cannot create a folder ({exc.strerror})"
+        raise OutputPathError(final_dir, reason, option) from None
+    try:
+        os.chmod(tmp, _umask_mode(0o777))  # mkdtemp makes 0700
         yield tmp
-    except BaseException:
+        _swap_in(tmp, final_dir, prefix)
+    except BaseException as exc:
         shutil.rmtree(tmp, ignore_errors=True)
+        if isinstance(exc, OSError) and not isinstance(exc, OutputPathError):
+            raise OutputPathError(final_dir, f"writing failed ({exc.strerror})", option) from exc
         raise
-    old = None
-    if final_dir.exists():
-        old = Path(tempfile.mkdtemp(prefix=f".{final_dir.name}.", suffix=".old", dir=parent))
-        os.replace(final_dir, old / final_dir.name)
-    os.replace(tmp, final_dir)
-    if old is not None:
+
+
+#: Times a swap is retried while concurrent runs keep swapping their folders in.
+_SWAP_ATTEMPTS = 20
+
+
+def _swap_in(tmp: Path, final_dir: Path, prefix: str) -> None:
+    """Rename ``tmp`` to ``final_dir``, moving a previous folder aside and then removing it.
+
+    A previous folder goes to ``.<name>.<random>.old/previous``; if the swap fails
+    (Ctrl-C included) it is moved back.
+    """
+    olds: list[Path] = []
+    try:
+        for _ in range(_SWAP_ATTEMPTS):
+            if os.path.lexists(final_dir):
+                olds.append(Path(tempfile.mkdtemp(prefix=prefix, suffix=".old",
+                                                  dir=final_dir.parent)))
+                with contextlib.suppress(FileNotFoundError):  # a concurrent run moved it
+                    os.replace(final_dir, olds[-1] / "previous")
+            try:
+                os.replace(tmp, final_dir)
+                break
+            except OSError as exc:  # a concurrent run swapped its folder in meanwhile
+                if exc.errno not in (errno.ENOTEMPTY, errno.EEXIST):
+                    raise
+        else:
+            raise OutputPathError(final_dir, "other runs kept replacing it; try again")
+    except BaseException:
+        previous = [old / "previous" for old in olds if (old / "previous").exists()]
+        if previous and not os.path.lexists(final_dir):
+            os.replace(previous[-1], final_dir)
+        for old in olds:
+            shutil.rmtree(old, ignore_errors=True)
+        raise
+    for old in olds:
         shutil.rmtree(old, ignore_errors=True)

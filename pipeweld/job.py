@@ -28,7 +28,6 @@ from numpy.typing import NDArray
 
 from pipeweld.animation.html_page import animation_html
 from pipeweld.config import Config
-from pipeweld.exceptions import OutputPathError
 from pipeweld.files import atomic_output_dir, atomic_write_bytes, csv_text, json_text
 from pipeweld.motion.time_law import TimeLaw, time_law_from_config
 from pipeweld.motion.trajectory import (
@@ -37,6 +36,7 @@ from pipeweld.motion.trajectory import (
     trajectory_table,
     weld_trajectory,
 )
+from pipeweld.output_location import check_output_dir, make_parents, remove_empty
 from pipeweld.planning.planner import plan_weld_path
 from pipeweld.plots.diagrams import diagram_tasks, structure_task
 from pipeweld.plots.figure_pool import DEFAULT_WORKERS, FigurePool
@@ -281,44 +281,52 @@ def output_files(result: WeldResult) -> dict[str, str | bytes]:
     files: dict[str, str | bytes] = {
         "robot.urdf": result.robot_urdf,
         "workcell.urdf": result.workcell_urdf,
-        "trajectory.csv": csv_text(header, columns),
-        "summary.json": json_text(result.summary),
+        "trajectory.csv": csv_text(header, columns, "trajectory.csv"),
+        "summary.json": json_text(result.summary, "summary.json"),
         "report.md": result.report,
         "config.yaml": yaml.safe_dump(result.cfg.to_dict(), sort_keys=False),
         **result.plots,
     }
     if result.verification is not None:
         table = verification_table(result.verification.closed_loop, period=result.cfg.weld.dt)
-        files["verification.csv"] = csv_text(*table)
+        files["verification.csv"] = csv_text(*table, name="verification.csv")
     if result.animation_html is not None:
         files["animation.html"] = result.animation_html
     return files
 
 
-def write_weld_outputs(result: WeldResult, out_dir: str | Path) -> Path:
+def write_weld_outputs(result: WeldResult, out_dir: str | Path, option: str | None = None) -> Path:
     """Write the output folder atomically: built in a temporary folder, then swapped in.
+
+    Every file's content is made first, so a NaN or an infinity (refused by
+    :func:`pipeweld.files.json_text` and :func:`pipeweld.files.csv_text`) or a bad location
+    stops the job before anything is written. On any failure the parent folders this
+    call created are removed again and a previous ``out_dir`` is left as it was.
 
     Args:
         result: the weld result.
-        out_dir: the output folder; its parent folders are created.
+        out_dir: the output folder; its missing parent folders are created.
+        option: the option that named ``out_dir``, for the error (e.g. ``-o``).
 
     Returns:
         The output folder.
 
     Raises:
-        OutputPathError: when ``out_dir`` exists and is not a folder.
+        OutputPathError: when ``out_dir`` cannot be written
+            (:func:`pipeweld.output_location.check_output_dir`) or writing fails.
+        NonFiniteValueError: when an output would hold NaN or an infinity.
     """
-    out_dir = Path(out_dir)
+    out_dir = check_output_dir(out_dir, option, parents=True)
     files = output_files(result)
+    made = make_parents(out_dir, option)
     try:
-        out_dir.parent.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        reason = f"cannot create its parent folder ({exc.strerror})"
-        raise OutputPathError(out_dir, reason) from None
-    with atomic_output_dir(out_dir) as tmp:
-        for name, content in files.items():
-            target = tmp / name
-            target.parent.mkdir(parents=True, exist_ok=True)
-            data = content if isinstance(content, bytes) else content.encode("utf-8")
-            atomic_write_bytes(target, data)
+        with atomic_output_dir(out_dir, option) as tmp:
+            for name, content in files.items():
+                target = tmp / name
+                target.parent.mkdir(parents=True, exist_ok=True)
+                data = content if isinstance(content, bytes) else content.encode("utf-8")
+                atomic_write_bytes(target, data)
+    except BaseException:
+        remove_empty(made)
+        raise
     return out_dir

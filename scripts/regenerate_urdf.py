@@ -9,7 +9,8 @@ For each diameter D it writes ``robot_D<D>.urdf`` and ``workcell_D<D>.urdf``
 (D in metres, 3 decimals) and prints where the pipe sits. A new pipe size
 changes the pipe body and, with the default ``--placement keep-surface``, its
 placement and the plinth height (see :func:`pipeweld.config.resize_pipe`); the
-link lengths stay as configured. The whole folder is written atomically.
+link lengths stay as configured. The output folder is checked before any URDF is
+rendered and written atomically (built in a hidden sibling, then swapped in).
 """
 
 from __future__ import annotations
@@ -21,10 +22,11 @@ from pathlib import Path
 
 from pipeweld.config import PIPE_PLACEMENTS, load_config, parse_override, resize_pipe
 from pipeweld.exceptions import PipeweldError
-from pipeweld.files import atomic_output_dir
+from pipeweld.files import atomic_output_dir, atomic_write_text
+from pipeweld.output_location import check_output_dir
 from pipeweld.robot.description import render_robot_urdf, render_workcell_urdf
 
-DEFAULT_OUTPUT = Path("out/urdf")
+DEFAULT_OUTPUT = "out/urdf"
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -37,30 +39,35 @@ def main(argv: Sequence[str] | None = None) -> int:
                         help="pipe outer diameters [m]")
     parser.add_argument("--placement", choices=PIPE_PLACEMENTS, default="keep-surface",
                         help="how the pipe is placed when its size changes")
-    parser.add_argument("-o", "--output", type=Path, default=DEFAULT_OUTPUT,
+    parser.add_argument("-o", "--output", default=DEFAULT_OUTPUT,
                         help="output folder (its parent must exist, except for the default)")
     args = parser.parse_args(argv)
     try:
         base = load_config(args.config, dict(parse_override(t) for t in args.overrides))
         configs = [resize_pipe(base, d, args.placement) for d in args.diameters]
+        default = args.output == DEFAULT_OUTPUT
+        out = check_output_dir(args.output, "-o", parents=default)
         rendered = [(c, render_robot_urdf(c), render_workcell_urdf(c)) for c in configs]
-        if args.output == DEFAULT_OUTPUT:
-            DEFAULT_OUTPUT.parent.mkdir(exist_ok=True)
-        with atomic_output_dir(args.output) as tmp:
+        if default:
+            out.parent.mkdir(exist_ok=True)
+        with atomic_output_dir(out, "-o") as tmp:
             for cfg, robot, workcell in rendered:
                 tag = f"D{cfg.pipe.diameter:.3f}"
-                (tmp / f"robot_{tag}.urdf").write_text(robot, encoding="utf-8")
-                (tmp / f"workcell_{tag}.urdf").write_text(workcell, encoding="utf-8")
+                atomic_write_text(tmp / f"robot_{tag}.urdf", robot)
+                atomic_write_text(tmp / f"workcell_{tag}.urdf", workcell)
     except PipeweldError as exc:
         print(f"regenerate_urdf: error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print("regenerate_urdf: interrupted", file=sys.stderr)
+        return 130
     print(f"{'D [m]':>7s} {'centre x [m]':>13s} {'centre z = q1 [m]':>18s} {'column gap ok':>14s}")
     for cfg, _, _ in rendered:
         need = cfg.pipe.radius + cfg.weld.standoff + cfg.robot.link_lengths[-1]
         ok = "yes" if cfg.pipe.distance > need else f"no (< {need:.3f})"
         print(f"{cfg.pipe.diameter:7.3f} {cfg.pipe.distance:13.3f} "
               f"{cfg.pipe.centre_height:18.3f} {ok:>14s}")
-    print(f"wrote {2 * len(rendered)} URDFs to {args.output}/")
+    print(f"wrote {2 * len(rendered)} URDFs to {out}/")
     return 0
 
 
