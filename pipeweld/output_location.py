@@ -53,14 +53,16 @@ def _nearest_existing(path: Path, fail: _Fail) -> Path:
     raise fail("no part of it exists")  # pragma: no cover - "/" always exists
 
 
-def _check_name_lengths(target: Path, existing: Path, folder: bool, fail: _Fail) -> None:
-    """Each new part <= NAME_MAX and the whole path (plus a reserve) < PATH_MAX, in bytes."""
+def _check_name_lengths(
+    given: Path, existing: Path, target: Path, folder: bool, fail: _Fail
+) -> None:
+    """Each new part of ``given`` <= NAME_MAX; its absolute ``target`` + reserve < PATH_MAX."""
     try:
         name_max = os.pathconf(existing, "PC_NAME_MAX")
         path_max = os.pathconf(existing, "PC_PATH_MAX")
     except (OSError, ValueError):  # no limits reported: the POSIX values of Linux
         name_max, path_max = 255, 4096
-    for part in target.relative_to(existing).parts:
+    for part in given.relative_to(existing).parts:
         size = len(os.fsencode(part))
         if size > name_max:
             raise fail(f"a name of {size} bytes is longer than the file system takes "
@@ -148,13 +150,14 @@ def check_output_path(
         raise fail("is empty; give a " + ("folder" if folder else "file") + " name")
     if "\0" in text:
         raise fail("contains a NUL character")
+    given = Path(os.path.normpath(text))  # as the user wrote it, for the messages
     target = Path(os.path.abspath(text))
-    existing = _nearest_existing(target.parent, fail)
-    _check_name_lengths(target, existing, folder, fail)
+    existing = _nearest_existing(given.parent, fail)
+    _check_name_lengths(given, existing, target, folder, fail)
     _check_not_pseudo(existing, fail)
     _check_not_cwd(target, fail)
-    if existing != target.parent and not parents:
-        raise fail(f"folder {str(Path(text).parent)!r} does not exist")
+    if existing != given.parent and not parents:
+        raise fail(f"folder {str(given.parent)!r} does not exist")
     if folder and os.path.lexists(target):
         if not target.is_dir():
             raise fail("exists and is not a folder")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -95,3 +96,55 @@ def test_regenerate_script_writes_every_size(tmp_path, paper_cfg):
                           str(tmp_path / "b")], capture_output=True, text=True)
     assert bad.returncode == 2 and "pipe.diameter" in bad.stderr
     assert not (tmp_path / "b").exists()
+
+
+# --------------------------------------------------------------------------- output locations
+_TAG = "pipeweld-cli-test"
+_BAD_OUTPUTS = [
+    "",
+    ".",
+    "..",
+    f"/sys/{_TAG}",
+    f"/proc/{_TAG}",
+    f"/dev/{_TAG}",
+    "f" * 300,
+    "sub/" + "f" * 300,
+    "/".join(["p" * 100] * 50),
+]
+_COMMANDS = {
+    "weld": (["weld", "-o"], "-o"),
+    "plan": (["plan", "--quiet", "-o"], "-o"),
+    "urdf": (["urdf", "--quiet", "-o"], "-o"),
+    "urdf --workcell": (["urdf", "--quiet", "-o", "ok.urdf", "--workcell"], "--workcell"),
+    "regenerate_urdf.py": (["--diameters", "0.5", "-o"], "-o"),
+}
+
+
+# Every bad path for weld; three for the other commands (the check itself, shared by all,
+# is tested path by path in tests/test_output_location.py).
+_CASES = [("weld", p) for p in _BAD_OUTPUTS] + [
+    (c, p) for c in _COMMANDS if c != "weld" for p in ("", f"/dev/{_TAG}", "sub/" + "f" * 300)
+]
+
+
+@pytest.mark.parametrize(("command", "path"), _CASES, ids=lambda p: repr(p[:20]))
+def test_bad_output_paths_exit_2_before_the_work_and_leave_nothing(tmp_path, command, path):
+    argv, option = _COMMANDS[command]
+    if command == "regenerate_urdf.py":
+        exe = [sys.executable, str(ROOT / "scripts" / "regenerate_urdf.py")]
+    else:
+        exe = [str(Path(sys.executable).parent / "pipeweld")]
+    cwd = tmp_path / "cwd"
+    cwd.mkdir()
+    before = {d: sorted(os.listdir(d)) for d in (cwd, tmp_path, "/dev")}
+    run = subprocess.run([*exe, *argv, path], cwd=cwd, capture_output=True, text=True,
+                         timeout=120)
+    assert run.returncode == 2, run.stderr
+    lines = run.stderr.strip().splitlines()
+    assert 1 <= len(lines) <= 3 and "Traceback" not in run.stderr
+    assert f"{option}: output path {repr(path[:60])[:-1]}" in lines[0]
+    if len(path) > 160:
+        assert f"...{path[-60:]}' ({len(path)} characters)" in lines[0]
+    assert "plan weld path" not in run.stdout  # refused before the work
+    assert {d: sorted(os.listdir(d)) for d in before} == before
+    assert not os.path.lexists(f"/sys/{_TAG}") and not os.path.lexists(f"/proc/{_TAG}")

@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+import json
 import os
 import stat
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -71,3 +75,177 @@ def test_json_handles_numpy_and_refuses_nan():
     )
     with pytest.raises(ValueError):
         json_text({"a": float("nan")})
+
+
+# --------------------------------------------------------------------------- non-finite numbers
+def test_json_refuses_nan_and_inf_naming_the_key_path():
+    from pipeweld.exceptions import NonFiniteValueError, PipeweldError
+
+    cases = [
+        ({"a": float("nan")}, "key 'a'", "nan"),
+        ({"motors": {"q2": {"peak": [1.0, float("inf")]}}}, "key 'motors.q2.peak[1]'", "inf"),
+        ({"t": np.array([[0.0, 1.0], [2.0, -np.inf]])}, "key 't[1][1]'", "-inf"),
+        ([{"x": np.float32("nan")}], "key '[0].x'", "nan"),
+    ]
+    for data, where, value in cases:
+        with pytest.raises(NonFiniteValueError) as info:
+            json_text(data, "summary.json")
+        err = info.value
+        assert isinstance(err, PipeweldError) and isinstance(err, ValueError)
+        assert err.document == "summary.json" and err.where == where
+        assert repr(err.value) == repr(float(value))
+        assert str(err) == f"summary.json: {where} is {float(value)!r} (expected a finite number)"
+    # Finite numbers, ints, bools, strings, None and big floats pass, and read back exactly.
+    data = {"big": 1e308, "tiny": 5e-324, "n": np.int64(3), "ok": True, "s": "nan", "z": None,
+            "a": np.array([1.5, -2.0])}
+    assert json.loads(json_text(data)) == {**data, "n": 3, "a": [1.5, -2.0]}
+
+
+def test_csv_refuses_nan_and_inf_naming_the_column_and_row():
+    from pipeweld.exceptions import NonFiniteValueError
+
+    cols = [np.arange(5.0), np.arange(5.0), np.arange(5.0)]
+    cols[1] = cols[1].copy()
+    cols[1][3] = np.inf
+    cols[2] = cols[2].copy()
+    cols[2][1] = np.nan  # an earlier row in a later column is found first
+    with pytest.raises(NonFiniteValueError) as info:
+        csv_text(["t", "q1", "q2"], cols, "trajectory.csv")
+    assert info.value.where == "column 'q2', row 1 (line 3, after the header)"
+    assert np.isnan(info.value.value) and str(info.value).startswith("trajectory.csv: column")
+    cols[2][1] = 0.0
+    with pytest.raises(NonFiniteValueError, match=r"column 'q1', row 3 \(line 5.*inf"):
+        csv_text(["t", "q1", "q2"], cols)
+    lines = csv_text(["t"], [np.arange(5.0)]).splitlines()
+    assert lines[0] == "t" and lines[3 + 1] == "3.0"  # row 3 is line 5 (1-based)
+
+
+# --------------------------------------------------------------------------- cleanup on failure
+def test_ctrl_c_while_building_removes_the_temporary_and_keeps_the_previous(tmp_path):
+    out = tmp_path / "job"
+    with atomic_output_dir(out) as tmp:
+        (tmp / "x.csv").write_text("first")
+    with pytest.raises(KeyboardInterrupt):
+        with atomic_output_dir(out) as tmp:
+            (tmp / "x.csv").write_text("half")
+            raise KeyboardInterrupt
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["job"]
+    assert [p.name for p in out.iterdir()] == ["x.csv"] and (out / "x.csv").read_text() == "first"
+
+
+@pytest.mark.parametrize("error", [KeyboardInterrupt(), OSError(28, "No space left on device")])
+def test_failure_in_the_swap_puts_the_previous_folder_back(tmp_path, monkeypatch, error):
+    import pipeweld.files
+
+    out = tmp_path / "job"
+    with atomic_output_dir(out) as tmp:
+        (tmp / "x.csv").write_text("first")
+    real = os.replace
+    calls = []
+
+    def replace(src, dst):
+        calls.append((Path(src).name, Path(dst).name))
+        if len(calls) == 2:  # previous moved aside; now the new folder would be renamed in
+            raise error
+        return real(src, dst)
+
+    monkeypatch.setattr(pipeweld.files.os, "replace", replace)
+    with pytest.raises(type(error)):
+        with atomic_output_dir(out) as tmp:
+            (tmp / "x.csv").write_text("second")
+    assert calls[0] == ("job", "previous") and calls[1][1] == "job"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["job"]
+    assert (out / "x.csv").read_text() == "first"
+
+
+def test_an_oserror_while_writing_becomes_an_output_path_error(tmp_path):
+    out = tmp_path / "job"
+    with pytest.raises(OutputPathError, match="'.*job': writing failed \\(No space left"):
+        with atomic_output_dir(out, "-o") as tmp:
+            (tmp / "x.csv").write_text("half")
+            raise OSError(28, "No space left on device")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_names_at_name_max_are_written(tmp_path):
+    """A 255-byte name works: the temporary siblings cut the name they copy."""
+    name = "n" * os.pathconf(tmp_path, "PC_NAME_MAX")
+    with atomic_output_dir(tmp_path / name) as tmp:
+        atomic_write_text(tmp / name, "deep")
+    with atomic_output_dir(tmp_path / name) as tmp:
+        atomic_write_text(tmp / name, "again")
+    assert (tmp_path / name / name).read_text() == "again"
+    assert [p.name for p in tmp_path.iterdir()] == [name]
+
+
+# --------------------------------------------------------------------- killed and concurrent runs
+_CHILD = """
+import os, sys, time
+import pipeweld.files
+from pipeweld.files import atomic_output_dir
+out, where = sys.argv[1], sys.argv[2]
+if where == "swap":  # stop for good between moving the previous folder aside and renaming in
+    real = os.replace
+    def replace(src, dst):
+        if os.path.basename(dst) == os.path.basename(out):
+            print("swapping", flush=True)
+            time.sleep(60)
+        return real(src, dst)
+    pipeweld.files.os.replace = replace
+with atomic_output_dir(out) as tmp:
+    (tmp / "x.csv").write_text("half")
+    if where == "write":
+        print("writing", flush=True)
+        time.sleep(60)
+"""
+
+
+@pytest.mark.parametrize("where", ["write", "swap"])
+def test_kill_9_leaves_the_previous_folder_and_one_hidden_leftover(tmp_path, where):
+    out = tmp_path / "job"
+    with atomic_output_dir(out) as tmp:
+        (tmp / "x.csv").write_text("first")
+    proc = subprocess.Popen([sys.executable, "-c", _CHILD, str(out), where],
+                            stdout=subprocess.PIPE, text=True)
+    try:
+        assert proc.stdout is not None
+        assert proc.stdout.readline().strip() in ("writing", "swapping")
+    finally:
+        proc.kill()  # SIGKILL: no cleanup can run
+        proc.wait(timeout=30)
+    leftovers = {p.suffix: p for p in tmp_path.iterdir() if p.name != "job"}
+    assert all(p.name.startswith(".job.") for p in leftovers.values())
+    if where == "write":  # the documented states: the previous folder untouched ...
+        assert sorted(leftovers) == [".tmp"] and (out / "x.csv").read_text() == "first"
+    else:  # ... or, killed inside the swap, the previous in .old/previous, the new in .tmp
+        assert sorted(leftovers) == [".old", ".tmp"] and not out.exists()
+        assert (leftovers[".old"] / "previous" / "x.csv").read_text() == "first"
+        assert (leftovers[".tmp"] / "x.csv").read_text() == "half"
+    # The next run is not confused by the leftover, and leaves it alone.
+    with atomic_output_dir(out) as tmp:
+        (tmp / "x.csv").write_text("next")
+    assert (out / "x.csv").read_text() == "next"
+    assert all(p.exists() for p in leftovers.values())
+
+
+_WRITER = """
+import sys, time
+from pipeweld.files import atomic_output_dir
+out, me = sys.argv[1], sys.argv[2]
+for run in range(8):
+    with atomic_output_dir(out) as tmp:
+        for name in "abcde":
+            (tmp / name).write_text(f"{me}.{run}")
+"""
+
+
+def test_concurrent_runs_into_one_folder_leave_one_complete_run(tmp_path):
+    out = tmp_path / "job"
+    procs = [subprocess.Popen([sys.executable, "-c", _WRITER, str(out), str(me)],
+                              stderr=subprocess.PIPE, text=True) for me in range(4)]
+    errs = [p.communicate(timeout=120)[1] for p in procs]
+    assert [p.returncode for p in procs] == [0] * 4, errs
+    contents = {p.name: p.read_text() for p in out.iterdir()}
+    assert sorted(contents) == list("abcde") and len(set(contents.values())) == 1
+    assert contents["a"].endswith(".7")  # some writer's last run won, whole
+    assert [p.name for p in tmp_path.iterdir()] == ["job"]  # no .tmp or .old left

@@ -393,3 +393,58 @@ def test_failure_while_writing_leaves_the_previous_folder(stand_in_job, tmp_path
     assert len(calls) == 3
     assert {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()} == before
     assert [p.name for p in tmp_path.iterdir()] == ["job"]  # no temporary folder left
+
+
+# --------------------------------------------------------------------------- never NaN or inf
+def _with_non_finite(result, value=float("nan")):
+    import dataclasses
+
+    summary = {**result.summary, "motors": {**result.summary["motors"], "injected": [1.0, value]}}
+    return dataclasses.replace(result, summary=summary)
+
+
+def test_a_nan_in_the_summary_writes_nothing_and_keeps_the_previous_folder(stand_in_job,
+                                                                           tmp_path):
+    from pipeweld.exceptions import NonFiniteValueError
+
+    result, _ = stand_in_job
+    out = tmp_path / "job"
+    write_weld_outputs(result, out)
+    before = {p.relative_to(out): p.read_bytes() for p in out.rglob("*") if p.is_file()}
+    with pytest.raises(NonFiniteValueError) as info:
+        write_weld_outputs(_with_non_finite(result), out)
+    assert str(info.value) == ("summary.json: key 'motors.injected[1]' is nan "
+                               "(expected a finite number)")
+    assert {p.relative_to(out): p.read_bytes() for p in out.rglob("*") if p.is_file()} == before
+    assert [p.name for p in tmp_path.iterdir()] == ["job"]
+    # Into a new folder: neither it nor the parents it would have made.
+    with pytest.raises(NonFiniteValueError):
+        write_weld_outputs(_with_non_finite(result, float("inf")), tmp_path / "a" / "b" / "c")
+    assert [p.name for p in tmp_path.iterdir()] == ["job"]
+
+
+def test_cli_weld_with_an_infinite_result_exits_2_with_one_line(stand_in_job, tmp_path,
+                                                                 capsys, monkeypatch):
+    import pipeweld.cli
+
+    result, _ = stand_in_job
+    monkeypatch.setattr(pipeweld.cli, "run_weld",
+                        lambda *a, **k: _with_non_finite(result, float("-inf")))
+    assert pipeweld.cli.main(["weld", "--quiet", "-o", str(tmp_path / "new" / "job")]) == 2
+    err = capsys.readouterr().err
+    assert err == ("pipeweld weld: error: summary.json: key 'motors.injected[1]' is -inf "
+                   "(expected a finite number)\n")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_failed_write_removes_the_parent_folders_it_made(stand_in_job, tmp_path, monkeypatch):
+    import pipeweld.job
+    from pipeweld.exceptions import OutputPathError
+
+    def full(path, data):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(pipeweld.job, "atomic_write_bytes", full)
+    with pytest.raises(OutputPathError, match=r"-o: output path .*c': writing failed \(No space"):
+        write_weld_outputs(stand_in_job[0], tmp_path / "a" / "b" / "c", "-o")
+    assert list(tmp_path.iterdir()) == []
