@@ -4,7 +4,8 @@ A file is written to a temporary sibling and renamed over the target. A whole
 output folder is built in a temporary sibling folder and swapped in at the end,
 so a failed job leaves the previous folder (or none) in place; its location is
 checked first by :mod:`pipeweld.output_location`. :func:`json_text` and
-:func:`csv_text` refuse NaN and infinities, naming the key or the column and row.
+:func:`csv_text` (and :func:`yaml_text`) refuse NaN and infinities, naming the key or
+the column and row.
 
 What a user may find after a run killed by ``kill -9`` or a power cut (no code runs
 then, so nothing can clean up): hidden siblings of the output folder ``DIR`` named
@@ -137,6 +138,21 @@ def json_text(data: Any, name: str = "JSON") -> str:
         raise TypeError(f"not JSON serialisable: {type(obj).__name__}")
 
     return json.dumps(data, indent=2, default=default, allow_nan=False) + "\n"
+
+
+def yaml_text(data: Any, name: str = "YAML") -> str:
+    """Serialise plain ``data`` (dicts, lists, numbers, strings) as YAML, keys in order.
+
+    Raises:
+        NonFiniteValueError: naming the key path of the first NaN or infinity (YAML
+            would write ``.nan``/``.inf``, which pipeweld never writes).
+    """
+    import yaml
+
+    found = _non_finite(data)
+    if found is not None:
+        raise NonFiniteValueError(name, f"key {found[0]!r}", found[1])
+    return yaml.safe_dump(data, sort_keys=False)
 
 
 def csv_text(header: Sequence[str], columns: Sequence[np.ndarray], name: str = "CSV") -> str:

@@ -28,7 +28,13 @@ from numpy.typing import NDArray
 
 from pipeweld.animation.html_page import animation_html
 from pipeweld.config import Config
-from pipeweld.files import atomic_output_dir, atomic_write_bytes, csv_text, json_text
+from pipeweld.files import (
+    atomic_output_dir,
+    atomic_write_bytes,
+    csv_text,
+    json_text,
+    yaml_text,
+)
 from pipeweld.motion.time_law import TimeLaw, time_law_from_config
 from pipeweld.motion.trajectory import (
     WeldTrajectory,
@@ -275,8 +281,6 @@ def _report_sections(
 # --------------------------------------------------------------------------- outputs
 def output_files(result: WeldResult) -> dict[str, str | bytes]:
     """Contents of the output folder, keyed by relative path (e.g. ``plots/q.png``)."""
-    import yaml
-
     header, columns = trajectory_table(result.trajectory)
     files: dict[str, str | bytes] = {
         "robot.urdf": result.robot_urdf,
@@ -284,7 +288,7 @@ def output_files(result: WeldResult) -> dict[str, str | bytes]:
         "trajectory.csv": csv_text(header, columns, "trajectory.csv"),
         "summary.json": json_text(result.summary, "summary.json"),
         "report.md": result.report,
-        "config.yaml": yaml.safe_dump(result.cfg.to_dict(), sort_keys=False),
+        "config.yaml": yaml_text(result.cfg.to_dict(), "config.yaml"),
         **result.plots,
     }
     if result.verification is not None:

@@ -249,3 +249,16 @@ def test_concurrent_runs_into_one_folder_leave_one_complete_run(tmp_path):
     assert sorted(contents) == list("abcde") and len(set(contents.values())) == 1
     assert contents["a"].endswith(".7")  # some writer's last run won, whole
     assert [p.name for p in tmp_path.iterdir()] == ["job"]  # no .tmp or .old left
+
+
+def test_yaml_refuses_nan_and_inf_and_otherwise_is_safe_dump():
+    import yaml
+
+    from pipeweld.exceptions import NonFiniteValueError
+    from pipeweld.files import yaml_text
+
+    data = {"robot": {"density": 1190.0, "link_lengths": [0.5, 0.4]}, "name": "paper"}
+    assert yaml_text(data) == yaml.safe_dump(data, sort_keys=False)
+    data["robot"]["link_lengths"][1] = float("inf")
+    with pytest.raises(NonFiniteValueError, match=r"^config.yaml: key 'robot.link_lengths\[1\]'"):
+        yaml_text(data, "config.yaml")
