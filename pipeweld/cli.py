@@ -441,18 +441,42 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class _Terminated(KeyboardInterrupt):
+    """SIGTERM, raised like Ctrl-C so that the writers clean up (exit status 143)."""
+
+
+def _raise_terminated(signum: int, frame: object) -> None:
+    raise _Terminated
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the CLI; return the exit status (0 ok, 2 bad input, 130 interrupted)."""
+    """Run the CLI; return the exit status (0 ok, 2 bad input, 130 Ctrl-C, 143 SIGTERM).
+
+    SIGTERM (``kill``, ``timeout``) is raised as an exception while a command runs, as
+    Ctrl-C is, so that a half-built output folder is removed; only ``kill -9`` leaves one
+    (see :mod:`pipeweld.files`).
+    """
+    import signal
+    import threading
+
     parser = build_parser()
     args = parser.parse_args(argv)
+    in_main_thread = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGTERM, _raise_terminated) if in_main_thread else None
     try:
         return int(args.func(args) or 0)
     except PipeweldError as exc:
         print(f"pipeweld {args.command}: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
+    except _Terminated:
+        print(f"pipeweld {args.command}: terminated", file=sys.stderr)
+        return 128 + signal.SIGTERM
     except KeyboardInterrupt:
         print(f"pipeweld {args.command}: interrupted", file=sys.stderr)
         return 130
+    finally:
+        if in_main_thread:
+            signal.signal(signal.SIGTERM, signal.SIG_DFL if previous is None else previous)
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -14,7 +14,8 @@ the previous folder, untouched), or ``.DIR.<random>.old``, whose ``previous/`` i
 previous folder (the run died in the microseconds between moving it aside and
 renaming the new one in). pipeweld never reads them: the names start with a dot and
 end in ``.tmp``/``.old``, never a name pipeweld writes. They may be deleted. On any
-other failure, Ctrl-C included, they are removed and ``DIR`` is as it was.
+other failure, Ctrl-C included (and SIGTERM, which the CLI raises like Ctrl-C), they are
+removed and ``DIR`` is as it was.
 """
 
 from __future__ import annotations

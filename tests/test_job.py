@@ -448,3 +448,44 @@ def test_a_failed_write_removes_the_parent_folders_it_made(stand_in_job, tmp_pat
     with pytest.raises(OutputPathError, match=r"-o: output path .*c': writing failed \(No space"):
         write_weld_outputs(stand_in_job[0], tmp_path / "a" / "b" / "c", "-o")
     assert list(tmp_path.iterdir()) == []
+
+
+_TERMINATED_CHILD = """
+import sys, time
+sys.path.insert(0, sys.argv[2])
+import pipeweld.cli, pipeweld.job
+from tests.weld_support import StandInPath, StandInWeldPath
+
+real_run, real_write = pipeweld.job.run_weld, pipeweld.job.atomic_write_bytes
+def run(cfg, stages, **kwargs):  # the stand-in path, no figures: the test is the writing
+    return real_run(cfg, stages, plan=lambda c: StandInWeldPath(StandInPath(c)))
+def write(path, data):
+    real_write(path, data)
+    print("writing", flush=True)
+    time.sleep(60)
+pipeweld.cli.run_weld, pipeweld.job.atomic_write_bytes = run, write
+sys.exit(pipeweld.cli.main(["weld", "--quiet", "--speed-mm-min", "3000", "-o", sys.argv[1]]))
+"""
+
+
+def test_sigterm_while_writing_cleans_up_and_keeps_the_previous_folder(tmp_path):
+    import signal
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    out = tmp_path / "job"
+    out.mkdir()
+    (out / "keep.txt").write_text("previous run")
+    root = str(Path(__file__).resolve().parent.parent)
+    proc = subprocess.Popen([sys.executable, "-c", _TERMINATED_CHILD, str(out), root],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        assert proc.stdout is not None and proc.stdout.readline() == "writing\n"
+        proc.send_signal(signal.SIGTERM)
+        _, err = proc.communicate(timeout=60)
+    finally:
+        proc.kill()
+    assert proc.returncode == 143 and err == "pipeweld weld: terminated\n"
+    assert [p.name for p in tmp_path.iterdir()] == ["job"]  # no .tmp or .old left
+    assert [p.name for p in out.iterdir()] == ["keep.txt"]
