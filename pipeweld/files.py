@@ -60,7 +60,7 @@ def atomic_write_bytes(path: str | Path, data: bytes) -> Path:
     """Write ``data`` to ``path`` atomically (temporary file + rename).
 
     Only the folder is checked (it must exist); callers check the location up front
-    with :func:`check_output_file`.
+    with :func:`pipeweld.output_location.check_output_file`.
 
     Raises:
         OutputPathError: when the folder is missing, ``path`` is a folder, or writing fails.
