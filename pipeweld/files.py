@@ -36,10 +36,7 @@ from typing import Any
 import numpy as np
 
 from pipeweld.exceptions import NonFiniteValueError, OutputPathError
-from pipeweld.output_location import check_output_dir
-
-#: Most bytes of the output's name kept in a temporary sibling's name (NAME_MAX is 255).
-_TEMP_NAME_BYTES = 200
+from pipeweld.output_location import check_output_dir, temp_prefix
 
 
 def _umask_mode(base: int) -> int:
@@ -47,13 +44,6 @@ def _umask_mode(base: int) -> int:
     mask = os.umask(0)
     os.umask(mask)
     return base & ~mask
-
-
-def _temp_prefix(name: str) -> str:
-    """``.<name>.`` for a temporary sibling, the name cut so the sibling's stays < NAME_MAX."""
-    while len(os.fsencode(name)) > _TEMP_NAME_BYTES:
-        name = name[:-1]
-    return f".{name}."
 
 
 def atomic_write_bytes(path: str | Path, data: bytes) -> Path:
@@ -72,7 +62,7 @@ def atomic_write_bytes(path: str | Path, data: bytes) -> Path:
         raise OutputPathError(path, f"folder {str(path.parent)!r} does not exist")
     tmp = None
     try:
-        fd, tmp = tempfile.mkstemp(prefix=_temp_prefix(path.name), suffix=".tmp", dir=path.parent)
+        fd, tmp = tempfile.mkstemp(prefix=temp_prefix(path.name), suffix=".tmp", dir=path.parent)
         with os.fdopen(fd, "wb") as fh:
             fh.write(data)
         os.chmod(tmp, _umask_mode(0o666))  # mkstemp makes 0600; outputs are for everyone
@@ -215,7 +205,7 @@ def atomic_output_dir(final_dir: str | Path, option: str | None = None) -> Itera
             (an OSError in the body becomes one, with its reason).
     """
     final_dir = check_output_dir(final_dir, option)
-    prefix = _temp_prefix(final_dir.name)
+    prefix = temp_prefix(final_dir.name)
     try:
         tmp = Path(tempfile.mkdtemp(prefix=prefix, suffix=".tmp", dir=final_dir.parent))
     except OSError as exc:

@@ -33,7 +33,17 @@ FOLDER_RESERVE = 128
 #: Bytes of PATH_MAX kept free beyond an output file's path: its temporary sibling.
 FILE_RESERVE = 16
 
+#: Most bytes of the output's name kept in a temporary sibling's name (NAME_MAX is 255).
+TEMP_NAME_BYTES = 200
+
 _Fail = Callable[[str], OutputPathError]
+
+
+def temp_prefix(name: str) -> str:
+    """``.<name>.`` for a temporary sibling, the name cut so that the sibling's fits NAME_MAX."""
+    while len(os.fsencode(name)) > TEMP_NAME_BYTES:
+        name = name[:-1]
+    return f".{name}."
 
 
 def _nearest_existing(path: Path, fail: _Fail) -> Path:
@@ -103,14 +113,16 @@ def _check_not_cwd(target: Path, fail: _Fail) -> None:
         raise fail("holds the working directory; give a folder name")
 
 
-def _probe(folder: Path, fail: _Fail) -> None:
-    """Create and remove an entry in ``folder``: the one test that the file system agrees.
+def _probe(folder: Path, name: str, fail: _Fail) -> None:
+    """Create and remove an entry named after ``name`` in ``folder``: ask the file system.
 
     Permission bits and os.access do not tell (root ignores them; a read-only mount, a
-    full inode table or a pseudo file system refuse anyway), so ask the file system.
+    full inode table or a pseudo file system refuse anyway), nor does pathconf tell which
+    characters a name may hold, so create ``.<name>.<random>.probe``, the name a temporary
+    sibling will have, and remove it.
     """
     try:
-        os.rmdir(tempfile.mkdtemp(prefix=".pipeweld-probe-", dir=folder))
+        os.rmdir(tempfile.mkdtemp(prefix=temp_prefix(name), suffix=".probe", dir=folder))
     except OSError as exc:
         raise fail(f"cannot create anything in {str(folder)!r} ({exc.strerror})") from None
 
@@ -165,7 +177,8 @@ def check_output_path(
             raise fail("is a mount point, which cannot be replaced; give a folder inside it")
     if not folder and target.is_dir():
         raise fail("is a folder, expected a file name")
-    _probe(existing, fail)
+    new_parts = given.relative_to(existing).parts  # the first is what goes in ``existing``
+    _probe(existing, new_parts[0] if new_parts else given.name, fail)
     return Path(text)
 
 

@@ -167,9 +167,10 @@ def test_an_oserror_while_writing_becomes_an_output_path_error(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
-def test_names_at_name_max_are_written(tmp_path):
-    """A 255-byte name works: the temporary siblings cut the name they copy."""
-    name = "n" * os.pathconf(tmp_path, "PC_NAME_MAX")
+@pytest.mark.parametrize("char", ["n", "é", "焊"])  # 1, 2 and 3 bytes in UTF-8
+def test_names_at_name_max_are_written(tmp_path, char):
+    """A name of NAME_MAX bytes works: the temporary siblings cut the name they copy."""
+    name = char * (os.pathconf(tmp_path, "PC_NAME_MAX") // len(char.encode()))
     with atomic_output_dir(tmp_path / name) as tmp:
         atomic_write_text(tmp / name, "deep")
     with atomic_output_dir(tmp_path / name) as tmp:

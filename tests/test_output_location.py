@@ -109,12 +109,21 @@ def test_good_folders_pass_and_only_weld_may_create_parents(in_cwd, tmp_path):
 def test_a_folder_the_file_system_refuses_is_caught_by_the_probe(in_cwd, monkeypatch):
     import pipeweld.output_location as loc
 
+    asked = []
+
     def refuse(**kwargs):
+        asked.append(kwargs)
         raise OSError(errno.EROFS, os.strerror(errno.EROFS))
 
     monkeypatch.setattr(loc.tempfile, "mkdtemp", refuse)
-    with pytest.raises(OutputPathError, match=r"cannot create anything in .*Read-only file"):
+    with pytest.raises(OutputPathError, match=r"cannot create anything in '\.' \(Read-only"):
         check_output_dir("out", "-o")
+    with pytest.raises(OutputPathError, match=r"cannot create anything in 'new' \(Read-only"):
+        (in_cwd / "new").mkdir()
+        check_output_dir("new/deeper/out", "-o", parents=True)
+    # The probe bears the name that will be created there, as a temporary sibling will.
+    assert [(a["prefix"], a["suffix"]) for a in asked] == [(".out.", ".probe"),
+                                                           (".deeper.", ".probe")]
 
 
 def test_make_parents_returns_what_it_made(tmp_path):
