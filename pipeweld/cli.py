@@ -239,12 +239,13 @@ def _run_weld(args: argparse.Namespace) -> int:
     if args.no_verify:
         extra["verify.enabled"] = False
     cfg = config_from_args(args, extra)
+    option = "-o" if args.output is not None else "-o (default out/<config name>)"
     out = check_output_dir(
-        args.output if args.output is not None else Path("out") / cfg.name, "-o", parents=True
+        args.output if args.output is not None else Path("out") / cfg.name, option, parents=True
     )
     progress = Progress(args.quiet)
     result = run_weld(cfg, progress, plot_format=args.plot_format, animation=True)
-    progress.stage("write outputs", write_weld_outputs, result, out, "-o")
+    progress.stage("write outputs", write_weld_outputs, result, out, option)
     s = result.summary
     progress.say(
         f"[pipeweld] {'feasible' if s['feasible'] else 'NOT FEASIBLE'}: "

@@ -489,3 +489,16 @@ def test_sigterm_while_writing_cleans_up_and_keeps_the_previous_folder(tmp_path)
     assert proc.returncode == 143 and err == "pipeweld weld: terminated\n"
     assert [p.name for p in tmp_path.iterdir()] == ["job"]  # no .tmp or .old left
     assert [p.name for p in out.iterdir()] == ["keep.txt"]
+
+
+def test_the_default_output_folder_is_checked_and_named_as_the_default(tmp_path, capsys,
+                                                                        monkeypatch):
+    from pipeweld.cli import main
+
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "out").write_text("a file where out/ would go")
+    assert main(["weld", "--quiet"]) == 2
+    assert capsys.readouterr().err == (
+        "pipeweld weld: error: -o (default out/<config name>): output path 'out/paper': "
+        "'out' is a file, not a folder\n")
+    assert [p.name for p in tmp_path.iterdir()] == ["out"]
