@@ -450,3 +450,112 @@ def test_a_joint_path_beyond_the_position_limits_is_not_feasible(fast_cfg):
         assert r["time"] == tr.t[np.flatnonzero(tr.q[:, j] == far)[0]]
     beyond = {f"q{j + 1}" for j in range(1, 6) if np.abs(tr.q[:, j]).max() > 1.0}
     assert {r["subject"] for r in positions} == beyond
+
+
+# --------------------------------------------------------------------------- never NaN or inf
+def _with_non_finite(result, value=float("nan")):
+    import dataclasses
+
+    summary = {**result.summary, "motors": {**result.summary["motors"], "injected": [1.0, value]}}
+    return dataclasses.replace(result, summary=summary)
+
+
+def test_a_nan_in_the_summary_writes_nothing_and_keeps_the_previous_folder(stand_in_job,
+                                                                           tmp_path):
+    from pipeweld.exceptions import NonFiniteValueError
+
+    result, _ = stand_in_job
+    out = tmp_path / "job"
+    write_weld_outputs(result, out)
+    before = {p.relative_to(out): p.read_bytes() for p in out.rglob("*") if p.is_file()}
+    with pytest.raises(NonFiniteValueError) as info:
+        write_weld_outputs(_with_non_finite(result), out)
+    assert str(info.value) == ("summary.json: key 'motors.injected[1]' is nan "
+                               "(expected a finite number)")
+    assert {p.relative_to(out): p.read_bytes() for p in out.rglob("*") if p.is_file()} == before
+    assert [p.name for p in tmp_path.iterdir()] == ["job"]
+    # Into a new folder: neither it nor the parents it would have made.
+    with pytest.raises(NonFiniteValueError):
+        write_weld_outputs(_with_non_finite(result, float("inf")), tmp_path / "a" / "b" / "c")
+    assert [p.name for p in tmp_path.iterdir()] == ["job"]
+
+
+def test_cli_weld_with_an_infinite_result_exits_2_with_one_line(stand_in_job, tmp_path,
+                                                                 capsys, monkeypatch):
+    import pipeweld.cli
+
+    result, _ = stand_in_job
+    monkeypatch.setattr(pipeweld.cli, "run_weld",
+                        lambda *a, **k: _with_non_finite(result, float("-inf")))
+    assert pipeweld.cli.main(["weld", "--quiet", "-o", str(tmp_path / "new" / "job")]) == 2
+    err = capsys.readouterr().err
+    assert err == ("pipeweld weld: error: summary.json: key 'motors.injected[1]' is -inf "
+                   "(expected a finite number)\n")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_failed_write_removes_the_parent_folders_it_made(stand_in_job, tmp_path, monkeypatch):
+    import pipeweld.job
+    from pipeweld.exceptions import OutputPathError
+
+    def full(path, data):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(pipeweld.job, "atomic_write_bytes", full)
+    with pytest.raises(OutputPathError, match=r"-o: output path .*c': writing failed \(No space"):
+        write_weld_outputs(stand_in_job[0], tmp_path / "a" / "b" / "c", "-o")
+    assert list(tmp_path.iterdir()) == []
+
+
+_TERMINATED_CHILD = """
+import sys, time
+sys.path.insert(0, sys.argv[2])
+import pipeweld.cli, pipeweld.job
+from tests.weld_support import StandInPath, StandInWeldPath
+
+real_run, real_write = pipeweld.job.run_weld, pipeweld.job.atomic_write_bytes
+def run(cfg, stages, **kwargs):  # the stand-in path, no figures: the test is the writing
+    return real_run(cfg, stages, plan=lambda c: StandInWeldPath(StandInPath(c)))
+def write(path, data):
+    real_write(path, data)
+    print("writing", flush=True)
+    time.sleep(60)
+pipeweld.cli.run_weld, pipeweld.job.atomic_write_bytes = run, write
+sys.exit(pipeweld.cli.main(["weld", "--quiet", "--speed-mm-min", "3000", "-o", sys.argv[1]]))
+"""
+
+
+def test_sigterm_while_writing_cleans_up_and_keeps_the_previous_folder(tmp_path):
+    import signal
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    out = tmp_path / "job"
+    out.mkdir()
+    (out / "keep.txt").write_text("previous run")
+    root = str(Path(__file__).resolve().parent.parent)
+    proc = subprocess.Popen([sys.executable, "-c", _TERMINATED_CHILD, str(out), root],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        assert proc.stdout is not None and proc.stdout.readline() == "writing\n"
+        proc.send_signal(signal.SIGTERM)
+        _, err = proc.communicate(timeout=60)
+    finally:
+        proc.kill()
+    assert proc.returncode == 143 and err == "pipeweld weld: terminated\n"
+    assert [p.name for p in tmp_path.iterdir()] == ["job"]  # no .tmp or .old left
+    assert [p.name for p in out.iterdir()] == ["keep.txt"]
+
+
+def test_the_default_output_folder_is_checked_and_named_as_the_default(tmp_path, capsys,
+                                                                        monkeypatch):
+    from pipeweld.cli import main
+
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "out").write_text("a file where out/ would go")
+    assert main(["weld", "--quiet"]) == 2
+    assert capsys.readouterr().err == (
+        "pipeweld weld: error: -o (default out/<config name>): output path 'out/paper': "
+        "'out' is a file, not a folder\n")
+    assert [p.name for p in tmp_path.iterdir()] == ["out"]
