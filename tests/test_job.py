@@ -396,7 +396,8 @@ def test_failure_while_writing_leaves_the_previous_folder(stand_in_job, tmp_path
 
 
 def test_cli_weld_beyond_the_urdf_limits_exits_1_with_outputs_and_reasons(tmp_path, capsys):
-    """feasible = collision-free with the margins AND within the URDF limits: a 1e6 kg torch
+    """feasible = collision-free with the margins AND within the URDF limits: a 1e4 kg torch
+    (the largest robot.torch_mass the config takes)
     breaks the effort limits, so exit 1, every output written, and the reasons (checked here
     against the efforts of trajectory.csv) in summary.json, report.md and on stderr."""
     from pipeweld.cli import main
@@ -404,7 +405,7 @@ def test_cli_weld_beyond_the_urdf_limits_exits_1_with_outputs_and_reasons(tmp_pa
 
     out = tmp_path / "heavy"
     status = main(["weld", "--quiet", "--speed-mm-min", "3000", "--set", "verify.enabled=false",
-                   "--set", "robot.torch_mass=1e6", "--format", "svg", "-o", str(out)])
+                   "--set", "robot.torch_mass=1e4", "--format", "svg", "-o", str(out)])
     assert status == 1
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "the weld is not feasible: q1 peak |effort|" in err[0]
@@ -425,7 +426,7 @@ def test_cli_weld_beyond_the_urdf_limits_exits_1_with_outputs_and_reasons(tmp_pa
             assert r["value"] == tau.max() and r["time"] == cols["t"][np.argmax(tau)]
     assert broken == {r["subject"] for r in s["reasons"]} and "q2" in broken
     report = (out / "report.md").read_text()
-    assert "The weld is **NOT feasible** (6 reasons below)" in report
+    assert f"The weld is **NOT feasible** ({len(s['reasons'])} reasons below)" in report
     assert "- **q2 peak |effort| " in report and "above its URDF limit 2000 N·m at t = " in report
 
 
