@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import contextlib
 import errno
+import fnmatch
 import os
 import stat
 import tempfile
@@ -127,6 +128,30 @@ def _probe(folder: Path, name: str, fail: _Fail) -> None:
         raise fail(f"cannot create anything in {str(folder)!r} ({exc.strerror})") from None
 
 
+#: What pipeweld writes at the top of an output folder (``weld``, ``plan``,
+#: ``scripts/regenerate_urdf.py``). An existing folder is replaced only when it is empty
+#: or holds nothing else, so that ``-o ~/Documents`` never deletes a user's files.
+#: tests/test_output_location.py holds this list to what the commands really write.
+PIPEWELD_OUTPUTS = (
+    "animation.html", "config.yaml", "path.csv", "plots", "poses.png", "report.md",
+    "robot.urdf", "robot_D*.urdf", "summary.json", "trajectory.csv", "verification.csv",
+    "workcell.urdf", "workcell_D*.urdf",
+)
+
+
+def _check_replaceable(target: Path, fail: _Fail) -> None:
+    """Refuse to replace a folder that holds anything pipeweld did not write."""
+    try:
+        foreign = sorted(e.name for e in os.scandir(target)
+                         if not any(fnmatch.fnmatchcase(e.name, p) for p in PIPEWELD_OUTPUTS))
+    except OSError as exc:
+        raise fail(f"cannot be read ({exc.strerror})") from None
+    if foreign:
+        shown = ", ".join(repr(n) for n in foreign[:3]) + (", ..." if len(foreign) > 3 else "")
+        raise fail(f"exists and holds files pipeweld did not write ({shown}); it would be "
+                   "replaced whole: give a new or empty folder")
+
+
 def check_output_path(
     path: str | os.PathLike[str] | None,
     option: str | None = None,
@@ -139,9 +164,10 @@ def check_output_path(
     The location must be a non-empty path whose new parts the file system takes
     (each <= NAME_MAX, the whole < PATH_MAX less a reserve for temporary names), not on a
     pseudo file system (/proc, /sys, /dev), not the working directory, ``/`` or a folder
-    holding the working directory, and the folder it goes in (or, with ``parents``, its
-    nearest existing ancestor) must let us create an entry, tested by creating and
-    removing one.
+    holding the working directory, not an existing folder that holds anything but
+    pipeweld's own outputs (:data:`PIPEWELD_OUTPUTS`), and the folder it goes in (or,
+    with ``parents``, its nearest existing ancestor) must let us create an entry,
+    tested by creating and removing one.
 
     Args:
         path: the output file or folder as given (e.g. ``-o``'s text; ``""`` is refused).
@@ -175,6 +201,7 @@ def check_output_path(
             raise fail("exists and is not a folder")
         if os.path.ismount(target):
             raise fail("is a mount point, which cannot be replaced; give a folder inside it")
+        _check_replaceable(target, fail)
     if not folder and target.is_dir():
         raise fail("is a folder, expected a file name")
     new_parts = given.relative_to(existing).parts  # the first is what goes in ``existing``

@@ -44,17 +44,17 @@ def test_missing_folder_is_an_error(tmp_path):
 def test_output_dir_is_swapped_in_only_on_success(tmp_path):
     out = tmp_path / "job"
     with atomic_output_dir(out) as tmp:
-        (tmp / "x.csv").write_text("first")
-    assert (out / "x.csv").read_text() == "first"
+        (tmp / "trajectory.csv").write_text("first")
+    assert (out / "trajectory.csv").read_text() == "first"
     with pytest.raises(RuntimeError):
         with atomic_output_dir(out) as tmp:
-            (tmp / "x.csv").write_text("half")
+            (tmp / "trajectory.csv").write_text("half")
             raise RuntimeError("stage failed")
-    assert (out / "x.csv").read_text() == "first"  # the old folder is untouched
+    assert (out / "trajectory.csv").read_text() == "first"  # the old folder is untouched
     assert sorted(p.name for p in tmp_path.iterdir()) == ["job"]
     with atomic_output_dir(out) as tmp:
-        (tmp / "y.csv").write_text("second")
-    assert sorted(p.name for p in out.iterdir()) == ["y.csv"]
+        (tmp / "path.csv").write_text("second")
+    assert sorted(p.name for p in out.iterdir()) == ["path.csv"]
 
 
 def test_csv_round_trips_bit_exact(tmp_path):
@@ -124,13 +124,14 @@ def test_csv_refuses_nan_and_inf_naming_the_column_and_row():
 def test_ctrl_c_while_building_removes_the_temporary_and_keeps_the_previous(tmp_path):
     out = tmp_path / "job"
     with atomic_output_dir(out) as tmp:
-        (tmp / "x.csv").write_text("first")
+        (tmp / "trajectory.csv").write_text("first")
     with pytest.raises(KeyboardInterrupt):
         with atomic_output_dir(out) as tmp:
-            (tmp / "x.csv").write_text("half")
+            (tmp / "trajectory.csv").write_text("half")
             raise KeyboardInterrupt
     assert sorted(p.name for p in tmp_path.iterdir()) == ["job"]
-    assert [p.name for p in out.iterdir()] == ["x.csv"] and (out / "x.csv").read_text() == "first"
+    assert [p.name for p in out.iterdir()] == ["trajectory.csv"]
+    assert (out / "trajectory.csv").read_text() == "first"
 
 
 @pytest.mark.parametrize("error", [KeyboardInterrupt(), OSError(28, "No space left on device")])
@@ -139,7 +140,7 @@ def test_failure_in_the_swap_puts_the_previous_folder_back(tmp_path, monkeypatch
 
     out = tmp_path / "job"
     with atomic_output_dir(out) as tmp:
-        (tmp / "x.csv").write_text("first")
+        (tmp / "trajectory.csv").write_text("first")
     real = os.replace
     calls = []
 
@@ -152,17 +153,17 @@ def test_failure_in_the_swap_puts_the_previous_folder_back(tmp_path, monkeypatch
     monkeypatch.setattr(pipeweld.files.os, "replace", replace)
     with pytest.raises(type(error)):
         with atomic_output_dir(out) as tmp:
-            (tmp / "x.csv").write_text("second")
+            (tmp / "trajectory.csv").write_text("second")
     assert calls[0] == ("job", "previous") and calls[1][1] == "job"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["job"]
-    assert (out / "x.csv").read_text() == "first"
+    assert (out / "trajectory.csv").read_text() == "first"
 
 
 def test_an_oserror_while_writing_becomes_an_output_path_error(tmp_path):
     out = tmp_path / "job"
     with pytest.raises(OutputPathError, match="'.*job': writing failed \\(No space left"):
         with atomic_output_dir(out, "-o") as tmp:
-            (tmp / "x.csv").write_text("half")
+            (tmp / "trajectory.csv").write_text("half")
             raise OSError(28, "No space left on device")
     assert list(tmp_path.iterdir()) == []
 
@@ -172,10 +173,10 @@ def test_names_at_name_max_are_written(tmp_path, char):
     """A name of NAME_MAX bytes works: the temporary siblings cut the name they copy."""
     name = char * (os.pathconf(tmp_path, "PC_NAME_MAX") // len(char.encode()))
     with atomic_output_dir(tmp_path / name) as tmp:
-        atomic_write_text(tmp / name, "deep")
+        atomic_write_text(tmp / "report.md", "deep")
     with atomic_output_dir(tmp_path / name) as tmp:
-        atomic_write_text(tmp / name, "again")
-    assert (tmp_path / name / name).read_text() == "again"
+        atomic_write_text(tmp / "report.md", "again")
+    assert (tmp_path / name / "report.md").read_text() == "again"
     assert [p.name for p in tmp_path.iterdir()] == [name]
 
 
@@ -194,7 +195,7 @@ if where == "swap":  # stop for good between moving the previous folder aside an
         return real(src, dst)
     pipeweld.files.os.replace = replace
 with atomic_output_dir(out) as tmp:
-    (tmp / "x.csv").write_text("half")
+    (tmp / "trajectory.csv").write_text("half")
     if where == "write":
         print("writing", flush=True)
         time.sleep(60)
@@ -205,7 +206,7 @@ with atomic_output_dir(out) as tmp:
 def test_kill_9_leaves_the_previous_folder_and_one_hidden_leftover(tmp_path, where):
     out = tmp_path / "job"
     with atomic_output_dir(out) as tmp:
-        (tmp / "x.csv").write_text("first")
+        (tmp / "trajectory.csv").write_text("first")
     proc = subprocess.Popen([sys.executable, "-c", _CHILD, str(out), where],
                             stdout=subprocess.PIPE, text=True)
     try:
@@ -217,15 +218,15 @@ def test_kill_9_leaves_the_previous_folder_and_one_hidden_leftover(tmp_path, whe
     leftovers = {p.suffix: p for p in tmp_path.iterdir() if p.name != "job"}
     assert all(p.name.startswith(".job.") for p in leftovers.values())
     if where == "write":  # the documented states: the previous folder untouched ...
-        assert sorted(leftovers) == [".tmp"] and (out / "x.csv").read_text() == "first"
+        assert sorted(leftovers) == [".tmp"] and (out / "trajectory.csv").read_text() == "first"
     else:  # ... or, killed inside the swap, the previous in .old/previous, the new in .tmp
         assert sorted(leftovers) == [".old", ".tmp"] and not out.exists()
-        assert (leftovers[".old"] / "previous" / "x.csv").read_text() == "first"
-        assert (leftovers[".tmp"] / "x.csv").read_text() == "half"
+        assert (leftovers[".old"] / "previous" / "trajectory.csv").read_text() == "first"
+        assert (leftovers[".tmp"] / "trajectory.csv").read_text() == "half"
     # The next run is not confused by the leftover, and leaves it alone.
     with atomic_output_dir(out) as tmp:
-        (tmp / "x.csv").write_text("next")
-    assert (out / "x.csv").read_text() == "next"
+        (tmp / "trajectory.csv").write_text("next")
+    assert (out / "trajectory.csv").read_text() == "next"
     assert all(p.exists() for p in leftovers.values())
 
 
@@ -233,9 +234,10 @@ _WRITER = """
 import sys, time
 from pipeweld.files import atomic_output_dir
 out, me = sys.argv[1], sys.argv[2]
+NAMES = ("config.yaml", "path.csv", "report.md", "summary.json", "trajectory.csv")
 for run in range(8):
     with atomic_output_dir(out) as tmp:
-        for name in "abcde":
+        for name in NAMES:
             (tmp / name).write_text(f"{me}.{run}")
 """
 
@@ -247,8 +249,9 @@ def test_concurrent_runs_into_one_folder_leave_one_complete_run(tmp_path):
     errs = [p.communicate(timeout=120)[1] for p in procs]
     assert [p.returncode for p in procs] == [0] * 4, errs
     contents = {p.name: p.read_text() for p in out.iterdir()}
-    assert sorted(contents) == list("abcde") and len(set(contents.values())) == 1
-    assert contents["a"].endswith(".7")  # some writer's last run won, whole
+    assert sorted(contents) == ["config.yaml", "path.csv", "report.md", "summary.json",
+                                "trajectory.csv"] and len(set(contents.values())) == 1
+    assert contents["report.md"].endswith(".7")  # some writer's last run won, whole
     assert [p.name for p in tmp_path.iterdir()] == ["job"]  # no .tmp or .old left
 
 

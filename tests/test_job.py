@@ -60,11 +60,11 @@ def test_bad_input_leaves_an_existing_folder_unchanged(tmp_path, capsys):
 
     out = tmp_path / "job"
     out.mkdir()
-    (out / "keep.txt").write_text("previous run")
+    (out / "summary.json").write_text("previous run")
     assert main(["weld", "--set", "weld.ramp_time=1000", "-o", str(out)]) == 2
     assert "weld.ramp_time" in capsys.readouterr().err
-    assert [p.name for p in out.iterdir()] == ["keep.txt"]
-    assert (out / "keep.txt").read_text() == "previous run"
+    assert [p.name for p in out.iterdir()] == ["summary.json"]
+    assert (out / "summary.json").read_text() == "previous run"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["job"]
 
 
@@ -534,7 +534,7 @@ def test_sigterm_while_writing_cleans_up_and_keeps_the_previous_folder(tmp_path)
 
     out = tmp_path / "job"
     out.mkdir()
-    (out / "keep.txt").write_text("previous run")
+    (out / "summary.json").write_text("previous run")
     root = str(Path(__file__).resolve().parent.parent)
     proc = subprocess.Popen([sys.executable, "-c", _TERMINATED_CHILD, str(out), root],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -546,7 +546,7 @@ def test_sigterm_while_writing_cleans_up_and_keeps_the_previous_folder(tmp_path)
         proc.kill()
     assert proc.returncode == 143 and err == "pipeweld weld: terminated\n"
     assert [p.name for p in tmp_path.iterdir()] == ["job"]  # no .tmp or .old left
-    assert [p.name for p in out.iterdir()] == ["keep.txt"]
+    assert [p.name for p in out.iterdir()] == ["summary.json"]
 
 
 def test_the_default_output_folder_is_checked_and_named_as_the_default(tmp_path, capsys,

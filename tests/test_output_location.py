@@ -133,3 +133,47 @@ def test_make_parents_returns_what_it_made(tmp_path):
     (tmp_path / "f").write_text("x")
     with pytest.raises(OutputPathError, match="cannot create folder"):
         make_parents(tmp_path / "f" / "g" / "out", "-o")
+
+
+def test_an_existing_folder_with_foreign_files_is_not_replaced(tmp_path):
+    """-o ~/Documents must never delete a user's files: refused, and left as it was."""
+    import pytest
+
+    from pipeweld.exceptions import OutputPathError
+    from pipeweld.output_location import check_output_dir
+
+    docs = tmp_path / "Documents"
+    docs.mkdir()
+    (docs / "thesis.tex").write_text("mine")
+    (docs / "summary.json").write_text("{}")
+    with pytest.raises(OutputPathError, match=r"-o: .*Documents.*'thesis.tex'.*new or empty"):
+        check_output_dir(docs, "-o")
+    assert sorted(p.name for p in docs.iterdir()) == ["summary.json", "thesis.tex"]
+    (docs / "thesis.tex").unlink()
+    assert check_output_dir(docs, "-o") == docs  # only pipeweld's names left: replaceable
+    (tmp_path / "empty").mkdir()
+    assert check_output_dir(tmp_path / "empty", "-o") == tmp_path / "empty"
+
+
+def test_every_file_the_commands_write_is_a_replaceable_name(tmp_path):
+    """PIPEWELD_OUTPUTS covers what weld, plan and regenerate_urdf.py really write, so a
+    second run into the same folder is never refused (the lists cannot drift apart)."""
+    import fnmatch
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    from pipeweld.cli import main
+    from pipeweld.output_location import PIPEWELD_OUTPUTS
+
+    root = Path(__file__).resolve().parents[1]
+    weld, plan, urdf = tmp_path / "weld", tmp_path / "plan", tmp_path / "urdf"
+    assert main(["weld", "--quiet", "--speed-mm-min", "3000", "-o", str(weld)]) == 0
+    assert main(["plan", "--quiet", "-o", str(plan)]) == 0
+    subprocess.run([sys.executable, str(root / "scripts" / "regenerate_urdf.py"),
+                    "--diameters", "1.0", "-o", str(urdf)], check=True, capture_output=True)
+    written = {p.name for d in (weld, plan, urdf) for p in d.iterdir()}
+    assert {"animation.html", "plots", "verification.csv", "path.csv", "poses.png"} <= written
+    for name in written:
+        assert any(fnmatch.fnmatchcase(name, pat) for pat in PIPEWELD_OUTPUTS), name
+    assert main(["weld", "--quiet", "--speed-mm-min", "3000", "--no-verify", "-o", str(weld)]) == 0
