@@ -22,7 +22,7 @@ import copy
 import dataclasses
 import math
 import os
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, get_args, get_origin, get_type_hints
@@ -30,7 +30,15 @@ from typing import Any, get_args, get_origin, get_type_hints
 import yaml
 
 from pipeweld.exceptions import ConfigError
-from pipeweld.materials import load_materials
+from pipeweld.field_checks import (
+    Check,
+    at_least,
+    each,
+    in_range,
+    known_material,
+    one_of,
+    spec,
+)
 from pipeweld.resources import paper_config_path
 from pipeweld.workload import (
     WorkEstimate,
@@ -41,8 +49,6 @@ from pipeweld.workload import (
     estimate_work,
 )
 
-Check = Callable[[Any], "str | None"]
-
 #: Largest |weld.start_angle| [rad], about 159 turns: seam angles stay exact to ~1e-13 rad
 #: (1e300 would swallow the 2 pi span, an empty seam).
 MAX_START_ANGLE = 1000.0
@@ -51,88 +57,6 @@ MAX_START_ANGLE = 1000.0
 MIN_STEP = 1e-12
 #: Largest tip payload [kg]: robot.torch_mass, and with verify.payload_error the what-if arm's.
 MAX_TIP_MASS = 1e4
-
-
-# --------------------------------------------------------------------------- checks
-def positive(value: float) -> str | None:
-    """Check a strictly positive finite number."""
-    return None if value > 0.0 and math.isfinite(value) else "a finite number > 0"
-
-
-def non_negative(value: float) -> str | None:
-    """Check a finite number >= 0."""
-    return None if value >= 0.0 and math.isfinite(value) else "a finite number >= 0"
-
-
-def finite(value: float) -> str | None:
-    """Check a finite number."""
-    return None if math.isfinite(value) else "a finite number"
-
-
-def in_range(lo: float, hi: float, low_open: bool = False) -> Check:
-    """Return a check of a finite number in [lo, hi] (in (lo, hi] when ``low_open``)."""
-
-    def check(value: float) -> str | None:
-        above = value > lo if low_open else value >= lo
-        ok = above and value <= hi and math.isfinite(value)
-        return None if ok else f"a number in {'(' if low_open else '['}{lo:.6g}, {hi:.6g}]"
-
-    return check
-
-
-def at_least(lo: float) -> Check:
-    """Return a check of a finite number >= lo."""
-
-    def check(value: float) -> str | None:
-        return None if value >= lo and math.isfinite(value) else f"a finite number >= {lo:.6g}"
-
-    return check
-
-
-def one_of(*choices: str) -> Check:
-    """Return a check of a string among ``choices``."""
-
-    def check(value: str) -> str | None:
-        return None if value in choices else "one of " + ", ".join(repr(c) for c in choices)
-
-    return check
-
-
-def each(check: Check, length: int | None = None) -> Check:
-    """Return a check applied to every element of a list (of a given length).
-
-    The returned check carries ``element``, the check of one element, so that
-    validation names the failing element (``robot.link_lengths[0]``).
-    """
-
-    def check_all(values: tuple) -> str | None:
-        if length is not None and len(values) != length:
-            return f"a list of {length} values"
-        if len(values) == 0:
-            return "a non-empty list"
-        for v in values:
-            err = check(v)
-            if err is not None:
-                return "a list of " + err.removeprefix("a ").removeprefix("an ")
-        return None
-
-    check_all.element = check  # type: ignore[attr-defined]
-    check_all.length = length  # type: ignore[attr-defined]
-    return check_all
-
-
-def known_material(name: str) -> str | None:
-    """Check a material name against the packaged table pipeweld/data/materials.yaml."""
-    names = load_materials()
-    return None if name in names else "one of " + ", ".join(repr(n) for n in names)
-
-
-def spec(default: Any, check: Check | None = None, doc: str = "") -> Any:
-    """Declare a config field with its default, its check and a doc string with the unit."""
-    if isinstance(default, (list, tuple)):
-        value = tuple(default)
-        return field(default_factory=lambda: value, metadata={"check": check, "doc": doc})
-    return field(default=default, metadata={"check": check, "doc": doc})
 
 
 # --------------------------------------------------------------------------- sections
