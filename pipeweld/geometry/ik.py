@@ -75,12 +75,24 @@ def solve_two_link(b: ArrayLike, l4: float, l5: float, sigma: float) -> TwoLinkS
         sigma: +1 (elbow 'down') or -1 (elbow 'up'), the sign of sin(theta5).
 
     Returns:
-        The angles; out-of-reach samples are clamped to the boundary and flagged invalid.
+        The angles, always finite. An out-of-reach sample is clamped to the boundary
+        of the reach (stretched, theta5 = 0, when |b| > L4 + L5; folded, theta5 = +-pi,
+        when |b| < |L4 - L5|), so the chain points at the nearest reachable point along
+        ``b``, and is flagged invalid; so is a non-finite ``b`` (angles then as for
+        ``b = (1, 0)``).
+
+    Raises:
+        ValueError: when ``l4`` or ``l5`` is not a finite length > 0.
     """
+    if not (l4 > 0.0 and l5 > 0.0 and np.isfinite(l4) and np.isfinite(l5)):
+        raise ValueError(f"link lengths L4, L5 must be finite and > 0, got {l4!r}, {l5!r}")
     b = np.asarray(b, dtype=float)
-    k = b[..., 0] ** 2 + b[..., 1] ** 2
-    c5 = (k - l4 * l4 - l5 * l5) / (2.0 * l4 * l5)
-    valid = np.abs(c5) <= 1.0
+    finite = np.isfinite(b).all(axis=-1)
+    b = np.where(finite[..., None], b, np.array([1.0, 0.0]))
+    with np.errstate(over="ignore"):  # |b| ~ 1e200 squares to inf: clamped as stretched
+        k = b[..., 0] ** 2 + b[..., 1] ** 2
+        c5 = (k - l4 * l4 - l5 * l5) / (2.0 * l4 * l5)
+    valid = (np.abs(c5) <= 1.0) & finite
     c5 = np.clip(c5, -1.0, 1.0)
     s5 = sigma * np.sqrt(1.0 - c5 * c5)
     theta5 = np.arctan2(s5, c5)

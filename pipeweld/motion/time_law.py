@@ -104,8 +104,14 @@ class TimeLaw:
             raise ConfigError("seam_radius", self.seam_radius, "R + standoff > 0 [m]")
         if not (self.ramp_time >= 0.0 and math.isfinite(self.ramp_time)):
             raise ConfigError("weld.ramp_time", self.ramp_time, "a finite number >= 0")
-        if not (math.isfinite(self.phi_start) and math.isfinite(self.phi_end)):
-            raise ConfigError("weld.start_angle", self.phi_start, "a finite seam angle")
+        if not math.isfinite(self.phi_start):
+            raise ConfigError("weld.start_angle", self.phi_start, "a finite seam angle [rad]")
+        if not math.isfinite(self.phi_end):
+            raise ConfigError(
+                "weld.overlap",
+                self.phi_end,
+                "a finite seam end angle, weld.start_angle +- (2 pi + weld.overlap) [rad]",
+            )
         if self.phi_end == self.phi_start:
             raise ConfigError("weld.overlap", self.phi_end - self.phi_start, "a seam of length > 0")
         if 2.0 * self.ramp_time >= self.duration:

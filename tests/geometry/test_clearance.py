@@ -74,3 +74,61 @@ def test_chain_clearance_and_winding():
         np.array([[0, 3.45], [6, 3.45], [6, 5], [7, 5], [7, 6], [8, 6]], float), centre, 0.5, None
     )
     np.testing.assert_allclose(through.pipe[0], -0.5)
+
+
+def _random_chains(rng, n):
+    from pipeweld.geometry.kinematics import forward_kinematics
+
+    q = np.zeros((n, 6))
+    q[:, 0] = rng.uniform(0.5, 4.0, n)
+    q[:, 1:] = rng.uniform(-np.pi, np.pi, (n, 5))
+    lengths = np.array([3.22, 2.99, 2.76, 2.53, 2.30])
+    return forward_kinematics(q, lengths).joint_positions_in_world, q[:, 0]
+
+
+def test_floor_min_is_the_lowest_point_of_the_whole_chain_by_dense_sampling():
+    rng = np.random.default_rng(31)
+    joints, _ = _random_chains(rng, 60)
+    cl = chain_clearance(joints, np.array([3.0, 3.45]), 0.5, None)
+    for i in range(60):
+        dense_z = np.concatenate([dense(joints[i, k], joints[i, k + 1], 201)[:, 1]
+                                  for k in range(5)])
+        # The lowest point of straight links is a joint: sampling with ends is exact.
+        np.testing.assert_allclose(cl.floor_min[i], dense_z.min(), rtol=1e-13, atol=1e-13)
+    # Not the highest joint: the chains span metres of height.
+    assert np.all(cl.floor.max(axis=-1) - cl.floor_min > 0.1)
+    # By hand: a chain going down from (0, 2) to the tip at z = 0.25, with a lower joint 4.
+    hand = np.array([[0, 2.0], [1, 1.5], [2, 0.5], [3, 0.2], [4, 0.7], [4.5, 0.25]])
+    np.testing.assert_allclose(chain_clearance(hand, [3.0, 3.45], 0.5, None).floor_min, 0.2)
+
+
+def test_plinth_min_is_the_nearest_approach_of_links_3_to_6_to_the_column():
+    rng = np.random.default_rng(32)
+    joints, height = _random_chains(rng, 40)
+    cl = chain_clearance(joints, np.array([3.0, 3.45]), 0.5, height)
+    for i in range(40):
+        column = dense(np.zeros(2), np.array([0.0, height[i]]), 401)
+        links = np.concatenate([dense(joints[i, k], joints[i, k + 1], 401) for k in range(1, 5)])
+        ref = np.min(np.linalg.norm(links[:, None] - column[None], axis=2))
+        # Sampling over-estimates by at most half of both sample spacings.
+        bound = 0.5 * (np.max(np.linalg.norm(np.diff(joints[i, 1:], axis=0), axis=1))
+                       + height[i]) / 400
+        assert -1e-12 <= ref - cl.plinth_min[i] <= bound + 1e-12
+    assert np.any(cl.plinth_min == 0.0) and np.any(cl.plinth_min > 0.5)
+    # By hand, column of height 1: link 3 passes above the top (0, 1) at 0.8 (3-4-5
+    # triangle), links 4 and 5 meet at joint 5 (0.4, 1.0), 0.4 from the top, link 6 is far.
+    hand = np.array([[0, 1.0], [-0.5, 3.0], [1.0, 1.0], [0.4, 1.0], [2.0, 3.0], [3.0, 3.0]])
+    got = chain_clearance(hand, [3.0, 3.45], 0.5, 1.0)
+    np.testing.assert_allclose(got.plinth, [0.8, 0.4, 0.4, np.sqrt(8.0)], rtol=1e-12)
+    np.testing.assert_allclose(got.plinth_min, 0.4, rtol=1e-12)
+
+
+def test_pipe_min_is_the_nearest_link_to_the_pipe_surface():
+    centre = np.array([3.0, 3.45])
+    # Links 2..5 as horizontal lines at known heights over the pipe's top (radius 0.5).
+    pts = np.array([[2.0, 4.5], [4.0, 4.5], [2.0, 4.2], [4.0, 4.2], [2.0, 4.0], [4.0, 6.0]])
+    cl = chain_clearance(pts, centre, 0.5, None)
+    np.testing.assert_allclose(cl.pipe[:3], [0.55, point_segment_distance(centre, pts[1],
+                                                                         pts[2]) - 0.5, 0.25])
+    np.testing.assert_allclose(cl.pipe_min, cl.pipe.min())
+    assert cl.pipe_min < cl.pipe.max()

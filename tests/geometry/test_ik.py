@@ -106,3 +106,65 @@ def test_wrist_derivatives_against_finite_differences():
     np.testing.assert_allclose(der.d1, fd1, atol=1e-6)
     np.testing.assert_allclose(der.d2, fd2, atol=1e-4)
     np.testing.assert_allclose(der.d1[:, 4], 1.0)
+
+
+L4, L5 = 2.76, 2.53
+
+
+def _two_link_point(sol, l4=L4, l5=L5):
+    return l4 * unit(sol.theta4_abs) + l5 * unit(sol.theta4_abs + sol.theta5_rel)
+
+
+@pytest.mark.parametrize("sigma", [1.0, -1.0])
+@pytest.mark.parametrize(("l4", "l5"), [(L4, L5), (L5, L4)])
+def test_two_link_out_of_reach_is_clamped_to_the_nearest_reachable_point(sigma, l4, l5):
+    # Beyond L4 + L5 the chain is stretched along b; inside |L4 - L5| it is folded
+    # (theta5 = +-pi) with its end on b's ray at |L4 - L5|: finite angles, flagged invalid.
+    rng = np.random.default_rng(21)
+    direction = rng.uniform(-np.pi, np.pi, 40)
+    far = (l4 + l5) * rng.uniform(1.001, 50.0, 40)
+    near = abs(l4 - l5) * rng.uniform(0.0, 0.999, 40)
+    for radius, reach, theta5 in ((far, l4 + l5, 0.0), (near, abs(l4 - l5), np.pi)):
+        b = radius[:, None] * unit(direction)
+        sol = solve_two_link(b, l4, l5, sigma)
+        assert not sol.valid.any()
+        assert np.isfinite(sol.theta4_abs).all() and np.isfinite(sol.theta5_rel).all()
+        np.testing.assert_allclose(np.abs(sol.theta5_rel), theta5, atol=1e-12)
+        np.testing.assert_allclose(sol.elbow_sine, 0.0, atol=1e-12)
+        np.testing.assert_allclose(_two_link_point(sol, l4, l5), reach * unit(direction),
+                                   atol=1e-9)
+
+
+def test_two_link_boundary_is_valid_and_non_finite_input_is_invalid_but_finite():
+    # Exactly at full stretch the point is reachable (valid) and the elbow straight.
+    sol = solve_two_link(np.array([[L4 + L5, 0.0]]), L4, L5, 1.0)
+    assert sol.valid[0]
+    np.testing.assert_allclose([sol.theta4_abs[0], sol.theta5_rel[0]], 0.0, atol=1e-7)
+    bad = np.array([[np.nan, 1.0], [np.inf, 0.0], [-np.inf, np.inf], [1e200, -1e200]])
+    sol = solve_two_link(bad, L4, L5, -1.0)
+    assert not sol.valid.any()
+    assert np.isfinite(sol.theta4_abs).all() and np.isfinite(sol.theta5_rel).all()
+    # A huge finite b is clamped stretched along b (direction -45 deg).
+    np.testing.assert_allclose(sol.theta4_abs[3], -np.pi / 4, atol=1e-12)
+    np.testing.assert_allclose(sol.theta5_rel[3], 0.0, atol=1e-12)
+    with pytest.raises(ValueError, match="L4, L5"):
+        solve_two_link(np.array([[1.0, 0.0]]), 0.0, L5, 1.0)
+
+
+def test_elbow_up_is_sigma_minus_one_joint5_left_of_the_line_joint4_to_joint6():
+    # The convention the planner and the configuration's planner.elbow rely on.
+    assert ELBOW_SIGN == {"up": -1.0, "down": 1.0}
+    rng = np.random.default_rng(22)
+    direction = rng.uniform(-np.pi, np.pi, 100)
+    b = rng.uniform(0.5, 5.0, 100)[:, None] * unit(direction)
+    for branch, side in (("up", 1.0), ("down", -1.0)):
+        sol = solve_two_link(b, L4, L5, ELBOW_SIGN[branch])
+        assert sol.valid.all()
+        joint5 = L4 * unit(sol.theta4_abs)  # relative to joint 4
+        left = b[:, 0] * joint5[:, 1] - b[:, 1] * joint5[:, 0]  # cross(b, joint5) > 0: left
+        assert np.all(np.sign(left) == side)
+        assert np.all(np.sign(sol.theta5_rel) == -side)  # 'up': theta5 in (-pi, 0)
+    # Along +x, 'up' puts joint 5 above the line by the triangle's height.
+    sol = solve_two_link(np.array([[4.0, 0.0]]), 3.0, 3.0, ELBOW_SIGN["up"])
+    np.testing.assert_allclose(3.0 * unit(sol.theta4_abs)[0], [2.0, np.sqrt(5.0)],
+                               atol=1e-12)

@@ -75,3 +75,18 @@ def test_start_tool_angle_within_one_turn(cfg, start):
     )
     if start == 0.0:
         assert tool0 == math.pi  # the paper's start: exactly phi + pi
+
+
+def test_joint2_sits_on_the_plinth_axis_at_the_pipe_centre_height(cfg):
+    from pipeweld.geometry.kinematics import forward_kinematics
+
+    other = cfg.replace(**{"pipe.centre_height": 2.7, "pipe.distance": 3.4})
+    seam = seam_from_config(other)
+    np.testing.assert_array_equal(seam.joint2_in_world, [0.0, 2.7])
+    np.testing.assert_array_equal(seam.centre_in_world, [3.4, 2.7])
+    # The arm's joint 2 at the plinth setting q1 = pipe.centre_height is that point.
+    q = np.array([2.7, 0.3, -0.2, 0.5, -1.0, 0.4])
+    joint2 = forward_kinematics(q, other.robot.lengths).joint_positions_in_world[0]
+    np.testing.assert_array_equal(joint2, seam.joint2_in_world)
+    # Joint 2 lies level with the pipe centre, a pipe.distance away along -x.
+    np.testing.assert_allclose(seam.centre_in_world - seam.joint2_in_world, [3.4, 0.0])

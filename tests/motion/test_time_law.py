@@ -217,3 +217,31 @@ def test_time_law_properties(speed, radius, sweep, ramp_fraction, ccw, start):
     assert np.all(s.speed <= speed * (1 + 1e-12)) and np.all(s.speed >= 0.0)
     assert np.all(np.abs(s.accel) <= law.peak_tangential_acceleration * (1 + 1e-12))
     assert np.all(np.sign(s.dphi[s.speed > 0]) == (1.0 if ccw else -1.0))
+
+
+def test_peak_tangential_acceleration_is_zero_without_ramps_and_the_sampled_peak_with():
+    assert _law(ramp_time=0.0).peak_tangential_acceleration == 0.0
+    law = _law(ramp_time=2.0)
+    ramps = np.linspace(0.0, 2.0, 20_001)
+    s = law.evaluate(np.concatenate([ramps, law.duration - ramps]))
+    # 15 V / (8 T_r) is the peak of V h'(u) / T_r, reached at u = 1/2 of each ramp.
+    np.testing.assert_allclose(law.peak_tangential_acceleration, 15 * 0.005 / (8 * 2.0),
+                               rtol=1e-15)
+    # Both ramps sampled every 0.1 ms: the sampled peak is the true one within 1e-5.
+    np.testing.assert_allclose(np.abs(s.accel).max(), law.peak_tangential_acceleration,
+                               rtol=1e-5)
+    mid = law.evaluate([1.0, law.duration - 1.0])
+    np.testing.assert_allclose(mid.accel, [1, -1] * np.array(law.peak_tangential_acceleration),
+                               rtol=1e-14)
+
+
+@pytest.mark.parametrize("bad", [math.nan, math.inf, -math.inf])
+@pytest.mark.parametrize("which", ["phi_start", "phi_end"])
+def test_time_law_rejects_non_finite_seam_angles(which, bad):
+    kwargs = {which: bad}
+    if which == "phi_start":
+        kwargs["phi_end"] = 1.0
+    with pytest.raises(ConfigError) as err:
+        _law(**kwargs)
+    assert err.value.field == ("weld.start_angle" if which == "phi_start" else "weld.overlap")
+    assert err.value.value is bad or (math.isnan(bad) and math.isnan(err.value.value))
