@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 CONFIG ?= robot_description/config/paper.yaml
 
-.PHONY: demo test lint bench venv dev clean docs docs-images docs-animation chromium
+.PHONY: demo test lint bench venv dev clean docs docs-images docs-animation chromium mutation
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -61,6 +61,12 @@ test: dev chromium
 	$(BIN)/lint-imports
 	$(BIN)/mypy
 	$(BIN)/python -m pytest
+
+# Mutation score of the six core maths modules (issue 12); not part of `make test`.
+# A fixed-seed sample of MUTANTS per module, each against its module's fast tests.
+MUTANTS ?= 40
+mutation: dev
+	$(BIN)/python scripts/mutation_score.py --per-module $(MUTANTS) --jobs 2
 
 bench: dev
 	$(BIN)/python benchmarks/run_all.py
