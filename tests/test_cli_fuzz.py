@@ -168,6 +168,15 @@ CASES += [
      "/proc/x"),
 ]
 
+#: Cases the issue says must be refused (exit 2), not run: unbounded work, a sample period
+#: that does not resolve the motion, an unstable verification step, degenerate geometry,
+#: a string where a number belongs.
+MUST_REFUSE = {
+    "weld-travel_speed-1e-7", "weld-dt-1e-7", "weld-dt-1e6", "weld-speed-mm-min-1e-300",
+    "weld-verify-dt-1e-9", "weld-verify-unstable", "urdf-robot.width=1e-300",
+    "urdf-structure.stations='41'", "plan-sample_spacing-tiny", "plan-grid_step-tiny",
+}
+
 
 def _limit_memory() -> None:  # runs in the child before exec
     resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT, MEMORY_LIMIT))
@@ -209,9 +218,8 @@ def _check_output(command: str, out: Path, status: int) -> None:
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize(("command", "args", "names"), [c[1:] for c in CASES],
-                         ids=[c[0] for c in CASES])
-def test_adversarial_input_ends_cleanly(tmp_path, command, args, names):
+@pytest.mark.parametrize(("case", "command", "args", "names"), CASES, ids=[c[0] for c in CASES])
+def test_adversarial_input_ends_cleanly(tmp_path, case, command, args, names):
     inputs, cwd, parent = tmp_path / "in", tmp_path / "cwd", tmp_path / "out"
     for folder in (inputs, cwd, parent):
         folder.mkdir()
@@ -242,6 +250,8 @@ def test_adversarial_input_ends_cleanly(tmp_path, command, args, names):
         _check_output(command, out, run.returncode)
         written.discard(out.name)
     assert written == set(), sorted(written)
+    if case in MUST_REFUSE:
+        assert run.returncode == 2, f"accepted (exit {run.returncode}); must be refused"
     if run.returncode == 2:
         assert names.replace("{in}", str(inputs)) in err, err
     if command == "weld" and run.returncode in (0, 1):
