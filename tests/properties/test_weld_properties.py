@@ -139,9 +139,12 @@ def _check_invariants(cfg: Config, result) -> None:
     off = (tool - traj.phi - math.pi + math.pi) % (2 * math.pi) - math.pi
     np.testing.assert_allclose(off, 0.0, rtol=0, atol=TOOL_TOL)
     header, columns = trajectory_table(traj)
-    if "tool_angle" in header:  # unwrapped: continuous from sample to sample
-        col = np.asarray(columns[header.index("tool_angle")], dtype=float)
-        assert np.all(np.abs(np.diff(col)) < math.pi), "tool_angle column jumps"
+    # The tool_angle column is unwrapped: phi + pi less one whole number of turns over the
+    # whole weld, the one that puts the start in (-pi, pi] (pipeweld.geometry.seam).
+    col = np.asarray(columns[header.index("tool_angle")], dtype=float)
+    turns = (col - traj.phi - math.pi) / (2 * math.pi)
+    np.testing.assert_allclose(turns, np.round(turns[0]), rtol=0, atol=TOOL_TOL)
+    assert -math.pi - TOOL_TOL < col[0] <= math.pi + TOOL_TOL, col[0]
     # Clearances, recomputed on the joints of the FK.
     j = pose.joint_positions_in_world  # (N, 6, 2): joints 2..6 and the tip
     pl = cfg.planner
@@ -186,12 +189,58 @@ def _check_efforts_against_rnea(result) -> None:
           suppress_health_check=[HealthCheck.too_slow])
 @given(overrides=configs())
 def test_every_configuration_ends_in_a_valid_weld_or_a_typed_error(overrides):
+    event(_weld_or_typed_error(overrides))
+
+
+def _weld_or_typed_error(overrides: dict) -> str:
     try:
         cfg = PAPER.replace(**{**overrides, "verify.enabled": False})
         result = run_weld(cfg, plot_format=None, animation=False)
     except PipeweldError as exc:
-        event(f"refused: {type(exc).__name__}")
         assert str(exc).strip() and "\n" not in str(exc).strip(), str(exc)
-        return
-    event("weld: feasible" if result.summary["feasible"] else "weld: infeasible")
+        return f"refused: {type(exc).__name__}"
     _check_invariants(cfg, result)
+    return "weld: feasible" if result.summary["feasible"] else "weld: infeasible"
+
+
+#: Draws the issue's fuzz run found failing, kept as explicit cases (each a class of it).
+KNOWN = [
+    {"robot.torch_mass": 1e6},  # 5: feasible while the efforts break the URDF limits
+    {"robot.density": 1e300},  # 2: inf efforts and summary
+    {"robot.width": 1e-300},  # 3: degenerate section, LinAlgError
+    {"weld.start_angle": -100.0},  # 6: tool angle whole turns off
+    {"weld.start_angle": 1e300},  # 6: blames weld.overlap
+]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("overrides", KNOWN, ids=[next(iter(k.items())).__str__() for k in KNOWN])
+def test_known_failure_classes_end_in_a_valid_weld_or_a_typed_error(overrides):
+    _weld_or_typed_error(overrides)
+
+
+@pytest.mark.slow
+def test_the_invariant_checks_reject_a_corrupted_weld():
+    # The checks above can fail: the paper's weld passes them, and each corruption fails one.
+    import dataclasses
+
+    cfg = PAPER.replace(**{"verify.enabled": False})
+    result = run_weld(cfg, plot_format=None, animation=False)
+    _check_invariants(cfg, result)
+    traj = result.trajectory
+
+    def corrupted(**fields):
+        return dataclasses.replace(result, trajectory=dataclasses.replace(traj, **fields))
+
+    q = traj.q.copy()
+    q[len(q) // 2, 3] += 1e-5  # one joint, one sample, 10 micro-radians
+    effort = traj.dynamics.effort.copy()
+    effort[-1, 2] *= 1 + 1e-7
+    dyn = dataclasses.replace(traj.dynamics, effort=effort)
+    turned = traj.q.copy()
+    turned[len(q) // 2:, 5] += 2 * math.pi  # the same poses, the tool column jumps a turn
+    tool = np.sum(turned[:, 1:], axis=1)
+    for bad in (corrupted(q=q), corrupted(dynamics=dyn),
+                corrupted(q=turned, tool_angle=tool)):
+        with pytest.raises(AssertionError):
+            _check_invariants(cfg, bad)
