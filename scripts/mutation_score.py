@@ -25,6 +25,7 @@ from __future__ import annotations
 import argparse
 import ast
 import copy
+import functools
 import json
 import os
 import random
@@ -156,9 +157,15 @@ def _source_path(module: str) -> Path:
     return ROOT / (module.replace(".", "/") + ".py")
 
 
+@functools.cache
+def _source(module: str) -> str:
+    """The module's source as read once at the start (edits during a run do not count)."""
+    return _source_path(module).read_text()
+
+
 def enumerate_mutants(module: str) -> list[Mutant]:
     """Every mutation site of ``module``, in AST walk order."""
-    tree = ast.parse(_source_path(module).read_text())
+    tree = ast.parse(_source(module))
     skip = _docstring_ids(tree)
     out = []
     for index, node in enumerate(ast.walk(tree)):
@@ -171,7 +178,7 @@ def enumerate_mutants(module: str) -> list[Mutant]:
 
 def mutant_source(mutant: Mutant) -> str:
     """The module's source with ``mutant`` applied."""
-    tree = ast.parse(_source_path(mutant.module).read_text())
+    tree = ast.parse(_source(mutant.module))
     node = list(ast.walk(tree))[mutant.index]
     _apply(node)
     return ast.unparse(ast.fix_missing_locations(copy.deepcopy(tree)))
@@ -180,7 +187,7 @@ def mutant_source(mutant: Mutant) -> str:
 def run_tests(module: str, source: str | None, timeout: float) -> str:
     """'passed', 'failed' or 'timeout' of the module's tests with ``source`` served for it."""
     with tempfile.NamedTemporaryFile("w", suffix=".py", delete=False) as fh:
-        fh.write(source if source is not None else _source_path(module).read_text())
+        fh.write(source if source is not None else _source(module))
     env = dict(os.environ, MUT_MODULE=module, MUT_PATH=str(_source_path(module)),
                MUT_SRC=fh.name, PYTHONDONTWRITEBYTECODE="1")
     cmd = [sys.executable, "-c", BOOTSTRAP, "-x", "-q", "-p", "no:cacheprovider",
@@ -216,12 +223,19 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{module}: {len(sites)} mutation sites, running {n}", flush=True)
         chosen.extend(picked)
 
+    done = iter(range(1, len(chosen) + 1))
+
     def one(m: Mutant) -> tuple[Mutant, str]:
         try:
             src = mutant_source(m)
+            compile(src, m.module, "exec")
         except Exception:  # an operator that yields no valid module is not a mutant
             return m, "invalid"
-        return m, run_tests(m.module, src, args.timeout)
+        result = run_tests(m.module, src, args.timeout)
+        count = next(done)
+        if count % 20 == 0:
+            print(f"  {count}/{len(chosen)} mutants run", flush=True)
+        return m, result
 
     with ThreadPoolExecutor(args.jobs) as pool:
         results = list(pool.map(one, chosen))

@@ -78,8 +78,8 @@ def solve_two_link(b: ArrayLike, l4: float, l5: float, sigma: float) -> TwoLinkS
         The angles, always finite. An out-of-reach sample is clamped to the boundary
         of the reach (stretched, theta5 = 0, when |b| > L4 + L5; folded, theta5 = +-pi,
         when |b| < |L4 - L5|), so the chain points at the nearest reachable point along
-        ``b``, and is flagged invalid; so is a non-finite ``b`` (angles then as for
-        ``b = (1, 0)``).
+        ``b``, and is flagged invalid; so is a non-finite ``b`` (a NaN gives the angles of
+        ``b = (1, 0)``; an infinite one is stretched along its direction).
 
     Raises:
         ValueError: when ``l4`` or ``l5`` is not a finite length > 0.
@@ -87,16 +87,17 @@ def solve_two_link(b: ArrayLike, l4: float, l5: float, sigma: float) -> TwoLinkS
     if not (l4 > 0.0 and l5 > 0.0 and np.isfinite(l4) and np.isfinite(l5)):
         raise ValueError(f"link lengths L4, L5 must be finite and > 0, got {l4!r}, {l5!r}")
     b = np.asarray(b, dtype=float)
-    finite = np.isfinite(b).all(axis=-1)
-    b = np.where(finite[..., None], b, np.array([1.0, 0.0]))
-    with np.errstate(over="ignore"):  # |b| ~ 1e200 squares to inf: clamped as stretched
+    with np.errstate(over="ignore", invalid="ignore"):  # |b| ~ 1e200 -> k = inf: stretched
         k = b[..., 0] ** 2 + b[..., 1] ** 2
         c5 = (k - l4 * l4 - l5 * l5) / (2.0 * l4 * l5)
-    valid = (np.abs(c5) <= 1.0) & finite
-    c5 = np.clip(c5, -1.0, 1.0)
-    s5 = sigma * np.sqrt(1.0 - c5 * c5)
-    theta5 = np.arctan2(s5, c5)
-    theta4 = np.arctan2(b[..., 1], b[..., 0]) - np.arctan2(l5 * s5, l4 + l5 * c5)
+        valid = np.abs(c5) <= 1.0  # False where c5 is NaN (a NaN in b)
+        c5 = np.clip(c5, -1.0, 1.0)
+        s5 = sigma * np.sqrt(1.0 - c5 * c5)
+        theta5 = np.arctan2(s5, c5)
+        theta4 = np.arctan2(b[..., 1], b[..., 0]) - np.arctan2(l5 * s5, l4 + l5 * c5)
+    undefined = np.isnan(theta4)  # only from a NaN in b (an inf in b has a direction)
+    if undefined.any():
+        theta4, theta5, s5 = (np.where(undefined, 0.0, v) for v in (theta4, theta5, s5))
     return TwoLinkSolution(theta4_abs=theta4, theta5_rel=theta5, elbow_sine=s5, valid=valid)
 
 
