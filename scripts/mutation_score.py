@@ -138,7 +138,7 @@ def _apply(node: ast.AST) -> None:
         node.id = NAME_SWAP[node.id]
     elif isinstance(node, ast.Attribute):
         node.attr = NAME_SWAP[node.attr]
-    elif isinstance(node, ast.Constant):
+    elif isinstance(node, ast.Constant) and isinstance(node.value, float):
         node.value = node.value * 1.01
     elif isinstance(node, ast.UnaryOp):
         node.op = ast.UAdd()
