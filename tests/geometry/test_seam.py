@@ -90,3 +90,13 @@ def test_joint2_sits_on_the_plinth_axis_at_the_pipe_centre_height(cfg):
     np.testing.assert_array_equal(joint2, seam.joint2_in_world)
     # Joint 2 lies level with the pipe centre, a pipe.distance away along -x.
     np.testing.assert_allclose(seam.centre_in_world - seam.joint2_in_world, [3.4, 0.0])
+
+
+@pytest.mark.parametrize("turns", [1, 2, -1, -3])
+def test_start_just_past_a_whole_turn_takes_that_turn_off_the_tool(cfg, turns):
+    # A start angle just past 2 pi k (beyond the first turn) puts the tool k + 1 turns back.
+    start = 2 * math.pi * turns + 0.01
+    seam = seam_from_config(cfg.replace(**{"weld.start_angle": start}))
+    np.testing.assert_allclose(seam.tool_offset, -2 * math.pi * (turns + 1), rtol=1e-15)
+    tool0 = seam_points(seam, [start]).tool_angle[0]
+    np.testing.assert_allclose(tool0, 0.01 - math.pi, atol=1e-12)

@@ -177,8 +177,9 @@ def test_ramp_as_long_as_half_the_weld_is_rejected():
     law = _law(travel_speed=0.1)  # arc takes 31.7 s
     half = law.arc_length / law.travel_speed  # 2 T_r >= S/V + T_r  <=>  T_r >= S/V
     _law(travel_speed=0.1, ramp_time=half * 0.999)
-    with pytest.raises(ConfigError, match="weld.ramp_time"):
+    with pytest.raises(ConfigError, match="weld.ramp_time") as err:
         _law(travel_speed=0.1, ramp_time=half)
+    assert f"less than {half:.6g} s" in str(err.value)  # the limit it names is S / V
 
 
 @pytest.mark.parametrize("dt", [0.0, -0.1, math.inf, math.nan])
