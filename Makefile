@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 CONFIG ?= robot_description/config/paper.yaml
 
-.PHONY: demo test lint bench venv dev clean docs docs-images docs-animation chromium package-check
+.PHONY: demo test lint bench venv dev clean docs docs-images docs-animation chromium package-check mutation
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -67,6 +67,12 @@ test: dev chromium
 # against the lowest dependency versions (constraints/lowest.txt). About 5 minutes.
 package-check: dev chromium
 	PYTHON=$(PYTHON) bash .ci/package_checks.sh
+
+# Mutation score of the six core maths modules (issue 12); not part of `make test`.
+# A fixed-seed sample of MUTANTS per module, each against its module's fast tests.
+MUTANTS ?= 40
+mutation: dev
+	$(BIN)/python scripts/mutation_score.py --per-module $(MUTANTS) --jobs 2
 
 bench: dev
 	$(BIN)/python benchmarks/run_all.py
