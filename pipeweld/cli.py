@@ -242,7 +242,13 @@ def _run_weld(args: argparse.Namespace) -> int:
         extra["weld.travel_speed"] = args.speed_mm_min / 60000.0
     if args.no_verify:
         extra["verify.enabled"] = False
-    cfg = config_from_args(args, extra)
+    try:
+        cfg = config_from_args(args, extra)
+    except ConfigError as exc:  # name the option the user gave, not only the field it set
+        if args.speed_mm_min is None or exc.field != "weld.travel_speed":
+            raise
+        raise ConfigError(f"--speed-mm-min {args.speed_mm_min!r} (weld.travel_speed)",
+                          exc.value, exc.expected) from None
     option = "-o" if args.output is not None else "-o (default out/<config name>)"
     out = check_output_dir(
         args.output if args.output is not None else Path("out") / cfg.name, option, parents=True
