@@ -28,9 +28,21 @@ def point_segment_distance(p: ArrayLike, a: ArrayLike, b: ArrayLike) -> Array:
     p, a, b = (np.asarray(v, dtype=float) for v in (p, a, b))
     abx, abz = b[..., 0] - a[..., 0], b[..., 1] - a[..., 1]
     apx, apz = p[..., 0] - a[..., 0], p[..., 1] - a[..., 1]
-    den = abx * abx + abz * abz
-    t = (apx * abx + apz * abz) / np.where(den > 0.0, den, 1.0)
-    t = np.clip(t, 0.0, 1.0)
+    length2 = abx * abx + abz * abz
+    return _offset_distance(apx, apz, abx, abz, np.where(length2 > 0.0, length2, 1.0))
+
+
+def _offset_distance(apx: Array, apz: Array, abx: Array, abz: Array, den: Array) -> Array:
+    """Distance [m] from points p to segments a-b, from their parts (shared by callers).
+
+    Args:
+        apx: x of p - a [m].
+        apz: z of p - a [m].
+        abx: x of b - a [m].
+        abz: z of b - a [m].
+        den: |b - a|^2 where positive, else 1 [m^2].
+    """
+    t = np.clip((apx * abx + apz * abz) / den, 0.0, 1.0)
     return np.hypot(apx - t * abx, apz - t * abz)
 
 
@@ -116,14 +128,18 @@ def column_distance(a: ArrayLike, b: ArrayLike, column_height: ArrayLike) -> Arr
     ax, az, bx, bz = a[..., 0], a[..., 1], b[..., 0], b[..., 1]
     da = np.hypot(ax, az - np.clip(az, 0.0, h))
     db = np.hypot(bx, bz - np.clip(bz, 0.0, h))
-    top = np.stack([np.zeros_like(ax), np.broadcast_to(h, ax.shape)], axis=-1)
-    dt = point_segment_distance(top, a, b)
-    d0 = point_segment_distance(np.zeros(2), a, b)
+    # The column ends (0, h) and (0, 0) to the segment, as point_segment_distance
+    # computes them, with the segment's terms computed once for both ends.
+    abx, abz = bx - ax, bz - az
+    length2 = abx * abx + abz * abz
+    den = np.where(length2 > 0.0, length2, 1.0)
+    apx = 0.0 - ax
+    dt = _offset_distance(apx, h - az, abx, abz, den)
+    d0 = _offset_distance(apx, 0.0 - az, abx, abz, den)
     dist = np.minimum(np.minimum(da, db), np.minimum(dt, d0))
-    dx = bx - ax
-    crosses = (ax * bx <= 0.0) & (dx != 0.0)
-    t = np.where(dx != 0.0, -ax / np.where(dx != 0.0, dx, 1.0), 0.0)
-    zc = az + t * (bz - az)
+    crosses = (ax * bx <= 0.0) & (abx != 0.0)
+    t = np.where(abx != 0.0, -ax / np.where(abx != 0.0, abx, 1.0), 0.0)
+    zc = az + t * abz
     inside = crosses & (zc >= 0.0) & (zc <= h)
     return np.where(inside, 0.0, dist)
 

@@ -154,7 +154,8 @@ def _nodes(
         h = j2[1]
         col = np.minimum(column_distance(p4b, j5, h), column_distance(j5, p6b, h))
         tip = pts.tip_position_in_world.reshape(p6.shape)
-        col = np.minimum(col, column_distance(p6b, np.broadcast_to(tip, j5.shape), h))
+        # Link 6 depends on the rung only: evaluated once per rung, then broadcast.
+        col = np.minimum(col, column_distance(p6, tip, h))
         ok &= col >= s.plinth_margin
         clear = np.minimum(clear, col)
     wind = wind + subtended_angle(p4b, j5, c) + subtended_angle(j5, p6b, c)

@@ -277,10 +277,11 @@ def refine_free_angles(
     ncoef = spline.c.shape[0]
     terms = _residual_terms(spline.c, knots, phi[:1], seam, lengths, s).shape[1]
     spans = np.clip(np.searchsorted(knots, phi, side="right") - 1, 3, ncoef - 1)
-    sparsity = lil_matrix((count * terms, 2 * ncoef), dtype=int)
-    for j, span in enumerate(spans):
-        for i in range(span - 3, span + 1):
-            sparsity[j * terms : (j + 1) * terms, 2 * i : 2 * i + 2] = 1
+    # Sample j's residuals depend on coefficients span-3..span, i.e. on columns
+    # 2 (span - 3) .. 2 span + 1 of the (count * terms, 2 ncoef) Jacobian.
+    column = np.arange(2 * ncoef)[None, :]
+    band = (column >= 2 * (spans[:, None] - 3)) & (column <= 2 * spans[:, None] + 1)
+    sparsity = lil_matrix(np.repeat(band, terms, axis=0).astype(int))
 
     def fun(x: Array) -> Array:
         return _residual_terms(x.reshape(ncoef, 2), knots, phi, seam, lengths, s).ravel()
