@@ -113,7 +113,22 @@ def pipe_distance(a: ArrayLike, b: ArrayLike, centre: ArrayLike, radius: float) 
     return point_segment_distance(centre, a, b) - radius
 
 
-def column_distance(a: ArrayLike, b: ArrayLike, column_height: ArrayLike) -> Array:
+def column_point_distance(p: ArrayLike, column_height: ArrayLike) -> Array:
+    """Distance [m] of points ``p`` to the plinth column x = 0, z in [0, column_height].
+
+    ``column_height`` [m] broadcasts against the points' leading shape.
+    """
+    p = np.asarray(p, dtype=float)
+    pz = p[..., 1]
+    return np.hypot(p[..., 0], pz - np.clip(pz, 0.0, np.asarray(column_height, dtype=float)))
+
+
+def column_distance(
+    a: ArrayLike,
+    b: ArrayLike,
+    column_height: ArrayLike,
+    end_distances: tuple[ArrayLike, ArrayLike] | None = None,
+) -> Array:
     """Distance [m] of segments a-b to the plinth column x = 0, z in [0, column_height].
 
     ``column_height`` [m] broadcasts against the segments' leading shape.
@@ -121,13 +136,23 @@ def column_distance(a: ArrayLike, b: ArrayLike, column_height: ArrayLike) -> Arr
     Specialised segment-to-segment distance for the vertical column: zero where
     the segment crosses x = 0 within the column, else the least of the ends'
     distances to the column and the column ends' distances to the segment.
+
+    Args:
+        a: (..., 2) first ends [m].
+        b: (..., 2) second ends [m].
+        column_height: top of the column [m].
+        end_distances: :func:`column_point_distance` of a and of b, broadcastable to the
+            segments' shape, when the caller has them (consecutive links share a joint);
+            None: computed here.
     """
     a = np.asarray(a, dtype=float)
     b = np.asarray(b, dtype=float)
     h = np.asarray(column_height, dtype=float)  # broadcastable to the segments' shape
     ax, az, bx, bz = a[..., 0], a[..., 1], b[..., 0], b[..., 1]
-    da = np.hypot(ax, az - np.clip(az, 0.0, h))
-    db = np.hypot(bx, bz - np.clip(bz, 0.0, h))
+    if end_distances is None:
+        da, db = column_point_distance(a, h), column_point_distance(b, h)
+    else:
+        da, db = (np.asarray(d, dtype=float) for d in end_distances)
     # The column ends (0, h) and (0, 0) to the segment, as point_segment_distance
     # computes them, with the segment's terms computed once for both ends.
     abx, abz = bx - ax, bz - az

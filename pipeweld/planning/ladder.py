@@ -24,7 +24,12 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.exceptions import InfeasiblePath
-from pipeweld.geometry.clearance import column_distance, pipe_distance, subtended_angle
+from pipeweld.geometry.clearance import (
+    column_distance,
+    column_point_distance,
+    pipe_distance,
+    subtended_angle,
+)
 from pipeweld.geometry.ik import solve_two_link, unit
 from pipeweld.geometry.kinematics import wrap_angle, wrap_angle_float32
 from pipeweld.geometry.seam import Seam, seam_points
@@ -152,10 +157,14 @@ def _nodes(
     clear = np.minimum(np.minimum(clear, c45), f5)
     if s.plinth_margin is not None:
         h = j2[1]
-        col = np.minimum(column_distance(p4b, j5, h), column_distance(j5, p6b, h))
+        # Joint 4 depends on the node only, joint 6 and link 6 on the rung only: each is
+        # evaluated at its own shape and broadcast; joint 5 is shared by links 4 and 5.
+        e4, e5, e6 = (column_point_distance(p, h) for p in (p4, j5, p6))
+        col = np.minimum(
+            column_distance(p4b, j5, h, (e4, e5)), column_distance(j5, p6b, h, (e5, e6))
+        )
         tip = pts.tip_position_in_world.reshape(p6.shape)
-        # Link 6 depends on the rung only: evaluated once per rung, then broadcast.
-        col = np.minimum(col, column_distance(p6, tip, h))
+        col = np.minimum(col, column_distance(p6, tip, h, (e6, column_point_distance(tip, h))))
         ok &= col >= s.plinth_margin
         clear = np.minimum(clear, col)
     wind = wind + subtended_angle(p4b, j5, c) + subtended_angle(j5, p6b, c)
@@ -185,6 +194,48 @@ def _node_grids(
     return _Rungs(
         *(np.concatenate([getattr(p, f) for p in parts]) for f in _Rungs.__dataclass_fields__)
     )
+
+
+def _edge_costs(
+    d3: NDArray[np.float32],
+    d4: NDArray[np.float32],
+    d5: NDArray[np.float32],
+    dphi: np.float32,
+    base_cost: NDArray[np.float32],
+    base_big: NDArray[np.float32],
+    soft: np.float32,
+    wsoft: np.float32,
+) -> tuple[NDArray[np.float32], NDArray[np.float32]]:
+    """Edge costs and largest joint steps of one rung's edges, float32, overwriting d4 and d5.
+
+    The cost is ``base_cost + s4^2 + s5^2 + s6^2 + wsoft (over(s4) + over(s5) + over(s6))``
+    with the joint steps ``s4 = d4 - d3``, ``s5 = d5 - d4``, ``s6 = dphi - d5`` and
+    ``over(x) = max(|x| - soft, 0)^2``, summed left to right; the largest step is
+    ``max(base_big, |s4|, |s5|, |s6|)``. The operations (and so the roundings) are those of
+    the plain expressions, done in place to spare the temporaries.
+    """
+    s4 = d4 - d3
+    s5 = np.subtract(d5, d4, out=d4)
+    s6 = np.subtract(dphi, d5, out=d5)
+    a4, a5, a6 = np.abs(s4), np.abs(s5), np.abs(s6)
+
+    def over(magnitude: NDArray[np.float32]) -> NDArray[np.float32]:
+        excess = magnitude - soft
+        np.maximum(excess, np.float32(0.0), out=excess)
+        return np.multiply(excess, excess, out=excess)
+
+    edge = np.multiply(s4, s4, out=s4)
+    edge += base_cost
+    edge += np.multiply(s5, s5, out=s5)
+    edge += np.multiply(s6, s6, out=s6)
+    penalty = over(a4)
+    penalty += over(a5)
+    penalty += over(a6)
+    penalty *= wsoft
+    edge += penalty
+    big = np.maximum(a4, base_big, out=a4)
+    np.maximum(big, np.maximum(a5, a6, out=a5), out=big)
+    return edge, big
 
 
 def search_ladder(
@@ -238,10 +289,10 @@ def search_ladder(
     for r in range(1, len(phi)):
         d4 = wrap_angle_float32(theta4_32[r][None] - theta4_32[r - 1][gather])
         d5 = wrap_angle_float32(theta5_32[r][None] - theta5_32[r - 1][gather])
-        s4, s5, s6 = d4 - d3, d5 - d4, dphi - d5
-        edge = base_cost + s4 * s4 + s5 * s5 + s6 * s6 + wsoft * (over(s4) + over(s5) + over(s6))
-        big = np.maximum(np.maximum(base_big, np.abs(s4)), np.maximum(np.abs(s5), np.abs(s6)))
-        cand = np.where(big <= np.float32(s.max_step), cost[gather] + edge, np.float32(np.inf))
+        edge, big = _edge_costs(d3, d4, d5, dphi, base_cost, base_big, soft, wsoft)
+        cand = cost[gather]
+        cand += edge  # cost[gather] + edge, in cost's dtype
+        cand = np.where(big <= np.float32(s.max_step), cand, np.float32(np.inf))
         arg = np.argmin(cand, axis=0)
         best = cand[arg, cols]
         cost = np.where(feasible[r], best + penalty[r], np.inf)

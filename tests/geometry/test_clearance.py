@@ -4,6 +4,7 @@ from pipeweld.geometry.clearance import (
     chain_clearance,
     chain_winding,
     column_distance,
+    column_point_distance,
     point_segment_distance,
     segment_segment_distance,
     subtended_angle,
@@ -48,6 +49,30 @@ def test_segment_segment_and_column_distance_against_dense_sampling():
         a * 2, b * 2, np.zeros((300, 2)), np.column_stack([np.zeros(300), h])
     )
     np.testing.assert_allclose(col, gen, atol=1e-12)
+
+
+def test_column_point_distance_against_dense_sampling_and_shared_ends():
+    rng = np.random.default_rng(7)
+    p = rng.uniform(-2, 3, (200, 2))
+    h = rng.uniform(0.5, 2.5, 200)
+    d = column_point_distance(p, h)
+    for i in range(0, 200, 10):
+        column = dense(np.zeros(2), np.array([0.0, h[i]]), 4001)
+        ref = np.min(np.linalg.norm(column - p[i], axis=1))
+        assert -1e-12 <= ref - d[i] <= 0.5 * h[i] / 4000 + 1e-12
+    # By hand: beside, above and below the column of height 1.
+    np.testing.assert_allclose(column_point_distance([[0.3, 0.5], [3.0, 5.0], [-3.0, -4.0]], 1.0),
+                               [0.3, 5.0, 5.0], rtol=1e-15)  # fmt: skip
+    # Ends' distances passed in (as the ladder shares them between links) change nothing,
+    # bit for bit, also when they broadcast (an end common to every segment).
+    a, b = rng.uniform(-2, 2, (2, 200, 2))
+    ends = (column_point_distance(a, h), column_point_distance(b, h))
+    assert np.array_equal(column_distance(a, b, h, ends), column_distance(a, b, h))
+    a0 = a[:1]
+    hb = np.full(200, h[0])
+    shared = (column_point_distance(a0, h[:1]), column_point_distance(b, hb))
+    assert np.array_equal(column_distance(np.broadcast_to(a0, b.shape), b, hb, shared),
+                          column_distance(np.broadcast_to(a0, b.shape), b, hb))  # fmt: skip
 
 
 def test_chain_clearance_and_winding():
