@@ -99,31 +99,38 @@ class _Rungs:
     clearance: Array
 
 
-def _nodes(
-    seam: Seam,
-    phi: Array,
-    theta2: Array,
-    theta3: Array,
-    lengths: tuple,
-    radius: float,
-    s: LadderSettings,
-) -> _Rungs:
-    """Evaluate nodes (Theta2, Theta3) on every rung, vectorised by broadcasting.
+@dataclass(frozen=True)
+class _Proximal:
+    """Links 2 and 3 at the nodes, which do not depend on the rung.
+
+    Attributes:
+        joint4_in_world: (S or 1, ..., 2) joint 4 [m].
+        ok: (S or 1, ...) True where links 2 and 3 keep their margins.
+        clearance: (S or 1, ...) smallest clearance of links 2 and 3 to any obstacle [m].
+        winding: (S or 1, ...) angle links 2 and 3 subtend at the pipe centre [rad].
+    """
+
+    joint4_in_world: Array
+    ok: NDArray[np.bool_]
+    clearance: Array
+    winding: Array
+
+
+def _proximal(
+    seam: Seam, theta2: Array, theta3: Array, lengths: tuple, radius: float, s: LadderSettings
+) -> _Proximal:
+    """Evaluate links 2 and 3 at nodes (Theta2, Theta3), vectorised by broadcasting.
 
     Args:
         seam: the seam.
-        phi: (S,) rung angles [rad].
         theta2: (S or 1, ...) Theta2 of the nodes [rad]; links 2 and 3 are
             evaluated at this (possibly smaller) shape, so a rung-independent grid is cheap.
         theta3: (S or 1, ...) Theta3 of the nodes [rad], broadcastable with theta2.
         lengths: L2..L6 [m].
         radius: pipe radius R [m].
         s: the settings.
-
-    Returns:
-        Arrays of shape (S, ...) (the broadcast node shape).
     """
-    l2, l3, l4, l5, _ = lengths
+    l2, l3 = lengths[:2]
     c = seam.centre_in_world
     j2 = seam.joint2_in_world
     j3 = j2 + l2 * unit(theta2)
@@ -139,7 +146,30 @@ def _nodes(
         ok &= col >= s.plinth_margin
         clear = np.minimum(clear, col)
     clear = np.minimum(clear, floor)
+    return _Proximal(p4, ok, clear, wind)
 
+
+def _nodes(
+    seam: Seam, phi: Array, proximal: _Proximal, lengths: tuple, radius: float, s: LadderSettings
+) -> _Rungs:
+    """Evaluate the nodes on every rung, vectorised by broadcasting.
+
+    Args:
+        seam: the seam.
+        phi: (S,) rung angles [rad].
+        proximal: links 2 and 3 at the nodes, from :func:`_proximal`.
+        lengths: L2..L6 [m].
+        radius: pipe radius R [m].
+        s: the settings.
+
+    Returns:
+        Arrays of shape (S, ...) (the broadcast node shape).
+    """
+    _, _, l4, l5, _ = lengths
+    c = seam.centre_in_world
+    j2 = seam.joint2_in_world
+    p4 = proximal.joint4_in_world
+    ok, clear, wind = proximal.ok, proximal.clearance, proximal.winding
     extra = (1,) * (p4.ndim - 2)
     pts = seam_points(seam, phi)
     p6 = pts.joint6_position_in_world.reshape((len(phi),) + extra + (2,))
@@ -186,9 +216,9 @@ def _node_grids(
     """
     n = s.grid_count
     grid = -np.pi + 2.0 * np.pi * np.arange(n) / n
+    proximal = _proximal(seam, grid[None, :, None], grid[None, None, :], lengths, radius, s)
     parts = [
-        _nodes(seam, phi[i : i + block], grid[None, :, None], grid[None, None, :], lengths,
-               radius, s)  # fmt: skip
+        _nodes(seam, phi[i : i + block], proximal, lengths, radius, s)
         for i in range(0, len(phi), block)
     ]
     return _Rungs(
@@ -369,7 +399,7 @@ def refine_ladder(
     span = hf * np.arange(-window, window + 1)
     t2 = coarse.link_angles[:, 0, None, None] + span[None, :, None]
     t3 = coarse.link_angles[:, 1, None, None] + span[None, None, :]
-    nodes = _nodes(seam, phi, t2, t3, lengths, radius, s)
+    nodes = _nodes(seam, phi, _proximal(seam, t2, t3, lengths, radius, s), lengths, radius, s)
     k = span.size**2
     th2 = np.broadcast_to(t2, (rungs, span.size, span.size)).reshape(rungs, k)
     th3 = np.broadcast_to(t3, (rungs, span.size, span.size)).reshape(rungs, k)
