@@ -25,7 +25,7 @@ from pipeweld.geometry.kinematics import task_jacobian
 from pipeweld.motion.time_law import TimeLaw
 from pipeweld.motion.time_series import rms_in_time
 from pipeweld.motion.trajectory import WeldTrajectory
-from pipeweld.reports.feasibility import infeasibility_reasons
+from pipeweld.reports.feasibility import infeasibility_reasons, joint_position_limits
 
 Array = NDArray[np.float64]
 
@@ -52,13 +52,9 @@ def joint_statistics(traj: WeldTrajectory, cfg: Config) -> dict[str, dict[str, A
     power = np.abs(effort * traj.dq)
     out: dict[str, dict[str, Any]] = {}
     r = cfg.robot
-    for j in range(6):
+    for j, (lo, hi) in enumerate(joint_position_limits(cfg)):
         v_limit = r.plinth_velocity_limit if j == 0 else r.velocity_limit
         e_limit = r.plinth_effort_limit if j == 0 else r.effort_limit
-        if j == 0:
-            lo, hi = r.plinth_travel
-        else:
-            lo, hi = -r.joint_limit, r.joint_limit
         peak_v = float(np.max(np.abs(traj.dq[:, j])))
         peak_e = float(np.max(np.abs(effort[:, j])))
         q_min, q_max = float(np.min(traj.q[:, j])), float(np.max(traj.q[:, j]))
