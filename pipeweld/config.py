@@ -36,6 +36,7 @@ from pipeweld.field_checks import (
     each,
     in_range,
     known_material,
+    each_or_empty,
     one_of,
     spec,
 )
@@ -166,7 +167,6 @@ class PlannerConfig:
     plinth_margin: float = spec(
         0.05, in_range(0.0, 100.0), "min distance of links 3..6 to the column [m]"
     )
-    plinth_obstacle: bool = spec(True, None, "the plinth column stands in the arm plane")
     # Bounded: a finer setting multiplies the search's time and memory (a 2 deg grid
     # already takes ~15 s and 0.8 GB on 2 cores).
     sample_spacing: float = spec(
@@ -195,6 +195,71 @@ class PlannerConfig:
         math.radians(20.0),
         in_range(math.radians(2.0), math.radians(90.0)),
         "seam-angle knot spacing of the smoothing splines [rad]",
+    )
+    objective: str = spec(
+        "torque",
+        one_of("torque", "clearance"),
+        "torque: least peak weighted joint effort; clearance: keep away from the obstacles",
+    )
+    effort_weights: tuple[float, ...] = spec(
+        (),
+        each_or_empty(in_range(0.0, 1e6, True), 5),
+        "weights of the efforts of joints 2..6 in the torque objective; [] = from the "
+        "link-root section moduli [-]",
+    )
+    link_margin: float = spec(
+        0.01, in_range(0.0, 100.0), "min surface distance between links that share a plane [m]"
+    )
+    torch_margin: float = spec(
+        0.005,
+        in_range(0.0, 100.0),
+        "min surface distance of the torch body to the pipe and to links in its plane [m]",
+    )
+
+
+#: Where the plinth column stands relative to the link layers (construction.column).
+COLUMN_PLACES = ("auto", "behind", "in_plane")
+
+
+@dataclass(frozen=True)
+class ConstructionConfig:
+    """How the links are assembled along the joint axes (pipeweld.geometry.construction).
+
+    ``stacked``: link k+1 is mounted beside link k along the joint axis, offset by the link
+    thickness plus ``gap``, on the ``side`` given; links in different layers pass each other.
+    ``coplanar``: every link in one plane; links may not cross.
+    """
+
+    kind: str = spec("stacked", one_of("stacked", "coplanar"), "stacked or coplanar links")
+    gap: float = spec(
+        0.006, in_range(1e-3, 1.0), "axial gap between neighbouring link layers [m]"
+    )
+    side: str = spec(
+        "+y", one_of("+y", "-y"), "world direction in which each next link is mounted"
+    )
+    column: str = spec(
+        "auto",
+        one_of(*COLUMN_PLACES),
+        "plinth column: behind link 2 (out of the links' planes) or in_plane with them; "
+        "auto = behind when stacked, in_plane when coplanar",
+    )
+
+    @property
+    def column_in_plane(self) -> bool:
+        """True when the column shares the planes of the links (it is an obstacle to them)."""
+        if self.column == "auto":
+            return self.kind == "coplanar"
+        return self.column == "in_plane"
+
+
+@dataclass(frozen=True)
+class TorchConfig:
+    """The welding torch on link 6: a cylinder coaxial with the link, ending at the nozzle."""
+
+    length: float = spec(0.25, in_range(1e-3, 10.0), "torch body length along link 6 [m]")
+    radius: float = spec(0.015, in_range(1e-4, 1.0), "torch body (nozzle) radius [m]")
+    stickout: float = spec(
+        0.015, in_range(0.0, 1.0), "electrode extension from the nozzle to the tip [m]"
     )
 
 
@@ -298,6 +363,8 @@ class Config:
     pipe: PipeConfig = field(default_factory=PipeConfig)
     weld: WeldConfig = field(default_factory=WeldConfig)
     planner: PlannerConfig = field(default_factory=PlannerConfig)
+    construction: ConstructionConfig = field(default_factory=ConstructionConfig)
+    torch: TorchConfig = field(default_factory=TorchConfig)
     motors: MotorsConfig = field(default_factory=MotorsConfig)
     structure: StructureConfig = field(default_factory=StructureConfig)
     verify: VerifyConfig = field(default_factory=VerifyConfig)
@@ -461,6 +528,7 @@ def config_from_dict(data: Any, name: str = "config") -> Config:
     for key in data:
         if key not in sections:
             raise ConfigError(key, data[key], "a known section: " + ", ".join(sections))
+    data = _map_legacy_keys(data)
     hints = get_type_hints(Config)
     kwargs = {k: _section_from_dict(hints[k], data.get(k), k) for k in sections}
     cfg = Config(name=name, **kwargs)
@@ -468,6 +536,42 @@ def config_from_dict(data: Any, name: str = "config") -> Config:
     validate_derived(cfg)
     validate_steps(cfg)
     return cfg
+
+
+#: Keys of earlier versions, and the key each now maps to.
+LEGACY_KEYS = {"planner.plinth_obstacle": "construction.column (true: in_plane, false: behind)"}
+
+
+def _map_legacy_keys(data: Mapping[str, Any]) -> Mapping[str, Any]:
+    """Map the keys of earlier versions (:data:`LEGACY_KEYS`) onto today's.
+
+    ``planner.plinth_obstacle: true`` (the column stands in the arm plane) is
+    ``construction.column: in_plane``; ``false`` (a layered arm) is ``behind``.
+
+    Raises:
+        ConfigError: on a legacy value that is not a bool, or that contradicts the new key.
+    """
+    planner = data.get("planner")
+    if not isinstance(planner, Mapping) or "plinth_obstacle" not in planner:
+        return data
+    value = planner["plinth_obstacle"]
+    if not isinstance(value, bool):
+        raise ConfigError("planner.plinth_obstacle", value, "true or false")
+    place = "in_plane" if value else "behind"
+    out = dict(data)
+    out["planner"] = {k: v for k, v in planner.items() if k != "plinth_obstacle"}
+    construction = out.get("construction") or {}
+    if not isinstance(construction, Mapping):
+        return out  # the section check names it
+    given = construction.get("column", "auto")
+    if given not in ("auto", place):
+        raise ConfigError(
+            "planner.plinth_obstacle",
+            value,
+            f"consistent with construction.column {given!r} (it maps to {place})",
+        )
+    out["construction"] = {**construction, "column": place}
+    return out
 
 
 def validate_geometry(cfg: Config) -> None:
@@ -482,6 +586,19 @@ def validate_geometry(cfg: Config) -> None:
     h = cfg.pipe.centre_height
     if not lo <= h <= hi:
         raise ConfigError("pipe.centre_height", h, f"within robot.plinth_travel [{lo}, {hi}]")
+    t, l6 = cfg.torch, cfg.robot.link_lengths[4]
+    if t.stickout + t.length >= l6:
+        raise ConfigError(
+            "torch.length", t.length, f"< L6 - torch.stickout = {l6 - t.stickout:.6g} m"
+        )
+    nozzle_gap = cfg.weld.standoff + t.stickout  # the nozzle face to the pipe surface
+    if nozzle_gap < cfg.planner.torch_margin:
+        raise ConfigError(
+            "torch.stickout",
+            t.stickout,
+            f">= planner.torch_margin - weld.standoff = "
+            f"{cfg.planner.torch_margin - cfg.weld.standoff:.6g} m (the nozzle hits the pipe)",
+        )
     if cfg.pipe.centre_height - cfg.pipe.radius <= 0.0:
         raise ConfigError(
             "pipe.centre_height", h, f"above the pipe radius {cfg.pipe.radius} (pipe in the floor)"

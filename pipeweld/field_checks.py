@@ -85,6 +85,21 @@ def each(check: Check, length: int | None = None) -> Check:
     return check_all
 
 
+def each_or_empty(check: Check, length: int) -> Check:
+    """Return a check of an empty list (meaning "derive it") or of ``length`` valid values."""
+    full = each(check, length)
+
+    def check_list(values: tuple) -> str | None:
+        if len(values) == 0:
+            return None
+        err = full(values)
+        return None if err is None else f"[] or {err}"
+
+    check_list.element = check  # type: ignore[attr-defined]
+    check_list.length = length  # type: ignore[attr-defined]
+    return check_list
+
+
 def known_material(name: str) -> str | None:
     """Check a material name against the packaged table pipeweld/data/materials.yaml."""
     names = load_materials()

@@ -5,6 +5,7 @@ Layer 1 of the package: it may import the base modules.
 
 __all__ = [
     "clearance",
+    "construction",
     "ik",
     "kinematics",
     "seam",

@@ -228,7 +228,7 @@ def weld_trajectory(
     seam = seam_from_config(cfg)
     target = seam_points(seam, joints.phi)
     tip = pose.tip_position_in_world
-    column = joints.q[:, 0] if cfg.planner.plinth_obstacle else None
+    column = joints.q[:, 0] if cfg.construction.column_in_plane else None
     clear = chain_clearance(
         pose.joint_positions_in_world, seam.centre_in_world, cfg.pipe.radius, column
     )

@@ -67,7 +67,7 @@ def check_geometry(cfg: Config, seam: Seam, phi: Array) -> None:
             valid=f">= {inner:.4g} m",
         )
     pl = cfg.planner
-    if pl.plinth_obstacle:
+    if cfg.construction.column_in_plane:
         gap = cfg.pipe.distance - seam.wrist_radius
         if gap < pl.plinth_margin:
             # phi where the tip faces the plinth: pi modulo 2 pi, within the weld range.
@@ -75,7 +75,7 @@ def check_geometry(cfg: Config, seam: Seam, phi: Array) -> None:
             raise InfeasiblePath(
                 "link 6 sweeps through the plinth column when the tip faces the plinth "
                 "(pipe.distance must exceed R + standoff + L6 + plinth_margin, "
-                "or set planner.plinth_obstacle: false for a layered arm)",
+                "or set construction.column: behind for a stacked arm)",
                 phi=math.pi + 2.0 * math.pi * k,
                 value=cfg.pipe.distance,
                 valid=f"pipe.distance >= {seam.wrist_radius + pl.plinth_margin:.4g} m",

@@ -116,7 +116,7 @@ def _ladder_settings(cfg: Config, sigma: float, winding: int) -> LadderSettings:
         winding=winding,
         clearance_margin=pl.clearance_margin,
         floor_margin=pl.floor_margin,
-        plinth_margin=pl.plinth_margin if pl.plinth_obstacle else None,
+        plinth_margin=pl.plinth_margin if cfg.construction.column_in_plane else None,
         clearance_target=max(pl.clearance_target, pl.clearance_margin),
         min_elbow_sine=pl.min_elbow_sine,
         max_step=3.0 * pl.max_joint_rate * (2.0 * math.pi / n),
@@ -201,7 +201,7 @@ def _refine_settings(
     return RefineSettings(
         sigma=sigma,
         pipe_radius=cfg.pipe.radius,
-        column_height=cfg.pipe.centre_height if pl.plinth_obstacle else None,
+        column_height=cfg.pipe.centre_height if cfg.construction.column_in_plane else None,
         clearance_target=max(pl.clearance_target, pl.clearance_margin),
         margins=(pl.clearance_margin, pl.floor_margin, pl.plinth_margin),
         max_joint_rate=pl.max_joint_rate,
@@ -215,7 +215,7 @@ def _refine_settings(
 
 def _joint_path(cfg: Config, seam: Seam, ladder: LadderPath, sigma: float, spline) -> JointPath:
     """Build a JointPath of the free-angle spline whose Theta4, Theta5 unwrap continuously."""
-    column_height = cfg.pipe.centre_height if cfg.planner.plinth_obstacle else None
+    column_height = cfg.pipe.centre_height if cfg.construction.column_in_plane else None
 
     def path(reference_phi: Array, reference_theta45: Array) -> JointPath:
         return JointPath(

@@ -55,7 +55,7 @@ def check_path(cfg, p, fine_factor=10):
     assert d_pipe.min() >= pl.clearance_margin
     np.testing.assert_allclose(jp.clearance(fine), d_pipe.min(axis=1), atol=1e-12)
     assert pts[..., 1].min() >= pl.floor_margin
-    if pl.plinth_obstacle:
+    if cfg.construction.column_in_plane:
         top = np.array([0.0, cfg.pipe.centre_height])
         d_col = segment_segment_distance(pts[:, 1:5], pts[:, 2:6], np.zeros(2), top)
         assert d_col.min() >= pl.plinth_margin

@@ -151,7 +151,7 @@ def _check_invariants(cfg: Config, result) -> None:
     pipe = _segment_distance(centre, j[:, 0:4], j[:, 1:5]) - cfg.pipe.diameter / 2.0
     assert pipe.min() >= pl.clearance_margin - CLEARANCE_TOL, pipe.min()
     assert j[..., 1].min() >= pl.floor_margin - CLEARANCE_TOL, j[..., 1].min()
-    if pl.plinth_obstacle:
+    if cfg.construction.column_in_plane:
         for k in range(1, 5):
             d = _column_distance(j[:, k], j[:, k + 1], q[:, 0])
             assert d.min() >= pl.plinth_margin - CLEARANCE_TOL, (k, d.min())
