@@ -34,9 +34,9 @@ from pipeweld.field_checks import (
     Check,
     at_least,
     each,
+    each_or_empty,
     in_range,
     known_material,
-    each_or_empty,
     one_of,
     spec,
 )

@@ -138,7 +138,8 @@ def arm_layout(cfg: Config) -> ArmLayout:
         lo, hi = sorted((links[0].y_centre, links[-1].y_centre))
         column = BodyExtent("column", 0.5 * (lo + hi), 0.5 * (hi - lo) + half_t, 0.5 * r.width)
     else:
-        column = BodyExtent("column", -side * max(pitch, r.thickness + c.gap), half_t, 0.5 * r.width)
+        behind = -side * max(pitch, r.thickness + c.gap)
+        column = BodyExtent("column", behind, half_t, 0.5 * r.width)
     torch = BodyExtent("torch", links[-1].y_centre, t.radius, t.radius)
     bodies = (column, *links, torch)
     pairs = tuple(
