@@ -122,7 +122,7 @@ def _clearance_reasons(traj: WeldTrajectory, cfg: Config) -> list[dict[str, Any]
     if traj.floor_clearance is not None:
         checks.append(("floor_clearance", "the arm above the floor", traj.floor_clearance,
                        pl.floor_margin, "planner.floor_margin"))
-    if traj.plinth_clearance is not None and pl.plinth_obstacle:
+    if traj.plinth_clearance is not None and cfg.construction.column_in_plane:
         checks.append(("plinth_clearance", "links 3..6 to the plinth column",
                        traj.plinth_clearance, pl.plinth_margin, "planner.plinth_margin"))
     out: list[dict[str, Any]] = []
