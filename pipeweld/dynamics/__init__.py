@@ -7,6 +7,7 @@ __all__ = [
     "chain",
     "newton_euler",
     "op_tape",
+    "planar_effort",
     "rigid_body",
     "sparse_vectors",
 ]

@@ -1,0 +1,150 @@
+"""Joint efforts of the planar arm in closed form, vectorised over many poses.
+
+Every joint axis of links 2..6 is normal to the arm plane, so the efforts about
+the axes are those of a planar chain (offsets along the axes, as in a stacked
+construction, change only the loads about the in-plane axes). With absolute link
+angles Theta_k, angular rates w_k and accelerations a_k, joint k at J_k, link k a
+uniform bar of mass m_k, centre of mass c_k = J_k + (L_k / 2) u(Theta_k) and
+inertia I_k about it, and a point mass m_t at the tip, the effort at joint j is::
+
+    tau_j = sum_{k >= j} [ (c_k - J_j) x m_k (acc(c_k) + g z) + I_k a_k ]
+            + (tip - J_j) x m_t (acc(tip) + g z)
+
+with the planar cross product ``r x F = r_x F_z - r_z F_x`` (positive from x toward
+z, the joints' positive sense) and ``acc(J_{k+1}) = acc(J_k) + L_k (n_k a_k - u_k w_k^2)``.
+At rest this is the gravity effort ``tau_j = g [sum_{k>=j} m_k (x(c_k) - x(J_j)) + m_t
+(x(tip) - x(J_j))]``, which needs only the joints' x (:func:`gravity_efforts`).
+
+Along the weld, ``w = Theta'(phi) phi_dot`` and ``a = Theta''(phi) phi_dot^2 +
+Theta'(phi) phi_ddot``. The tests check both forms against Pinocchio's RNEA.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from pipeweld.config import Config
+from pipeweld.robot.model import STANDARD_GRAVITY as GRAVITY
+
+Array = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class PlanarArm:
+    """Mass properties of links 2..6 as uniform bars, and the tip payload.
+
+    Attributes:
+        lengths: (5,) L2..L6 [m].
+        masses: (5,) m2..m6 [kg].
+        inertias: (5,) inertia of each link about its centre of mass, normal to the plane
+            [kg m^2].
+        tip_mass: point mass at the electrode tip [kg].
+    """
+
+    lengths: Array
+    masses: Array
+    inertias: Array
+    tip_mass: float
+
+
+def planar_arm(cfg: Config) -> PlanarArm:
+    """The paper's arm as uniform boxes of the configured section and density."""
+    r = cfg.robot
+    lengths = np.asarray(r.link_lengths, dtype=float)
+    masses = r.density * lengths * r.width * r.thickness
+    inertias = masses * (lengths**2 + r.width**2) / 12.0
+    return PlanarArm(lengths=lengths, masses=masses, inertias=inertias, tip_mass=r.torch_mass)
+
+
+def effort_weights(cfg: Config) -> Array:
+    """Weights of the efforts of joints 2..6 in the least-effort objective, (5,) [-].
+
+    ``planner.effort_weights`` when given; otherwise each joint's weight is the
+    link-root section modulus of link 2 over that of the link it drives, so the
+    weighted effort is the link-root bending stress in units of joint 2's effort.
+    All links share one section today, so the derived weights are all 1.
+    """
+    given = cfg.planner.effort_weights
+    if given:
+        return np.asarray(given, dtype=float)
+    r = cfg.robot
+    modulus = np.full(5, r.width**2 * r.thickness / 6.0)  # Z = w^2 t / 6 per link
+    return modulus[0] / modulus
+
+
+def gravity_efforts(arm: PlanarArm, joints_x: ArrayLike) -> Array:
+    """Static efforts of joints 2..6 [N m] from the x of joints 2..6 and the tip.
+
+    Args:
+        arm: the mass properties.
+        joints_x: (..., 6) x of joints 2..6 and of the tip [m].
+
+    Returns:
+        (..., 5) efforts tau_2..tau_6 holding the arm against gravity.
+    """
+    x = np.asarray(joints_x, dtype=float)
+    com = 0.5 * (x[..., :5] + x[..., 1:])
+    moment = arm.masses * com  # (..., 5)
+    # S_j = sum_{k>=j} m_k x(c_k) + m_t x_tip, M_j = sum_{k>=j} m_k + m_t.
+    first = np.flip(np.cumsum(np.flip(moment, -1), -1), -1) + arm.tip_mass * x[..., 5:6]
+    mass = np.flip(np.cumsum(arm.masses[::-1])) + arm.tip_mass
+    return GRAVITY * (first - mass * x[..., :5])
+
+
+def _cross(r: Array, f: Array) -> Array:
+    return r[..., 0] * f[..., 1] - r[..., 1] * f[..., 0]
+
+
+def planar_efforts(
+    arm: PlanarArm, joint2_in_world: ArrayLike, angles: ArrayLike, rates: ArrayLike,
+    accelerations: ArrayLike,
+) -> Array:  # fmt: skip
+    """Efforts of joints 2..6 [N m] of the moving arm (inverse dynamics in closed form).
+
+    Args:
+        arm: the mass properties.
+        joint2_in_world: (2,) x, z of joint 2 [m] (fixed: q1 does not move on the weld).
+        angles: (N, 5) absolute angles Theta2..Theta6 [rad].
+        rates: (N, 5) their rates [rad/s].
+        accelerations: (N, 5) their accelerations [rad/s^2].
+
+    Returns:
+        (N, 5) efforts tau_2..tau_6.
+    """
+    th = np.asarray(angles, dtype=float)
+    w = np.asarray(rates, dtype=float)
+    a = np.asarray(accelerations, dtype=float)
+    u = np.stack([np.cos(th), np.sin(th)], axis=-1)  # (N, 5, 2)
+    n = np.stack([-u[..., 1], u[..., 0]], axis=-1)
+    tangential = n * a[..., None] - u * (w**2)[..., None]  # acc. per unit length
+    length = arm.lengths[:, None]
+    steps = u * length
+    joints = np.concatenate(
+        [np.zeros(th.shape[:-1] + (1, 2)), np.cumsum(steps, axis=-2)], axis=-2
+    ) + np.asarray(joint2_in_world, dtype=float)  # (N, 6, 2): joints 2..6, tip
+    acc_joint = np.concatenate(
+        [np.zeros(th.shape[:-1] + (1, 2)), np.cumsum(tangential * length, axis=-2)], axis=-2
+    )
+    com = joints[..., :5, :] + 0.5 * steps
+    acc_com = acc_joint[..., :5, :] + 0.5 * tangential * length
+    up = np.array([0.0, GRAVITY])
+    force_com = arm.masses[:, None] * (acc_com + up)  # (N, 5, 2)
+    force_tip = arm.tip_mass * (acc_joint[..., 5, :] + up)  # (N, 2)
+    tau = np.empty(th.shape)
+    for j in range(5):
+        r_com = com[..., j:, :] - joints[..., j : j + 1, :]
+        r_tip = joints[..., 5, :] - joints[..., j, :]
+        tau[..., j] = (
+            _cross(r_com, force_com[..., j:, :]).sum(axis=-1)
+            + (arm.inertias[j:] * a[..., j:]).sum(axis=-1)
+            + _cross(r_tip, force_tip)
+        )
+    return tau
+
+
+def weighted_peak(efforts: ArrayLike, weights: ArrayLike) -> Array:
+    """(...) the largest weighted effort max_j w_j |tau_j| over joints 2..6 [N m]."""
+    return np.max(np.abs(np.asarray(efforts, dtype=float)) * np.asarray(weights), axis=-1)
