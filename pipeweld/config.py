@@ -188,8 +188,11 @@ class PlannerConfig:
     min_elbow_sine: float = spec(
         0.05, in_range(0.0, 0.9), "smallest |sin theta5| (keeps the 3R elbow off its singularity)"
     )
+    # 2: at the paper's weld speed a joint then turns at most 0.02 rad/s (2 % of
+    # robot.velocity_limit); 1 forbade the least-effort path (its wrist must turn at up to
+    # 1.8 rad/rad near the far side of the pipe) for no physical reason.
     max_joint_rate: float = spec(
-        1.0, in_range(0.0, 100.0, True), "largest |dq/dphi| of joints 2..6 along the seam [rad/rad]"
+        2.0, in_range(0.0, 100.0, True), "largest |dq/dphi| of joints 2..6 along the seam [rad/rad]"
     )
     knot_spacing: float = spec(
         math.radians(20.0),
@@ -198,8 +201,9 @@ class PlannerConfig:
     )
     objective: str = spec(
         "torque",
-        one_of("torque", "clearance"),
-        "torque: least peak weighted joint effort; clearance: keep away from the obstacles",
+        one_of("torque", "weighted", "clearance"),
+        "torque: least peak |effort| of joint 2, then least peak weighted effort of all joints; "
+        "weighted: least peak weighted effort; clearance: keep away from the obstacles",
     )
     effort_weights: tuple[float, ...] = spec(
         (),

@@ -44,9 +44,11 @@ from pipeweld.motion.trajectory import (
 )
 from pipeweld.output_location import check_output_dir, make_parents, remove_empty
 from pipeweld.planning.planner import plan_weld_path
+from pipeweld.planning.torque_bound import torque_bound
 from pipeweld.plots.diagrams import diagram_tasks, structure_task
 from pipeweld.plots.figure_pool import DEFAULT_WORKERS, FigurePool
 from pipeweld.plots.verification_plot import verification_xy_data, verification_xy_figure
+from pipeweld.reports.effort_report import effort_report, effort_summary
 from pipeweld.reports.markdown import split_section
 from pipeweld.reports.motor_report import motor_report_markdown
 from pipeweld.reports.structure_report import structure_report_markdown
@@ -206,6 +208,7 @@ def run_weld(
         robot = run.stage("robot model", load_model, cfg)
         workcell = run.stage("workcell urdf", render_workcell_urdf, cfg)
         path = long("plan weld path", plan, cfg)
+        bound = run.stage("torque bound", torque_bound, path.ladder)
         joints = run.stage("joint trajectory", joint_trajectory, path.joint_path, law, t)
         traj = run.stage("dynamics", weld_trajectory, joints, robot.model, cfg)
         if pool is not None:  # the workers render while this process goes on
@@ -228,6 +231,7 @@ def run_weld(
             page = run.stage("animation", animation_html, cfg, traj.t, traj.q, robot.urdf)
         plots = {} if pool is None else long("diagrams", pool.results)
     summary = run.stage("summary", weld_summary, cfg, path, law, traj, dict(run.timings))
+    summary["torque_bound"] = effort_summary(cfg, path, bound, traj.dynamics.peak_effort[1:])
     summary["motors"] = motors.to_dict()
     summary["structure"] = structure.to_dict()
     if verification is not None:
@@ -261,6 +265,7 @@ def _report_sections(
     """The report.md sections: the weld's, motors, structure, verification, then the rest."""
     sections = report_sections(summary)
     extra = [
+        ("Least-effort path", effort_report(summary["torque_bound"])),
         split_section(motor_report_markdown(motors)),
         split_section(structure_report_markdown(structure)),
     ]

@@ -1,13 +1,17 @@
 """Clearance of the arm from its obstacles, and its winding about the pipe (vectorised).
 
-Links are the centre-line segments between consecutive joints (the margins
-must cover the half-width of the links). The obstacles, in the arm plane:
+Links are centre-line segments between consecutive joints, widened by half the
+link width; clearances are body-surface distances (what a 3-D check such as
+coal's measures). The obstacles, in the arm plane:
 
 * the pipe: a disk of radius R about its centre, an obstacle to links 2..5
-  (link 6 lies on a radius of the pipe and ends at the standoff by construction);
+  (link 6 and the torch lie on a radius of the pipe and end short of it by
+  construction: the nozzle at ``weld.standoff + torch.stickout``);
 * the floor z = 0: an obstacle to every joint and link;
-* the plinth column: the segment x = 0, z in [0, q1] below joint 2, an obstacle
-  to links 3..6 when it stands in the arm plane (``planner.plinth_obstacle``).
+* the bodies that share a plane with each other (:mod:`pipeweld.geometry.construction`):
+  links, the torch (its axis widened by its radius) and the plinth column (the
+  segment x = 0, z in [0, q1] below joint 2, widened by half its width) when it
+  stands in the links' planes.
 
 Every function broadcasts over leading axes; points are (..., 2) arrays of
 (x, z) in the world frame [m].
@@ -15,10 +19,14 @@ Every function broadcasts over leading axes; points are (..., 2) arrays of
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+
+from pipeweld.config import Config
+from pipeweld.geometry.construction import arm_layout, torch_span
 
 Array = NDArray[np.float64]
 
@@ -50,23 +58,24 @@ def _cross(u: Array, v: Array) -> Array:
     return u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]
 
 
-def segments_intersect(a: ArrayLike, b: ArrayLike, c: ArrayLike, d: ArrayLike) -> NDArray[np.bool_]:
-    """True where segment a-b crosses or touches segment c-d (2-D), shape (...)."""
-    a, b, c, d = (np.asarray(v, dtype=float) for v in (a, b, c, d))
-    d1 = _cross(b - a, c - a)
-    d2 = _cross(b - a, d - a)
-    d3 = _cross(d - c, a - c)
-    d4 = _cross(d - c, b - c)
-    return (d1 * d2 <= 0.0) & (d3 * d4 <= 0.0)
-
-
 def segment_segment_distance(a: ArrayLike, b: ArrayLike, c: ArrayLike, d: ArrayLike) -> Array:
     """Distance [m] between 2-D segments a-b and c-d (0 where they intersect), shape (...)."""
     dist = np.minimum(
         np.minimum(point_segment_distance(a, c, d), point_segment_distance(b, c, d)),
         np.minimum(point_segment_distance(c, a, b), point_segment_distance(d, a, b)),
     )
-    return np.where(segments_intersect(a, b, c, d), 0.0, dist)
+    # A proper crossing has distance 0; touching and collinear overlaps have an end on the
+    # other segment, so the ends' distances are 0 already (collinear apart: not crossing).
+    return np.where(_segments_cross(a, b, c, d), 0.0, dist)
+
+
+def _segments_cross(a: ArrayLike, b: ArrayLike, c: ArrayLike, d: ArrayLike) -> NDArray[np.bool_]:
+    a, b, c, d = (np.asarray(v, dtype=float) for v in (a, b, c, d))
+    d1 = _cross(b - a, c - a)
+    d2 = _cross(b - a, d - a)
+    d3 = _cross(d - c, a - c)
+    d4 = _cross(d - c, b - c)
+    return (d1 * d2 < 0.0) & (d3 * d4 < 0.0)
 
 
 def subtended_angle(a: ArrayLike, b: ArrayLike, centre: ArrayLike) -> Array:
@@ -74,38 +83,6 @@ def subtended_angle(a: ArrayLike, b: ArrayLike, centre: ArrayLike) -> Array:
     a, b, centre = (np.asarray(v, dtype=float) for v in (a, b, centre))
     ra, rb = a - centre, b - centre
     return np.arctan2(_cross(ra, rb), ra[..., 0] * rb[..., 0] + ra[..., 1] * rb[..., 1])
-
-
-@dataclass(frozen=True)
-class ChainClearance:
-    """Clearances of one or many arm configurations.
-
-    Attributes:
-        pipe: (..., 4) distance of links 2..5 to the pipe surface [m] (negative inside).
-        floor: (..., 6) height above the floor of joints 2..6 and the tip [m]
-            (the lowest point of a straight link is one of its ends).
-        plinth: (..., 4) distance of links 3..6 to the plinth column [m]; +inf
-            when the column is not an obstacle.
-    """
-
-    pipe: Array
-    floor: Array
-    plinth: Array
-
-    @property
-    def pipe_min(self) -> Array:
-        """(...) smallest distance of links 2..5 to the pipe [m]."""
-        return self.pipe.min(axis=-1)
-
-    @property
-    def floor_min(self) -> Array:
-        """(...) lowest height of the arm above the floor [m]."""
-        return self.floor.min(axis=-1)
-
-    @property
-    def plinth_min(self) -> Array:
-        """(...) smallest distance of links 3..6 to the plinth column [m]."""
-        return self.plinth.min(axis=-1)
 
 
 def pipe_distance(a: ArrayLike, b: ArrayLike, centre: ArrayLike, radius: float) -> Array:
@@ -169,35 +146,197 @@ def column_distance(
     return np.where(inside, 0.0, dist)
 
 
+@dataclass(frozen=True)
+class ObstacleModel:
+    """What the arm is kept away from in its plane, and by how much.
+
+    Distances are body-surface distances, as a 3-D distance measures them: a link is
+    its centre line widened by ``half_width``, the column the line x = 0, z in [0, q1]
+    widened by ``column_half_width``, the torch its axis widened by ``torch_radius``.
+
+    Attributes:
+        pipe_centre: (2,) x, z of the pipe centre [m].
+        pipe_radius: R [m].
+        half_width: half the links' width in the arm plane [m].
+        column_half_width: half the column's width in the arm plane [m].
+        torch_radius: the torch body's radius [m].
+        torch_span: distances from the tip back along link 6 to the nozzle and to the
+            torch's back end [m]; link 6's bar ends at the back end.
+        pairs: the pairs of bodies that share a plane (``column``, ``link2``..``link6``,
+            ``torch``), from :func:`pipeweld.geometry.construction.arm_layout`.
+        pair_margins: (P,) the surface margin of each pair [m].
+        pipe_margin: links 2..5 to the pipe [m].
+        floor_margin: the arm above the floor [m].
+    """
+
+    pipe_centre: Array
+    pipe_radius: float
+    half_width: float
+    column_half_width: float
+    torch_radius: float
+    torch_span: tuple[float, float]
+    pairs: tuple[tuple[str, str], ...]
+    pair_margins: Array
+    pipe_margin: float
+    floor_margin: float
+
+    def half_width_of(self, body: str) -> float:
+        """In-plane half-width [m] of a body."""
+        if body == "torch":
+            return self.torch_radius
+        return self.column_half_width if body == "column" else self.half_width
+
+
+def obstacle_model(cfg: Config) -> ObstacleModel:
+    """The obstacles and margins of ``cfg``: pipe, floor, and the pairs its construction sets."""
+    pl = cfg.planner
+    layout = arm_layout(cfg)
+    margins = []
+    for a, b in layout.in_plane_pairs:
+        column = "column" in (a, b)
+        if "torch" in (a, b):
+            margin = max(pl.torch_margin, pl.plinth_margin) if column else pl.torch_margin
+        else:
+            margin = pl.plinth_margin if column else pl.link_margin
+        margins.append(margin)
+    return ObstacleModel(
+        pipe_centre=np.array([cfg.pipe.distance, cfg.pipe.centre_height]),
+        pipe_radius=cfg.pipe.radius,
+        half_width=0.5 * cfg.robot.width,
+        column_half_width=layout.body("column").half_width,
+        torch_radius=cfg.torch.radius,
+        torch_span=torch_span(cfg),
+        pairs=layout.in_plane_pairs,
+        pair_margins=np.asarray(margins, dtype=float),
+        pipe_margin=pl.clearance_margin,
+        floor_margin=pl.floor_margin,
+    )
+
+
+def body_segments(
+    points: Sequence[ArrayLike], torch: tuple[float, float]
+) -> dict[str, tuple[Array, Array]]:
+    """Centre-line segments of links 2..6 and the torch from joints 2..6 and the tip.
+
+    Args:
+        points: six (..., 2) arrays, joints 2..6 and the tip [m], broadcastable.
+        torch: :attr:`ObstacleModel.torch_span` [m].
+
+    Returns:
+        Body name -> (start, end) arrays; link 6 ends where the torch begins.
+    """
+    j2, j3, j4, j5, j6, tip = (np.asarray(p, dtype=float) for p in points)
+    axis = tip - j6
+    norm = np.hypot(axis[..., 0], axis[..., 1])[..., None]
+    axis = axis / np.where(norm > 0.0, norm, 1.0)
+    nozzle, back = tip - torch[0] * axis, tip - torch[1] * axis
+    return {
+        "link2": (j2, j3), "link3": (j3, j4), "link4": (j4, j5), "link5": (j5, j6),
+        "link6": (j6, back), "torch": (back, nozzle),
+    }  # fmt: skip
+
+
+def pair_clearances(
+    model: ObstacleModel, segments: dict[str, tuple[Array, Array]], column_height: ArrayLike | None
+) -> list[Array]:
+    """Surface distance [m] of each in-plane pair, each at its own broadcast shape.
+
+    Args:
+        model: the obstacles.
+        segments: from :func:`body_segments`.
+        column_height: top of the column (q1) [m], needed when a pair holds the column.
+    """
+    out = []
+    for a, b in model.pairs:
+        widths = model.half_width_of(a) + model.half_width_of(b)
+        if a == "column":
+            if column_height is None:
+                raise ValueError("the column height is needed for a column pair")
+            dist = column_distance(*segments[b], column_height)
+        else:
+            dist = segment_segment_distance(*segments[a], *segments[b])
+        out.append(dist - widths)
+    return out
+
+
+@dataclass(frozen=True)
+class ChainClearance:
+    """Surface clearances of one or many arm configurations.
+
+    Attributes:
+        pipe: (..., 4) distance of links 2..5 to the pipe surface [m] (negative inside).
+        floor: (..., 6) height above the floor of the links at joints 2..6 and the tip,
+            less the links' half-width [m] (the lowest point of a straight link is at
+            one of its ends).
+        pairs: (..., P) surface distance of each in-plane pair of
+            :attr:`ObstacleModel.pairs` [m].
+        pair_margins: (P,) their margins [m].
+        column_pairs: (P,) True where the pair holds the plinth column.
+    """
+
+    pipe: Array
+    floor: Array
+    pairs: Array
+    pair_margins: Array
+    column_pairs: NDArray[np.bool_]
+
+    @property
+    def pipe_min(self) -> Array:
+        """(...) smallest distance of links 2..5 to the pipe [m]."""
+        return self.pipe.min(axis=-1)
+
+    @property
+    def floor_min(self) -> Array:
+        """(...) lowest height of the arm above the floor [m]."""
+        return self.floor.min(axis=-1)
+
+    @property
+    def plinth_min(self) -> Array:
+        """(...) smallest distance of a body to the plinth column [m] (+inf: none shares it)."""
+        return _masked_min(self.pairs, self.column_pairs)
+
+    @property
+    def pair_slack_min(self) -> Array:
+        """(...) least distance less margin of the pairs without the column [m] (+inf: none)."""
+        return _masked_min(self.pairs - self.pair_margins, ~self.column_pairs)
+
+
+def _masked_min(values: Array, mask: NDArray[np.bool_]) -> Array:
+    if not mask.any():
+        return np.full(values.shape[:-1], np.inf)
+    return values[..., mask].min(axis=-1)
+
+
 def chain_clearance(
-    joints_in_world: ArrayLike,
-    pipe_centre_in_world: ArrayLike,
-    pipe_radius: float,
-    column_height: ArrayLike | None,
+    joints_in_world: ArrayLike, model: ObstacleModel, column_height: ArrayLike | None
 ) -> ChainClearance:
-    """Clearances of the arm from the pipe, the floor and (optionally) the plinth column.
+    """Clearances of the arm from the pipe, the floor and every body it shares a plane with.
 
     Args:
         joints_in_world: (..., 6, 2) joints 2..6 and the tip, as
             :attr:`pipeweld.geometry.kinematics.PlanarPose.joint_positions_in_world`.
-        pipe_centre_in_world: (2,) x, z of the pipe centre [m].
-        pipe_radius: R [m].
-        column_height: (...) or scalar height of the column top (= q1) [m], or
-            None when the column is not an obstacle.
+        model: the obstacles (:func:`obstacle_model`).
+        column_height: (...) or scalar height of the column top (= q1) [m]; needed when
+            the column shares a plane with the arm.
 
     Returns:
-        Per-link clearances.
+        Per-body surface clearances.
     """
     pts = np.asarray(joints_in_world, dtype=float)
-    centre = np.asarray(pipe_centre_in_world, dtype=float)
-    pipe = pipe_distance(pts[..., 0:4, :], pts[..., 1:5, :], centre, pipe_radius)
-    floor = pts[..., 1].copy()
-    if column_height is None:
-        plinth = np.full(pts.shape[:-2] + (4,), np.inf)
-    else:
-        h = np.broadcast_to(np.asarray(column_height, dtype=float), pts.shape[:-2])
-        plinth = column_distance(pts[..., 1:5, :], pts[..., 2:6, :], h[..., None])
-    return ChainClearance(pipe=pipe, floor=floor, plinth=plinth)
+    pipe = pipe_distance(pts[..., 0:4, :], pts[..., 1:5, :], model.pipe_centre, model.pipe_radius)
+    floor = pts[..., 1] - model.half_width
+    points = [pts[..., k, :] for k in range(6)]
+    h = None if column_height is None else np.broadcast_to(column_height, pts.shape[:-2])
+    pairs = pair_clearances(model, body_segments(points, model.torch_span), h)
+    shape = pts.shape[:-2] + (len(pairs),)
+    stacked = np.stack(pairs, axis=-1) if pairs else np.zeros(shape)
+    return ChainClearance(
+        pipe=pipe - model.half_width,
+        floor=floor,
+        pairs=stacked,
+        pair_margins=model.pair_margins,
+        column_pairs=np.array([a == "column" for a, _ in model.pairs], dtype=bool),
+    )
 
 
 def chain_winding(joints_in_world: ArrayLike, pipe_centre_in_world: ArrayLike) -> Array:

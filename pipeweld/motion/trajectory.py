@@ -21,7 +21,7 @@ from numpy.typing import NDArray
 
 from pipeweld.config import Config
 from pipeweld.dynamics.rigid_body import TrajectoryDynamics, trajectory_dynamics
-from pipeweld.geometry.clearance import chain_clearance
+from pipeweld.geometry.clearance import chain_clearance, obstacle_model
 from pipeweld.geometry.kinematics import forward_kinematics, wrap_angle
 from pipeweld.geometry.seam import seam_from_config, seam_points
 from pipeweld.motion.time_law import TimeLaw
@@ -178,11 +178,13 @@ class WeldTrajectory:
             modulo 2 pi on the seam (see :func:`seam_tool_angle`).
         tip_error: (N,) distance of the tip from its seam target [m].
         tool_angle_error: (N,) tool angle minus its target phi + pi, wrapped [rad].
-        clearance: (N,) min obstacle distance of links 2..5 [m] (to the pipe).
+        clearance: (N,) min surface distance of links 2..5 to the pipe [m].
         dynamics: inverse dynamics along the trajectory (pipeweld.dynamics).
         floor_clearance: (N,) lowest height of the arm above the floor [m], if known.
-        plinth_clearance: (N,) min distance of links 3..6 to the plinth column [m]
-            (+inf when the column is no obstacle), if known.
+        plinth_clearance: (N,) min surface distance of a body to the plinth column [m]
+            (+inf when the column shares no plane with the arm), if known.
+        pair_slack: (N,) min distance less margin of the bodies that share a plane
+            (links, torch) [m] (+inf when there are none), if known.
     """
 
     t: Array
@@ -200,6 +202,7 @@ class WeldTrajectory:
     dynamics: TrajectoryDynamics
     floor_clearance: Array | None = None
     plinth_clearance: Array | None = None
+    pair_slack: Array | None = None
 
     @property
     def power(self) -> Array:
@@ -228,10 +231,7 @@ def weld_trajectory(
     seam = seam_from_config(cfg)
     target = seam_points(seam, joints.phi)
     tip = pose.tip_position_in_world
-    column = joints.q[:, 0] if cfg.construction.column_in_plane else None
-    clear = chain_clearance(
-        pose.joint_positions_in_world, seam.centre_in_world, cfg.pipe.radius, column
-    )
+    clear = chain_clearance(pose.joint_positions_in_world, obstacle_model(cfg), joints.q[:, 0])
     dynamics = trajectory_dynamics(model, joints.q, joints.dq, joints.ddq)
     tool_angle = seam_tool_angle(pose.tool_angle, target.tool_angle)
     return WeldTrajectory(
@@ -250,6 +250,7 @@ def weld_trajectory(
         dynamics=dynamics,
         floor_clearance=clear.floor_min,
         plinth_clearance=clear.plinth_min,
+        pair_slack=clear.pair_slack_min,
     )
 
 

@@ -1,40 +1,38 @@
 """Ladder-graph dynamic programming over the free link angles (Theta2, Theta3).
 
 As in ROS-Industrial Descartes, each rung is a seam angle ``phi_s`` and its
-nodes are the points of a periodic grid of the absolute angles of links 2 and 3.
-Joints 4..6 follow from the closed form (:mod:`pipeweld.geometry.ik`) for one elbow
-branch. A node is feasible when the IK is valid and not near-singular, every
-clearance is above its margin and the chain is wound about the pipe as the
-path requires (:func:`pipeweld.geometry.clearance.chain_winding` equals
-``phi - pi + 2 pi k`` for the plan's fixed ``k``); that rule stops links from
-jumping through the pipe between rungs.
+nodes are the points of a periodic grid of the absolute angles of links 2 and 3
+(:mod:`pipeweld.planning.nodes`). A node is allowed when it meets every
+constraint and has the path's winding number k; that rule stops links from
+jumping through the pipe between rungs. Edges join a node to the (2m+1)^2 nodes
+within m grid steps on the next rung, if no joint steps more than ``max_step``.
 
-Edges join a node to the (2m+1)^2 nodes within m grid steps on the next rung;
-their cost is the sum of squared joint steps, plus a node penalty that keeps
-the arm away from its obstacles. The search is vectorised: one ``np.roll`` of
-the cost grid per edge offset and rung, no loop over nodes.
+Two passes, the second restricted by the first:
+
+1. **Bottleneck** (minimax): the least, over all paths, of the largest node cost on
+   the path: ``B_r(v) = max(c_r(v), min_{u -> v} B_{r-1}(u))``. With the weighted
+   joint efforts as node costs this is the least peak effort any path on the grid
+   can have (:func:`bottleneck`).
+2. **Smoothest path under the cap**: the least sum of squared joint steps (plus a
+   soft rate penalty and the node penalty) over the nodes whose cost is within
+   the cap (the bottleneck value, with a little slack): :func:`smoothest_path`.
+
+The search is vectorised: one gather of the cost grid per rung, no loop over nodes.
+:func:`refine_ladder` repeats both passes on a finer grid within a window about a path.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.exceptions import InfeasiblePath
-from pipeweld.geometry.clearance import (
-    column_distance,
-    column_point_distance,
-    pipe_distance,
-    subtended_angle,
-)
-from pipeweld.geometry.ik import solve_two_link, unit
 from pipeweld.geometry.kinematics import wrap_angle, wrap_angle_float32
-from pipeweld.geometry.seam import Seam, seam_points
 
 Array = NDArray[np.float64]
+F32 = NDArray[np.float32]
 
 
 @dataclass(frozen=True)
@@ -44,218 +42,102 @@ class LadderSettings:
     Attributes:
         grid_count: grid points per free angle over 2 pi.
         reach: m, the largest grid step of Theta2 or Theta3 between rungs.
-        sigma: elbow sign of the 2R closed form (+1 down, -1 up).
-        winding: k, the required winding number of the chain.
-        clearance_margin: pipe margin, links 2..5 [m].
-        floor_margin: floor margin, every joint [m].
-        plinth_margin: column margin, links 3..6 [m]; None: the column is no obstacle.
-        clearance_target: distance below which a node is penalised [m].
-        min_elbow_sine: smallest |sin theta5| of a feasible node.
         max_step: largest joint step between rungs [rad].
         soft_step: joint step between rungs above which a quadratic penalty acts [rad].
         step_weight: weight of that penalty per squared excess joint rate (excess step / rung
             spacing, [rad/rad]).
-        clearance_weight: weight of the clearance penalty [rad^2/m^2].
     """
 
     grid_count: int
     reach: int
-    sigma: float
-    winding: int
-    clearance_margin: float
-    floor_margin: float
-    plinth_margin: float | None
-    clearance_target: float
-    min_elbow_sine: float
     max_step: float
     soft_step: float
     step_weight: float
-    clearance_weight: float
 
 
 @dataclass(frozen=True)
 class LadderPath:
-    """Cheapest path through the ladder.
+    """A path through the ladder.
 
     Attributes:
         phi: (S,) rung seam angles [rad].
+        index: (S, 2) grid indices (or window indices, (S, 1)) of the path's nodes.
         link_angles: (S, 5) unwrapped Theta2..Theta6 [rad] along the path.
-        min_clearance: (S,) smallest clearance of the path's nodes to any obstacle [m].
-        cost: total cost.
+        cost: (S,) weighted peak effort of the path's nodes [N m].
+        peaks: the largest cost of each objective level on the path [N m].
+        total: the path's smoothness cost.
     """
 
     phi: Array
+    index: NDArray[np.int64]
     link_angles: Array
-    min_clearance: Array
-    cost: float
+    cost: Array
+    peaks: tuple[float, ...]
+    total: float
 
 
 @dataclass(frozen=True)
-class _Rungs:
-    theta4: Array  # (S, n, n) raw absolute Theta4
-    theta5: Array
-    feasible: NDArray[np.bool_]
-    penalty: Array
-    clearance: Array
-
-
-@dataclass(frozen=True)
-class _Proximal:
-    """Links 2 and 3 at the nodes, which do not depend on the rung.
+class GridEdges:
+    """The edge offsets of a periodic n x n grid with reach m.
 
     Attributes:
-        joint4_in_world: (S or 1, ..., 2) joint 4 [m].
-        ok: (S or 1, ...) True where links 2 and 3 keep their margins.
-        clearance: (S or 1, ...) smallest clearance of links 2 and 3 to any obstacle [m].
-        winding: (S or 1, ...) angle links 2 and 3 subtend at the pipe centre [rad].
+        offsets: (O, 2) grid steps (a, b) of Theta2, Theta3.
+        gather: (O, n*n) flat index of each node's predecessor for each offset.
+        base_cost: (O, 1) squared steps of joints 2 and 3 plus their soft penalty.
+        base_big: (O, 1) larger |step| of joints 2 and 3 [rad].
+        step3: (O, 1) Theta3 step [rad], float32.
     """
 
-    joint4_in_world: Array
-    ok: NDArray[np.bool_]
-    clearance: Array
-    winding: Array
+    offsets: NDArray[np.int64]
+    gather: NDArray[np.int64]
+    base_cost: F32
+    base_big: F32
+    step3: F32
 
 
-def _proximal(
-    seam: Seam, theta2: Array, theta3: Array, lengths: tuple, radius: float, s: LadderSettings
-) -> _Proximal:
-    """Evaluate links 2 and 3 at nodes (Theta2, Theta3), vectorised by broadcasting.
+def grid_edges(n: int, m: int, s: LadderSettings, dphi: float) -> GridEdges:
+    """Edges of the periodic grid: each node's predecessors within m steps."""
+    h = 2.0 * np.pi / n
+    off = np.array([(a, b) for a in range(-m, m + 1) for b in range(-m, m + 1)])
+    ii, jj = np.meshgrid(np.arange(n), np.arange(n), indexing="ij")
+    gather = ((ii[None] - off[:, 0, None, None]) % n) * n + (jj[None] - off[:, 1, None, None]) % n
+    d2 = (off[:, 0] * h)[:, None].astype(np.float32)
+    d3 = (off[:, 1] * h)[:, None].astype(np.float32)
+    soft = np.float32(s.soft_step)
+    wsoft = np.float32(s.step_weight / dphi**2)
 
-    Args:
-        seam: the seam.
-        theta2: (S or 1, ...) Theta2 of the nodes [rad]; links 2 and 3 are
-            evaluated at this (possibly smaller) shape, so a rung-independent grid is cheap.
-        theta3: (S or 1, ...) Theta3 of the nodes [rad], broadcastable with theta2.
-        lengths: L2..L6 [m].
-        radius: pipe radius R [m].
-        s: the settings.
-    """
-    l2, l3 = lengths[:2]
-    c = seam.centre_in_world
-    j2 = seam.joint2_in_world
-    j3 = j2 + l2 * unit(theta2)
-    p4 = j3 + l3 * unit(theta3)
-    j2b = np.broadcast_to(j2, j3.shape)
-    clear = np.minimum(pipe_distance(j2b, j3, c, radius), pipe_distance(j3, p4, c, radius))
-    ok = clear >= s.clearance_margin
-    floor = np.minimum(j3[..., 1], p4[..., 1])
-    ok &= floor >= s.floor_margin
-    wind = subtended_angle(j2b, j3, c) + subtended_angle(j3, p4, c)
-    if s.plinth_margin is not None:
-        col = column_distance(j3, p4, j2[1])
-        ok &= col >= s.plinth_margin
-        clear = np.minimum(clear, col)
-    clear = np.minimum(clear, floor)
-    return _Proximal(p4, ok, clear, wind)
+    def over(step: F32) -> F32:
+        return np.maximum(np.abs(step) - soft, np.float32(0.0)) ** 2
+
+    base_cost = d2**2 + (d3 - d2) ** 2 + wsoft * (over(d2) + over(d3 - d2))
+    base_big = np.maximum(np.abs(d2), np.abs(d3 - d2))
+    return GridEdges(off, gather.reshape(len(off), n * n), base_cost, base_big, d3)
 
 
-def _nodes(
-    seam: Seam, phi: Array, proximal: _Proximal, lengths: tuple, radius: float, s: LadderSettings
-) -> _Rungs:
-    """Evaluate the nodes on every rung, vectorised by broadcasting.
-
-    Args:
-        seam: the seam.
-        phi: (S,) rung angles [rad].
-        proximal: links 2 and 3 at the nodes, from :func:`_proximal`.
-        lengths: L2..L6 [m].
-        radius: pipe radius R [m].
-        s: the settings.
-
-    Returns:
-        Arrays of shape (S, ...) (the broadcast node shape).
-    """
-    _, _, l4, l5, _ = lengths
-    c = seam.centre_in_world
-    j2 = seam.joint2_in_world
-    p4 = proximal.joint4_in_world
-    ok, clear, wind = proximal.ok, proximal.clearance, proximal.winding
-    extra = (1,) * (p4.ndim - 2)
-    pts = seam_points(seam, phi)
-    p6 = pts.joint6_position_in_world.reshape((len(phi),) + extra + (2,))
-    sol = solve_two_link(p6 - p4, l4, l5, s.sigma)
-    th4 = sol.theta4_abs
-    th5 = th4 + sol.theta5_rel
-    p4b = np.broadcast_to(p4, th4.shape + (2,))
-    j5 = p4b + l4 * unit(th4)
-    p6b = np.broadcast_to(p6, j5.shape)
-    c45 = np.minimum(pipe_distance(p4b, j5, c, radius), pipe_distance(j5, p6b, c, radius))
-    ok = ok & sol.valid & (np.abs(sol.elbow_sine) >= s.min_elbow_sine)
-    ok &= c45 >= s.clearance_margin
-    f5 = j5[..., 1]
-    ok &= f5 >= s.floor_margin
-    clear = np.minimum(np.minimum(clear, c45), f5)
-    if s.plinth_margin is not None:
-        h = j2[1]
-        # Joint 4 depends on the node only, joint 6 and link 6 on the rung only: each is
-        # evaluated at its own shape and broadcast; joint 5 is shared by links 4 and 5.
-        e4, e5, e6 = (column_point_distance(p, h) for p in (p4, j5, p6))
-        col = np.minimum(
-            column_distance(p4b, j5, h, (e4, e5)), column_distance(j5, p6b, h, (e5, e6))
-        )
-        tip = pts.tip_position_in_world.reshape(p6.shape)
-        col = np.minimum(col, column_distance(p6, tip, h, (e6, column_point_distance(tip, h))))
-        ok &= col >= s.plinth_margin
-        clear = np.minimum(clear, col)
-    wind = wind + subtended_angle(p4b, j5, c) + subtended_angle(j5, p6b, c)
-    j2_angle = math.atan2(j2[1] - c[1], j2[0] - c[0])
-    k = np.rint((wind - (phi.reshape((len(phi),) + extra) - j2_angle)) / (2.0 * np.pi))
-    ok &= k == s.winding
-    short = np.maximum(s.clearance_target - clear, 0.0)
-    sing = np.maximum(2.0 * s.min_elbow_sine - np.abs(sol.elbow_sine), 0.0)
-    penalty = s.clearance_weight * (short**2 + sing**2)
-    return _Rungs(th4, th5, ok, penalty, clear)
+def _wrist_steps(theta45: tuple[F32, F32], r: int, e: GridEdges) -> tuple[F32, F32]:
+    """Wrapped Theta4, Theta5 steps from every predecessor to every node of rung r, (O, N)."""
+    t4, t5 = theta45
+    d4 = wrap_angle_float32(t4[r][None] - t4[r - 1][e.gather])
+    d5 = wrap_angle_float32(t5[r][None] - t5[r - 1][e.gather])
+    return d4, d5
 
 
-def _node_grids(
-    seam: Seam, phi: Array, lengths: tuple, radius: float, s: LadderSettings, block: int = 16
-) -> _Rungs:
-    """Evaluate every node of the periodic (Theta2, Theta3) grid on every rung: (S, n, n).
-
-    Rungs are evaluated ``block`` at a time, which bounds the temporaries' memory.
-    """
-    n = s.grid_count
-    grid = -np.pi + 2.0 * np.pi * np.arange(n) / n
-    proximal = _proximal(seam, grid[None, :, None], grid[None, None, :], lengths, radius, s)
-    parts = [
-        _nodes(seam, phi[i : i + block], proximal, lengths, radius, s)
-        for i in range(0, len(phi), block)
-    ]
-    return _Rungs(
-        *(np.concatenate([getattr(p, f) for p in parts]) for f in _Rungs.__dataclass_fields__)
-    )
-
-
-def _edge_costs(
-    d3: NDArray[np.float32],
-    d4: NDArray[np.float32],
-    d5: NDArray[np.float32],
-    dphi: np.float32,
-    base_cost: NDArray[np.float32],
-    base_big: NDArray[np.float32],
-    soft: np.float32,
-    wsoft: np.float32,
-) -> tuple[NDArray[np.float32], NDArray[np.float32]]:
-    """Edge costs and largest joint steps of one rung's edges, float32, overwriting d4 and d5.
-
-    The cost is ``base_cost + s4^2 + s5^2 + s6^2 + wsoft (over(s4) + over(s5) + over(s6))``
-    with the joint steps ``s4 = d4 - d3``, ``s5 = d5 - d4``, ``s6 = dphi - d5`` and
-    ``over(x) = max(|x| - soft, 0)^2``, summed left to right; the largest step is
-    ``max(base_big, |s4|, |s5|, |s6|)``. The operations (and so the roundings) are those of
-    the plain expressions, done in place to spare the temporaries.
-    """
-    s4 = d4 - d3
+def _edge_costs(d4: F32, d5: F32, dphi: float, e: GridEdges, s: LadderSettings) -> tuple[F32, F32]:
+    """Edge costs and largest joint steps of one rung's edges (overwrites d4, d5)."""
+    soft = np.float32(s.soft_step)
+    wsoft = np.float32(s.step_weight / dphi**2)
+    s4 = d4 - e.step3
     s5 = np.subtract(d5, d4, out=d4)
-    s6 = np.subtract(dphi, d5, out=d5)
+    s6 = np.subtract(np.float32(dphi), d5, out=d5)
     a4, a5, a6 = np.abs(s4), np.abs(s5), np.abs(s6)
 
-    def over(magnitude: NDArray[np.float32]) -> NDArray[np.float32]:
+    def over(magnitude: F32) -> F32:
         excess = magnitude - soft
         np.maximum(excess, np.float32(0.0), out=excess)
         return np.multiply(excess, excess, out=excess)
 
     edge = np.multiply(s4, s4, out=s4)
-    edge += base_cost
+    edge += e.base_cost
     edge += np.multiply(s5, s5, out=s5)
     edge += np.multiply(s6, s6, out=s6)
     penalty = over(a4)
@@ -263,184 +145,124 @@ def _edge_costs(
     penalty += over(a6)
     penalty *= wsoft
     edge += penalty
-    big = np.maximum(a4, base_big, out=a4)
+    big = np.maximum(a4, e.base_big, out=a4)
     np.maximum(big, np.maximum(a5, a6, out=a5), out=big)
     return edge, big
 
 
-def search_ladder(
-    seam: Seam, phi: Array, lengths: tuple, radius: float, s: LadderSettings
-) -> LadderPath:
-    """Find the cheapest feasible path through the ladder.
+@dataclass(frozen=True)
+class Bottleneck:
+    """Result of a bottleneck (minimax) pass.
 
-    Args:
-        seam: the seam.
-        phi: (S,) rung seam angles [rad], in weld order, evenly spaced.
-        lengths: L2..L6 [m].
-        radius: pipe radius R [m].
-        s: the settings.
-
-    Raises:
-        InfeasiblePath: when no path exists, with the first rung where every path dies.
+    Attributes:
+        value: (...) least achievable peak node cost (+inf when no path exists).
+        died_at: rung index where every path died, or -1.
     """
-    nodes = _node_grids(seam, phi, lengths, radius, s)
-    n, m = s.grid_count, s.reach
-    h = 2.0 * np.pi / n
-    dphi = np.float32(phi[1] - phi[0])
-    offsets = [(a, b) for a in range(-m, m + 1) for b in range(-m, m + 1)]
-    # Gather index of the predecessor of every node for every offset: (O, n*n).
-    ii, jj = np.meshgrid(np.arange(n), np.arange(n), indexing="ij")
-    off = np.array(offsets)
-    gather = (((ii[None] - off[:, 0, None, None]) % n) * n + (jj[None] - off[:, 1, None, None]) % n)
-    gather = gather.reshape(len(offsets), n * n)
-    d2 = (off[:, 0] * h)[:, None].astype(np.float32)
-    d3 = (off[:, 1] * h)[:, None].astype(np.float32)
-    soft = np.float32(s.soft_step)
-    wsoft = np.float32(s.step_weight / dphi**2)
 
-    def over(step: NDArray[np.float32]) -> NDArray[np.float32]:
-        return np.maximum(np.abs(step) - soft, np.float32(0.0)) ** 2
-
-    base_cost = d2**2 + (d3 - d2) ** 2 + wsoft * (over(d2) + over(d3 - d2))
-    base_big = np.maximum(np.abs(d2), np.abs(d3 - d2))
-    theta4_32 = nodes.theta4.reshape(len(phi), n * n).astype(np.float32)
-    theta5_32 = nodes.theta5.reshape(len(phi), n * n).astype(np.float32)
-    feasible = nodes.feasible.reshape(len(phi), n * n)
-    penalty = nodes.penalty.reshape(len(phi), n * n)
-    if not feasible[0].any():
-        raise InfeasiblePath(
-            f"ladder search: no feasible arm pose at the start "
-            f"(elbow sigma {s.sigma:+.0f}, winding {s.winding})",
-            phi=float(phi[0]),
-        )
-    cost = np.where(feasible[0], penalty[0], np.inf).astype(np.float32)
-    back = np.zeros((len(phi), n * n), dtype=np.int16)
-    cols = np.arange(n * n)
-    for r in range(1, len(phi)):
-        d4 = wrap_angle_float32(theta4_32[r][None] - theta4_32[r - 1][gather])
-        d5 = wrap_angle_float32(theta5_32[r][None] - theta5_32[r - 1][gather])
-        edge, big = _edge_costs(d3, d4, d5, dphi, base_cost, base_big, soft, wsoft)
-        cand = cost[gather]
-        cand += edge  # cost[gather] + edge, in cost's dtype
-        cand = np.where(big <= np.float32(s.max_step), cand, np.float32(np.inf))
-        arg = np.argmin(cand, axis=0)
-        best = cand[arg, cols]
-        cost = np.where(feasible[r], best + penalty[r], np.inf)
-        back[r] = arg
-        if not np.isfinite(cost).any():
-            why = "no feasible arm pose" if not feasible[r].any() else "no reachable feasible pose"
-            raise InfeasiblePath(
-                f"ladder search: {why} (elbow sigma {s.sigma:+.0f}, winding {s.winding})",
-                phi=float(phi[r]),
-            )
-    back_ij = back.reshape(len(phi), n, n)
-    flat = int(np.argmin(cost))
-    total = float(cost.flat[flat])
-    i, j = divmod(flat, n)
-    idx_path = np.zeros((len(phi), 2), dtype=int)
-    shifts = np.zeros((len(phi), 2), dtype=int)
-    for r in range(len(phi) - 1, -1, -1):
-        idx_path[r] = (i, j)
-        if r > 0:
-            a, b = offsets[back_ij[r, i, j]]
-            shifts[r] = (a, b)
-            i, j = (i - a) % n, (j - b) % n
-    grid = -np.pi + h * np.arange(n)
-    rows = np.arange(len(phi))
-    theta2 = grid[idx_path[0, 0]] + h * np.cumsum(shifts[:, 0])
-    theta3_0 = theta2[0] + wrap_angle(grid[idx_path[0, 1]] - theta2[0])
-    theta3 = theta3_0 + h * np.cumsum(shifts[:, 1])
-    raw4 = nodes.theta4[rows, idx_path[:, 0], idx_path[:, 1]]
-    raw5 = nodes.theta5[rows, idx_path[:, 0], idx_path[:, 1]]
-    theta4 = np.unwrap(raw4)
-    theta4 += theta3[0] + wrap_angle(theta4[0] - theta3[0]) - theta4[0]
-    theta5 = np.unwrap(raw5)
-    theta5 += theta4[0] + wrap_angle(theta5[0] - theta4[0]) - theta5[0]
-    angles = np.column_stack([theta2, theta3, theta4, theta5, phi + np.pi + seam.tool_offset])
-    clear = nodes.clearance[rows, idx_path[:, 0], idx_path[:, 1]]
-    return LadderPath(phi=phi, link_angles=angles, min_clearance=clear, cost=total)
+    value: Array
+    died_at: int
 
 
-def refine_ladder(
-    seam: Seam,
-    coarse: LadderPath,
-    lengths: tuple,
-    radius: float,
-    s: LadderSettings,
-    factor: int = 4,
-    window: int = 6,
-) -> LadderPath:
-    """Search again on a grid ``factor`` times finer, within a window about a coarse path.
-
-    The rungs stay those of the coarse path, so the joint steps between rungs
-    are resolved ``factor`` times more finely (the coarse grid can only step the
-    free angles by 0 or one grid step per rung). Every pair of nodes of
-    consecutive rungs is an edge candidate (no periodic grid needed).
+def bottleneck(
+    cost: F32, gather: NDArray[np.int64], valid: NDArray[np.bool_] | None = None
+) -> Bottleneck:
+    """Least peak cost over the ladder's paths, for one or several cost grids at once.
 
     Args:
-        seam: the seam.
-        coarse: a path from :func:`search_ladder`.
-        lengths: L2..L6 [m].
-        radius: pipe radius R [m].
-        s: the settings of the coarse search.
-        factor: grid refinement factor.
-        window: half-width of the window, in fine grid steps.
+        cost: (..., S, N) node costs, +inf where a node is not allowed.
+        gather: (O, N) predecessor index of each node per edge offset.
+        valid: (S, O, N) True where the edge into rung r is allowed; None: every edge.
 
     Returns:
-        The cheapest path through the window (the coarse path is inside it, so one exists).
+        The bottleneck value per leading index, and the first rung where all paths died.
+    """
+    best = cost[..., 0, :].copy()
+    died = -1 if np.isfinite(best).any() else 0
+    for r in range(1, cost.shape[-2]):
+        cand = best[..., gather]  # (..., O, N)
+        if valid is not None:
+            cand = np.where(valid[r], cand, np.float32(np.inf))
+        best = np.maximum(cand.min(axis=-2), cost[..., r, :])
+        if died < 0 and not np.isfinite(best).any():
+            died = r
+    return Bottleneck(value=best.min(axis=-1).astype(float), died_at=died)
+
+
+def edge_validity(
+    theta45: tuple[F32, F32], e: GridEdges, s: LadderSettings, dphi: float
+) -> NDArray[np.bool_]:
+    """(S, O, N) True where no joint steps more than ``max_step`` along the edge."""
+    rungs = theta45[0].shape[0]
+    valid = np.zeros((rungs,) + e.gather.shape, dtype=bool)
+    limit = np.float32(s.max_step)
+    for r in range(1, rungs):
+        d4, d5 = _wrist_steps(theta45, r, e)
+        s4 = np.abs(d4 - e.step3)
+        s5 = np.abs(d5 - d4)
+        s6 = np.abs(np.float32(dphi) - d5)
+        valid[r] = (np.maximum(np.maximum(s4, s5), np.maximum(s6, e.base_big))) <= limit
+    return valid
+
+
+def smoothest_path(
+    allowed: NDArray[np.bool_], penalty: F32, theta45: tuple[F32, F32], e: GridEdges,
+    s: LadderSettings, phi: Array,
+) -> tuple[NDArray[np.int64], float]:  # fmt: skip
+    """The smoothest path through the allowed nodes: flat node index per rung, and its cost.
 
     Raises:
-        InfeasiblePath: if the window holds no feasible path (cannot happen unless
-            the coarse path itself was infeasible).
+        InfeasiblePath: when no path through the allowed nodes exists.
     """
-    phi = coarse.phi
-    rungs = len(phi)
-    hf = 2.0 * np.pi / (s.grid_count * factor)
-    span = hf * np.arange(-window, window + 1)
-    t2 = coarse.link_angles[:, 0, None, None] + span[None, :, None]
-    t3 = coarse.link_angles[:, 1, None, None] + span[None, None, :]
-    nodes = _nodes(seam, phi, _proximal(seam, t2, t3, lengths, radius, s), lengths, radius, s)
-    k = span.size**2
-    th2 = np.broadcast_to(t2, (rungs, span.size, span.size)).reshape(rungs, k)
-    th3 = np.broadcast_to(t3, (rungs, span.size, span.size)).reshape(rungs, k)
-    th4 = nodes.theta4.reshape(rungs, k)
-    th5 = nodes.theta5.reshape(rungs, k)
-    feasible = nodes.feasible.reshape(rungs, k)
-    penalty = nodes.penalty.reshape(rungs, k)
     dphi = float(phi[1] - phi[0])
-    reach = (s.reach + 0.5) * 2.0 * np.pi / s.grid_count
-
-    def over(step: Array) -> Array:
-        return np.maximum(np.abs(step) - s.soft_step, 0.0) ** 2
-
-    cost = np.where(feasible[0], penalty[0], np.inf)
-    back = np.zeros((rungs, k), dtype=np.int32)
+    rungs, nn = allowed.shape
+    cost = np.where(allowed[0], penalty[0], np.float32(np.inf)).astype(np.float32)
+    back = np.zeros((rungs, nn), dtype=np.int16)
+    cols = np.arange(nn)
     for r in range(1, rungs):
-        d2 = th2[r][None, :] - th2[r - 1][:, None]  # (from, to)
-        d3 = th3[r][None, :] - th3[r - 1][:, None]
-        d4 = wrap_angle(th4[r][None, :] - th4[r - 1][:, None])
-        d5 = wrap_angle(th5[r][None, :] - th5[r - 1][:, None])
-        steps = (d2, d3 - d2, d4 - d3, d5 - d4, dphi - d5)
-        edge = sum(x * x + s.step_weight / dphi**2 * over(x) for x in steps)
-        big = np.maximum.reduce([np.abs(x) for x in steps])
-        ok = (big <= s.max_step) & (np.abs(d2) <= reach) & (np.abs(d3) <= reach)
-        cand = np.where(ok, cost[:, None] + edge, np.inf)
+        d4, d5 = _wrist_steps(theta45, r, e)
+        edge, big = _edge_costs(d4, d5, dphi, e, s)
+        cand = cost[e.gather]
+        cand += edge
+        cand = np.where(big <= np.float32(s.max_step), cand, np.float32(np.inf))
         arg = np.argmin(cand, axis=0)
-        cost = np.where(feasible[r], cand[arg, np.arange(k)] + penalty[r], np.inf)
+        cost = np.where(allowed[r], cand[arg, cols] + penalty[r], np.float32(np.inf))
         back[r] = arg
         if not np.isfinite(cost).any():
-            raise InfeasiblePath("fine ladder search: no feasible path", phi=float(phi[r]))
-    idx = np.zeros(rungs, dtype=int)
-    idx[-1] = int(np.argmin(cost))
-    total = float(cost[idx[-1]])
+            raise InfeasiblePath("ladder search: no continuous path", phi=float(phi[r]))
+    flat = np.zeros(rungs, dtype=np.int64)
+    flat[-1] = int(np.argmin(cost))
+    n = int(round(np.sqrt(nn)))
     for r in range(rungs - 1, 0, -1):
-        idx[r - 1] = back[r, idx[r]]
-    rows = np.arange(rungs)
-    theta2, theta3 = th2[rows, idx], th3[rows, idx]
-    theta4 = np.unwrap(th4[rows, idx])
+        a, b = e.offsets[back[r, flat[r]]]
+        i, j = divmod(int(flat[r]), n)
+        flat[r - 1] = ((i - a) % n) * n + (j - b) % n
+    return flat, float(cost[flat[-1]])
+
+
+def unwrap_path(theta23: Array, raw45: Array, tool_angle: Array) -> Array:
+    """(S, 5) continuous Theta2..Theta6 of a path.
+
+    Args:
+        theta23: (S, 2) continuous Theta2, Theta3 [rad].
+        raw45: (S, 2) raw Theta4, Theta5 [rad] (each within 2 pi of its true value).
+        tool_angle: (S,) Theta6 [rad].
+
+    Each angle starts within half a turn of the previous link's and is unwrapped along
+    the path.
+    """
+    theta2, theta3 = theta23[:, 0], theta23[:, 1]
+    theta3 = theta3 + (theta2[0] + wrap_angle(theta3[0] - theta2[0]) - theta3[0])
+    theta4 = np.unwrap(raw45[:, 0])
     theta4 += theta3[0] + wrap_angle(theta4[0] - theta3[0]) - theta4[0]
-    theta5 = np.unwrap(th5[rows, idx])
+    theta5 = np.unwrap(raw45[:, 1])
     theta5 += theta4[0] + wrap_angle(theta5[0] - theta4[0]) - theta5[0]
-    angles = np.column_stack([theta2, theta3, theta4, theta5, phi + np.pi + seam.tool_offset])
-    clear = nodes.clearance.reshape(rungs, k)[rows, idx]
-    return LadderPath(phi=phi, link_angles=angles, min_clearance=clear, cost=total)
+    return np.column_stack([theta2, theta3, theta4, theta5, tool_angle])
+
+
+def grid_path_angles(flat: NDArray[np.int64], n: int) -> Array:
+    """(S, 2) continuous Theta2, Theta3 [rad] of a grid path given by flat node indices."""
+    h = 2.0 * np.pi / n
+    ij = np.column_stack(divmod(flat, n))
+    steps = (np.diff(ij, axis=0) + n // 2) % n - n // 2  # the wrapped grid step
+    start = -np.pi + h * ij[0]
+    return start + h * np.vstack([np.zeros((1, 2)), np.cumsum(steps, axis=0)])

@@ -69,25 +69,27 @@ def check_geometry(cfg: Config, seam: Seam, phi: Array) -> None:
     pl = cfg.planner
     if cfg.construction.column_in_plane:
         gap = cfg.pipe.distance - seam.wrist_radius
-        if gap < pl.plinth_margin:
+        need = pl.plinth_margin + cfg.robot.width  # the surfaces: half a link, half the column
+        if gap < need:
             # phi where the tip faces the plinth: pi modulo 2 pi, within the weld range.
             k = math.ceil((min(seam.phi_start, seam.phi_end) - math.pi) / (2.0 * math.pi))
             raise InfeasiblePath(
                 "link 6 sweeps through the plinth column when the tip faces the plinth "
-                "(pipe.distance must exceed R + standoff + L6 + plinth_margin, "
+                "(pipe.distance must exceed R + standoff + L6 + plinth_margin + robot.width, "
                 "or set construction.column: behind for a stacked arm)",
                 phi=math.pi + 2.0 * math.pi * k,
                 value=cfg.pipe.distance,
-                valid=f"pipe.distance >= {seam.wrist_radius + pl.plinth_margin:.4g} m",
+                valid=f"pipe.distance >= {seam.wrist_radius + need:.4g} m",
             )
-    low = cfg.pipe.centre_height - seam.wrist_radius
+    low = cfg.pipe.centre_height - seam.wrist_radius - 0.5 * cfg.robot.width
     if low < pl.floor_margin:
         k = math.ceil((min(seam.phi_start, seam.phi_end) - 1.5 * math.pi) / (2.0 * math.pi))
         raise InfeasiblePath(
             "joint 6 goes below the floor margin when the tip is under the pipe",
             phi=1.5 * math.pi + 2.0 * math.pi * k,
             value=float(low),
-            valid=f"pipe.centre_height >= {seam.wrist_radius + pl.floor_margin:.4g} m",
+            valid=f"pipe.centre_height >= "
+            f"{seam.wrist_radius + 0.5 * cfg.robot.width + pl.floor_margin:.4g} m",
         )
 
 
@@ -149,10 +151,16 @@ def check_joint_path(cfg: Config, path: JointPath, winding: int, phi: Array) -> 
             f">= planner.floor_margin {pl.floor_margin:g} m",
         ),
         (
-            "link 3..6 too close to the plinth column",
+            "a body too close to the plinth column",
             clear.plinth_min,
             clear.plinth_min >= pl.plinth_margin,
             f">= planner.plinth_margin {pl.plinth_margin:g} m",
+        ),
+        (
+            "two bodies that share a plane too close (links, torch, column)",
+            clear.pair_slack_min,
+            clear.pair_slack_min >= 0.0,
+            "planner.link_margin / planner.torch_margin or more apart",
         ),
         (
             "arm wound about the pipe inconsistently (a link passed through it)",

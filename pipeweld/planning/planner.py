@@ -32,18 +32,19 @@ the column, the wrist circle below the floor) are reported before any search.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.config import Config
+from pipeweld.dynamics.planar_effort import effort_weights, planar_arm, weighted_peak
 from pipeweld.exceptions import InfeasiblePath
-from pipeweld.geometry.ik import ELBOW_SIGN
+from pipeweld.geometry.clearance import obstacle_model
 from pipeweld.geometry.seam import Seam, seam_angles, seam_from_config
-from pipeweld.planning.ladder import LadderPath, LadderSettings, refine_ladder, search_ladder
+from pipeweld.planning.ladder import LadderPath
 from pipeweld.planning.path_checks import PathCheck, check_geometry, check_joint_path
+from pipeweld.planning.search import Candidate, Ladder, build_ladder, search_paths
 from pipeweld.planning.smoothing import (
     JointPath,
     RefineSettings,
@@ -55,6 +56,12 @@ Array = NDArray[np.float64]
 
 #: Path-check grid: this many samples per planner sample spacing.
 FINE_FACTOR = 10
+#: The smooth path may exceed the grid path's peak effort by this fraction at most before
+#: the refinement's effort hinge acts (it acts from ``1 + EFFORT_HEADROOM / 2``).
+EFFORT_HEADROOM = 0.03
+#: Seam-angle spacing of the refinement's penalty samples, at least [rad]: the path check
+#: on the fine grid then guards between them.
+REFINE_SPACING = math.radians(2.0)
 
 
 @dataclass(frozen=True)
@@ -65,11 +72,18 @@ class WeldPath:
         phi: (M,) planner samples of the seam angle [rad], spaced by at most
             ``planner.sample_spacing``, in weld order.
         q: (M, 6) joint coordinates there (q1 [m], q2..q6 [rad]).
-        clearance: (M,) smallest distance of links 2..5 to the pipe surface [m].
-        pipe_clearance: (M, 4) distance of each of links 2..5 to the pipe [m].
-        floor_clearance: (M,) height of the lowest joint above the floor [m].
-        plinth_clearance: (M,) smallest distance of links 3..6 to the column [m]
-            (+inf when the column is not an obstacle).
+        clearance: (M,) smallest surface distance of links 2..5 to the pipe [m].
+        pipe_clearance: (M, 4) surface distance of each of links 2..5 to the pipe [m].
+        floor_clearance: (M,) height of the arm's lowest point above the floor [m].
+        plinth_clearance: (M,) smallest surface distance of a body to the column [m]
+            (+inf when the column shares no plane with the arm).
+        pair_slack: (M,) smallest distance less margin of the in-plane body pairs [m]
+            (+inf when there are none).
+        efforts: (M, 5) efforts of joints 2..6 at the weld's steady speed [N m].
+        peak_effort: (5,) largest |effort| of joints 2..6 over the path [N m].
+        weighted_peak: largest weighted effort over the path, the objective [N m].
+        grid_peaks: the grid path's peak of each objective level (the search's bottleneck
+            values: |tau2|, then the weighted effort, for the torque objective) [N m].
         branch: elbow branch of joints 4..6, 'up' or 'down'.
         winding: k, the chain's winding angle about the pipe is phi - pi + 2 pi k.
         max_tip_error: largest FK tip position error on the verification grid [m].
@@ -78,6 +92,7 @@ class WeldPath:
         min_fine_clearance: smallest pipe clearance on the verification grid [m].
         feasible: True (an infeasible path raises instead).
         joint_path: the smooth joint path q(phi).
+        ladder: the coarse ladder the search used (for the torque bounds).
     """
 
     phi: Array
@@ -86,6 +101,11 @@ class WeldPath:
     pipe_clearance: Array
     floor_clearance: Array
     plinth_clearance: Array
+    pair_slack: Array
+    efforts: Array
+    peak_effort: Array
+    weighted_peak: float
+    grid_peaks: tuple[float, ...]
     branch: str
     winding: int
     max_tip_error: float
@@ -94,119 +114,32 @@ class WeldPath:
     min_fine_clearance: float
     feasible: bool
     joint_path: JointPath
+    ladder: Ladder
 
 
-def _winding_candidates(seam: Seam) -> list[int]:
-    """Winding numbers k ordered by how little the arm must wrap (|winding| smallest first)."""
-    j2 = seam.joint2_in_world - seam.centre_in_world
-    j2_angle = math.atan2(j2[1], j2[0])
-    mid = 0.5 * (seam.phi_start + seam.phi_end) - j2_angle
-    k0 = -mid / (2.0 * math.pi)
-    base = math.floor(k0)
-    return sorted({base, base + 1}, key=lambda k: (round(abs(k - k0), 9), k))
+def seam_rate(cfg: Config) -> float:
+    """The weld's steady seam-angle rate, travel speed / seam radius [rad/s]."""
+    return cfg.weld.travel_speed / cfg.seam_radius
 
 
-def _ladder_settings(cfg: Config, sigma: float, winding: int) -> LadderSettings:
-    pl = cfg.planner
-    n = max(12, int(round(2.0 * math.pi / pl.grid_step)))
-    return LadderSettings(
-        grid_count=n,
-        reach=2,
-        sigma=sigma,
-        winding=winding,
-        clearance_margin=pl.clearance_margin,
-        floor_margin=pl.floor_margin,
-        plinth_margin=pl.plinth_margin if cfg.construction.column_in_plane else None,
-        clearance_target=max(pl.clearance_target, pl.clearance_margin),
-        min_elbow_sine=pl.min_elbow_sine,
-        max_step=3.0 * pl.max_joint_rate * (2.0 * math.pi / n),
-        soft_step=0.8 * pl.max_joint_rate * (2.0 * math.pi / n),
-        step_weight=10.0,
-        clearance_weight=10.0,
-    )
-
-
-def _progress(exc: InfeasiblePath, seam: Seam) -> float:
-    """How far along the seam [rad] a failed search got (-1 when it gives no angle)."""
-    return -1.0 if exc.phi is None else abs(exc.phi - seam.phi_start)
-
-
-def _search(cfg: Config, seam: Seam) -> Iterator[tuple[LadderPath, float, int]]:
-    """Run the ladder search on each allowed branch and winding, lazily.
-
-    Yields:
-        Coarse paths as (path, elbow sign, winding k): windings that need less
-        wrap first, and within a winding the cheapest branch first. The next
-        winding is searched only when the caller asks for more.
-
-    Raises:
-        InfeasiblePath: when no branch and winding has a path (the failure that
-            got farthest along the seam), after the last yield.
-    """
-    pl = cfg.planner
-    n = max(12, int(round(2.0 * math.pi / pl.grid_step)))
-    rungs = seam_angles(seam, 2.0 * math.pi / n)
-    branches = ["down", "up"] if pl.elbow == "auto" else [pl.elbow]
-    failure: InfeasiblePath | None = None
-    any_found = False
-    for k in _winding_candidates(seam):
-        found: list[tuple[LadderPath, float, int]] = []
-        for name in branches:
-            sigma = ELBOW_SIGN[name]
-            try:
-                path = search_ladder(
-                    seam, rungs, cfg.robot.lengths, cfg.pipe.radius, _ladder_settings(cfg, sigma, k)
-                )
-            except InfeasiblePath as exc:
-                if failure is None or _progress(exc, seam) > _progress(failure, seam):
-                    failure = exc
-                continue
-            found.append((path, sigma, k))
-        any_found = any_found or bool(found)
-        yield from sorted(found, key=lambda item: item[0].cost)
-    if not any_found:
-        raise failure if failure is not None else InfeasiblePath("no ladder search ran")
-
-
-def _smooth(
-    cfg: Config, seam: Seam, coarse: LadderPath, sigma: float, winding: int, fine: Array
-) -> tuple[JointPath, PathCheck]:
-    """Refine the coarse path, fit and refine its splines until it passes the check on ``fine``.
-
-    Returns the passing path and its check, else the last path tried and its failed check.
-    """
-    pl = cfg.planner
-    ladder = refine_ladder(
-        seam, coarse, cfg.robot.lengths, cfg.pipe.radius, _ladder_settings(cfg, sigma, winding)
-    )
-    spline = fit_free_angles(ladder.phi, ladder.link_angles[:, :2], pl.knot_spacing)
-    # Penalty continuation: each stage starts from the previous spline, with stiffer hinges.
-    stages = ((0, 0.0, 0.0), (30, 100.0, 0.1), (40, 300.0, 0.05), (60, 1000.0, 0.02))
-    for nfev, stiffness, headroom in stages:
-        if nfev:
-            settings = _refine_settings(cfg, sigma, winding, stiffness, headroom)
-            spline = refine_free_angles(spline, seam, cfg.robot.lengths, settings, nfev)
-        path = _joint_path(cfg, seam, ladder, sigma, spline)
-        check = check_joint_path(cfg, path, winding, fine)
-        if check.failure is None:
-            break
-    return path, check
-
-
-# --------------------------------------------------------------------------- smoothing
 def _refine_settings(
-    cfg: Config, sigma: float, winding: int, stiffness: float, headroom: float = 0.1
-) -> RefineSettings:
+    cfg: Config, sigma: float, winding: int, caps: tuple[tuple[Array, float], ...],
+    stiffness: float, headroom: float,
+) -> RefineSettings:  # fmt: skip
     pl = cfg.planner
+    clearance = pl.objective == "clearance"
     return RefineSettings(
         sigma=sigma,
-        pipe_radius=cfg.pipe.radius,
-        column_height=cfg.pipe.centre_height if cfg.construction.column_in_plane else None,
-        clearance_target=max(pl.clearance_target, pl.clearance_margin),
-        margins=(pl.clearance_margin, pl.floor_margin, pl.plinth_margin),
+        obstacles=obstacle_model(cfg),
+        column_height=cfg.pipe.centre_height,
+        clearance_target=max(pl.clearance_target, pl.clearance_margin) if clearance else None,
+        plinth_margin=pl.plinth_margin,
         max_joint_rate=pl.max_joint_rate,
         min_elbow_sine=pl.min_elbow_sine,
-        sample_spacing=2.0 * pl.sample_spacing,
+        sample_spacing=max(2.0 * pl.sample_spacing, REFINE_SPACING),
+        arm=planar_arm(cfg),
+        effort_caps=caps,
+        seam_rate=seam_rate(cfg),
         stiffness=stiffness,
         headroom=headroom,
         winding=winding,
@@ -215,7 +148,6 @@ def _refine_settings(
 
 def _joint_path(cfg: Config, seam: Seam, ladder: LadderPath, sigma: float, spline) -> JointPath:
     """Build a JointPath of the free-angle spline whose Theta4, Theta5 unwrap continuously."""
-    column_height = cfg.pipe.centre_height if cfg.construction.column_in_plane else None
 
     def path(reference_phi: Array, reference_theta45: Array) -> JointPath:
         return JointPath(
@@ -226,10 +158,9 @@ def _joint_path(cfg: Config, seam: Seam, ladder: LadderPath, sigma: float, splin
             link_lengths=cfg.robot.lengths,
             seam=seam,
             free_angles=spline,
-            pipe_radius=cfg.pipe.radius,
-            column_height=column_height,
             reference_phi=reference_phi,
             reference_theta45=reference_theta45,
+            obstacles=obstacle_model(cfg),
         )
 
     order = np.argsort(ladder.phi)
@@ -242,12 +173,52 @@ def _joint_path(cfg: Config, seam: Seam, ladder: LadderPath, sigma: float, splin
     return path(fine[order], theta45[order])
 
 
+def _smooth(
+    cfg: Config, seam: Seam, ladder: Ladder, grid: LadderPath, cand: Candidate, fine: Array
+) -> tuple[JointPath, PathCheck]:
+    """Fit splines to the grid path, refined until the path passes its check on ``fine``.
+
+    The path must also keep the grid path's peak efforts (within :data:`EFFORT_HEADROOM`).
+    Returns the passing path and its check, else the last path tried and its failed check.
+    """
+    pl = cfg.planner
+    sigma = ladder.branches[cand.branch].sigma
+    spline = fit_free_angles(grid.phi, grid.link_angles[:, :2], pl.knot_spacing)
+    levels = ladder.levels
+    caps = tuple(
+        (w, peak * (1.0 + 0.5 * EFFORT_HEADROOM))
+        for w, peak in zip(levels, grid.peaks, strict=True)
+    )
+    arm, rate = planar_arm(cfg), seam_rate(cfg)
+    check_phi = seam_angles(seam, 2.0 * pl.sample_spacing)
+    # Penalty continuation: each stage starts from the previous spline, with stiffer hinges.
+    stages = ((0, 0.0, 0.0), (30, 100.0, 0.1), (40, 300.0, 0.05), (60, 1000.0, 0.02))
+    for nfev, stiffness, headroom in stages:
+        if nfev:
+            settings = _refine_settings(cfg, sigma, cand.winding, caps, stiffness, headroom)
+            spline = refine_free_angles(spline, seam, cfg.robot.lengths, settings, nfev)
+        path = _joint_path(cfg, seam, grid, sigma, spline)
+        check = check_joint_path(cfg, path, cand.winding, fine)
+        tau = path.efforts(check_phi, arm, rate)
+        heavy = any(
+            weighted_peak(tau, w).max() > peak * (1.0 + EFFORT_HEADROOM)
+            for w, peak in zip(levels, grid.peaks, strict=True)
+        )
+        if check.failure is None and not heavy:
+            break
+    return path, check
+
+
 # --------------------------------------------------------------------------- planner
 def plan_weld_path(cfg: Config) -> WeldPath:
     """Plan the whole weld: a smooth, collision-free, verified joint path q(phi).
 
+    With ``planner.objective: torque`` (the default) the path has the least peak
+    weighted joint effort the search grid allows (within a few per cent, the cost
+    of smoothing); with ``clearance`` it keeps away from the obstacles.
+
     Args:
-        cfg: the configuration (pipe, weld seam, robot, planner settings).
+        cfg: the configuration (pipe, weld seam, robot, construction, planner settings).
 
     Returns:
         The verified path, sampled at ``planner.sample_spacing`` and as a C2 function.
@@ -260,16 +231,19 @@ def plan_weld_path(cfg: Config) -> WeldPath:
     phi = seam_angles(seam, pl.sample_spacing)
     check_geometry(cfg, seam, phi)
     fine = seam_angles(seam, pl.sample_spacing / FINE_FACTOR)
+    ladder = build_ladder(cfg, seam)
     failure: InfeasiblePath | None = None
-    for coarse, sigma, winding in _search(cfg, seam):
-        path, check = _smooth(cfg, seam, coarse, sigma, winding, fine)
+    for grid, cand in search_paths(cfg, seam, ladder):
+        sigma = ladder.branches[cand.branch].sigma
+        path, check = _smooth(cfg, seam, ladder, grid, cand, fine)
         if check.failure is None:
             break
-        failure = failure or check.failure  # report the cheapest path's failure
+        failure = failure or check.failure  # report the best candidate's failure
     else:
         raise failure if failure is not None else InfeasiblePath("no candidate path to smooth")
     sample = path.evaluate(phi)
     clear = path.clearances(phi)
+    efforts = path.efforts(phi, planar_arm(cfg), seam_rate(cfg))
     return WeldPath(
         phi=phi,
         q=sample.q,
@@ -277,12 +251,18 @@ def plan_weld_path(cfg: Config) -> WeldPath:
         pipe_clearance=clear.pipe,
         floor_clearance=clear.floor_min,
         plinth_clearance=clear.plinth_min,
+        pair_slack=clear.pair_slack_min,
+        efforts=efforts,
+        peak_effort=np.abs(efforts).max(axis=0),
+        weighted_peak=float(weighted_peak(efforts, effort_weights(cfg)).max()),
+        grid_peaks=grid.peaks,
         branch="down" if sigma > 0 else "up",
-        winding=winding,
+        winding=cand.winding,
         max_tip_error=check.max_tip_error,
         max_tool_angle_error=check.max_tool_angle_error,
         max_joint_rate=check.max_joint_rate,
         min_fine_clearance=check.min_clearance,
         feasible=True,
         joint_path=path,
+        ladder=ladder,
     )

@@ -15,8 +15,14 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from pipeweld.dynamics.planar_effort import PlanarArm, planar_efforts, weighted_peak
 from pipeweld.exceptions import InfeasiblePath
-from pipeweld.geometry.clearance import ChainClearance, chain_clearance, chain_winding
+from pipeweld.geometry.clearance import (
+    ChainClearance,
+    ObstacleModel,
+    chain_clearance,
+    chain_winding,
+)
 from pipeweld.geometry.ik import arm_ik, normal, relative_from_absolute, unit, wrist_derivatives
 
 if TYPE_CHECKING:  # scipy loads when a path is fitted, not at import
@@ -60,8 +66,7 @@ class JointPath:
         free_angles: cubic B-spline of (Theta2, Theta3) [rad] over increasing phi.
         reference_phi: (F,) increasing seam angles of the unwrapping reference [rad].
         reference_theta45: (F, 2) continuous Theta4, Theta5 there [rad].
-        pipe_radius: R [m], for the clearances.
-        column_height: top of the plinth column [m], or None when it is no obstacle.
+        obstacles: the pipe, the floor and the in-plane pairs, for the clearances.
     """
 
     phi_start: float
@@ -73,8 +78,7 @@ class JointPath:
     free_angles: BSpline
     reference_phi: Array
     reference_theta45: Array
-    pipe_radius: float
-    column_height: float | None
+    obstacles: ObstacleModel
 
     def evaluate(self, phi: ArrayLike) -> JointPathSample:
         """q, dq/dphi and d2q/dphi2 at seam angles ``phi`` [rad] within the path.
@@ -128,17 +132,20 @@ class JointPath:
         return JointPathSample(phi=phi, q=q, dq_dphi=dq, d2q_dphi2=ddq, elbow_sine=ik.elbow_sine)
 
     def clearances(self, phi: ArrayLike) -> ChainClearance:
-        """Per-link clearances from the pipe, the floor and the column at ``phi`` [rad]."""
+        """Surface clearances from the pipe, the floor and the in-plane bodies at ``phi``."""
         pose = forward_kinematics(self.evaluate(phi).q, self.link_lengths)
-        return chain_clearance(
-            pose.joint_positions_in_world,
-            self.seam.centre_in_world,
-            self.pipe_radius,
-            self.column_height,
-        )
+        return chain_clearance(pose.joint_positions_in_world, self.obstacles, self.q1)
+
+    def efforts(self, phi: ArrayLike, arm: PlanarArm, seam_rate: float) -> Array:
+        """(N, 5) efforts of joints 2..6 [N m] at ``phi``, moving at ``seam_rate`` [rad/s]."""
+        sample = self.evaluate(phi)
+        theta = np.cumsum(sample.q[:, 1:], axis=1)
+        rate = np.cumsum(sample.dq_dphi[:, 1:], axis=1) * seam_rate
+        acc = np.cumsum(sample.d2q_dphi2[:, 1:], axis=1) * seam_rate**2
+        return planar_efforts(arm, self.seam.joint2_in_world, theta, rate, acc)
 
     def clearance(self, phi: ArrayLike) -> Array:
-        """(N,) smallest distance of links 2..5 to the pipe surface at ``phi`` [m]."""
+        """(N,) smallest surface distance of links 2..5 to the pipe at ``phi`` [m]."""
         return self.clearances(phi).pipe_min
 
     def winding(self, phi: ArrayLike) -> Array:
@@ -178,28 +185,36 @@ class RefineSettings:
 
     Attributes:
         sigma: elbow sign.
-        pipe_radius: R [m].
-        column_height: top of the plinth column [m], or None (no column obstacle).
-        clearance_target: clearance below which the barrier acts [m].
-        margins: (pipe, floor, plinth) hard margins [m].
+        obstacles: the pipe, the floor and the in-plane pairs with their margins.
+        column_height: top of the plinth column, q1 [m].
+        clearance_target: clearance below which the soft barrier acts [m]; None: no soft
+            barrier (the torque objective: the margins alone are the constraints).
+        plinth_margin: the column's margin [m].
         max_joint_rate: largest |dq/dphi| of joints 2..6.
         min_elbow_sine: smallest |sin theta5|.
         sample_spacing: seam-angle spacing of the penalty samples [rad].
-        stiffness: weight of the hard hinges (margins, rate limit, singularity).
+        stiffness: weight of the hard hinges (margins, rate limit, singularity, effort cap).
         headroom: the hard hinges act from this fraction inside the rate limit and
             from ``margin + headroom * 0.2 m`` on the clearances.
         winding: k of the path; a chain wound otherwise (a link jumped through the
             pipe) is penalised, so that no refinement step tunnels through it.
+        arm: mass properties, for the efforts.
+        effort_caps: (weights (5,), cap [N m]) per level of the objective: the weighted
+            peak effort max_j w_j |tau_j| must stay below the cap; () for no cap.
+        seam_rate: the weld's seam-angle rate [rad/s], for the efforts.
     """
 
     sigma: float
-    pipe_radius: float
-    column_height: float | None
-    clearance_target: float
-    margins: tuple[float, float, float]
+    obstacles: ObstacleModel
+    column_height: float
+    clearance_target: float | None
+    plinth_margin: float
     max_joint_rate: float
     min_elbow_sine: float
     sample_spacing: float
+    arm: PlanarArm
+    effort_caps: tuple[tuple[Array, float], ...]
+    seam_rate: float
     stiffness: float = 100.0
     headroom: float = 0.1
     winding: int = 0
@@ -208,7 +223,7 @@ class RefineSettings:
 def _residual_terms(
     coef: Array, knots: Array, phi: Array, seam: Seam, lengths: tuple, s: RefineSettings
 ) -> Array:
-    """Residuals (N, 15) of the smoothing objective at seam angles ``phi``."""
+    """Residuals (N, T) of the smoothing objective at seam angles ``phi``."""
     from scipy.interpolate import BSpline
 
     spline = BSpline(knots, coef, 3, extrapolate=False)
@@ -228,33 +243,50 @@ def _residual_terms(
         [np.full(len(phi), seam.joint2_in_world[1]), relative_from_absolute(ik.link_angles)]
     )
     pose = forward_kinematics(q, lengths)
-    clear = chain_clearance(
-        pose.joint_positions_in_world, seam.centre_in_world, s.pipe_radius, s.column_height
-    )
-    obst = np.column_stack([clear.pipe_min, clear.floor_min, np.minimum(clear.plinth_min, 1e3)])
-    margins = np.asarray(s.margins)
-    soft = np.maximum(s.clearance_target - obst, 0.0) / s.clearance_target
+    o = s.obstacles
+    clear = chain_clearance(pose.joint_positions_in_world, o, s.column_height)
+    obst = np.column_stack(
+        [clear.pipe_min, clear.floor_min, np.minimum(clear.plinth_min, 1e3),
+         np.minimum(clear.pair_slack_min, 1e3)]
+    )  # fmt: skip
+    margins = np.array([o.pipe_margin, o.floor_margin, s.plinth_margin, 0.0])
     w = s.stiffness
     hard = np.maximum(margins + 0.2 * s.headroom - obst, 0.0) * (10.0 * w)  # safety first
+    if s.clearance_target is None:
+        soft = np.zeros((len(phi), 1))
+    else:
+        soft = np.maximum(s.clearance_target - obst[:, :3], 0.0) / s.clearance_target
     fast = np.maximum(np.abs(rate) - (1.0 - s.headroom) * s.max_joint_rate, 0.0) * w
     sine = np.maximum(2.0 * s.min_elbow_sine - np.abs(ik.elbow_sine), 0.0) * w
     sine = np.where(ik.valid, sine, w)
+    heavy = np.zeros((len(phi), len(s.effort_caps)))
+    if s.effort_caps:
+        with np.errstate(invalid="ignore", over="ignore"):  # a singular elbow: inf rates
+            tau = planar_efforts(
+                s.arm, seam.joint2_in_world, ik.link_angles, der.d1 * s.seam_rate,
+                der.d2 * s.seam_rate**2,
+            )  # fmt: skip
+        tau = np.where(np.isfinite(tau), tau, 1e6)
+        for i, (weights, cap) in enumerate(s.effort_caps):
+            heavy[:, i] = np.maximum(weighted_peak(tau, weights) - cap, 0.0) / cap * w
     wind = chain_winding(pose.joint_positions_in_world, seam.centre_in_world)
     j2 = seam.joint2_in_world - seam.centre_in_world
     expected = phi - np.arctan2(j2[1], j2[0]) + 2.0 * np.pi * s.winding
     tunnel = np.abs(wind - expected) * w
-    return np.column_stack([0.03 * rate, fast, soft, hard, sine[:, None], tunnel[:, None]])
+    return np.column_stack(
+        [0.03 * rate, fast, soft, hard, sine[:, None], tunnel[:, None], heavy]
+    )
 
 
 def refine_free_angles(
     spline: BSpline, seam: Seam, lengths: tuple, s: RefineSettings, max_nfev: int = 30
 ) -> BSpline:
-    """Improve the free-angle splines: low joint rates, away from obstacles and singularity.
+    """Improve the free-angle splines: low joint rates, within every margin and the effort cap.
 
     Minimises, by sparse least squares over the B-spline coefficients, the
     joint rates |dq/dphi| plus hinge barriers on the clearances, on rates above
-    (1 - headroom) max_joint_rate and on the elbow singularity, at samples spaced
-    ``s.sample_spacing``.
+    (1 - headroom) max_joint_rate, on the elbow singularity and on the weighted
+    peak effort above ``s.effort_cap``, at samples spaced ``s.sample_spacing``.
 
     Args:
         spline: the initial cubic spline of (Theta2, Theta3), e.g. from :func:`fit_free_angles`.

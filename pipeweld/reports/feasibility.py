@@ -123,8 +123,11 @@ def _clearance_reasons(traj: WeldTrajectory, cfg: Config) -> list[dict[str, Any]
         checks.append(("floor_clearance", "the arm above the floor", traj.floor_clearance,
                        pl.floor_margin, "planner.floor_margin"))
     if traj.plinth_clearance is not None and cfg.construction.column_in_plane:
-        checks.append(("plinth_clearance", "links 3..6 to the plinth column",
+        checks.append(("plinth_clearance", "the bodies in the column's plane to the column",
                        traj.plinth_clearance, pl.plinth_margin, "planner.plinth_margin"))
+    if traj.pair_slack is not None and np.isfinite(traj.pair_slack).any():
+        checks.append(("body_pair_clearance", "bodies that share a plane, less their margin",
+                       traj.pair_slack, 0.0, "planner.link_margin, planner.torch_margin"))
     out: list[dict[str, Any]] = []
     for check, what, values, margin, field in checks:
         i = int(np.argmin(values))

@@ -31,17 +31,29 @@ weld:
   max_samples: 1000000      # refuse a job of more trajectory samples (the paper's has 6368) [-]
   max_angle_step: 0.03490658503988659  # largest seam-angle step per sample, travel_speed * dt / seam radius, 2 deg [rad]
 planner:
-  clearance_margin: 0.05    # min distance of links 2..5 to the pipe surface [m]
-  floor_margin: 0.05        # min height of every joint and link above the floor [m]
-  plinth_margin: 0.05       # min distance of links 3..6 to the plinth column [m]
-  plinth_obstacle: true     # the plinth column stands in the arm plane (false: layered arm)
+  clearance_margin: 0.05    # min surface distance of links 2..5 to the pipe [m]
+  floor_margin: 0.05        # min height of every link's lowest point above the floor [m]
+  plinth_margin: 0.05       # min surface distance of a body to the plinth column, when it shares their plane [m]
   sample_spacing: 0.008726646259971648  # seam-angle spacing of the planner samples, 0.5 deg [rad]
   grid_step: 0.06981317007977318        # grid step of the free link angles in the search, 4 deg [rad]
   elbow: auto               # 3R elbow branch of joints 4..6: auto, up or down
   clearance_target: 0.6     # the search penalises poses closer than this to any obstacle [m]
   min_elbow_sine: 0.05      # smallest |sin theta5|: keeps the 3R elbow off its singularity [-]
-  max_joint_rate: 1.0       # largest |dq/dphi| of joints 2..6: 0.5 deg per 0.5 deg of seam [rad/rad]
+  max_joint_rate: 2.0       # largest |dq/dphi| of joints 2..6: 1 deg per 0.5 deg of seam (0.02 rad/s at the weld speed) [rad/rad]
   knot_spacing: 0.3490658503988659  # seam-angle knot spacing of the smoothing splines, 20 deg [rad]
+  objective: torque         # torque: least peak |tau2|, then least peak weighted effort; weighted: the latter alone; clearance: keep away from obstacles
+  effort_weights: []        # weights of joints 2..6 in the torque objective; [] = link-root section moduli [-]
+  link_margin: 0.01         # min surface distance between links that share a plane [m]
+  torch_margin: 0.005       # min surface distance of the torch body to the pipe and to links in its plane [m]
+construction:
+  kind: stacked             # stacked: link k+1 beside link k along the joint axis; coplanar: one plane [-]
+  gap: 0.006                # axial gap between neighbouring link layers [m]
+  side: "+y"                # world direction in which each next link is mounted [-]
+  column: auto              # plinth column behind link 2 or in_plane with the links; auto: behind when stacked [-]
+torch:
+  length: 0.25              # torch body along link 6, nozzle to its back (an estimate of a MIG torch neck) [m]
+  radius: 0.015             # torch body (nozzle) radius (an estimate) [m]
+  stickout: 0.015           # electrode extension from the nozzle to the tip (typical 10-20 mm) [m]
 motors:
   gear_ratios: [1.0, 100.0, 100.0, 100.0, 50.0, 50.0]  # motor turns per joint turn q1..q6; q1: per screw turn [-]
   efficiencies: [0.9, 0.7, 0.7, 0.7, 0.7, 0.7]  # gearbox efficiency q1..q6 (planetary/harmonic ~0.7) [-]

@@ -1,6 +1,7 @@
 import numpy as np
 
 from pipeweld.geometry.clearance import (
+    ObstacleModel,
     chain_clearance,
     chain_winding,
     column_distance,
@@ -75,6 +76,16 @@ def test_column_point_distance_against_dense_sampling_and_shared_ends():
                           column_distance(np.broadcast_to(a0, b.shape), b, hb))  # fmt: skip
 
 
+def _obstacles(centre, radius, column, half_width=0.0):
+    """An obstacle model of centre lines (no widths), the column in the plane of links 3..6."""
+    pairs = tuple(("column", f"link{k}") for k in range(3, 7)) if column else ()
+    return ObstacleModel(
+        pipe_centre=np.asarray(centre, dtype=float), pipe_radius=radius, half_width=half_width,
+        column_half_width=half_width, torch_radius=0.0, torch_span=(0.0, 0.0), pairs=pairs,
+        pair_margins=np.zeros(len(pairs)), pipe_margin=0.0, floor_margin=0.0,
+    )  # fmt: skip
+
+
 def test_chain_clearance_and_winding():
     centre = np.array([3.0, 3.45])
     # A chain wrapped around the centre at radius 2: angles pi, 2.4, 1.5, 0.5, -0.2, then a tip.
@@ -84,20 +95,22 @@ def test_chain_clearance_and_winding():
     joints = np.vstack([pts, tip])
     np.testing.assert_allclose(chain_winding(joints, centre), -0.2 - np.pi, atol=1e-12)
     np.testing.assert_allclose(subtended_angle(pts[0], pts[1], centre), 2.4 - np.pi, atol=1e-12)
-    cl = chain_clearance(joints, centre, 0.5, 3.45)
+    cl = chain_clearance(joints, _obstacles(centre, 0.5, True), 3.45)
     chord = 2.0 * np.cos(np.abs(np.diff(ang)) / 2.0) - 0.5  # distance of a chord's middle
     np.testing.assert_allclose(cl.pipe, chord, atol=1e-12)
     np.testing.assert_allclose(cl.floor, joints[:, 1])
-    assert cl.plinth.shape == (4,)
+    assert cl.pairs.shape == (4,)
     gen = [
         segment_segment_distance(joints[k], joints[k + 1], [0, 0], [0, 3.45]) for k in range(1, 5)
     ]
-    np.testing.assert_allclose(cl.plinth, gen, atol=1e-12)
-    assert np.all(np.isinf(chain_clearance(joints, centre, 0.5, None).plinth))
+    np.testing.assert_allclose(cl.pairs, gen, atol=1e-12)
+    apart = chain_clearance(joints, _obstacles(centre, 0.5, False), None)
+    assert np.all(np.isinf(apart.plinth_min))
     # A link through the pipe has negative clearance.
     through = chain_clearance(
-        np.array([[0, 3.45], [6, 3.45], [6, 5], [7, 5], [7, 6], [8, 6]], float), centre, 0.5, None
-    )
+        np.array([[0, 3.45], [6, 3.45], [6, 5], [7, 5], [7, 6], [8, 6]], float),
+        _obstacles(centre, 0.5, False), None,
+    )  # fmt: skip
     np.testing.assert_allclose(through.pipe[0], -0.5)
 
 
@@ -114,7 +127,7 @@ def _random_chains(rng, n):
 def test_floor_min_is_the_lowest_point_of_the_whole_chain_by_dense_sampling():
     rng = np.random.default_rng(31)
     joints, _ = _random_chains(rng, 60)
-    cl = chain_clearance(joints, np.array([3.0, 3.45]), 0.5, None)
+    cl = chain_clearance(joints, _obstacles([3.0, 3.45], 0.5, False), None)
     for i in range(60):
         dense_z = np.concatenate([dense(joints[i, k], joints[i, k + 1], 201)[:, 1]
                                   for k in range(5)])
@@ -124,13 +137,14 @@ def test_floor_min_is_the_lowest_point_of_the_whole_chain_by_dense_sampling():
     assert np.all(cl.floor.max(axis=-1) - cl.floor_min > 0.1)
     # By hand: a chain going down from (0, 2) to the tip at z = 0.25, with a lower joint 4.
     hand = np.array([[0, 2.0], [1, 1.5], [2, 0.5], [3, 0.2], [4, 0.7], [4.5, 0.25]])
-    np.testing.assert_allclose(chain_clearance(hand, [3.0, 3.45], 0.5, None).floor_min, 0.2)
+    low = chain_clearance(hand, _obstacles([3.0, 3.45], 0.5, False), None)
+    np.testing.assert_allclose(low.floor_min, 0.2)
 
 
 def test_plinth_min_is_the_nearest_approach_of_links_3_to_6_to_the_column():
     rng = np.random.default_rng(32)
     joints, height = _random_chains(rng, 40)
-    cl = chain_clearance(joints, np.array([3.0, 3.45]), 0.5, height)
+    cl = chain_clearance(joints, _obstacles([3.0, 3.45], 0.5, True), height)
     for i in range(40):
         column = dense(np.zeros(2), np.array([0.0, height[i]]), 401)
         links = np.concatenate([dense(joints[i, k], joints[i, k + 1], 401) for k in range(1, 5)])
@@ -143,8 +157,8 @@ def test_plinth_min_is_the_nearest_approach_of_links_3_to_6_to_the_column():
     # By hand, column of height 1: link 3 passes above the top (0, 1) at 0.8 (3-4-5
     # triangle), links 4 and 5 meet at joint 5 (0.4, 1.0), 0.4 from the top, link 6 is far.
     hand = np.array([[0, 1.0], [-0.5, 3.0], [1.0, 1.0], [0.4, 1.0], [2.0, 3.0], [3.0, 3.0]])
-    got = chain_clearance(hand, [3.0, 3.45], 0.5, 1.0)
-    np.testing.assert_allclose(got.plinth, [0.8, 0.4, 0.4, np.sqrt(8.0)], rtol=1e-12)
+    got = chain_clearance(hand, _obstacles([3.0, 3.45], 0.5, True), 1.0)
+    np.testing.assert_allclose(got.pairs, [0.8, 0.4, 0.4, np.sqrt(8.0)], rtol=1e-12)
     np.testing.assert_allclose(got.plinth_min, 0.4, rtol=1e-12)
 
 
@@ -152,7 +166,7 @@ def test_pipe_min_is_the_nearest_link_to_the_pipe_surface():
     centre = np.array([3.0, 3.45])
     # Links 2..5 as horizontal lines at known heights over the pipe's top (radius 0.5).
     pts = np.array([[2.0, 4.5], [4.0, 4.5], [2.0, 4.2], [4.0, 4.2], [2.0, 4.0], [4.0, 6.0]])
-    cl = chain_clearance(pts, centre, 0.5, None)
+    cl = chain_clearance(pts, _obstacles(centre, 0.5, False), None)
     np.testing.assert_allclose(cl.pipe[:3], [0.55, point_segment_distance(centre, pts[1],
                                                                          pts[2]) - 0.5, 0.25])
     np.testing.assert_allclose(cl.pipe_min, cl.pipe.min())

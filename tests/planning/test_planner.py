@@ -5,10 +5,13 @@ import numpy as np
 import pytest
 
 from pipeweld.config import load_config
+from pipeweld.dynamics.planar_effort import gravity_efforts, planar_arm
 from pipeweld.exceptions import InfeasiblePath
 from pipeweld.geometry.clearance import point_segment_distance, segment_segment_distance
+from pipeweld.geometry.construction import arm_layout
 from pipeweld.geometry.kinematics import forward_kinematics, wrap_angle
 from pipeweld.planning.planner import plan_weld_path
+from pipeweld.planning.torque_bound import torque_bound
 
 HALF_DEG = math.radians(0.5)
 
@@ -28,6 +31,28 @@ def seam_target(cfg, phi):
     return c + cfg.seam_radius * np.column_stack([np.cos(phi), np.sin(phi)])
 
 
+def _surface_distances(cfg, pts, q1):
+    """Every clearance of the arm by hand: centre-line distances less the half-widths."""
+    w = cfg.robot.width / 2
+    centre = np.array([cfg.pipe.distance, cfg.pipe.centre_height])
+    pipe = point_segment_distance(centre, pts[:, 0:4], pts[:, 1:5]) - cfg.pipe.radius - w
+    floor = pts[..., 1] - w
+    lay = arm_layout(cfg)
+    u6 = (pts[:, 5] - pts[:, 4]) / cfg.robot.lengths[4]
+    back = pts[:, 5] - (cfg.torch.stickout + cfg.torch.length) * u6
+    nozzle = pts[:, 5] - cfg.torch.stickout * u6
+    seg = {f"link{k}": (pts[:, k - 2], pts[:, k - 1]) for k in range(2, 6)}
+    seg["link6"] = (pts[:, 4], back)
+    seg["torch"] = (back, nozzle)
+    seg["column"] = (np.zeros((len(pts), 2)), np.column_stack([np.zeros(len(pts)), q1]))
+    half = {"torch": cfg.torch.radius}
+    pairs = {
+        (a, b): segment_segment_distance(*seg[a], *seg[b]) - half.get(a, w) - half.get(b, w)
+        for a, b in lay.in_plane_pairs
+    }
+    return pipe, floor, pairs
+
+
 def check_path(cfg, p, fine_factor=10):
     """Every acceptance check, recomputed independently of the planner's own verification."""
     pl = cfg.planner
@@ -44,27 +69,28 @@ def check_path(cfg, p, fine_factor=10):
     assert p.max_tip_error <= 1e-9 and p.max_tool_angle_error <= 1e-9
     np.testing.assert_array_equal(p.q[:, 0], cfg.pipe.centre_height)
     assert np.abs(p.q[:, 1:]).max() <= cfg.robot.joint_limit
-    # Fine grid: pipe (links 2..5), floor (all joints), column (links 3..6), by sampling links.
+    # Fine grid: pipe (links 2..5), floor, every pair the construction puts in one plane.
     jp = p.joint_path
     lo, hi = sorted((jp.phi_start, jp.phi_end))
     fine = np.linspace(lo, hi, fine_factor * (len(p.phi) - 1) + 1)
     s = jp.evaluate(fine)
     pts = forward_kinematics(s.q, lengths).joint_positions_in_world
-    centre = np.array([cfg.pipe.distance, cfg.pipe.centre_height])
-    d_pipe = point_segment_distance(centre, pts[:, 0:4], pts[:, 1:5]) - cfg.pipe.radius
-    assert d_pipe.min() >= pl.clearance_margin
-    np.testing.assert_allclose(jp.clearance(fine), d_pipe.min(axis=1), atol=1e-12)
-    assert pts[..., 1].min() >= pl.floor_margin
-    if cfg.construction.column_in_plane:
-        top = np.array([0.0, cfg.pipe.centre_height])
-        d_col = segment_segment_distance(pts[:, 1:5], pts[:, 2:6], np.zeros(2), top)
-        assert d_col.min() >= pl.plinth_margin
-    # Smooth: steps at 0.5 deg spacing <= rate * 0.5 deg, and no jump on the fine grid either.
+    pipe, floor, pairs = _surface_distances(cfg, pts, s.q[:, 0])
+    assert pipe.min() >= pl.clearance_margin
+    np.testing.assert_allclose(jp.clearance(fine), pipe.min(axis=1), atol=1e-12)
+    assert floor.min() >= pl.floor_margin
+    for (a, b), d in pairs.items():
+        margin = pl.plinth_margin if a == "column" else (
+            pl.torch_margin if "torch" in (a, b) else pl.link_margin
+        )
+        assert d.min() >= margin, (a, b, d.min())
+    # Smooth: steps at the sample spacing and on the fine grid within the rate limit.
     step = np.abs(np.diff(p.q[:, 1:], axis=0)).max()
     assert step <= pl.max_joint_rate * pl.sample_spacing + 1e-12
     fine_step = np.abs(np.diff(s.q[:, 1:], axis=0)).max()
     assert fine_step <= pl.max_joint_rate * (fine[1] - fine[0]) + 1e-12
     # Wound once more about the pipe at the end than at the start.
+    centre = np.array([cfg.pipe.distance, cfg.pipe.centre_height])
     rel = pts[:, :5] - centre
     ang = np.arctan2(rel[..., 1], rel[..., 0])
     wind = wrap_angle(np.diff(ang, axis=1)).sum(axis=1)
@@ -77,11 +103,27 @@ def test_paper_acceptance(cfg, path):
     assert path.feasible
     assert path.branch in ("up", "down")
     assert path.winding == 0
-    # Joint steps at the 0.5 deg planner spacing are at most 0.5 deg.
-    assert np.abs(np.diff(path.q[:, 1:], axis=0)).max() <= HALF_DEG
+    # Joint steps at the 0.5 deg planner spacing are at most max_joint_rate * 0.5 deg.
+    assert np.abs(np.diff(path.q[:, 1:], axis=0)).max() <= cfg.planner.max_joint_rate * HALF_DEG
     assert path.clearance.min() >= 0.05
     assert path.pipe_clearance.shape == (len(path.phi), 4)
-    assert path.clearance.min() >= 0.15  # a comfortable margin, not just the limit
+
+
+def test_least_torque_peaks_against_the_bounds(cfg, path):
+    """Issue 13's target: peak |tau2| within 10 % of the best continuous grid path."""
+    bound = torque_bound(path.ladder)
+    assert bound.consistent
+    assert path.peak_effort[0] <= 1.10 * bound.continuous[0]
+    assert np.all(path.peak_effort >= bound.pointwise * (1.0 - 0.02))  # no path beats it
+    # The planner's own efforts are the closed form of the planned motion: gravity
+    # dominates at the weld speed, within 1e-3 of the static efforts.
+    pts = forward_kinematics(path.q, cfg.robot.lengths).joint_positions_in_world
+    static = gravity_efforts(planar_arm(cfg), pts[..., 0])
+    np.testing.assert_allclose(path.efforts, static, atol=1e-3 * np.abs(static).max())
+    np.testing.assert_allclose(path.peak_effort, np.abs(path.efforts).max(axis=0))
+    # Less than half of the clearance planner's peak |tau2| (89.25 N m at d = 3 m).
+    clearance = plan_weld_path(cfg.replace(**{"planner.objective": "clearance"}))
+    assert path.peak_effort[0] < 0.5 * clearance.peak_effort[0]
 
 
 def test_tool_angle_unwrapped_and_csv_shape(path):
@@ -132,11 +174,14 @@ def test_out_of_reach_fails_fast_with_reason_and_sample(cfg):
 def test_column_needs_distance_beyond_link6(cfg):
     start = time.perf_counter()
     with pytest.raises(InfeasiblePath) as info:
-        plan_weld_path(cfg.replace(**{"pipe.distance": 2.7}))
+        plan_weld_path(cfg.replace(**{"pipe.distance": 2.7, "construction.column": "in_plane"}))
     assert time.perf_counter() - start < 1.0
     assert "plinth column" in info.value.reason
     assert info.value.phi == pytest.approx(math.pi)
-    assert "2.855" in str(info.value)
+    assert "2.885" in str(info.value)  # R + standoff + L6 + plinth_margin + robot.width
+    # Stacked with the column behind link 2, the same pipe is no problem for the column.
+    near = cfg.replace(**{"pipe.distance": 2.9})
+    check_path(near, plan_weld_path(near))
 
 
 @pytest.mark.slow
@@ -153,6 +198,13 @@ def test_column_needs_distance_beyond_link6(cfg):
         {"pipe.diameter": 1.5, "pipe.distance": 5.0, "planner.max_joint_rate": 1.5},
         {"weld.direction": "cw", "weld.overlap": 0.2},
         {"weld.start_angle": math.pi},  # start facing the plinth: wound the other way
+        {"weld.start_angle": math.pi / 2},  # the top of the pipe (refused before issue 13)
+        {"weld.start_angle": math.pi / 2, "weld.direction": "cw", "weld.overlap": 0.3},
+        {"weld.start_angle": -math.pi / 2, "weld.direction": "cw"},  # the bottom
+        {"weld.start_angle": 3 * math.pi / 2, "weld.overlap": 0.2},
+        {"weld.start_angle": math.pi, "weld.direction": "cw"},
+        {"construction.kind": "coplanar", "pipe.distance": 3.5},  # no crossings at all
+        {"construction.column": "in_plane"},  # the column in the links' plane
     ],
     ids=lambda o: ",".join(f"{k.split('.')[-1]}={v}" for k, v in o.items()),
 )
@@ -169,18 +221,16 @@ def test_joint2_inside_pipe_is_reported(cfg):
 
 @pytest.mark.slow
 def test_forced_elbow_branch(cfg, path):
-    # The paper's weld: auto picks "down"; "up" brings links 2..5 too close to the pipe.
-    assert path.branch == "down"
-    with pytest.raises(InfeasiblePath, match="too close to the pipe") as exc:
-        plan_weld_path(cfg.replace(**{"planner.elbow": "up"}))
-    assert exc.value.phi is not None
-    # At pipe.distance 5 m auto picks "up" (checked when written); "down" is feasible too.
-    far = cfg.replace(**{"pipe.distance": 5.0})
-    forced = plan_weld_path(far.replace(**{"planner.elbow": "down"}))
-    assert forced.branch == "down"
-    sine = forced.joint_path.evaluate(forced.phi).elbow_sine
-    assert np.all(np.sign(sine) == 1.0)
-    check_path(far, forced)
+    """A forced branch is kept all along; auto takes the branch of the lower peak |tau2|."""
+    peaks = {}
+    for name in ("up", "down"):
+        forced = plan_weld_path(cfg.replace(**{"planner.elbow": name}))
+        assert forced.branch == name
+        sine = forced.joint_path.evaluate(forced.phi).elbow_sine
+        assert np.all(np.sign(sine) == (1.0 if name == "down" else -1.0))
+        check_path(cfg, forced)
+        peaks[name] = forced.peak_effort[0]
+    assert path.peak_effort[0] <= min(peaks.values()) * 1.03
 
 
 def test_cli_plan_writes_path_csv_and_poses(tmp_path, path):

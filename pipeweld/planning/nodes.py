@@ -1,0 +1,209 @@
+"""The ladder's nodes: every arm pose on a grid of the free link angles, checked and costed.
+
+A node is a rung (a seam angle phi) and a pair of absolute angles (Theta2, Theta3)
+of links 2 and 3. Joints 4..6 follow from the closed form
+(:mod:`pipeweld.geometry.ik`) for one elbow branch. Each node carries, separately,
+the outcome of every constraint (so that a refusal can name the one that binds):
+
+* ``reach``: joint 6 within reach of links 4 and 5;
+* ``singularity``: |sin theta5| at least ``planner.min_elbow_sine``;
+* ``pipe``: links 2..5 at least ``planner.clearance_margin`` from the pipe surface;
+* ``floor``: the arm at least ``planner.floor_margin`` above the floor;
+* ``bodies``: every pair of bodies that share a plane (links, torch, column) at
+  least its margin apart (:mod:`pipeweld.geometry.construction`);
+
+and the winding number k of the chain about the pipe (a path keeps one k), the
+gravity efforts of joints 2..6 (:func:`pipeweld.dynamics.planar_effort.gravity_efforts`),
+the smallest surface clearance and |sin theta5|.
+
+Links 2 and 3 do not depend on the rung: they are evaluated once per grid and
+broadcast (:func:`proximal_links`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pipeweld.dynamics.planar_effort import PlanarArm, gravity_efforts
+from pipeweld.geometry.clearance import (
+    ObstacleModel,
+    body_segments,
+    pair_clearances,
+    pipe_distance,
+    subtended_angle,
+)
+from pipeweld.geometry.ik import solve_two_link, unit
+from pipeweld.geometry.seam import Seam, seam_points
+
+Array = NDArray[np.float64]
+
+#: The constraints of a node, in the order a refusal names them when several bind.
+CONSTRAINTS = ("reach", "singularity", "pipe", "floor", "bodies")
+
+
+@dataclass(frozen=True)
+class NodeModel:
+    """What a node evaluation needs: the arm, its obstacles and the elbow branch.
+
+    Attributes:
+        lengths: L2..L6 [m].
+        arm: mass properties for the efforts.
+        obstacles: pipe, floor and in-plane pairs with their margins.
+        sigma: elbow sign of the 2R closed form (+1 down, -1 up).
+        min_elbow_sine: smallest |sin theta5| of a feasible node.
+        column_height: top of the plinth column (q1) [m].
+    """
+
+    lengths: tuple[float, float, float, float, float]
+    arm: PlanarArm
+    obstacles: ObstacleModel
+    sigma: float
+    min_elbow_sine: float
+    column_height: float
+
+
+@dataclass(frozen=True)
+class Proximal:
+    """Links 2 and 3 at the nodes, which do not depend on the rung.
+
+    Attributes:
+        theta2: Theta2 [rad], broadcastable node shape.
+        theta3: Theta3 [rad].
+        joint3_in_world: (..., 2) joint 3 [m].
+        joint4_in_world: (..., 2) joint 4 [m].
+        pipe: (...) smallest surface distance of links 2 and 3 to the pipe [m].
+        floor: (...) lowest point of links 2 and 3 above the floor [m].
+        winding: (...) angle links 2 and 3 subtend at the pipe centre [rad].
+    """
+
+    theta2: Array
+    theta3: Array
+    joint3_in_world: Array
+    joint4_in_world: Array
+    pipe: Array
+    floor: Array
+    winding: Array
+
+
+def proximal_links(seam: Seam, theta2: Array, theta3: Array, m: NodeModel) -> Proximal:
+    """Evaluate links 2 and 3 at nodes (Theta2, Theta3), broadcasting their shapes."""
+    l2, l3 = m.lengths[:2]
+    o = m.obstacles
+    c, j2 = seam.centre_in_world, seam.joint2_in_world
+    j3 = j2 + l2 * unit(theta2)
+    p4 = j3 + l3 * unit(theta3)
+    j2b = np.broadcast_to(j2, j3.shape)
+    radius = o.pipe_radius
+    pipe = np.minimum(pipe_distance(j2b, j3, c, radius), pipe_distance(j3, p4, c, radius))
+    floor = np.minimum(j3[..., 1], p4[..., 1]) - o.half_width
+    wind = subtended_angle(j2b, j3, c) + subtended_angle(j3, p4, c)
+    return Proximal(theta2, theta3, j3, p4, pipe - o.half_width, floor, wind)
+
+
+@dataclass(frozen=True)
+class Nodes:
+    """Every node of a block of rungs, shape (S, ...) (the broadcast node shape).
+
+    Attributes:
+        theta4: raw absolute Theta4 [rad].
+        theta5: raw absolute Theta5 [rad].
+        passes: constraint name -> True where the node meets it (:data:`CONSTRAINTS`).
+        winding: the chain's winding number k about the pipe.
+        efforts: (5, S, ...) gravity efforts of joints 2..6 [N m], float32.
+        clearance: smallest surface clearance less its margin over every obstacle [m].
+        elbow_sine: sin(theta5).
+    """
+
+    theta4: Array
+    theta5: Array
+    passes: dict[str, NDArray[np.bool_]]
+    winding: NDArray[np.int8]
+    efforts: NDArray[np.float32]
+    clearance: Array
+    elbow_sine: Array
+
+    @property
+    def feasible(self) -> NDArray[np.bool_]:
+        """True where every constraint passes (the winding is the path's to choose)."""
+        ok = np.ones(self.theta4.shape, dtype=bool)
+        for mask in self.passes.values():
+            ok &= mask
+        return ok
+
+
+def evaluate_nodes(seam: Seam, phi: Array, prox: Proximal, m: NodeModel) -> Nodes:
+    """Evaluate the nodes on rungs ``phi`` [rad] for links 2 and 3 at ``prox``."""
+    _, _, l4, l5, _ = m.lengths
+    o = m.obstacles
+    c, j2 = seam.centre_in_world, seam.joint2_in_world
+    p4 = prox.joint4_in_world
+    extra = (1,) * (p4.ndim - 2)
+    pts = seam_points(seam, phi)
+    rung = (len(phi),) + extra
+    p6 = pts.joint6_position_in_world.reshape(rung + (2,))
+    tip = pts.tip_position_in_world.reshape(rung + (2,))
+    sol = solve_two_link(p6 - p4, l4, l5, m.sigma)
+    th4 = sol.theta4_abs
+    p4b = np.broadcast_to(p4, th4.shape + (2,))
+    j5 = p4b + l4 * unit(th4)
+    pipe45 = np.minimum(
+        pipe_distance(p4b, j5, c, o.pipe_radius), pipe_distance(j5, p6, c, o.pipe_radius)
+    )
+    pipe = np.minimum(prox.pipe, pipe45 - o.half_width)
+    floor = np.minimum(prox.floor, j5[..., 1] - o.half_width)
+    segs = body_segments((j2, prox.joint3_in_world, p4, j5, p6, tip), o.torch_span)
+    slack = np.full(th4.shape, np.inf)
+    for dist, margin in zip(pair_clearances(o, segs, m.column_height), o.pair_margins, strict=True):
+        slack = np.minimum(slack, dist - margin)
+    passes = {
+        "reach": sol.valid,
+        "singularity": np.abs(sol.elbow_sine) >= m.min_elbow_sine,
+        "pipe": pipe >= o.pipe_margin,
+        "floor": floor >= o.floor_margin,
+        "bodies": slack >= 0.0,
+    }
+    wind = prox.winding + subtended_angle(p4b, j5, c) + subtended_angle(j5, p6, c)
+    j2_angle = math.atan2(j2[1] - c[1], j2[0] - c[0])
+    k = np.rint((wind - (phi.reshape(rung) - j2_angle)) / (2.0 * np.pi)).astype(np.int8)
+    x = [j2[0], prox.joint3_in_world[..., 0], p4[..., 0], j5[..., 0], p6[..., 0], tip[..., 0]]
+    shape = th4.shape
+    joints_x = np.stack([np.broadcast_to(v, shape) for v in x], axis=-1)
+    efforts = np.moveaxis(gravity_efforts(m.arm, joints_x), -1, 0).astype(np.float32)
+    clearance = np.minimum(np.minimum(pipe - o.pipe_margin, floor - o.floor_margin), slack)
+    return Nodes(
+        theta4=th4,
+        theta5=th4 + sol.theta5_rel,
+        passes={k_: np.broadcast_to(v, shape) for k_, v in passes.items()},
+        winding=k,
+        efforts=efforts,
+        clearance=clearance,
+        elbow_sine=sol.elbow_sine,
+    )
+
+
+def grid_angles(count: int) -> Array:
+    """The periodic grid of a free angle: ``count`` points from -pi, spaced 2 pi / count [rad]."""
+    return -np.pi + 2.0 * np.pi * np.arange(count) / count
+
+
+def node_grid(seam: Seam, phi: Array, count: int, m: NodeModel, block: int = 16) -> Nodes:
+    """Every node of the periodic (Theta2, Theta3) grid on every rung: shape (S, n, n).
+
+    Rungs are evaluated ``block`` at a time, which bounds the temporaries' memory.
+    """
+    grid = grid_angles(count)
+    prox = proximal_links(seam, grid[None, :, None], grid[None, None, :], m)
+    parts = [evaluate_nodes(seam, phi[i : i + block], prox, m) for i in range(0, len(phi), block)]
+    return Nodes(
+        theta4=np.concatenate([p.theta4 for p in parts]),
+        theta5=np.concatenate([p.theta5 for p in parts]),
+        passes={k: np.concatenate([p.passes[k] for p in parts]) for k in CONSTRAINTS},
+        winding=np.concatenate([p.winding for p in parts]),
+        efforts=np.concatenate([p.efforts for p in parts], axis=1),
+        clearance=np.concatenate([p.clearance for p in parts]),
+        elbow_sine=np.concatenate([p.elbow_sine for p in parts]),
+    )

@@ -1,0 +1,341 @@
+"""The search stage of the planner: node grids, candidates, and the least-effort grid path.
+
+For each allowed elbow branch the node grid (:func:`pipeweld.planning.nodes.node_grid`)
+is evaluated once; each winding number k that the seam admits then makes a
+candidate (branch, k) whose allowed nodes are the feasible ones with that
+winding. With ``planner.objective: torque`` a candidate's node cost is the
+weighted peak effort ``max_j w_j |tau_j|`` (gravity: at weld speed the inertial
+part is below 1e-4 of it), and its bottleneck value is the least peak any grid
+path of that candidate can have. Candidates are tried in order of that value
+(``objective: clearance``: in order of least wrap, as before); the chosen one's
+smoothest path under the cap is then refined on a 4x finer grid in a window
+(:mod:`pipeweld.planning.window`), again minimax first.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Iterator
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pipeweld.config import Config
+from pipeweld.dynamics.planar_effort import effort_weights, planar_arm
+from pipeweld.exceptions import InfeasiblePath
+from pipeweld.geometry.clearance import obstacle_model
+from pipeweld.geometry.ik import ELBOW_SIGN
+from pipeweld.geometry.seam import Seam, seam_angles
+from pipeweld.planning.ladder import (
+    GridEdges,
+    LadderPath,
+    LadderSettings,
+    bottleneck,
+    edge_validity,
+    grid_edges,
+    grid_path_angles,
+    smoothest_path,
+    unwrap_path,
+)
+from pipeweld.planning.nodes import NodeModel, Nodes, node_grid
+from pipeweld.planning.window import refine_path, window_nodes
+
+Array = NDArray[np.float64]
+F32 = NDArray[np.float32]
+
+#: Rungs are this many grid steps apart, so that a grid step per rung is a joint rate of
+#: 1 / RUNG_STEPS [rad/rad] and the rate limit is resolved in steps of that size.
+RUNG_STEPS = 2
+#: Slack of the smoothness pass's cap over the coarse and the fine bottleneck value.
+COARSE_SLACK = 0.02
+FINE_SLACK = 0.005
+#: Fine grid of the window search: this many steps per coarse step, and the half-width.
+FINE_FACTOR, FINE_HALF = 4, 6
+#: The coarse search's edges allow joint rates up to this multiple of planner.max_joint_rate
+#: (its grid cannot resolve them better); the window's up to the second number, a little
+#: below the limit, so that the smooth path keeps it.
+COARSE_RATE, WINDOW_MAX_RATE = 1.0 + 1e-6, 1.0 + 1e-6
+#: The window search penalises joint rates above this fraction of planner.max_joint_rate,
+#: with this weight per squared excess rate.
+WINDOW_RATE, WINDOW_STEP_WEIGHT = 0.85, 1000.0
+
+
+def grid_count(cfg: Config) -> int:
+    """Grid points per free angle over 2 pi (at least 12)."""
+    return max(12, int(round(2.0 * math.pi / cfg.planner.grid_step)))
+
+
+def ladder_settings(cfg: Config) -> LadderSettings:
+    """The search's settings from ``cfg.planner``."""
+    pl = cfg.planner
+    h = RUNG_STEPS * 2.0 * math.pi / grid_count(cfg)  # the rung spacing [rad]
+    return LadderSettings(
+        grid_count=grid_count(cfg),
+        reach=2,
+        max_step=COARSE_RATE * pl.max_joint_rate * h,
+        soft_step=0.8 * pl.max_joint_rate * h,
+        step_weight=10.0,
+    )
+
+
+def node_model(cfg: Config, sigma: float) -> NodeModel:
+    """The node evaluation's model of ``cfg`` for elbow sign ``sigma``."""
+    return NodeModel(
+        lengths=cfg.robot.lengths,
+        arm=planar_arm(cfg),
+        obstacles=obstacle_model(cfg),
+        sigma=sigma,
+        min_elbow_sine=cfg.planner.min_elbow_sine,
+        column_height=cfg.pipe.centre_height,
+    )
+
+
+def winding_candidates(seam: Seam) -> list[int]:
+    """Winding numbers k ordered by how little the arm must wrap (|winding| smallest first)."""
+    j2 = seam.joint2_in_world - seam.centre_in_world
+    mid = 0.5 * (seam.phi_start + seam.phi_end) - math.atan2(j2[1], j2[0])
+    k0 = -mid / (2.0 * math.pi)
+    base = math.floor(k0)
+    return sorted({base, base + 1}, key=lambda k: (round(abs(k - k0), 9), k))
+
+
+@dataclass(frozen=True)
+class BranchGrid:
+    """One elbow branch's node grid over the coarse rungs.
+
+    Attributes:
+        sigma: elbow sign.
+        model: the node model.
+        nodes: the nodes, (S, n, n).
+        effort: (S, n*n) weighted peak effort of each node [N m], float32.
+        levels: the objective's node costs in priority order, each (S, n*n) float32 [N m]
+            (:func:`objective_levels`).
+        valid: (S, O, n*n) edge validity (no joint steps more than max_step).
+    """
+
+    sigma: float
+    model: NodeModel
+    nodes: Nodes
+    effort: F32
+    levels: tuple[F32, ...]
+    valid: NDArray[np.bool_]
+
+    def allowed(self, winding: int) -> NDArray[np.bool_]:
+        """(S, n*n) nodes that meet every constraint and have winding number ``winding``."""
+        ok = self.nodes.feasible & (self.nodes.winding == winding)
+        return ok.reshape(ok.shape[0], -1)
+
+
+@dataclass(frozen=True)
+class Ladder:
+    """The coarse ladder of a configuration: rungs, edges and the branch grids.
+
+    Attributes:
+        phi: (S,) rung angles [rad], in weld order.
+        settings: the search settings.
+        edges: the periodic grid's edges.
+        branches: one grid per allowed elbow branch.
+        windings: the winding numbers tried, least wrap first.
+        weights: (5,) effort weights of joints 2..6.
+        levels: the objective's weights per level (:func:`objective_weights`).
+    """
+
+    phi: Array
+    settings: LadderSettings
+    edges: GridEdges
+    branches: tuple[BranchGrid, ...]
+    windings: tuple[int, ...]
+    weights: Array
+    levels: tuple[Array, ...]
+
+
+def objective_weights(objective: str, weights: Array) -> tuple[Array, ...]:
+    """The effort weights of each level of the objective, in priority order.
+
+    ``torque``: joint 2 alone (it carries the whole arm, and every motor mounted on it),
+    then every joint weighted; ``weighted``: every joint weighted; ``clearance``: none.
+    """
+    if objective == "torque":
+        return (np.array([weights[0], 0.0, 0.0, 0.0, 0.0]), weights)
+    return (weights,) if objective == "weighted" else ()
+
+
+def level_costs(efforts: np.ndarray, levels: tuple[Array, ...]) -> tuple[F32, ...]:
+    """Node costs max_j w_j |tau_j| of each level, from (5, ...) efforts, float32."""
+    tau = np.abs(efforts)
+    return tuple(
+        np.max(tau * w.astype(np.float32).reshape((5,) + (1,) * (tau.ndim - 1)), axis=0)
+        for w in levels
+    )
+
+
+def build_ladder(cfg: Config, seam: Seam) -> Ladder:
+    """Evaluate the coarse ladder of every allowed elbow branch."""
+    s = ladder_settings(cfg)
+    phi = seam_angles(seam, RUNG_STEPS * 2.0 * math.pi / s.grid_count)
+    dphi = float(phi[1] - phi[0])
+    edges = grid_edges(s.grid_count, s.reach, s, dphi)
+    weights = effort_weights(cfg)
+    levels = objective_weights(cfg.planner.objective, weights)
+    names = ["down", "up"] if cfg.planner.elbow == "auto" else [cfg.planner.elbow]
+    grids = []
+    for name in names:
+        model = node_model(cfg, ELBOW_SIGN[name])
+        nodes = node_grid(seam, phi, s.grid_count, model)
+        flat = nodes.efforts.reshape(5, len(phi), -1)
+        (effort,) = level_costs(flat, (weights,))
+        valid = edge_validity(_theta45(nodes), edges, s, dphi)
+        grids.append(
+            BranchGrid(ELBOW_SIGN[name], model, nodes, effort, level_costs(flat, levels), valid)
+        )
+    return Ladder(phi, s, edges, tuple(grids), tuple(winding_candidates(seam)), weights, levels)
+
+
+def _theta45(nodes: Nodes) -> tuple[F32, F32]:
+    rungs = nodes.theta4.shape[0]
+    return (
+        nodes.theta4.reshape(rungs, -1).astype(np.float32),
+        nodes.theta5.reshape(rungs, -1).astype(np.float32),
+    )
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """A (branch, winding) choice and the least peaks of its grid paths, level by level.
+
+    Attributes:
+        branch: index into :attr:`Ladder.branches`.
+        winding: k.
+        peaks: bottleneck value of each objective level, each within the caps of the
+            levels before it [N m] (+inf: no path); () for the clearance objective.
+        feasible: a grid path exists.
+        died_at: rung where every path died (-1: a path exists).
+    """
+
+    branch: int
+    winding: int
+    peaks: tuple[float, ...]
+    feasible: bool
+    died_at: int
+
+
+def capped(
+    allowed: NDArray[np.bool_], levels: tuple[F32, ...], gather: NDArray[np.int64],
+    valid: NDArray[np.bool_] | None, slack: float,
+) -> tuple[NDArray[np.bool_], tuple[float, ...], int]:  # fmt: skip
+    """Lexicographic bottleneck: each level's least peak within the caps of the levels before.
+
+    Returns:
+        The nodes within every cap (peak times 1 + slack), the peaks, and the rung where
+        every path died (-1: a path exists).
+    """
+    inf = np.float32(np.inf)
+    peaks = []
+    result = bottleneck(np.where(allowed, np.float32(0.0), inf), gather, valid)
+    died = result.died_at
+    if not np.isfinite(result.value):
+        return allowed, tuple(np.inf for _ in levels), died
+    for cost in levels:
+        peak = float(bottleneck(np.where(allowed, cost, inf), gather, valid).value)
+        peaks.append(peak)
+        allowed = allowed & (cost <= np.float32(peak * (1.0 + slack)))
+    return allowed, tuple(peaks), died
+
+
+def candidates(ladder: Ladder) -> list[Candidate]:
+    """Every (branch, winding), best first: least peaks level by level, then least wrap."""
+    out = []
+    for b, grid in enumerate(ladder.branches):
+        for k in ladder.windings:
+            _, peaks, died = capped(
+                grid.allowed(k), grid.levels, ladder.edges.gather, grid.valid, COARSE_SLACK
+            )
+            out.append(Candidate(b, k, peaks, died < 0, died))
+    order = {k: i for i, k in enumerate(ladder.windings)}
+    return sorted(out, key=lambda c: (not c.feasible, c.peaks, order[c.winding], c.branch))
+
+
+def _penalty(grid: BranchGrid, cfg: Config, rungs: int) -> F32:
+    """Node penalty of the smoothness pass.
+
+    Near-singular elbows, and with the clearance objective poses closer than
+    ``planner.clearance_target`` to any obstacle.
+    """
+    pl = cfg.planner
+    sine = np.abs(grid.nodes.elbow_sine).reshape(rungs, -1)
+    pen = np.maximum(2.0 * pl.min_elbow_sine - sine, 0.0) ** 2
+    if pl.objective == "clearance":
+        clear = grid.nodes.clearance.reshape(rungs, -1) + pl.clearance_margin
+        pen = pen + np.maximum(max(pl.clearance_target, pl.clearance_margin) - clear, 0.0) ** 2
+    return (10.0 * pen).astype(np.float32)
+
+
+def grid_path(cfg: Config, seam: Seam, ladder: Ladder, cand: Candidate) -> LadderPath:
+    """The smoothest coarse path of a candidate within its caps, refined in a window."""
+    grid = ladder.branches[cand.branch]
+    rungs = len(ladder.phi)
+    allowed, _, _ = capped(
+        grid.allowed(cand.winding), grid.levels, ladder.edges.gather, grid.valid, COARSE_SLACK
+    )
+    penalty = _penalty(grid, cfg, rungs)
+    theta45 = _theta45(grid.nodes)
+    flat, _ = smoothest_path(allowed, penalty, theta45, ladder.edges, ladder.settings, ladder.phi)
+    n = ladder.settings.grid_count
+    rows = np.arange(rungs)
+    raw45 = np.column_stack([theta45[0][rows, flat], theta45[1][rows, flat]]).astype(float)
+    tool = ladder.phi + math.pi + seam.tool_offset
+    angles = unwrap_path(grid_path_angles(flat, n), raw45, tool)
+    cost = grid.effort[rows, flat].astype(float)
+    coarse = LadderPath(ladder.phi, flat[:, None], angles, cost, (float(cost.max()),), 0.0)
+    win = window_nodes(seam, coarse, grid.model, n, FINE_FACTOR, FINE_HALF)
+    nodes = win.nodes
+    ok = (nodes.feasible & (nodes.winding == cand.winding)).reshape(rungs, -1)
+    efforts = nodes.efforts.reshape(5, rungs, -1).astype(float)
+    levels = [np.max(np.abs(efforts) * w[:, None, None], axis=0) for w in ladder.levels]
+    sine = np.abs(nodes.elbow_sine).reshape(rungs, -1)
+    pen = 10.0 * np.maximum(2.0 * cfg.planner.min_elbow_sine - sine, 0.0) ** 2
+    if cfg.planner.objective == "clearance":
+        clear = nodes.clearance.reshape(rungs, -1) + cfg.planner.clearance_margin
+        target = max(cfg.planner.clearance_target, cfg.planner.clearance_margin)
+        pen = pen + 10.0 * np.maximum(target - clear, 0.0) ** 2
+    weighted = np.max(np.abs(efforts) * ladder.weights[:, None, None], axis=0)
+    return refine_path(
+        win, ladder.phi, tuple(levels), weighted, pen, ok, window_settings(cfg, ladder), FINE_SLACK,
+        tool,
+    )
+
+
+def window_settings(cfg: Config, ladder: Ladder) -> LadderSettings:
+    """The window search's settings: the joint-rate limit hard (its fine grid resolves it)."""
+    dphi = abs(float(ladder.phi[1] - ladder.phi[0]))
+    rate = cfg.planner.max_joint_rate * dphi
+    return dataclasses.replace(
+        ladder.settings,
+        max_step=WINDOW_MAX_RATE * rate,
+        soft_step=WINDOW_RATE * rate,
+        step_weight=WINDOW_STEP_WEIGHT,
+    )
+
+
+def search_paths(cfg: Config, seam: Seam, ladder: Ladder) -> Iterator[tuple[LadderPath, Candidate]]:
+    """Grid paths of the candidates that have one, best first (lazily).
+
+    Raises:
+        InfeasiblePath: when no candidate has a path, after the last yield: at the rung
+            where the best candidate's paths died.
+    """
+    cands = candidates(ladder)
+    found = False
+    for cand in cands:
+        if not cand.feasible:
+            continue
+        found = True
+        yield grid_path(cfg, seam, ladder, cand), cand
+    if not found:
+        last = max(cands, key=lambda c: c.died_at)
+        phi = float(ladder.phi[max(last.died_at, 0)])
+        any_pose = any(g.nodes.feasible[max(last.died_at, 0)].any() for g in ladder.branches)
+        why = "no reachable feasible pose" if any_pose else "no feasible arm pose"
+        raise InfeasiblePath(f"ladder search: {why} on any elbow branch and winding", phi=phi)

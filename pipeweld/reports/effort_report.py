@@ -1,0 +1,84 @@
+"""The least-effort section of summary.json and report.md: the path's peaks against the bounds.
+
+``torque_bound`` in summary.json holds, per joint of links 2..6, the planned path's
+peak |effort| at the weld speed, the pointwise bound (no pose sequence needs less)
+and the best continuous grid path's peak (no continuous path on the search grid
+needs less), from :func:`pipeweld.planning.torque_bound.torque_bound`; report.md
+states them in one line per joint.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from pipeweld.config import Config
+from pipeweld.planning.planner import WeldPath
+from pipeweld.planning.torque_bound import TorqueBound
+
+JOINTS = ("joint2", "joint3", "joint4", "joint5", "joint6")
+
+
+def effort_summary(
+    cfg: Config, path: WeldPath, bound: TorqueBound, peak_effort: Any
+) -> dict[str, Any]:
+    """The ``torque_bound`` entry of summary.json [N m].
+
+    Args:
+        cfg: the configuration.
+        path: the planned path.
+        bound: the bounds of its search grid.
+        peak_effort: (5,) peak |effort| of joints 2..6 on the timed trajectory (RNEA) [N m].
+    """
+    out = bound.to_dict()
+    peak = [float(x) for x in np.asarray(peak_effort, dtype=float)]
+    out["objective"] = cfg.planner.objective
+    out["weights"] = [float(x) for x in path.ladder.weights]
+    out["peak"] = peak
+    out["weighted_peak"] = path.weighted_peak
+    out["grid_peaks"] = [float(x) for x in path.grid_peaks]
+    out["ratio_to_continuous"] = [
+        p / c if c is not None and c > 0.0 else None
+        for p, c in zip(peak, out["continuous"], strict=True)
+    ]
+    out["consistent"] = bound.consistent
+    return out
+
+
+def _nm(x: float | None) -> str:
+    return "-" if x is None else f"{x:.1f}"
+
+
+def effort_report(summary: dict[str, Any]) -> str:
+    """Markdown of the least-effort section from the ``torque_bound`` summary entry."""
+    b = summary
+    lines = [
+        f"Objective `{b['objective']}`, effort weights "
+        f"{', '.join(f'{w:g}' for w in b['weights'])} (joints 2..6). "
+        f"Bounds on the search grid ({np.degrees(b['grid_step']):.0f} deg, both elbows, "
+        "every margin):",
+        "",
+        f"- peak \\|τ2\\| {_nm(b['peak'][0])} N·m; the best continuous path needs "
+        f"{_nm(b['continuous'][0])} N·m; no pose sequence needs less than "
+        f"{_nm(b['pointwise'][0])} N·m.",
+        "",
+        "| joint | peak \\|τ\\| [N·m] | best continuous path [N·m] | pointwise bound [N·m] | "
+        "peak / best path |",
+        "|---|---|---|---|---|",
+    ]
+    for j, name in enumerate(JOINTS):
+        ratio = b["ratio_to_continuous"][j]
+        lines.append(
+            f"| {name} | {_nm(b['peak'][j])} | {_nm(b['continuous'][j])} | "
+            f"{_nm(b['pointwise'][j])} | {'-' if ratio is None else f'{ratio:.2f}'} |"
+        )
+    lines += [
+        "",
+        f"Weighted peak max_j w_j \\|τ_j\\|: {_nm(b['weighted_peak'])} N·m; the best continuous "
+        f"path needs {_nm(b['weighted_continuous'])} N·m, no pose sequence less than "
+        f"{_nm(b['weighted_pointwise'])} N·m. The bounds are on the grid: a finer grid can "
+        "do a little better, and the planned path (refined on a 4x finer grid, then "
+        "smoothed) may sit slightly below them.",
+    ]
+    return "\n".join(lines)
