@@ -15,10 +15,10 @@ stages):
 * RK4 steps of one verification run, :func:`pipeweld.simulation.simulator.simulate`:
   ``ceil(T / verify.dt)``; the job runs one closed-loop run and, with
   ``verify.open_loop``, one open-loop run;
-* ladder nodes of one planner search, :func:`pipeweld.planning.ladder.search_ladder`:
+* ladder nodes of the planner's search, :func:`pipeweld.planning.search.build_ladder`:
   ``n = max(12, round(2 pi / grid_step))`` grid points per free angle on rungs spaced
-  ``2 pi / n`` along the seam, ``rungs * n^2`` nodes (one search at a time; up to two
-  windings times two elbow branches);
+  ``RUNG_STEPS * 2 pi / n`` along the seam, ``rungs * n^2`` nodes per elbow branch, every
+  branch held at once (its nodes, efforts and edge routes);
 * section-load stations of the structural check, ``samples * 5 links * stations``.
 
 Memory and time are linear in these counts with coefficients measured on the
@@ -47,8 +47,11 @@ SAMPLE_MEMORY = 6.5e3
 STATION_MEMORY = 270.0
 #: Memory [B] per RK4 step of one verification run (state, torques, desired, seam errors).
 STEP_MEMORY = 600.0
-#: Memory [B] per ladder node (angles, feasibility, penalty, clearance, float32 copies).
-NODE_MEMORY = 70.0
+#: Memory [B] per ladder node and branch: angles, constraint masks, winding, efforts,
+#: clearance, the objective's costs, and 25 int16 edge routes (50 B).
+NODE_MEMORY = 130.0
+#: Rungs of the ladder are this many grid steps apart (pipeweld.planning.search.RUNG_STEPS).
+RUNG_STEPS = 2
 #: Time [s] per trajectory sample (dynamics, sizing, outputs).
 SAMPLE_TIME = 2e-4
 #: Time [s] per trajectory sample and station of the structural check.
@@ -127,8 +130,8 @@ class WorkEstimate:
             a hostile setting may ask for more than any integer array holds.
         verify_steps: RK4 steps of one verification run (0 when disabled).
         verify_runs: verification runs (0, 1 or 2).
-        ladder_nodes: nodes of one ladder search.
-        ladder_searches: most ladder searches (windings times elbow branches).
+        ladder_nodes: nodes of one elbow branch's ladder.
+        ladder_searches: elbow branches searched (each held in memory at once).
         planner_samples: samples of the planner's fine check.
         station_samples: trajectory samples times stations times 5 links.
         memory: estimated peak memory [B].
@@ -183,8 +186,8 @@ def estimate_work(inputs: WorkInputs) -> WorkEstimate:
     samples = weld_sample_count(duration, inputs.weld_dt)
     steps = rk4_step_count(duration, inputs.verify_dt) if inputs.verify_runs else 0.0
     n = ladder_grid_count(inputs.grid_step)
-    nodes = seam_sample_count(inputs.seam_angle_span, 2.0 * math.pi / n) * n * n
-    searches = 2 * inputs.branches
+    nodes = seam_sample_count(inputs.seam_angle_span, RUNG_STEPS * 2.0 * math.pi / n) * n * n
+    searches = inputs.branches
     fine = seam_sample_count(inputs.seam_angle_span, inputs.sample_spacing / FINE_FACTOR)
     stations = samples * 5.0 * inputs.stations
     after_plan = (
@@ -192,7 +195,7 @@ def estimate_work(inputs: WorkInputs) -> WorkEstimate:
         + samples * inputs.stations * STATION_MEMORY
         + steps * inputs.verify_runs * STEP_MEMORY
     )
-    memory = BASE_MEMORY + max(nodes * NODE_MEMORY, after_plan)
+    memory = BASE_MEMORY + max(nodes * searches * NODE_MEMORY, after_plan)
     time = (
         nodes * searches * NODE_TIME
         + samples * (SAMPLE_TIME + inputs.stations * STATION_TIME)

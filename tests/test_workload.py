@@ -183,3 +183,10 @@ def test_unstable_rk4_step_is_refused_up_front():
     assert info.value.field == "verify.natural_frequency"
     load_config(None, {"verify.natural_frequency": 270.0})  # 2.7: stable
     load_config(None, {"verify.natural_frequency": 300.0, "verify.law": "open_loop"})  # no loop
+
+
+def test_rung_spacing_matches_the_planner():
+    from pipeweld.planning.search import RUNG_STEPS
+    from pipeweld.workload import RUNG_STEPS as ESTIMATED
+
+    assert ESTIMATED == RUNG_STEPS

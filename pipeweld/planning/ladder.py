@@ -164,44 +164,77 @@ class Bottleneck:
 
 
 def bottleneck(
-    cost: F32, gather: NDArray[np.int64], valid: NDArray[np.bool_] | None = None
+    cost: F32, gather: NDArray[np.int64], routes: NDArray[np.int16] | None = None
 ) -> Bottleneck:
     """Least peak cost over the ladder's paths, for one or several cost grids at once.
 
     Args:
         cost: (..., S, N) node costs, +inf where a node is not allowed.
         gather: (O, N) predecessor index of each node per edge offset.
-        valid: (S, O, N) True where the edge into rung r is allowed; None: every edge.
+        routes: (S, O, N) the predecessor index of the edges into each rung, N where the
+            edge is not allowed (:func:`edge_routes`); None: every edge of ``gather``.
 
     Returns:
         The bottleneck value per leading index, and the first rung where all paths died.
     """
-    best = cost[..., 0, :].copy()
+    nodes = cost.shape[-1]
+    best = np.full(cost.shape[:-2] + (nodes + 1,), np.inf, dtype=cost.dtype)
+    best[..., :nodes] = cost[..., 0, :]
     died = -1 if np.isfinite(best).any() else 0
-    for r in range(1, cost.shape[-2]):
-        cand = best[..., gather]  # (..., O, N)
-        if valid is not None:
-            cand = np.where(valid[r], cand, np.float32(np.inf))
-        best = np.maximum(cand.min(axis=-2), cost[..., r, :])
+    for r in range(1, cost.shape[-2] if died < 0 else 1):
+        cand = best[..., gather if routes is None else routes[r]]  # (..., O, N)
+        best[..., :nodes] = np.maximum(cand.min(axis=-2), cost[..., r, :])
         if died < 0 and not np.isfinite(best).any():
             died = r
-    return Bottleneck(value=best.min(axis=-1).astype(float), died_at=died)
+            break  # every path has died: the value is +inf
+    return Bottleneck(value=best[..., :nodes].min(axis=-1).astype(float), died_at=died)
 
 
-def edge_validity(
+def box_bottleneck(cost: F32, reach: int) -> Bottleneck:
+    """:func:`bottleneck` when every edge within ``reach`` grid steps is allowed.
+
+    The predecessors of a node are then a (2m+1)^2 box of the periodic grid, so the least
+    cost over them is a separable minimum filter (``scipy.ndimage.minimum_filter``, mode
+    ``wrap``): the same values as :func:`bottleneck` with :func:`grid_edges`' gather, at a
+    fraction of the work.
+
+    Args:
+        cost: (..., S, n, n) node costs, +inf where a node is not allowed.
+        reach: m.
+    """
+    from scipy.ndimage import minimum_filter
+
+    size = (1,) * (cost.ndim - 3) + (2 * reach + 1, 2 * reach + 1)
+    best = cost[..., 0, :, :].copy()
+    died = -1 if np.isfinite(best).any() else 0
+    for r in range(1, cost.shape[-3] if died < 0 else 1):
+        best = np.maximum(minimum_filter(best, size=size, mode="wrap"), cost[..., r, :, :])
+        if not np.isfinite(best).any():
+            died = r
+            break
+    return Bottleneck(value=best.min(axis=(-2, -1)).astype(float), died_at=died)
+
+
+def edge_routes(
     theta45: tuple[F32, F32], e: GridEdges, s: LadderSettings, dphi: float
-) -> NDArray[np.bool_]:
-    """(S, O, N) True where no joint steps more than ``max_step`` along the edge."""
-    rungs = theta45[0].shape[0]
-    valid = np.zeros((rungs,) + e.gather.shape, dtype=bool)
+) -> NDArray[np.int16]:
+    """(S, O, N) predecessor index of each edge into rung r, N where it is not allowed.
+
+    An edge is not allowed where a joint steps more than ``max_step`` along it; index N is
+    a sentinel node of cost +inf (:func:`bottleneck`).
+    """
+    rungs, nodes = theta45[0].shape
+    routes = np.empty((rungs,) + e.gather.shape, dtype=np.int16)
+    routes[0] = nodes
     limit = np.float32(s.max_step)
     for r in range(1, rungs):
         d4, d5 = _wrist_steps(theta45, r, e)
         s4 = np.abs(d4 - e.step3)
         s5 = np.abs(d5 - d4)
         s6 = np.abs(np.float32(dphi) - d5)
-        valid[r] = (np.maximum(np.maximum(s4, s5), np.maximum(s6, e.base_big))) <= limit
-    return valid
+        ok = (np.maximum(np.maximum(s4, s5), np.maximum(s6, e.base_big))) <= limit
+        routes[r] = np.where(ok, e.gather, nodes)
+    return routes
 
 
 def smoothest_path(

@@ -28,12 +28,14 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from pipeweld.dynamics.planar_effort import PlanarArm, gravity_efforts
+from pipeweld.dynamics.planar_effort import GRAVITY, PlanarArm
 from pipeweld.geometry.clearance import (
     ObstacleModel,
     body_segments,
-    pair_clearances,
+    column_distance,
     pipe_distance,
+    point_segment_distance,
+    segment_segment_distance,
     subtended_angle,
 )
 from pipeweld.geometry.ik import solve_two_link, unit
@@ -156,9 +158,7 @@ def evaluate_nodes(seam: Seam, phi: Array, prox: Proximal, m: NodeModel) -> Node
     pipe = np.minimum(prox.pipe, pipe45 - o.half_width)
     floor = np.minimum(prox.floor, j5[..., 1] - o.half_width)
     segs = body_segments((j2, prox.joint3_in_world, p4, j5, p6, tip), o.torch_span)
-    slack = np.full(th4.shape, np.inf)
-    for dist, margin in zip(pair_clearances(o, segs, m.column_height), o.pair_margins, strict=True):
-        slack = np.minimum(slack, dist - margin)
+    slack = _pair_slack(o, segs, m.column_height, th4.shape)
     passes = {
         "reach": sol.valid,
         "singularity": np.abs(sol.elbow_sine) >= m.min_elbow_sine,
@@ -169,10 +169,9 @@ def evaluate_nodes(seam: Seam, phi: Array, prox: Proximal, m: NodeModel) -> Node
     wind = prox.winding + subtended_angle(p4b, j5, c) + subtended_angle(j5, p6, c)
     j2_angle = math.atan2(j2[1] - c[1], j2[0] - c[0])
     k = np.rint((wind - (phi.reshape(rung) - j2_angle)) / (2.0 * np.pi)).astype(np.int8)
-    x = [j2[0], prox.joint3_in_world[..., 0], p4[..., 0], j5[..., 0], p6[..., 0], tip[..., 0]]
     shape = th4.shape
-    joints_x = np.stack([np.broadcast_to(v, shape) for v in x], axis=-1)
-    efforts = np.moveaxis(gravity_efforts(m.arm, joints_x), -1, 0).astype(np.float32)
+    x = [j2[0], prox.joint3_in_world[..., 0], p4[..., 0], j5[..., 0], p6[..., 0], tip[..., 0]]
+    efforts = _gravity_efforts(m.arm, x, shape)
     clearance = np.minimum(np.minimum(pipe - o.pipe_margin, floor - o.floor_margin), slack)
     return Nodes(
         theta4=th4,
@@ -183,6 +182,58 @@ def evaluate_nodes(seam: Seam, phi: Array, prox: Proximal, m: NodeModel) -> Node
         clearance=clearance,
         elbow_sine=sol.elbow_sine,
     )
+
+
+def _gravity_efforts(arm: PlanarArm, x: list, shape: tuple[int, ...]) -> NDArray[np.float32]:
+    """(5, ...) gravity efforts of joints 2..6 [N m] from the joints' x, each at its own shape.
+
+    The closed form of :func:`pipeweld.dynamics.planar_effort.gravity_efforts`, summed from
+    the tip inward so that each term is evaluated at the shape it depends on (links 2..4
+    do not depend on the rung, link 6 only on the rung): tau_j = g (A_j - M_j x_j) with
+    A_j = sum_{k>=j} m_k x(c_k) + m_t x_tip and M_j = sum_{k>=j} m_k + m_t.
+    """
+    m, mt = arm.masses, arm.tip_mass
+    out = np.empty((5,) + shape, dtype=np.float32)
+    moment = mt * np.asarray(x[5]) + 0.0
+    mass = mt
+    for j in range(4, -1, -1):
+        moment = moment + m[j] * 0.5 * (np.asarray(x[j]) + np.asarray(x[j + 1]))
+        mass = mass + m[j]
+        out[j] = GRAVITY * (moment - mass * np.asarray(x[j]))
+    return out
+
+
+def _pair_slack(
+    o: ObstacleModel, segs: dict[str, tuple[Array, Array]], column_height: float,
+    shape: tuple[int, ...],
+) -> Array:  # fmt: skip
+    """Smallest distance less margin over the in-plane pairs, (...) [m] (+inf: no pairs).
+
+    A pair's distance is at least the distance of one segment to the other's middle, less
+    that one's half length; where this bound already clears the margin it stands in for the
+    distance
+    (the nodes are feasible for the pair either way), and the exact distance is computed
+    only for the nodes where it does not.
+    """
+    slack = np.full(shape, np.inf)
+    for (a, b), margin in zip(o.pairs, o.pair_margins, strict=True):
+        widths = o.half_width_of(a) + o.half_width_of(b) + margin
+        if a == "column":
+            slack = np.minimum(slack, column_distance(*segs[b], column_height) - widths)
+            continue
+        (a0, a1), (b0, b1) = segs[a], segs[b]
+        db = b1 - b0
+        # The distance to segment b is at least the distance to its middle less its half length.
+        half_b = 0.5 * np.hypot(db[..., 0], db[..., 1])
+        bound = point_segment_distance(0.5 * (b0 + b1), a0, a1) - half_b - widths
+        bound = np.broadcast_to(bound, shape)
+        near = np.nonzero(bound < 0.0)
+        exact = bound.copy()
+        if near[0].size:
+            pick = [np.broadcast_to(v, shape + (2,))[near] for v in (a0, a1, b0, b1)]
+            exact[near] = segment_segment_distance(*pick) - widths
+        slack = np.minimum(slack, exact)
+    return slack
 
 
 def grid_angles(count: int) -> Array:

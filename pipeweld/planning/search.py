@@ -33,7 +33,7 @@ from pipeweld.planning.ladder import (
     LadderPath,
     LadderSettings,
     bottleneck,
-    edge_validity,
+    edge_routes,
     grid_edges,
     grid_path_angles,
     smoothest_path,
@@ -111,8 +111,8 @@ class BranchGrid:
         nodes: the nodes, (S, n, n).
         effort: (S, n*n) weighted peak effort of each node [N m], float32.
         levels: the objective's node costs in priority order, each (S, n*n) float32 [N m]
-            (:func:`objective_levels`).
-        valid: (S, O, n*n) edge validity (no joint steps more than max_step).
+            (:func:`objective_weights`).
+        routes: (S, O, n*n) the edges into each rung (:func:`.ladder.edge_routes`).
     """
 
     sigma: float
@@ -120,7 +120,7 @@ class BranchGrid:
     nodes: Nodes
     effort: F32
     levels: tuple[F32, ...]
-    valid: NDArray[np.bool_]
+    routes: NDArray[np.int16]
 
     def allowed(self, winding: int) -> NDArray[np.bool_]:
         """(S, n*n) nodes that meet every constraint and have winding number ``winding``."""
@@ -186,9 +186,9 @@ def build_ladder(cfg: Config, seam: Seam) -> Ladder:
         nodes = node_grid(seam, phi, s.grid_count, model)
         flat = nodes.efforts.reshape(5, len(phi), -1)
         (effort,) = level_costs(flat, (weights,))
-        valid = edge_validity(_theta45(nodes), edges, s, dphi)
+        routes = edge_routes(_theta45(nodes), edges, s, dphi)
         grids.append(
-            BranchGrid(ELBOW_SIGN[name], model, nodes, effort, level_costs(flat, levels), valid)
+            BranchGrid(ELBOW_SIGN[name], model, nodes, effort, level_costs(flat, levels), routes)
         )
     return Ladder(phi, s, edges, tuple(grids), tuple(winding_candidates(seam)), weights, levels)
 
@@ -212,6 +212,7 @@ class Candidate:
             levels before it [N m] (+inf: no path); () for the clearance objective.
         feasible: a grid path exists.
         died_at: rung where every path died (-1: a path exists).
+        allowed: (S, n*n) the nodes within every level's cap (None until the caps are set).
     """
 
     branch: int
@@ -219,40 +220,71 @@ class Candidate:
     peaks: tuple[float, ...]
     feasible: bool
     died_at: int
+    allowed: NDArray[np.bool_] | None = None
 
 
 def capped(
     allowed: NDArray[np.bool_], levels: tuple[F32, ...], gather: NDArray[np.int64],
-    valid: NDArray[np.bool_] | None, slack: float,
+    routes: NDArray[np.int16] | None, slack: float, first: int = 0,
 ) -> tuple[NDArray[np.bool_], tuple[float, ...], int]:  # fmt: skip
     """Lexicographic bottleneck: each level's least peak within the caps of the levels before.
+
+    Args:
+        allowed: (S, N) the nodes a path may use.
+        levels: the objective's node costs, in priority order.
+        gather: (O, N) the edges' predecessor index.
+        routes: (S, O, N) the edges into each rung, or None (every edge).
+        slack: relative slack of each cap over its level's peak.
+        first: the levels before this one are not capped (their peaks are +inf in the result
+            when they are not computed).
 
     Returns:
         The nodes within every cap (peak times 1 + slack), the peaks, and the rung where
         every path died (-1: a path exists).
     """
     inf = np.float32(np.inf)
-    peaks = []
-    result = bottleneck(np.where(allowed, np.float32(0.0), inf), gather, valid)
-    died = result.died_at
-    if not np.isfinite(result.value):
-        return allowed, tuple(np.inf for _ in levels), died
-    for cost in levels:
-        peak = float(bottleneck(np.where(allowed, cost, inf), gather, valid).value)
+    costs = levels if levels else (np.zeros(allowed.shape, dtype=np.float32),)
+    peaks: list[float] = []
+    died = -1
+    for i, cost in enumerate(costs):
+        if i < first:
+            peaks.append(np.inf)
+            continue
+        result = bottleneck(np.where(allowed, cost, inf), gather, routes)
+        if i == 0:
+            died = result.died_at
+        peak = float(result.value)
         peaks.append(peak)
+        if not np.isfinite(peak):
+            return allowed, tuple(peaks + [np.inf] * (len(costs) - i - 1)), died
         allowed = allowed & (cost <= np.float32(peak * (1.0 + slack)))
-    return allowed, tuple(peaks), died
+    return allowed, tuple(peaks) if levels else (), died
 
 
 def candidates(ladder: Ladder) -> list[Candidate]:
-    """Every (branch, winding), best first: least peaks level by level, then least wrap."""
-    out = []
+    """Every (branch, winding), best first: least peaks level by level, then least wrap.
+
+    Every candidate's first level is computed; the later levels only for the candidates
+    whose first-level peak ties with the best (within the slack), the others cannot win.
+    """
+    firsts = []
     for b, grid in enumerate(ladder.branches):
         for k in ladder.windings:
-            _, peaks, died = capped(
-                grid.allowed(k), grid.levels, ladder.edges.gather, grid.valid, COARSE_SLACK
+            first = grid.levels[:1]
+            _, peaks, died = capped(grid.allowed(k), first, ladder.edges.gather, grid.routes, 0.0)
+            firsts.append((b, k, peaks[0] if peaks else (0.0 if died < 0 else np.inf), died))
+    best = min(p for _, _, p, _ in firsts)
+    out = []
+    for b, k, peak, died in firsts:
+        grid = ladder.branches[b]
+        if np.isfinite(peak) and peak <= best * (1.0 + COARSE_SLACK):
+            allowed, peaks, died = capped(
+                grid.allowed(k), grid.levels, ladder.edges.gather, grid.routes, COARSE_SLACK
             )
-            out.append(Candidate(b, k, peaks, died < 0, died))
+            out.append(Candidate(b, k, peaks, died < 0, died, allowed))
+        else:
+            rest = (peak,) + (np.inf,) * (len(grid.levels) - 1) if grid.levels else ()
+            out.append(Candidate(b, k, rest, bool(np.isfinite(peak)), died))
     order = {k: i for i, k in enumerate(ladder.windings)}
     return sorted(out, key=lambda c: (not c.feasible, c.peaks, order[c.winding], c.branch))
 
@@ -276,9 +308,11 @@ def grid_path(cfg: Config, seam: Seam, ladder: Ladder, cand: Candidate) -> Ladde
     """The smoothest coarse path of a candidate within its caps, refined in a window."""
     grid = ladder.branches[cand.branch]
     rungs = len(ladder.phi)
-    allowed, _, _ = capped(
-        grid.allowed(cand.winding), grid.levels, ladder.edges.gather, grid.valid, COARSE_SLACK
-    )
+    allowed = cand.allowed
+    if allowed is None:
+        allowed, _, _ = capped(
+            grid.allowed(cand.winding), grid.levels, ladder.edges.gather, grid.routes, COARSE_SLACK
+        )
     penalty = _penalty(grid, cfg, rungs)
     theta45 = _theta45(grid.nodes)
     flat, _ = smoothest_path(allowed, penalty, theta45, ladder.edges, ladder.settings, ladder.phi)

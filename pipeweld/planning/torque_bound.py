@@ -6,10 +6,12 @@ step, both elbow branches, every margin):
 
 * **pointwise**: at each rung, the least |effort| over all feasible poses; the
   worst rung's value. No pose sequence, continuous or not, needs less.
-* **continuous**: a bottleneck (minimax) search in which a node connects to
-  itself and its 8 grid neighbours on the next rung, within one elbow branch
-  and one winding number (continuity only: no joint-rate limit). No continuous
-  path on that grid needs less.
+* **continuous**: a bottleneck (minimax) search in which a node connects to the
+  nodes within two grid steps on the next rung (the rungs are two grid steps
+  apart: links 2 and 3 turn at most 1 rad/rad, as a grid cell per 1.25 grid cells
+  of seam did in issue 13's reference), within one elbow branch and one winding
+  number, with no limit on the other joints' rates. No such path on that grid
+  needs less.
 
 The planner's path must also respect the joint-rate limits of joints 4..6 and
 be smooth, so its peak lies at or above the continuous bound.
@@ -23,8 +25,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from pipeweld.planning.ladder import bottleneck, grid_edges
-from pipeweld.planning.search import Ladder
+from pipeweld.planning.ladder import box_bottleneck
+from pipeweld.planning.search import RUNG_STEPS, Ladder
 
 Array = NDArray[np.float64]
 
@@ -84,8 +86,7 @@ def _cost_grids(ladder: Ladder, branch: int) -> np.ndarray:
 def torque_bound(ladder: Ladder) -> TorqueBound:
     """Pointwise and continuous bounds of the ladder's configuration (see the module)."""
     s = ladder.settings
-    rungs = len(ladder.phi)
-    neighbours = grid_edges(s.grid_count, 1, s, float(ladder.phi[1] - ladder.phi[0]))
+    rungs, n = len(ladder.phi), ladder.settings.grid_count
     inf = np.float32(np.inf)
     pointwise = np.full((6, rungs), np.inf)
     continuous = np.full(6, np.inf)
@@ -95,7 +96,8 @@ def torque_bound(ladder: Ladder) -> TorqueBound:
         pointwise = np.minimum(pointwise, np.where(feasible, costs, inf).min(axis=-1))
         for k in ladder.windings:
             allowed = grid.allowed(k)
-            result = bottleneck(np.where(allowed, costs, inf), neighbours.gather)
+            grids = np.where(allowed, costs, inf).reshape(costs.shape[:2] + (n, n))
+            result = box_bottleneck(grids, RUNG_STEPS)
             continuous = np.minimum(continuous, result.value)
     worst = np.argmax(pointwise, axis=-1)
     return TorqueBound(

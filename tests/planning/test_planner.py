@@ -114,6 +114,7 @@ def test_least_torque_peaks_against_the_bounds(cfg, path):
     bound = torque_bound(path.ladder)
     assert bound.consistent
     assert path.peak_effort[0] <= 1.10 * bound.continuous[0]
+    assert path.peak_effort[0] <= 45.7  # the issue's figure (the column then in the plane)
     assert np.all(path.peak_effort >= bound.pointwise * (1.0 - 0.02))  # no path beats it
     # The planner's own efforts are the closed form of the planned motion: gravity
     # dominates at the weld speed, within 1e-3 of the static efforts.
@@ -278,3 +279,16 @@ def test_path_on_seam_in_the_urdf_model_by_pinocchio(cfg, path):
     np.testing.assert_allclose(tips[:, 1], 0.0, atol=1e-12)
     radial = np.column_stack([np.cos(phi), np.sin(phi)])
     np.testing.assert_allclose(axes[:, [0, 2]], -radial, atol=1e-9)  # points at the pipe centre
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("distance", "issue_target"), [(3.5, 55.1), (5.0, 74.7)])
+def test_least_torque_targets_at_other_distances(cfg, distance, issue_target):
+    """Issue 13's targets at d = 3.5 and 5.0 m: within 10 % of the best continuous grid path,
+    and below the issue's own figures (computed with the column in the arm plane)."""
+    c = cfg.replace(**{"pipe.distance": distance})
+    p = plan_weld_path(c)
+    check_path(c, p)
+    bound = torque_bound(p.ladder)
+    assert p.peak_effort[0] <= 1.10 * bound.continuous[0]
+    assert p.peak_effort[0] <= issue_target

@@ -44,11 +44,25 @@ def test_paper_weld_with_computed_torque_stays_on_the_seam(paper_cfg, paper_run)
 
 
 def test_paper_weld_with_noise_stays_within_tolerance(paper_cfg, model, paper_plan):
-    """Encoder-class noise (1e-5 rad, 1e-4 rad/s) at a coarser step still meets the tolerance."""
-    cfg = paper_cfg.replace(**{"verify.noise_std": 1e-5, "verify.noise_rate_std": 1e-4})
+    """Encoder-class noise (1e-5 rad, 1e-4 rad/s) at a coarser step: the standoff error stays
+    within what the noise can cause through the arm's radial Jacobian.
+
+    The controller tracks the measured joints, so a joint error of about the noise reaches
+    the tip through J_r, the radial row of the tip Jacobian: peak <= 4 sigma max |J_r| (four
+    standard deviations over ~30,000 samples). The least-torque path holds the arm where
+    |J_r| reaches 8.8 m/rad (the clearance path: 5.0), so this is 0.35 mm, not the 0.1 mm
+    the noiseless weld keeps.
+    """
+    from pipeweld.geometry.kinematics import task_jacobian
+
+    sigma = 1e-5
+    cfg = paper_cfg.replace(**{"verify.noise_std": sigma, "verify.noise_rate_std": 1e-4})
     ver = verify_weld(cfg, model, paper_plan.joint_path, time_law_from_config(cfg), dt=0.02)
     assert ver.simulation.completed
-    assert 1e-7 < ver.peak_standoff_error <= 1e-4
+    jac = task_jacobian(paper_plan.q, paper_cfg.robot.lengths)[:, :2, 1:]
+    radial = np.column_stack([np.cos(paper_plan.phi), np.sin(paper_plan.phi)])
+    j_r = np.linalg.norm(np.einsum("ni,nij->nj", radial, jac), axis=1).max()
+    assert 1e-7 < ver.peak_standoff_error <= 4.0 * sigma * j_r
     assert ver.peak_tool_angle_error <= math.radians(0.1)
 
 
