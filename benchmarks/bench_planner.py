@@ -127,9 +127,10 @@ def main(argv: list[str] | None = None) -> int:
     row("min clearance links 2..5 [m]", new["min_clearance"], old["min_clearance"])
     print(f"refusal of {INFEASIBLE}: new: {new['reason']}; old: {old['reason']}")
     med, refuse = statistics.median(new["wall"]), statistics.median(new["refuse"])
-    print(f"verdict: plan {'meets' if med <= PLAN_TARGET_S else 'MISSES'} the "
-          f"{PLAN_TARGET_S:g} s target, refusal {'meets' if refuse <= REFUSE_TARGET_S else 'MISSES'}"
-          f" the {REFUSE_TARGET_S:g} s target")  # fmt: skip
+    plan_ok = "meets" if med <= PLAN_TARGET_S else "MISSES"
+    refuse_ok = "meets" if refuse <= REFUSE_TARGET_S else "MISSES"
+    print(f"verdict: plan {plan_ok} the {PLAN_TARGET_S:g} s target, refusal {refuse_ok} the "
+          f"{REFUSE_TARGET_S:g} s target")
     return 0
 
 

@@ -34,7 +34,7 @@ def _brute_force_bottleneck(cost: np.ndarray, reach: int) -> float:
 
 def test_bottleneck_equals_brute_force_and_the_box_filter():
     rng = np.random.default_rng(11)
-    for trial in range(4):
+    for _ in range(4):
         n, rungs = 5, 4
         cost = rng.uniform(0.0, 10.0, (rungs, n, n)).astype(np.float32)
         cost[rng.uniform(size=cost.shape) < 0.3] = np.inf  # infeasible nodes
