@@ -29,11 +29,18 @@ JOINT_NAMES = ("joint1", "joint2", "joint3", "joint4", "joint5", "joint6")
 LINK_NAMES = ("link1", "link2", "link3", "link4", "link5", "link6")
 #: The tool frame at the electrode tip.
 TIP_FRAME = "electrode_tip"
+#: The torch body's link (a massless cylinder on link 6, its frame at the nozzle).
+TORCH_LINK = "torch"
 
 
 def xacro_args(cfg: Config) -> dict[str, str]:
-    """Return the xacro args that encode ``cfg`` (floats in full precision)."""
-    r, p = cfg.robot, cfg.pipe
+    """Return the xacro args that encode ``cfg`` (floats in full precision).
+
+    The construction's keys go as given (kind, side, column after the legacy
+    mapping); the xacro lays the layers out from them as
+    :func:`pipeweld.geometry.construction.arm_layout` does (the tests compare the two).
+    """
+    r, p, c, t = cfg.robot, cfg.pipe, cfg.construction, cfg.torch
     values = {
         "L1": p.centre_height,
         **{f"L{k + 2}": length for k, length in enumerate(r.link_lengths)},
@@ -51,8 +58,17 @@ def xacro_args(cfg: Config) -> dict[str, str]:
         "pipe_diameter": p.diameter,
         "pipe_distance": p.distance,
         "pipe_length": p.length,
+        "construction_gap": c.gap,
+        "torch_length": t.length,
+        "torch_radius": t.radius,
+        "torch_stickout": t.stickout,
     }
-    return {k: repr(float(v)) for k, v in values.items()}
+    words = {
+        "construction_kind": c.kind,
+        "construction_side": c.side,
+        "construction_column": c.column,
+    }
+    return {**{k: repr(float(v)) for k, v in values.items()}, **words}
 
 
 def render_xacro(path: Path, args: dict[str, str]) -> str:
@@ -89,7 +105,7 @@ def render_xacro(path: Path, args: dict[str, str]) -> str:
 
 
 def render_robot_urdf(cfg: Config) -> str:
-    """Render the robot URDF (plinth, links 2..6, electrode tip) for ``cfg``."""
+    """Render the robot URDF (plinth, links 2..6 in their layers, electrode tip, torch)."""
     return render_xacro(urdf_dir() / ROBOT_XACRO, xacro_args(cfg))
 
 

@@ -8,7 +8,7 @@
   <xacro:include filename="pipeweld_params.xacro"/>
   <xacro:include filename="pipeweld_macro.xacro"/>
   <!-- MuJoCo reads this element from a URDF (other parsers ignore it): keep the bodies of
-       fixed joints (base_link, electrode_tip) instead of fusing them into their parents, so
+       fixed joints (base_link, electrode_tip, torch) instead of fusing them into their parents, so
        the tool frame is a MuJoCo body, and keep the visual geoms (group 1, no contacts). -->
   <mujoco>
     <compiler fusestatic="false" discardvisual="false"/>

@@ -12,13 +12,32 @@
     joint3..joint6  revolute about local z at L_{k-1} along the previous link's x.
     electrode_tip   fixed frame at L6 along link 6's x: the electrode tip.
 
+  The construction (section `construction`, pipeweld/geometry/construction.py): every
+  joint axis is parallel to world y, and link k (2..6) lies in its own layer along the
+  axes, at world y = (k - 2) * layer_offset (stacked: layer_offset = +-(thickness + gap);
+  coplanar: 0). Joint k (3..6) carries the offset of link k from link k-1 in its origin;
+  the parent's local z is world -y, so that is local z = -layer_offset. Joint 2's plane is
+  y = 0 (link 2's mid-plane). Everything a link holds (visual, collision, inertial) is in
+  its link frame, hence in its layer. Offsets along the joint axes leave the torques about
+  the axes unchanged (tests/robot/test_description.py checks it against coplanar).
+
   Links are uniform boxes of the configured section (width w in the arm plane,
   thickness t along the joint axes) and density rho: mass rho*L*w*t, COM at
   mid-length, box inertia about the COM. Visual and collision are the same box.
-  link1 is the plinth carriage: a vertical box of the same section, of length L1
-  (the pipe-centre height), hanging from joint 2 down to the floor; mass rho*L1*w*t.
+  Link 6's inertial is the paper's uniform bar of length L6 (joint 6 to the electrode
+  tip), but its visual and collision box ends at the back of the torch, at
+  L6 - torch_stickout - torch_length: the torch body takes the rest.
+  link1 is the plinth carriage (the column): a vertical box of length L1 (the
+  pipe-centre height) hanging from joint 2 down to the floor, of mass rho*L1*w*t and
+  the inertia of a w x t x L1 box (the paper's; it only translates, so only its mass
+  acts). Its frame is on the plinth axis at joint 2 (y = 0); its visual, collision and
+  COM are at the column's y (column_y), the box column_depth deep (t when behind link 2;
+  all the layers when in_plane).
   base_link is the fixed foot of the plinth on the floor (0 kg, written: it never moves).
   electrode_tip holds the torch payload torch_mass [kg] as a point mass (0 kg written too).
+  torch is the torch body, a massless cylinder (radius torch_radius, length torch_length)
+  coaxial with link 6, from the nozzle (torch_stickout short of the tip) back; its frame
+  is at the nozzle, axes as link 6's (its mass is the tip's torch_mass).
 
   Limits: revolute joints +-joint_limit (default 4 pi: the weld winds some joints
   past +-180 deg; `continuous` is avoided because Pinocchio makes it two
@@ -27,28 +46,36 @@
 -->
 <robot xmlns:xacro="http://www.ros.org/wiki/xacro">
 
-  <!-- A uniform box link of length `length` along its local `axis` ('x' or '-z'). -->
-  <xacro:macro name="pipeweld_box_link" params="name length axis rgba">
+  <!-- A uniform box link of length `length` along its local `axis` ('x' or '-z').
+       `box_length` (default: length) is the drawn and colliding box's length; the
+       inertial is always the uniform bar of `length`. `y` [m] shifts everything along
+       local y and `box_depth` (default: thickness) is the box's extent along the joint
+       axes: both only for the '-z' link, the column (its local y is world y). -->
+  <xacro:macro name="pipeweld_box_link" params="name length axis rgba box_length:=-1 y:=0 box_depth:=-1">
     <xacro:property name="m" value="${density * length * width * thickness}"/>
+    <xacro:property name="lb" value="${length if box_length &lt; 0 else box_length}"/>
+    <xacro:property name="db" value="${thickness if box_depth &lt; 0 else box_depth}"/>
     <xacro:if value="${axis == 'x'}">
       <!-- box dims: x = length, y = width (arm plane), z = thickness (joint axis) -->
-      <xacro:property name="origin_xyz" value="${0.5 * length} 0 0"/>
-      <xacro:property name="size" value="${length} ${width} ${thickness}"/>
+      <xacro:property name="com_xyz" value="${0.5 * length} 0 0"/>
+      <xacro:property name="origin_xyz" value="${0.5 * lb} 0 0"/>
+      <xacro:property name="size" value="${lb} ${width} ${thickness}"/>
       <xacro:property name="ixx" value="${m * (width**2 + thickness**2) / 12.0}"/>
       <xacro:property name="iyy" value="${m * (length**2 + thickness**2) / 12.0}"/>
       <xacro:property name="izz" value="${m * (length**2 + width**2) / 12.0}"/>
     </xacro:if>
     <xacro:if value="${axis == '-z'}">
       <!-- box dims: x = width (arm plane), y = thickness (joint axis), z = length (down) -->
-      <xacro:property name="origin_xyz" value="0 0 ${-0.5 * length}"/>
-      <xacro:property name="size" value="${width} ${thickness} ${length}"/>
+      <xacro:property name="com_xyz" value="0 ${y} ${-0.5 * length}"/>
+      <xacro:property name="origin_xyz" value="0 ${y} ${-0.5 * lb}"/>
+      <xacro:property name="size" value="${width} ${db} ${lb}"/>
       <xacro:property name="ixx" value="${m * (thickness**2 + length**2) / 12.0}"/>
       <xacro:property name="iyy" value="${m * (width**2 + length**2) / 12.0}"/>
       <xacro:property name="izz" value="${m * (width**2 + thickness**2) / 12.0}"/>
     </xacro:if>
     <link name="${name}">
       <inertial>
-        <origin xyz="${origin_xyz}" rpy="0 0 0"/>
+        <origin xyz="${com_xyz}" rpy="0 0 0"/>
         <mass value="${m}"/>
         <inertia ixx="${ixx}" ixy="0" ixz="0" iyy="${iyy}" iyz="0" izz="${izz}"/>
       </inertial>
@@ -111,18 +138,22 @@
       <limit lower="${plinth_min}" upper="${plinth_max}"
              velocity="${plinth_velocity_limit}" effort="${plinth_effort_limit}"/>
     </joint>
-    <xacro:pipeweld_box_link name="link1" length="${L1}" axis="-z" rgba="0.45 0.45 0.50 1"/>
+    <xacro:pipeweld_box_link name="link1" length="${L1}" axis="-z" rgba="0.45 0.45 0.50 1"
+                             y="${column_y}" box_depth="${column_depth}"/>
 
+    <!-- Joint k carries link k's layer offset: local z = world -y, so z = -layer_offset. -->
     <xacro:pipeweld_revolute name="joint2" parent="link1" child="link2" xyz="0 0 0" rpy="${pi/2} 0 0"/>
     <xacro:pipeweld_box_link name="link2" length="${L2}" axis="x" rgba="0.95 0.55 0.10 1"/>
-    <xacro:pipeweld_revolute name="joint3" parent="link2" child="link3" xyz="${L2} 0 0" rpy="0 0 0"/>
+    <xacro:pipeweld_revolute name="joint3" parent="link2" child="link3" xyz="${L2} 0 ${-layer_offset if layer_offset != 0 else 0}" rpy="0 0 0"/>
     <xacro:pipeweld_box_link name="link3" length="${L3}" axis="x" rgba="0.95 0.70 0.10 1"/>
-    <xacro:pipeweld_revolute name="joint4" parent="link3" child="link4" xyz="${L3} 0 0" rpy="0 0 0"/>
+    <xacro:pipeweld_revolute name="joint4" parent="link3" child="link4" xyz="${L3} 0 ${-layer_offset if layer_offset != 0 else 0}" rpy="0 0 0"/>
     <xacro:pipeweld_box_link name="link4" length="${L4}" axis="x" rgba="0.95 0.55 0.10 1"/>
-    <xacro:pipeweld_revolute name="joint5" parent="link4" child="link5" xyz="${L4} 0 0" rpy="0 0 0"/>
+    <xacro:pipeweld_revolute name="joint5" parent="link4" child="link5" xyz="${L4} 0 ${-layer_offset if layer_offset != 0 else 0}" rpy="0 0 0"/>
     <xacro:pipeweld_box_link name="link5" length="${L5}" axis="x" rgba="0.95 0.70 0.10 1"/>
-    <xacro:pipeweld_revolute name="joint6" parent="link5" child="link6" xyz="${L5} 0 0" rpy="0 0 0"/>
-    <xacro:pipeweld_box_link name="link6" length="${L6}" axis="x" rgba="0.95 0.55 0.10 1"/>
+    <xacro:pipeweld_revolute name="joint6" parent="link5" child="link6" xyz="${L5} 0 ${-layer_offset if layer_offset != 0 else 0}" rpy="0 0 0"/>
+    <!-- inertial: the paper's uniform bar of length L6; the box ends at the torch's back -->
+    <xacro:pipeweld_box_link name="link6" length="${L6}" axis="x" rgba="0.95 0.55 0.10 1"
+                             box_length="${link6_body_length}"/>
 
     <joint name="electrode_tip_joint" type="fixed">
       <parent link="link6"/>
@@ -132,6 +163,27 @@
     <link name="electrode_tip">
       <!-- the torch payload, a point mass at the tip; written even when it is 0 kg -->
       <xacro:pipeweld_point_mass mass="${torch_mass}"/>
+    </link>
+
+    <!-- The torch body: frame at the nozzle, the cylinder (axis local z) turned onto
+         link 6's x and reaching back over torch_length. -->
+    <joint name="torch_joint" type="fixed">
+      <parent link="link6"/>
+      <child link="torch"/>
+      <origin xyz="${L6 - torch_stickout} 0 0" rpy="0 0 0"/>
+    </joint>
+    <link name="torch">
+      <!-- massless: the torch's mass is robot.torch_mass at electrode_tip -->
+      <xacro:pipeweld_point_mass mass="0.0"/>
+      <visual>
+        <origin xyz="${-0.5 * torch_length} 0 0" rpy="0 ${pi/2} 0"/>
+        <geometry><cylinder radius="${torch_radius}" length="${torch_length}"/></geometry>
+        <material name="torch_copper"><color rgba="0.72 0.45 0.20 1"/></material>
+      </visual>
+      <collision>
+        <origin xyz="${-0.5 * torch_length} 0 0" rpy="0 ${pi/2} 0"/>
+        <geometry><cylinder radius="${torch_radius}" length="${torch_length}"/></geometry>
+      </collision>
     </link>
   </xacro:macro>
 </robot>

@@ -28,6 +28,13 @@
   <xacro:arg name="pipe_diameter" default=""/>  <!-- pipe outer diameter [m]; empty: from the YAML -->
   <xacro:arg name="pipe_distance" default=""/>  <!-- plinth axis to pipe axis, horizontal [m]; empty: from the YAML -->
   <xacro:arg name="pipe_length" default=""/>  <!-- pipe body length along its axis [m]; empty: from the YAML -->
+  <xacro:arg name="construction_kind" default=""/>  <!-- stacked or coplanar links; empty: from the YAML, else stacked -->
+  <xacro:arg name="construction_gap" default=""/>  <!-- axial gap between neighbouring link layers [m]; empty: from the YAML, else 0.006 -->
+  <xacro:arg name="construction_side" default=""/>  <!-- +y or -y: where each next link is mounted; empty: from the YAML, else +y -->
+  <xacro:arg name="construction_column" default=""/>  <!-- auto, behind or in_plane; empty: from the YAML (or planner.plinth_obstacle), else auto -->
+  <xacro:arg name="torch_length" default=""/>  <!-- torch body length along link 6 [m]; empty: from the YAML, else 0.25 -->
+  <xacro:arg name="torch_radius" default=""/>  <!-- torch body radius [m]; empty: from the YAML, else 0.015 -->
+  <xacro:arg name="torch_stickout" default=""/>  <!-- nozzle to electrode tip [m]; empty: from the YAML, else 0.015 -->
   <xacro:property name="_cwd" value="$(optenv PWD .)" lazy_eval="false"/>
   <xacro:property name="_config_arg" value="${xacro.arg('config')}" lazy_eval="false"/>
   <xacro:property name="config_path" lazy_eval="false"
@@ -73,6 +80,45 @@
     value="${float(xacro.arg('pipe_distance')) if xacro.arg('pipe_distance') != '' else float(cfg['pipe']['distance'])}"/>
   <xacro:property name="pipe_length" lazy_eval="false"
     value="${float(xacro.arg('pipe_length')) if xacro.arg('pipe_length') != '' else float(cfg['pipe']['length'])}"/>
+  <!-- The construction and torch sections; a YAML without them gets pipeweld's defaults
+       (pipeweld/config.py), and the legacy key planner.plinth_obstacle maps to
+       construction.column (true: in_plane, false: behind), as pipeweld's loader does. -->
+  <xacro:property name="_construction" value="${cfg.get('construction') or dict()}" lazy_eval="false"/>
+  <xacro:property name="_torch" value="${cfg.get('torch') or dict()}" lazy_eval="false"/>
+  <xacro:property name="_planner" value="${cfg.get('planner') or dict()}" lazy_eval="false"/>
+  <xacro:property name="construction_kind" lazy_eval="false"
+    value="${xacro.arg('construction_kind') if xacro.arg('construction_kind') != '' else str(_construction.get('kind', 'stacked'))}"/>
+  <xacro:property name="construction_gap" lazy_eval="false"
+    value="${float(xacro.arg('construction_gap')) if xacro.arg('construction_gap') != '' else float(_construction.get('gap', 0.006))}"/>
+  <xacro:property name="construction_side" lazy_eval="false"
+    value="${xacro.arg('construction_side') if xacro.arg('construction_side') != '' else str(_construction.get('side', '+y'))}"/>
+  <xacro:property name="_legacy_column" lazy_eval="false"
+    value="${('in_plane' if _planner['plinth_obstacle'] else 'behind') if 'plinth_obstacle' in _planner else 'auto'}"/>
+  <xacro:property name="construction_column" lazy_eval="false"
+    value="${xacro.arg('construction_column') if xacro.arg('construction_column') != '' else str(_construction.get('column', _legacy_column))}"/>
+  <xacro:property name="torch_length" lazy_eval="false"
+    value="${float(xacro.arg('torch_length')) if xacro.arg('torch_length') != '' else float(_torch.get('length', 0.25))}"/>
+  <xacro:property name="torch_radius" lazy_eval="false"
+    value="${float(xacro.arg('torch_radius')) if xacro.arg('torch_radius') != '' else float(_torch.get('radius', 0.015))}"/>
+  <xacro:property name="torch_stickout" lazy_eval="false"
+    value="${float(xacro.arg('torch_stickout')) if xacro.arg('torch_stickout') != '' else float(_torch.get('stickout', 0.015))}"/>
   <!-- Derived values -->
+  <!-- The construction (pipeweld/geometry/construction.py, arm_layout): link k (2..6) lies
+       in layer k - 2, at world y = layer_sign * (k - 2) * layer_pitch; the column behind
+       link 2 (one pitch, at least thickness + gap, the other way) or, in_plane, spanning
+       the layers of links 2..6; the seam in the plane of link 6. -->
+  <xacro:property name="layer_sign" value="${1.0 if construction_side == '+y' else -1.0}" lazy_eval="false"/>
+  <xacro:property name="layer_pitch" lazy_eval="false"
+    value="${thickness + construction_gap if construction_kind == 'stacked' else 0.0}"/>
+  <xacro:property name="layer_offset" value="${layer_sign * layer_pitch}" lazy_eval="false"/>  <!-- world y of link k+1 from link k [m] -->
+  <xacro:property name="seam_y" value="${layer_sign * 4 * layer_pitch}" lazy_eval="false"/>
+  <xacro:property name="column_in_plane" lazy_eval="false"
+    value="${construction_kind == 'coplanar' if construction_column == 'auto' else construction_column == 'in_plane'}"/>
+  <xacro:property name="column_y" lazy_eval="false"
+    value="${0.5 * (min(0.0, seam_y) + max(0.0, seam_y)) if column_in_plane else -layer_sign * max(layer_pitch, thickness + construction_gap)}"/>
+  <xacro:property name="column_depth" lazy_eval="false"
+    value="${2.0 * (0.5 * (max(0.0, seam_y) - min(0.0, seam_y)) + 0.5 * thickness) if column_in_plane else thickness}"/>
+  <!-- Link 6's bar ends at the back of the torch: tip - stickout - torch length. -->
+  <xacro:property name="link6_body_length" value="${L6 - (torch_stickout + torch_length)}" lazy_eval="false"/>
   <xacro:property name="pipe_radius" value="${0.5 * pipe_diameter}" lazy_eval="false"/>
 </robot>

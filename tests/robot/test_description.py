@@ -15,6 +15,7 @@ import pinocchio as pin
 import pytest
 import yourdfpy
 
+from pipeweld.geometry.construction import arm_layout, link6_body_length
 from pipeweld.resources import paper_config_path, urdf_dir
 from pipeweld.robot.description import (
     ROBOT_XACRO,
@@ -64,10 +65,13 @@ def test_workcell_loads_and_places_pipe_seam_floor(paper_cfg):
     data = model.createData()
     q = np.zeros(model.nq)
     pin.framesForwardKinematics(model, data, q)
-    for frame in ("pipe", "seam"):
+    layout = arm_layout(paper_cfg)
+    assert layout.seam_y != 0.0  # the paper's construction is stacked: the test can fail
+    for frame in ("pipe", "seam"):  # centred on the weld plane, the plane of link 6
         np.testing.assert_allclose(
             data.oMf[model.getFrameId(frame)].translation,
-            [paper_cfg.pipe.distance, 0.0, paper_cfg.pipe.centre_height],
+            [paper_cfg.pipe.distance, layout.seam_y, paper_cfg.pipe.centre_height],
+            rtol=0.0, atol=1e-15,
         )
     # the pipe cylinder's axis is normal to the arm plane (world y)
     np.testing.assert_allclose(
@@ -83,6 +87,12 @@ def test_workcell_loads_and_places_pipe_seam_floor(paper_cfg):
     floor_tf = wc.get_transform("floor", "world")
     box = wc.link_map["floor"].visuals[0].geometry.box.size
     assert floor_tf[2, 3] + box[2] / 2 == pytest.approx(0.0)  # floor top at z = 0
+    # the floor reaches under the pipe and every layer, the column's too, along y
+    lo, hi = floor_tf[1, 3] - box[1] / 2, floor_tf[1, 3] + box[1] / 2
+    half_pipe = paper_cfg.pipe.length / 2
+    assert lo < layout.seam_y - half_pipe and hi > layout.seam_y + half_pipe
+    for body in layout.bodies:
+        assert lo < body.y_centre - body.half_depth and hi > body.y_centre + body.half_depth
 
 
 @pytest.mark.parametrize("which", ["paper", "other"])
@@ -93,6 +103,7 @@ def test_masses_and_inertias_are_uniform_boxes(which, paper_cfg, other_cfg):
     parsed = yourdfpy.URDF.load(io.StringIO(urdf), load_meshes=False,
                                 build_collision_scene_graph=False, load_collision_meshes=False)
     r = cfg.robot
+    column = arm_layout(cfg).body("column")
     total = 0.0
     for k, (name, length) in enumerate(link_lengths_of(cfg).items()):
         m = r.density * length * r.width * r.thickness
@@ -100,9 +111,13 @@ def test_masses_and_inertias_are_uniform_boxes(which, paper_cfg, other_cfg):
         link = parsed.link_map[name]
         assert link.inertial.mass == pytest.approx(m, rel=1e-14)
         if name == "link1":  # vertical carriage: x = width, y = thickness, z = length
-            sides, com = (r.width, r.thickness, length), [0, 0, -length / 2]
+            sides, com = (r.width, r.thickness, length), [0, column.y_centre, -length / 2]
+            drawn = (r.width, 2 * column.half_depth, length)  # the column's depth
+            drawn_at = com
         else:  # along local x: x = length, y = width (arm plane), z = thickness (joint axis)
             sides, com = (length, r.width, r.thickness), [length / 2, 0, 0]
+            box_length = link6_body_length(cfg) if name == "link6" else length
+            drawn, drawn_at = (box_length, r.width, r.thickness), [box_length / 2, 0, 0]
         np.testing.assert_allclose(link.inertial.inertia, box_inertia(m, *sides), rtol=1e-13)
         np.testing.assert_allclose(link.inertial.origin[:3, 3], com, rtol=1e-14, atol=1e-15)
         # Pinocchio's own box inertia, at the COM
@@ -116,12 +131,14 @@ def test_masses_and_inertias_are_uniform_boxes(which, paper_cfg, other_cfg):
             np.testing.assert_allclose(inertia.matrix(), ref.matrix(), rtol=1e-12, atol=1e-15)
         else:
             np.testing.assert_allclose(inertia.mass, m, rtol=1e-14)
-            np.testing.assert_allclose(inertia.lever, com, atol=1e-15)
+            np.testing.assert_allclose(inertia.lever, com, rtol=0.0, atol=1e-15)
             # Pinocchio stores the inertia about the joint: cancellation costs ~1e-13 relative
             np.testing.assert_allclose(inertia.inertia, ref.inertia, rtol=1e-12, atol=1e-16)
-        # visual and collision are the same box
-        assert link.visuals[0].geometry.box.size == pytest.approx(sides)
-        assert link.collisions[0].geometry.box.size == pytest.approx(sides)
+        # visual and collision are the same box; link 6's ends at the torch, link 1's is the
+        # column's depth; the inertial is the uniform bar of the paper either way
+        for element in (link.visuals[0], link.collisions[0]):
+            np.testing.assert_allclose(element.geometry.box.size, drawn, rtol=1e-14)
+            np.testing.assert_allclose(element.origin[:3, 3], drawn_at, rtol=1e-14, atol=1e-15)
     total += r.torch_mass
     assert sum(model.inertias[j].mass for j in range(1, 7)) == pytest.approx(total, rel=1e-14)
 
@@ -132,7 +149,17 @@ def test_paper_total_mass_by_hand(paper_cfg):
     assert sum(model.inertias[j].mass for j in range(1, 7)) == pytest.approx(
         1190 * 0.03 * 0.004 * 17.25, rel=1e-14
     )
-    assert "total moving mass: 2.4633 kg" in model_summary(paper_cfg)
+    summary = model_summary(paper_cfg)
+    assert "total moving mass: 2.4633 kg" in summary
+    # the COM y read back from the model: link 6 in the seam plane, 4 pitches from link 2
+    assert "construction: stacked, each next link 0.01 m toward +y" in summary
+    assert "joint6   revolute   link6        2.300     0.3284     0.0400" in summary
+
+
+#: What the construction changes: the origins of joints 3..6 (the layer offsets), and the
+#: column's box (y and depth; its COM y is the same key as the last origin of link 1).
+LAYER_JOINTS = {f"joint joint{k} origin xyz" for k in range(3, 7)}
+COLUMN_BOX = {"link link1 origin xyz", "link link1 box size"}
 
 
 def inertial_values(urdf: str) -> dict[str, str]:
@@ -171,6 +198,17 @@ def inertial_values(urdf: str) -> dict[str, str]:
         ({"robot.torch_mass": 0.5}, {"link electrode_tip mass value"}),
         # the pipe does not change the robot except through the plinth height (carriage)
         ({"pipe.diameter": 1.4}, set()),
+        # the layer gap moves links 3..6 (joint origins) and the in-plane column (y, depth)
+        ({"construction.gap": 0.01}, {*LAYER_JOINTS, *COLUMN_BOX}),
+        ({"construction.side": "-y"}, {*LAYER_JOINTS, "link link1 origin xyz"}),
+        ({"construction.kind": "coplanar"}, {*LAYER_JOINTS, *COLUMN_BOX}),
+        ({"construction.column": "behind"}, COLUMN_BOX),
+        # the torch's length shortens link 6's box (not its inertial) and sizes the cylinder
+        ({"torch.length": 0.3}, {"link link6 origin xyz", "link link6 box size",
+                                 "link torch origin xyz", "link torch cylinder length"}),
+        ({"torch.radius": 0.02}, {"link torch cylinder radius"}),
+        ({"torch.stickout": 0.02}, {"link link6 origin xyz", "link link6 box size",
+                                    "joint torch_joint origin xyz"}),
     ],
 )
 def test_a_parameter_changes_exactly_the_affected_values(override, expected_changed, paper_cfg):
@@ -239,3 +277,174 @@ def test_a_xacro_failure_is_one_line_naming_the_file(paper_cfg):
     with pytest.raises(ModelError, match=r"xacro failed on pipeweld\.urdf\.xacro: .*range") as exc:
         render_robot_urdf(huge)
     assert len(str(exc.value).splitlines()) == 1
+
+
+# ---------------------------------------------------------------- the construction
+
+
+def paper_yaml_data() -> dict:
+    import yaml
+
+    return yaml.safe_load(paper_config_path().read_text())
+
+
+@pytest.mark.parametrize(
+    "edit",
+    [
+        # no construction or torch section and no legacy key: the defaults (column behind)
+        {"construction": None, "torch": None},
+        # every key given, the legacy key dropped
+        {"construction": {"kind": "stacked", "gap": 0.01, "side": "-y", "column": "in_plane"},
+         "torch": {"length": 0.3, "radius": 0.02, "stickout": 0.012}},
+        {"construction": {"kind": "coplanar"}},
+    ],
+)
+def test_plain_xacro_reads_the_construction_and_torch_as_pipeweld_does(edit, tmp_path):
+    """xacro on the YAML (a ROS user) and pipeweld's render of the loaded config agree."""
+    import yaml
+
+    from pipeweld.config import load_config
+
+    data = paper_yaml_data()
+    del data["planner"]["plinth_obstacle"]
+    for section, value in edit.items():
+        if value is None:
+            data.pop(section, None)
+        else:
+            data[section] = value
+    my = tmp_path / "my.yaml"
+    my.write_text(yaml.safe_dump(data))
+    cfg = load_config(my)
+    plain = subprocess.run([str(BIN / "xacro"), str(urdf_dir() / WORKCELL_XACRO),
+                            f"config:={my}"], capture_output=True, text=True, check=True).stdout
+    assert inertial_values(plain) == inertial_values(render_workcell_urdf(cfg))
+    if "construction" not in data:
+        assert not cfg.construction.column_in_plane  # the default: stacked, column behind
+
+
+CONSTRUCTIONS = [
+    {},  # the paper's: stacked, +y, the column in the plane (legacy planner.plinth_obstacle)
+    {"construction.column": "behind"},
+    {"construction.side": "-y", "construction.gap": 0.02, "construction.column": "behind"},
+    {"construction.kind": "coplanar"},
+]
+
+
+def layered_cfg(paper_cfg, other_cfg, which, override):
+    return (paper_cfg if which == "paper" else other_cfg).replace(**override)
+
+
+@pytest.mark.parametrize("which", ["paper", "other"])
+@pytest.mark.parametrize("override", CONSTRUCTIONS)
+def test_every_link_lies_in_its_layer(which, override, paper_cfg, other_cfg):
+    """Pinocchio FK and yourdfpy FK of the URDF put each link where arm_layout says.
+
+    Links 2..6 (frames, COMs, boxes), the tip and the torch at their layer's y, the
+    column's box and COM at the column's, at random q; the in-plane coordinates of the
+    joints do not depend on the construction.
+    """
+    cfg = layered_cfg(paper_cfg, other_cfg, which, override)
+    layout = arm_layout(cfg)
+    urdf = render_robot_urdf(cfg)
+    model = build_model(urdf)
+    data = model.createData()
+    geom = pin.buildGeomFromUrdfString(model, urdf, pin.GeometryType.COLLISION)
+    gdata = pin.GeometryData(geom)
+    parsed = yourdfpy.URDF.load(io.StringIO(urdf), load_meshes=False,
+                                build_collision_scene_graph=False, load_collision_meshes=False)
+    flat = build_model(render_robot_urdf(cfg.replace(**{"construction.kind": "coplanar"})))
+    flat_data = flat.createData()
+    expected_y = {f"link{k}": layout.body(f"link{k}").y_centre for k in range(2, 7)}
+    expected_y |= {"electrode_tip": layout.seam_y, "torch": layout.body("torch").y_centre}
+    rng = np.random.default_rng(17)
+    for q in rng.uniform(-np.pi, np.pi, size=(6, 6)) + [cfg.pipe.centre_height, 0, 0, 0, 0, 0]:
+        pin.framesForwardKinematics(model, data, q)
+        pin.updateGeometryPlacements(model, data, geom, gdata)
+        pin.framesForwardKinematics(flat, flat_data, q)
+        parsed.update_cfg(q)
+        for name, y in expected_y.items():
+            fid = model.getFrameId(name)
+            by_pin = data.oMf[fid].translation
+            by_yourdfpy = parsed.get_transform(name, "world")[:3, 3]
+            assert by_pin[1] == pytest.approx(y, rel=0.0, abs=1e-12), name
+            np.testing.assert_allclose(by_yourdfpy, by_pin, rtol=0.0, atol=1e-12, err_msg=name)
+            flat_pos = flat_data.oMf[flat.getFrameId(name)].translation
+            np.testing.assert_allclose(by_pin[[0, 2]], flat_pos[[0, 2]], rtol=0.0, atol=1e-12)
+            assert flat_pos[1] == pytest.approx(0.0, abs=1e-12)
+        for k in range(1, 7):  # every COM in its body's layer
+            com = data.oMi[k].act(model.inertias[k].lever)
+            body = "column" if k == 1 else f"link{k}"
+            assert com[1] == pytest.approx(layout.body(body).y_centre, rel=0.0, abs=1e-12)
+        for g, obj in enumerate(geom.geometryObjects):  # every box and the torch's cylinder
+            body = obj.name.rsplit("_", 1)[0]
+            body = "column" if body == "link1" else body
+            assert gdata.oMg[g].translation[1] == pytest.approx(
+                layout.body(body).y_centre, rel=0.0, abs=1e-12), obj.name
+    for obj in geom.geometryObjects:  # the extents along y are the layout's
+        name = obj.name.rsplit("_", 1)[0]
+        half_y = (obj.geometry.radius if name == "torch" else
+                  obj.geometry.halfSide[1] if name == "link1" else obj.geometry.halfSide[2])
+        body = layout.body("column" if name == "link1" else name)
+        assert half_y == pytest.approx(body.half_depth, rel=1e-14), name
+
+
+def test_the_torch_is_a_massless_cylinder_on_link6_from_the_nozzle_back(other_cfg):
+    cfg, t = other_cfg, other_cfg.torch
+    urdf = render_robot_urdf(cfg)
+    root = ET.fromstring(urdf)
+    joint = next(j for j in root.iter("joint") if j.get("name") == "torch_joint")
+    assert joint.get("type") == "fixed" and joint.find("parent").get("link") == "link6"
+    parsed = yourdfpy.URDF.load(io.StringIO(urdf), load_meshes=False,
+                                build_collision_scene_graph=False, load_collision_meshes=False)
+    torch = parsed.link_map["torch"]
+    assert torch.inertial is not None and torch.inertial.mass == 0.0  # PyBullet: else 1 kg
+    np.testing.assert_array_equal(torch.inertial.inertia, np.zeros((3, 3)))
+    model = build_model(urdf)
+    assert model.nq == model.nv == 6
+    data = model.createData()
+    rng = np.random.default_rng(3)
+    q = np.concatenate([[cfg.pipe.centre_height], rng.uniform(-np.pi, np.pi, 5)])
+    pin.framesForwardKinematics(model, data, q)
+    tip = data.oMf[model.getFrameId("electrode_tip")]
+    along = tip.rotation[:, 0]  # link 6's x, toward the tip
+    for element in (torch.visuals[0], torch.collisions[0]):
+        cyl = element.geometry.cylinder
+        assert cyl.radius == t.radius and cyl.length == t.length
+        pose = parsed.get_transform("torch", "link6") @ element.origin
+        world = data.oMi[6].homogeneous @ pose
+        np.testing.assert_allclose(world[:3, 2] @ along, 1.0, rtol=1e-14)  # coaxial with link 6
+        # the cylinder's centre is stickout + length / 2 back from the tip, on link 6's axis
+        centre = tip.translation - (t.stickout + 0.5 * t.length) * along
+        np.testing.assert_allclose(world[:3, 3], centre, rtol=0.0, atol=1e-12)
+    # link 6's box ends where the torch starts: at the torch's back
+    box = parsed.link_map["link6"].visuals[0]
+    back = box.origin[0, 3] + 0.5 * box.geometry.box.size[0]
+    assert back == pytest.approx(cfg.robot.link_lengths[4] - t.stickout - t.length, rel=1e-14)
+    # the tip keeps the torch payload; the torch link adds nothing
+    assert sum(model.inertias[j].mass for j in range(1, 7)) == pytest.approx(
+        sum(parsed.link_map[n].inertial.mass for n in parsed.link_map if n != "world"), rel=1e-14
+    )
+
+
+@pytest.mark.parametrize("which", ["paper", "other"])
+@pytest.mark.parametrize("override", CONSTRUCTIONS[:3])
+def test_joint_efforts_do_not_depend_on_the_layer_offsets(which, override, paper_cfg, other_cfg):
+    """Offsets along the joint axes leave the torques about the axes unchanged.
+
+    RNEA of the stacked model equals that of the coplanar one at random q, dq, ddq,
+    while the joint frames really moved apart along y (the spatial joint forces differ).
+    """
+    cfg = layered_cfg(paper_cfg, other_cfg, which, override)
+    stacked = build_model(render_robot_urdf(cfg))
+    flat = build_model(render_robot_urdf(cfg.replace(**{"construction.kind": "coplanar"})))
+    ds, df = stacked.createData(), flat.createData()
+    rng = np.random.default_rng(29)
+    for _ in range(10):
+        q = np.concatenate([[cfg.pipe.centre_height], rng.uniform(-np.pi, np.pi, 5)])
+        dq, ddq = rng.uniform(-1.0, 1.0, 6), rng.uniform(-2.0, 2.0, 6)
+        tau_s = pin.rnea(stacked, ds, q, dq, ddq).copy()
+        tau_f = pin.rnea(flat, df, q, dq, ddq).copy()
+        scale = np.max(np.abs(tau_f))
+        np.testing.assert_allclose(tau_s, tau_f, rtol=1e-9, atol=1e-9 * scale)
+        moments_differ = [np.abs(ds.f[j].angular - df.f[j].angular).max() for j in range(2, 7)]
+        assert max(moments_differ) > 1e-6 * scale  # the offsets are there: the test can fail

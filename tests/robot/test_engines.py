@@ -7,7 +7,10 @@ and another one (other lengths, section, density and a 1.5 kg torch) the test ch
 - the gravity efforts g(q) at seeded random poses against Pinocchio's
   ``computeGeneralizedGravity`` and against a hand sum for the planar arm;
 - the ``electrode_tip`` frame: present in every engine (in MuJoCo as a body, which the
-  URDF's ``<mujoco><compiler fusestatic="false"/>`` keeps) at Pinocchio's world position.
+  URDF's ``<mujoco><compiler fusestatic="false"/>`` keeps) at Pinocchio's world position,
+  which is the hand position in the plane and the seam's y (the plane of link 6 in the
+  construction, :func:`pipeweld.geometry.construction.arm_layout`) across it;
+- every link frame at the y of its layer in every engine, and the massless torch body.
 
 Tolerances: masses rtol 1e-9; efforts rtol 1e-9 plus atol 1e-9 * G * M * reach (the largest
 effort the arm can need, [N m]), for the components that are near zero at a pose; positions
@@ -30,10 +33,12 @@ import pytest
 import yourdfpy
 
 from pipeweld.config import Config
+from pipeweld.geometry.construction import arm_layout
 from pipeweld.robot.description import (
     JOINT_NAMES,
     LINK_NAMES,
     TIP_FRAME,
+    TORCH_LINK,
     render_robot_urdf,
     render_workcell_urdf,
 )
@@ -41,7 +46,7 @@ from pipeweld.robot.model import STANDARD_GRAVITY as G
 from pipeweld.robot.model import build_model
 
 #: Every URDF link but the fixed root ``world``.
-URDF_LINKS = ("base_link", *LINK_NAMES, TIP_FRAME)
+URDF_LINKS = ("base_link", *LINK_NAMES, TIP_FRAME, TORCH_LINK)
 RTOL = 1e-9
 POSITION_ATOL = 1e-9  # [m]
 N_POSES = 8
@@ -60,19 +65,21 @@ def seeded_poses(cfg: Config, seed: int) -> np.ndarray:
 
 
 def hand_link_masses(cfg: Config) -> dict[str, float]:
-    """rho L w t for links 1..6, the torch at the tip, nothing for the plinth foot [kg]."""
+    """rho L w t for links 1..6, the torch at the tip, nothing for the foot or torch body [kg]."""
     r = cfg.robot
     lengths = (cfg.pipe.centre_height, *r.link_lengths)
     masses = {name: r.density * length * r.width * r.thickness
               for name, length in zip(LINK_NAMES, lengths, strict=True)}
-    return {"base_link": 0.0, **masses, TIP_FRAME: r.torch_mass}
+    return {"base_link": 0.0, **masses, TIP_FRAME: r.torch_mass, TORCH_LINK: 0.0}
 
 
 def hand_planar_arm(cfg: Config, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Gravity efforts [N, N m x5] and tip position in world [m] of the planar arm, by hand.
 
     Joint 2 sits at (0, q1) in the world x-z plane; link k (2..6) points at the angle
-    q2 + ... + qk from world +x toward +z. Holding the arm still needs
+    q2 + ... + qk from world +x toward +z. The links' offsets along the joint axes (the
+    construction) move the tip to the seam's y and change no torque about an axis.
+    Holding the arm still needs
     tau_k = G sum_i m_i (x_com_i - x_joint_k) over the masses beyond joint k, and the
     plinth force G times the whole moving mass (the carriage hangs on the plinth axis).
     """
@@ -88,7 +95,7 @@ def hand_planar_arm(cfg: Config, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]
         tau[k + 1] = G * (masses[k:] @ (com_x[k:] - joint_x[k])
                           + r.torch_mass * (joint_x[5] - joint_x[k]))
     tip_z = q[0] + np.sum(lengths * np.sin(angles))
-    return tau, np.array([joint_x[5], 0.0, tip_z])
+    return tau, np.array([joint_x[5], arm_layout(cfg).seam_y, tip_z])
 
 
 def reach(cfg: Config) -> float:
@@ -105,6 +112,8 @@ def effort_atol(cfg: Config) -> float:
 
 
 class PinocchioArm:
+    position_rtol = 0.0
+
     def __init__(self, urdf: str) -> None:
         self.model = build_model(urdf, (0.0, 0.0, -G))
         self.data = self.model.createData()
@@ -129,8 +138,11 @@ class PinocchioArm:
         return pin.computeGeneralizedGravity(self.model, self.data, q).copy()
 
     def tip_position(self, q: np.ndarray) -> np.ndarray:
+        return self.link_position(q, TIP_FRAME)
+
+    def link_position(self, q: np.ndarray, name: str) -> np.ndarray:
         pin.framesForwardKinematics(self.model, self.data, q)  # rnea would leave oMf stale
-        return self.data.oMf[self.model.getFrameId(TIP_FRAME)].translation.copy()
+        return self.data.oMf[self.model.getFrameId(name)].translation.copy()
 
 
 class MujocoArm:
@@ -168,9 +180,12 @@ class MujocoArm:
         return self.data.qfrc_inverse[self.dof].copy()
 
     def tip_position(self, q: np.ndarray) -> np.ndarray:
+        return self.link_position(q, TIP_FRAME)
+
+    def link_position(self, q: np.ndarray, name: str) -> np.ndarray:
         self.data.qpos[self.qpos] = q
         self.mj.mj_kinematics(self.model, self.data)
-        return self.data.body(TIP_FRAME).xpos.copy()
+        return self.data.body(name).xpos.copy()
 
 
 class PybulletArm:
@@ -210,9 +225,12 @@ class PybulletArm:
         return np.array(tau)
 
     def tip_position(self, q: np.ndarray) -> np.ndarray:
+        return self.link_position(q, TIP_FRAME)
+
+    def link_position(self, q: np.ndarray, name: str) -> np.ndarray:
         for i, value in zip(self.movable, q, strict=True):
             self.pb.resetJointState(self.body, i, float(value), physicsClientId=self.client)
-        state = self.pb.getLinkState(self.body, self.link_index[TIP_FRAME],
+        state = self.pb.getLinkState(self.body, self.link_index[name],
                                      computeForwardKinematics=True, physicsClientId=self.client)
         return np.array(state[4])  # the URDF link frame, not the COM frame
 
@@ -230,8 +248,11 @@ class YourdfpyArm:
                 if name != "world"}
 
     def tip_position(self, q: np.ndarray) -> np.ndarray:
+        return self.link_position(q, TIP_FRAME)
+
+    def link_position(self, q: np.ndarray, name: str) -> np.ndarray:
         self.urdf.update_cfg(dict(zip(JOINT_NAMES, q, strict=True)))
-        return self.urdf.get_transform(TIP_FRAME, "world")[:3, 3].copy()
+        return self.urdf.get_transform(name, "world")[:3, 3].copy()
 
 
 @pytest.fixture(scope="module", params=WHICH)
@@ -332,6 +353,19 @@ def test_tip_frame_is_at_pinocchios_position(other_arm, pinocchio_arm, cfg, whic
         atol = max(POSITION_ATOL, other_arm.position_rtol * reach(cfg))
         np.testing.assert_allclose(other_arm.tip_position(q), ref, rtol=0.0, atol=atol,
                                    err_msg=f"{which} q = {q}")
+
+
+def test_every_link_frame_is_in_its_layer(arm, cfg, which):
+    """Links 2..6 at their layer's y, the tip and torch at the seam's; link 1 on the axis."""
+    layout = arm_layout(cfg)
+    expected = {f"link{k}": layout.body(f"link{k}").y_centre for k in range(2, 7)}
+    expected |= {"link1": 0.0, TIP_FRAME: layout.seam_y, TORCH_LINK: layout.seam_y}
+    assert layout.seam_y != 0.0  # stacked: the test can fail
+    atol = max(POSITION_ATOL, arm.position_rtol * reach(cfg))
+    for q in seeded_poses(cfg, seed=14)[:3]:
+        for name, y in expected.items():
+            assert arm.link_position(q, name)[1] == pytest.approx(y, rel=0.0, abs=atol), (
+                f"{which} {name} q = {q}")
 
 
 @pytest.mark.parametrize("engine", ["pinocchio", "mujoco", "pybullet", "yourdfpy"])
