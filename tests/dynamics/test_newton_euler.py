@@ -182,9 +182,13 @@ def test_bad_arrays_raise_model_error(models):
 def test_chain_constants_of_the_paper_arm(models, paper_cfg):
     chain = chain_from_model(models["paper"])
     assert [jt.revolute for jt in chain.joints] == [False] + [True] * 5
+    from pipeweld.geometry.construction import arm_layout
+
     lengths = [0.0, 0.0, *paper_cfg.robot.lengths[:4]]
-    for jt, length in zip(chain.joints, lengths, strict=True):
-        np.testing.assert_allclose(jt.origin_in_parent, [length, 0.0, 0.0], atol=1e-15)
+    layout = arm_layout(paper_cfg)  # joints 3..6 carry the layer offset: local z = world -y
+    axial = [0.0, 0.0, *(-layout.joint_axial_offset(k) for k in range(3, 7))]
+    for jt, length, z in zip(chain.joints, lengths, axial, strict=True):
+        np.testing.assert_allclose(jt.origin_in_parent, [length, 0.0, z], atol=1e-15)
     for jt, length in zip(chain.joints[1:], paper_cfg.robot.lengths, strict=True):
         assert jt.mass == pytest.approx(paper_cfg.robot.link_mass(length), rel=1e-12)
         np.testing.assert_allclose(jt.com, [length / 2.0, 0.0, 0.0], atol=1e-15)

@@ -10,6 +10,7 @@ import pinocchio as pin
 import pytest
 import yourdfpy
 
+from pipeweld.geometry.construction import arm_layout
 from pipeweld.geometry.kinematics import forward_kinematics, task_jacobian, tip_pose, wrap_angle
 from tests.conftest import random_q
 
@@ -39,10 +40,12 @@ def test_closed_form_equals_pinocchio_equals_yourdfpy(which, paper_robot, other_
     rng = np.random.default_rng(1234)
     qs = random_q(rng, 50, robot.cfg.pipe.centre_height)
     closed = forward_kinematics(qs, lengths)
+    layout = arm_layout(robot.cfg)  # joint k in the plane of link k, the tip in link 6's
+    layer_y = [layout.body(f"link{k}").y_centre for k in range(2, 7)] + [layout.seam_y]
     for i, q in enumerate(qs):
         pts, tool, rot = pinocchio_points(robot, q)
-        # every point lies in the arm plane y = 0
-        np.testing.assert_allclose(pts[:, 1], 0.0, atol=1e-12)
+        # every point lies in its link's plane, y = const
+        np.testing.assert_allclose(pts[:, 1], layer_y, rtol=0.0, atol=1e-12)
         np.testing.assert_allclose(pts[:, [0, 2]], closed.joint_positions_in_world[i], atol=1e-12)
         assert abs(wrap_angle(tool - closed.tool_angle[i])) < 1e-12
         # Eq. (3)/(4): the tool frame's z axis is world -y (row 2 of the matrix is 0 0 -1)

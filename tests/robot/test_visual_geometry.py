@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from pipeweld.geometry.construction import arm_layout, link6_body_length
 from pipeweld.geometry.kinematics import forward_kinematics
 from pipeweld.robot.visual_geometry import geometry_poses, robot_geometry
 
@@ -16,15 +17,29 @@ def test_markers_sit_on_the_closed_form_joints_and_tip(paper_cfg, paper_urdf):
     q[:, 0] = 3.45 + rng.uniform(-0.5, 0.5, size=5)
     poses = geometry_poses(robot, q)
     joints = forward_kinematics(q, paper_cfg.robot.lengths).joint_positions_in_world
+    layout = arm_layout(paper_cfg)
     kinds = [kind for _, _, kind in robot.markers]
     assert kinds == ["joint"] * 5 + ["tip"]
     for k, (i, local, _) in enumerate(robot.markers):
         world = poses[:, i] @ local
+        # joint k + 2 sits in the layer of the link it turns; the tip in link 6's
+        y = layout.body(f"link{min(k + 2, 6)}").y_centre
         np.testing.assert_allclose(world[:, 0, 3], joints[:, k, 0], atol=1e-9)
-        np.testing.assert_allclose(world[:, 1, 3], 0.0, atol=1e-9)
+        np.testing.assert_allclose(world[:, 1, 3], y, atol=1e-9)
         np.testing.assert_allclose(world[:, 2, 3], joints[:, k, 1], atol=1e-9)
-    # Every link box is centred between its two joints.
+    # Every link box is centred between its two joints, in its layer; link 6's ends at the
+    # back of the torch, and the torch reaches from there to the nozzle.
+    l6 = paper_cfg.robot.link_lengths[4]
+    body_end = link6_body_length(paper_cfg) / l6
     for k in range(5):
         i = robot.names.index(f"link{k + 2}_0")
-        mid = 0.5 * (joints[:, k] + joints[:, k + 1])
+        end = body_end if k == 4 else 1.0
+        mid = joints[:, k] + 0.5 * end * (joints[:, k + 1] - joints[:, k])
         np.testing.assert_allclose(poses[:, i, [0, 2], 3], mid, atol=1e-9)
+        np.testing.assert_allclose(poses[:, i, 1, 3], layout.body(f"link{k + 2}").y_centre,
+                                   atol=1e-12)
+    torch = poses[:, robot.names.index("torch_0")]
+    nozzle = 1.0 - paper_cfg.torch.stickout / l6
+    mid = joints[:, 4] + 0.5 * (body_end + nozzle) * (joints[:, 5] - joints[:, 4])
+    np.testing.assert_allclose(torch[:, [0, 2], 3], mid, atol=1e-9)
+    np.testing.assert_allclose(torch[:, 1, 3], layout.seam_y, atol=1e-12)
