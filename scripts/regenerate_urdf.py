@@ -65,6 +65,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     for cfg, _, _ in rendered:
         need = cfg.pipe.radius + cfg.weld.standoff + cfg.robot.link_lengths[-1]
         ok = "yes" if cfg.pipe.distance > need else f"no (< {need:.3f})"
+        if not cfg.construction.column_in_plane:  # links pass beside the column
+            ok = "n/a (behind)"
         print(f"{cfg.pipe.diameter:7.3f} {cfg.pipe.distance:13.3f} "
               f"{cfg.pipe.centre_height:18.3f} {ok:>14s}")
     print(f"wrote {2 * len(rendered)} URDFs to {out}/")

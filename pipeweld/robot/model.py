@@ -100,27 +100,44 @@ def load_model(
 
 
 def model_summary(cfg: Config, urdf: str | None = None) -> str:
-    """Return a human-readable summary of the robot: joints, link masses, total mass.
+    """Return a human-readable summary of the robot: joints, link masses, layers, total mass.
 
-    The masses are read back from the Pinocchio model built from ``urdf`` (rendered
-    from ``cfg`` when not given), so the summary shows what the URDF really holds.
+    The masses and each link's centre-of-mass y (its layer; link 1's is the column's)
+    are read back from the Pinocchio model built from ``urdf`` (rendered from ``cfg``
+    when not given), so the summary shows what the URDF really holds.
     """
+    import pinocchio as pin
+
     urdf = render_robot_urdf(cfg) if urdf is None else urdf
     model = build_model(urdf)
+    data = model.createData()
+    pin.forwardKinematics(model, data, pin.neutral(model))
+    c, t = cfg.construction, cfg.torch
     lines = [
         f"pipeweld robot '{cfg.name}': {model.nq} joints, pipe D = {cfg.pipe.diameter:g} m "
         f"at x = {cfg.pipe.distance:g} m, z = {cfg.pipe.centre_height:g} m",
-        f"{'joint':8s} {'type':10s} {'link':6s} {'length [m]':>11s} {'mass [kg]':>10s}",
+        f"construction: {c.kind}"
+        + (f", each next link {cfg.robot.thickness + c.gap:g} m toward {c.side}"
+           if c.kind == "stacked" else "")
+        + f", column {'across the link layers' if c.column_in_plane else 'behind link 2'}",
+        f"{'joint':8s} {'type':10s} {'link':6s} {'length [m]':>11s} {'mass [kg]':>10s} "
+        f"{'COM y [m]':>10s}",
     ]
     lengths = (cfg.pipe.centre_height, *cfg.robot.link_lengths)
     for k, name in enumerate(JOINT_NAMES):
         jid = model.getJointId(name)
         kind = "prismatic" if k == 0 else "revolute"
+        placement = data.oMi[jid]
+        com_y = (placement.rotation @ model.inertias[jid].lever + placement.translation)[1]
         lines.append(
             f"{name:8s} {kind:10s} {LINK_NAMES[k]:6s} {lengths[k]:11.3f} "
-            f"{model.inertias[jid].mass:10.4f}"
+            f"{model.inertias[jid].mass:10.4f} {com_y:10.4f}"
         )
     total = sum(model.inertias[j].mass for j in range(1, model.njoints))
     lines.append(f"torch payload at the tip: {cfg.robot.torch_mass:.4f} kg (included in link6)")
+    lines.append(
+        f"torch body: cylinder {t.length:g} m x radius {t.radius:g} m on link 6, "
+        f"nozzle {t.stickout:g} m short of the tip (massless in the URDF)"
+    )
     lines.append(f"total moving mass: {total:.4f} kg")
     return "\n".join(lines)
