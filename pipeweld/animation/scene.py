@@ -1,15 +1,18 @@
 """Meshcat scene of the weld: the robot, the workcell, the growing bead, and its animation.
 
 The scene, in the world frame of the project (x from the plinth axis toward the
-pipe, z up, the arm in the plane y = 0):
+pipe, z up, y along the joint axes; the arm moves in x-z planes, each link in the
+layer the construction gives it, :func:`pipeweld.geometry.construction.arm_layout`):
 
-* the robot links, drawn from the visual boxes of the URDF
-  (:mod:`pipeweld.robot.visual_geometry`) in the URDF's colours, with a dark sphere at
-  every joint 2..6 and a green sphere at the electrode tip;
-* the pipe (a blue cylinder along y), the floor, the plinth column, the seam
-  circle (radius R + standoff, cyan) and a red weld bead that grows on the pipe
-  surface behind the tip as the weld advances (drawn wider than a real bead, so
-  that it reads at the scale of the scene).
+* the robot links, drawn from the visual elements of the URDF
+  (:mod:`pipeweld.robot.visual_geometry`) in the URDF's colours and layers: the link
+  boxes, the column (link 1) at its y, the torch cylinder on link 6; a dark axle at
+  every joint 2..6 through the two links it joins (it spans their layers) and a
+  green sphere at the tip;
+* the pipe (a blue cylinder along y), the floor, the plinth mast at the column's y,
+  the seam circle (radius R + standoff, cyan) and a red weld bead that grows on the
+  pipe surface behind the tip as the weld advances (drawn wider than a real bead, so
+  that it reads at the scale of the scene), both in the seam plane y = seam_y.
 
 :func:`build_scene` draws it on any meshcat ``Visualizer`` and builds the meshcat
 ``Animation`` of the weld frames (:mod:`pipeweld.animation.frames`). Where it is
@@ -38,6 +41,7 @@ from pipeweld.animation.frames import (
 )
 from pipeweld.config import Config
 from pipeweld.exceptions import ModelError
+from pipeweld.geometry.construction import arm_layout
 from pipeweld.geometry.kinematics import forward_kinematics
 from pipeweld.robot.description import render_robot_urdf
 from pipeweld.robot.visual_geometry import RobotGeometry, geometry_poses, robot_geometry
@@ -56,7 +60,11 @@ COLOURS = {
 }
 BEAD_WIDTH = 0.06  # along the pipe axis, drawn [m]
 BEAD_HEIGHT = 0.01  # radial, on the pipe surface [m]
-JOINT_RADIUS = 0.04  # joint spheres [m]
+PLINTH_WIDTH = 0.08  # the plinth mast along x, drawn [m]
+#: The mast is drawn this much shallower than the column on each side, and the axles
+#: this much longer than the layers they join: coincident faces would flicker.
+FACE_INSET = 0.0005  # [m]
+JOINT_RADIUS = 0.025  # joint axles [m]
 TIP_RADIUS = 0.035  # electrode tip sphere [m]
 ROOT = "pipeweld"  # meshcat path of the scene
 
@@ -120,27 +128,34 @@ def _draw_stage(vis: Any, cfg: Config, lo: Array, hi: Array) -> None:
 
 
 def _draw_workcell(root: Any, cfg: Config, lo: Array, hi: Array, plinth_height: float) -> None:
-    """Draw the floor, the plinth column (``plinth_height`` [m]), the pipe and the seam."""
+    """Draw the floor, the plinth mast (``plinth_height`` [m]), the pipe and the seam.
+
+    The mast stands at the column's y with the column's depth; the pipe and the seam
+    circle are centred on the seam plane (the plane of link 6).
+    """
     import meshcat.geometry as g
 
     p = cfg.pipe
+    layout = arm_layout(cfg)
+    column, seam_y = layout.body("column"), layout.seam_y
     x0, x1 = float(lo[0]) - 0.5, float(hi[0]) + 0.5
     root["floor"].set_object(
         g.Box([x1 - x0, p.length + 1.0, 0.02]), g.MeshLambertMaterial(color=COLOURS["floor"])
     )
-    root["floor"].set_transform(_translation(0.5 * (x0 + x1), 0.0, -0.01))
+    root["floor"].set_transform(_translation(0.5 * (x0 + x1), seam_y, -0.01))
     root["plinth"].set_object(
-        g.Box([0.08, 0.08, plinth_height]), g.MeshLambertMaterial(color=COLOURS["plinth"])
+        g.Box([PLINTH_WIDTH, 2.0 * (column.half_depth - FACE_INSET), plinth_height]),
+        g.MeshLambertMaterial(color=COLOURS["plinth"]),
     )
-    root["plinth"].set_transform(_translation(0.0, 0.0, 0.5 * plinth_height))
+    root["plinth"].set_transform(_translation(0.0, column.y_centre, 0.5 * plinth_height))
     root["pipe"].set_object(
         g.Cylinder(p.length, p.radius), g.MeshLambertMaterial(color=COLOURS["pipe"])
     )
-    root["pipe"].set_transform(_translation(p.distance, 0.0, p.centre_height))
+    root["pipe"].set_transform(_translation(p.distance, seam_y, p.centre_height))
     a = np.linspace(0.0, 2.0 * np.pi, 181)
     rs = cfg.seam_radius
     circle = np.stack(
-        [p.distance + rs * np.cos(a), np.zeros_like(a), p.centre_height + rs * np.sin(a)]
+        [p.distance + rs * np.cos(a), np.full_like(a, seam_y), p.centre_height + rs * np.sin(a)]
     ).astype(np.float32)
     root["seam"].set_object(
         g.LineLoop(g.PointsGeometry(circle), g.LineBasicMaterial(color=COLOURS["seam"]))
@@ -152,6 +167,7 @@ def _draw_bead(root: Any, cfg: Config, bead: Bead) -> None:
     import meshcat.geometry as g
 
     p = cfg.pipe
+    seam_y = arm_layout(cfg).seam_y
     arc = (p.radius + BEAD_HEIGHT) * bead.length * 1.05
     bead_box = g.Box([arc, BEAD_WIDTH, BEAD_HEIGHT])
     bead_material = g.MeshLambertMaterial(color=COLOURS["bead"])
@@ -162,31 +178,52 @@ def _draw_bead(root: Any, cfg: Config, bead: Bead) -> None:
         m[:3, 1] = (0.0, 1.0, 0.0)  # along the pipe axis
         m[:3, 2] = (-c, 0.0, -s)
         rb = p.radius + 0.5 * BEAD_HEIGHT
-        m[:3, 3] = (p.distance + rb * c, 0.0, p.centre_height + rb * s)
+        m[:3, 3] = (p.distance + rb * c, seam_y, p.centre_height + rb * s)
         node = bead_node(root, k)
         node.set_object(bead_box, bead_material)
         node.set_transform(m)
         node.set_property("visible", False)
 
 
+#: meshcat's cylinder lies along its local y, a URDF (coal) cylinder along z: this turn
+#: (+90 deg about x) takes the one onto the other.
+CYLINDER_TO_URDF = np.array(
+    [[1.0, 0.0, 0.0, 0.0], [0.0, 0.0, -1.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]]
+)
+
+
 def _draw_robot(root: Any, robot: RobotGeometry, q: Array) -> None:
-    """Draw the URDF's boxes at configuration ``q`` (6,) and the joint and tip spheres."""
+    """Draw the URDF's boxes and cylinders at ``q`` (6,), the joint axles and the tip.
+
+    A cylinder (the torch) is drawn on a child node ``shape`` turned by
+    :data:`CYLINDER_TO_URDF`, so that its geometry node keeps the URDF pose (and the
+    animation moves every node the same way).
+    """
     import meshcat.geometry as g
 
     for i, geom in enumerate(robot.visual.geometryObjects):
-        shape = geom.geometry
-        if not hasattr(shape, "halfSide"):
-            raise ModelError(f"visual geometry {geom.name!r} is not a box")
-        root["robot"][robot.names[i]].set_object(
-            g.Box(list(2.0 * np.asarray(shape.halfSide))),
-            g.MeshLambertMaterial(color=_colour(geom.meshColor)),
-        )
+        shape, node = geom.geometry, root["robot"][robot.names[i]]
+        material = g.MeshLambertMaterial(color=_colour(geom.meshColor))
+        if hasattr(shape, "halfSide"):
+            node.set_object(g.Box(list(2.0 * np.asarray(shape.halfSide))), material)
+        elif hasattr(shape, "halfLength") and hasattr(shape, "radius"):
+            node["shape"].set_object(
+                g.Cylinder(2.0 * float(shape.halfLength), float(shape.radius)), material
+            )
+            node["shape"].set_transform(CYLINDER_TO_URDF)
+        else:
+            raise ModelError(f"visual geometry {geom.name!r} is neither a box nor a cylinder")
     pose_robot(root, robot, geometry_poses(robot, q)[0], range(robot.visual.ngeoms))
     for k, (i, local, kind) in enumerate(robot.markers):
-        radius = TIP_RADIUS if kind == "tip" else JOINT_RADIUS
         marker = root["robot"][robot.names[i]][f"{kind}{k}"]
-        marker.set_object(g.Sphere(radius), g.MeshLambertMaterial(color=COLOURS[kind]))
-        marker.set_transform(local)
+        material = g.MeshLambertMaterial(color=COLOURS[kind])
+        if kind == "tip":
+            marker.set_object(g.Sphere(TIP_RADIUS), material)
+            marker.set_transform(local)
+        else:  # an axle along the joint axis (the pose's z), as long as the layers it joins
+            length = robot.marker_lengths[k] + 2.0 * FACE_INSET
+            marker.set_object(g.Cylinder(length, JOINT_RADIUS), material)
+            marker.set_transform(local @ CYLINDER_TO_URDF)
 
 
 def draw_scene(vis: Any, cfg: Config, robot: RobotGeometry, frames: Frames, bead: Bead) -> None:
