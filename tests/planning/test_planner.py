@@ -275,8 +275,6 @@ def test_path_on_seam_in_the_urdf_model_by_pinocchio(cfg, path):
     tips, axes = np.array(tips), np.array(axes)
     phi = path.phi[::10]
     np.testing.assert_allclose(tips[:, [0, 2]], seam_target(cfg, phi), atol=1e-9)
-    from pipeweld.geometry.construction import arm_layout
-
-    np.testing.assert_allclose(tips[:, 1], arm_layout(cfg).seam_y, atol=1e-12)  # in the seam plane
+    np.testing.assert_allclose(tips[:, 1], arm_layout(cfg).seam_y, atol=1e-12)  # seam plane
     radial = np.column_stack([np.cos(phi), np.sin(phi)])
     np.testing.assert_allclose(axes[:, [0, 2]], -radial, atol=1e-9)  # points at the pipe centre
