@@ -60,7 +60,7 @@ def objects_of(commands: list[dict]) -> dict[str, dict]:
 
 
 @pytest.mark.parametrize("override", [{}, {"construction.side": "-y",
-                                           "construction.column": "behind"}])
+                                           "construction.column": "in_plane"}])
 def test_the_scene_draws_every_body_in_its_layer(override, paper_cfg):
     """Links, column, torch, pipe, seam and bead at the y arm_layout gives them.
 

@@ -198,11 +198,13 @@ def inertial_values(urdf: str) -> dict[str, str]:
         ({"robot.torch_mass": 0.5}, {"link electrode_tip mass value"}),
         # the pipe does not change the robot except through the plinth height (carriage)
         ({"pipe.diameter": 1.4}, set()),
-        # the layer gap moves links 3..6 (joint origins) and the in-plane column (y, depth)
-        ({"construction.gap": 0.01}, {*LAYER_JOINTS, *COLUMN_BOX}),
+        # the layer gap moves links 3..6 (joint origins) and the column behind link 2 (its y)
+        ({"construction.gap": 0.01}, {*LAYER_JOINTS, "link link1 origin xyz"}),
         ({"construction.side": "-y"}, {*LAYER_JOINTS, "link link1 origin xyz"}),
-        ({"construction.kind": "coplanar"}, {*LAYER_JOINTS, *COLUMN_BOX}),
-        ({"construction.column": "behind"}, COLUMN_BOX),
+        # coplanar: no offsets, the column (auto: in the plane) at y = 0, as deep as a link
+        ({"construction.kind": "coplanar"}, {*LAYER_JOINTS, "link link1 origin xyz"}),
+        # in_plane: the column spans the layers (y and depth)
+        ({"construction.column": "in_plane"}, COLUMN_BOX),
         # the torch's length shortens link 6's box (not its inertial) and sizes the cylinder
         ({"torch.length": 0.3}, {"link link6 origin xyz", "link link6 box size",
                                  "link torch origin xyz", "link torch cylinder length"}),
@@ -306,7 +308,7 @@ def test_plain_xacro_reads_the_construction_and_torch_as_pipeweld_does(edit, tmp
     from pipeweld.config import load_config
 
     data = paper_yaml_data()
-    del data["planner"]["plinth_obstacle"]
+    data["planner"].pop("plinth_obstacle", None)
     for section, value in edit.items():
         if value is None:
             data.pop(section, None)
@@ -322,9 +324,32 @@ def test_plain_xacro_reads_the_construction_and_torch_as_pipeweld_does(edit, tmp
         assert not cfg.construction.column_in_plane  # the default: stacked, column behind
 
 
+def test_plain_xacro_maps_the_legacy_plinth_obstacle_key(tmp_path):
+    """planner.plinth_obstacle: true (no construction.column) puts the column in the plane."""
+    import yaml
+
+    from pipeweld.config import load_config
+
+    data = paper_yaml_data()
+    data["planner"]["plinth_obstacle"] = True
+    data["construction"].pop("column", None)
+    my = tmp_path / "legacy.yaml"
+    my.write_text(yaml.safe_dump(data))
+    cfg = load_config(my)
+    assert cfg.construction.column_in_plane
+    plain = subprocess.run([str(BIN / "xacro"), str(urdf_dir() / ROBOT_XACRO), f"config:={my}"],
+                           capture_output=True, text=True, check=True).stdout
+    assert inertial_values(plain) == inertial_values(render_robot_urdf(cfg))
+    column = arm_layout(cfg).body("column")
+    link1 = yourdfpy.URDF.load(io.StringIO(plain), load_meshes=False,
+                               build_collision_scene_graph=False,
+                               load_collision_meshes=False).link_map["link1"]
+    assert link1.collisions[0].geometry.box.size[1] == pytest.approx(2 * column.half_depth)
+
+
 CONSTRUCTIONS = [
-    {},  # the paper's: stacked, +y, the column in the plane (legacy planner.plinth_obstacle)
-    {"construction.column": "behind"},
+    {},  # the paper's: stacked, +y, the column behind link 2
+    {"construction.column": "in_plane"},
     {"construction.side": "-y", "construction.gap": 0.02, "construction.column": "behind"},
     {"construction.kind": "coplanar"},
 ]

@@ -47,7 +47,7 @@ def test_markers_sit_on_the_closed_form_joints_and_tip(paper_cfg, paper_urdf):
     np.testing.assert_allclose(torch[:, 1, 3], layout.seam_y, atol=1e-12)
 
 
-@pytest.mark.parametrize("override", [{}, {"construction.column": "behind"},
+@pytest.mark.parametrize("override", [{}, {"construction.column": "in_plane"},
                                       {"construction.kind": "coplanar"}])
 def test_joint_axles_span_the_layers_of_the_links_they_join(override, paper_cfg):
     """Joint k's axle runs along the joint axis over link k-1's and link k's extents."""
