@@ -208,7 +208,9 @@ def run_weld(
         robot = run.stage("robot model", load_model, cfg)
         workcell = run.stage("workcell urdf", render_workcell_urdf, cfg)
         path = long("plan weld path", plan, cfg)
-        bound = run.stage("torque bound", torque_bound, path.ladder)
+        bound = None
+        if path.ladder is not None:  # a path from pipeweld's search (not a stand-in)
+            bound = run.stage("torque bound", torque_bound, path.ladder)
         joints = run.stage("joint trajectory", joint_trajectory, path.joint_path, law, t)
         traj = run.stage("dynamics", weld_trajectory, joints, robot.model, cfg)
         if pool is not None:  # the workers render while this process goes on
@@ -231,7 +233,9 @@ def run_weld(
             page = run.stage("animation", animation_html, cfg, traj.t, traj.q, robot.urdf)
         plots = {} if pool is None else long("diagrams", pool.results)
     summary = run.stage("summary", weld_summary, cfg, path, law, traj, dict(run.timings))
-    summary["torque_bound"] = effort_summary(cfg, path, bound, traj.dynamics.peak_effort[1:])
+    summary["torque_bound"] = (
+        None if bound is None else effort_summary(cfg, path, bound, traj.dynamics.peak_effort[1:])
+    )
     summary["motors"] = motors.to_dict()
     summary["structure"] = structure.to_dict()
     if verification is not None:
@@ -264,8 +268,10 @@ def _report_sections(
 ) -> list[tuple[str, str]]:
     """The report.md sections: the weld's, motors, structure, verification, then the rest."""
     sections = report_sections(summary)
-    extra = [
-        ("Least-effort path", effort_report(summary["torque_bound"])),
+    extra = []
+    if summary["torque_bound"] is not None:
+        extra.append(("Least-effort path", effort_report(summary["torque_bound"])))
+    extra += [
         split_section(motor_report_markdown(motors)),
         split_section(structure_report_markdown(structure)),
     ]

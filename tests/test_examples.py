@@ -34,7 +34,9 @@ def test_step_by_step_example_equals_rnea_on_the_planned_weld(paper_cfg, paper_p
                      for q, v, a in zip(joints.q, joints.dq, joints.ddq, strict=True)])
     np.testing.assert_allclose([peaks[f"q{k + 1}"] for k in range(6)],
                                np.max(np.abs(rnea), axis=0), rtol=1e-12)
-    assert 80.0 < peaks["q2"] < 100.0  # the paper weld's 89.25 N·m (issue 13's table)
+    # The least-torque weld: within 10 % of the best continuous grid path's 32.8 N·m (the
+    # clearance planner before issue 13 needed 89.25 N·m).
+    assert 31.0 < peaks["q2"] < 1.10 * 32.8
 
 
 def test_step_by_step_example_runs_as_a_script(tmp_path):

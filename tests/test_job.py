@@ -145,6 +145,7 @@ def test_csv_is_consistent_with_the_model(stand_in_job, fast_cfg):
         joints = pose.joint_positions_in_world[k]
         points = np.concatenate([joints[i] + u * (joints[i + 1] - joints[i]) for i in range(4)])
         dense = np.min(np.linalg.norm(points - centre, axis=1)) - fast_cfg.pipe.radius
+        dense -= fast_cfg.robot.width / 2  # a surface distance: the link's half-width off
         assert cols["clearance"][k] == pytest.approx(dense, abs=1e-5)  # sampling: 0.75 mm
     # At rest (first and last samples) joint 1 carries the weight of the whole arm.
     weight = 9.81 * sum(model.inertias[j].mass for j in range(1, model.njoints))
@@ -223,7 +224,8 @@ def test_paper_weld_is_feasible_exact_and_clear(paper_job):
     assert s["min_clearance"] >= cfg.planner.clearance_margin
     assert s["max_tip_speed_error"] <= 1e-9
     # independent of the code under test: distance from the pipe centre to each of the
-    # segments of links 2..5 (joints 2..6 from the CSV's q by Eq. (4)), minus R
+    # segments of links 2..5 (joints 2..6 from the CSV's q by Eq. (4)), minus R and the
+    # links' half-width (a surface distance)
     pts = forward_kinematics(tr.q, cfg.robot.link_lengths).joint_positions_in_world
     centre = np.array([cfg.pipe.distance, cfg.pipe.centre_height])
     a, b = pts[:, :4, :], pts[:, 1:5, :]
@@ -231,6 +233,7 @@ def test_paper_weld_is_feasible_exact_and_clear(paper_job):
         "nki,nki->nk", b - a, b - a), 0.0, 1.0)
     nearest = a + u[..., None] * (b - a)
     by_hand = np.linalg.norm(nearest - centre, axis=-1).min(axis=1) - cfg.pipe.radius
+    by_hand -= cfg.robot.width / 2
     np.testing.assert_allclose(tr.clearance, by_hand, atol=1e-12)
     assert s["min_clearance"] == pytest.approx(by_hand.min(), abs=1e-12)
     jp = paper_job.path.joint_path

@@ -105,3 +105,4 @@ class StandInWeldPath:
     max_tool_angle_error: float = 0.0
     branch: str = "stand-in"
     winding: int = 0
+    ladder: None = None  # not from pipeweld's search: the job reports no torque bound

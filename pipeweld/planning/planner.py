@@ -31,6 +31,7 @@ the column, the wrist circle below the floor) are reported before any search.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -50,6 +51,7 @@ from pipeweld.planning.smoothing import (
     RefineSettings,
     fit_free_angles,
     refine_free_angles,
+    violated_coefficients,
 )
 
 Array = NDArray[np.float64]
@@ -92,7 +94,8 @@ class WeldPath:
         min_fine_clearance: smallest pipe clearance on the verification grid [m].
         feasible: True (an infeasible path raises instead).
         joint_path: the smooth joint path q(phi).
-        ladder: the coarse ladder the search used (for the torque bounds).
+        ladder: the coarse ladder the search used (for the torque bounds); None for a path
+            that did not come from this search.
     """
 
     phi: Array
@@ -114,7 +117,7 @@ class WeldPath:
     min_fine_clearance: float
     feasible: bool
     joint_path: JointPath
-    ladder: Ladder
+    ladder: Ladder | None
 
 
 def seam_rate(cfg: Config) -> float:
@@ -190,13 +193,25 @@ def _smooth(
         for w, peak in zip(levels, grid.peaks, strict=True)
     )
     arm, rate = planar_arm(cfg), seam_rate(cfg)
+    limit_factor = (1.0 + EFFORT_HEADROOM) / (1.0 + 0.5 * EFFORT_HEADROOM)  # cap -> limit
     check_phi = seam_angles(seam, 2.0 * pl.sample_spacing)
     # Penalty continuation: each stage starts from the previous spline, with stiffer hinges.
     stages = ((0, 0.0, 0.0), (30, 100.0, 0.1), (40, 300.0, 0.05), (60, 1000.0, 0.02))
+    local = True  # the first refinement moves only the coefficients near the violations
     for nfev, stiffness, headroom in stages:
         if nfev:
             settings = _refine_settings(cfg, sigma, cand.winding, caps, stiffness, headroom)
-            spline = refine_free_angles(spline, seam, cfg.robot.lengths, settings, nfev)
+            free = None
+            if local:  # where the check's own limits are broken: no headroom, the effort limit
+                limits = dataclasses.replace(
+                    settings, headroom=0.0,
+                    effort_caps=tuple((w, c * limit_factor) for w, c in caps),
+                )  # fmt: skip
+                free = violated_coefficients(spline, seam, cfg.robot.lengths, limits)
+                local = False
+                if not free.any():
+                    free = None
+            spline = refine_free_angles(spline, seam, cfg.robot.lengths, settings, nfev, free)
         path = _joint_path(cfg, seam, grid, sigma, spline)
         check = check_joint_path(cfg, path, cand.winding, fine)
         tau = path.efforts(check_phi, arm, rate)

@@ -278,15 +278,42 @@ def _residual_terms(
     )
 
 
+def violated_coefficients(
+    spline: BSpline, seam: Seam, lengths: tuple, s: RefineSettings, spread: int = 2
+) -> NDArray[np.bool_]:
+    """(ncoef,) True for the B-spline coefficients near samples where a hard hinge acts.
+
+    A coefficient is marked when its support holds a sample whose margin, rate,
+    singularity, winding or effort hinge is active, or lies within ``spread`` coefficients
+    of one that does: the refinement need move only those.
+    """
+    knots = spline.t
+    phi = _samples(knots, s.sample_spacing)
+    terms = _residual_terms(spline.c, knots, phi, seam, lengths, s)
+    active = np.any(terms[:, 5:] > 1e-9, axis=1)  # every term after the rates is a hinge
+    ncoef = spline.c.shape[0]
+    spans = np.clip(np.searchsorted(knots, phi, side="right") - 1, 3, ncoef - 1)
+    free = np.zeros(ncoef, dtype=bool)
+    for span in np.unique(spans[active]):
+        free[max(0, span - 3 - spread) : min(ncoef, span + 1 + spread)] = True
+    return free
+
+
+def _samples(knots: Array, spacing: float) -> Array:
+    lo, hi = knots[3], knots[-4]
+    return np.linspace(lo, hi, max(8, int(np.ceil((hi - lo) / spacing)) + 1))
+
+
 def refine_free_angles(
-    spline: BSpline, seam: Seam, lengths: tuple, s: RefineSettings, max_nfev: int = 30
-) -> BSpline:
+    spline: BSpline, seam: Seam, lengths: tuple, s: RefineSettings, max_nfev: int = 30,
+    free: NDArray[np.bool_] | None = None,
+) -> BSpline:  # fmt: skip
     """Improve the free-angle splines: low joint rates, within every margin and the effort cap.
 
     Minimises, by sparse least squares over the B-spline coefficients, the
     joint rates |dq/dphi| plus hinge barriers on the clearances, on rates above
     (1 - headroom) max_joint_rate, on the elbow singularity and on the weighted
-    peak effort above ``s.effort_cap``, at samples spaced ``s.sample_spacing``.
+    peak efforts above ``s.effort_caps``, at samples spaced ``s.sample_spacing``.
 
     Args:
         spline: the initial cubic spline of (Theta2, Theta3), e.g. from :func:`fit_free_angles`.
@@ -294,6 +321,8 @@ def refine_free_angles(
         lengths: L2..L6 [m].
         s: the settings.
         max_nfev: largest number of objective evaluations.
+        free: (ncoef,) the coefficients to move (:func:`violated_coefficients`); None: all.
+            The residuals are then evaluated only where the free coefficients act.
 
     Returns:
         The refined spline on the same knots.
@@ -303,23 +332,30 @@ def refine_free_angles(
     from scipy.sparse import lil_matrix
 
     knots = spline.t
-    lo, hi = knots[3], knots[-4]
-    count = max(8, int(np.ceil((hi - lo) / s.sample_spacing)) + 1)
-    phi = np.linspace(lo, hi, count)
     ncoef = spline.c.shape[0]
-    terms = _residual_terms(spline.c, knots, phi[:1], seam, lengths, s).shape[1]
+    free = np.ones(ncoef, dtype=bool) if free is None else np.asarray(free, dtype=bool)
+    if not free.any():
+        return spline
+    phi = _samples(knots, s.sample_spacing)
     spans = np.clip(np.searchsorted(knots, phi, side="right") - 1, 3, ncoef - 1)
-    # Sample j's residuals depend on coefficients span-3..span, i.e. on columns
-    # 2 (span - 3) .. 2 span + 1 of the (count * terms, 2 ncoef) Jacobian.
-    column = np.arange(2 * ncoef)[None, :]
-    band = (column >= 2 * (spans[:, None] - 3)) & (column <= 2 * spans[:, None] + 1)
+    # Sample j depends on coefficients span-3..span: keep the samples a free one acts on.
+    index = np.arange(ncoef)
+    acts = (index[None, :] >= spans[:, None] - 3) & (index[None, :] <= spans[:, None])
+    keep = (acts & free[None, :]).any(axis=1)
+    phi, acts = phi[keep], acts[keep][:, free]
+    terms = _residual_terms(spline.c, knots, phi[:1], seam, lengths, s).shape[1]
+    # Free coefficient i's two columns (Theta2, Theta3) touch sample j's residuals if it acts.
+    band = np.repeat(acts, 2, axis=1)
     sparsity = lil_matrix(np.repeat(band, terms, axis=0).astype(int))
+    coef = spline.c.copy()
 
     def fun(x: Array) -> Array:
-        return _residual_terms(x.reshape(ncoef, 2), knots, phi, seam, lengths, s).ravel()
+        coef[free] = x.reshape(-1, 2)
+        return _residual_terms(coef, knots, phi, seam, lengths, s).ravel()
 
     res = least_squares(
-        fun, spline.c.ravel(), jac_sparsity=sparsity, method="trf", max_nfev=max_nfev,
+        fun, spline.c[free].ravel(), jac_sparsity=sparsity, method="trf", max_nfev=max_nfev,
         x_scale=0.02, diff_step=1e-6,
     )  # fmt: skip
-    return BSpline(knots, res.x.reshape(ncoef, 2), 3)
+    coef[free] = res.x.reshape(-1, 2)
+    return BSpline(knots, coef, 3)

@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from pipeweld.config import Config
+from pipeweld.dynamics.planar_effort import effort_weights
 from pipeweld.planning.planner import WeldPath
 from pipeweld.planning.torque_bound import TorqueBound
 
@@ -34,7 +35,7 @@ def effort_summary(
     out = bound.to_dict()
     peak = [float(x) for x in np.asarray(peak_effort, dtype=float)]
     out["objective"] = cfg.planner.objective
-    out["weights"] = [float(x) for x in path.ladder.weights]
+    out["weights"] = [float(x) for x in effort_weights(cfg)]
     out["peak"] = peak
     out["weighted_peak"] = path.weighted_peak
     out["grid_peaks"] = [float(x) for x in path.grid_peaks]
