@@ -114,11 +114,14 @@ def grid_edges(n: int, m: int, s: LadderSettings, dphi: float) -> GridEdges:
     return GridEdges(off, gather.reshape(len(off), n * n), base_cost, base_big, d3)
 
 
-def _wrist_steps(theta45: tuple[F32, F32], r: int, e: GridEdges) -> tuple[F32, F32]:
-    """Wrapped Theta4, Theta5 steps from every predecessor to every node of rung r, (O, N)."""
+def _wrist_steps(
+    theta45: tuple[F32, F32], r: int, e: GridEdges, live: NDArray[np.int64]
+) -> tuple[F32, F32]:
+    """(O, K) wrapped Theta4, Theta5 steps from every predecessor to rung r's ``live`` nodes."""
     t4, t5 = theta45
-    d4 = wrap_angle_float32(t4[r][None] - t4[r - 1][e.gather])
-    d5 = wrap_angle_float32(t5[r][None] - t5[r - 1][e.gather])
+    gather = e.gather[:, live]
+    d4 = wrap_angle_float32(t4[r][live][None] - t4[r - 1][gather])
+    d5 = wrap_angle_float32(t5[r][live][None] - t5[r - 1][gather])
     return d4, d5
 
 
@@ -181,9 +184,15 @@ def bottleneck(
     best = np.full(cost.shape[:-2] + (nodes + 1,), np.inf, dtype=cost.dtype)
     best[..., :nodes] = cost[..., 0, :]
     died = -1 if np.isfinite(best).any() else 0
+    lead = tuple(range(cost.ndim - 2))
     for r in range(1, cost.shape[-2] if died < 0 else 1):
-        cand = best[..., gather if routes is None else routes[r]]  # (..., O, N)
-        best[..., :nodes] = np.maximum(cand.min(axis=-2), cost[..., r, :])
+        # Only the nodes allowed on rung r (for some leading index) can carry a path on.
+        live = np.flatnonzero(np.isfinite(cost[..., r, :]).any(axis=lead) if lead else
+                              np.isfinite(cost[r]))  # fmt: skip
+        edges = (gather if routes is None else routes[r])[:, live]
+        cand = best[..., edges]  # (..., O, K)
+        best[..., :nodes] = np.inf
+        best[..., live] = np.maximum(cand.min(axis=-2), cost[..., r, live])
         if died < 0 and not np.isfinite(best).any():
             died = r
             break  # every path has died: the value is +inf
@@ -216,24 +225,26 @@ def box_bottleneck(cost: F32, reach: int) -> Bottleneck:
 
 
 def edge_routes(
-    theta45: tuple[F32, F32], e: GridEdges, s: LadderSettings, dphi: float
-) -> NDArray[np.int16]:
+    theta45: tuple[F32, F32], e: GridEdges, s: LadderSettings, dphi: float,
+    feasible: NDArray[np.bool_],
+) -> NDArray[np.int16]:  # fmt: skip
     """(S, O, N) predecessor index of each edge into rung r, N where it is not allowed.
 
-    An edge is not allowed where a joint steps more than ``max_step`` along it; index N is
-    a sentinel node of cost +inf (:func:`bottleneck`).
+    An edge is not allowed where a joint steps more than ``max_step`` along it, or where
+    it ends on a node that is not ``feasible`` (S, N); index N is a sentinel node of cost
+    +inf (:func:`bottleneck`). Only the edges into feasible nodes are computed.
     """
     rungs, nodes = theta45[0].shape
-    routes = np.empty((rungs,) + e.gather.shape, dtype=np.int16)
-    routes[0] = nodes
+    routes = np.full((rungs,) + e.gather.shape, nodes, dtype=np.int16)
     limit = np.float32(s.max_step)
     for r in range(1, rungs):
-        d4, d5 = _wrist_steps(theta45, r, e)
+        live = np.flatnonzero(feasible[r])
+        d4, d5 = _wrist_steps(theta45, r, e, live)
         s4 = np.abs(d4 - e.step3)
         s5 = np.abs(d5 - d4)
         s6 = np.abs(np.float32(dphi) - d5)
         ok = (np.maximum(np.maximum(s4, s5), np.maximum(s6, e.base_big))) <= limit
-        routes[r] = np.where(ok, e.gather, nodes)
+        routes[r][:, live] = np.where(ok, e.gather[:, live], nodes)
     return routes
 
 
@@ -248,18 +259,20 @@ def smoothest_path(
     """
     dphi = float(phi[1] - phi[0])
     rungs, nn = allowed.shape
-    cost = np.where(allowed[0], penalty[0], np.float32(np.inf)).astype(np.float32)
+    inf = np.float32(np.inf)
+    cost = np.where(allowed[0], penalty[0], inf).astype(np.float32)
     back = np.zeros((rungs, nn), dtype=np.int16)
-    cols = np.arange(nn)
     for r in range(1, rungs):
-        d4, d5 = _wrist_steps(theta45, r, e)
+        live = np.flatnonzero(allowed[r])
+        d4, d5 = _wrist_steps(theta45, r, e, live)
         edge, big = _edge_costs(d4, d5, dphi, e, s)
-        cand = cost[e.gather]
+        cand = cost[e.gather[:, live]]
         cand += edge
-        cand = np.where(big <= np.float32(s.max_step), cand, np.float32(np.inf))
+        cand = np.where(big <= np.float32(s.max_step), cand, inf)
         arg = np.argmin(cand, axis=0)
-        cost = np.where(allowed[r], cand[arg, cols] + penalty[r], np.float32(np.inf))
-        back[r] = arg
+        cost = np.full(nn, inf, dtype=np.float32)
+        cost[live] = cand[arg, np.arange(live.size)] + penalty[r][live]
+        back[r][live] = arg
         if not np.isfinite(cost).any():
             raise InfeasiblePath("ladder search: no continuous path", phi=float(phi[r]))
     flat = np.zeros(rungs, dtype=np.int64)

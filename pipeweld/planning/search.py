@@ -186,7 +186,8 @@ def build_ladder(cfg: Config, seam: Seam) -> Ladder:
         nodes = node_grid(seam, phi, s.grid_count, model)
         flat = nodes.efforts.reshape(5, len(phi), -1)
         (effort,) = level_costs(flat, (weights,))
-        routes = edge_routes(_theta45(nodes), edges, s, dphi)
+        feasible = nodes.feasible.reshape(len(phi), -1)
+        routes = edge_routes(_theta45(nodes), edges, s, dphi, feasible)
         grids.append(
             BranchGrid(ELBOW_SIGN[name], model, nodes, effort, level_costs(flat, levels), routes)
         )
