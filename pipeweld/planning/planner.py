@@ -168,7 +168,8 @@ def _joint_path(cfg: Config, seam: Seam, ladder: LadderPath, sigma: float, splin
 
     order = np.argsort(ladder.phi)
     coarse = path(ladder.phi[order], ladder.link_angles[order][:, 2:4])
-    fine = seam_angles(seam, cfg.planner.sample_spacing / FINE_FACTOR)
+    # The reference only has to keep Theta4, Theta5 within half a turn: the samples do.
+    fine = seam_angles(seam, cfg.planner.sample_spacing)
     angles = np.cumsum(coarse.evaluate(fine).q[:, 1:], axis=1)
     theta45 = np.unwrap(angles[:, 2:4], axis=0)
     theta45 += np.round((angles[0, 2:4] - theta45[0]) / (2.0 * np.pi)) * 2.0 * np.pi
