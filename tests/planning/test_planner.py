@@ -206,6 +206,7 @@ def test_column_needs_distance_beyond_link6(cfg):
         {"weld.start_angle": math.pi, "weld.direction": "cw"},
         {"construction.kind": "coplanar", "pipe.distance": 3.5},  # no crossings at all
         {"construction.column": "in_plane"},  # the column in the links' plane
+        {"pipe.diameter": 2.2, "pipe.distance": 3.6, "pipe.centre_height": 4.0},  # a big pipe
     ],
     ids=lambda o: ",".join(f"{k.split('.')[-1]}={v}" for k, v in o.items()),
 )
