@@ -48,7 +48,9 @@ def test_sample_count_is_the_time_laws(seed):
     assert work_inputs(cfg).duration == law.duration  # the same float, not approximately
     seam = seam_from_config(cfg)
     n = ladder_grid_count(cfg.planner.grid_step)
-    rungs = seam_angles(seam, 2.0 * math.pi / n)
+    from pipeweld.planning.search import RUNG_STEPS
+
+    rungs = seam_angles(seam, RUNG_STEPS * 2.0 * math.pi / n)
     assert est.ladder_nodes == rungs.size * n * n
     assert est.planner_samples == seam_angles(seam, cfg.planner.sample_spacing / 10).size
 
@@ -57,7 +59,14 @@ def test_paper_counts(paper_cfg):
     est = work_estimate(paper_cfg)
     assert est.weld_samples == 6368  # summary.json "samples"
     assert est.verify_runs == 2  # closed loop and open loop
-    assert est.ladder_nodes == 91 * 90 * 90  # 4 deg grid: 90 points, rungs every 4 deg
+    assert est.ladder_nodes == 46 * 90 * 90  # 4 deg grid: 90 points, rungs every 8 deg
+    # ... which is the planner's own ladder, branch by branch.
+    from pipeweld.geometry.seam import seam_from_config
+    from pipeweld.planning.search import build_ladder
+
+    ladder = build_ladder(paper_cfg, seam_from_config(paper_cfg))
+    assert est.ladder_searches == len(ladder.branches) == 2
+    assert all(g.nodes.theta4.size == est.ladder_nodes for g in ladder.branches)
     assert 2e8 < est.memory < 1e9  # measured peak RSS 0.32 GB
     assert 1.0 < est.time < 100.0  # measured 14 s
 
