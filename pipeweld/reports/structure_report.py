@@ -9,6 +9,9 @@ import numpy as np
 from pipeweld.sizing.link_loads import LOADED_LINK_NAMES
 from pipeweld.sizing.structure import SMALL_DEFLECTION_RATIO, StructureCheck
 
+#: Joint-wrench self-check tolerance, relative to max(1, largest radial force).
+WRENCH_TOLERANCE = 1e-6
+
 
 def structure_report_markdown(check: StructureCheck) -> str:
     """The "Structural check" section of report.md (a level-2 heading, then the body).
@@ -59,16 +62,19 @@ def structure_report_markdown(check: StructureCheck) -> str:
         + ", ".join(f"{v * 1e3:.0f}" for v in check.self_weight_deflection) + " mm.",
         "",
     ]
-    worst = int(np.argmin(check.safety_factor))
+    lines += _out_of_plane_lines(check)
+    factor = check.out_of_plane.von_mises_safety_factor
+    worst = int(np.argmin(factor))
+    in_plane = f"in-plane stress alone: {float(np.min(check.safety_factor)):.3g}"
     if check.fails_strength:
-        broken = [n for n, f in zip(LOADED_LINK_NAMES, check.safety_factor, strict=True) if f < 1.0]
+        broken = [n for n, f in zip(LOADED_LINK_NAMES, factor, strict=True) if f < 1.0]
         lines.append(
-            f"**FAILS: {', '.join(broken)} would break** (lowest safety factor "
-            f"{check.safety_factor[worst]:.3g} on {LOADED_LINK_NAMES[worst]})."
+            f"**FAILS: {', '.join(broken)} would break** (lowest von Mises safety factor "
+            f"{factor[worst]:.3g} on {LOADED_LINK_NAMES[worst]}; {in_plane})."
         )
     else:
-        lines.append(f"Strength OK: lowest safety factor {check.safety_factor[worst]:.3g} "
-                     f"on {LOADED_LINK_NAMES[worst]}.")
+        lines.append(f"Strength OK: lowest von Mises safety factor {factor[worst]:.3g} "
+                     f"on {LOADED_LINK_NAMES[worst]} ({in_plane}).")
     if check.fails_deflection:
         lines.append(
             f"**FAILS: the tip deflection {check.peak_tip_deflection * 1e3:.4g} mm exceeds "
@@ -92,12 +98,13 @@ def structure_report_markdown(check: StructureCheck) -> str:
     if not check.linear_theory_valid:
         lines.append(
             "Small-deflection beam theory is outside its range here (a link deflects more "
-            f"than {SMALL_DEFLECTION_RATIO * 100:g} % of its length): read these deflections "
+            f"than {SMALL_DEFLECTION_RATIO * 100:g} % of its length, in or out of the plane, "
+            f"or twists more than {SMALL_DEFLECTION_RATIO:g} rad): read these deflections "
             "as 'cannot be built like this', not as a prediction of the sagged shape."
         )
     lines.append(
         f"Smallest width (same thickness, loads recomputed with the heavier links) for a "
-        f"safety factor of {check.target_factor:g}: "
+        f"von Mises safety factor of {check.target_factor:g}: "
         f"{_mm(check.width_for_target_factor)}; for the deflection limit: "
         f"{_mm(check.width_for_deflection_limit)}."
     )
@@ -106,6 +113,7 @@ def structure_report_markdown(check: StructureCheck) -> str:
             f"Self-check: the joint efforts of this beam model differ from the trajectory "
             f"dynamics by at most {check.effort_mismatch:.3g} (N or N·m)."
         )
+    lines += _wrench_check_lines(check)
     lines += ["", f"Material data: {m.source}", ""]
     return "\n".join(lines)
 
@@ -118,3 +126,72 @@ def _section(k: float, check: StructureCheck) -> str:
 
 def _mm(w: float) -> str:
     return f"{w * 1e3:.4g} mm" if math.isfinite(w) else "none up to 1000 times the width"
+
+
+def _out_of_plane_lines(check: StructureCheck) -> list[str]:
+    """The out-of-plane loads: the layers, a table per link, the bearing loads."""
+    oop = check.out_of_plane
+    layers = ", ".join(f"{y * 1e3:.4g}" for y in oop.layer_y)
+    lines = [
+        "### Out of the arm plane",
+        "",
+        f"Links 2..6 lie in layers at y = {layers} mm along the joint axes. The in-plane "
+        "loads of an outer layer reach a link at that axial offset: a moment about the "
+        "in-plane axes, the same along the link, that twists it (T, about its axis) and "
+        "bends it about its weak axis (M_n, about its in-plane normal): sigma_n = "
+        "|M_n| 6/(w t^2); Saint-Venant torsion tau = |T|/(alpha w t^2) (Roark, Table 10.7, "
+        "case 4), plus the in-plane shear 1.5 |V|/A. von Mises: sqrt(sigma^2 + 3 tau^2) of "
+        "the peak normal stress (a corner: axial + both bendings) and the peak shear "
+        "(a wide face), an upper bound over the section.",
+        "",
+        "| link | peak T [N·m] | peak M_n [N·m] | sigma_n [MPa] | peak shear [MPa] "
+        "| peak von Mises [MPa] | von Mises safety factor | end twist [deg] "
+        "| end deflection along y [mm] |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for j, name in enumerate(LOADED_LINK_NAMES):
+        lines.append(
+            f"| {name} | {oop.peak_torsion[j]:.3g} | {oop.peak_out_of_plane_bending[j]:.3g} "
+            f"| {oop.peak_out_of_plane_stress[j] / 1e6:.3g} "
+            f"| {oop.peak_shear_stress[j] / 1e6:.3g} | {oop.peak_von_mises[j] / 1e6:.4g} "
+            f"| {oop.von_mises_safety_factor[j]:.3g} | {math.degrees(oop.peak_twist[j]):.3g} "
+            f"| {oop.peak_out_of_plane_end_deflection[j] * 1e3:.4g} |"
+        )
+    rise = 100.0 * (oop.peak_von_mises / check.peak_stress - 1.0)
+    k = int(np.argmax(rise))
+    lines += [
+        "",
+        f"Against the in-plane stress alone the von Mises stress is up to {rise[k]:.3g} % "
+        f"higher ({LOADED_LINK_NAMES[k]}). The tip moves up to "
+        f"{oop.peak_tip_deflection_y * 1e3:.3g} mm along the pipe axis (off the seam) as "
+        "the links twist and bend about their weak axes.",
+        "",
+        "Joint bearings (about the joint's point in the mid-plane of the link it drives; "
+        "elsewhere on the axis the tilting moment differs by the radial force times the "
+        "axial distance):",
+        "",
+        "| joint | peak radial force [N] | peak axial force [N] | peak tilting moment [N·m] "
+        "| at t [s] |",
+        "|---|---|---|---|---|",
+    ]
+    for j in range(5):
+        lines.append(
+            f"| joint{j + 2} | {oop.peak_radial_force[j]:.4g} | {oop.peak_axial_force[j]:.3g} "
+            f"| {oop.peak_tilting_moment[j]:.3g} | {oop.peak_tilting_moment_time[j]:.1f} |"
+        )
+    lines.append("")
+    return lines
+
+
+def _wrench_check_lines(check: StructureCheck) -> list[str]:
+    """The self-check of the joint wrenches against the trajectory dynamics (data.f)."""
+    mismatch = check.out_of_plane.wrench_mismatch
+    if mismatch is None:
+        return []
+    line = (f"Self-check: the joint wrenches (force and moment, joints 2..6) differ from "
+            f"Pinocchio's (the robot description's) by at most {mismatch:.3g} (N or N·m)")
+    scale = max(1.0, float(np.max(check.out_of_plane.peak_radial_force)))
+    if mismatch > WRENCH_TOLERANCE * scale:
+        line += (": **the robot description does not put the links in the layers of the "
+                 "construction**; the loads above follow the construction")
+    return [line + "."]

@@ -8,6 +8,7 @@ __all__ = [
     "beams",
     "link_loads",
     "motors",
+    "out_of_plane",
     "section_sizing",
     "structure",
 ]

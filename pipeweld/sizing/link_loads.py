@@ -17,6 +17,18 @@ width search can rebuild them for another width (mass and loads grow with w).
 The joint efforts of this recursion are the same quantity as
 ``TrajectoryDynamics.effort`` (the tests hold them to Pinocchio's RNEA).
 
+Out of the plane. With the links stacked along the joint axes (world y,
+:mod:`pipeweld.geometry.construction`), link k lies in its own layer, at
+world y ``layer_y[k]``. Every load of the motion is in the arm plane (x-z: gravity,
+and the inertia of a planar motion; a box aligned with its layer has no product
+of inertia that would tilt its angular momentum), so a load acting in another
+layer, at ``d`` along y from link k's mid-plane, adds only a moment about the
+in-plane axes, ``(d F_z, -d F_x)`` (world x, z components), and that moment is
+the same at every section of link k. It is recorded per link as
+``out_of_plane_moment`` (about a point in link k's mid-plane), with its
+components along the link axis e (torsion) and the in-plane normal n
+(out-of-plane bending, bending the link along y).
+
 Sign convention: a scalar planar moment or angle is positive about the
 world -y axis (turning +x toward +z). ``M(s)`` is the moment, about the section
 at s, of every load outboard of that section; with v the deflection along
@@ -32,6 +44,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pipeweld.config import Config
+from pipeweld.geometry.construction import arm_layout
 from pipeweld.geometry.kinematics import absolute_angles
 from pipeweld.materials import get_material
 from pipeweld.robot.model import STANDARD_GRAVITY
@@ -55,6 +68,12 @@ class LinkLoads:
         tip_deflection_in_world: (N, 2) x, z displacement of the electrode tip [m].
         joint_effort: (N, 6) q1 force [N], q2..q6 torques [N m] of this recursion.
         width: link width used [m].
+        link_angle: (N, 5) absolute angle Theta_k of links 2..6, about world -y [rad].
+        joint_force: (N, 5, 2) world x, z force of every load outboard of joint k
+            (d'Alembert: gravity minus inertia), k = 2..6 [N]; the joint carries its opposite.
+        out_of_plane_moment: (N, 5, 2) world x, z moment of every load outboard of any
+            section of link k, about a point of link k's mid-plane [N m] (constant along it).
+        layer_y: (5,) world y of the mid-planes of links 2..6 (joint 2's plane at 0) [m].
     """
 
     stations: Array
@@ -66,6 +85,25 @@ class LinkLoads:
     tip_deflection_in_world: Array
     joint_effort: Array
     width: float
+    link_angle: Array
+    joint_force: Array
+    out_of_plane_moment: Array
+    layer_y: Array
+
+    @property
+    def torsion(self) -> Array:
+        """(N, 5) twisting moment of link k, about its axis e_k [N m] (same at every section)."""
+        e = np.stack([np.cos(self.link_angle), np.sin(self.link_angle)], axis=-1)
+        return np.einsum("nji,nji->nj", self.out_of_plane_moment, e)
+
+    @property
+    def out_of_plane_bending(self) -> Array:
+        """(N, 5) bending moment of link k about its in-plane normal n_k [N m] (bends it along y).
+
+        The same at every section; it bends the link about its weak axis (``I = w t^3/12``).
+        """
+        n = np.stack([-np.sin(self.link_angle), np.cos(self.link_angle)], axis=-1)
+        return np.einsum("nji,nji->nj", self.out_of_plane_moment, n)
 
 
 def _cross(a: Array, b: Array) -> Array:
@@ -82,6 +120,7 @@ def link_loads(
     youngs_modulus: float | None = None,
     stations: int | None = None,
     thickness: float | None = None,
+    layer_y: ArrayLike | None = None,
 ) -> LinkLoads:
     """Planar Newton-Euler loads, section moments and deflections of links 2..6.
 
@@ -94,6 +133,10 @@ def link_loads(
         youngs_modulus: E [Pa]; default that of ``cfg.structure.material``.
         stations: stations per link; default ``cfg.structure.stations``.
         thickness: link thickness t [m]; default ``cfg.robot.thickness``.
+        layer_y: (5,) world y of the mid-planes of links 2..6 [m]; default the
+            construction's (:func:`pipeweld.geometry.construction.arm_layout`, at the
+            configured thickness: it does not follow ``thickness``). The torch payload
+            is in link 6's plane.
 
     Returns:
         The section loads and deflections.
@@ -109,6 +152,9 @@ def link_loads(
     E = float(youngs_modulus)
     ns = int(cfg.structure.stations if stations is None else stations)
     L = np.asarray(r.lengths, dtype=float)  # (5,)
+    if layer_y is None:
+        layer_y = [arm_layout(cfg).body(name).y_centre for name in LOADED_LINK_NAMES]
+    y = np.asarray(layer_y, dtype=float).reshape(5)
     mu = r.density * w * t  # mass per metre [kg/m]
     m = mu * L
     i_com = m * (L**2 + w**2) / 12.0  # about the COM, about the joint axis [kg m^2]
@@ -131,15 +177,23 @@ def link_loads(
     f_end = np.zeros((q.shape[0], 5, 2))
     m_end = np.zeros((q.shape[0], 5))
     m_root = np.zeros((q.shape[0], 5))
+    f_root = np.zeros((q.shape[0], 5, 2))
+    m_oop = np.zeros((q.shape[0], 5, 2))
     f_out = r.torch_mass * (g - a_joint[:, 5])
     m_out = np.zeros(q.shape[0])
+    oop = np.zeros((q.shape[0], 2))  # the torch is in link 6's plane: no moment about it
     for j in range(4, -1, -1):
         f_end[:, j], m_end[:, j] = f_out, m_out
+        if j < 4:  # the wrench of joint j+3, passed on from link j+3's plane to link j+2's
+            d = y[j + 1] - y[j]
+            oop = oop + d * np.stack([f_out[:, 1], -f_out[:, 0]], axis=-1)
+        m_oop[:, j] = oop
         f_link = m[j] * (g - a_joint[:, j] - 0.5 * L[j] * rel[:, j])
         m_out = (_cross(0.5 * L[j] * e[:, j], f_link) - i_com[j] * alpha[:, j]
                  + _cross(L[j] * e[:, j], f_out) + m_out)
         f_out = f_out + f_link
         m_root[:, j] = m_out
+        f_root[:, j] = f_out
     effort = np.zeros_like(q)
     effort[:, 1:] = -m_root  # the motor torque balances the outboard loads: tau_k = -M_k(0)
     carriage_mass = r.density * cfg.pipe.centre_height * w * t  # link1, as in the URDF
@@ -166,7 +220,9 @@ def link_loads(
     tip_disp = np.sum(tip.deflection[..., None] * n + tip.slope[..., None] * perp, axis=1)
     return LinkLoads(stations=s, bending_moment=moment, axial_force=axial, shear_force=shear,
                      end_deflection=tip.deflection, end_slope=tip.slope,
-                     tip_deflection_in_world=tip_disp, joint_effort=effort, width=w)
+                     tip_deflection_in_world=tip_disp, joint_effort=effort, width=w,
+                     link_angle=theta, joint_force=f_root, out_of_plane_moment=m_oop,
+                     layer_y=y)
 
 
 def section_stress(loads: LinkLoads, thickness: float) -> Array:

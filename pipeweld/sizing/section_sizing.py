@@ -2,7 +2,8 @@
 
 The searches rebuild the loads of :func:`pipeweld.sizing.link_loads.link_loads` at
 every trial section (heavier links carry more load) and log-bisect on a metric
-that decreases as the section grows: the peak stress, the peak tip deflection,
+that decreases as the section grows: the peak von Mises stress (in-plane and
+out-of-plane bending, axial force, shear and torsion), the peak tip deflection,
 or minus the lowest buckling factor. To keep them cheap they run on the
 samples that bound the metric (:func:`worst_samples`).
 """
@@ -18,7 +19,8 @@ from numpy.typing import NDArray
 from pipeweld.config import Config
 from pipeweld.materials import Material
 from pipeweld.sizing.beams import euler_buckling_load, lateral_buckling_moment
-from pipeweld.sizing.link_loads import LinkLoads, link_loads, section_stress
+from pipeweld.sizing.link_loads import LinkLoads, link_loads
+from pipeweld.sizing.out_of_plane import combined_stress
 
 Array = NDArray[np.float64]
 
@@ -90,10 +92,13 @@ def worst_samples(stress: Array, tip_norm: Array, keep: int = 64) -> Array:
 
 def width_for_stress(q: Array, dq: Array, ddq: Array, cfg: Config, youngs_modulus: float,
                      limit: float) -> float:
-    """Smallest width [m] (thickness kept) with the peak section stress <= ``limit`` [Pa]."""
+    """Smallest width [m] (thickness kept) with the peak von Mises stress <= ``limit`` [Pa].
+
+    The layers keep their places (the thickness, hence the axial pitch, is kept).
+    """
     def peak_stress(w: float) -> float:
         loads = link_loads(q, dq, ddq, cfg, w, youngs_modulus)
-        return float(section_stress(loads, cfg.robot.thickness).max())
+        return float(combined_stress(loads, cfg.robot.thickness).von_mises.max())
 
     return solve_width(peak_stress, limit, cfg.robot.width)
 
@@ -113,7 +118,8 @@ def section_scale_for_stability(q: Array, dq: Array, ddq: Array, cfg: Config,
     """Smallest factor k on both w and t with both buckling factors >= ``target`` [-].
 
     The aspect of the section is kept and the loads recomputed at k w x k t;
-    ``inf`` when even k = 1000 does not reach the target.
+    ``inf`` when even k = 1000 does not reach the target. (Buckling depends on the
+    in-plane loads only, so the layers' axial places do not matter here.)
     """
     r = cfg.robot
     lengths = np.asarray(r.lengths)

@@ -19,6 +19,15 @@ rotation) and free at the outer end: lateral-torsional buckling under the
 in-plane bending moment, and Euler buckling under axial compression, both
 about the weak axis ``I_y = w t^3 / 12`` (t is along the joint axes).
 
+Out of the arm plane the links are also loaded (:mod:`pipeweld.sizing.out_of_plane`):
+with the links stacked along the joint axes, each link carries the in-plane loads
+of the outer layers at an axial offset, so it twists and bends about its weak
+axis. The strength verdict and the width search use the von Mises stress that
+combines those with the in-plane bending and axial stresses; the in-plane normal
+stress and its safety factor are reported too. The bearing loads of joints 2..6
+(radial, axial, tilting moment) are reported, and the joint wrenches are checked
+against the trajectory dynamics (Pinocchio's ``data.f``) when it carries them.
+
 The names of the modules split out of this one stay importable from here.
 """
 
@@ -36,6 +45,7 @@ from pipeweld.materials import Material, get_material
 from pipeweld.motion.trajectory import SampledMotion
 from pipeweld.robot.model import STANDARD_GRAVITY
 from pipeweld.sizing.link_loads import LOADED_LINK_NAMES, link_loads, outstretched_q, section_stress
+from pipeweld.sizing.out_of_plane import OutOfPlaneCheck, check_out_of_plane, combined_stress
 from pipeweld.sizing.section_sizing import (
     buckling_factors,
     section_scale_for_stability,
@@ -65,9 +75,9 @@ class StructureCheck:
         peak_moment: (5,) max |M| over time and length [N m].
         peak_moment_station: (5,) where along the link (from joint k) it sits [m].
         peak_moment_time: (5,) when [s].
-        peak_stress: (5,) max |M| c/I + |N|/A [Pa].
+        peak_stress: (5,) max |M| c/I + |N|/A, in-plane bending and axial [Pa].
         peak_bending_stress: (5,) max |M| c/I [Pa].
-        safety_factor: (5,) strength / peak stress [-].
+        safety_factor: (5,) strength / peak in-plane stress [-].
         peak_link_deflection: (5,) max |end deflection| of each link as a cantilever [m].
         peak_tip_deflection: max |tip displacement| of the whole arm [m].
         peak_tip_deflection_time: when [s].
@@ -76,7 +86,8 @@ class StructureCheck:
         peak_tool_angle_error: max |sum of link end slopes| [rad].
         deflection_limit: allowed tip deflection [m].
         target_factor: the safety factor the width search aims at [-].
-        width_for_target_factor: smallest w reaching ``target_factor`` [m] (inf: none).
+        width_for_target_factor: smallest w whose von Mises safety factor reaches
+            ``target_factor`` [m] (inf: none).
         width_for_deflection_limit: smallest w with the tip deflection within the limit [m].
         outstretched_root_stress: link 2 root stress, arm straight out, static [Pa].
         outstretched_tip_deflection: tip deflection, arm straight out, static [m].
@@ -88,7 +99,9 @@ class StructureCheck:
             loads recomputed) with both buckling factors at ``target_factor`` [-] (inf: none).
         effort_mismatch: max |joint effort of this recursion - trajectory dynamics|
             [N or N m], None when the trajectory carries no dynamics.
-        stress_history: (N, 5) peak stress along each link at each sample [Pa].
+        out_of_plane: torsion, weak-axis bending, von Mises stress and its safety
+            factor, bearing loads (:class:`pipeweld.sizing.out_of_plane.OutOfPlaneCheck`).
+        stress_history: (N, 5) peak von Mises stress along each link at each sample [Pa].
         tip_deflection_history: (N, 2) tip displacement x, z at each sample [m].
         t: (N,) sample times [s].
         link_lengths: L2..L6 [m].
@@ -119,6 +132,7 @@ class StructureCheck:
     euler_buckling_factor: Array
     section_scale_for_stability: float
     effort_mismatch: float | None
+    out_of_plane: OutOfPlaneCheck
     stress_history: Array
     tip_deflection_history: Array
     t: Array
@@ -126,8 +140,8 @@ class StructureCheck:
 
     @property
     def fails_strength(self) -> bool:
-        """True when a link's safety factor is below 1 (it breaks)."""
-        return bool(np.min(self.safety_factor) < 1.0)
+        """True when a link's von Mises safety factor is below 1 (it breaks)."""
+        return bool(np.min(self.out_of_plane.von_mises_safety_factor) < 1.0)
 
     @property
     def fails_stability(self) -> bool:
@@ -142,12 +156,20 @@ class StructureCheck:
 
     @property
     def linear_theory_valid(self) -> bool:
-        """False when a link deflects more than 10 % of its length (linear theory invalid)."""
+        """False when a link deflects or twists beyond the range of linear theory.
+
+        That is: an end deflection, in or out of the plane, above 10 % of the link's
+        length, or an end twist above 0.1 rad.
+        """
         lengths = np.asarray(self.link_lengths)
-        return bool(np.all(self.peak_link_deflection <= SMALL_DEFLECTION_RATIO * lengths))
+        oop = self.out_of_plane
+        deflection = np.maximum(self.peak_link_deflection, oop.peak_out_of_plane_end_deflection)
+        return bool(np.all(deflection <= SMALL_DEFLECTION_RATIO * lengths)
+                    and np.all(oop.peak_twist <= SMALL_DEFLECTION_RATIO))
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-able summary (SI units), the ``structure`` key of summary.json."""
+        oop = self.out_of_plane
         links = []
         for j, name in enumerate(LOADED_LINK_NAMES):
             links.append({
@@ -161,6 +183,7 @@ class StructureCheck:
                 "peak_end_deflection_m": float(self.peak_link_deflection[j]),
                 "lateral_buckling_factor": _finite_or_none(self.lateral_buckling_factor[j]),
                 "euler_buckling_factor": _finite_or_none(self.euler_buckling_factor[j]),
+                **self.out_of_plane.link_entry(j),
             })
         return {
             "material": self.material.name,
@@ -171,6 +194,11 @@ class StructureCheck:
             "thickness_m": self.thickness,
             "links": links,
             "min_safety_factor": float(np.min(self.safety_factor)),
+            "min_von_mises_safety_factor": float(np.min(oop.von_mises_safety_factor)),
+            "bearings": oop.bearings(),
+            "layer_y_m": [float(v) for v in oop.layer_y],
+            "peak_tip_deflection_y_m": oop.peak_tip_deflection_y,
+            "wrench_mismatch": oop.wrench_mismatch,
             "peak_tip_deflection_m": self.peak_tip_deflection,
             "peak_tip_deflection_time_s": self.peak_tip_deflection_time,
             "tip_deflection_range_m": self.tip_deflection_range,
@@ -214,17 +242,19 @@ def check_structure(traj: SampledMotion, cfg: Config) -> StructureCheck:
     t = np.asarray(traj.t, dtype=float).reshape(-1)
     r = cfg.robot
     loads = link_loads(q, dq, ddq, cfg, youngs_modulus=mat.youngs_modulus)
-    stress = section_stress(loads, r.thickness)
+    # the in-plane peaks first, so that their (N, 5, S) arrays are gone before the others
+    peak = section_stress(loads, r.thickness).max(axis=(0, 2))
     absm = np.abs(loads.bending_moment)
-    bending = absm * (0.5 * r.width) / (r.thickness * r.width**3 / 12)
     flat = absm.transpose(1, 0, 2).reshape(5, -1).argmax(axis=1)
     i_t, i_s = np.unravel_index(flat, (q.shape[0], absm.shape[2]))
+    peak_moment = absm[i_t, np.arange(5), i_s]
+    del absm
+    combined = combined_stress(loads, r.thickness)
     tip = loads.tip_deflection_in_world
     tip_norm = np.linalg.norm(tip, axis=-1)
     tip_range = _diameter(tip)
     limit = cfg.structure.deflection_limit or cfg.weld.standoff
-    peak = stress.max(axis=(0, 2))
-    sel = worst_samples(stress, tip_norm)
+    sel = worst_samples(combined.von_mises, tip_norm)
     target = cfg.structure.target_factor
     w_strength = width_for_stress(q[sel], dq[sel], ddq[sel], cfg, mat.youngs_modulus,
                                   mat.strength / target)
@@ -235,15 +265,19 @@ def check_structure(traj: SampledMotion, cfg: Config) -> StructureCheck:
     k_stable = section_scale_for_stability(q[sel], dq[sel], ddq[sel], cfg, mat, target)
     q0 = outstretched_q(cfg)[None]
     straight = link_loads(q0, 0 * q0, 0 * q0, cfg, youngs_modulus=mat.youngs_modulus)
-    mismatch = None
+    mismatch, wrench = None, None
     dyn = getattr(traj, "dynamics", None)
     if dyn is not None and getattr(dyn, "effort", None) is not None:
         mismatch = float(np.abs(np.asarray(dyn.effort) - loads.joint_effort).max())
+    if dyn is not None and getattr(dyn, "spatial_force_local", None) is not None:
+        wrench = np.asarray(dyn.spatial_force_local)[:, 1:6]  # joints 2..6
+    oop = check_out_of_plane(loads, combined, t, L, r.thickness, mat, wrench)
     return StructureCheck(
         material=mat, width=r.width, thickness=r.thickness,
-        peak_moment=absm[i_t, np.arange(5), i_s], peak_moment_station=loads.stations[
+        peak_moment=peak_moment, peak_moment_station=loads.stations[
             np.arange(5), i_s], peak_moment_time=t[i_t] if len(t) == len(q) else i_t * 0.0,
-        peak_stress=peak, peak_bending_stress=bending.max(axis=(0, 2)),
+        peak_stress=peak,
+        peak_bending_stress=peak_moment * (0.5 * r.width) / (r.thickness * r.width**3 / 12),
         safety_factor=mat.strength / peak,
         peak_link_deflection=np.abs(loads.end_deflection).max(axis=0),
         peak_tip_deflection=float(tip_norm.max()),
@@ -258,7 +292,8 @@ def check_structure(traj: SampledMotion, cfg: Config) -> StructureCheck:
                                 / (8.0 * mat.youngs_modulus * r.thickness * r.width**3 / 12.0)),
         lateral_buckling_factor=lateral, euler_buckling_factor=euler,
         section_scale_for_stability=k_stable,
-        effort_mismatch=mismatch, stress_history=stress.max(axis=2),
+        effort_mismatch=mismatch, out_of_plane=oop,
+        stress_history=combined.von_mises.max(axis=2),
         tip_deflection_history=tip, t=t, link_lengths=tuple(r.lengths),
     )
 

@@ -9,7 +9,8 @@ import pytest
 
 from pipeweld.materials import get_material
 from pipeweld.sizing.beams import euler_buckling_load, lateral_buckling_moment
-from pipeweld.sizing.link_loads import link_loads, outstretched_q, section_stress
+from pipeweld.sizing.link_loads import link_loads, outstretched_q
+from pipeweld.sizing.out_of_plane import combined_stress
 from pipeweld.sizing.section_sizing import (
     buckling_factors,
     section_scale_for_stability,
@@ -74,7 +75,8 @@ def test_widths_meet_their_limits_exactly(paper_cfg):
     z = np.zeros_like(q)
     e_mod = get_material("pmma").youngs_modulus
     w = width_for_stress(q, z, z, cfg, e_mod, 10e6)
-    stress = section_stress(link_loads(q, z, z, cfg, w, e_mod), cfg.robot.thickness).max()
+    loads = link_loads(q, z, z, cfg, w, e_mod)
+    stress = combined_stress(loads, cfg.robot.thickness).von_mises.max()
     assert stress <= 10e6
     assert stress == pytest.approx(10e6, rel=1e-5)
     w = width_for_deflection(q, z, z, cfg, e_mod, 0.005)

@@ -26,24 +26,39 @@ def _trajectory(cfg, n=300, seed=9):
     return SimpleNamespace(t=t, q=q, dq=dq, ddq=ddq)
 
 
-def test_check_paper_links_fail_and_width_scales_as_one_over_w(paper_cfg):
-    """No torch: every load grows as w (up to the w^2 rotary inertia), I as w^3: sigma ~ 1/w."""
-    traj = _trajectory(paper_cfg)
-    res = check_structure(traj, paper_cfg)
+@pytest.mark.parametrize("kind", ["coplanar", "stacked"])
+def test_check_paper_links_fail_and_width_scales_as_one_over_w(paper_cfg, kind):
+    """No torch: every in-plane load grows as w (up to the w^2 rotary inertia), I as w^3.
+
+    So the in-plane sigma ~ 1/w. Stacked, the out-of-plane moments grow as w too, but
+    the weak-axis modulus w t^2 / 6 and the torsion modulus alpha w t^2 grow only as w:
+    those stresses keep a floor that no width removes, and the width found is wider.
+    """
+    cfg = paper_cfg.replace(**{"construction.kind": kind})
+    traj = _trajectory(cfg)
+    res = check_structure(traj, cfg)
     assert res.outstretched_root_stress == pytest.approx(222e6, rel=0.01)
     # each link alone under its own weight: hundreds of mm (link 6: 170 mm, link 2: 654 mm)
     np.testing.assert_allclose(res.self_weight_deflection[[0, 4]], [0.654, 0.170], rtol=5e-3)
     worst = float(np.max(res.peak_stress))
     # bending dominates: sigma ~ 1/w up to the axial stress N/A, which does not change with w
     expected_w = paper_cfg.robot.width * worst * res.target_factor / res.material.strength
-    assert res.width_for_target_factor == pytest.approx(expected_w, rel=1e-2)
+    if kind == "coplanar":  # no torsion, no weak-axis bending: von Mises = in-plane + shear
+        assert res.width_for_target_factor == pytest.approx(expected_w, rel=1e-2)
+        np.testing.assert_array_equal(res.out_of_plane.peak_torsion, 0.0)
+    else:
+        assert res.width_for_target_factor > 1.05 * expected_w
+        assert np.all(res.out_of_plane.peak_torsion[:4] > 0.0)
     # deflection ~ load / EI ~ w / w^3
     expected_d = paper_cfg.robot.width * math.sqrt(res.peak_tip_deflection / res.deflection_limit)
     assert res.width_for_deflection_limit == pytest.approx(expected_d, rel=1e-3)
-    wider = check_structure(traj, paper_cfg.replace(**{"robot.width": res.width_for_target_factor}))
-    assert float(np.min(wider.safety_factor)) == pytest.approx(res.target_factor, rel=1e-3)
+    wider = check_structure(traj, cfg.replace(**{"robot.width": res.width_for_target_factor}))
+    vm_factor = wider.out_of_plane.von_mises_safety_factor
+    assert float(np.min(vm_factor)) == pytest.approx(res.target_factor, rel=1e-3)
+    assert np.all(wider.safety_factor >= vm_factor)  # von Mises >= the in-plane stress
     # the peak reported is the max over the whole history
-    assert np.max(res.stress_history) == pytest.approx(worst)
+    peak_vm = float(np.max(res.out_of_plane.peak_von_mises))
+    assert np.max(res.stress_history) == pytest.approx(peak_vm)
     assert res.deflection_limit == paper_cfg.weld.standoff
     text = structure_report_markdown(res)
     if res.fails_strength:

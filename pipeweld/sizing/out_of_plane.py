@@ -1,0 +1,300 @@
+"""Loads out of the arm plane: link torsion and weak-axis bending, combined stress, bearings.
+
+With the links stacked along the joint axes, the in-plane loads of an outer layer
+reach link k at an offset along y and load it with a moment about the in-plane
+axes (:mod:`pipeweld.sizing.link_loads`, ``out_of_plane_moment``): its component
+along the link axis twists the link, the one along the in-plane normal bends it
+about its weak axis. Here:
+
+* :func:`combined_stress`: the von Mises stress of each section, from the axial
+  force, both bending moments, the in-plane shear force and the torsion;
+* :func:`bearing_loads`: what each revolute joint's bearing carries (radial force,
+  axial force, tilting moment), and :func:`joint_wrench_local`, the whole wrench
+  in the joint frames (Pinocchio's ``data.f``), for the check against RNEA;
+* :func:`out_of_plane_tip_deflection`: how far the electrode tip moves along y
+  (the pipe axis, off the seam) as the links bend about their weak axes and twist.
+
+The section is a solid rectangle, width w in the arm plane by thickness t along
+the joint axes. SI units.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pipeweld.materials import Material
+from pipeweld.sizing.beams import torsion_coefficients, torsion_constant
+from pipeweld.sizing.link_loads import LinkLoads
+
+Array = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class SectionStresses:
+    """Stress components of links 2..6 over a trajectory, (N, 5, S) unless said [Pa].
+
+    Attributes:
+        normal: peak normal stress |N|/A + |M| 6/(t w^2) + |M_n| 6/(w t^2), at a corner.
+        out_of_plane_bending: (N, 5) |M_n| 6 / (w t^2), the weak-axis bending stress
+            (the same along each link).
+        shear: peak shear stress |T| / (alpha w t^2) + 1.5 |V| / A, at the middle
+            of a wide face (where the torsional shear is largest and the in-plane
+            shear force's too).
+        von_mises: sqrt(normal^2 + 3 shear^2).
+    """
+
+    normal: Array
+    out_of_plane_bending: Array
+    shear: Array
+    von_mises: Array
+
+
+def combined_stress(loads: LinkLoads, thickness: float) -> SectionStresses:
+    """Normal, shear and von Mises stress at every station of links 2..6.
+
+    The largest normal stress is at a corner of the section, where the torsional
+    and transverse shear stresses vanish; the largest shear stress is at the middle
+    of a wide face (the faces normal to the joint axis), where the in-plane bending
+    stress vanishes. ``von_mises`` combines the two as if they met at one point: an
+    upper bound of the von Mises stress over the section, exact when either is zero.
+    Torsion is Saint-Venant's (:func:`pipeweld.sizing.beams.torsion_coefficients`).
+
+    Args:
+        loads: the section loads (their width is the section's w).
+        thickness: the link thickness t [m].
+
+    Returns:
+        The stresses [Pa].
+    """
+    w, t = loads.width, thickness
+    area = w * t
+    alpha = torsion_coefficients(w, t)[0]
+    oop = np.abs(loads.out_of_plane_bending) * (6.0 / (w * t**2))  # (N, 5)
+    # on the longer sides: alpha a b^2 with a >= b (w t^2 for the links, w > t)
+    torsion = np.abs(loads.torsion) / (alpha * max(w, t) * min(w, t) ** 2)
+    # in place: these are the largest arrays of the structural check
+    normal = np.abs(loads.axial_force)
+    normal *= 1.0 / area
+    tmp = np.abs(loads.bending_moment)
+    tmp *= 6.0 / (t * w**2)
+    normal += tmp
+    normal += oop[..., None]
+    shear = np.abs(loads.shear_force)
+    shear *= 1.5 / area
+    shear += torsion[..., None]
+    np.multiply(shear, shear, out=tmp)
+    tmp *= 3.0
+    von_mises = np.square(normal)
+    von_mises += tmp
+    np.sqrt(von_mises, out=von_mises)
+    return SectionStresses(normal=normal, out_of_plane_bending=oop, shear=shear,
+                           von_mises=von_mises)
+
+
+@dataclass(frozen=True)
+class BearingLoads:
+    """What the bearing of each revolute joint 2..6 carries along a trajectory, (N, 5).
+
+    Taken about the joint's point in the mid-plane of the link it drives (link k at
+    joint k, the joint origin of the layered URDF). About another point of the axis
+    the tilting moment differs by up to |radial force| x the axial distance.
+
+    Attributes:
+        radial_force: |force| in the arm plane [N].
+        axial_force: force along the joint axis, world y [N] (0 for a planar motion
+            under gravity in the plane).
+        tilting_moment: |moment| about the in-plane axes [N m].
+    """
+
+    radial_force: Array
+    axial_force: Array
+    tilting_moment: Array
+
+
+def bearing_loads(loads: LinkLoads) -> BearingLoads:
+    """Radial force, axial force and tilting moment of the bearings of joints 2..6."""
+    return BearingLoads(
+        radial_force=np.linalg.norm(loads.joint_force, axis=-1),
+        axial_force=np.zeros(loads.joint_force.shape[:2]),
+        tilting_moment=np.linalg.norm(loads.out_of_plane_moment, axis=-1),
+    )
+
+
+def joint_wrench_local(loads: LinkLoads) -> Array:
+    """(N, 5, 6) wrench that link k-1 exerts on link k through joint k, k = 2..6.
+
+    In joint k's frame (x along link k, y its in-plane normal, z = world -y) about
+    the joint's point in link k's mid-plane: force [N] then moment [N m], the same
+    quantity as Pinocchio's ``data.f[k]`` (``TrajectoryDynamics.spatial_force_local``)
+    for a URDF whose joint origins lie in the mid-planes of their child links.
+    """
+    th = loads.link_angle
+    e = np.stack([np.cos(th), np.sin(th)], axis=-1)
+    n = np.stack([-np.sin(th), np.cos(th)], axis=-1)
+    out = np.zeros((*th.shape, 6))
+    out[..., 0] = -np.einsum("nji,nji->nj", loads.joint_force, e)
+    out[..., 1] = -np.einsum("nji,nji->nj", loads.joint_force, n)
+    out[..., 3] = -loads.torsion
+    out[..., 4] = -loads.out_of_plane_bending
+    out[..., 5] = loads.joint_effort[:, 1:]
+    return out
+
+
+def out_of_plane_tip_deflection(loads: LinkLoads, lengths: Array, thickness: float,
+                                material: Material) -> Array:
+    """(N,) displacement of the electrode tip along world y [m], links as cantilevers.
+
+    Link k, clamped at joint k, carries a constant weak-axis moment M_n and torsion
+    T: its end moves ``M_n L^2 / (2 E I_y)`` along y and turns by ``M_n L / (E I_y)``
+    about n_k and ``T L / (G J)`` about e_k; the turn carries the outer links with
+    it (small rotations). The y offsets of the layers are neglected in the levers.
+
+    Args:
+        loads: the section loads.
+        lengths: (5,) L2..L6 [m].
+        thickness: t [m].
+        material: E, and G = E / (2 (1 + nu)).
+
+    Returns:
+        The tip displacement along +y at each sample [m].
+    """
+    L = np.asarray(lengths, dtype=float)
+    w, t = loads.width, thickness
+    ei_weak, gj = _weak_axis_rigidities(w, t, material)
+    th = loads.link_angle
+    c, s = np.cos(th), np.sin(th)
+    bend, twist = loads.out_of_plane_bending, loads.torsion
+    psi = bend * L / ei_weak  # turn about n
+    phi = twist * L / gj  # turn about e
+    # rotation vector (x, z) = phi e + psi n
+    wx, wz = phi * c - psi * s, phi * s + psi * c
+    ends = np.cumsum(L[:, None] * np.stack([c, s], axis=-1), axis=1)  # (N, 5, 2) from joint 2
+    lever = ends[:, -1:, :] - ends  # tip minus each link's end
+    turn = wz * lever[..., 0] - wx * lever[..., 1]  # (omega x r)_y
+    return np.sum(bend * L**2 / (2.0 * ei_weak) + turn, axis=1)
+
+
+def _weak_axis_rigidities(width: float, thickness: float,
+                          material: Material) -> tuple[float, float]:
+    """E I_y = E w t^3 / 12 [N m^2] and G J [N m^2], G = E / (2 (1 + nu))."""
+    e_mod = material.youngs_modulus
+    g_mod = e_mod / (2.0 * (1.0 + material.poisson_ratio))
+    return e_mod * width * thickness**3 / 12.0, g_mod * torsion_constant(width, thickness)
+
+
+@dataclass(frozen=True)
+class OutOfPlaneCheck:
+    """Peaks over a trajectory of the loads out of the arm plane, links 2..6 / joints 2..6.
+
+    Attributes:
+        layer_y: (5,) world y of the mid-planes of links 2..6 [m].
+        peak_torsion: (5,) max |T| of each link [N m].
+        peak_out_of_plane_bending: (5,) max |M_n| (weak-axis bending) [N m].
+        peak_out_of_plane_stress: (5,) max |M_n| 6 / (w t^2) [Pa].
+        peak_shear_stress: (5,) max torsional + transverse shear stress [Pa].
+        peak_von_mises: (5,) max von Mises stress (:func:`combined_stress`) [Pa].
+        von_mises_safety_factor: (5,) strength / peak von Mises stress [-].
+        peak_radial_force: (5,) max radial force of the bearings of joints 2..6 [N].
+        peak_axial_force: (5,) max |axial force| [N].
+        peak_tilting_moment: (5,) max tilting moment [N m].
+        peak_tilting_moment_time: (5,) when [s].
+        peak_twist: (5,) max |T L / (G J)|, each link's end twist [rad].
+        peak_out_of_plane_end_deflection: (5,) max |M_n L^2 / (2 E I_y)| of each
+            link's end as a cantilever, along y [m].
+        peak_tip_deflection_y: max |tip displacement along y| (off the seam) [m].
+        wrench_mismatch: max |joint wrench of this recursion - the trajectory dynamics'
+            (Pinocchio ``data.f``)| over joints 2..6 [N or N m]; None without dynamics.
+    """
+
+    layer_y: Array
+    peak_torsion: Array
+    peak_out_of_plane_bending: Array
+    peak_out_of_plane_stress: Array
+    peak_shear_stress: Array
+    peak_von_mises: Array
+    von_mises_safety_factor: Array
+    peak_radial_force: Array
+    peak_axial_force: Array
+    peak_tilting_moment: Array
+    peak_tilting_moment_time: Array
+    peak_twist: Array
+    peak_out_of_plane_end_deflection: Array
+    peak_tip_deflection_y: float
+    wrench_mismatch: float | None
+
+    def link_entry(self, j: int) -> dict[str, float]:
+        """The out-of-plane keys of link ``j + 2``'s entry in summary.json (SI units)."""
+        return {
+            "peak_torsion_N_m": float(self.peak_torsion[j]),
+            "peak_out_of_plane_moment_N_m": float(self.peak_out_of_plane_bending[j]),
+            "peak_out_of_plane_stress_Pa": float(self.peak_out_of_plane_stress[j]),
+            "peak_shear_stress_Pa": float(self.peak_shear_stress[j]),
+            "peak_von_mises_stress_Pa": float(self.peak_von_mises[j]),
+            "von_mises_safety_factor": float(self.von_mises_safety_factor[j]),
+            "peak_twist_rad": float(self.peak_twist[j]),
+            "peak_out_of_plane_end_deflection_m": float(self.peak_out_of_plane_end_deflection[j]),
+        }
+
+    def bearings(self) -> list[dict[str, Any]]:
+        """Peak bearing loads of joints 2..6, the ``bearings`` list of summary.json."""
+        return [
+            {
+                "joint": f"joint{j + 2}",
+                "peak_radial_force_N": float(self.peak_radial_force[j]),
+                "peak_axial_force_N": float(self.peak_axial_force[j]),
+                "peak_tilting_moment_N_m": float(self.peak_tilting_moment[j]),
+                "peak_tilting_moment_time_s": float(self.peak_tilting_moment_time[j]),
+            }
+            for j in range(5)
+        ]
+
+
+def check_out_of_plane(loads: LinkLoads, stresses: SectionStresses, t: Array,
+                       lengths: Array, thickness: float, material: Material,
+                       dynamics_wrench: Array | None = None) -> OutOfPlaneCheck:
+    """Peaks of the torsion, weak-axis bending, combined stress and bearing loads.
+
+    Args:
+        loads: the section loads along the trajectory (N samples).
+        stresses: :func:`combined_stress` of ``loads``.
+        t: (N,) sample times [s].
+        lengths: (5,) L2..L6 [m].
+        thickness: t [m].
+        material: the link material (strength, E, nu).
+        dynamics_wrench: (N, 5, 6) Pinocchio's ``data.f`` of joints 2..6 (joint frames),
+            for the self-check; None skips it.
+
+    Returns:
+        The peaks.
+    """
+    bearing = bearing_loads(loads)
+    vm = stresses.von_mises.max(axis=(0, 2))
+    mismatch = None
+    if dynamics_wrench is not None:
+        mismatch = float(np.abs(np.asarray(dynamics_wrench) - joint_wrench_local(loads)).max())
+    i_tilt = bearing.tilting_moment.argmax(axis=0)
+    tip_y = out_of_plane_tip_deflection(loads, lengths, thickness, material)
+    ei_weak, gj = _weak_axis_rigidities(loads.width, thickness, material)
+    L = np.asarray(lengths, dtype=float)
+    return OutOfPlaneCheck(
+        layer_y=loads.layer_y,
+        peak_torsion=np.abs(loads.torsion).max(axis=0),
+        peak_out_of_plane_bending=np.abs(loads.out_of_plane_bending).max(axis=0),
+        peak_out_of_plane_stress=stresses.out_of_plane_bending.max(axis=0),
+        peak_shear_stress=stresses.shear.max(axis=(0, 2)),
+        peak_von_mises=vm,
+        von_mises_safety_factor=material.strength / vm,
+        peak_radial_force=bearing.radial_force.max(axis=0),
+        peak_axial_force=np.abs(bearing.axial_force).max(axis=0),
+        peak_tilting_moment=bearing.tilting_moment.max(axis=0),
+        peak_tilting_moment_time=(t[i_tilt] if len(t) == len(tip_y) else 0.0 * i_tilt),
+        peak_twist=np.abs(loads.torsion).max(axis=0) * L / gj,
+        peak_out_of_plane_end_deflection=(np.abs(loads.out_of_plane_bending).max(axis=0)
+                                          * L**2 / (2.0 * ei_weak)),
+        peak_tip_deflection_y=float(np.abs(tip_y).max()),
+        wrench_mismatch=mismatch,
+    )
