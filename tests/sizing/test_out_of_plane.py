@@ -237,3 +237,38 @@ def test_check_structure_reports_the_wrench_mismatch_of_a_coplanar_urdf(paper_cf
             res.out_of_plane.peak_tilting_moment[0])
         assert d["min_von_mises_safety_factor"] <= d["min_safety_factor"]
         assert "### Out of the arm plane" in text and "| joint2 |" in text
+
+
+def _paper_weld_trajectory(cfg, plan, model):
+    from pipeweld.motion.time_law import time_law_from_config
+    from pipeweld.motion.trajectory import joint_trajectory, weld_trajectory
+
+    law = time_law_from_config(cfg)
+    joints = joint_trajectory(plan.joint_path, law, law.sample_times(cfg.weld.dt))
+    return weld_trajectory(joints, model, cfg)
+
+
+def test_paper_weld_tilting_moments_are_the_static_closed_form(paper_cfg, paper_plan):
+    """At rest joint k's moment about world x is g sum m_i (y_i - y_k), in any pose.
+
+    The weld is slow, so its peak tilting moments are that sum (to 1 %). The
+    wrenches equal Pinocchio's data.f of the layered model.
+    """
+    from pipeweld.sizing.structure import check_structure
+
+    r = paper_cfg.robot
+    y = link_loads(*[outstretched_q(paper_cfg)[None]] * 3, paper_cfg).layer_y
+    traj = _paper_weld_trajectory(paper_cfg, paper_plan, layered_model(paper_cfg, y))
+    res = check_structure(traj, paper_cfg)
+    oop = res.out_of_plane
+    mass = r.density * r.width * r.thickness * np.asarray(r.lengths)
+    closed = np.array([STANDARD_GRAVITY * np.sum(mass[k:] * (y[k:] - y[k])) for k in range(5)])
+    np.testing.assert_allclose(closed[:4], [0.354, 0.206, 0.0998, 0.0322], rtol=3e-3)  # N m
+    np.testing.assert_allclose(oop.peak_tilting_moment, closed, rtol=1e-2, atol=1e-12)
+    assert oop.wrench_mismatch < 1e-9
+    # torsion and weak-axis bending share the tilting moment as the link turns
+    assert np.all(oop.peak_torsion <= oop.peak_tilting_moment + 1e-12)
+    assert np.all(oop.peak_out_of_plane_bending <= oop.peak_tilting_moment + 1e-12)
+    # small against the in-plane stress: the verdicts of the PMMA links do not change
+    assert np.all(oop.peak_von_mises < 1.05 * res.peak_stress)
+    assert np.all(oop.peak_von_mises >= res.peak_stress)
