@@ -1,9 +1,9 @@
 """Tests of sizing.out_of_plane: loads of the stacked links against Pinocchio and hand sums.
 
 Until the robot description puts the links in their layers, the layered model is
-built here: the Pinocchio model of the paper's URDF with joints 3..6 moved along
-their axes (``model.jointPlacements``) by the construction's layer offsets; each
-link frame, its COM and the torch point mass on link 6 move with its joint.
+built here: the Pinocchio model of the URDF with joints 3..6 placed along their
+axes (``model.jointPlacements``) at the construction's layer offsets; each link
+frame, its COM and the torch point mass on link 6 move with its joint.
 """
 
 from __future__ import annotations
@@ -35,9 +35,9 @@ def layered_model(cfg, layer_y):
     model = pin.Model(load_model(cfg).model)
     for k in range(3, 7):
         jid = model.getJointId(f"joint{k}")
-        # the parent frame's z axis is world -y (every link frame's is)
-        shift = np.array([0.0, 0.0, -(layer_y[k - 2] - layer_y[k - 3])])
-        model.jointPlacements[jid].translation = model.jointPlacements[jid].translation + shift
+        # at L_{k-1} along the parent's x; the parent frame's z axis is world -y
+        offset = [cfg.robot.lengths[k - 3], 0.0, -(layer_y[k - 2] - layer_y[k - 3])]
+        model.jointPlacements[jid].translation = np.array(offset)
     return model
 
 
