@@ -1,9 +1,10 @@
 """Tests of sizing.out_of_plane: loads of the stacked links against Pinocchio and hand sums.
 
-Until the robot description puts the links in their layers, the layered model is
-built here: the Pinocchio model of the URDF with joints 3..6 placed along their
-axes (``model.jointPlacements``) at the construction's layer offsets; each link
-frame, its COM and the torch point mass on link 6 move with its joint.
+The recursion is held to Pinocchio twice: to the robot description's own model
+(the xacro puts each link in its layer), and to a model built here, independent
+of the xacro: the Pinocchio model with joints 3..6 placed along their axes
+(``model.jointPlacements``) at given layer offsets; each link frame, its COM and
+the torch point mass on link 6 move with its joint (offsets 0 give a coplanar arm).
 """
 
 from __future__ import annotations
@@ -70,6 +71,23 @@ def test_joint_wrenches_equal_pinocchio_data_f(which, side, paper_cfg, other_cfg
     np.testing.assert_allclose(bearing.tilting_moment, np.linalg.norm(ref[..., 3:5], axis=-1),
                                rtol=0, atol=1e-10 * scale)
     np.testing.assert_allclose(bearing.axial_force, ref[..., 2], atol=1e-10 * scale)
+
+
+@pytest.mark.parametrize("side", ["+y", "-y"])
+def test_the_urdf_puts_the_links_in_the_construction_layers(side, paper_cfg, other_cfg):
+    """The robot description's joint wrenches (data.f) are this construction's, 6 components."""
+    from pipeweld.dynamics.rigid_body import trajectory_dynamics
+    from pipeweld.robot.model import load_model
+
+    for cfg in (paper_cfg, other_cfg):
+        cfg = cfg.replace(**{"construction.side": side})
+        q, dq, ddq = _states(cfg, 8, seed=21)
+        ref = trajectory_dynamics(load_model(cfg).model, q, dq, ddq,
+                                  wrenches="rnea").spatial_force_local[:, 1:6]
+        scale = np.abs(ref).max()
+        loads = link_loads(q, dq, ddq, cfg)
+        np.testing.assert_allclose(joint_wrench_local(loads), ref, rtol=0, atol=1e-10 * scale)
+        assert np.abs(ref[..., 3:5]).max() > 1e-3 * scale
 
 
 def test_static_moment_is_the_sum_of_weights_times_offsets(paper_cfg, other_cfg):
@@ -207,7 +225,7 @@ def test_tip_deflection_along_y_equals_the_unit_load_integral(paper_cfg, other_c
 
 
 def test_check_structure_reports_the_wrench_mismatch_of_a_coplanar_urdf(paper_cfg):
-    """Against the layered model the wrenches agree; against a coplanar URDF they do not."""
+    """Against the URDF (layered) the wrenches agree; against a coplanar model they do not."""
     from pipeweld.dynamics.rigid_body import trajectory_dynamics
     from pipeweld.reports.structure_report import structure_report_markdown
     from pipeweld.robot.model import load_model
@@ -216,8 +234,8 @@ def test_check_structure_reports_the_wrench_mismatch_of_a_coplanar_urdf(paper_cf
     q, dq, ddq = _states(paper_cfg, 20, seed=3)
     t = np.arange(20) * 0.1
     y = link_loads(q, dq, ddq, paper_cfg).layer_y
-    for model, agrees in ((layered_model(paper_cfg, y), True),
-                          (load_model(paper_cfg).model, False)):
+    for model, agrees in ((load_model(paper_cfg).model, True),
+                          (layered_model(paper_cfg, 0.0 * y), False)):
         dyn = trajectory_dynamics(model, q, dq, ddq)
         res = check_structure(SimpleNamespace(t=t, q=q, dq=dq, ddq=ddq, dynamics=dyn), paper_cfg)
         mismatch = res.out_of_plane.wrench_mismatch
@@ -248,17 +266,18 @@ def _paper_weld_trajectory(cfg, plan, model):
     return weld_trajectory(joints, model, cfg)
 
 
-def test_paper_weld_tilting_moments_are_the_static_closed_form(paper_cfg, paper_plan):
+def test_paper_weld_tilting_moments_are_the_static_closed_form(paper_cfg, paper_plan,
+                                                               paper_robot):
     """At rest joint k's moment about world x is g sum m_i (y_i - y_k), in any pose.
 
     The weld is slow, so its peak tilting moments are that sum (to 1 %). The
-    wrenches equal Pinocchio's data.f of the layered model.
+    wrenches equal Pinocchio's data.f of the paper's URDF, as the weld job runs it.
     """
     from pipeweld.sizing.structure import check_structure
 
     r = paper_cfg.robot
     y = link_loads(*[outstretched_q(paper_cfg)[None]] * 3, paper_cfg).layer_y
-    traj = _paper_weld_trajectory(paper_cfg, paper_plan, layered_model(paper_cfg, y))
+    traj = _paper_weld_trajectory(paper_cfg, paper_plan, paper_robot.model)
     res = check_structure(traj, paper_cfg)
     oop = res.out_of_plane
     mass = r.density * r.width * r.thickness * np.asarray(r.lengths)
