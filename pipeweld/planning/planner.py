@@ -197,7 +197,7 @@ def _smooth(
     limit_factor = (1.0 + EFFORT_HEADROOM) / (1.0 + 0.5 * EFFORT_HEADROOM)  # cap -> limit
     check_phi = seam_angles(seam, 2.0 * pl.sample_spacing)
     # Penalty continuation: each stage starts from the previous spline, with stiffer hinges.
-    stages = ((0, 0.0, 0.0), (30, 100.0, 0.1), (40, 300.0, 0.05), (60, 1000.0, 0.02))
+    stages = ((0, 0.0, 0.0), (15, 100.0, 0.1), (40, 300.0, 0.05), (60, 1000.0, 0.02))
     local = True  # the first refinement moves only the coefficients near the violations
     for nfev, stiffness, headroom in stages:
         if nfev:
