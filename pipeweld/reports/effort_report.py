@@ -76,6 +76,16 @@ def effort_report(summary: dict[str, Any]) -> str:
         )
     lines += [
         "",
+        "Each joint's bounds are for that joint alone: the poses that unload one joint can "
+        "load another.",
+    ]
+    if b["objective"] == "torque" and len(b["grid_peaks"]) == 2:
+        lines.append(
+            f"The objective takes joint 2 first: within its cap, the search's best grid path "
+            f"has a weighted peak of {_nm(b['grid_peaks'][1])} N·m."
+        )
+    lines += [
+        "",
         f"Weighted peak max_j w_j \\|τ_j\\|: {_nm(b['weighted_peak'])} N·m; the best continuous "
         f"path needs {_nm(b['weighted_continuous'])} N·m, no pose sequence less than "
         f"{_nm(b['weighted_pointwise'])} N·m. The bounds are on the grid: a finer grid can "
