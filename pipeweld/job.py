@@ -47,6 +47,9 @@ from pipeweld.planning.planner import plan_weld_path
 from pipeweld.plots.diagrams import diagram_tasks, structure_task
 from pipeweld.plots.figure_pool import DEFAULT_WORKERS, FigurePool
 from pipeweld.plots.verification_plot import verification_xy_data, verification_xy_figure
+from pipeweld.reports.collision_report import HEADING as COLLISION_HEADING
+from pipeweld.reports.collision_report import collision_report
+from pipeweld.reports.feasibility import add_collision_verdict
 from pipeweld.reports.markdown import split_section
 from pipeweld.reports.motor_report import motor_report_markdown
 from pipeweld.reports.structure_report import structure_report_markdown
@@ -65,6 +68,7 @@ from pipeweld.reports.weld_report import (
     weld_report,
     weld_summary,
 )
+from pipeweld.robot.collision import workcell_collision_check
 from pipeweld.robot.description import render_workcell_urdf
 from pipeweld.robot.model import load_model
 from pipeweld.simulation.verification import run_verification
@@ -97,6 +101,7 @@ class WeldResult:
         summary: summary.json data.
         report: report.md text.
         timings: seconds per stage.
+        collision: the 3-D collision check over every sample (pipeweld.robot.collision).
         motors: stepper-motor sizing (pipeweld.sizing.motors).
         structure: structural check of the links (pipeweld.sizing.structure).
         plots: diagram file contents keyed ``plots/<name>.<fmt>`` (pipeweld.plots.diagrams).
@@ -115,6 +120,7 @@ class WeldResult:
     summary: dict[str, Any]
     report: str
     timings: dict[str, float] = field(default_factory=dict)
+    collision: Any = None  # pipeweld.robot.collision.CollisionCheck
     motors: Any = None  # pipeweld.sizing.motors.MotorSizing
     structure: Any = None  # pipeweld.sizing.structure.StructureCheck
     plots: dict[str, bytes] = field(default_factory=dict)  # plots/<name>.<fmt> contents
@@ -210,6 +216,10 @@ def run_weld(
         traj = run.stage("dynamics", weld_trajectory, joints, robot.model, cfg)
         if pool is not None:  # the workers render while this process goes on
             run.stage("diagram tasks", pool.submit_all, diagram_tasks(traj, cfg))
+        collision = run.stage(
+            "3-D collision check", workcell_collision_check, cfg, workcell, traj.q, traj.t,
+            traj.phi,
+        )
 
         motors = run.stage("motor sizing", size_motors, traj, cfg)
         structure = run.stage("structural check", check_structure, traj, cfg)
@@ -230,6 +240,8 @@ def run_weld(
     summary = run.stage("summary", weld_summary, cfg, path, law, traj, dict(run.timings))
     summary["motors"] = motors.to_dict()
     summary["structure"] = structure.to_dict()
+    summary["collision_3d"] = collision.to_dict()
+    add_collision_verdict(summary)  # coal's contacts and margins join the verdict
     if verification is not None:
         summary["verification"] = verification_summary(verification, cfg)
     summary["provenance"] = provenance(cfg, datetime.now(UTC))
@@ -247,6 +259,7 @@ def run_weld(
         summary=summary,
         report=report,
         timings=dict(run.timings),
+        collision=collision,
         motors=motors,
         structure=structure,
         plots={f"plots/{name}": data for name, data in plots.items()},
@@ -261,6 +274,7 @@ def _report_sections(
     """The report.md sections: the weld's, motors, structure, verification, then the rest."""
     sections = report_sections(summary)
     extra = [
+        (COLLISION_HEADING, collision_report(summary["collision_3d"])),
         split_section(motor_report_markdown(motors)),
         split_section(structure_report_markdown(structure)),
     ]

@@ -7,7 +7,9 @@ A weld is **feasible** when both parts hold:
   ``planner.floor_margin`` above the floor and links 3..6 keep ``planner.plinth_margin``
   from the plinth column (when it is an obstacle). The planner guarantees this on its
   own grid, or refuses the seam (:class:`pipeweld.exceptions.InfeasiblePath`, exit 2);
-  here it is checked again on the samples that trajectory.csv holds;
+  here it is checked again on the samples that trajectory.csv holds; and in 3-D, coal
+  finds no contact between the workcell.urdf bodies at any sample and every pair keeps
+  its margin (:mod:`pipeweld.robot.collision`, joined by :func:`add_collision_verdict`);
 * it is *within the URDF limits*: every joint stays within its position range, and its
   peak velocity and peak effort stay within the URDF's velocity and effort limits
   (:func:`pipeweld.reports.weld_report.joint_statistics`).
@@ -156,3 +158,49 @@ def infeasibility_reasons(
         (one line for a person).
     """
     return _clearance_reasons(traj, cfg) + _limit_reasons(traj, joints)
+
+
+def collision_reasons(collision: dict[str, Any]) -> list[dict[str, Any]]:
+    """Why the 3-D collision check fails: one reason per pair in contact or below its margin.
+
+    Args:
+        collision: the ``collision_3d`` key of summary.json
+            (:meth:`pipeweld.robot.collision.CollisionCheck.to_dict`).
+
+    Returns:
+        Reasons as :func:`infeasibility_reasons` gives them, ``check`` ``collision_3d``
+        (contact) or ``collision_3d_margin``, ``subject`` the pair (``link2-link4``),
+        ``value`` its smallest distance [m] and ``limit`` 0 or its margin [m].
+    """
+    out: list[dict[str, Any]] = []
+    for p in collision["pairs"]:
+        if p["ok"]:
+            continue
+        pair, d = f"{p['a']}-{p['b']}", p["min_distance"]
+        if p["contacts"]:
+            check, limit = "collision_3d", 0.0
+            message = (f"coal: {p['a']} and {p['b']} in contact at {p['contacts']} samples, "
+                       f"penetration {-d * 1000.0:.4g} mm at t = {p['time']:.4g} s")
+        else:
+            check, limit = "collision_3d_margin", p["margin"]
+            message = (f"coal: {p['a']} and {p['b']} {d * 1000.0:.4g} mm apart, below "
+                       f"{p['margin_source']} {limit * 1000.0:.4g} mm at {p['below_margin']} "
+                       f"samples, closest at t = {p['time']:.4g} s")
+        out.append(_reason(check, pair, d, limit, p["time"], p["phi"], message))
+    return out
+
+
+def add_collision_verdict(summary: dict[str, Any]) -> None:
+    """Join the 3-D check (``summary["collision_3d"]``) to the summary's verdict, in place.
+
+    A failed check makes the weld neither collision-free nor feasible; its reasons
+    (:func:`collision_reasons`) follow the 2-D clearance reasons in ``reasons``.
+    """
+    extra = collision_reasons(summary["collision_3d"])
+    if not extra:
+        return
+    reasons = summary["reasons"]
+    at = sum(1 for r in reasons if r["check"].endswith("_clearance"))
+    summary["reasons"] = reasons[:at] + extra + reasons[at:]
+    summary["collision_free"] = False
+    summary["feasible"] = False

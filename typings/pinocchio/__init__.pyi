@@ -92,17 +92,31 @@ class Model:
 class GeometryObject:
     name: str
     parentJoint: int
+    parentFrame: int
+    placement: SE3
     geometry: Any  # an hpp-fcl shape (Box, Sphere, ...): its attributes depend on the shape
     meshColor: _Array
+
+class CollisionPair:
+    first: int
+    second: int
+    def __init__(self, first: int, second: int) -> None: ...
 
 class GeometryModel:
     @property
     def ngeoms(self) -> int: ...
     @property
     def geometryObjects(self) -> Sequence[GeometryObject]: ...
+    @property
+    def collisionPairs(self) -> Sequence[CollisionPair]: ...
+    def addCollisionPair(self, pair: CollisionPair) -> None: ...
 
 class GeometryData:
     oMg: Sequence[SE3]
+    @property
+    def distanceRequests(self) -> Sequence[Any]: ...  # coal.DistanceRequest
+    @property
+    def distanceResults(self) -> Sequence[Any]: ...  # coal.DistanceResult
     def __init__(self, geometry_model: GeometryModel) -> None: ...
 
 class GeometryType:
@@ -114,6 +128,10 @@ def buildModelFromUrdf(filename: str) -> Model: ...
 def buildGeomFromUrdfString(
     model: Model, xml: str, geometry_type: GeometryType
 ) -> GeometryModel: ...
+def computeDistance(
+    geometry_model: GeometryModel, geometry_data: GeometryData, pair_index: int
+) -> Any: ...  # coal.DistanceResult
+def computeDistances(geometry_model: GeometryModel, geometry_data: GeometryData) -> int: ...
 def neutral(model: Model) -> _Array: ...
 def forwardKinematics(
     model: Model, data: Data, q: ArrayLike, v: ArrayLike = ..., a: ArrayLike = ...
