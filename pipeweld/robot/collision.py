@@ -78,9 +78,6 @@ def collision_scene(workcell_urdf: str, pairs: tuple[PairSpec, ...] | Config) ->
     Args:
         workcell_urdf: URDF text with the links of :data:`BODY_LINKS`.
         pairs: the pairs to check, or a configuration (its :func:`collision_pairs`).
-
-    Raises:
-        ModelError: when the URDF has no collision geometry for a moving link 2..6.
     """
     import pinocchio as pin
 
@@ -94,8 +91,6 @@ def collision_scene(workcell_urdf: str, pairs: tuple[PairSpec, ...] | Config) ->
         if body is not None:
             by_body.setdefault(body, []).append(index)
     missing = tuple(b for b in BODIES if b not in by_body)
-    if any(f"link{k}" in missing for k in range(2, 7)):
-        raise ModelError(f"workcell URDF has no collision geometry for {', '.join(missing)}")
     kept, geometry_pairs = [], []
     for spec in specs:
         if spec.a in missing or spec.b in missing:
@@ -372,5 +367,13 @@ def workcell_collision_check(
         q: (N, 6) joint positions [m, rad].
         t: (N,) times [s].
         phi: (N,) seam angles [rad].
+
+    Raises:
+        ModelError: when the URDF has no collision geometry for a link 2..6 or the pipe
+            (a missing torch or floor is listed in the result's ``missing``).
     """
-    return check_trajectory(collision_scene(workcell_urdf, cfg), q, t, phi)
+    scene = collision_scene(workcell_urdf, cfg)
+    absent = [b for b in scene.missing if b.startswith("link") or b == "pipe"]
+    if absent:
+        raise ModelError(f"workcell URDF has no collision geometry for {', '.join(absent)}")
+    return check_trajectory(scene, q, t, phi)
