@@ -71,6 +71,7 @@ def main(argv: list[str] | None = None) -> int:
 
     def bounds():
         placements = batch_geometry_placements(scene.model, scene.geometry, q)
+        assert placements is not None
         return _lower_bounds(scene, placements)
 
     cases = [

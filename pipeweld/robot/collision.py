@@ -243,29 +243,32 @@ class _Evaluator:
                         np.array(r.getNearestPoint2()))
         return best
 
-    def placements(self) -> Array:
-        """(N, G, 4, 4) world placements of every geometry at every sample."""
+    def placements(self) -> tuple[Array, Array]:
+        """World rotations (N, G, 3, 3) and positions (N, G, 3) of every geometry, by Pinocchio."""
         n, g = len(self.q), self.scene.geometry.ngeoms
-        out = np.empty((n, g, 4, 4))
-        moving = [i for i, o in enumerate(self.scene.geometry.geometryObjects) if o.parentJoint]
-        fixed = [i for i in range(g) if i not in moving]
+        rotations, positions = np.empty((n, g, 3, 3)), np.empty((n, g, 3))
         for s in range(n):
             self.place(s)
-            for i in moving:
-                out[s, i] = self.geometry_data.oMg[i].homogeneous
-        for i in fixed:
-            out[:, i] = self.geometry_data.oMg[i].homogeneous
-        return out
+            for i in range(g):
+                placement = self.geometry_data.oMg[i]
+                rotations[s, i], positions[s, i] = placement.rotation, placement.translation
+        return rotations, positions
 
 
-def _lower_bounds(scene: CollisionScene, placements: Array) -> Array:
-    """(P, N) lower bounds [m] of each pair's distance at each sample."""
+def _lower_bounds(scene: CollisionScene, placements: tuple[Array, Array]) -> Array:
+    """(P, N) lower bounds [m] of each pair's distance at each sample.
+
+    Args:
+        scene: the collision geometry.
+        placements: world rotations (N, G, 3, 3) and positions (N, G, 3) of its geometries.
+    """
+    rotations, positions = placements
     objects = scene.geometry.geometryObjects
     bounds = [
-        world_bounds(shape_bound(o.geometry), placements[:, i, :3, :3], placements[:, i, :3, 3])
+        world_bounds(shape_bound(o.geometry), rotations[:, i], positions[:, i])
         for i, o in enumerate(objects)
     ]
-    n = len(placements)
+    n = len(positions)
     out = np.empty((len(scene.pairs), n))
     for p, indices in enumerate(scene.geometry_pairs):
         pairs = [scene.geometry.collisionPairs[k] for k in indices]

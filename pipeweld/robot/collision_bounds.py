@@ -78,7 +78,8 @@ def world_aabb(shape: ShapeBound, rotation: Array, position: Array) -> tuple[Arr
         axis = np.abs(rotation[:, :, 2])  # (N, 3) world components of the local z axis
         half = axis * shape.half_length + shape.radius * np.sqrt(np.clip(1.0 - axis**2, 0, 1))
     else:
-        half = np.einsum("nij,j->ni", np.abs(rotation), shape.half_extents)
+        n = len(rotation)
+        half = (np.abs(rotation).reshape(3 * n, 3) @ shape.half_extents).reshape(n, 3)
     return position - half, position + half
 
 

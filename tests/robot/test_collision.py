@@ -187,7 +187,9 @@ def test_batch_placements_equal_pinocchio_sample_by_sample(paper_scene, paper_q)
     q = paper_q[::97]
     batch = batch_geometry_placements(paper_scene.model, paper_scene.geometry, q)
     assert batch is not None
-    np.testing.assert_allclose(batch, _Evaluator(paper_scene, q).placements(), atol=1e-12)
+    by_pin = _Evaluator(paper_scene, q).placements()
+    for got, want in zip(batch, by_pin, strict=True):
+        np.testing.assert_allclose(got, want, atol=1e-12)
 
 
 def test_the_bounded_search_equals_coal_at_every_sample(paper_scene, paper_q):
