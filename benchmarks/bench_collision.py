@@ -11,7 +11,7 @@ in the same run, in interleaved rounds:
   the exact minimum, where, the witness points and the counts;
 * ``  of which: batch placements + bounds``: its vectorised part alone.
 
-The check's minima are compared with the baseline's (they must agree to 2e-9 m). The table
+The check's minima are compared with the baseline's (they must agree to 1e-8 m). The table
 gives the median and best ms over the rounds and the median over rounds of the ratio to the
 same round's baseline.
 
@@ -99,7 +99,7 @@ def main(argv: list[str] | None = None) -> int:
     print(
         f"check_trajectory: {check.evaluations} exact distances of "
         f"{len(q) * len(scene.pairs)} pair-samples; largest |min distance - baseline's| "
-        f"{worst:.2g} m ({'agree' if worst <= 2e-9 else 'DISAGREE'}); "
+        f"{worst:.2g} m ({'agree' if worst <= 1e-8 else 'DISAGREE'}); "
         f"{'0 contacts, every margin kept' if check.ok else 'NOT clear'}"
     )
     return 0

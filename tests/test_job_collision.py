@@ -49,7 +49,7 @@ def test_paper_weld_has_no_contact_and_keeps_every_margin_in_3d(paper_outputs):
     assert c["ok"] is True and c["contacts"] == 0 and c["samples"] == len(q)
     for k, p in enumerate(c["pairs"]):
         assert (p["a"], p["b"]) == (scene.pairs[k].a, scene.pairs[k].b)
-        assert p["min_distance"] == pytest.approx(table[:, k].min(), abs=2e-9)
+        assert p["min_distance"] == pytest.approx(table[:, k].min(), abs=1e-8)
         assert p["time"] == cols["t"][p["sample"]] and p["phi"] == cols["phi"][p["sample"]]
     assert HEADING in (out / "report.md").read_text()
 

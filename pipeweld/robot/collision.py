@@ -49,8 +49,11 @@ Array = NDArray[np.float64]
 #: A distance counts as below its margin when it is smaller by more than this [m]
 #: (bodies that the construction puts exactly a margin apart, e.g. parallel layers).
 MARGIN_TOLERANCE = 1e-9
-#: coal's GJK tolerance for the distances [m] (its default, 1e-6, leaves ~1e-6 m errors).
-GJK_TOLERANCE = 1e-12
+#: coal's GJK tolerance for the distances [m]: its default, 1e-6, leaves errors of ~1e-6 m,
+#: this one of a few nm (at 1e-12 GJK at times fails to converge and returns -DBL_MAX).
+GJK_TOLERANCE = 1e-9
+#: A distance [m] beyond this is coal failing, not a distance (retried at its default).
+_ABSURD = 1e6
 
 
 @dataclass(frozen=True)
@@ -237,11 +240,34 @@ class _Evaluator:
         self.place(sample)
         best: tuple[float, Array, Array] = (np.inf, np.zeros(3), np.zeros(3))
         for k in self.scene.geometry_pairs[pair]:
-            r = self.pin.computeDistance(self.scene.geometry, self.geometry_data, k)
+            r = self._computed(k)
             if r.min_distance < best[0]:
                 best = (float(r.min_distance), np.array(r.getNearestPoint1()),
                         np.array(r.getNearestPoint2()))
         return best
+
+    def _computed(self, k: int) -> Any:
+        """The result of coal for collision pair ``k`` at the placed sample, checked.
+
+        Raises:
+            ModelError: when coal gives no usable distance, even at its default tolerance.
+        """
+        geometry, data = self.scene.geometry, self.geometry_data
+        r = self.pin.computeDistance(geometry, data, k)
+        if abs(r.min_distance) < _ABSURD:
+            return r
+        request = data.distanceRequests[k]
+        request.gjk_tolerance = 1e-6
+        try:
+            r = self.pin.computeDistance(geometry, data, k)
+        finally:
+            request.gjk_tolerance = GJK_TOLERANCE
+        if not abs(r.min_distance) < _ABSURD:
+            pair = geometry.collisionPairs[k]
+            names = [geometry.geometryObjects[i].name for i in (pair.first, pair.second)]
+            raise ModelError(f"coal found no distance between {' and '.join(names)} "
+                             f"at sample {self.at}")
+        return r
 
     def placements(self) -> tuple[Array, Array]:
         """World rotations (N, G, 3, 3) and positions (N, G, 3) of every geometry, by Pinocchio."""
@@ -312,7 +338,7 @@ def check_trajectory(
     for p in range(len(scene.pairs)):
         for s in np.argsort(bounds[p], kind="stable"):
             if bounds[p, s] + 2.0 * BOUND_SLACK >= best[p][0]:
-                break  # no sample left is closer than the best exact distance (to 1 nm)
+                break  # no sample left is closer than the best exact distance (to 2 nm)
             if np.isnan(exact[p, s]):
                 d, pa, pb = ev.distance(int(s), p)
                 exact[p, s] = d
@@ -356,6 +382,8 @@ def distance_table(scene: CollisionScene, q: ArrayLike) -> Array:
         results = gd.distanceResults
         for p, indices in enumerate(scene.geometry_pairs):
             table[s, p] = min(results[k].min_distance for k in indices)
+    if not np.all(np.abs(table) < _ABSURD):
+        raise ModelError("coal found no distance for some pair and sample")
     return table
 
 

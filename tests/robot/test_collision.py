@@ -201,8 +201,8 @@ def test_the_bounded_search_equals_coal_at_every_sample(paper_scene, paper_q):
     table = distance_table(paper_scene, paper_q)
     assert res.samples == n and len(res.pairs) == table.shape[1]
     for p, column in zip(res.pairs, table.T, strict=True):
-        assert p.min_distance == pytest.approx(column.min(), abs=2e-9), (p.a, p.b)
-        assert column[p.sample] == pytest.approx(p.min_distance, abs=2e-9)
+        assert p.min_distance == pytest.approx(column.min(), abs=1e-8), (p.a, p.b)
+        assert column[p.sample] == pytest.approx(p.min_distance, abs=1e-8)
         assert p.contacts == np.count_nonzero(column <= 0.0)
         assert p.below_margin == np.count_nonzero(column < p.margin - 1e-9)
         assert (p.time, p.phi) == (t[p.sample], -t[p.sample])
