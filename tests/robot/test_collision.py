@@ -238,3 +238,31 @@ def test_a_workcell_without_an_arm_link_is_refused(paper_cfg):
         '<parent link="link3"/>', '<parent link="bar3"/>')
     with pytest.raises(ModelError, match="link3"):
         workcell_collision_check(paper_cfg, urdf, np.zeros((1, 6)), [0.0], [0.0])
+
+
+def test_a_failed_coal_distance_is_retried_and_otherwise_refused(monkeypatch):
+    """coal at times returns -DBL_MAX instead of a distance: the check asks again at coal's
+    default tolerance, and refuses to report it if that fails too."""
+    import pinocchio as pin
+
+    real = pin.computeDistance
+    fails = {"left": 1}
+
+    class _Failed:
+        min_distance = -1.7976931348623157e308
+
+    def flaky(geometry, data, k):
+        if fails["left"] > 0:
+            fails["left"] -= 1
+            return _Failed()
+        return real(geometry, data, k)
+
+    q = np.array([[0.0, 0.0]])
+    scene = _hand_made((0.0, 0.0))
+    monkeypatch.setattr(pin, "computeDistance", flaky)
+    res = check_trajectory(scene, q, [0.0], [0.0])
+    assert fails["left"] == 0
+    assert res.pairs[0].min_distance == pytest.approx(DY - B - B4, abs=1e-9)
+    fails["left"] = 2
+    with pytest.raises(ModelError, match="coal found no distance between"):
+        check_trajectory(scene, q, [0.0], [0.0])
