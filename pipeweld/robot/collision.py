@@ -235,16 +235,20 @@ class _Evaluator:
             self.pin.updateGeometryPlacements(m, self.data, g, self.geometry_data)
             self.at = sample
 
-    def distance(self, sample: int, pair: int) -> tuple[float, Array, Array]:
-        """Exact distance [m] of pair ``pair`` at ``sample`` and its witness points (a, b)."""
+    def distance(self, sample: int, pair: int) -> tuple[float, int]:
+        """Exact distance [m] of pair ``pair`` at ``sample``, and the collision pair giving it."""
         self.place(sample)
-        best: tuple[float, Array, Array] = (np.inf, np.zeros(3), np.zeros(3))
+        best, where = np.inf, -1
         for k in self.scene.geometry_pairs[pair]:
-            r = self._computed(k)
-            if r.min_distance < best[0]:
-                best = (float(r.min_distance), np.array(r.getNearestPoint1()),
-                        np.array(r.getNearestPoint2()))
-        return best
+            d = float(self._computed(k).min_distance)
+            if d < best:
+                best, where = d, k
+        return best, where
+
+    def witness(self, k: int) -> tuple[Array, Array]:
+        """The witness points in world [m] of collision pair ``k``'s last distance."""
+        r = self.geometry_data.distanceResults[k]
+        return np.array(r.getNearestPoint1()), np.array(r.getNearestPoint2())
 
     def _computed(self, k: int) -> Any:
         """The result of coal for collision pair ``k`` at the placed sample, checked.
@@ -303,10 +307,60 @@ def _lower_bounds(scene: CollisionScene, placements: tuple[Array, Array]) -> Arr
     return out
 
 
+#: Exact distances asked per pair in order of increasing bound before the rest of the
+#: samples that may still be closer are asked sample by sample.
+SEED_EVALUATIONS = 16
+
+
+class _Search:
+    """The exact distances asked of coal so far, and each pair's closest one."""
+
+    def __init__(self, ev: _Evaluator, bounds: Array) -> None:
+        self.ev, self.bounds = ev, bounds
+        self.exact = np.full(bounds.shape, np.nan)
+        self.best = np.full(len(bounds), np.inf)
+        self.where = np.zeros(len(bounds), dtype=int)
+        self.points = [(np.zeros(3), np.zeros(3)) for _ in bounds]
+
+    def evaluate(self, s: int, p: int) -> None:
+        """Ask coal for pair ``p`` at sample ``s``."""
+        d, k = self.ev.distance(s, p)
+        self.exact[p, s] = d
+        if d < self.best[p]:
+            self.best[p], self.where[p] = d, s
+            self.points[p] = self.ev.witness(k)
+
+    def evaluate_all(self, mask: NDArray[np.bool_]) -> None:
+        """Ask coal for every (pair, sample) of the (P, N) ``mask``, sample by sample."""
+        samples, pairs = np.nonzero(mask.T)  # the placements are set once per sample
+        for s, p in zip(samples.tolist(), pairs.tolist(), strict=True):
+            self.evaluate(s, p)
+
+    def seed(self, p: int, count: int) -> None:
+        """Ask for pair ``p`` at up to ``count`` samples in order of increasing bound."""
+        for s in np.argsort(self.bounds[p], kind="stable")[:count].tolist():
+            if not self.open(p, s):
+                return
+            if np.isnan(self.exact[p, s]):
+                self.evaluate(s, p)
+
+    def open(self, p: int, s: int) -> bool:
+        """True when pair ``p`` at sample ``s`` may be closer than its best so far (to 2 nm)."""
+        return bool(self.bounds[p, s] + 2.0 * BOUND_SLACK < self.best[p])
+
+    def open_unasked(self) -> NDArray[np.bool_]:
+        """(P, N) mask of the samples not asked yet that may be closer than each pair's best."""
+        return np.isnan(self.exact) & (self.bounds + 2.0 * BOUND_SLACK < self.best[:, None])
+
+
 def check_trajectory(
     scene: CollisionScene, q: ArrayLike, t: ArrayLike, phi: ArrayLike
 ) -> CollisionCheck:
     """The exact closest approach of every pair of ``scene`` over the samples ``q``.
+
+    Coal is asked wherever a pair's bound is within its margin (the counts), then per pair
+    at its samples of least bound (:data:`SEED_EVALUATIONS`), then at every sample whose
+    bound is still below the pair's closest distance: any other sample is farther.
 
     Args:
         scene: the collision geometry (:func:`collision_scene`).
@@ -324,33 +378,18 @@ def check_trajectory(
     ev = _Evaluator(scene, q)
     placements = batch_geometry_placements(scene.model, scene.geometry, q)
     bounds = _lower_bounds(scene, ev.placements() if placements is None else placements)
-    margins = np.array([p.margin for p in scene.pairs])
-    exact = np.full(bounds.shape, np.nan)
-    best: list[tuple[float, int, Array, Array]] = [
-        (np.inf, 0, np.zeros(3), np.zeros(3)) for _ in scene.pairs]
-    need = bounds <= margins[:, None]
-    samples, pairs = np.nonzero(need.T)  # sample by sample: placements set once each
-    for s, p in zip(samples.tolist(), pairs.tolist(), strict=True):
-        d, pa, pb = ev.distance(s, p)
-        exact[p, s] = d
-        if d < best[p][0]:
-            best[p] = (d, s, pa, pb)
+    search = _Search(ev, bounds)
+    search.evaluate_all(bounds <= np.array([p.margin for p in scene.pairs])[:, None])
     for p in range(len(scene.pairs)):
-        for s in np.argsort(bounds[p], kind="stable"):
-            if bounds[p, s] + 2.0 * BOUND_SLACK >= best[p][0]:
-                break  # no sample left is closer than the best exact distance (to 2 nm)
-            if np.isnan(exact[p, s]):
-                d, pa, pb = ev.distance(int(s), p)
-                exact[p, s] = d
-                if d < best[p][0]:
-                    best[p] = (d, int(s), pa, pb)
+        search.seed(p, SEED_EVALUATIONS)
+    search.evaluate_all(search.open_unasked())
     results = []
     for p, spec in enumerate(scene.pairs):
-        d, s, pa, pb = best[p]
-        row = exact[p][~np.isnan(exact[p])]
+        s, row = int(search.where[p]), search.exact[p][~np.isnan(search.exact[p])]
+        pa, pb = search.points[p]
         results.append(PairDistance(
             a=spec.a, b=spec.b, margin=spec.margin, margin_source=spec.source,
-            min_distance=d, sample=s, time=float(t[s]), phi=float(phi[s]),
+            min_distance=float(search.best[p]), sample=s, time=float(t[s]), phi=float(phi[s]),
             point_a_in_world=_point(pa), point_b_in_world=_point(pb),
             contacts=int(np.count_nonzero(row <= 0.0)),
             below_margin=int(np.count_nonzero(row < spec.margin - MARGIN_TOLERANCE)),
