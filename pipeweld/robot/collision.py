@@ -165,7 +165,8 @@ class CollisionCheck:
 
     def __post_init__(self) -> None:
         for p in self.pairs:
-            if not (0 <= p.contacts <= p.below_margin <= self.samples or p.margin == 0.0):
+            if not (0 <= p.contacts <= p.below_margin <= self.samples
+                    or p.margin <= MARGIN_TOLERANCE and p.below_margin <= self.samples):
                 raise ValueError(f"{p.a}-{p.b}: inconsistent counts")
             if not (p.contacts > 0) == (p.min_distance <= 0.0):
                 raise ValueError(f"{p.a}-{p.b}: contacts disagree with the minimum distance")

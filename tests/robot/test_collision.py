@@ -266,3 +266,18 @@ def test_a_failed_coal_distance_is_retried_and_otherwise_refused(monkeypatch):
     fails["left"] = 2
     with pytest.raises(ModelError, match="coal found no distance between"):
         check_trajectory(scene, q, [0.0], [0.0])
+
+
+def test_the_result_refuses_counts_that_contradict_each_other():
+    from pipeweld.robot.collision import CollisionCheck, PairDistance
+
+    def pair(d, contacts, below, margin=0.01):
+        return PairDistance("link2", "link4", margin, "test", d, 0, 0.0, 0.0, (0.0,) * 3,
+                            (0.0,) * 3, contacts, below, 1)
+
+    assert CollisionCheck((pair(-0.001, 2, 3),), 5, ()).ok is False
+    assert CollisionCheck((pair(0.02, 0, 0),), 5, ()).ok is True
+    assert CollisionCheck((pair(0.0, 1, 0, margin=0.0),), 5, ()).contacts == 1
+    for bad in (pair(-0.001, 0, 3), pair(0.02, 1, 1), pair(-0.001, 3, 2), pair(0.0, 1, 9)):
+        with pytest.raises(ValueError, match="link2-link4"):
+            CollisionCheck((bad,), 5, ())
