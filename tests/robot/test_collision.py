@@ -14,7 +14,7 @@ import pytest
 
 from pipeweld.config import Config
 from pipeweld.exceptions import ModelError
-from pipeweld.geometry.clearance import chain_clearance
+from pipeweld.geometry.clearance import chain_clearance, obstacle_model, pipe_distance
 from pipeweld.geometry.construction import arm_layout
 from pipeweld.geometry.kinematics import forward_kinematics
 from pipeweld.robot.batch_placements import batch_geometry_placements
@@ -211,25 +211,39 @@ def test_the_bounded_search_equals_coal_at_every_sample(paper_scene, paper_q):
 
 def test_coal_agrees_with_the_planners_2d_clearances_within_the_half_widths(paper_cfg,
                                                                             paper_plan):
-    """Links 2..5 to the pipe: 2-D centre-line distance - width/2 <= coal <= 2-D distance
-    (a link's box is its centre line swept by +-width/2 in the plane and +-thickness/2
-    across it); and the same for the floor, from the lowest joint of each link."""
+    """Links 2..5 to the pipe and the floor: 2-D centre-line distance - width/2 <= coal
+    <= 2-D centre-line distance (a link's box is its centre line swept by +-width/2 in the
+    plane and +-thickness/2 across it); the planner's clearances are the surface ones,
+    centre-line - width/2. The pairs that share a plane: the planner's surface distance
+    (centre lines less both half-widths) <= coal, and coal <= the centre-line distance
+    for the column, which spans every layer."""
     q = paper_plan.q
     scene = collision_scene(render_workcell_urdf(paper_cfg), paper_cfg)
     table = distance_table(scene, q)
     column = {(p.a, p.b): k for k, p in enumerate(scene.pairs)}
     pts = forward_kinematics(q, paper_cfg.robot.link_lengths).joint_positions_in_world
-    centre = (paper_cfg.pipe.distance, paper_cfg.pipe.centre_height)
-    plane = chain_clearance(pts, centre, paper_cfg.pipe.radius, None)
-    np.testing.assert_allclose(plane.pipe, paper_plan.pipe_clearance, atol=1e-9)
+    centre = np.array([paper_cfg.pipe.distance, paper_cfg.pipe.centre_height])
     half = 0.5 * paper_cfg.robot.width
+    model = obstacle_model(paper_cfg)
+    plane = chain_clearance(pts, model, q[:, 0])
     for k in range(2, 6):
+        line = pipe_distance(pts[:, k - 2], pts[:, k - 1], centre, paper_cfg.pipe.radius)
+        np.testing.assert_allclose(paper_plan.pipe_clearance[:, k - 2], line - half, atol=1e-9)
         coal = table[:, column[f"link{k}", "pipe"]]
-        flat = plane.pipe[:, k - 2]
-        assert np.all(flat - half - 1e-9 <= coal) and np.all(coal <= flat + 1e-9), k
+        assert np.all(line - half - 1e-9 <= coal) and np.all(coal <= line + 1e-9), k
         low = np.minimum(pts[:, k - 2, 1], pts[:, k - 1, 1])
         floor = table[:, column[f"link{k}", "floor"]]
         assert np.all(low - half - 1e-9 <= floor) and np.all(floor <= low + 1e-9), k
+    assert model.pairs, "the paper's construction has pairs in one plane"
+    for m, (a, b) in enumerate(model.pairs):
+        if {a, b} & set(scene.missing):
+            continue  # a workcell without the torch
+        coal = table[:, column[a, b]]
+        surface = plane.pairs[:, m]
+        assert np.all(surface - 1e-9 <= coal), (a, b)
+        if a == "column":
+            widths = model.half_width_of(a) + model.half_width_of(b)
+            assert np.all(coal <= surface + widths + 1e-9), (a, b)
 
 
 def test_a_workcell_without_an_arm_link_is_refused(paper_cfg):
