@@ -15,8 +15,10 @@ It is exact at a fraction of the cost of asking coal for every pair at every sam
    (:func:`pipeweld.robot.collision_bounds.distance_lower_bound`);
 2. coal's distance (``pin.computeDistance``) is computed at every sample whose bound is
    within the pair's margin, so the counts are exact;
-3. then, per pair, at the remaining samples in order of increasing bound until the bound
-   reaches the smallest exact distance found: no sample left can be closer.
+3. then, per pair, at a few samples of least bound, and last at every sample whose bound
+   is still below the smallest exact distance found: no sample left can be closer. A pair
+   whose distance barely changes along the weld (the torch facing the pipe) is asked at
+   nearly every sample; one that stays far apart, at one.
 
 :func:`distance_table` is the plain way (``pin.computeDistances`` at every sample) that
 the tests and the benchmark compare against.
