@@ -19,7 +19,7 @@ from pathlib import Path
 from pipeweld import __version__
 from pipeweld.animation.live_server import live_viewer, play, wait_for_browser
 from pipeweld.config import Config, load_config, parse_override, resize_pipe
-from pipeweld.exceptions import ConfigError, PipeweldError
+from pipeweld.exceptions import ConfigError, InfeasiblePath, PipeweldError
 from pipeweld.files import (
     atomic_output_dir,
     atomic_write_bytes,
@@ -27,13 +27,15 @@ from pipeweld.files import (
     csv_text,
     read_csv_columns,
 )
-from pipeweld.job import run_weld, write_weld_outputs
+from pipeweld.job import diagnosis_files, run_weld, write_output_folder, write_weld_outputs
 from pipeweld.motion.time_law import time_law_from_config
 from pipeweld.motion.trajectory import joint_trajectory
 from pipeweld.output_location import check_output_dir, check_output_file
+from pipeweld.planning.diagnosis import diagnose
 from pipeweld.planning.planner import plan_weld_path
 from pipeweld.plots.rendering import figure_bytes
 from pipeweld.plots.workcell import poses_figure
+from pipeweld.reports.diagnosis_report import summary_lines
 from pipeweld.robot.description import render_robot_urdf, render_workcell_urdf
 from pipeweld.robot.model import model_summary
 
@@ -187,6 +189,23 @@ def _run_urdf(args: argparse.Namespace) -> int:
     return 0
 
 
+# --------------------------------------------------------------------------- refusals
+def _refused(
+    cfg: Config, exc: InfeasiblePath, out: Path, option: str, progress: Progress, command: str
+) -> int:
+    """Diagnose a refused weld, write diagnosis.md/.json and the picture to ``out``; exit 1.
+
+    stderr gets three lines: the refusal, where and what binds, the nearest fix.
+    """
+    diag = progress.stage("diagnosis", diagnose, cfg, exc)
+    files = progress.stage("diagnosis files", diagnosis_files, cfg, diag)
+    write_output_folder(files, out, option)
+    where, fix = summary_lines(diag)
+    print(f"pipeweld {command}: {exc}\n  {where}\n  {fix}; read {out / 'diagnosis.md'}",
+          file=sys.stderr)
+    return EXIT_NOT_FEASIBLE
+
+
 # --------------------------------------------------------------------------- weld
 def _add_weld(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
@@ -199,8 +218,10 @@ def _add_weld(sub: argparse._SubParsersAction) -> None:
         "failed run leaves the folder as it was). "
         "Exit status 0 when the weld is feasible (collision-free with the margins and "
         "within the URDF position, velocity and effort limits), 1 when the outputs are "
-        "written but it is not (report.md and summary.json 'reasons' say why), 2 on bad "
-        "input or a seam the planner cannot follow.",
+        "written but it is not (report.md and summary.json 'reasons' say why) or when the "
+        "planner cannot follow the seam (then only diagnosis.md, diagnosis.json and "
+        "plots/closest_poses.png are written: where, what binds, what to change), 2 on "
+        "bad input.",
     )
     _add_config_args(p)
     p.add_argument(
@@ -254,7 +275,10 @@ def _run_weld(args: argparse.Namespace) -> int:
         args.output if args.output is not None else Path("out") / cfg.name, option, parents=True
     )
     progress = Progress(args.quiet)
-    result = run_weld(cfg, progress, plot_format=args.plot_format, animation=True)
+    try:
+        result = run_weld(cfg, progress, plot_format=args.plot_format, animation=True)
+    except InfeasiblePath as exc:
+        return _refused(cfg, exc, out, option, progress, "weld")
     progress.stage("write outputs", write_weld_outputs, result, out, option)
     s = result.summary
     progress.say(
@@ -400,8 +424,11 @@ def _add_plan(sub: argparse._SubParsersAction) -> None:
         description="Plan a collision-free, smooth joint path that keeps the electrode on the "
         "seam and radial to the pipe, verify it on a grid ten times finer, and write "
         "path.csv (phi, q1..q6, clearance at the planner's sample spacing) and poses.png "
-        "into the output folder (atomically). Exit status 2 with one line when the path is "
-        "infeasible (reason and seam angle), a joint's URDF position limit included; the "
+        "into the output folder (atomically). Exit status 1 when the path is infeasible (a "
+        "joint's URDF position limit included): the folder then gets diagnosis.md, "
+        "diagnosis.json and plots/closest_poses.png (where the seam cannot be followed, "
+        "the binding constraint, the nearest working pipe.distance, pipe.centre_height "
+        "and weld.start_angle) and stderr a three-line summary; 2 on bad input. The "
         "velocity and effort limits need the time law: `pipeweld weld` checks them.",
     )
     _add_config_args(p)
@@ -417,7 +444,10 @@ def _run_plan(args: argparse.Namespace) -> int:
     cfg = config_from_args(args)
     out = check_output_dir(args.output, "-o")
     progress = Progress(args.quiet)
-    path = progress.stage("plan weld path", plan_weld_path, cfg)
+    try:
+        path = progress.stage("plan weld path", plan_weld_path, cfg)
+    except InfeasiblePath as exc:
+        return _refused(cfg, exc, out, "-o", progress, "plan")
     header = ["phi"] + [f"q{i}" for i in range(1, 7)] + ["clearance"]
     columns = [path.phi] + [path.q[:, i] for i in range(6)] + [path.clearance]
     table = csv_text(header, columns, "path.csv")
@@ -465,7 +495,9 @@ def _raise_terminated(signum: int, frame: object) -> None:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the CLI; return the exit status (0 ok, 2 bad input, 130 Ctrl-C, 143 SIGTERM).
+    """Run the CLI; return the exit status.
+
+    0 ok, 1 infeasible (outputs or a diagnosis written), 2 bad input, 130 Ctrl-C, 143 SIGTERM.
 
     SIGTERM (``kill``, ``timeout``) is raised as an exception while a command runs, as
     Ctrl-C is, so that a half-built output folder is removed; only ``kill -9`` leaves one

@@ -43,11 +43,15 @@ from pipeweld.motion.trajectory import (
     weld_trajectory,
 )
 from pipeweld.output_location import check_output_dir, make_parents, remove_empty
+from pipeweld.planning.diagnosis import Diagnosis
 from pipeweld.planning.planner import plan_weld_path
 from pipeweld.planning.torque_bound import torque_bound
+from pipeweld.plots.closest_poses import closest_poses_figure
 from pipeweld.plots.diagrams import diagram_tasks, structure_task
 from pipeweld.plots.figure_pool import DEFAULT_WORKERS, FigurePool
+from pipeweld.plots.rendering import figure_bytes
 from pipeweld.plots.verification_plot import verification_xy_data, verification_xy_figure
+from pipeweld.reports.diagnosis_report import PICTURE, diagnosis_markdown, diagnosis_summary
 from pipeweld.reports.effort_report import effort_report, effort_summary
 from pipeweld.reports.markdown import split_section
 from pipeweld.reports.motor_report import motor_report_markdown
@@ -78,8 +82,10 @@ Array = NDArray[np.float64]
 __all__ = [
     "StageRunner",
     "WeldResult",
+    "diagnosis_files",
     "output_files",
     "run_weld",
+    "write_output_folder",
     "write_weld_outputs",
 ]
 
@@ -286,6 +292,16 @@ def _report_sections(
 
 
 # --------------------------------------------------------------------------- outputs
+def diagnosis_files(cfg: Config, diagnosis: Diagnosis) -> dict[str, str | bytes]:
+    """The output folder of a refused weld: diagnosis.md, diagnosis.json and the picture."""
+    fig = closest_poses_figure(cfg, diagnosis)
+    return {
+        "diagnosis.md": diagnosis_markdown(diagnosis, cfg.name),
+        "diagnosis.json": json_text(diagnosis_summary(diagnosis), "diagnosis.json"),
+        PICTURE: figure_bytes(fig, "png"),
+    }
+
+
 def output_files(result: WeldResult) -> dict[str, str | bytes]:
     """Contents of the output folder, keyed by relative path (e.g. ``plots/q.png``)."""
     header, columns = trajectory_table(result.trajectory)
@@ -327,8 +343,18 @@ def write_weld_outputs(result: WeldResult, out_dir: str | Path, option: str | No
             (:func:`pipeweld.output_location.check_output_dir`) or writing fails.
         NonFiniteValueError: when an output would hold NaN or an infinity.
     """
+    return write_output_folder(output_files(result), out_dir, option)
+
+
+def write_output_folder(
+    files: dict[str, str | bytes], out_dir: str | Path, option: str | None = None
+) -> Path:
+    """Write ``files`` (relative path -> content) as the output folder, atomically.
+
+    As :func:`write_weld_outputs`: its missing parent folders are created, and removed
+    again on a failure; a previous ``out_dir`` is left as it was.
+    """
     out_dir = check_output_dir(out_dir, option, parents=True)
-    files = output_files(result)
     made = make_parents(out_dir, option)
     try:
         with atomic_output_dir(out_dir, option) as tmp:

@@ -133,7 +133,8 @@ def _probe(folder: Path, name: str, fail: _Fail) -> None:
 #: or holds nothing else, so that ``-o ~/Documents`` never deletes a user's files.
 #: tests/test_output_location.py holds this list to what the commands really write.
 PIPEWELD_OUTPUTS = (
-    "animation.html", "config.yaml", "path.csv", "plots", "poses.png", "report.md",
+    "animation.html", "config.yaml", "diagnosis.json", "diagnosis.md", "path.csv", "plots",
+    "poses.png", "report.md",
     "robot.urdf", "robot_D*.urdf", "summary.json", "trajectory.csv", "verification.csv",
     "workcell.urdf", "workcell_D*.urdf",
 )

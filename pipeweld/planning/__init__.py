@@ -4,6 +4,11 @@ Layer 4 of the package: it may import the base modules and geometry, robot, dyna
 """
 
 __all__ = [
+    "binding",
+    "continuity",
+    "diagnosis",
+    "fix_search",
+    "geometry_gaps",
     "ladder",
     "path_checks",
     "planner",

@@ -5,6 +5,7 @@ other): it may import the base modules and every layer from geometry to simulati
 """
 
 __all__ = [
+    "diagnosis_report",
     "feasibility",
     "markdown",
     "motor_report",

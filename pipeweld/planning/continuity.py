@@ -1,0 +1,128 @@
+"""Why the ladder's paths die although every rung has feasible poses.
+
+When every rung of the planner's ladder has feasible poses but no (branch, winding)
+candidate has a path (:func:`pipeweld.planning.search.candidates`), either the joint-rate
+limit cuts every edge into some rung, or the feasible poses on either side are not
+connected at all. :func:`continuity_failure` tells which: it reruns the candidates'
+bottleneck pass with the edge validity ignored (``valid=None``); if paths then exist,
+the rate limit binds, and a bisection on ``planner.max_joint_rate`` (edge validity
+recomputed on the same nodes) finds the smallest rate at which the grid has a path.
+Otherwise it names the constraint whose removal, all others kept, restores a path.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pipeweld.config import Config
+from pipeweld.geometry.seam import Seam
+from pipeweld.planning.ladder import bottleneck, edge_validity
+from pipeweld.planning.nodes import CONSTRAINTS
+from pipeweld.planning.search import COARSE_RATE, BranchGrid, Ladder, build_ladder, candidates
+
+#: Bisection steps on planner.max_joint_rate.
+RATE_STEPS = 14
+
+
+@dataclass(frozen=True)
+class ContinuityFailure:
+    """Where and why the ladder's paths die.
+
+    Attributes:
+        phi_reached: last rung some path reached [rad].
+        phi_died: rung where every path died [rad].
+        rate_binds: True when paths exist with the joint-rate limit lifted.
+        needed_rate: smallest planner.max_joint_rate [rad/rad] with a grid path (to the
+            bisection's resolution), or None when the rate does not bind.
+        constraint: when the rate does not bind, the constraint whose removal restores a
+            path, or None when none alone does (the poses are not connected on the grid).
+    """
+
+    phi_reached: float
+    phi_died: float
+    rate_binds: bool
+    needed_rate: float | None
+    constraint: str | None
+
+
+def _theta45(grid: BranchGrid) -> tuple[NDArray[np.float32], NDArray[np.float32]]:
+    rungs = grid.nodes.theta4.shape[0]
+    return (
+        grid.nodes.theta4.reshape(rungs, -1).astype(np.float32),
+        grid.nodes.theta5.reshape(rungs, -1).astype(np.float32),
+    )
+
+
+def _has_path(
+    allowed: NDArray[np.bool_], gather: NDArray[np.int64], valid: NDArray[np.bool_] | None
+) -> bool:
+    cost = np.where(allowed, np.float32(0.0), np.float32(np.inf))
+    return bool(np.isfinite(bottleneck(cost, gather, valid).value))
+
+
+def _any_path(ladder: Ladder, valids: list[NDArray[np.bool_] | None]) -> bool:
+    return any(
+        _has_path(grid.allowed(k), ladder.edges.gather, valid)
+        for grid, valid in zip(ladder.branches, valids, strict=True)
+        for k in ladder.windings
+    )
+
+
+def _without(grid: BranchGrid, winding: int, skip: str) -> NDArray[np.bool_]:
+    ok = grid.nodes.winding == winding
+    for c in CONSTRAINTS:
+        if c != skip:
+            ok = ok & grid.nodes.passes[c]
+    return ok.reshape(ok.shape[0], -1)
+
+
+def needed_joint_rate(ladder: Ladder, rate: float) -> float:
+    """Smallest max_joint_rate [rad/rad] above ``rate`` with a path on the ladder's nodes.
+
+    Bisection between ``rate`` (no path) and the rate at which every edge is valid; the
+    returned value is the upper end of the final bracket (a path exists there).
+    """
+    phi = ladder.phi
+    dphi = float(phi[1] - phi[0])
+    h = abs(dphi)
+    theta45 = [_theta45(g) for g in ladder.branches]
+
+    def feasible(r: float) -> bool:
+        settings = dataclasses.replace(ladder.settings, max_step=COARSE_RATE * r * h)
+        valids: list[NDArray[np.bool_] | None] = [
+            edge_validity(t, ladder.edges, settings, dphi) for t in theta45
+        ]
+        return _any_path(ladder, valids)
+
+    lo, hi = rate, 1.01 * math.pi / (COARSE_RATE * h)  # every wrapped step is <= pi
+    for _ in range(RATE_STEPS):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if feasible(mid) else (mid, hi)
+    return hi
+
+
+def continuity_failure(cfg: Config, seam: Seam) -> ContinuityFailure | None:
+    """Why no path crosses the ladder of ``cfg``; None when a candidate has a path."""
+    ladder = build_ladder(cfg, seam)
+    cands = candidates(ladder)
+    if any(c.feasible for c in cands):
+        return None
+    died = max(max(c.died_at for c in cands), 0)
+    phi = ladder.phi
+    reached, dead = float(phi[max(died - 1, 0)]), float(phi[died])
+    if _any_path(ladder, [None] * len(ladder.branches)):
+        rate = needed_joint_rate(ladder, cfg.planner.max_joint_rate)
+        return ContinuityFailure(reached, dead, True, rate, None)
+    for c in CONSTRAINTS:
+        if any(
+            _has_path(_without(g, k, c), ladder.edges.gather, g.valid)
+            for g in ladder.branches
+            for k in ladder.windings
+        ):
+            return ContinuityFailure(reached, dead, False, None, c)
+    return ContinuityFailure(reached, dead, False, None, None)
