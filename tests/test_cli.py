@@ -217,3 +217,80 @@ def test_bad_output_paths_exit_2_before_the_work_and_leave_nothing(tmp_path, com
     assert "plan weld path" not in run.stdout  # refused before the work
     assert {d: sorted(os.listdir(d)) for d in before} == before
     assert not os.path.lexists(f"/sys/{_TAG}") and not os.path.lexists(f"/proc/{_TAG}")
+
+
+# --------------------------------------------------------------------------- refused welds
+def _strict_json(path: Path) -> dict:
+    import json
+
+    return json.loads(path.read_text(), parse_constant=lambda c: pytest.fail(f"{path}: {c}"))
+
+
+def _diagnosis_folder(out: Path) -> dict:
+    assert sorted(p.name for p in out.iterdir()) == ["diagnosis.json", "diagnosis.md", "plots"]
+    assert [p.name for p in (out / "plots").iterdir()] == ["closest_poses.png"]
+    assert (out / "plots" / "closest_poses.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    return _strict_json(out / "diagnosis.json")
+
+
+@pytest.mark.slow
+def test_plan_refused_exits_1_with_the_diagnosis(tmp_path, capsys):
+    out = tmp_path / "plan"
+    assert main(["plan", "--set", "pipe.distance=9", "-o", str(out), "--quiet"]) == 1
+    data = _diagnosis_folder(out)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["plan"]  # no temporary sibling
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    err = captured.err.strip().splitlines()
+    assert len(err) == 3 and "Traceback" not in captured.err
+    assert err[0].startswith("pipeweld plan: infeasible weld path: out of reach")
+    assert "phi=0" in err[0]
+    assert "binding: reach" in err[1]
+    # The fix is below the refusal's own limit ("pipe.distance <= 8.695 m") and is named.
+    limit = float(err[0].split("pipe.distance <= ")[1].split(" m")[0])
+    best = data["best_fix"]
+    assert best["field"] == "pipe.distance" and 0.5 * limit < best["value"] < limit
+    assert f"pipe.distance = {best['value']:.4g} m" in err[2]
+    assert data["intervals"][0]["binding"] == ["reach"] and data["kind"] == "no feasible pose"
+    report = (out / "diagnosis.md").read_text()
+    assert "plots/closest_poses.png" in report and f"{best['value']:.4g} m" in report
+    assert f"{data['seconds']:.2f} s" in report  # how long the diagnosis took
+
+
+@pytest.mark.slow
+def test_weld_refused_exits_1_with_the_diagnosis_in_a_new_folder(tmp_path, capsys):
+    out = tmp_path / "new" / "job"
+    argv = ["weld", "--set", "pipe.centre_height=1.0", "--no-verify", "--quiet", "-o", str(out)]
+    assert main(argv) == 1
+    data = _diagnosis_folder(out)
+    assert data["intervals"][0]["binding"] == ["floor"]
+    assert data["best_fix"]["field"] == "pipe.centre_height"
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 3 and err[0].startswith("pipeweld weld: infeasible weld path: joint 6")
+    assert "binding: floor" in err[1] and "pipe.centre_height = 2.87 m" in err[2]
+
+
+@pytest.mark.slow
+def test_a_failed_diagnosis_write_leaves_nothing_half_written(tmp_path, capsys, monkeypatch):
+    import pipeweld.job
+
+    out = tmp_path / "plan"
+    out.mkdir()
+    (out / "poses.png").write_bytes(b"previous run")
+    calls = []
+    real = pipeweld.job.atomic_write_bytes
+
+    def second_fails(path, data):
+        calls.append(path)
+        if len(calls) == 2:
+            raise OSError(28, "No space left on device")
+        return real(path, data)
+
+    monkeypatch.setattr(pipeweld.job, "atomic_write_bytes", second_fails)
+    assert main(["plan", "--set", "pipe.distance=9", "-o", str(out), "--quiet"]) == 2
+    assert len(calls) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1 and "No space left on device" in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["plan"]
+    assert [p.name for p in out.iterdir()] == ["poses.png"]
+    assert (out / "poses.png").read_bytes() == b"previous run"

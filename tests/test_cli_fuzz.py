@@ -8,8 +8,9 @@ allocate without bound fails fast instead of taking the machine down). Each must
 * print at most 3 lines on stderr, and no ``Traceback``;
 * leave nothing half-written: no new entry in the working folder, and in the output's
   parent folder at most the complete output (a parseable URDF for ``urdf`` on exit 0; a
-  folder with every file for ``plan`` on exit 0 and for ``weld`` on exit 0 or 1), with
-  no non-finite number in it;
+  folder with every file for ``plan`` on exit 0 and for ``weld`` on exit 0 or 1, or, for
+  a seam the planner cannot follow, the diagnosis folder on exit 1), with no non-finite
+  number in it;
 * on exit 2, name in its message what the user set (the field, the option or the file);
 * for ``weld``, make the exit status follow the summary: 0 only when the path is feasible
   and within the URDF limits.
@@ -41,6 +42,7 @@ MAX_STDERR_LINES = 3
 WELD_FILES = {"report.md", "trajectory.csv", "summary.json", "robot.urdf", "workcell.urdf",
               "config.yaml", "plots", "animation.html"}
 PLAN_FILES = {"path.csv", "poses.png"}
+DIAGNOSIS_FILES = {"diagnosis.md", "diagnosis.json", "plots"}
 
 #: Config files the cases can name with ``@name`` (written into the input folder), and what
 #: an exit-2 message must name: the field at fault, or the file when the whole file is.
@@ -204,6 +206,12 @@ def _check_output(command: str, out: Path, status: int) -> None:
             assert all(math.isfinite(float(x)) for x in v.split()), v
         return
     assert out.is_dir()
+    if (out / "diagnosis.json").exists():  # the planner refused: a diagnosis, exit 1
+        assert _entries(out) == DIAGNOSIS_FILES, sorted(_entries(out))
+        json.loads((out / "diagnosis.json").read_text(),
+                   parse_constant=lambda c: pytest.fail(f"diagnosis.json holds {c}"))
+        assert status == 1
+        return
     expected = PLAN_FILES if command == "plan" else WELD_FILES
     assert expected <= _entries(out), sorted(expected - _entries(out))
     assert not any(p.name.startswith(".") for p in out.iterdir())
@@ -245,7 +253,7 @@ def test_adversarial_input_ends_cleanly(tmp_path, case, command, args, names):
     assert len(err.splitlines()) <= MAX_STDERR_LINES, err[-2000:]
     assert _entries(cwd) == set(), sorted(_entries(cwd))
     written = _entries(parent)
-    complete = run.returncode == 0 or (run.returncode == 1 and command == "weld")
+    complete = run.returncode == 0 or (run.returncode == 1 and command in ("weld", "plan"))
     if complete and out.name in written:
         _check_output(command, out, run.returncode)
         written.discard(out.name)

@@ -248,14 +248,14 @@ def test_cli_plan_writes_path_csv_and_poses(tmp_path, path):
     assert (out / "poses.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
-def test_cli_plan_infeasible_exits_2_and_writes_nothing(tmp_path, capsys):
+def test_cli_plan_infeasible_exits_1_and_writes_only_the_diagnosis(tmp_path, capsys):
     from pipeweld.cli import main
 
     out = tmp_path / "plan"
-    assert main(["plan", "--set", "pipe.distance=9", "-o", str(out), "--quiet"]) == 2
-    assert not out.exists()
+    assert main(["plan", "--set", "pipe.distance=9", "-o", str(out), "--quiet"]) == 1
+    assert sorted(p.name for p in out.iterdir()) == ["diagnosis.json", "diagnosis.md", "plots"]
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "out of reach" in err[0] and "phi=0" in err[0]
+    assert len(err) == 3 and "out of reach" in err[0] and "phi=0" in err[0]
 
 
 def test_path_on_seam_in_the_urdf_model_by_pinocchio(cfg, path):
