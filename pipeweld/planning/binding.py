@@ -27,6 +27,7 @@ from pipeweld.config import Config
 from pipeweld.geometry.clearance import body_segments, pair_clearances
 from pipeweld.geometry.ik import ELBOW_SIGN, unit
 from pipeweld.geometry.seam import Seam, seam_points
+from pipeweld.planning.geometry_gaps import pose_free_shortfall
 from pipeweld.planning.nodes import CONSTRAINTS, NodeModel, Nodes, node_grid, proximal_links
 from pipeweld.planning.search import grid_count, node_model
 
@@ -246,6 +247,7 @@ def closest_poses(
     pts = seam_points(seam, np.array([phi]))
     p6, tool = pts.joint6_position_in_world[0], float(pts.tool_angle[0])
     ranked = []
+    extra = sum(pose_free_shortfall(cfg, seam, phi, c) for c in also_failed)
     for name, m in branch_models(cfg):
         l2, l3, l4, l5, l6 = m.lengths
         nodes = node_grid(seam, np.array([phi]), n, m)
@@ -255,7 +257,7 @@ def closest_poses(
         dist = np.hypot(*np.moveaxis(p6 - prox.joint4_in_world[0], -1, 0))
         reach = np.maximum(np.maximum(dist - (l4 + l5), abs(l4 - l5) - dist), 0.0)
         sine = np.maximum(m.min_elbow_sine - np.abs(nodes.elbow_sine[0]), 0.0) * min(l4, l5)
-        short = np.maximum(-nodes.clearance[0], 0.0) + reach + sine
+        short = np.maximum(-nodes.clearance[0], 0.0) + reach + sine + extra
         for i, j in zip(*np.unravel_index(np.arange(n * n), (n, n)), strict=True):
             ranked.append((int(fails[:, i, j].sum()), float(short[i, j]), name, i, j, m, nodes,
                            passes))

@@ -25,8 +25,8 @@ from pipeweld.planning.ladder import bottleneck, edge_validity
 from pipeweld.planning.nodes import CONSTRAINTS
 from pipeweld.planning.search import COARSE_RATE, BranchGrid, Ladder, build_ladder, candidates
 
-#: Bisection steps on planner.max_joint_rate.
-RATE_STEPS = 14
+#: Relative resolution of the joint rate needed.
+RATE_TOLERANCE = 0.005
 
 
 @dataclass(frozen=True)
@@ -84,8 +84,9 @@ def _without(grid: BranchGrid, winding: int, skip: str) -> NDArray[np.bool_]:
 def needed_joint_rate(ladder: Ladder, rate: float) -> float:
     """Smallest max_joint_rate [rad/rad] above ``rate`` with a path on the ladder's nodes.
 
-    Bisection between ``rate`` (no path) and the rate at which every edge is valid; the
-    returned value is the upper end of the final bracket (a path exists there).
+    The rate is doubled until a path exists (at most up to the rate at which every edge
+    is valid), then bisected geometrically to :data:`RATE_TOLERANCE`; the returned value
+    is the upper end of the final bracket (a path exists there).
     """
     phi = ladder.phi
     dphi = float(phi[1] - phi[0])
@@ -99,9 +100,12 @@ def needed_joint_rate(ladder: Ladder, rate: float) -> float:
         ]
         return _any_path(ladder, valids)
 
-    lo, hi = rate, 1.01 * math.pi / (COARSE_RATE * h)  # every wrapped step is <= pi
-    for _ in range(RATE_STEPS):
-        mid = 0.5 * (lo + hi)
+    top = 1.01 * math.pi / (COARSE_RATE * h)  # every wrapped step is <= pi: all edges valid
+    lo, hi = rate, min(2.0 * rate, top)
+    while hi < top and not feasible(hi):
+        lo, hi = hi, min(2.0 * hi, top)
+    while hi / lo > 1.0 + RATE_TOLERANCE:
+        mid = math.sqrt(lo * hi)
         lo, hi = (lo, mid) if feasible(mid) else (mid, hi)
     return hi
 

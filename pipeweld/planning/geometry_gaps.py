@@ -81,3 +81,22 @@ def geometry_gaps(cfg: Config, seam: Seam) -> list[GeometryGap]:
             pair = "column and link6" if name == "bodies" else None
             gaps.append(GeometryGap(float(phi[first]), float(phi[last]), before, after, name, pair))
     return sorted(gaps, key=lambda g: seam.sign * g.phi_from)
+
+
+def pose_free_shortfall(cfg: Config, seam: Seam, phi: float, constraint: str) -> float:
+    """How far joint 6's target at ``phi`` misses a pre-check condition [m] (0 if it meets it).
+
+    ``floor``: the margin less joint 6's height less half a link width; ``bodies``: the
+    column's need less joint 6's x; ``pipe``: the margin less joint 2's gap to the pipe;
+    ``reach``: 0 (the node's own reach shortfall counts it).
+    """
+    pl = cfg.planner
+    p6 = seam_points(seam, np.array([phi])).joint6_position_in_world[0]
+    if constraint == "floor":
+        return max(0.0, pl.floor_margin - (float(p6[1]) - 0.5 * cfg.robot.width))
+    if constraint == "bodies":
+        return max(0.0, pl.plinth_margin + cfg.robot.width - float(p6[0]))
+    if constraint == "pipe":
+        gap = float(np.hypot(*(seam.joint2_in_world - seam.centre_in_world))) - cfg.pipe.radius
+        return max(0.0, pl.clearance_margin - gap)
+    return 0.0

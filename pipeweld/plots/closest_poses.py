@@ -41,12 +41,13 @@ def closest_poses_figure(cfg: Config, diagnosis: Diagnosis) -> Figure:
     ax.add_patch(Rectangle((-half, 0.0), 2.0 * half, cfg.pipe.centre_height,
                            color="0.25" if in_plane else "0.6", zorder=2,
                            label="column (in the arm plane)" if in_plane else "column (behind)"))
-    ax.axhspan(-1.0, 0.0, color="0.55", zorder=0)
+
     ax.axhline(cfg.planner.floor_margin, color="0.3", lw=0.8, ls=":", label="floor margin")
     seam = seam_from_config(cfg)
     target = seam_points(seam, np.array([diagnosis.phi_shown]))
     p6, tip = target.joint6_position_in_world[0], target.tip_position_in_world[0]
-    xs, zs = [0.0, centre[0] + cfg.pipe.radius, p6[0]], [0.0, centre[1] + cfg.pipe.radius]
+    xs = [0.0, centre[0] + cfg.pipe.radius, float(p6[0])]
+    zs = [0.0, centre[1] + cfg.pipe.radius, float(p6[1])]
     for i, pose in enumerate(diagnosis.closest):
         pts = pose.joints_in_world
         fails = ", ".join(pose.failed) if pose.failed else "feasible"
@@ -58,14 +59,16 @@ def closest_poses_figure(cfg: Config, diagnosis: Diagnosis) -> Figure:
     ax.plot(*p6, "x", ms=8, mew=2, color="tab:red", zorder=4, label="joint 6 target")
     ax.plot(*tip, "+", ms=8, mew=2, color="tab:red", zorder=4, label="electrode tip target")
     pad = 0.4
+    bottom = min(min(zs) - pad, -0.3)
+    ax.axhspan(bottom, 0.0, color="0.55", zorder=0, label="floor")
     ax.set_xlim(min(xs) - pad, max(xs) + pad)
-    ax.set_ylim(-0.3, max(zs) + pad)
+    ax.set_ylim(bottom, max(zs) + pad)
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("z [m]")
     fig.legend(fontsize=7, loc="outside lower center", ncol=2)
     iv = diagnosis.intervals[0]
-    ax.set_title(f"{cfg.name}: {diagnosis.kind} at phi = "
+    fig.suptitle(f"{cfg.name}: {diagnosis.kind} at phi = "
                  f"{math.degrees(diagnosis.phi_shown):.1f} deg (binding: "
                  f"{' and '.join(iv.binding) or 'several'})", fontsize=10)
     return fig

@@ -91,7 +91,7 @@ def summary_lines(d: Diagnosis) -> list[str]:
     first = f"{d.kind} at {where}; binding: {binding_text(iv)}"
     fixes = []
     if d.continuity is not None and d.continuity.needed_rate is not None:
-        fixes.append(f"planner.max_joint_rate >= {d.continuity.needed_rate:.3g}")
+        fixes.append(f"planner.max_joint_rate >= {d.continuity.needed_rate:.4g}")
     best = d.best_fix
     if best is not None:
         fixes.append(fix_text(best))
