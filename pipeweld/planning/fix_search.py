@@ -203,19 +203,21 @@ def _bisect_edge(works: _Oracle, r: FeasibleRange, side: str, steps: int) -> Fea
 
 
 def _refine(fine: _Oracle, r: FeasibleRange, side: str, current: float,
-            tolerance: float) -> FeasibleRange:
+            window: tuple[float, float]) -> FeasibleRange:
     """Bisect the edge ``side`` of ``r`` again on the planner's grid, toward ``current``.
 
     When the planner's grid works at the coarse search's outside value, the edge lies
-    between that value and ``current`` (which the planner refused). Bisection stops at a
-    bracket of ``tolerance`` (or after :data:`MAX_FINE_STEPS`).
+    between that value and ``current`` (which the planner refused; or the window's end, an
+    analytic limit, when nearer). Bisection stops at a bracket of :data:`TOLERANCE` of the
+    window (or after :data:`MAX_FINE_STEPS`).
     """
     outside = r.below if side == "low" else r.above
     if outside is None:  # the window's end, an analytic limit
         return r
     inside = r.low if side == "low" else r.high
     if fine(outside):
-        inside, outside = outside, current
+        inside, outside = outside, float(np.clip(current, *window))
+    tolerance = TOLERANCE * (window[1] - window[0])
     steps = min(MAX_FINE_STEPS, max(1, math.ceil(math.log2(abs(outside - inside) / tolerance))))
     inside, outside = _bisect(fine, inside, outside, steps)
     if side == "low":
@@ -286,8 +288,7 @@ def refine_nearest(cfg: Config, fix: SettingFix) -> SettingFix:
     if edge is None:
         return fix
     i, side = edge
-    tolerance = TOLERANCE * (fix.window[1] - fix.window[0])
-    ranges[i] = _refine(fine, ranges[i], side, fix.current, tolerance)
+    ranges[i] = _refine(fine, ranges[i], side, fix.current, fix.window)
     return SettingFix(
         field=fix.field, unit=fix.unit, current=fix.current, window=fix.window,
         ranges=tuple(ranges), nearest=_recommend(ranges[i], side), fine_edge=True,
