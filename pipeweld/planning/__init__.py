@@ -4,8 +4,17 @@ Layer 4 of the package: it may import the base modules and geometry, robot, dyna
 """
 
 __all__ = [
+    "binding",
+    "continuity",
+    "diagnosis",
+    "fix_search",
+    "geometry_gaps",
     "ladder",
+    "nodes",
     "path_checks",
     "planner",
+    "search",
     "smoothing",
+    "torque_bound",
+    "window",
 ]

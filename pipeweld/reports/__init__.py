@@ -5,6 +5,9 @@ other): it may import the base modules and every layer from geometry to simulati
 """
 
 __all__ = [
+    "collision_report",
+    "diagnosis_report",
+    "effort_report",
     "feasibility",
     "markdown",
     "motor_report",
