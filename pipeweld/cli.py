@@ -436,6 +436,52 @@ def _run_plan(args: argparse.Namespace) -> int:
     return 0
 
 
+# --------------------------------------------------------------------------- sweep
+def _add_sweep(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "sweep",
+        help="run the weld job over a grid or a Latin hypercube of configurations, on Dask",
+        description="Run the plan, the dynamics, the motor sizing and the structural check "
+        "at every point of SPEC (axes over config keys, their cartesian product or a seeded "
+        "Latin hypercube) on Dask: an embedded LocalCluster with one worker per core, or "
+        "--scheduler's cluster. Rows stream to DIR/parts/ as points finish; then DIR holds "
+        "sweep.parquet, sweep.csv, atlas.md and plots/. A point that fails is a row with its "
+        "error. Exit status 0, 1 when some point raised (its row says why), 2 on bad input.",
+    )
+    p.add_argument("spec", type=Path, metavar="SPEC.yaml", help="the sweep's axes and settings")
+    p.add_argument("-o", "--output", default=None, metavar="DIR",
+                   help="output folder (default: out/sweep-<SPEC name>/)")
+    p.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help="run on an existing Dask cluster, e.g. tcp://127.0.0.1:8786")
+    p.add_argument("--workers", type=int, default=None, metavar="N",
+                   help="worker processes of the embedded cluster (default: one per core)")
+    p.add_argument("--resume", action="store_true",
+                   help="keep the points already in DIR (same index and configuration)")
+    p.add_argument("--urdf", action="store_true",
+                   help="also write the robot URDF of each feasible point into DIR/urdf/")
+    p.add_argument("--design", action="store_true",
+                   help="run the design loop at each point (not available yet)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar; only errors")
+    p.set_defaults(func=_run_sweep)
+
+
+def _run_sweep(args: argparse.Namespace) -> int:
+    from pipeweld.sweep.sweep_job import run_sweep
+
+    if args.design:
+        raise ConfigError("--design", True, "no flag yet: the design loop is not available yet")
+    out = args.output if args.output is not None else Path("out") / f"sweep-{args.spec.stem}"
+    outcome = run_sweep(args.spec, out, args.scheduler, args.workers, args.resume, args.urdf,
+                        args.quiet)
+    if not args.quiet:
+        feasible = sum(bool(r["feasible"]) for r in outcome.rows)
+        print(f"[pipeweld] sweep: {len(outcome.rows)} points ({outcome.ran} run, "
+              f"{outcome.resumed} resumed), {feasible} feasible, {outcome.errors} failed, "
+              f"{outcome.info['seconds']:.1f} s; outputs in {outcome.out_dir}/ "
+              f"(read {outcome.out_dir / 'atlas.md'} first)")
+    return EXIT_NOT_FEASIBLE if outcome.errors else 0
+
+
 # --------------------------------------------------------------------------- main
 #: Subcommands, in the order ``--help`` lists them.
 _SUBCOMMANDS: tuple[Callable[[argparse._SubParsersAction], None], ...] = (
@@ -443,6 +489,7 @@ _SUBCOMMANDS: tuple[Callable[[argparse._SubParsersAction], None], ...] = (
     _add_plan,
     _add_weld,
     _add_animate,
+    _add_sweep,
 )
 
 

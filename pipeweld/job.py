@@ -66,7 +66,7 @@ from pipeweld.reports.weld_report import (
     weld_summary,
 )
 from pipeweld.robot.description import render_workcell_urdf
-from pipeweld.robot.model import load_model
+from pipeweld.robot.model import RobotModel, load_model
 from pipeweld.simulation.verification import run_verification
 from pipeweld.sizing.motors import size_motors
 from pipeweld.sizing.structure import check_structure
@@ -164,6 +164,7 @@ def run_weld(
     plot_format: str | None = None,
     animation: bool = False,
     plot_workers: int = DEFAULT_WORKERS,
+    load_robot: Callable[[Config], RobotModel] | None = None,
 ) -> WeldResult:
     """Run the weld job on ``cfg``: every stage, no file written.
 
@@ -184,6 +185,8 @@ def run_weld(
             ``None`` (the default) renders none; the CLI asks for png.
         animation: also build ``animation.html`` (the CLI does).
         plot_workers: processes rendering the diagrams; 0 renders them in this process.
+        load_robot: builds the robot model of ``cfg``; ``None`` is
+            :func:`pipeweld.robot.model.load_model` (a sweep passes its worker's cache).
 
     Returns:
         The result; ``summary["feasible"]`` tells whether the weld is feasible:
@@ -203,7 +206,7 @@ def run_weld(
         if plot_format is not None:
             pool = stack.enter_context(FigurePool(plot_format, plot_workers))
         plan = plan_weld_path if plan is None else plan
-        robot = run.stage("robot model", load_model, cfg)
+        robot = run.stage("robot model", load_model if load_robot is None else load_robot, cfg)
         workcell = run.stage("workcell urdf", render_workcell_urdf, cfg)
         path = long("plan weld path", plan, cfg)
         joints = run.stage("joint trajectory", joint_trajectory, path.joint_path, law, t)

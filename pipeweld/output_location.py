@@ -136,6 +136,8 @@ PIPEWELD_OUTPUTS = (
     "animation.html", "config.yaml", "path.csv", "plots", "poses.png", "report.md",
     "robot.urdf", "robot_D*.urdf", "summary.json", "trajectory.csv", "verification.csv",
     "workcell.urdf", "workcell_D*.urdf",
+    # pipeweld sweep (pipeweld.sweep.sweep_job)
+    "atlas.md", "parts", "spec.yaml", "sweep.csv", "sweep.parquet", "urdf",
 )
 
 
