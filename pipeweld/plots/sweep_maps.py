@@ -77,7 +77,8 @@ def feasibility_figure(x: ArrayLike, y: ArrayLike, reasons: Sequence[str], x_lab
         colour = REASON_COLOURS.get(name) or next(others)
         ax.scatter(xs[mask], ys[mask], s=size, marker="s", color=colour,
                    label=f"{name} ({int(mask.sum())})", edgecolors="none")
-    ax.legend(loc="best", fontsize=8, framealpha=0.8)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8,
+              markerscale=min(1.0, (40.0 / size) ** 0.5))
     fig.tight_layout()
     return fig
 
@@ -105,7 +106,8 @@ def heatmap_figure(x: ArrayLike, y: ArrayLike, values: ArrayLike, x_label: str, 
     if (~known).any():
         ax.scatter(xs[~known], ys[~known], s=size, marker="s", facecolors="none",
                    edgecolors="0.6", label="no value")
-        ax.legend(loc="best", fontsize=8, framealpha=0.8)
+        ax.legend(loc="lower left", bbox_to_anchor=(0.0, 1.06), fontsize=8,
+                  markerscale=min(1.0, (40.0 / size) ** 0.5))
     if known.any():
         points = ax.scatter(xs[known], ys[known], c=vs[known], s=size, marker="s", cmap=cmap,
                             edgecolors="none")
