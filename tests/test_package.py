@@ -34,7 +34,8 @@ def test_one_version():
 
 def test_import_does_not_load_the_heavy_libraries():
     code = ("import sys, pipeweld, pipeweld.cli; "
-            "print(sorted(m for m in ('pinocchio', 'matplotlib', 'meshcat', 'xacro', 'scipy') "
+            "print(sorted(m for m in ('pinocchio', 'matplotlib', 'meshcat', 'xacro', 'scipy', "
+            "'dask', 'distributed', 'pyarrow') "
             "if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
@@ -86,7 +87,7 @@ def test_python_m_pipeweld_is_the_pipeweld_command(tmp_path):
     helped = run(sys.executable, "-m", "pipeweld", "--help")
     assert helped.returncode == 0 and helped.stderr == ""
     assert helped.stdout.startswith("usage: pipeweld ")
-    for command in ("urdf", "plan", "weld", "animate"):
+    for command in ("urdf", "plan", "weld", "animate", "sweep"):
         assert command in helped.stdout
     # The same text as the console script that pip installs (the entry point).
     script = run(str(Path(sys.executable).parent / "pipeweld"), "--help")

@@ -207,9 +207,8 @@ def atlas_markdown(spec: SweepSpec, rows: list[dict[str, Any]], info: dict[str, 
     n = len(rows)
     feasible = sum(bool(r["feasible"]) for r in rows)
     reasons = Counter(r["reason"] for r in rows if not r["feasible"])
-    axes = "; ".join(f"{a.key} ({len(a.values) or 'range'} "
-                     f"{'values' if a.values else f'[{a.span[0]:g}, {a.span[1]:g}]'})"
-                     for a in spec.axes if a.values or a.span)
+    axes = "; ".join(f"{a.key} ({len(a.values)} values)" if a.values or a.span is None
+                     else f"{a.key} (range [{a.span[0]:g}, {a.span[1]:g}])" for a in spec.axes)
     sampling = ("grid (cartesian product)" if spec.sampling == "grid"
                 else f"Latin hypercube, seed {spec.seed}")
     out = [f"# Design atlas: {spec.path.name}", "",

@@ -154,7 +154,9 @@ def run_sweep(spec_path: str | Path, out_dir: str | Path, scheduler: str | None 
     start = time.perf_counter()
     progress.draw()
     try:
-        info = run_on_dask(tasks, on_result, scheduler, workers) if tasks else {"workers": 0}
+        info: dict[str, Any] = {"workers": 0}
+        if tasks:
+            info = run_on_dask(tasks, on_result, scheduler, workers)
     finally:
         writer.flush()
     progress.draw(final=True)

@@ -60,7 +60,8 @@ def input_cells(spec: SweepSpec, values: tuple[Any, ...]) -> dict[str, Any]:
     """A point's axis values as table cells."""
     cells: dict[str, Any] = {}
     for (name, kind), value in zip(input_columns(spec), values, strict=True):
-        cells[name] = {"float": float, "json": json.dumps}.get(kind, lambda v: v)(value)
+        cells[name] = float(value) if kind == "float" else (
+            json.dumps(value) if kind == "json" else value)
     return cells
 
 

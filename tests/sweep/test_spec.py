@@ -75,7 +75,8 @@ def test_bad_axis_value_is_refused_but_a_bad_combination_is_not(tmp_path):
 def test_lhs_range_keys(tmp_path):
     spec = load_spec(write_spec(tmp_path, {"pipe.diameter": {"start": 0.5, "stop": 1.0}},
                                 sampling="lhs", points=7, seed=3))
-    assert (spec.points, spec.seed, spec.axes[0].values, spec.axes[0].span) == (7, 3, (), (0.5, 1.0))
+    assert (spec.points, spec.seed) == (7, 3)
+    assert (spec.axes[0].values, spec.axes[0].span) == ((), (0.5, 1.0))
     with pytest.raises(ConfigError, match="axes.pipe.diameter.num"):
         load_spec(write_spec(tmp_path, {"pipe.diameter": {"start": 0.5, "stop": 1.0, "num": 3}},
                              sampling="lhs", points=7, seed=3, name="n.yaml"))

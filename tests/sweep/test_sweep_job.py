@@ -14,8 +14,8 @@ from pipeweld.sweep.points import sweep_points
 from pipeweld.sweep.runner import ModelCache, PointTask, run_point
 from pipeweld.sweep.spec import load_spec
 from pipeweld.sweep.sweep_job import run_sweep, urdf_name
-from pipeweld.sweep.table import TABLE_CSV, TABLE_PARQUET, input_cells, table_columns
-from tests.sweep.support import write_spec, without_time
+from pipeweld.sweep.table import TABLE_CSV, TABLE_PARQUET, input_cells
+from tests.sweep.support import without_time, write_spec
 
 pytestmark = pytest.mark.slow
 
