@@ -21,7 +21,7 @@ from pipeweld.exceptions import ConfigError
 from pipeweld.sweep.runner import REASON_ERROR, PointTask, error_text, failed_row
 
 #: Seconds to wait for an existing scheduler to answer, and for it to have a worker.
-CONNECT_TIMEOUT = 30.0
+CONNECT_TIMEOUT = 20.0
 WORKER_TIMEOUT = 120.0
 
 OnResult = Callable[[dict[str, Any], "str | None"], None]

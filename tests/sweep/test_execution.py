@@ -103,6 +103,7 @@ def test_a_task_dask_cannot_run_is_an_error_row(scheduler):
     assert "\n" not in row["error"] and row["seconds"] is None
 
 
-def test_unreachable_scheduler_is_one_line(tmp_path):
+def test_unreachable_scheduler_is_one_line(monkeypatch):
+    monkeypatch.setattr("pipeweld.sweep.execution.CONNECT_TIMEOUT", 2.0)
     with pytest.raises(ConfigError, match="--scheduler"):
         run_on_dask([], lambda row, urdf: None, scheduler=f"tcp://127.0.0.1:{_free_port()}")
