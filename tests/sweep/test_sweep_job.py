@@ -9,7 +9,9 @@ import pyarrow.parquet as pq
 import pytest
 
 from pipeweld.cli import main
+from pipeweld.config import config_from_dict
 from pipeweld.exceptions import OutputPathError
+from pipeweld.robot.description import render_robot_urdf
 from pipeweld.sweep.points import sweep_points
 from pipeweld.sweep.runner import ModelCache, PointTask, run_point
 from pipeweld.sweep.spec import load_spec
@@ -42,6 +44,9 @@ def test_sweep_on_a_local_cluster_writes_the_table_and_the_atlas(two_workers):
     csv_lines = (out / TABLE_CSV).read_text().splitlines()
     assert len(csv_lines) == 5 and csv_lines[1].startswith("0,")
     assert sorted(p.name for p in (out / "urdf").iterdir()) == [urdf_name(1), urdf_name(3)]
+    point = sweep_points(load_spec(spec_path))[3]
+    assert (out / "urdf" / urdf_name(3)).read_text() == render_robot_urdf(
+        config_from_dict(point.data))
     assert (out / "spec.yaml").read_bytes() == spec_path.read_bytes()
     for name in ("feasibility", "peak_tau2", "min_clearance"):
         assert (out / "plots" / f"{name}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
@@ -89,10 +94,14 @@ def test_resume_runs_only_the_missing_points(two_workers, tmp_path):
     table = pq.read_table(folder / TABLE_PARQUET)
     kept = table.filter(pa.compute.not_equal(table["index"], 3))
     pq.write_table(kept, folder / TABLE_PARQUET)
+    urdf_1 = folder / "urdf" / urdf_name(1)
+    text_1 = urdf_1.read_text()
+    urdf_1.unlink()  # a resumed feasible point's URDF is rendered again
     resumed = run_sweep(spec_path, folder, workers=1, resume=True, urdf=True, quiet=True)
     assert (resumed.ran, resumed.resumed) == (1, 3)
     assert without_time(resumed.rows) == without_time(outcome.rows)
     assert resumed.rows[:3] == outcome.rows[:3]  # kept as they were, time included
+    assert urdf_1.read_text() == text_1
     # Without --resume, a folder holding a sweep is refused, and nothing is touched.
     with pytest.raises(OutputPathError, match="--resume"):
         run_sweep(spec_path, folder, workers=1, quiet=True)
