@@ -181,8 +181,8 @@ def best_points(spec: SweepSpec, rows: list[dict[str, Any]]) -> list[tuple[Any, 
 
 def _best_table(spec: SweepSpec, rows: list[dict[str, Any]]) -> list[str]:
     keys = [a.key for a in spec.axes if a.key != PIPE_KEY]
-    head = ["pipe D [m]", "point", *keys, "peak abs tau2 [N·m]", "min clearance [m]",
-            "motors q2..q6", "structure"]
+    head = ["pipe D [m]", "point", *keys, "peak abs tau2 [N·m]", "tau2 / its bound",
+            "min clearance [m]", "motors q2..q6", "structure"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for diameter, best in best_points(spec, rows):
         if best is None:
@@ -190,7 +190,8 @@ def _best_table(spec: SweepSpec, rows: list[dict[str, Any]]) -> list[str]:
             continue
         motors = ", ".join(best[f"motor_q{j}"] or "none" for j in range(2, 7))
         cells = [_fmt(diameter), str(best["index"]), *(_fmt(best[k]) for k in keys),
-                 f"{best['peak_effort_q2']:.4g}", f"{best['min_clearance']:.4g}", motors,
+                 f"{best['peak_effort_q2']:.4g}", _fmt(best["torque_ratio"]),
+                 f"{best['min_clearance']:.4g}", motors,
                  best["structure_verdict"]]
         lines.append("| " + " | ".join(cells) + " |")
     return lines

@@ -39,6 +39,9 @@ CACHE_SIZE = 64
 
 #: The result columns of a row after the point's index, digest and axis inputs, with
 #: their kind (``bool``, ``int``, ``float``, ``str``); a missing value is None (null).
+#: ``torque_bound_q2`` is the least peak |tau2| of any continuous path on the planner's
+#: grid (:mod:`pipeweld.planning.torque_bound`) and ``torque_ratio`` the peak |tau2| of
+#: the timed trajectory over it.
 RESULT_COLUMNS: tuple[tuple[str, str], ...] = (
     ("feasible", "bool"),
     ("reason", "str"),
@@ -48,6 +51,8 @@ RESULT_COLUMNS: tuple[tuple[str, str], ...] = (
     ("min_plinth_clearance", "float"),
     ("path_min_clearance", "float"),
     *((f"peak_effort_q{j}", "float") for j in range(1, 7)),
+    ("torque_bound_q2", "float"),
+    ("torque_ratio", "float"),
     ("branch", "str"),
     ("plinth_height", "float"),
     *((f"motor_q{j}", "str") for j in range(1, 7)),
@@ -168,6 +173,9 @@ def _result_row(task: PointTask, result: Any) -> dict[str, Any]:
         structure_verdict="ok" if not fails else "fails " + ", ".join(fails),
         error="",
     )
+    bound = s["torque_bound"]  # pipeweld.reports.effort_report.effort_summary
+    row["torque_bound_q2"] = _finite(bound["continuous"][0])
+    row["torque_ratio"] = _finite(bound["ratio_to_continuous"][0])
     for j in range(1, 7):
         row[f"peak_effort_q{j}"] = _finite(s[f"q{j}"]["peak_abs_effort"])
         row[f"motor_q{j}"] = result.motors.joints[j - 1].motor or ""

@@ -43,6 +43,10 @@ def test_feasible_point_row_equals_a_single_weld_run(small):
     for j in range(1, 7):
         assert row[f"peak_effort_q{j}"] == s[f"q{j}"]["peak_abs_effort"]
         assert row[f"motor_q{j}"] == s["motors"]["joints"][f"q{j}"]["motor"]
+    assert row["torque_bound_q2"] == s["torque_bound"]["continuous"][0] > 0.0
+    # The ratio to the torque bound: peak |tau2| over the least peak of a continuous path.
+    np.testing.assert_allclose(row["torque_ratio"],
+                               row["peak_effort_q2"] / row["torque_bound_q2"], rtol=1e-12)
     structure = s["structure"]
     assert row["min_safety_factor"] == structure["min_safety_factor"]
     assert row["structure_ok"] is not (structure["fails_strength"] or

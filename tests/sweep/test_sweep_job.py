@@ -55,7 +55,7 @@ def test_sweep_on_a_local_cluster_writes_the_table_and_the_atlas(two_workers):
     assert "- pipe.diameter = 0.8 m: pipe.distance = 3 (1 of 2 points feasible)" in atlas
     assert "| planner | 2 |" in atlas
     best_08 = f"{rows[1]['peak_effort_q2']:.4g}"
-    assert f"| 0.8 | 1 | 3 | {best_08} |" in atlas
+    assert f"| 0.8 | 1 | 3 | {best_08} | " in atlas
     # The models are built once per worker: one robot (only the pipe moves), so at most
     # one build per worker for the four points (the model is loaded before the plan).
     cache = outcome.info["cache"]
