@@ -9,6 +9,7 @@ __all__ = [
     "diagrams",
     "figure_pool",
     "rendering",
+    "sweep_maps",
     "verification_plot",
     "workcell",
 ]
