@@ -120,3 +120,16 @@ def test_lower_bounds_are_the_lowest_constraints():
     for heavy in ("example-robot-data", "yourdfpy", "playwright", "mujoco", "pybullet"):
         assert heavy not in bounds
         assert any(r.startswith(heavy) for r in project["optional-dependencies"]["test"])
+
+
+def test_every_subpackage_lists_its_modules_sorted():
+    """Each subpackage's __all__ is the sorted list of its modules (no re-exports)."""
+    import importlib
+    import pkgutil
+
+    for sub in pkgutil.iter_modules(pipeweld.__path__):
+        if not sub.ispkg or sub.name == "robot_description":
+            continue
+        pkg = importlib.import_module(f"pipeweld.{sub.name}")
+        modules = sorted(m.name for m in pkgutil.iter_modules(pkg.__path__))
+        assert list(pkg.__all__) == modules, sub.name
