@@ -35,9 +35,20 @@ def default_workers() -> int:
         return max(1, os.cpu_count() or 1)
 
 
+#: glibc malloc settings of the embedded cluster's workers. distributed's nanny sets
+#: MALLOC_TRIM_THRESHOLD_=65536, which also fixes the mmap threshold at 128 KiB, so each
+#: of the planner's large temporaries is mapped and faulted in afresh: measured on a
+#: 4-point sweep, 2 workers, 61.5 s wall and 14.8 s system time, against 27.7 s and
+#: 1.8 s with these (freed memory kept up to 256 MiB, arrays up to 32 MiB on the heap).
+WORKER_MALLOC = {"MALLOC_TRIM_THRESHOLD_": 268435456, "MALLOC_MMAP_THRESHOLD_": 33554432}
+
+
 def _local_client(stack: ExitStack, workers: int) -> Any:
+    import dask
     from distributed import Client, LocalCluster
 
+    environ = "distributed.nanny.pre-spawn-environ"
+    stack.enter_context(dask.config.set({f"{environ}.{k}": v for k, v in WORKER_MALLOC.items()}))
     cluster = stack.enter_context(LocalCluster(
         n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
         dashboard_address=None, silence_logs=logging.ERROR,
