@@ -2,8 +2,9 @@
 
 1. Throughput of 1 and 2 LocalCluster workers on the same feasible points of the paper's
    robot (the full planner): each cluster is started and warmed first (every worker
-   imports pipeweld and runs one point), then the batch is timed from submission to its
-   last result. Target (issue 15): 2 workers >= 1.8x the throughput of 1.
+   imports pipeweld and runs one point; the workers' malloc settings are the sweep's),
+   then the batch is timed from submission to its last result. Target (issue 15):
+   2 workers >= 1.8x the throughput of 1.
 2. ``run_sweep`` end to end (cluster start, the points, the table, atlas.md, the maps)
    on a 10 x 10 grid of the paper's robot over pipe.diameter x pipe.distance, 2 workers.
    Target: <= 120 s on 2 cores. Its serial time (the sum of the points' own times) over
@@ -56,11 +57,15 @@ def _throughput(workers: int, n: int) -> tuple[float, float]:
     """(points per second, mean point time [s]) of a warm LocalCluster of ``workers``."""
     import logging
 
+    import dask
     from distributed import Client, LocalCluster, wait
 
+    from pipeweld.sweep.execution import WORKER_MALLOC
     from pipeweld.sweep.worker import PLUGIN_NAME, ModelCachePlugin, run_task
 
-    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+    environ = {f"distributed.nanny.pre-spawn-environ.{k}": v for k, v in WORKER_MALLOC.items()}
+    with dask.config.set(environ), LocalCluster(n_workers=workers, threads_per_worker=1,
+                                                processes=True,
                       host="127.0.0.1", dashboard_address=None,
                       silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
         client.register_plugin(ModelCachePlugin(), name=PLUGIN_NAME)
