@@ -95,7 +95,7 @@ def _grid_sweep(tmp: Path) -> tuple[float, list[dict]]:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--points", type=int, default=8, help="points per throughput batch")
+    parser.add_argument("--points", type=int, default=24, help="points per throughput batch")
     parser.add_argument("--no-grid", action="store_true", help="skip the 100-point sweep")
     args = parser.parse_args(argv)
 
