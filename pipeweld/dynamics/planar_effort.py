@@ -13,7 +13,8 @@ inertia I_k about it, and a point mass m_t at the tip, the effort at joint j is:
 with the planar cross product ``r x F = r_x F_z - r_z F_x`` (positive from x toward
 z, the joints' positive sense) and ``acc(J_{k+1}) = acc(J_k) + L_k (n_k a_k - u_k w_k^2)``.
 At rest this is the gravity effort ``tau_j = g [sum_{k>=j} m_k (x(c_k) - x(J_j)) + m_t
-(x(tip) - x(J_j))]``, which needs only the joints' x (:func:`gravity_efforts`).
+(x(tip) - x(J_j))]``, which needs only the joints' x (:func:`gravity_efforts`,
+:func:`gravity_efforts_by_joint`).
 
 Along the weld, ``w = Theta'(phi) phi_dot`` and ``a = Theta''(phi) phi_dot^2 +
 Theta'(phi) phi_ddot``. The tests check both forms against Pinocchio's RNEA.
@@ -21,7 +22,9 @@ Theta'(phi) phi_ddot``. The tests check both forms against Pinocchio's RNEA.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -86,12 +89,35 @@ def gravity_efforts(arm: PlanarArm, joints_x: ArrayLike) -> Array:
         (..., 5) efforts tau_2..tau_6 holding the arm against gravity.
     """
     x = np.asarray(joints_x, dtype=float)
-    com = 0.5 * (x[..., :5] + x[..., 1:])
-    moment = arm.masses * com  # (..., 5)
-    # S_j = sum_{k>=j} m_k x(c_k) + m_t x_tip, M_j = sum_{k>=j} m_k + m_t.
-    first = np.flip(np.cumsum(np.flip(moment, -1), -1), -1) + arm.tip_mass * x[..., 5:6]
-    mass = np.flip(np.cumsum(arm.masses[::-1])) + arm.tip_mass
-    return GRAVITY * (first - mass * x[..., :5])
+    tau = gravity_efforts_by_joint(arm, [x[..., k] for k in range(6)], x.shape[:-1], float)
+    return np.moveaxis(tau, 0, -1)
+
+
+def gravity_efforts_by_joint(
+    arm: PlanarArm, joints_x: Sequence[ArrayLike], shape: tuple[int, ...], dtype: type
+) -> NDArray[Any]:
+    """(5, ...) gravity efforts of joints 2..6 [N m], each joint's x at its own shape.
+
+    tau_j = g (A_j - M_j x_j), with A_j = sum_{k>=j} m_k x(c_k) + m_t x_tip and
+    M_j = sum_{k>=j} m_k + m_t, summed from the tip inward. Each term is evaluated at the
+    shape its x has and broadcast only into the result, so a grid of poses whose inner
+    links do not change along one axis is cheap (the planner's ladder).
+
+    Args:
+        arm: the mass properties.
+        joints_x: six arrays, x of joints 2..6 and of the tip [m], broadcastable to shape.
+        shape: the poses' shape.
+        dtype: the result's dtype (the planner's nodes are float32).
+    """
+    x = [np.asarray(v, dtype=float) for v in joints_x]
+    out: NDArray[Any] = np.empty((5,) + tuple(shape), dtype=dtype)
+    moment: Any = arm.tip_mass * x[5]
+    mass = arm.tip_mass
+    for j in range(4, -1, -1):
+        moment = moment + arm.masses[j] * 0.5 * (x[j] + x[j + 1])
+        mass = mass + arm.masses[j]
+        out[j] = GRAVITY * (moment - mass * x[j])
+    return out
 
 
 def _cross(r: Array, f: Array) -> Array:

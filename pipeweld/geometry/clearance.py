@@ -26,7 +26,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pipeweld.config import Config
-from pipeweld.geometry.construction import arm_layout, torch_span
+from pipeweld.geometry.construction import arm_layout, in_plane_margin, torch_span
 
 Array = NDArray[np.float64]
 
@@ -191,14 +191,7 @@ def obstacle_model(cfg: Config) -> ObstacleModel:
     """The obstacles and margins of ``cfg``: pipe, floor, and the pairs its construction sets."""
     pl = cfg.planner
     layout = arm_layout(cfg)
-    margins = []
-    for a, b in layout.in_plane_pairs:
-        column = "column" in (a, b)
-        if "torch" in (a, b):
-            margin = max(pl.torch_margin, pl.plinth_margin) if column else pl.torch_margin
-        else:
-            margin = pl.plinth_margin if column else pl.link_margin
-        margins.append(margin)
+    margins = [in_plane_margin(cfg, a, b)[0] for a, b in layout.in_plane_pairs]
     return ObstacleModel(
         pipe_centre=np.array([cfg.pipe.distance, cfg.pipe.centre_height]),
         pipe_radius=cfg.pipe.radius,

@@ -17,10 +17,10 @@ the seam plane (the pipe's weld plane) is the plane of link 6.
 
 Two bodies can touch only where their extents along y overlap. Those pairs
 (:attr:`ArmLayout.in_plane_pairs`), apart from bodies joined at a joint, are the
-ones the planner must keep apart in the plane. Margins are body-surface
-distances (what a 3-D distance such as coal's measures); the planner works on
-centre lines, so it adds the bodies' in-plane half-widths
-(:func:`centreline_margins`).
+ones the planner must keep apart in the plane, each with its margin
+(:func:`in_plane_margin`). Margins are body-surface distances (what a 3-D distance
+such as coal's measures); the planner works on centre lines, so it subtracts the
+bodies' in-plane half-widths (:mod:`pipeweld.geometry.clearance`).
 """
 
 from __future__ import annotations
@@ -111,12 +111,6 @@ class ArmLayout:
             if a.startswith("link") and b.startswith("link")
         )
 
-    def pairs_with(self, name: str) -> tuple[str, ...]:
-        """The bodies that share a plane with body ``name`` (not joined to it)."""
-        out = [b for a, b in self.in_plane_pairs if a == name]
-        out += [a for a, b in self.in_plane_pairs if b == name]
-        return tuple(sorted(out, key=ARM_BODIES.index))
-
 
 def arm_layout(cfg: Config) -> ArmLayout:
     """Lay out the arm's bodies along the joint axes as the construction says.
@@ -151,44 +145,24 @@ def arm_layout(cfg: Config) -> ArmLayout:
     return ArmLayout(kind=c.kind, pitch=pitch, side=side, bodies=bodies, in_plane_pairs=pairs)
 
 
-@dataclass(frozen=True)
-class CentrelineMargins:
-    """The planner's margins on centre-line distances [m] (surface margin + half-widths).
+def in_plane_margin(cfg: Config, a: str, b: str) -> tuple[float, str]:
+    """Surface margin [m] of two arm bodies that share a plane, and the key it comes from.
 
-    Attributes:
-        pipe: links 2..5 centre lines to the pipe surface.
-        floor: every joint and the tip above the floor.
-        column: link centre lines to the column's centre line (x = 0).
-        link: link centre lines to each other (in-plane pairs).
-        torch_link: torch axis to a link centre line.
-        torch_column: torch axis to the column's centre line.
+    The column and the torch keep the larger of ``planner.plinth_margin`` and
+    ``planner.torch_margin``; the column and a link ``plinth_margin``; the torch and a link
+    ``torch_margin``; two links ``planner.link_margin``.
     """
-
-    pipe: float
-    floor: float
-    column: float
-    link: float
-    torch_link: float
-    torch_column: float
-
-
-def centreline_margins(cfg: Config) -> CentrelineMargins:
-    """Centre-line margins [m] that keep every body surface its configured distance away.
-
-    A link is a box of width ``robot.width`` about its centre line, the column a box
-    of the same section about x = 0, the torch a cylinder of ``torch.radius``: a
-    centre line at distance ``margin + half-widths`` keeps the surfaces ``margin`` apart.
-    """
-    pl, half = cfg.planner, 0.5 * cfg.robot.width
-    radius = cfg.torch.radius
-    return CentrelineMargins(
-        pipe=pl.clearance_margin + half,
-        floor=pl.floor_margin + half,
-        column=pl.plinth_margin + 2.0 * half,
-        link=pl.link_margin + 2.0 * half,
-        torch_link=pl.torch_margin + radius + half,
-        torch_column=max(pl.torch_margin, pl.plinth_margin) + radius + half,
-    )
+    pl = cfg.planner
+    if {a, b} == {"column", "torch"}:
+        return (
+            max(pl.plinth_margin, pl.torch_margin),
+            "max(planner.plinth_margin, planner.torch_margin)",
+        )
+    if "column" in (a, b):
+        return pl.plinth_margin, "planner.plinth_margin"
+    if "torch" in (a, b):
+        return pl.torch_margin, "planner.torch_margin"
+    return pl.link_margin, "planner.link_margin"
 
 
 def torch_span(cfg: Config) -> tuple[float, float]:

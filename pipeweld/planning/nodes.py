@@ -13,7 +13,7 @@ the outcome of every constraint (so that a refusal can name the one that binds):
   least its margin apart (:mod:`pipeweld.geometry.construction`);
 
 and the winding number k of the chain about the pipe (a path keeps one k), the
-gravity efforts of joints 2..6 (:func:`pipeweld.dynamics.planar_effort.gravity_efforts`),
+gravity efforts of joints 2..6 (:func:`pipeweld.dynamics.planar_effort.gravity_efforts_by_joint`),
 the smallest surface clearance and |sin theta5|.
 
 Links 2 and 3 do not depend on the rung: they are evaluated once per grid and
@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from pipeweld.dynamics.planar_effort import GRAVITY, PlanarArm
+from pipeweld.dynamics.planar_effort import PlanarArm, gravity_efforts_by_joint
 from pipeweld.geometry.clearance import (
     ObstacleModel,
     body_segments,
@@ -171,7 +171,7 @@ def evaluate_nodes(seam: Seam, phi: Array, prox: Proximal, m: NodeModel) -> Node
     k = np.rint((wind - (phi.reshape(rung) - j2_angle)) / (2.0 * np.pi)).astype(np.int8)
     shape = th4.shape
     x = [j2[0], prox.joint3_in_world[..., 0], p4[..., 0], j5[..., 0], p6[..., 0], tip[..., 0]]
-    efforts = _gravity_efforts(m.arm, x, shape)
+    efforts = gravity_efforts_by_joint(m.arm, x, shape, np.float32)
     clearance = np.minimum(np.minimum(pipe - o.pipe_margin, floor - o.floor_margin), slack)
     return Nodes(
         theta4=th4,
@@ -182,25 +182,6 @@ def evaluate_nodes(seam: Seam, phi: Array, prox: Proximal, m: NodeModel) -> Node
         clearance=clearance,
         elbow_sine=sol.elbow_sine,
     )
-
-
-def _gravity_efforts(arm: PlanarArm, x: list, shape: tuple[int, ...]) -> NDArray[np.float32]:
-    """(5, ...) gravity efforts of joints 2..6 [N m] from the joints' x, each at its own shape.
-
-    The closed form of :func:`pipeweld.dynamics.planar_effort.gravity_efforts`, summed from
-    the tip inward so that each term is evaluated at the shape it depends on (links 2..4
-    do not depend on the rung, link 6 only on the rung): tau_j = g (A_j - M_j x_j) with
-    A_j = sum_{k>=j} m_k x(c_k) + m_t x_tip and M_j = sum_{k>=j} m_k + m_t.
-    """
-    m, mt = arm.masses, arm.tip_mass
-    out = np.empty((5,) + shape, dtype=np.float32)
-    moment = mt * np.asarray(x[5]) + 0.0
-    mass = mt
-    for j in range(4, -1, -1):
-        moment = moment + m[j] * 0.5 * (np.asarray(x[j]) + np.asarray(x[j + 1]))
-        mass = mass + m[j]
-        out[j] = GRAVITY * (moment - mass * np.asarray(x[j]))
-    return out
 
 
 def _pair_slack(

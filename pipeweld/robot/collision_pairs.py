@@ -12,8 +12,8 @@ Each pair's margin is a body-surface distance (what coal measures):
 * with the floor: ``planner.floor_margin``;
 * two arm bodies that share a plane (:attr:`ArmLayout.in_plane_pairs`): the column and a
   link ``planner.plinth_margin``, the column and the torch the larger of
-  ``planner.plinth_margin`` and ``planner.torch_margin`` (as the planner's
-  :func:`~pipeweld.geometry.construction.centreline_margins`), the torch and a link
+  ``planner.plinth_margin`` and ``planner.torch_margin`` (the planner's own rule,
+  :func:`~pipeweld.geometry.construction.in_plane_margin`), the torch and a link
   ``planner.torch_margin``, two links ``planner.link_margin``;
 * two arm bodies in different layers: ``construction.gap``, the axial gap between
   neighbouring layers, or the axial clearance the layout leaves between the two bodies
@@ -26,7 +26,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from pipeweld.config import Config
-from pipeweld.geometry.construction import ARM_BODIES, JOINED, ArmLayout, arm_layout
+from pipeweld.geometry.construction import (
+    ARM_BODIES,
+    JOINED,
+    ArmLayout,
+    arm_layout,
+    in_plane_margin,
+)
 
 #: The checked bodies, in report order.
 BODIES = (*ARM_BODIES, "pipe", "floor")
@@ -64,20 +70,13 @@ def _axial_clearance(layout: ArmLayout, a: str, b: str) -> float:
 
 def _arm_margin(cfg: Config, layout: ArmLayout, a: str, b: str) -> tuple[float, str, bool]:
     """Margin [m], its source and in-plane flag for two arm bodies (a before b)."""
-    pl = cfg.planner
     if (a, b) not in layout.in_plane_pairs:
         gap, axial = cfg.construction.gap, _axial_clearance(layout, a, b)
         if axial < gap:
             return axial, "axial clearance of the layers (< construction.gap)", False
         return gap, "construction.gap (different layers)", False
-    if a == "column" and b == "torch":
-        return (max(pl.plinth_margin, pl.torch_margin),
-                "max(planner.plinth_margin, planner.torch_margin)", True)
-    if a == "column":
-        return pl.plinth_margin, "planner.plinth_margin", True
-    if b == "torch":
-        return pl.torch_margin, "planner.torch_margin", True
-    return pl.link_margin, "planner.link_margin", True
+    margin, source = in_plane_margin(cfg, a, b)
+    return margin, source, True
 
 
 def pair_spec(cfg: Config, layout: ArmLayout, a: str, b: str) -> PairSpec:
