@@ -1,0 +1,8 @@
+"""Catalogues of real parts: motors, gearboxes, actuators and link profiles.
+
+A base layer, beside :mod:`pipeweld.materials`: each module reads one packaged
+catalogue (``pipeweld/data/*.yaml``), every entry naming its datasheet and marking
+its estimates. It imports only the base modules (files, resources, exceptions).
+"""
+
+__all__: list[str] = []
