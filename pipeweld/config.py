@@ -360,6 +360,27 @@ class JobConfig:
 
 
 @dataclass(frozen=True)
+class DesignConfig:
+    """The sizing loop of ``pipeweld design`` (pipeweld.design.fixed_point)."""
+
+    max_rounds: int = spec(10, in_range(1, 10), "most rounds of the fixed-point sizing loop [-]")
+    objective: str = spec(
+        "mass", one_of("mass", "cost"),
+        "pick the lightest parts, or the cheapest where every candidate has a price",
+    )
+    scale_lengths: bool = spec(
+        False, None, "also scale L2..L6 (their ratios kept) to the lightest arm that works"
+    )
+    length_scale_range: tuple[float, float] = spec(
+        (0.1, 1.0), each(in_range(0.01, 10.0), 2),
+        "smallest and largest factor on L2..L6 the length search tries [-]",
+    )
+    scale_tolerance: float = spec(
+        0.01, in_range(1e-4, 0.5), "the length search stops within this factor [-]"
+    )
+
+
+@dataclass(frozen=True)
 class Config:
     """A whole pipeweld job configuration."""
 
@@ -373,6 +394,7 @@ class Config:
     structure: StructureConfig = field(default_factory=StructureConfig)
     verify: VerifyConfig = field(default_factory=VerifyConfig)
     job: JobConfig = field(default_factory=JobConfig)
+    design: DesignConfig = field(default_factory=DesignConfig)
     name: str = "config"
 
     @property
@@ -538,6 +560,7 @@ def config_from_dict(data: Any, name: str = "config") -> Config:
     cfg = Config(name=name, **kwargs)
     validate_geometry(cfg)
     validate_derived(cfg)
+    validate_design(cfg)
     validate_steps(cfg)
     return cfg
 
@@ -636,6 +659,17 @@ def validate_derived(cfg: Config) -> None:
                 length,
                 f"a link whose mass density * L * width * thickness is finite and > 0 (got {mass})",
             )
+
+
+def validate_design(cfg: Config) -> None:
+    """Check that the design loop's length-scale range is an interval that holds 1 or not.
+
+    Raises:
+        ConfigError: naming ``design.length_scale_range`` when its ends are not increasing.
+    """
+    lo, hi = cfg.design.length_scale_range
+    if not lo < hi:
+        raise ConfigError("design.length_scale_range", [lo, hi], "[smallest, largest] with smallest < largest")
 
 
 def work_inputs(cfg: Config) -> WorkInputs:
