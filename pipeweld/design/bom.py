@@ -1,0 +1,124 @@
+"""The bill of materials of a design: bom.csv and bom.md.
+
+One line per distinct part: the catalogue part, its datasheet, how many, the mass
+of one and of all. Link profiles are cut to the links' lengths, so a profile's line
+is one per link (count 1, its length given) and its mass is mass per metre x length.
+Prices are given where the catalogue has them, marked as estimates where it says so.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class BomLine:
+    """One line of the bill of materials.
+
+    Attributes:
+        part: catalogue name, e.g. ``NEMA34-9.0Nm-CL`` or ``AL-RT-80x40x3``.
+        kind: ``motor``, ``gearbox`` or ``profile``.
+        where: where it goes, e.g. ``q2, q3`` or ``link 2``.
+        datasheet: the datasheet or standard its values come from.
+        count: pieces [-].
+        length: length of each piece [m] (profiles), else None.
+        unit_mass: mass of one piece [kg].
+        unit_price: price of one piece (catalogue currency), or None when unknown.
+        estimate: True when the catalogue marks a value of this part as an estimate.
+    """
+
+    part: str
+    kind: str
+    where: str
+    datasheet: str
+    count: int
+    length: float | None
+    unit_mass: float
+    unit_price: float | None
+    estimate: bool
+
+    @property
+    def total_mass(self) -> float:
+        """Count x unit mass [kg]."""
+        return self.count * self.unit_mass
+
+    @property
+    def total_price(self) -> float | None:
+        """Count x unit price, or None when the price is unknown."""
+        return None if self.unit_price is None else self.count * self.unit_price
+
+
+def merge_lines(lines: Iterable[BomLine]) -> list[BomLine]:
+    """Merge the lines of the same motor or gearbox (counts added, places joined).
+
+    Profile lines stay one per link (each is cut to its own length). The order of
+    first appearance is kept.
+    """
+    out: list[BomLine] = []
+    index: dict[tuple[str, str], int] = {}
+    for line in lines:
+        key = (line.kind, line.part)
+        if line.kind == "profile" or key not in index:
+            index.setdefault(key, len(out))
+            out.append(line)
+            continue
+        i = index[key]
+        old = out[i]
+        out[i] = BomLine(old.part, old.kind, f"{old.where}, {line.where}", old.datasheet,
+                         old.count + line.count, old.length, old.unit_mass, old.unit_price,
+                         old.estimate or line.estimate)
+    return out
+
+
+def total_mass(lines: Iterable[BomLine]) -> float:
+    """Mass of every part [kg]."""
+    return sum(line.total_mass for line in lines)
+
+
+def _number(value: float | None, digits: int = 6) -> str:
+    if value is None or not math.isfinite(value):
+        return ""
+    return f"{value:.{digits}g}"
+
+
+HEADER = ("part", "kind", "where", "datasheet", "count", "length_m", "unit_mass_kg",
+          "total_mass_kg", "unit_price", "total_price", "estimate")
+
+
+def bom_csv(lines: list[BomLine]) -> str:
+    """bom.csv: the header and one row per line, then a ``TOTAL`` row (mass, price)."""
+    buf = io.StringIO()
+    writer = csv.writer(buf, lineterminator="\n")
+    writer.writerow(HEADER)
+    for x in lines:
+        writer.writerow([x.part, x.kind, x.where, x.datasheet, x.count, _number(x.length),
+                         _number(x.unit_mass), _number(x.total_mass), _number(x.unit_price),
+                         _number(x.total_price), "yes" if x.estimate else "no"])
+    prices = [x.total_price for x in lines]
+    price = sum(p for p in prices if p is not None) if all(p is not None for p in prices) else None
+    writer.writerow(["TOTAL", "", "", "", sum(x.count for x in lines), "", "",
+                     _number(total_mass(lines)), "", _number(price), ""])
+    return buf.getvalue()
+
+
+def bom_markdown(lines: list[BomLine]) -> str:
+    """bom.md: the same table in Markdown, with the total mass and what is an estimate."""
+    rows = ["# Bill of materials", "",
+            "| part | kind | where | count | length [m] | unit mass [kg] | total mass [kg] "
+            "| unit price | datasheet |",
+            "|---|---|---|---:|---:|---:|---:|---:|---|"]
+    for x in lines:
+        mark = " (estimate)" if x.estimate else ""
+        rows.append(f"| {x.part}{mark} | {x.kind} | {x.where} | {x.count} | "
+                    f"{_number(x.length, 4)} | {x.unit_mass:.3f} | {x.total_mass:.3f} | "
+                    f"{_number(x.unit_price, 5)} | {x.datasheet} |")
+    rows += ["", f"Total mass of the parts: **{total_mass(lines):.3f} kg**.", ""]
+    if any(x.estimate for x in lines):
+        rows += ["Parts marked *(estimate)* have a catalogue value that is an estimate "
+                 "(see the catalogue's notes); check the vendor's datasheet before ordering.",
+                 ""]
+    return "\n".join(rows)
