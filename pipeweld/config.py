@@ -37,6 +37,7 @@ from pipeweld.field_checks import (
     each_or_empty,
     in_range,
     known_material,
+    known_profile,
     one_of,
     spec,
 )
@@ -74,6 +75,12 @@ class RobotConfig:
         1190.0, in_range(1.0, 25000.0), "link material density (Plexiglas) [kg/m^3]"
     )
     torch_mass: float = spec(0.0, in_range(0.0, MAX_TIP_MASS), "payload at the electrode tip [kg]")
+    profiles: tuple[str, ...] = spec(
+        (),
+        each_or_empty(known_profile, 5),
+        "catalogue profiles of links 2..6 (robot_description/config/profiles.yaml); "
+        "[] = solid width x thickness of density and structure.material",
+    )
     joint_limit: float = spec(
         4.0 * math.pi,
         in_range(1e-3, 1e3),
@@ -307,6 +314,14 @@ class StructureConfig:
     )
     target_factor: float = spec(
         2.0, in_range(0.0, 1e3, True), "safety factor the width search aims at [-]"
+    )
+    buckling_factor: float = spec(
+        2.0, in_range(2.0, 1e3), "least lateral-torsional and Euler buckling factor [-]"
+    )
+    deflection_fraction: float = spec(
+        0.2,
+        in_range(0.0, 1.0, True),
+        "the varying part of the tip deflection normal to the pipe, <= this x weld.standoff [-]",
     )
     stations: int = spec(41, in_range(3, 10001), "evaluation stations along each link [-]")
 
@@ -627,6 +642,7 @@ def validate_derived(cfg: Config) -> None:
             f"at most {MAX_TIP_MASS - r.torch_mass:.6g} kg, so that robot.torch_mass plus it "
             f"stays within {MAX_TIP_MASS:.6g} kg",
         )
+    _check_profile_envelope(r)
     for i, length in enumerate(r.link_lengths):
         mass = r.link_mass(length)
         inertia = mass * (length * length + r.width * r.width) / 12.0 + r.torch_mass * length**2
@@ -636,6 +652,24 @@ def validate_derived(cfg: Config) -> None:
                 length,
                 f"a link whose mass density * L * width * thickness is finite and > 0 (got {mass})",
             )
+
+
+def _check_profile_envelope(r: RobotConfig) -> None:
+    """Each named profile fits in robot.width x robot.thickness.
+
+    The construction stacks the layers at robot.thickness + gap and the planner clears
+    half of robot.width: with profiles these two are the envelope of the sections.
+    """
+    from pipeweld.parts.profiles import get_profile
+
+    for i, name in enumerate(r.profiles):
+        p = get_profile(name, f"robot.profiles[{i}]")
+        if p.depth > r.width * (1 + 1e-9) or p.breadth > r.thickness * (1 + 1e-9):
+            raise ConfigError(
+                f"robot.profiles[{i}]", name,
+                f"a profile within the envelope robot.width x robot.thickness = "
+                f"{r.width:.6g} x {r.thickness:.6g} m (it is {p.depth:.6g} x {p.breadth:.6g} m;"
+                " raise robot.width and robot.thickness to the largest profile's)")
 
 
 def work_inputs(cfg: Config) -> WorkInputs:

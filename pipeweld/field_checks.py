@@ -14,6 +14,7 @@ from dataclasses import field
 from typing import Any
 
 from pipeweld.materials import load_materials
+from pipeweld.parts.profiles import load_profiles
 
 Check = Callable[[Any], "str | None"]
 
@@ -104,6 +105,15 @@ def known_material(name: str) -> str | None:
     """Check a material name against the packaged table pipeweld/data/materials.yaml."""
     names = load_materials()
     return None if name in names else "one of " + ", ".join(repr(n) for n in names)
+
+
+def known_profile(name: str) -> str | None:
+    """Check a profile name against the catalogue robot_description/config/profiles.yaml."""
+    names = load_profiles()
+    if name in names:
+        return None
+    return "a profile of robot_description/config/profiles.yaml, e.g. " + ", ".join(
+        repr(n) for n in list(names)[::20])
 
 
 def spec(default: Any, check: Check | None = None, doc: str = "") -> Any:

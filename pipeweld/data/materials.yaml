@@ -25,3 +25,15 @@ al6061_t6:
     ASM Aerospace Specification Metals / MatWeb "Aluminum 6061-T6; 6061-T651":
     density 2.70 g/cm3, modulus of elasticity 68.9 GPa, tensile yield 276 MPa,
     ultimate tensile 310 MPa, Poisson's ratio 0.33.
+al6063_t6:
+  label: Aluminium 6063-T6
+  density: 2700.0           # [kg/m^3]
+  youngs_modulus: 68.9e+9   # [Pa]
+  strength: 214.0e+6        # 0.2 % tensile yield strength (ultimate 241 MPa) [Pa]
+  strength_kind: yield strength
+  poisson_ratio: 0.33       # [-]
+  source: >-
+    ASM Aerospace Specification Metals / MatWeb "Aluminum 6063-T6": density 2.70 g/cm3,
+    modulus of elasticity 68.9 GPa, tensile yield 214 MPa, ultimate tensile 241 MPa,
+    Poisson's ratio 0.33 (typical values; EN 755-2 guarantees at least 170 MPa proof
+    strength for 6063 T6 extruded tube, 240 MPa for 6061 T6).

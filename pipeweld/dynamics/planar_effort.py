@@ -30,6 +30,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pipeweld.config import Config
+from pipeweld.robot.link_sections import link_sections
 from pipeweld.robot.model import STANDARD_GRAVITY as GRAVITY
 
 Array = NDArray[np.float64]
@@ -54,11 +55,12 @@ class PlanarArm:
 
 
 def planar_arm(cfg: Config) -> PlanarArm:
-    """The paper's arm as uniform boxes of the configured section and density."""
+    """The arm's links as uniform bars of their sections (robot.profiles or the solid)."""
     r = cfg.robot
     lengths = np.asarray(r.link_lengths, dtype=float)
-    masses = r.density * lengths * r.width * r.thickness
-    inertias = masses * (lengths**2 + r.width**2) / 12.0
+    sec = link_sections(cfg)
+    masses = sec.mass_per_length * lengths
+    inertias = masses * lengths**2 / 12.0 + sec.rotary_inertia_per_length * lengths
     return PlanarArm(lengths=lengths, masses=masses, inertias=inertias, tip_mass=r.torch_mass)
 
 
@@ -68,13 +70,14 @@ def effort_weights(cfg: Config) -> Array:
     ``planner.effort_weights`` when given; otherwise each joint's weight is the
     link-root section modulus of link 2 over that of the link it drives, so the
     weighted effort is the link-root bending stress in units of joint 2's effort.
-    All links share one section today, so the derived weights are all 1.
+    With robot.profiles = [] all links share one section, so the weights are all 1.
     """
     given = cfg.planner.effort_weights
     if given:
         return np.asarray(given, dtype=float)
-    r = cfg.robot
-    modulus = np.full(5, r.width**2 * r.thickness / 6.0)  # Z = w^2 t / 6 per link
+    if not cfg.robot.profiles:
+        return np.ones(5)
+    modulus = link_sections(cfg).z_strong  # Z = I / (h/2) per link
     return modulus[0] / modulus
 
 

@@ -1,6 +1,9 @@
-"""Closed forms for a link as a rectangular beam: cantilever end deflection, buckling.
+"""Closed forms for a link as a beam: cantilever end deflection, buckling.
 
-A link is a w x t rectangle (w in the arm plane, the bending direction; t along
+The functions of rigidities (:func:`lateral_buckling_moment_of`,
+:func:`euler_buckling_load_of`) serve any section of :mod:`pipeweld.robot.link_sections`;
+the others are their solid-rectangle forms. The paper's link is a w x t rectangle
+(w in the arm plane, the bending direction; t along
 the joint axes), clamped at its inner joint and free at the outer end. In the
 arm plane it bends about its strong axis (``I = t w^3 / 12``); out of the plane
 it may buckle about its weak axis ``I_y = w t^3 / 12``: lateral-torsional
@@ -19,6 +22,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pipeweld.materials import Material
+from pipeweld.parts.profiles import rectangle_torsion
 
 Array = NDArray[np.float64]
 
@@ -110,12 +114,7 @@ def torsion_coefficients(width: float, thickness: float) -> tuple[float, float]:
     Returns:
         alpha (1/3 for a thin strip, 0.208 for a square) and beta (1/3 and 0.141).
     """
-    a, b = max(width, thickness), min(width, thickness)
-    r = b / a
-    beta = (16.0 / 3.0 - 3.36 * r * (1.0 - r**4 / 12.0)) / 16.0
-    shear = 1.0 + 0.6095 * r + 0.8865 * r**2 - 1.8023 * r**3 + 0.9100 * r**4
-    alpha = 1.0 / (3.0 * shear)
-    return alpha, beta
+    return rectangle_torsion(width, thickness)
 
 
 def lateral_buckling_moment(length: ArrayLike, width: float, thickness: float,
@@ -127,17 +126,54 @@ def lateral_buckling_moment(length: ArrayLike, width: float, thickness: float,
     strong axis; it buckles out of the plane, bending about the weak axis
     (``I_y = w t^3 / 12``) and twisting (``G J``).
     """
-    L = np.asarray(length, dtype=float)
     e = material.youngs_modulus
     g = e / (2.0 * (1.0 + material.poisson_ratio))
     iy = width * thickness**3 / 12.0
-    gj = g * torsion_constant(width, thickness)
-    return LATERAL_BUCKLING_COEFFICIENT * np.sqrt(e * iy * gj) / L
+    return lateral_buckling_moment_of(length, e * iy, g * torsion_constant(width, thickness))
+
+
+def lateral_buckling_moment_of(length: ArrayLike, weak_rigidity: ArrayLike,
+                               torsional_rigidity: ArrayLike) -> Array:
+    """Root moment [N m] of lateral-torsional buckling, ``4.013 sqrt(E I_y G J) / L``.
+
+    Timoshenko & Gere's cantilever with an end load at the centroid, any section whose
+    warping rigidity is negligible: exact for narrow solid rectangles, and for closed
+    tubes, whose warping rigidity is negligible too (their G J is so large that LTB
+    practically never governs them; Euler buckling or the wall's local buckling does).
+    The formula leaves out the pre-buckling in-plane curvature, which raises the
+    critical moment by ``1 / sqrt(1 - I_y / I_z)`` (Kirby & Nethercot): conservative
+    for compact sections with I_y near I_z. Linear-elastic, free warping, load at the
+    centroid (a load above it lowers M_cr).
+
+    Args:
+        length: L [m].
+        weak_rigidity: E I_y about the in-plane normal [N m^2].
+        torsional_rigidity: G J [N m^2].
+    """
+    L = np.asarray(length, dtype=float)
+    ei = np.asarray(weak_rigidity, dtype=float)
+    gj = np.asarray(torsional_rigidity, dtype=float)
+    return LATERAL_BUCKLING_COEFFICIENT * np.sqrt(ei * gj) / L
 
 
 def euler_buckling_load(length: ArrayLike, width: float, thickness: float,
                         material: Material) -> Array:
     """Axial compression [N] at which a fixed-free link buckles, pi^2 E I_min / (2 L)^2."""
-    L = np.asarray(length, dtype=float)
     i_min = min(width * thickness**3, thickness * width**3) / 12.0
-    return math.pi**2 * material.youngs_modulus * i_min / (2.0 * L) ** 2
+    return euler_buckling_load_of(length, material.youngs_modulus * i_min)
+
+
+def euler_buckling_load_of(length: ArrayLike, least_rigidity: ArrayLike) -> Array:
+    """Euler load [N] of a fixed-free column, ``pi^2 E I_min / (2 L)^2``, any section.
+
+    Elastic, slender columns: valid while the critical stress P_cr / A stays below the
+    proportional limit (about half the yield of aluminium; the links here are many
+    metres long, slenderness 2 L / r in the hundreds, far in the elastic range).
+    Short stocky links would need an inelastic (Johnson) column curve.
+
+    Args:
+        length: L [m].
+        least_rigidity: E I_min [N m^2].
+    """
+    L = np.asarray(length, dtype=float)
+    return math.pi**2 * np.asarray(least_rigidity, dtype=float) / (2.0 * L) ** 2

@@ -1,13 +1,15 @@
 """Section loads along links 2..6 from a planar Newton-Euler recursion, vectorised.
 
-Each link k = 2..6 is a uniform beam of length L_k, width w (in the arm plane,
-the bending direction) and thickness t (along the joint axes), clamped at
-joint k (the joints are taken as rigid) and loaded by
+Each link k = 2..6 is a uniform beam of length L_k and section
+(:mod:`pipeweld.robot.link_sections`: the paper's solid width w (in the arm plane,
+the bending direction) x thickness t (along the joint axes), or the catalogue
+profile of ``robot.profiles``), clamped at joint k (the joints are taken as rigid)
+and loaded by
 
 * its own distributed d'Alembert load per metre ``mu (g - a(s))`` with
-  ``mu = rho w t`` and ``a(s)`` the acceleration of the section at distance s
-  from joint k (gravity, and the inertial loads of the motion),
-* the distributed rotary inertia ``-mu w^2/12 alpha`` per metre,
+  ``mu = rho A`` (``rho w t`` for the solid) and ``a(s)`` the acceleration of the
+  section at distance s from joint k (gravity, and the inertial loads of the motion),
+* the distributed rotary inertia ``-rho I alpha`` per metre (``-mu w^2/12 alpha``),
 * the wrench passed on at joint k+1 by the links outboard of it (and the
   torch point mass at the tip).
 
@@ -46,7 +48,7 @@ from numpy.typing import ArrayLike, NDArray
 from pipeweld.config import Config
 from pipeweld.geometry.construction import arm_layout
 from pipeweld.geometry.kinematics import absolute_angles
-from pipeweld.materials import get_material
+from pipeweld.robot.link_sections import LinkSections, link_sections
 from pipeweld.robot.model import STANDARD_GRAVITY
 from pipeweld.sizing.beams import cantilever_end_deflection
 
@@ -67,13 +69,14 @@ class LinkLoads:
         end_slope: (N, 5) rotation of each link's end [rad].
         tip_deflection_in_world: (N, 2) x, z displacement of the electrode tip [m].
         joint_effort: (N, 6) q1 force [N], q2..q6 torques [N m] of this recursion.
-        width: link width used [m].
+        width: link width used [m] (the solid's, or the envelope's with profiles).
         link_angle: (N, 5) absolute angle Theta_k of links 2..6, about world -y [rad].
         joint_force: (N, 5, 2) world x, z force of every load outboard of joint k
             (d'Alembert: gravity minus inertia), k = 2..6 [N]; the joint carries its opposite.
         out_of_plane_moment: (N, 5, 2) world x, z moment of every load outboard of any
             section of link k, about a point of link k's mid-plane [N m] (constant along it).
         layer_y: (5,) world y of the mid-planes of links 2..6 (joint 2's plane at 0) [m].
+        sections: the sections of links 2..6 the loads were computed for.
     """
 
     stations: Array
@@ -89,6 +92,7 @@ class LinkLoads:
     joint_force: Array
     out_of_plane_moment: Array
     layer_y: Array
+    sections: LinkSections
 
     @property
     def torsion(self) -> Array:
@@ -121,6 +125,7 @@ def link_loads(
     stations: int | None = None,
     thickness: float | None = None,
     layer_y: ArrayLike | None = None,
+    sections: LinkSections | None = None,
 ) -> LinkLoads:
     """Planar Newton-Euler loads, section moments and deflections of links 2..6.
 
@@ -130,13 +135,17 @@ def link_loads(
         ddq: same shape, joint accelerations [m/s², rad/s²].
         cfg: configuration (link lengths, section, density, torch mass, L1).
         width: link width w [m]; default ``cfg.robot.width``.
-        youngs_modulus: E [Pa]; default that of ``cfg.structure.material``.
+        youngs_modulus: E [Pa] of every link; default the sections' (the profiles', or
+            that of ``cfg.structure.material``).
         stations: stations per link; default ``cfg.structure.stations``.
         thickness: link thickness t [m]; default ``cfg.robot.thickness``.
         layer_y: (5,) world y of the mid-planes of links 2..6 [m]; default the
             construction's (:func:`pipeweld.geometry.construction.arm_layout`, at the
             configured thickness: it does not follow ``thickness``). The torch payload
             is in link 6's plane.
+        sections: the sections of links 2..6 (mass per metre, rotary inertia, E I);
+            default :func:`pipeweld.robot.link_sections.link_sections` of ``cfg`` at
+            ``width`` x ``thickness``.
 
     Returns:
         The section loads and deflections.
@@ -147,17 +156,18 @@ def link_loads(
     r = cfg.robot
     w = float(r.width if width is None else width)
     t = float(r.thickness if thickness is None else thickness)
-    if youngs_modulus is None:
-        youngs_modulus = get_material(cfg.structure.material).youngs_modulus
-    E = float(youngs_modulus)
+    if sections is None:
+        sections = link_sections(cfg, width, thickness)
+    E = sections.youngs_modulus if youngs_modulus is None else float(youngs_modulus)
     ns = int(cfg.structure.stations if stations is None else stations)
     L = np.asarray(r.lengths, dtype=float)  # (5,)
     if layer_y is None:
         layer_y = [arm_layout(cfg).body(name).y_centre for name in LOADED_LINK_NAMES]
     y = np.asarray(layer_y, dtype=float).reshape(5)
-    mu = r.density * w * t  # mass per metre [kg/m]
+    mu = sections.mass_per_length  # (5,) mass per metre [kg/m]
+    rot = sections.rotary_inertia_per_length  # (5,) rho I per metre [kg m]
     m = mu * L
-    i_com = m * (L**2 + w**2) / 12.0  # about the COM, about the joint axis [kg m^2]
+    i_com = m * L**2 / 12.0 + rot * L  # about the COM, about the joint axis [kg m^2]
     g = np.array([0.0, -STANDARD_GRAVITY])
 
     # absolute link angles Theta_k; their rates are the same cumulative sums of dq, ddq
@@ -205,16 +215,17 @@ def link_loads(
     ge = np.einsum("nji,nji->nj", g - a_joint[:, :5], e)
     A = (mu * gn)[..., None]
     B = (mu * alpha)[..., None]
-    C = (mu * w**2 / 12.0 * alpha)[..., None]
+    C = (rot * alpha)[..., None]
     P = np.einsum("nji,nji->nj", f_end, n)[..., None]
     Q = np.einsum("nji,nji->nj", f_end, e)[..., None]
     moment = A * u**2 / 2 - B * (u**3 / 3 + s * u**2 / 2) - C * u + P * u + m_end[..., None]
-    axial = mu * ge[..., None] * u + mu * (omega**2)[..., None] * (L[:, None] ** 2 - s**2) / 2 + Q
+    mu_s = mu[:, None]  # (5, 1), along the stations
+    axial = (mu_s * ge[..., None] * u + mu_s * (omega**2)[..., None] * (L[:, None] ** 2 - s**2) / 2
+             + Q)
     shear = A * u - B * (L[:, None] ** 2 - s**2) / 2 + P
 
-    inertia = t * w**3 / 12.0
-    tip = cantilever_end_deflection(L, E * inertia, mu * gn, -mu * alpha,
-                                    -mu * w**2 / 12.0 * alpha, P[..., 0], m_end)
+    tip = cantilever_end_deflection(L, E * sections.i_strong, mu * gn, -mu * alpha,
+                                    -rot * alpha, P[..., 0], m_end)
     lever = p_joint[:, 5:6] - p_joint[:, 1:6]  # tip minus the outer end of link j
     perp = np.stack([-lever[..., 1], lever[..., 0]], axis=-1)
     tip_disp = np.sum(tip.deflection[..., None] * n + tip.slope[..., None] * perp, axis=1)
@@ -222,18 +233,17 @@ def link_loads(
                      end_deflection=tip.deflection, end_slope=tip.slope,
                      tip_deflection_in_world=tip_disp, joint_effort=effort, width=w,
                      link_angle=theta, joint_force=f_root, out_of_plane_moment=m_oop,
-                     layer_y=y)
+                     layer_y=y, sections=sections)
 
 
-def section_stress(loads: LinkLoads, thickness: float) -> Array:
-    """(N, 5, S) peak normal stress |M| c / I + |N| / A at each station [Pa].
+def section_stress(loads: LinkLoads) -> Array:
+    """(N, 5, S) peak normal stress |M| / Z + |N| / A at each station [Pa].
 
-    c = w/2 and I = t w^3 / 12 (bending in the arm plane, about the joint axis).
+    Z = I / (h/2), in-plane bending about the joint axis, of ``loads.sections``.
     """
-    w = loads.width
-    inertia = thickness * w**3 / 12.0
-    return (np.abs(loads.bending_moment) * (0.5 * w) / inertia
-            + np.abs(loads.axial_force) / (w * thickness))
+    sec = loads.sections
+    return (np.abs(loads.bending_moment) / sec.z_strong[:, None]
+            + np.abs(loads.axial_force) / sec.area[:, None])
 
 
 def outstretched_q(cfg: Config) -> Array:

@@ -14,8 +14,9 @@ about its weak axis. Here:
 * :func:`out_of_plane_tip_deflection`: how far the electrode tip moves along y
   (the pipe axis, off the seam) as the links bend about their weak axes and twist.
 
-The section is a solid rectangle, width w in the arm plane by thickness t along
-the joint axes. SI units.
+The section of each link is its own (:mod:`pipeweld.robot.link_sections`, carried by
+the loads): the paper's solid rectangle (width w in the arm plane by thickness t
+along the joint axes) or a catalogue profile. SI units.
 """
 
 from __future__ import annotations
@@ -26,8 +27,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from pipeweld.materials import Material
-from pipeweld.sizing.beams import torsion_coefficients, torsion_constant
+from pipeweld.robot.link_sections import LinkSections
 from pipeweld.sizing.link_loads import LinkLoads
 
 Array = NDArray[np.float64]
@@ -38,12 +38,13 @@ class SectionStresses:
     """Stress components of links 2..6 over a trajectory, (N, 5, S) unless said [Pa].
 
     Attributes:
-        normal: peak normal stress |N|/A + |M| 6/(t w^2) + |M_n| 6/(w t^2), at a corner.
-        out_of_plane_bending: (N, 5) |M_n| 6 / (w t^2), the weak-axis bending stress
+        normal: peak normal stress |N|/A + |M| / Z_strong + |M_n| / Z_weak, at a corner
+            (solid: Z_strong = t w^2 / 6, Z_weak = w t^2 / 6).
+        out_of_plane_bending: (N, 5) |M_n| / Z_weak, the weak-axis bending stress
             (the same along each link).
-        shear: peak shear stress |T| / (alpha w t^2) + 1.5 |V| / A, at the middle
-            of a wide face (where the torsional shear is largest and the in-plane
-            shear force's too).
+        shear: peak shear stress |T| / W_t + |V| Q / (I s) (solid: W_t = alpha w t^2
+            and 1.5 |V| / A, at the middle of a wide face; tube: Bredt's
+            W_t = 2 A_m t and the webs' shear at the neutral axis).
         von_mises: sqrt(normal^2 + 3 shear^2).
     """
 
@@ -53,7 +54,7 @@ class SectionStresses:
     von_mises: Array
 
 
-def combined_stress(loads: LinkLoads, thickness: float) -> SectionStresses:
+def combined_stress(loads: LinkLoads) -> SectionStresses:
     """Normal, shear and von Mises stress at every station of links 2..6.
 
     The largest normal stress is at a corner of the section, where the torsional
@@ -61,30 +62,32 @@ def combined_stress(loads: LinkLoads, thickness: float) -> SectionStresses:
     of a wide face (the faces normal to the joint axis), where the in-plane bending
     stress vanishes. ``von_mises`` combines the two as if they met at one point: an
     upper bound of the von Mises stress over the section, exact when either is zero.
-    Torsion is Saint-Venant's (:func:`pipeweld.sizing.beams.torsion_coefficients`).
+    Torsion is Saint-Venant's (solid: :func:`pipeweld.parts.profiles.rectangle_torsion`;
+    tube: Bredt, thin walls t / min(h, b) up to ~0.15). For a tube the largest normal
+    stress is at a corner too (both faces' outer fibres) and the torsional shear is the
+    same all round the wall, so the bound is as for the solid. Slender tube walls
+    (:attr:`pipeweld.robot.link_sections.LinkSections.slender_walls`) buckle locally
+    before these stresses reach the yield: the check flags them, it does not model them.
 
     Args:
-        loads: the section loads (their width is the section's w).
-        thickness: the link thickness t [m].
+        loads: the section loads (``loads.sections`` is the section of each link).
 
     Returns:
         The stresses [Pa].
     """
-    w, t = loads.width, thickness
-    area = w * t
-    alpha = torsion_coefficients(w, t)[0]
-    oop = np.abs(loads.out_of_plane_bending) * (6.0 / (w * t**2))  # (N, 5)
-    # on the longer sides: alpha a b^2 with a >= b (w t^2 for the links, w > t)
-    torsion = np.abs(loads.torsion) / (alpha * max(w, t) * min(w, t) ** 2)
+    sec = loads.sections
+    col = (slice(None), None)  # (5,) -> (5, 1), along the stations
+    oop = np.abs(loads.out_of_plane_bending) / sec.z_weak  # (N, 5)
+    torsion = np.abs(loads.torsion) / sec.torsion_modulus
     # in place: these are the largest arrays of the structural check
     normal = np.abs(loads.axial_force)
-    normal *= 1.0 / area
+    normal *= (1.0 / sec.area)[col]
     tmp = np.abs(loads.bending_moment)
-    tmp *= 6.0 / (t * w**2)
+    tmp *= (1.0 / sec.z_strong)[col]
     normal += tmp
     normal += oop[..., None]
     shear = np.abs(loads.shear_force)
-    shear *= 1.5 / area
+    shear *= sec.shear_coefficient[col]
     shear += torsion[..., None]
     np.multiply(shear, shear, out=tmp)
     tmp *= 3.0
@@ -144,8 +147,7 @@ def joint_wrench_local(loads: LinkLoads) -> Array:
     return out
 
 
-def out_of_plane_tip_deflection(loads: LinkLoads, lengths: Array, thickness: float,
-                                material: Material) -> Array:
+def out_of_plane_tip_deflection(loads: LinkLoads, lengths: Array) -> Array:
     """(N,) displacement of the electrode tip along world y [m], links as cantilevers.
 
     Link k, clamped at joint k, carries a constant weak-axis moment M_n and torsion
@@ -154,17 +156,14 @@ def out_of_plane_tip_deflection(loads: LinkLoads, lengths: Array, thickness: flo
     it (small rotations). The y offsets of the layers are neglected in the levers.
 
     Args:
-        loads: the section loads.
+        loads: the section loads (E I_y, G J from ``loads.sections``).
         lengths: (5,) L2..L6 [m].
-        thickness: t [m].
-        material: E, and G = E / (2 (1 + nu)).
 
     Returns:
         The tip displacement along +y at each sample [m].
     """
     L = np.asarray(lengths, dtype=float)
-    w, t = loads.width, thickness
-    ei_weak, gj = _weak_axis_rigidities(w, t, material)
+    ei_weak, gj = weak_axis_rigidities(loads.sections)
     th = loads.link_angle
     c, s = np.cos(th), np.sin(th)
     bend, twist = loads.out_of_plane_bending, loads.torsion
@@ -178,12 +177,10 @@ def out_of_plane_tip_deflection(loads: LinkLoads, lengths: Array, thickness: flo
     return np.sum(bend * L**2 / (2.0 * ei_weak) + turn, axis=1)
 
 
-def _weak_axis_rigidities(width: float, thickness: float,
-                          material: Material) -> tuple[float, float]:
-    """E I_y = E w t^3 / 12 [N m^2] and G J [N m^2], G = E / (2 (1 + nu))."""
-    e_mod = material.youngs_modulus
-    g_mod = e_mod / (2.0 * (1.0 + material.poisson_ratio))
-    return e_mod * width * thickness**3 / 12.0, g_mod * torsion_constant(width, thickness)
+def weak_axis_rigidities(sections: LinkSections) -> tuple[Array, Array]:
+    """(5,) E I_y [N m^2] (E w t^3 / 12 for the solid) and (5,) G J [N m^2]."""
+    return (sections.youngs_modulus * sections.i_weak,
+            sections.shear_modulus * sections.torsion_constant)
 
 
 @dataclass(frozen=True)
@@ -194,7 +191,7 @@ class OutOfPlaneCheck:
         layer_y: (5,) world y of the mid-planes of links 2..6 [m].
         peak_torsion: (5,) max |T| of each link [N m].
         peak_out_of_plane_bending: (5,) max |M_n| (weak-axis bending) [N m].
-        peak_out_of_plane_stress: (5,) max |M_n| 6 / (w t^2) [Pa].
+        peak_out_of_plane_stress: (5,) max |M_n| / Z_weak [Pa].
         peak_shear_stress: (5,) max torsional + transverse shear stress [Pa].
         peak_von_mises: (5,) max von Mises stress (:func:`combined_stress`) [Pa].
         von_mises_safety_factor: (5,) strength / peak von Mises stress [-].
@@ -254,8 +251,7 @@ class OutOfPlaneCheck:
 
 
 def check_out_of_plane(loads: LinkLoads, stresses: SectionStresses, t: Array,
-                       lengths: Array, thickness: float, material: Material,
-                       dynamics_wrench: Array | None = None) -> OutOfPlaneCheck:
+                       lengths: Array, dynamics_wrench: Array | None = None) -> OutOfPlaneCheck:
     """Peaks of the torsion, weak-axis bending, combined stress and bearing loads.
 
     Args:
@@ -263,8 +259,6 @@ def check_out_of_plane(loads: LinkLoads, stresses: SectionStresses, t: Array,
         stresses: :func:`combined_stress` of ``loads``.
         t: (N,) sample times [s].
         lengths: (5,) L2..L6 [m].
-        thickness: t [m].
-        material: the link material (strength, E, nu).
         dynamics_wrench: (N, 5, 6) Pinocchio's ``data.f`` of joints 2..6 (joint frames),
             for the self-check; None skips it.
 
@@ -277,8 +271,8 @@ def check_out_of_plane(loads: LinkLoads, stresses: SectionStresses, t: Array,
     if dynamics_wrench is not None:
         mismatch = float(np.abs(np.asarray(dynamics_wrench) - joint_wrench_local(loads)).max())
     i_tilt = bearing.tilting_moment.argmax(axis=0)
-    tip_y = out_of_plane_tip_deflection(loads, lengths, thickness, material)
-    ei_weak, gj = _weak_axis_rigidities(loads.width, thickness, material)
+    tip_y = out_of_plane_tip_deflection(loads, lengths)
+    ei_weak, gj = weak_axis_rigidities(loads.sections)
     L = np.asarray(lengths, dtype=float)
     return OutOfPlaneCheck(
         layer_y=loads.layer_y,
@@ -287,7 +281,7 @@ def check_out_of_plane(loads: LinkLoads, stresses: SectionStresses, t: Array,
         peak_out_of_plane_stress=stresses.out_of_plane_bending.max(axis=0),
         peak_shear_stress=stresses.shear.max(axis=(0, 2)),
         peak_von_mises=vm,
-        von_mises_safety_factor=material.strength / vm,
+        von_mises_safety_factor=loads.sections.strength / vm,
         peak_radial_force=bearing.radial_force.max(axis=0),
         peak_axial_force=np.abs(bearing.axial_force).max(axis=0),
         peak_tilting_moment=bearing.tilting_moment.max(axis=0),

@@ -18,27 +18,31 @@ from numpy.typing import NDArray
 
 from pipeweld.config import Config
 from pipeweld.materials import Material
-from pipeweld.sizing.beams import euler_buckling_load, lateral_buckling_moment
+from pipeweld.sizing.beams import euler_buckling_load_of, lateral_buckling_moment_of
 from pipeweld.sizing.link_loads import LinkLoads, link_loads
 from pipeweld.sizing.out_of_plane import combined_stress
 
 Array = NDArray[np.float64]
 
 
-def buckling_factors(loads: LinkLoads, lengths: Array, thickness: float,
-                     material: Material) -> tuple[Array, Array]:
+def buckling_factors(loads: LinkLoads, lengths: Array) -> tuple[Array, Array]:
     """(5,) lateral-torsional and (5,) Euler buckling factors of links 2..6 [-].
 
-    Lateral: buckling moment / peak |M| over time and length; Euler: buckling
-    load / peak axial compression (inf when a link is never compressed). The
-    width is that of ``loads``.
+    Lateral: buckling moment / peak |M| over time and length
+    (:func:`pipeweld.sizing.beams.lateral_buckling_moment_of` with the weak-axis E I_y
+    and G J: narrow solids, and closed tubes, for which it is far above the other
+    limits); Euler: buckling load (E I_min, the lesser of both axes) / peak axial
+    compression (inf when a link is never compressed). The sections are those of
+    ``loads``.
     """
-    w = loads.width
-    lateral = (lateral_buckling_moment(lengths, w, thickness, material)
+    sec = loads.sections
+    lateral = (lateral_buckling_moment_of(lengths, sec.youngs_modulus * sec.i_weak,
+                                          sec.shear_modulus * sec.torsion_constant)
                / np.abs(loads.bending_moment).max(axis=(0, 2)))
     compression = np.maximum(0.0, -loads.axial_force.min(axis=(0, 2)))
+    i_min = np.minimum(sec.i_strong, sec.i_weak)
     with np.errstate(divide="ignore"):
-        euler = euler_buckling_load(lengths, w, thickness, material) / compression
+        euler = euler_buckling_load_of(lengths, sec.youngs_modulus * i_min) / compression
     return lateral, euler
 
 
@@ -98,7 +102,7 @@ def width_for_stress(q: Array, dq: Array, ddq: Array, cfg: Config, youngs_modulu
     """
     def peak_stress(w: float) -> float:
         loads = link_loads(q, dq, ddq, cfg, w, youngs_modulus)
-        return float(combined_stress(loads, cfg.robot.thickness).von_mises.max())
+        return float(combined_stress(loads).von_mises.max())
 
     return solve_width(peak_stress, limit, cfg.robot.width)
 
@@ -127,7 +131,7 @@ def section_scale_for_stability(q: Array, dq: Array, ddq: Array, cfg: Config,
     def instability(k: float) -> float:  # -(lowest buckling factor), decreases with k
         w, t = k * r.width, k * r.thickness
         loads = link_loads(q, dq, ddq, cfg, w, material.youngs_modulus, None, t)
-        lateral, euler = buckling_factors(loads, lengths, t, material)
+        lateral, euler = buckling_factors(loads, lengths)
         return -float(min(lateral.min(), euler.min()))
 
     return solve_width(instability, -target, 1.0)

@@ -19,6 +19,28 @@ rotation) and free at the outer end: lateral-torsional buckling under the
 in-plane bending moment, and Euler buckling under axial compression, both
 about the weak axis ``I_y = w t^3 / 12`` (t is along the joint axes).
 
+Sections (:mod:`pipeweld.robot.link_sections`): with ``robot.profiles`` = [] every
+link is the paper's solid w x t rectangle of ``structure.material``; with profiles
+named, each link has its profile's section and material, and every formula takes its
+own properties (Z, A, J, W_t, Q / (I s), E I_y, G J, E I_min). Ranges of validity:
+linear elastic small deflections (checked, ``linear_theory_valid``); Saint-Venant /
+Bredt torsion (tubes with t / min(h, b) up to ~0.15, all catalogue tubes are within
+0.10); lateral-torsional buckling by Timoshenko's cantilever formula (narrow solids;
+for closed tubes the same formula, with their large G J, gives factors far above the
+others: LTB does not govern them); elastic Euler buckling (slender links); local
+wall buckling of tubes is not modelled but flagged when a wall's flat width / t
+exceeds the EN 1999-1-1 class 3 limit (``slender_walls``). The width searches
+(``width_for_*``, ``section_scale_for_stability``) scale the solid rectangle and are
+inf with profiles named: :mod:`pipeweld.sizing.profile_selection` chooses profiles.
+
+Tip deflection along the weld: ``tip_normal_deflection_history`` is the component of
+the in-plane tip displacement along the pipe's outward normal at the tip, the one that
+changes the standoff (the arc gap); its range over the weld (max - min) is the part a
+static calibration cannot remove, held to ``structure.deflection_fraction`` x
+``weld.standoff``. The tangential component only moves the tip along the seam, which
+the seam motion sweeps anyway, so it is reported (``tip_deflection_range``, the
+diameter of the in-plane displacements) but not limited.
+
 Out of the arm plane the links are also loaded (:mod:`pipeweld.sizing.out_of_plane`):
 with the links stacked along the joint axes, each link carries the in-plane loads
 of the outer layers at an axial offset, so it twists and bends about its weak
@@ -43,8 +65,15 @@ from numpy.typing import NDArray
 from pipeweld.config import Config
 from pipeweld.materials import Material, get_material
 from pipeweld.motion.trajectory import SampledMotion
+from pipeweld.robot.link_sections import LinkSections
 from pipeweld.robot.model import STANDARD_GRAVITY
-from pipeweld.sizing.link_loads import LOADED_LINK_NAMES, link_loads, outstretched_q, section_stress
+from pipeweld.sizing.link_loads import (
+    LOADED_LINK_NAMES,
+    LinkLoads,
+    link_loads,
+    outstretched_q,
+    section_stress,
+)
 from pipeweld.sizing.out_of_plane import OutOfPlaneCheck, check_out_of_plane, combined_stress
 from pipeweld.sizing.section_sizing import (
     buckling_factors,
@@ -58,6 +87,7 @@ __all__ = [
     "SMALL_DEFLECTION_RATIO",
     "StructureCheck",
     "check_structure",
+    "tip_normal_deflection",
 ]
 
 Array = NDArray[np.float64]
@@ -69,7 +99,7 @@ class StructureCheck:
     """Result of the structural check of links 2..6 over a trajectory.
 
     Attributes:
-        material: the link material.
+        material: the link material (``structure.material``; with profiles, link 2's).
         width: link width w, in the arm plane [m].
         thickness: link thickness t [m].
         peak_moment: (5,) max |M| over time and length [N m].
@@ -105,6 +135,12 @@ class StructureCheck:
         tip_deflection_history: (N, 2) tip displacement x, z at each sample [m].
         t: (N,) sample times [s].
         link_lengths: L2..L6 [m].
+        sections: the sections of links 2..6 (profiles or the solid rectangle).
+        tip_normal_deflection_history: (N,) tip displacement along the pipe's outward
+            normal at the tip [m].
+        tip_normal_deflection_range: its max - min over the weld [m].
+        varying_deflection_limit: ``structure.deflection_fraction`` x ``weld.standoff`` [m].
+        buckling_target: ``structure.buckling_factor`` [-].
     """
 
     material: Material
@@ -137,6 +173,21 @@ class StructureCheck:
     tip_deflection_history: Array
     t: Array
     link_lengths: tuple[float, ...]
+    sections: LinkSections
+    tip_normal_deflection_history: Array
+    tip_normal_deflection_range: float
+    varying_deflection_limit: float
+    buckling_target: float
+
+    @property
+    def fails_varying_deflection(self) -> bool:
+        """True when the varying normal tip deflection exceeds its limit."""
+        return self.tip_normal_deflection_range > self.varying_deflection_limit
+
+    @property
+    def slender_walls(self) -> tuple[bool, ...]:
+        """Per link: a tube wall above the EN 1999-1-1 class 3 limit (local buckling)."""
+        return tuple(bool(v) for v in self.sections.slender_walls)
 
     @property
     def fails_strength(self) -> bool:
@@ -187,6 +238,14 @@ class StructureCheck:
             })
         return {
             "material": self.material.name,
+            "profiles": list(self.sections.names),
+            "link_masses_kg": [float(v) for v in self.sections.mass_per_length
+                               * np.asarray(self.link_lengths)],
+            "slender_walls": list(self.slender_walls),
+            "tip_normal_deflection_range_m": self.tip_normal_deflection_range,
+            "varying_deflection_limit_m": self.varying_deflection_limit,
+            "fails_varying_deflection": self.fails_varying_deflection,
+            "buckling_target": self.buckling_target,
             "strength_Pa": self.material.strength,
             "strength_kind": self.material.strength_kind,
             "youngs_modulus_Pa": self.material.youngs_modulus,
@@ -237,48 +296,53 @@ def check_structure(traj: SampledMotion, cfg: Config) -> StructureCheck:
     Raises:
         ConfigError: when ``structure.material`` is unknown.
     """
-    mat = get_material(cfg.structure.material)
+    r = cfg.robot
+    mat = get_material(_profile_material(cfg) if r.profiles else cfg.structure.material)
     q, dq, ddq = (np.atleast_2d(np.asarray(v, dtype=float)) for v in (traj.q, traj.dq, traj.ddq))
     t = np.asarray(traj.t, dtype=float).reshape(-1)
-    r = cfg.robot
-    loads = link_loads(q, dq, ddq, cfg, youngs_modulus=mat.youngs_modulus)
+    loads = link_loads(q, dq, ddq, cfg)
+    sec = loads.sections
     # the in-plane peaks first, so that their (N, 5, S) arrays are gone before the others
-    peak = section_stress(loads, r.thickness).max(axis=(0, 2))
+    peak = section_stress(loads).max(axis=(0, 2))
     absm = np.abs(loads.bending_moment)
     flat = absm.transpose(1, 0, 2).reshape(5, -1).argmax(axis=1)
     i_t, i_s = np.unravel_index(flat, (q.shape[0], absm.shape[2]))
     peak_moment = absm[i_t, np.arange(5), i_s]
     del absm
-    combined = combined_stress(loads, r.thickness)
+    combined = combined_stress(loads)
     tip = loads.tip_deflection_in_world
+    tip_normal = tip_normal_deflection(loads, q, cfg)
     tip_norm = np.linalg.norm(tip, axis=-1)
     tip_range = _diameter(tip)
     limit = cfg.structure.deflection_limit or cfg.weld.standoff
     sel = worst_samples(combined.von_mises, tip_norm)
     target = cfg.structure.target_factor
-    w_strength = width_for_stress(q[sel], dq[sel], ddq[sel], cfg, mat.youngs_modulus,
-                                  mat.strength / target)
-    w_deflection = (width_for_deflection(q[sel], dq[sel], ddq[sel], cfg, mat.youngs_modulus,
-                                         limit) if limit > 0 else math.inf)
     L = np.asarray(r.lengths)
-    lateral, euler = buckling_factors(loads, L, r.thickness, mat)
-    k_stable = section_scale_for_stability(q[sel], dq[sel], ddq[sel], cfg, mat, target)
+    w_strength = w_deflection = k_stable = math.inf  # the searches scale the solid only
+    if not r.profiles:
+        w_strength = width_for_stress(q[sel], dq[sel], ddq[sel], cfg, mat.youngs_modulus,
+                                      mat.strength / target)
+        w_deflection = (width_for_deflection(q[sel], dq[sel], ddq[sel], cfg,
+                                             mat.youngs_modulus, limit)
+                        if limit > 0 else math.inf)
+        k_stable = section_scale_for_stability(q[sel], dq[sel], ddq[sel], cfg, mat, target)
+    lateral, euler = buckling_factors(loads, L)
     q0 = outstretched_q(cfg)[None]
-    straight = link_loads(q0, 0 * q0, 0 * q0, cfg, youngs_modulus=mat.youngs_modulus)
+    straight = link_loads(q0, 0 * q0, 0 * q0, cfg)
     mismatch, wrench = None, None
     dyn = getattr(traj, "dynamics", None)
     if dyn is not None and getattr(dyn, "effort", None) is not None:
         mismatch = float(np.abs(np.asarray(dyn.effort) - loads.joint_effort).max())
     if dyn is not None and getattr(dyn, "spatial_force_local", None) is not None:
         wrench = np.asarray(dyn.spatial_force_local)[:, 1:6]  # joints 2..6
-    oop = check_out_of_plane(loads, combined, t, L, r.thickness, mat, wrench)
+    oop = check_out_of_plane(loads, combined, t, L, wrench)
     return StructureCheck(
         material=mat, width=r.width, thickness=r.thickness,
         peak_moment=peak_moment, peak_moment_station=loads.stations[
             np.arange(5), i_s], peak_moment_time=t[i_t] if len(t) == len(q) else i_t * 0.0,
         peak_stress=peak,
-        peak_bending_stress=peak_moment * (0.5 * r.width) / (r.thickness * r.width**3 / 12),
-        safety_factor=mat.strength / peak,
+        peak_bending_stress=peak_moment / sec.z_strong,
+        safety_factor=sec.strength / peak,
         peak_link_deflection=np.abs(loads.end_deflection).max(axis=0),
         peak_tip_deflection=float(tip_norm.max()),
         peak_tip_deflection_time=float(t[int(tip_norm.argmax())]) if len(t) == len(q) else 0.0,
@@ -286,16 +350,42 @@ def check_structure(traj: SampledMotion, cfg: Config) -> StructureCheck:
         peak_tool_angle_error=float(np.abs(loads.end_slope.sum(axis=1)).max()),
         deflection_limit=float(limit), target_factor=target,
         width_for_target_factor=w_strength, width_for_deflection_limit=w_deflection,
-        outstretched_root_stress=float(section_stress(straight, r.thickness)[0, 0, 0]),
+        outstretched_root_stress=float(section_stress(straight)[0, 0, 0]),
         outstretched_tip_deflection=float(np.linalg.norm(straight.tip_deflection_in_world)),
-        self_weight_deflection=(r.density * r.width * r.thickness * STANDARD_GRAVITY * L**4
-                                / (8.0 * mat.youngs_modulus * r.thickness * r.width**3 / 12.0)),
+        self_weight_deflection=(sec.mass_per_length * STANDARD_GRAVITY * L**4
+                                / (8.0 * sec.youngs_modulus * sec.i_strong)),
         lateral_buckling_factor=lateral, euler_buckling_factor=euler,
         section_scale_for_stability=k_stable,
         effort_mismatch=mismatch, out_of_plane=oop,
         stress_history=combined.von_mises.max(axis=2),
         tip_deflection_history=tip, t=t, link_lengths=tuple(r.lengths),
+        sections=sec, tip_normal_deflection_history=tip_normal,
+        tip_normal_deflection_range=float(np.ptp(tip_normal)) if len(tip_normal) else 0.0,
+        varying_deflection_limit=cfg.structure.deflection_fraction * cfg.weld.standoff,
+        buckling_target=cfg.structure.buckling_factor,
     )
+
+
+def _profile_material(cfg: Config) -> str:
+    from pipeweld.parts.profiles import get_profile
+
+    return get_profile(cfg.robot.profiles[0], "robot.profiles[0]").material
+
+
+def tip_normal_deflection(loads: LinkLoads, q: Array, cfg: Config) -> Array:
+    """(N,) in-plane tip displacement along the pipe's outward normal at the tip [m].
+
+    The tip sits at joint 2, (0, q1) in world x, z, plus the links; the normal is the
+    unit vector from the pipe axis (pipe.distance, pipe.centre_height) to it. Positive:
+    the tip moves away from the pipe (the standoff grows).
+    """
+    L = np.asarray(cfg.robot.lengths, dtype=float)
+    th = loads.link_angle
+    tip = np.stack([np.sum(L * np.cos(th), axis=1),
+                    np.asarray(q)[:, 0] + np.sum(L * np.sin(th), axis=1)], axis=-1)
+    radial = tip - np.array([cfg.pipe.distance, cfg.pipe.centre_height])
+    radial /= np.maximum(np.linalg.norm(radial, axis=-1, keepdims=True), 1e-12)
+    return np.einsum("ni,ni->n", loads.tip_deflection_in_world, radial)
 
 
 def _diameter(points: Array) -> float:

@@ -7,6 +7,12 @@ robot:
   thickness: 0.004          # link section along the joint axes, paper Sec. 4 [m]
   density: 1190.0           # Plexiglas, 1.19 g/cm^3, paper Sec. 4 [kg/m^3]
   torch_mass: 0.0           # payload at the electrode tip; the paper has none [kg]
+  # catalogue profiles of links 2..6, names in robot_description/config/profiles.yaml, e.g.
+  # [al6061_t6_rect_100x50x4, ...]; [] = the paper's solid width x thickness bar of density
+  # and structure.material. A profile's own material sets its link's density, E and strength;
+  # width x thickness is then the envelope the layers are stacked and cleared at (each
+  # profile must fit in it).
+  profiles: []
   joint_limit: 12.566370614359172  # revolute limit +-4 pi; the weld winds joints past +-180 deg [rad]
   velocity_limit: 1.0       # revolute joint speed limit written to the URDF [rad/s]
   effort_limit: 2000.0      # revolute joint torque limit written to the URDF [N m]
@@ -61,9 +67,11 @@ motors:
   screw_efficiency: 0.9     # q1 ball screw efficiency (trapezoidal screw ~0.4) [-]
   safety_factor: 2.0        # motor torque available / required [-]
 structure:
-  material: pmma            # link material, key of pipeweld/data/materials.yaml (pmma, al6061_t6)
+  material: pmma            # material of links without a profile, key of pipeweld/data/materials.yaml (pmma, al6061_t6, al6063_t6)
   deflection_limit: 0.0     # max arm tip deflection; 0 means weld.standoff [m]
   target_factor: 2.0        # safety factor the suggested link width aims at [-]
+  buckling_factor: 2.0      # least lateral-torsional and Euler buckling factor a design needs (>= 2) [-]
+  deflection_fraction: 0.2  # varying tip deflection normal to the pipe <= this x weld.standoff [-]
   stations: 41              # evaluation stations along each link [-]
 verify:
   enabled: true             # pipeweld weld simulates the weld through the forward dynamics (ABA, RK4)

@@ -39,7 +39,7 @@ def test_outstretched_link6_is_a_horizontal_cantilever(paper_cfg):
         np.testing.assert_allclose(loads.end_slope[0, 4],
                                    -(w_per_m * L**3 / 6 + P * L**2 / 2) / _ei(cfg), rtol=1e-12)
         # stress at the root: sigma = M c / I with c = w/2, I = t w^3/12
-        sigma = section_stress(loads, r.thickness)[0, 4, 0]
+        sigma = section_stress(loads)[0, 4, 0]
         assert sigma == pytest.approx(6 * (w_per_m * L**2 / 2 + P * L) / (r.thickness * r.width**2))
 
 
@@ -62,7 +62,7 @@ def test_outstretched_arm_is_one_long_cantilever(paper_cfg):
 
 def test_paper_prototype_root_stress_about_222_mpa(paper_cfg):
     loads = link_loads(*_static(outstretched_q(paper_cfg)), paper_cfg)
-    sigma = section_stress(loads, paper_cfg.robot.thickness)[0, 0, 0]
+    sigma = section_stress(loads)[0, 0, 0]
     assert sigma == pytest.approx(222e6, rel=0.01)
 
 

@@ -164,7 +164,7 @@ def test_combined_stress_of_the_straight_arm_by_hand(paper_cfg):
     q[1, 1] = np.pi / 2
     z = np.zeros_like(q)
     loads = link_loads(q, z, z, cfg)
-    s = combined_stress(loads, t)
+    s = combined_stress(loads)
     alpha = torsion_coefficients(w, t)[0]
     # out: T = -m_x, M_n = 0, in-plane moment and shear at the root
     m_in, v = abs(loads.bending_moment[0, 0, 0]), abs(loads.shear_force[0, 0, 0])
@@ -186,7 +186,7 @@ def test_combined_stress_of_the_straight_arm_by_hand(paper_cfg):
 def test_out_of_plane_bending_stress_does_not_fall_with_the_width(paper_cfg):
     """M_n grows as w (the link masses), w t^2 / 6 too: the stress has a floor set by t."""
     q, dq, ddq = _states(paper_cfg, 4, seed=8)
-    stresses = [combined_stress(link_loads(q, dq, ddq, paper_cfg, w), 0.004)
+    stresses = [combined_stress(link_loads(q, dq, ddq, paper_cfg, w))
                 for w in (0.03, 0.3)]
     np.testing.assert_allclose(stresses[0].out_of_plane_bending,
                                stresses[1].out_of_plane_bending, rtol=1e-12, atol=1e-6)
@@ -203,7 +203,7 @@ def test_tip_deflection_along_y_equals_the_unit_load_integral(paper_cfg, other_c
         r = cfg.robot
         mat = get_material(cfg.structure.material)
         loads = link_loads(*_states(cfg, 7, seed=12), cfg)
-        got = out_of_plane_tip_deflection(loads, np.asarray(r.lengths), r.thickness, mat)
+        got = out_of_plane_tip_deflection(loads, np.asarray(r.lengths))
         ei = mat.youngs_modulus * r.width * r.thickness**3 / 12
         gj = mat.youngs_modulus / (2 * (1 + mat.poisson_ratio)) * torsion_constant(
             r.width, r.thickness)

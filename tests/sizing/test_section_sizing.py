@@ -57,7 +57,7 @@ def test_buckling_factors_by_hand(paper_cfg):
     q[:, 0] = paper_cfg.pipe.centre_height
     loads = link_loads(q, 0 * q, 0 * q, paper_cfg, stations=6)
     L = np.asarray(r.lengths)
-    lateral, euler = buckling_factors(loads, L, r.thickness, mat)
+    lateral, euler = buckling_factors(loads, L)
     for j in range(5):
         m_peak = np.abs(loads.bending_moment[:, j]).max()
         assert lateral[j] == pytest.approx(
@@ -76,7 +76,7 @@ def test_widths_meet_their_limits_exactly(paper_cfg):
     e_mod = get_material("pmma").youngs_modulus
     w = width_for_stress(q, z, z, cfg, e_mod, 10e6)
     loads = link_loads(q, z, z, cfg, w, e_mod)
-    stress = combined_stress(loads, cfg.robot.thickness).von_mises.max()
+    stress = combined_stress(loads).von_mises.max()
     assert stress <= 10e6
     assert stress == pytest.approx(10e6, rel=1e-5)
     w = width_for_deflection(q, z, z, cfg, e_mod, 0.005)
@@ -85,6 +85,5 @@ def test_widths_meet_their_limits_exactly(paper_cfg):
     k = section_scale_for_stability(q, z, z, cfg, get_material("pmma"), 2.0)
     r = cfg.robot
     loads = link_loads(q, z, z, cfg, k * r.width, e_mod, None, k * r.thickness)
-    lat, eul = buckling_factors(loads, np.asarray(r.lengths), k * r.thickness,
-                                get_material("pmma"))
+    lat, eul = buckling_factors(loads, np.asarray(r.lengths))
     assert min(lat.min(), eul.min()) == pytest.approx(2.0, rel=1e-5)
