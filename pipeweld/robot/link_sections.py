@@ -23,7 +23,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.config import Config
-from pipeweld.materials import get_material
+from pipeweld.materials import Material, get_material
 from pipeweld.parts.profiles import Profile, get_profile, slender_wall_limit, solid_rectangle
 
 Array = NDArray[np.float64]
@@ -95,9 +95,17 @@ class LinkSections:
         return self.wall_slenderness > self.slender_limit
 
 
-def sections_of(profiles: tuple[Profile, ...]) -> LinkSections:
-    """The section properties of five profiles."""
-    mats = [get_material(p.material) for p in profiles]
+def sections_of(profiles: tuple[Profile, ...],
+                materials: dict[str, Material] | None = None) -> LinkSections:
+    """The section properties of five profiles.
+
+    Args:
+        profiles: links 2..6.
+        materials: the material table (:func:`pipeweld.materials.load_materials`), to
+            spare re-reading it in a search; default read here.
+    """
+    mats = [get_material(p.material) if materials is None else materials[p.material]
+            for p in profiles]
 
     def col(values: list[float]) -> Array:
         return np.asarray(values, dtype=float)

@@ -1,0 +1,305 @@
+"""Choose catalogue profiles for links 2..6: the lightest (or cheapest) arm that holds.
+
+:func:`select_profiles` picks, for links 2..6, profiles of
+``robot_description/config/profiles.yaml`` meeting, along a trajectory:
+
+* each link's von Mises safety factor >= ``structure.target_factor``;
+* its lateral-torsional and Euler buckling factors >= ``structure.buckling_factor``;
+* the varying part of the tip deflection normal to the pipe (max - min over the weld,
+  :func:`pipeweld.sizing.structure.tip_normal_deflection`) <=
+  ``structure.deflection_fraction`` x ``weld.standoff``: a whole-arm constraint.
+
+Search. The loads on link k depend on its own section and on the links outboard of it
+(their masses), never on the links inboard; so the strength and buckling pass runs from
+link 6 inward and gives each link the lightest profile that holds with its outboard
+links chosen: for those two constraints alone this is the lightest arm (a lighter link
+never loads its inboard links more). The deflection then is improved greedily: at each
+step every link is tried on the next stiffer profile (in-plane E I above its own, the
+lightest such), its inboard links are re-fixed for strength, and the step with the
+largest reduction of the varying deflection per added kilogram is taken, until the
+limit holds or no step reduces it. Greedy is not exhaustive (5 links x ~100 profiles),
+but every step is feasible and the result is checked on every sample at the end.
+
+Loads: the planar recursion of :func:`pipeweld.sizing.link_loads.link_loads` on the
+trajectory's joint states, rebuilt for each trial (the masses change with the
+profiles); so the same masses as the dynamics, the actuators' included when the model
+carries them. Only the samples that bound the criteria at the configured sections
+are used during the search (:func:`pipeweld.sizing.section_sizing.worst_samples`, and
+the extremes of the normal deflection); the result is re-checked on all of them.
+
+The chosen profiles fit the envelope ``ProfileSelection.envelope`` (largest depth x
+breadth), which must become robot.width x robot.thickness for a config that names them
+(:func:`selection_overrides`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pipeweld.config import Config
+from pipeweld.materials import load_materials
+from pipeweld.motion.trajectory import SampledMotion
+from pipeweld.parts.profiles import Profile, load_profiles
+from pipeweld.robot.link_sections import LinkSections, link_sections, sections_of
+from pipeweld.sizing.link_loads import LinkLoads, link_loads
+from pipeweld.sizing.out_of_plane import combined_stress
+from pipeweld.sizing.section_sizing import buckling_factors, worst_samples
+from pipeweld.sizing.structure import tip_normal_deflection
+
+Array = NDArray[np.float64]
+#: Greedy stiffening steps at most (each adds mass; the catalogue has ~100 sizes).
+MAX_STEPS = 200
+#: Stations per link during the search (the check at the end uses structure.stations).
+SEARCH_STATIONS = 9
+#: Searches at most: a new one when the check on every sample finds a worse sample.
+MAX_ROUNDS = 3
+
+
+@dataclass(frozen=True)
+class ProfileSelection:
+    """The chosen profiles of links 2..6 and what they achieve (on every sample).
+
+    Attributes:
+        names: five catalogue names, usable as robot.profiles (with ``envelope``).
+        safety_factor: (5,) von Mises safety factors [-].
+        lateral_buckling_factor: (5,) [-].
+        euler_buckling_factor: (5,) [-] (inf: never compressed).
+        varying_deflection: max - min of the tip deflection normal to the pipe [m].
+        deflection_limit: structure.deflection_fraction x weld.standoff [m].
+        ok: every constraint holds.
+        binding: when not ok, (constraint, required, best achieved); else None.
+        total_mass: mass of links 2..6 [kg].
+        total_price: estimated price of links 2..6 [EUR] (estimate), None if unpriced.
+        envelope: (largest depth, largest breadth) [m]: robot.width, robot.thickness.
+        slender_walls: (5,) a tube wall beyond the EN 1999-1-1 class 3 limit.
+    """
+
+    names: tuple[str, ...]
+    safety_factor: Array
+    lateral_buckling_factor: Array
+    euler_buckling_factor: Array
+    varying_deflection: float
+    deflection_limit: float
+    ok: bool
+    binding: tuple[str, float, float] | None
+    total_mass: float
+    total_price: float | None
+    envelope: tuple[float, float]
+    slender_walls: tuple[bool, ...]
+
+    def __post_init__(self) -> None:
+        if len(self.names) != 5 or (self.ok != (self.binding is None)):
+            raise ValueError("a ProfileSelection has 5 names, and a binding iff not ok")
+
+
+def selection_overrides(selection: ProfileSelection) -> dict[str, object]:
+    """The dotted config overrides that make a config use ``selection``."""
+    return {"robot.profiles": list(selection.names), "robot.width": selection.envelope[0],
+            "robot.thickness": selection.envelope[1]}
+
+
+@dataclass(frozen=True)
+class _Scores:
+    factor: Array  # (5,) min(vm / target, buckling / target), per link
+    vm: Array
+    lateral: Array
+    euler: Array
+    varying: float
+    loads: LinkLoads
+    normal: Array
+
+
+class _Evaluator:
+    """Loads and scores of a choice of five profiles on a set of samples."""
+
+    def __init__(self, traj: SampledMotion, cfg: Config, rows: NDArray[np.intp] | None,
+                 stations: int | None = None):
+        q, dq, ddq = (np.atleast_2d(np.asarray(v, dtype=float))
+                      for v in (traj.q, traj.dq, traj.ddq))
+        self.q, self.dq, self.ddq = (q, dq, ddq) if rows is None else (q[rows], dq[rows],
+                                                                          ddq[rows])
+        self.cfg = cfg
+        self.stations = stations
+        self.lengths = np.asarray(cfg.robot.lengths, dtype=float)
+        self.materials = load_materials()
+        self._cache: dict[tuple[str, ...], _Scores] = {}
+
+    def sections(self, choice: tuple[Profile, ...]) -> LinkSections:
+        return sections_of(choice, self.materials)
+
+    def rigidity(self, p: Profile) -> float:
+        """In-plane E I [N m^2]."""
+        return self.materials[p.material].youngs_modulus * p.i_strong
+
+    def scores(self, choice: tuple[Profile, ...]) -> _Scores:
+        key = tuple(p.name for p in choice)
+        if key not in self._cache:
+            self._cache[key] = self._scores(choice)
+        return self._cache[key]
+
+    def _scores(self, choice: tuple[Profile, ...]) -> _Scores:
+        c = self.cfg.construction
+        sec = self.sections(choice)
+        side = 1.0 if c.side == "+y" else -1.0
+        pitch = float(sec.breadth.max()) + c.gap if c.kind == "stacked" else 0.0
+        loads = link_loads(self.q, self.dq, self.ddq, self.cfg, stations=self.stations,
+                           layer_y=side * pitch * np.arange(5), sections=sec)
+        vm = sec.strength / combined_stress(loads).von_mises.max(axis=(0, 2))
+        lateral, euler = buckling_factors(loads, self.lengths)
+        s = self.cfg.structure
+        factor = np.minimum(vm / s.target_factor,
+                            np.minimum(lateral, euler) / s.buckling_factor)
+        normal = tip_normal_deflection(loads, self.q, self.cfg)
+        return _Scores(factor=factor, vm=vm, lateral=lateral, euler=euler,
+                       varying=float(np.ptp(normal)), loads=loads, normal=normal)
+
+
+def _candidates(objective: str) -> list[Profile]:
+    table = list(load_profiles().values())
+    if objective == "price":
+        return sorted(table, key=lambda p: (p.price_per_metre is None,
+                                            p.price_per_metre or 0.0, p.mass_per_metre))
+    return sorted(table, key=lambda p: p.mass_per_metre)
+
+
+def _fix_strength(ev: _Evaluator, choice: list[Profile], links: range,
+                  cands: list[Profile]) -> tuple[bool, int, float]:
+    """Give links ``links`` (outermost first) their lightest holding profile, in place.
+
+    A link keeps its profile when it holds. Returns (all held, the first failing
+    link's index, its best factor).
+    """
+    for j in links:
+        if ev.scores(tuple(choice)).factor[j] >= 1.0:
+            continue
+        best, best_f = choice[j], -math.inf
+        for p in cands:
+            trial = choice.copy()
+            trial[j] = p
+            f = float(ev.scores(tuple(trial)).factor[j])
+            if f >= 1.0:
+                best, best_f = p, f
+                break
+            if f > best_f:
+                best, best_f = p, f
+        choice[j] = best
+        if best_f < 1.0:
+            return False, j, best_f
+    return True, -1, 1.0
+
+
+def _stiffen(ev: _Evaluator, choice: list[Profile], cands: list[Profile],
+             limit: float) -> list[Profile]:
+    """Greedy: the feasible one-link stiffening with the best deflection drop per kg."""
+    L = ev.lengths
+    current = ev.scores(tuple(choice)).varying
+    for _ in range(MAX_STEPS):
+        if current <= limit:
+            break
+        best: tuple[float, list[Profile], float] | None = None
+        mass0 = sum(p.mass_per_metre * length for p, length in zip(choice, L, strict=True))
+        for j in range(5):
+            ei = ev.rigidity(choice[j])
+            stiffer = [p for p in cands if ev.rigidity(p) > ei * 1.0001]
+            if not stiffer:
+                continue
+            trial = choice.copy()
+            for p in sorted(stiffer, key=lambda p: p.mass_per_metre):  # the lightest that holds
+                trial[j] = p
+                if ev.scores(tuple(trial)).factor[j] >= 1.0:
+                    break
+            else:
+                continue
+            held, _, _ = _fix_strength(ev, trial, range(j - 1, -1, -1), cands)
+            if not held:
+                continue
+            varying = ev.scores(tuple(trial)).varying
+            added = sum(p.mass_per_metre * length for p, length in zip(trial, L, strict=True))
+            gain = (current - varying) / max(added - mass0, 1e-9)
+            if varying < current and (best is None or gain > best[0]):
+                best = (gain, trial, varying)
+        if best is None:
+            break
+        choice, current = best[1], best[2]
+    return choice
+
+
+def select_profiles(traj: SampledMotion, cfg: Config, objective: str = "mass",
+                    keep: int = 8) -> ProfileSelection:
+    """The lightest (``objective="price"``: cheapest) catalogue profiles that hold.
+
+    Args:
+        traj: the trajectory (``q``, ``dq``, ``ddq`` (N, 6), ``t``).
+        cfg: the configuration (link lengths, construction, structure limits, standoff).
+        objective: ``mass`` or ``price`` (estimated prices, the catalogue's).
+        keep: samples kept per criterion during the search.
+
+    Returns:
+        The selection, checked on every sample.
+    """
+    if objective not in ("mass", "price"):
+        raise ValueError(f"objective must be 'mass' or 'price', got {objective!r}")
+    cands = _candidates(objective)
+    full = _Evaluator(traj, cfg, None)
+    limit = cfg.structure.deflection_fraction * cfg.weld.standoff
+    q = full.q
+    start = link_loads(q, full.dq, full.ddq, cfg, stations=3, sections=link_sections(cfg))
+    rows = _bounding_rows(start, tip_normal_deflection(start, q, cfg), keep)
+    for _ in range(MAX_ROUNDS):
+        ev = _Evaluator(traj, cfg, rows, SEARCH_STATIONS)
+        choice = [cands[0]] * 5
+        held, failing, best_f = _fix_strength(ev, choice, range(4, -1, -1), cands)
+        if held:
+            choice = _stiffen(ev, choice, cands, limit)
+        final = full.scores(tuple(choice))
+        seen = ev.scores(tuple(choice))
+        missed = (np.any((final.factor < 1.0) & (seen.factor >= 1.0))
+                  or (final.varying > limit >= seen.varying))
+        more = np.union1d(rows, _bounding_rows(final.loads, final.normal, keep))
+        if not missed or len(more) == len(rows):
+            break
+        rows = more
+    return _result(full, tuple(choice), limit, None if held else (failing, best_f))
+
+
+def _bounding_rows(loads: LinkLoads, normal: Array, keep: int) -> NDArray[np.intp]:
+    """The samples that bound stress, buckling and the normal deflection's range."""
+    per_link = [np.argsort(np.abs(loads.bending_moment).max(axis=2)[:, j])[-keep:]
+                for j in range(5)]
+    per_link += [np.argsort(loads.axial_force.min(axis=2)[:, j])[:keep] for j in range(5)]
+    order = np.argsort(normal)
+    return np.unique(np.concatenate([
+        worst_samples(combined_stress(loads).von_mises, np.abs(normal), keep),
+        *per_link, order[:keep], order[-keep:]]))
+
+
+def _result(full: _Evaluator, choice: tuple[Profile, ...], limit: float,
+            failed: tuple[int, float] | None) -> ProfileSelection:
+    s = full.scores(choice)
+    sec = full.sections(choice)
+    st = full.cfg.structure
+    binding: tuple[str, float, float] | None = None
+    j = int(np.argmin(s.factor)) if failed is None else failed[0]
+    if s.factor[j] < 1.0:
+        vm_short = s.vm[j] / st.target_factor <= min(s.lateral[j], s.euler[j]) / st.buckling_factor
+        binding = ((f"link{j + 2} safety factor", st.target_factor, float(s.vm[j])) if vm_short
+                   else (f"link{j + 2} buckling factor", st.buckling_factor,
+                         float(min(s.lateral[j], s.euler[j]))))
+    elif s.varying > limit:
+        binding = ("varying tip deflection normal to the pipe [m]", limit, s.varying)
+    mass = float(np.sum(sec.mass_per_length * full.lengths))
+    prices = [p.price_per_metre for p in choice]
+    price = (None if any(v is None for v in prices)
+             else float(sum(v * length for v, length in zip(prices, full.lengths, strict=True)
+                            if v is not None)))
+    return ProfileSelection(
+        names=tuple(p.name for p in choice), safety_factor=s.vm,
+        lateral_buckling_factor=s.lateral, euler_buckling_factor=s.euler,
+        varying_deflection=s.varying, deflection_limit=limit, ok=binding is None,
+        binding=binding, total_mass=mass, total_price=price,
+        envelope=(float(sec.depth.max()), float(sec.breadth.max())),
+        slender_walls=tuple(bool(v) for v in sec.slender_walls))
