@@ -19,7 +19,7 @@ Ranges of validity:
   torsion by Bredt's formulas on the wall's median line,
   ``J = 4 A_m^2 t / p_m``, ``tau = T / (2 A_m t)``. Bredt is exact as t/b -> 0 and
   within a few per cent up to t / min(h, b) of about 0.15 (every catalogue tube is
-  at most 0.10, :attr:`Profile.thin_wall_ratio`); beyond that it overestimates J;
+  at most 0.15, :attr:`Profile.thin_wall_ratio`); beyond that it overestimates J;
 * local buckling of the tube walls: :attr:`Profile.wall_slenderness` (flat width /
   t of the widest wall) against the EN 1999-1-1 Table 6.2 class 3 limit for internal
   parts of heat-treated alloys (class A), ``22 eps``, ``eps = sqrt(250 MPa / f_o)``

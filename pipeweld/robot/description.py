@@ -64,6 +64,7 @@ def xacro_args(cfg: Config) -> dict[str, str]:
         "torch_stickout": t.stickout,
     }
     words = {
+        "profiles": ",".join(r.profiles) if r.profiles else "[]",
         "construction_kind": c.kind,
         "construction_side": c.side,
         "construction_column": c.column,

@@ -25,7 +25,7 @@ named, each link has its profile's section and material, and every formula takes
 own properties (Z, A, J, W_t, Q / (I s), E I_y, G J, E I_min). Ranges of validity:
 linear elastic small deflections (checked, ``linear_theory_valid``); Saint-Venant /
 Bredt torsion (tubes with t / min(h, b) up to ~0.15, all catalogue tubes are within
-0.10); lateral-torsional buckling by Timoshenko's cantilever formula (narrow solids;
+0.15); lateral-torsional buckling by Timoshenko's cantilever formula (narrow solids;
 for closed tubes the same formula, with their large G J, gives factors far above the
 others: LTB does not govern them); elastic Euler buckling (slender links); local
 wall buckling of tubes is not modelled but flagged when a wall's flat width / t

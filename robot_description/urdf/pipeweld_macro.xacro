@@ -51,11 +51,11 @@
        inertial is always the uniform bar of `length`. `y` [m] shifts everything along
        local y and `box_depth` (default: thickness) is the box's extent along the joint
        axes: both only for the '-z' link, the column (its local y is world y). -->
-  <xacro:macro name="pipeweld_box_link" params="name length axis rgba box_length:=-1 y:=0 box_depth:=-1">
+  <xacro:macro name="pipeweld_box_link" params="name length axis rgba box_length:=-1 y:=0 box_depth:=-1 index:=-1">
     <xacro:property name="m" value="${density * length * width * thickness}"/>
     <xacro:property name="lb" value="${length if box_length &lt; 0 else box_length}"/>
     <xacro:property name="db" value="${thickness if box_depth &lt; 0 else box_depth}"/>
-    <xacro:if value="${axis == 'x'}">
+    <xacro:if value="${axis == 'x' and (index &lt; 0 or not link_profiles)}">
       <!-- box dims: x = length, y = width (arm plane), z = thickness (joint axis) -->
       <xacro:property name="com_xyz" value="${0.5 * length} 0 0"/>
       <xacro:property name="origin_xyz" value="${0.5 * lb} 0 0"/>
@@ -63,6 +63,29 @@
       <xacro:property name="ixx" value="${m * (width**2 + thickness**2) / 12.0}"/>
       <xacro:property name="iyy" value="${m * (length**2 + thickness**2) / 12.0}"/>
       <xacro:property name="izz" value="${m * (length**2 + width**2) / 12.0}"/>
+    </xacro:if>
+    <!-- Link `index` (0 = link 2) of robot.profiles: its catalogue section, as
+         pipeweld/parts/profiles.py computes it (square corners): depth h in the arm plane
+         (local y), breadth b along the joint axis (local z), wall t (tubes); mass per metre
+         rho A; izz = m L^2/12 + rho L I_strong, iyy = m L^2/12 + rho L I_weak,
+         ixx = rho L (I_strong + I_weak). The box drawn and colliding is the outer h x b. -->
+    <xacro:if value="${axis == 'x' and index &gt;= 0 and link_profiles}">
+      <xacro:property name="_e" value="${profile_entries[link_profiles[index]]}"/>
+      <xacro:property name="_rho" value="${float(profile_catalogue['materials'][_e['material']]['density'])}"/>
+      <xacro:property name="_h" value="${float(_e['depth_mm']) * 1e-3}"/>
+      <xacro:property name="_b" value="${float(_e['breadth_mm']) * 1e-3}"/>
+      <xacro:property name="_t" value="${float(_e.get('wall_mm', 0.0)) * 1e-3}"/>
+      <xacro:property name="_hi" value="${_h - 2.0 * _t if _e['kind'] == 'tube' else 0.0}"/>
+      <xacro:property name="_bi" value="${_b - 2.0 * _t if _e['kind'] == 'tube' else 0.0}"/>
+      <xacro:property name="_is" value="${(_b * _h**3 - _bi * _hi**3) / 12.0}"/>
+      <xacro:property name="_iw" value="${(_h * _b**3 - _hi * _bi**3) / 12.0}"/>
+      <xacro:property name="m" value="${_rho * (_h * _b - _hi * _bi) * length}"/>
+      <xacro:property name="com_xyz" value="${0.5 * length} 0 0"/>
+      <xacro:property name="origin_xyz" value="${0.5 * lb} 0 0"/>
+      <xacro:property name="size" value="${lb} ${_h} ${_b}"/>
+      <xacro:property name="ixx" value="${_rho * length * (_is + _iw)}"/>
+      <xacro:property name="iyy" value="${m * length**2 / 12.0 + _rho * length * _iw}"/>
+      <xacro:property name="izz" value="${m * length**2 / 12.0 + _rho * length * _is}"/>
     </xacro:if>
     <xacro:if value="${axis == '-z'}">
       <!-- box dims: x = width (arm plane), y = thickness (joint axis), z = length (down) -->
@@ -143,16 +166,16 @@
 
     <!-- Joint k carries link k's layer offset: local z = world -y, so z = -layer_offset. -->
     <xacro:pipeweld_revolute name="joint2" parent="link1" child="link2" xyz="0 0 0" rpy="${pi/2} 0 0"/>
-    <xacro:pipeweld_box_link name="link2" length="${L2}" axis="x" rgba="0.95 0.55 0.10 1"/>
+    <xacro:pipeweld_box_link name="link2" length="${L2}" axis="x" index="0" rgba="0.95 0.55 0.10 1"/>
     <xacro:pipeweld_revolute name="joint3" parent="link2" child="link3" xyz="${L2} 0 ${-layer_offset if layer_offset != 0 else 0}" rpy="0 0 0"/>
-    <xacro:pipeweld_box_link name="link3" length="${L3}" axis="x" rgba="0.95 0.70 0.10 1"/>
+    <xacro:pipeweld_box_link name="link3" length="${L3}" axis="x" index="1" rgba="0.95 0.70 0.10 1"/>
     <xacro:pipeweld_revolute name="joint4" parent="link3" child="link4" xyz="${L3} 0 ${-layer_offset if layer_offset != 0 else 0}" rpy="0 0 0"/>
-    <xacro:pipeweld_box_link name="link4" length="${L4}" axis="x" rgba="0.95 0.55 0.10 1"/>
+    <xacro:pipeweld_box_link name="link4" length="${L4}" axis="x" index="2" rgba="0.95 0.55 0.10 1"/>
     <xacro:pipeweld_revolute name="joint5" parent="link4" child="link5" xyz="${L4} 0 ${-layer_offset if layer_offset != 0 else 0}" rpy="0 0 0"/>
-    <xacro:pipeweld_box_link name="link5" length="${L5}" axis="x" rgba="0.95 0.70 0.10 1"/>
+    <xacro:pipeweld_box_link name="link5" length="${L5}" axis="x" index="3" rgba="0.95 0.70 0.10 1"/>
     <xacro:pipeweld_revolute name="joint6" parent="link5" child="link6" xyz="${L5} 0 ${-layer_offset if layer_offset != 0 else 0}" rpy="0 0 0"/>
     <!-- inertial: the paper's uniform bar of length L6; the box ends at the torch's back -->
-    <xacro:pipeweld_box_link name="link6" length="${L6}" axis="x" rgba="0.95 0.55 0.10 1"
+    <xacro:pipeweld_box_link name="link6" length="${L6}" axis="x" index="4" rgba="0.95 0.55 0.10 1"
                              box_length="${link6_body_length}"/>
 
     <joint name="electrode_tip_joint" type="fixed">

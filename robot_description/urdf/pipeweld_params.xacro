@@ -17,6 +17,7 @@
   <xacro:arg name="width" default=""/>  <!-- link section in the arm plane [m]; empty: from the YAML -->
   <xacro:arg name="thickness" default=""/>  <!-- link section along the joint axes [m]; empty: from the YAML -->
   <xacro:arg name="density" default=""/>  <!-- link material density [kg/m^3]; empty: from the YAML -->
+  <xacro:arg name="profiles" default=""/>  <!-- catalogue profiles of links 2..6, comma-separated; [] = none (the solid width x thickness); empty: from the YAML -->
   <xacro:arg name="torch_mass" default=""/>  <!-- payload at the electrode tip [kg]; empty: from the YAML -->
   <xacro:arg name="joint_limit" default=""/>  <!-- revolute joints move in [-joint_limit, joint_limit] [rad]; empty: from the YAML -->
   <xacro:arg name="velocity_limit" default=""/>  <!-- revolute speed limit [rad/s]; empty: from the YAML -->
@@ -102,6 +103,14 @@
     value="${float(xacro.arg('torch_radius')) if xacro.arg('torch_radius') != '' else float(_torch.get('radius', 0.015))}"/>
   <xacro:property name="torch_stickout" lazy_eval="false"
     value="${float(xacro.arg('torch_stickout')) if xacro.arg('torch_stickout') != '' else float(_torch.get('stickout', 0.015))}"/>
+  <!-- Link profiles (robot.profiles): names of ../config/profiles.yaml, the catalogue that
+       pipeweld/parts/profiles.py reads too; [] or absent = the paper's solid links. -->
+  <xacro:property name="_profiles_arg" value="${xacro.arg('profiles')}" lazy_eval="false"/>
+  <xacro:property name="link_profiles" lazy_eval="false"
+    value="${([] if _profiles_arg == '[]' else _profiles_arg.split(',')) if _profiles_arg != '' else list(cfg['robot'].get('profiles') or [])}"/>
+  <xacro:property name="profile_catalogue" value="${xacro.load_yaml('../config/profiles.yaml')}" lazy_eval="false"/>
+  <xacro:property name="profile_entries" lazy_eval="false"
+    value="${dict([(e['name'], e) for e in profile_catalogue['profiles']])}"/>
   <!-- Derived values -->
   <!-- The construction (pipeweld/geometry/construction.py, arm_layout): link k (2..6) lies
        in layer k - 2, at world y = layer_sign * (k - 2) * layer_pitch; the column behind
