@@ -41,8 +41,9 @@ def buckling_factors(loads: LinkLoads, lengths: Array) -> tuple[Array, Array]:
                / np.abs(loads.bending_moment).max(axis=(0, 2)))
     compression = np.maximum(0.0, -loads.axial_force.min(axis=(0, 2)))
     i_min = np.minimum(sec.i_strong, sec.i_weak)
-    with np.errstate(divide="ignore"):
-        euler = euler_buckling_load_of(lengths, sec.youngs_modulus * i_min) / compression
+    load = euler_buckling_load_of(lengths, sec.youngs_modulus * i_min)
+    # compression may be -0.0 (axial force exactly 0, the tip of a hanging link): inf, not -inf
+    euler = np.divide(load, compression, out=np.full(5, np.inf), where=compression > 0.0)
     return lateral, euler
 
 

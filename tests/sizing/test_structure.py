@@ -121,3 +121,43 @@ def test_paper_links_buckle_and_the_section_scale_is_sqrt_of_the_factor(paper_cf
     low = min(res.lateral_buckling_factor.min(), res.euler_buckling_factor.min())
     assert res.section_scale_for_stability == pytest.approx(math.sqrt(2.0 / low), rel=1e-4)
     assert "buckle sideways" in structure_report_markdown(res)
+
+
+def test_bar_profiles_of_the_paper_size_give_the_paper_check(paper_cfg):
+    """robot.profiles of pmma_bar_30x4 (the paper's section) reproduce the solid check."""
+    traj = _trajectory(paper_cfg, n=80)
+    solid = check_structure(traj, paper_cfg)
+    bars = check_structure(traj, paper_cfg.replace(**{"robot.profiles": ["pmma_bar_30x4"] * 5}))
+    for name in ("safety_factor", "peak_stress", "lateral_buckling_factor",
+                 "euler_buckling_factor", "peak_link_deflection", "self_weight_deflection",
+                 "tip_normal_deflection_history"):
+        np.testing.assert_allclose(getattr(bars, name), getattr(solid, name), rtol=1e-9)
+    np.testing.assert_allclose(bars.out_of_plane.von_mises_safety_factor,
+                               solid.out_of_plane.von_mises_safety_factor, rtol=1e-9)
+    assert math.isinf(bars.width_for_target_factor)  # the width search scales the solid only
+    assert bars.to_dict()["profiles"] == ["pmma_bar_30x4"] * 5
+
+
+def test_tube_arm_outstretched_root_stress_and_deflection_by_hand(paper_cfg):
+    """Arm straight out, static: root moment of link 2 = g sum m_k x_k; sigma = M / Z."""
+    names = ["al6061_t6_sq_100x100x6", "al6063_t6_rect_100x50x4", "al6063_t6_rect_60x30x2",
+             "al6063_t6_sq_40x40x2", "al6063_t6_sq_20x20x2"]
+    cfg = paper_cfg.replace(**{"robot.profiles": names, "robot.width": 0.1,
+                               "robot.thickness": 0.1, "robot.torch_mass": 2.0})
+    from pipeweld.parts.profiles import get_profile
+    from pipeweld.robot.model import STANDARD_GRAVITY
+
+    ps = [get_profile(n) for n in names]
+    L = np.asarray(cfg.robot.lengths)
+    start = np.concatenate([[0.0], np.cumsum(L)[:-1]])
+    m = np.array([p.mass_per_metre for p in ps]) * L
+    g = STANDARD_GRAVITY
+    moment = g * (np.sum(m * (start + L / 2)) + 2.0 * L.sum())
+    res = check_structure(_trajectory(cfg, n=10), cfg)
+    assert res.outstretched_root_stress == pytest.approx(moment / ps[0].z_strong, rel=1e-9)
+    # self-weight of each link alone: mu g L^4 / (8 E I)
+    e = np.array([68.9e9] * 5)
+    expected = np.array([p.mass_per_metre for p in ps]) * g * L**4 / (
+        8 * e * np.array([p.i_strong for p in ps]))
+    np.testing.assert_allclose(res.self_weight_deflection, expected, rtol=1e-12)
+    assert res.slender_walls == (False, False, True, False, False)  # 60x30x2: 28 > 23.8
