@@ -51,7 +51,8 @@ def test_strength_choice_holds_and_no_single_lighter_profile_does(paper_cfg):
     L = np.asarray(cfg.robot.lengths)
     table = load_profiles()
     assert sel.total_mass == pytest.approx(
-        sum(table[n].mass_per_metre * length for n, length in zip(sel.names, L)), rel=1e-12)
+        sum(table[n].mass_per_metre * length for n, length in zip(sel.names, L, strict=True)),
+        rel=1e-12)
     # every lighter profile in place of one chosen link breaks that link (the outboard
     # links' masses are all the link sees), checked by the full structural check
     for j in range(5):
