@@ -25,16 +25,8 @@ def structure_report_markdown(check: StructureCheck) -> str:
         deflection, the verdicts and the widths the searches found.
     """
     m = check.material
-    lines = [
-        "## Structural check of the links",
-        "",
-        f"Links 2..6: {m.label}, {check.width * 1e3:.1f} x {check.thickness * 1e3:.1f} mm "
-        f"(w in the arm plane x t); E = {m.youngs_modulus / 1e9:.3g} GPa, "
-        f"{m.strength_kind} {m.strength / 1e6:.4g} MPa. Each link is a beam clamped at "
-        "its inner joint, loaded by its own weight and inertia and by the wrench of the "
-        "outer links; bending in the arm plane, sigma = |M| c/I + |N|/A, "
-        "c = w/2, I = t w^3/12.",
-        "",
+    lines = ["## Structural check of the links", "", *_section_lines(check), ""]
+    lines += [
         "| link | peak M [N·m] | at s [m] | at t [s] | peak stress [MPa] "
         "| safety factor | end deflection [mm] | lateral buckling factor "
         "| Euler buckling factor |",
@@ -55,6 +47,7 @@ def structure_report_markdown(check: StructureCheck) -> str:
         "part a static calibration cannot remove); "
         f"tool-angle error up to {math.degrees(check.peak_tool_angle_error):.3g} deg. "
         f"Limit: {check.deflection_limit * 1e3:.4g} mm.",
+        _varying_line(check),
         f"Arm straight out (static, the paper's prototype case): link 2 root stress "
         f"{check.outstretched_root_stress / 1e6:.4g} MPa, tip deflection "
         f"{check.outstretched_tip_deflection * 1e3:.4g} mm. Each link alone, horizontal, "
@@ -83,7 +76,12 @@ def structure_report_markdown(check: StructureCheck) -> str:
         )
     else:
         lines.append("Deflection OK: within the limit.")
-    if check.fails_stability:
+    if check.fails_stability and check.profiles:
+        lines.append(
+            f"**FAILS: a link buckles** (lowest lateral-torsional factor "
+            f"{float(np.min(check.lateral_buckling_factor)):.3g}, lowest Euler factor "
+            f"{float(np.min(check.euler_buckling_factor)):.3g}).")
+    elif check.fails_stability:
         lb = float(np.min(check.lateral_buckling_factor))
         eb = float(np.min(check.euler_buckling_factor))
         lines.append(
@@ -102,12 +100,20 @@ def structure_report_markdown(check: StructureCheck) -> str:
             f"or twists more than {SMALL_DEFLECTION_RATIO:g} rad): read these deflections "
             "as 'cannot be built like this', not as a prediction of the sagged shape."
         )
-    lines.append(
-        f"Smallest width (same thickness, loads recomputed with the heavier links) for a "
-        f"von Mises safety factor of {check.target_factor:g}: "
-        f"{_mm(check.width_for_target_factor)}; for the deflection limit: "
-        f"{_mm(check.width_for_deflection_limit)}."
-    )
+    slender = [n for n, f in zip(LOADED_LINK_NAMES, check.slender_walls, strict=True) if f]
+    if slender:
+        lines.append(
+            f"**Slender tube walls on {', '.join(slender)}**: flat width / wall above the "
+            "EN 1999-1-1 class 3 limit 22 sqrt(250 MPa / f_o); the wall buckles locally "
+            "before the section yields, which this check does not model (a thicker wall "
+            "or a smaller tube is needed).")
+    if not check.profiles:  # the width searches scale the solid rectangle
+        lines.append(
+            f"Smallest width (same thickness, loads recomputed with the heavier links) for a "
+            f"von Mises safety factor of {check.target_factor:g}: "
+            f"{_mm(check.width_for_target_factor)}; for the deflection limit: "
+            f"{_mm(check.width_for_deflection_limit)}."
+        )
     if check.effort_mismatch is not None:
         lines.append(
             f"Self-check: the joint efforts of this beam model differ from the trajectory "
@@ -116,6 +122,39 @@ def structure_report_markdown(check: StructureCheck) -> str:
     lines += _wrench_check_lines(check)
     lines += ["", f"Material data: {m.source}", ""]
     return "\n".join(lines)
+
+
+def _section_lines(check: StructureCheck) -> list[str]:
+    """What the links are: the solid rectangle, or each link's profile."""
+    m = check.material
+    if not check.profiles:
+        return [
+            f"Links 2..6: {m.label}, {check.width * 1e3:.1f} x {check.thickness * 1e3:.1f} mm "
+            f"(w in the arm plane x t); E = {m.youngs_modulus / 1e9:.3g} GPa, "
+            f"{m.strength_kind} {m.strength / 1e6:.4g} MPa. Each link is a beam clamped at "
+            "its inner joint, loaded by its own weight and inertia and by the wrench of the "
+            "outer links; bending in the arm plane, sigma = |M| c/I + |N|/A, "
+            "c = w/2, I = t w^3/12."]
+    sec, L = check.sections, np.asarray(check.link_lengths)
+    each = "; ".join(
+        f"{name} {p.name} ({p.mass_per_metre:.3g} kg/m, {p.mass_per_metre * length:.3g} kg)"
+        for name, p, length in zip(LOADED_LINK_NAMES, sec.profiles, L, strict=True))
+    return [
+        f"Links 2..6 (robot.profiles): {each}. Each link is a beam clamped at its inner "
+        "joint, loaded by its own weight and inertia and by the wrench of the outer links; "
+        "sigma = |M|/Z + |N|/A with each profile's own section and material; torsion by "
+        "Bredt's formulas for the tubes (walls t / min(h, b) up to 0.15), Saint-Venant's "
+        "for the bars. Lateral-torsional buckling does not govern the closed tubes (their "
+        "G J is large: the factors below are far above the Euler ones)."]
+
+
+def _varying_line(check: StructureCheck) -> str:
+    """The varying part of the tip deflection normal to the pipe, against its limit."""
+    rng, lim = check.tip_normal_deflection_range, check.varying_deflection_limit
+    verdict = ("**exceeds**" if check.fails_varying_deflection else "is within")
+    return (f"Along the pipe's normal at the tip (the standoff), the deflection varies by "
+            f"{rng * 1e3:.4g} mm over the weld (max - min): it {verdict} the limit "
+            f"{lim * 1e3:.4g} mm (structure.deflection_fraction x weld.standoff).")
 
 
 def _section(k: float, check: StructureCheck) -> str:

@@ -141,6 +141,7 @@ class StructureCheck:
         tip_normal_deflection_range: its max - min over the weld [m].
         varying_deflection_limit: ``structure.deflection_fraction`` x ``weld.standoff`` [m].
         buckling_target: ``structure.buckling_factor`` [-].
+        profiles: ``robot.profiles`` (empty: the solid rectangle).
     """
 
     material: Material
@@ -178,6 +179,7 @@ class StructureCheck:
     tip_normal_deflection_range: float
     varying_deflection_limit: float
     buckling_target: float
+    profiles: tuple[str, ...] = ()
 
     @property
     def fails_varying_deflection(self) -> bool:
@@ -238,7 +240,7 @@ class StructureCheck:
             })
         return {
             "material": self.material.name,
-            "profiles": list(self.sections.names),
+            "profiles": list(self.profiles),
             "link_masses_kg": [float(v) for v in self.sections.mass_per_length
                                * np.asarray(self.link_lengths)],
             "slender_walls": list(self.slender_walls),
@@ -362,7 +364,7 @@ def check_structure(traj: SampledMotion, cfg: Config) -> StructureCheck:
         sections=sec, tip_normal_deflection_history=tip_normal,
         tip_normal_deflection_range=float(np.ptp(tip_normal)) if len(tip_normal) else 0.0,
         varying_deflection_limit=cfg.structure.deflection_fraction * cfg.weld.standoff,
-        buckling_target=cfg.structure.buckling_factor,
+        buckling_target=cfg.structure.buckling_factor, profiles=tuple(r.profiles),
     )
 
 

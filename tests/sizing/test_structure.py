@@ -161,3 +161,18 @@ def test_tube_arm_outstretched_root_stress_and_deflection_by_hand(paper_cfg):
         8 * e * np.array([p.i_strong for p in ps]))
     np.testing.assert_allclose(res.self_weight_deflection, expected, rtol=1e-12)
     assert res.slender_walls == (False, False, True, False, False)  # 60x30x2: 28 > 23.8
+
+
+def test_report_names_the_profiles_and_the_varying_deflection(paper_cfg):
+    names = ["al6061_t6_sq_100x100x6", "al6063_t6_rect_100x50x4", "al6063_t6_rect_60x30x2",
+             "al6063_t6_sq_40x40x2", "al6063_t6_sq_20x20x2"]
+    cfg = paper_cfg.replace(**{"robot.profiles": names, "robot.width": 0.1,
+                               "robot.thickness": 0.1})
+    res = check_structure(_trajectory(cfg, n=40), cfg)
+    text = structure_report_markdown(res)
+    assert all(n in text for n in names) and "Slender tube walls on link4" in text
+    assert "Smallest width" not in text
+    assert f"{res.tip_normal_deflection_range * 1e3:.4g} mm over the weld" in text
+    assert res.fails_varying_deflection == ("**exceeds**" in text)
+    d = json.loads(json.dumps(res.to_dict()))
+    assert d["profiles"] == names and d["varying_deflection_limit_m"] == pytest.approx(0.001)
