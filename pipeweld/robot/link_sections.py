@@ -97,10 +97,10 @@ class LinkSections:
 
 def sections_of(profiles: tuple[Profile, ...],
                 materials: dict[str, Material] | None = None) -> LinkSections:
-    """The section properties of five profiles.
+    """The section properties of profiles (five: links 2..6), each field one per profile.
 
     Args:
-        profiles: links 2..6.
+        profiles: links 2..6 (or any profiles, for a table of them).
         materials: the material table (:func:`pipeweld.materials.load_materials`), to
             spare re-reading it in a search; default read here.
     """

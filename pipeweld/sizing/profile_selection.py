@@ -34,6 +34,7 @@ breadth), which must become robot.width x robot.thickness for a config that name
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -41,14 +42,14 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.config import Config
-from pipeweld.materials import load_materials
+from pipeweld.materials import Material, load_materials
 from pipeweld.motion.trajectory import SampledMotion
 from pipeweld.parts.profiles import Profile, load_profiles
 from pipeweld.robot.link_sections import LinkSections, link_sections, sections_of
 from pipeweld.sizing.link_loads import LinkLoads, link_loads
 from pipeweld.sizing.out_of_plane import combined_stress
 from pipeweld.sizing.section_sizing import buckling_factors, worst_samples
-from pipeweld.sizing.structure import tip_normal_deflection
+from pipeweld.sizing.structure import pipe_normals, tip_normal_deflection
 
 Array = NDArray[np.float64]
 #: Greedy stiffening steps at most (each adds mass; the catalogue has ~100 sizes).
@@ -117,7 +118,7 @@ class _Evaluator:
     """Loads and scores of a choice of five profiles on a set of samples."""
 
     def __init__(self, traj: SampledMotion, cfg: Config, rows: NDArray[np.intp] | None,
-                 stations: int | None = None):
+                 materials: dict[str, Material], stations: int | None = None):
         q, dq, ddq = (np.atleast_2d(np.asarray(v, dtype=float))
                       for v in (traj.q, traj.dq, traj.ddq))
         self.q, self.dq, self.ddq = (q, dq, ddq) if rows is None else (q[rows], dq[rows],
@@ -125,11 +126,20 @@ class _Evaluator:
         self.cfg = cfg
         self.stations = stations
         self.lengths = np.asarray(cfg.robot.lengths, dtype=float)
-        self.materials = load_materials()
+        self.materials = materials
+        self.normals = pipe_normals(self.q, cfg)
         self._cache: dict[tuple[str, ...], _Scores] = {}
+        self._rows: dict[str, LinkSections] = {}
 
     def sections(self, choice: tuple[Profile, ...]) -> LinkSections:
-        return sections_of(choice, self.materials)
+        """The five profiles' sections, assembled from cached one-profile rows."""
+        for p in choice:
+            if p.name not in self._rows:
+                self._rows[p.name] = sections_of((p,), self.materials)
+        rows = [self._rows[p.name] for p in choice]
+        fields = {f.name: np.concatenate([getattr(r, f.name) for r in rows])
+                  for f in dataclasses.fields(LinkSections) if f.name != "profiles"}
+        return LinkSections(profiles=tuple(choice), **fields)
 
     def rigidity(self, p: Profile) -> float:
         """In-plane E I [N m^2]."""
@@ -153,7 +163,7 @@ class _Evaluator:
         s = self.cfg.structure
         factor = np.minimum(vm / s.target_factor,
                             np.minimum(lateral, euler) / s.buckling_factor)
-        normal = tip_normal_deflection(loads, self.q, self.cfg)
+        normal = np.einsum("ni,ni->n", loads.tip_deflection_in_world, self.normals)
         return _Scores(factor=factor, vm=vm, lateral=lateral, euler=euler,
                        varying=float(np.ptp(normal)), loads=loads, normal=normal)
 
@@ -244,13 +254,14 @@ def select_profiles(traj: SampledMotion, cfg: Config, objective: str = "mass",
     if objective not in ("mass", "price"):
         raise ValueError(f"objective must be 'mass' or 'price', got {objective!r}")
     cands = _candidates(objective)
-    full = _Evaluator(traj, cfg, None)
+    materials = load_materials()
+    full = _Evaluator(traj, cfg, None, materials)
     limit = cfg.structure.deflection_fraction * cfg.weld.standoff
     q = full.q
     start = link_loads(q, full.dq, full.ddq, cfg, stations=3, sections=link_sections(cfg))
     rows = _bounding_rows(start, tip_normal_deflection(start, q, cfg), keep)
     for _ in range(MAX_ROUNDS):
-        ev = _Evaluator(traj, cfg, rows, SEARCH_STATIONS)
+        ev = _Evaluator(traj, cfg, rows, materials, SEARCH_STATIONS)
         choice = [cands[0]] * 5
         held, failing, best_f = _fix_strength(ev, choice, range(4, -1, -1), cands)
         if held:

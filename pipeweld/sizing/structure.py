@@ -63,6 +63,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.config import Config
+from pipeweld.geometry.kinematics import absolute_angles
 from pipeweld.materials import Material, get_material
 from pipeweld.motion.trajectory import SampledMotion
 from pipeweld.robot.link_sections import LinkSections
@@ -87,6 +88,7 @@ __all__ = [
     "SMALL_DEFLECTION_RATIO",
     "StructureCheck",
     "check_structure",
+    "pipe_normals",
     "tip_normal_deflection",
 ]
 
@@ -368,6 +370,10 @@ def check_structure(traj: SampledMotion, cfg: Config) -> StructureCheck:
     )
 
 
+
+
+
+
 def _profile_material(cfg: Config) -> str:
     from pipeweld.parts.profiles import get_profile
 
@@ -377,17 +383,26 @@ def _profile_material(cfg: Config) -> str:
 def tip_normal_deflection(loads: LinkLoads, q: Array, cfg: Config) -> Array:
     """(N,) in-plane tip displacement along the pipe's outward normal at the tip [m].
 
-    The tip sits at joint 2, (0, q1) in world x, z, plus the links; the normal is the
-    unit vector from the pipe axis (pipe.distance, pipe.centre_height) to it. Positive:
-    the tip moves away from the pipe (the standoff grows).
+    Positive: the tip moves away from the pipe (the standoff grows). The normals are
+    :func:`pipe_normals` at ``q``.
+    """
+    return np.einsum("ni,ni->n", loads.tip_deflection_in_world, pipe_normals(q, cfg))
+
+
+def pipe_normals(q: Array, cfg: Config) -> Array:
+    """(N, 2) world x, z unit vectors from the pipe axis to the electrode tip [-].
+
+    The tip sits at joint 2, (0, q1) in world x, z, plus the links at their absolute
+    angles; the pipe axis at (pipe.distance, pipe.centre_height).
     """
     L = np.asarray(cfg.robot.lengths, dtype=float)
-    th = loads.link_angle
+    q = np.atleast_2d(np.asarray(q, dtype=float))
+    th = absolute_angles(q)
     tip = np.stack([np.sum(L * np.cos(th), axis=1),
-                    np.asarray(q)[:, 0] + np.sum(L * np.sin(th), axis=1)], axis=-1)
+                    q[:, 0] + np.sum(L * np.sin(th), axis=1)], axis=-1)
     radial = tip - np.array([cfg.pipe.distance, cfg.pipe.centre_height])
     radial /= np.maximum(np.linalg.norm(radial, axis=-1, keepdims=True), 1e-12)
-    return np.einsum("ni,ni->n", loads.tip_deflection_in_world, radial)
+    return radial
 
 
 def _diameter(points: Array) -> float:
