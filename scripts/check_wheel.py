@@ -34,6 +34,7 @@ def expected_wheel_files() -> list[str]:
     files = [f"pipeweld/robot_description/urdf/{p.name}"
              for p in sorted((description / "urdf").glob("*.xacro"))]
     files += ["pipeweld/robot_description/config/paper.yaml",
+              "pipeweld/robot_description/config/profiles.yaml",
               "pipeweld/robot_description/package.xml",
               "pipeweld/robot_description/__init__.py"]
     catalogues = sorted((ROOT / "pipeweld" / "data").glob("*.yaml"))
@@ -73,6 +74,7 @@ def check_sdist(sdist: Path) -> list[str]:
         names = {n.split("/", 1)[1] for n in tf.getnames() if "/" in n}
     wanted = ["LICENSE", "CITATION.cff", "pyproject.toml", "README.md",
               "constraints/lowest.txt", "robot_description/config/paper.yaml",
+              "robot_description/config/profiles.yaml",
               "robot_description/package.xml", "tests/conftest.py"]
     wanted += [f"robot_description/urdf/{p.name}"
                for p in sorted((ROOT / "robot_description" / "urdf").glob("*.xacro"))]

@@ -5,4 +5,4 @@ catalogue (``pipeweld/data/*.yaml``), every entry naming its datasheet and marki
 its estimates. It imports only the base modules (files, resources, exceptions).
 """
 
-__all__: list[str] = []
+__all__ = ["profiles"]

@@ -12,6 +12,7 @@ __all__ = [
     "collision_bounds",
     "collision_pairs",
     "description",
+    "link_sections",
     "model",
     "reference_arms",
     "visual_geometry",

@@ -9,6 +9,7 @@ __all__ = [
     "link_loads",
     "motors",
     "out_of_plane",
+    "profile_selection",
     "section_sizing",
     "structure",
 ]

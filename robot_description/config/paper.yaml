@@ -12,7 +12,7 @@ robot:
   # and structure.material. A profile's own material sets its link's density, E and strength;
   # width x thickness is then the envelope the layers are stacked and cleared at (each
   # profile must fit in it).
-  profiles: []
+  profiles: []              # link profiles of links 2..6, names of config/profiles.yaml; [] = solid [-]
   joint_limit: 12.566370614359172  # revolute limit +-4 pi; the weld winds joints past +-180 deg [rad]
   velocity_limit: 1.0       # revolute joint speed limit written to the URDF [rad/s]
   effort_limit: 2000.0      # revolute joint torque limit written to the URDF [N m]
