@@ -11,6 +11,10 @@
 #     (85 % at low speed falling to 20 % at 1000 rpm). Check the vendor curve before
 #     relying on a selection that depends on it.
 # mass: approximate, from the vendor pages [kg].
+# rotor_inertia [kg m^2], body_length and body_width [m]: from the datasheet named (StepperOnline
+#   lists rotor inertia in g cm^2: 1 g cm^2 = 1e-7 kg m^2), values from memory of those sheets.
+# price [USD]: the vendor's list price (single unit, from memory), always an estimate.
+# estimates: the fields of the entry that are estimates rather than datasheet values.
 motors:
   - name: NEMA17-0.59Nm
     frame: NEMA 17
@@ -23,6 +27,11 @@ motors:
     pullout_rpm: [0.0, 60.0, 150.0, 300.0, 600.0, 1000.0]
     pullout_torque: [0.50, 0.47, 0.42, 0.35, 0.24, 0.12]
     pullout_source: estimate
+    rotor_inertia: 8.2e-06   # [kg m^2]
+    body_length: 0.048      # [m], flange face to rear (with the encoder for -CL)
+    body_width: 0.042       # [m], square flange
+    price: 13.5            # [USD], list price of the motor alone
+    estimates: [price]
     datasheet: StepperOnline 17HS19-2004S1 datasheet (42 x 48 mm, 59 Ncm, 2.0 A, 1.4 ohm)
   - name: NEMA23-1.26Nm
     frame: NEMA 23
@@ -35,6 +44,11 @@ motors:
     pullout_rpm: [0.0, 60.0, 150.0, 300.0, 600.0, 1000.0]
     pullout_torque: [1.07, 1.01, 0.91, 0.76, 0.50, 0.25]
     pullout_source: estimate
+    rotor_inertia: 3e-05   # [kg m^2]
+    body_length: 0.056      # [m], flange face to rear (with the encoder for -CL)
+    body_width: 0.057       # [m], square flange
+    price: 19            # [USD], list price of the motor alone
+    estimates: [price, rotor_inertia]
     datasheet: StepperOnline 23HS22-2804S datasheet (57 x 56 mm, 1.26 Nm, 2.8 A, 0.9 ohm)
   - name: NEMA23-1.9Nm
     frame: NEMA 23
@@ -47,6 +61,11 @@ motors:
     pullout_rpm: [0.0, 300.0, 390.0, 510.0, 600.0]
     pullout_torque: [1.76, 1.76, 1.56, 1.28, 1.12]
     pullout_source: datasheet curve
+    rotor_inertia: 4.4e-05   # [kg m^2]
+    body_length: 0.076      # [m], flange face to rear (with the encoder for -CL)
+    body_width: 0.057       # [m], square flange
+    price: 24            # [USD], list price of the motor alone
+    estimates: [price, rotor_inertia]
     datasheet: StepperOnline 23HS30-2804S datasheet and 23HS30-2804S_Torque_Curve.pdf (48 V)
   - name: NEMA23-3.0Nm
     frame: NEMA 23
@@ -59,6 +78,11 @@ motors:
     pullout_rpm: [0.0, 300.0, 360.0, 420.0]
     pullout_torque: [2.07, 2.07, 1.97, 1.84]
     pullout_source: datasheet curve
+    rotor_inertia: 8e-05   # [kg m^2]
+    body_length: 0.112      # [m], flange face to rear (with the encoder for -CL)
+    body_width: 0.057       # [m], square flange
+    price: 32            # [USD], list price of the motor alone
+    estimates: [price, rotor_inertia]
     datasheet: StepperOnline 23HS45-4204S datasheet (57 x 112 mm, 3.0 Nm, 4.2 A, 0.88 ohm, 3.4 mH) and 23HS45-4204S_Torque_Curve.pdf (36 V)
   - name: NEMA34-9.0Nm-CL
     frame: NEMA 34
@@ -71,6 +95,11 @@ motors:
     pullout_rpm: [0.0, 300.0, 450.0, 510.0, 600.0, 900.0]
     pullout_torque: [3.60, 3.60, 2.53, 2.24, 1.85, 1.15]
     pullout_source: datasheet curve
+    rotor_inertia: 0.00027   # [kg m^2]
+    body_length: 0.15      # [m], flange face to rear (with the encoder for -CL)
+    body_width: 0.086       # [m], square flange
+    price: 115            # [USD], list price of the motor alone
+    estimates: [price, rotor_inertia, body_length]
     datasheet: StepperOnline 34HE46-6004D-E1000 datasheet (closed-loop, 9.0 Nm, 6.0 A, 0.45 ohm, 4.6 mH) and its torque curve with CL86T (48 V)
   - name: NEMA34-12Nm-CL
     frame: NEMA 34
@@ -83,4 +112,9 @@ motors:
     pullout_rpm: [0.0, 60.0, 150.0, 300.0, 600.0, 1000.0]
     pullout_torque: [10.2, 9.6, 8.6, 7.2, 4.8, 2.4]
     pullout_source: estimate
+    rotor_inertia: 0.0004   # [kg m^2]
+    body_length: 0.182      # [m], flange face to rear (with the encoder for -CL)
+    body_width: 0.086       # [m], square flange
+    price: 140            # [USD], list price of the motor alone
+    estimates: [price, rotor_inertia, body_length]
     datasheet: StepperOnline 34HS59-6004D-E1000 full datasheet (closed-loop, 12.0 Nm, 6.0 A, 0.53 ohm, 4.80 mH, 5.5 kg)

@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import cache
 from typing import Any
 
 import numpy as np
@@ -33,76 +32,11 @@ from numpy.typing import NDArray
 from pipeweld.config import Config
 from pipeweld.motion.time_series import rms_in_time
 from pipeweld.motion.trajectory import SampledMotion
+from pipeweld.parts.motors import RAD_S_TO_RPM, StepperMotor, load_catalogue
 from pipeweld.sizing.link_loads import link_loads
 
 Array = NDArray[np.float64]
-RAD_S_TO_RPM = 60.0 / (2.0 * math.pi)
 MAX_RATIO_FACTOR = 1.0e4  # the ratio search goes up to this times the configured ratio
-
-
-@dataclass(frozen=True)
-class StepperMotor:
-    """A catalogue stepper motor (see ``pipeweld/data/motors.yaml``).
-
-    Attributes:
-        name: short name, e.g. ``NEMA23-3.0Nm``.
-        frame: NEMA frame size.
-        manufacturer: vendor.
-        part_number: vendor part number.
-        holding_torque: nameplate holding torque [N m].
-        rated_current: [A/phase].
-        mass: [kg].
-        driver_voltage: supply voltage of the pull-out curve [V].
-        pullout_rpm: speeds of the pull-out curve [rpm], increasing.
-        pullout_torque: pull-out torque at those speeds [N m].
-        pullout_source: ``datasheet curve`` (read off the vendor's curve) or ``estimate``.
-        datasheet: the datasheet the values refer to.
-    """
-
-    name: str
-    frame: str
-    manufacturer: str
-    part_number: str
-    holding_torque: float
-    rated_current: float
-    mass: float
-    driver_voltage: float
-    pullout_rpm: tuple[float, ...]
-    pullout_torque: tuple[float, ...]
-    pullout_source: str
-    datasheet: str
-
-    def pullout_torque_at(self, speed: Array) -> Array:
-        """Pull-out torque [N m] at motor speeds ``speed`` [rad/s]; 0 beyond the curve."""
-        rpm = np.abs(np.asarray(speed, dtype=float)) * RAD_S_TO_RPM
-        return np.interp(rpm, self.pullout_rpm, self.pullout_torque, right=0.0)
-
-
-@cache
-def _catalogue_text() -> str:
-    from importlib.resources import files
-
-    return files("pipeweld").joinpath("data/motors.yaml").read_text(encoding="utf-8")
-
-
-def load_catalogue() -> tuple[StepperMotor, ...]:
-    """The packaged catalogue, sorted by holding torque (smallest first)."""
-    import yaml
-
-    data = yaml.safe_load(_catalogue_text())["motors"]
-    motors = []
-    for d in data:
-        motors.append(StepperMotor(
-            name=str(d["name"]), frame=str(d["frame"]), manufacturer=str(d["manufacturer"]),
-            part_number=str(d["part_number"]), holding_torque=float(d["holding_torque"]),
-            rated_current=float(d["rated_current"]), mass=float(d["mass"]),
-            driver_voltage=float(d["driver_voltage"]),
-            pullout_rpm=tuple(float(v) for v in d["pullout_rpm"]),
-            pullout_torque=tuple(float(v) for v in d["pullout_torque"]),
-            pullout_source=str(d["pullout_source"]),
-            datasheet=str(d["datasheet"]),
-        ))
-    return tuple(sorted(motors, key=lambda m: (m.holding_torque, m.mass)))
 
 
 # --------------------------------------------------------------------------- per joint

@@ -12,11 +12,9 @@ import pytest
 from pipeweld.reports.motor_report import motor_report_markdown
 from pipeweld.robot.model import STANDARD_GRAVITY
 from pipeweld.sizing.link_loads import outstretched_q
+from pipeweld.parts.motors import RAD_S_TO_RPM, StepperMotor, load_catalogue
 from pipeweld.sizing.motors import (
-    RAD_S_TO_RPM,
-    StepperMotor,
     drive_train,
-    load_catalogue,
     motor_margin,
     size_joint,
     size_motors,
