@@ -36,6 +36,7 @@ from pipeweld.field_checks import (
     each,
     each_or_empty,
     in_range,
+    known_actuator,
     known_material,
     one_of,
     spec,
@@ -93,6 +94,13 @@ class RobotConfig:
     )
     plinth_effort_limit: float = spec(
         5000.0, in_range(0.0, 1e9, True), "prismatic joint force limit [N]"
+    )
+    actuators: tuple[str, ...] = spec(
+        (),
+        each_or_empty(known_actuator, 6),
+        "actuator mounted at q1..q6, <motor> or <motor>+<gearbox> of pipeweld/data/motors.yaml "
+        "and gearboxes.yaml (\"\" = none at that joint; [] = none at all); a gearbox's ratio "
+        "and efficiency replace motors.gear_ratios and efficiencies at its joint",
     )
 
     @property
@@ -292,6 +300,20 @@ class MotorsConfig:
     screw_efficiency: float = spec(0.9, in_range(0.01, 1.0), "q1 lead screw efficiency [-]")
     safety_factor: float = spec(
         2.0, in_range(0.0, 1e3, True), "motor torque available / required [-]"
+    )
+    include_masses: bool = spec(
+        True,
+        None,
+        "pipeweld weld mounts the motors it selects (their mass and rotor inertia) and sizes "
+        "again on the same path (when robot.actuators is empty)",
+    )
+    # Oriental Motor, "Technical reference: motor sizing calculations": a stepping motor's
+    # load inertia (reflected to the motor shaft) should stay within about 10 times its
+    # rotor inertia (30 for their closed-loop AlphaStep), else it loses steps on accelerating.
+    inertia_ratio_limit: float = spec(
+        10.0,
+        in_range(0.0, 1e6, True),
+        "largest load-to-rotor inertia ratio, joint inertia / (G^2 J_rotor) [-]",
     )
 
 

@@ -13,7 +13,9 @@ from collections.abc import Callable
 from dataclasses import field
 from typing import Any
 
+from pipeweld.exceptions import ConfigError
 from pipeweld.materials import load_materials
+from pipeweld.parts.actuators import parse_actuator
 
 Check = Callable[[Any], "str | None"]
 
@@ -104,6 +106,17 @@ def known_material(name: str) -> str | None:
     """Check a material name against the packaged table pipeweld/data/materials.yaml."""
     names = load_materials()
     return None if name in names else "one of " + ", ".join(repr(n) for n in names)
+
+
+def known_actuator(name: str) -> str | None:
+    """Check an actuator name (``<motor>[+<gearbox>]`` of the packaged catalogues) or ""."""
+    if name == "":
+        return None
+    try:
+        parse_actuator(name)
+    except ConfigError as exc:
+        return exc.expected
+    return None
 
 
 def spec(default: Any, check: Check | None = None, doc: str = "") -> Any:
