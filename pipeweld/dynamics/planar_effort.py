@@ -5,15 +5,19 @@ the axes are those of a planar chain (offsets along the axes, as in a stacked
 construction, change only the loads about the in-plane axes). With absolute link
 angles Theta_k, angular rates w_k and accelerations a_k, joint k at J_k, link k a
 uniform bar of mass m_k, centre of mass c_k = J_k + (L_k / 2) u(Theta_k) and
-inertia I_k about it, and a point mass m_t at the tip, the effort at joint j is::
+inertia I_k about it (plus the axial inertia of the housing it carries), the housing
+of joint k+1 a point mass h_k at J_{k+1} on link k, the armature A_j of joint j
+(:mod:`pipeweld.robot.mass_properties`) and a point mass m_t at the tip, the effort at
+joint j is::
 
-    tau_j = sum_{k >= j} [ (c_k - J_j) x m_k (acc(c_k) + g z) + I_k a_k ]
-            + (tip - J_j) x m_t (acc(tip) + g z)
+    tau_j = sum_{k >= j} [ (c_k - J_j) x m_k (acc(c_k) + g z) + I_k a_k
+                           + (J_{k+1} - J_j) x h_k (acc(J_{k+1}) + g z) ]
+            + (tip - J_j) x m_t (acc(tip) + g z) + A_j (a_j - a_{j-1})
 
 with the planar cross product ``r x F = r_x F_z - r_z F_x`` (positive from x toward
 z, the joints' positive sense) and ``acc(J_{k+1}) = acc(J_k) + L_k (n_k a_k - u_k w_k^2)``.
-At rest this is the gravity effort ``tau_j = g [sum_{k>=j} m_k (x(c_k) - x(J_j)) + m_t
-(x(tip) - x(J_j))]``, which needs only the joints' x (:func:`gravity_efforts`,
+At rest this is the gravity effort ``tau_j = g [sum_{k>=j} m_k (x(c_k) - x(J_j)) +
+h_k (x(J_{k+1}) - x(J_j)) + m_t (x(tip) - x(J_j))]``, which needs only the joints' x (:func:`gravity_efforts`,
 :func:`gravity_efforts_by_joint`).
 
 Along the weld, ``w = Theta'(phi) phi_dot`` and ``a = Theta''(phi) phi_dot^2 +
@@ -23,13 +27,14 @@ Theta'(phi) phi_ddot``. The tests check both forms against Pinocchio's RNEA.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pipeweld.config import Config
+from pipeweld.robot.mass_properties import mass_properties
 from pipeweld.robot.model import STANDARD_GRAVITY as GRAVITY
 
 Array = NDArray[np.float64]
@@ -37,29 +42,38 @@ Array = NDArray[np.float64]
 
 @dataclass(frozen=True)
 class PlanarArm:
-    """Mass properties of links 2..6 as uniform bars, and the tip payload.
+    """Mass properties of links 2..6 (bars with their COM at mid-length), housings, tip.
 
     Attributes:
         lengths: (5,) L2..L6 [m].
-        masses: (5,) m2..m6 [kg].
-        inertias: (5,) inertia of each link about its centre of mass, normal to the plane
-            [kg m^2].
+        masses: (5,) m2..m6 of the bars [kg].
+        inertias: (5,) rotary inertia of each link normal to the plane: its bar's about the
+            bar's centre of mass plus the axial inertia of the housing it carries at its far
+            end [kg m^2].
         tip_mass: point mass at the electrode tip [kg].
+        end_masses: (5,) point mass link k carries at its far end J_{k+1}: the housing of
+            joint k+1 (joints 3..6; 0 for link 6) [kg]. Default none.
+        armature: (5,) armature of joints 2..6, tau_j += armature_j * q''_j [kg m^2].
     """
 
     lengths: Array
     masses: Array
     inertias: Array
     tip_mass: float
+    end_masses: Array = field(default_factory=lambda: np.zeros(5))
+    armature: Array = field(default_factory=lambda: np.zeros(5))
 
 
 def planar_arm(cfg: Config) -> PlanarArm:
-    """The paper's arm as uniform boxes of the configured section and density."""
-    r = cfg.robot
-    lengths = np.asarray(r.link_lengths, dtype=float)
-    masses = r.density * lengths * r.width * r.thickness
-    inertias = masses * (lengths**2 + r.width**2) / 12.0
-    return PlanarArm(lengths=lengths, masses=masses, inertias=inertias, tip_mass=r.torch_mass)
+    """The arm of ``cfg`` from its mass model (:func:`pipeweld.robot.mass_properties`)."""
+    mp = mass_properties(cfg)
+    lengths = np.array([b.length for b in mp.bars])
+    masses = np.array([b.mass for b in mp.bars])
+    end_masses = np.append(mp.housing_masses[2:], 0.0)
+    inertias = np.array([b.inertia[2] for b in mp.bars]) + np.append(
+        mp.housing_axial_inertias[2:], 0.0)
+    return PlanarArm(lengths=lengths, masses=masses, inertias=inertias, tip_mass=mp.tip_mass,
+                     end_masses=end_masses, armature=mp.armature[1:])
 
 
 def effort_weights(cfg: Config) -> Array:
@@ -114,8 +128,8 @@ def gravity_efforts_by_joint(
     moment: Any = arm.tip_mass * x[5]
     mass = arm.tip_mass
     for j in range(4, -1, -1):
-        moment = moment + arm.masses[j] * 0.5 * (x[j] + x[j + 1])
-        mass = mass + arm.masses[j]
+        moment = moment + arm.masses[j] * 0.5 * (x[j] + x[j + 1]) + arm.end_masses[j] * x[j + 1]
+        mass = mass + arm.masses[j] + arm.end_masses[j]
         out[j] = GRAVITY * (moment - mass * x[j])
     return out
 
@@ -159,14 +173,19 @@ def planar_efforts(
     up = np.array([0.0, GRAVITY])
     force_com = arm.masses[:, None] * (acc_com + up)  # (N, 5, 2)
     force_tip = arm.tip_mass * (acc_joint[..., 5, :] + up)  # (N, 2)
+    force_end = arm.end_masses[:, None] * (acc_joint[..., 1:, :] + up)  # (N, 5, 2) at J_{k+1}
+    relative = a - np.concatenate([np.zeros(a.shape[:-1] + (1,)), a[..., :-1]], axis=-1)
     tau = np.empty(th.shape)
     for j in range(5):
         r_com = com[..., j:, :] - joints[..., j : j + 1, :]
+        r_end = joints[..., j + 1 :, :] - joints[..., j : j + 1, :]
         r_tip = joints[..., 5, :] - joints[..., j, :]
         tau[..., j] = (
             _cross(r_com, force_com[..., j:, :]).sum(axis=-1)
+            + _cross(r_end, force_end[..., j:, :]).sum(axis=-1)
             + (arm.inertias[j:] * a[..., j:]).sum(axis=-1)
             + _cross(r_tip, force_tip)
+            + arm.armature[j] * relative[..., j]
         )
     return tau
 

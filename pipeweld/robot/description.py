@@ -18,6 +18,7 @@ from pathlib import Path
 from pipeweld.config import Config
 from pipeweld.exceptions import ModelError
 from pipeweld.resources import urdf_dir
+from pipeweld.robot.mass_properties import housing
 
 #: The xacro files, in ``robot_description/urdf`` (:func:`pipeweld.resources.urdf_dir`).
 ROBOT_XACRO = "pipeweld.urdf.xacro"
@@ -68,7 +69,21 @@ def xacro_args(cfg: Config) -> dict[str, str]:
         "construction_side": c.side,
         "construction_column": c.column,
     }
-    return {**{k: repr(float(v)) for k, v in values.items()}, **words}
+    return {**{k: repr(float(v)) for k, v in values.items()}, **words, **actuator_args(cfg)}
+
+
+def actuator_args(cfg: Config) -> dict[str, str]:
+    """The args ``actuator_q1..q6``: "name mass transverse axial rotor_inertia joint_ratio".
+
+    From :func:`pipeweld.robot.mass_properties.housing`; "" where no actuator is mounted.
+    """
+    out = {}
+    for j in range(1, 7):
+        h = housing(cfg, j)
+        out[f"actuator_q{j}"] = "" if h is None else " ".join(
+            [h.actuator] + [repr(float(v)) for v in (
+                h.mass, h.transverse_inertia, h.axial_inertia, h.rotor_inertia, h.joint_ratio)])
+    return out
 
 
 def render_xacro(path: Path, args: dict[str, str]) -> str:

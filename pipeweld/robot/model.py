@@ -8,6 +8,7 @@ The frame ``electrode_tip`` is the tool frame at L6 on link 6. Gravity is
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -51,7 +52,47 @@ def build_model(
     if not model.existFrame(TIP_FRAME):
         raise ModelError(f"URDF has no frame {TIP_FRAME!r}")
     model.gravity = pin.Motion(np.asarray(gravity_in_world, dtype=float), np.zeros(3))
+    armature = np.zeros(model.nv)
+    for joint, value in urdf_armature(urdf).items():
+        if not model.existJointName(joint):
+            raise ModelError(f"URDF transmission names an unknown joint {joint!r}")
+        armature[model.idx_vs[model.getJointId(joint)]] = value
+    model.armature = armature
     return model
+
+
+#: XML namespace of Drake's URDF extensions (drake:rotor_inertia, drake:gear_ratio).
+DRAKE_NS = "http://drake.mit.edu"
+
+
+def urdf_armature(urdf: str) -> dict[str, float]:
+    """Armature by joint name from the URDF's transmissions [kg m^2, kg for prismatic].
+
+    Each ``<transmission>``'s ``<actuator>`` holds ``<drake:rotor_inertia value=J/>`` and
+    ``<drake:gear_ratio value=G/>`` (Drake's convention); the joint's armature is G^2 J.
+
+    Raises:
+        ModelError: when a transmission's values are missing or not finite and >= 0.
+    """
+    import xml.etree.ElementTree as ET
+
+    out: dict[str, float] = {}
+    for tr in ET.fromstring(urdf).iter("transmission"):
+        joint, act = tr.find("joint"), tr.find("actuator")
+        if joint is None or act is None:
+            continue
+        rotor = act.find(f"{{{DRAKE_NS}}}rotor_inertia")
+        ratio = act.find(f"{{{DRAKE_NS}}}gear_ratio")
+        if rotor is None or ratio is None:
+            continue
+        try:
+            j, g = float(rotor.get("value", "")), float(ratio.get("value", ""))
+        except ValueError:
+            raise ModelError(f"transmission {tr.get('name')!r}: non-numeric rotor values") from None
+        if not (math.isfinite(j) and math.isfinite(g) and j >= 0.0):
+            raise ModelError(f"transmission {tr.get('name')!r}: rotor_inertia {j}, ratio {g}")
+        out[str(joint.get("name"))] = j * g * g
+    return out
 
 
 @dataclass(frozen=True)

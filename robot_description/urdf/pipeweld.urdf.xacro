@@ -4,7 +4,8 @@
   on the plinth axis). Parameters: see pipeweld_params.xacro, e.g.
     xacro robot_description/urdf/pipeweld.urdf.xacro config:=my.yaml
 -->
-<robot name="pipeweld" xmlns:xacro="http://www.ros.org/wiki/xacro">
+<robot name="pipeweld" xmlns:xacro="http://www.ros.org/wiki/xacro"
+       xmlns:drake="http://drake.mit.edu">
   <xacro:include filename="pipeweld_params.xacro"/>
   <xacro:include filename="pipeweld_macro.xacro"/>
   <!-- MuJoCo reads this element from a URDF (other parsers ignore it): keep the bodies of

@@ -33,6 +33,15 @@
   acts). Its frame is on the plinth axis at joint 2 (y = 0); its visual, collision and
   COM are at the column's y (column_y), the box column_depth deep (t when behind link 2;
   all the layers when in_plane).
+  Actuators (robot.actuators): the one at joint k is mounted on the link that carries it,
+  at J_k: joint k's (3..6) on link k-1 at (L_{k-1}, 0, 0), joint 2's on the carriage link1
+  at the top of the column, q1's on base_link (fixed: it does not load the dynamics).
+  Each is a fixed child link housing_q<k> with its own <inertial> (a solid cylinder about
+  the joint axis: pipeweld/parts/actuators.py; MuJoCo keeps it a body, fusestatic="false",
+  the other parsers merge it into its parent) and a <transmission> whose
+  <drake:rotor_inertia> and <drake:gear_ratio> give the reflected rotor inertia
+  G^2 J_rotor (Drake reads them as such; pipeweld sets Pinocchio's model.armature from
+  them). No actuator: none of this is written.
   base_link is the fixed foot of the plinth on the floor (0 kg, written: it never moves).
   electrode_tip holds the torch payload torch_mass [kg] as a point mass (0 kg written too).
   torch is the torch body, a massless cylinder (radius torch_radius, length torch_length)
@@ -44,7 +53,7 @@
   coordinates), velocity_limit [rad/s], effort_limit [N m]; the plinth has
   [plinth_min, plinth_max] [m], plinth_velocity_limit [m/s], plinth_effort_limit [N].
 -->
-<robot xmlns:xacro="http://www.ros.org/wiki/xacro">
+<robot xmlns:xacro="http://www.ros.org/wiki/xacro" xmlns:drake="http://drake.mit.edu">
 
   <!-- A uniform box link of length `length` along its local `axis` ('x' or '-z').
        `box_length` (default: length) is the drawn and colliding box's length; the
@@ -102,6 +111,47 @@
     </inertial>
   </xacro:macro>
 
+  <!-- The actuator of joint q (robot.actuators, when one is mounted there): a fixed child
+       link `housing_q<q>` of `parent` at `xyz`, a solid cylinder of the actuator's mass whose
+       axis is the joint's (`axis`, 'y' or 'z' of the parent frame), and a <transmission>
+       carrying the rotor side: <drake:rotor_inertia> (rotor plus gearbox input, kg m^2) and
+       <drake:gear_ratio> (motor radians per joint radian; q1: per metre), Drake's URDF
+       convention (reflected inertia = rotor_inertia * gear_ratio^2), and the same ratio as
+       <mechanicalReduction> (ros_control). pipeweld.robot.model reads it into model.armature. -->
+  <xacro:macro name="pipeweld_actuator" params="q parent xyz axis">
+    <xacro:property name="a" value="${actuators[q - 1]}"/>
+    <xacro:if value="${len(a) == 6}">
+      <joint name="housing_q${q}_joint" type="fixed">
+        <parent link="${parent}"/>
+        <child link="housing_q${q}"/>
+        <origin xyz="${xyz}" rpy="0 0 0"/>
+      </joint>
+      <link name="housing_q${q}">
+        <inertial>
+          <origin xyz="0 0 0" rpy="0 0 0"/>
+          <mass value="${float(a[1])}"/>
+          <xacro:if value="${axis == 'z'}">
+            <inertia ixx="${float(a[2])}" ixy="0" ixz="0" iyy="${float(a[2])}" iyz="0" izz="${float(a[3])}"/>
+          </xacro:if>
+          <xacro:if value="${axis == 'y'}">
+            <inertia ixx="${float(a[2])}" ixy="0" ixz="0" iyy="${float(a[3])}" iyz="0" izz="${float(a[2])}"/>
+          </xacro:if>
+        </inertial>
+      </link>
+      <transmission name="joint${q}_transmission">
+        <type>transmission_interface/SimpleTransmission</type>
+        <joint name="joint${q}">
+          <hardwareInterface>hardware_interface/EffortJointInterface</hardwareInterface>
+        </joint>
+        <actuator name="q${q}:${a[0]}">
+          <mechanicalReduction>${float(a[5])}</mechanicalReduction>
+          <drake:rotor_inertia value="${float(a[4])}"/>
+          <drake:gear_ratio value="${float(a[5])}"/>
+        </actuator>
+      </transmission>
+    </xacro:if>
+  </xacro:macro>
+
   <xacro:macro name="pipeweld_revolute" params="name parent child xyz rpy">
     <joint name="${name}" type="revolute">
       <parent link="${parent}"/>
@@ -130,6 +180,8 @@
       </visual>
     </link>
 
+    <xacro:pipeweld_actuator q="1" parent="base_link" xyz="0 0 0" axis="z"/>
+
     <joint name="joint1" type="prismatic">
       <parent link="base_link"/>
       <child link="link1"/>
@@ -141,15 +193,21 @@
     <xacro:pipeweld_box_link name="link1" length="${L1}" axis="-z" rgba="0.45 0.45 0.50 1"
                              y="${column_y}" box_depth="${column_depth}"/>
 
+    <xacro:pipeweld_actuator q="2" parent="link1" xyz="0 0 0" axis="y"/>
+
     <!-- Joint k carries link k's layer offset: local z = world -y, so z = -layer_offset. -->
     <xacro:pipeweld_revolute name="joint2" parent="link1" child="link2" xyz="0 0 0" rpy="${pi/2} 0 0"/>
     <xacro:pipeweld_box_link name="link2" length="${L2}" axis="x" rgba="0.95 0.55 0.10 1"/>
+    <xacro:pipeweld_actuator q="3" parent="link2" xyz="${L2} 0 0" axis="z"/>
     <xacro:pipeweld_revolute name="joint3" parent="link2" child="link3" xyz="${L2} 0 ${-layer_offset if layer_offset != 0 else 0}" rpy="0 0 0"/>
     <xacro:pipeweld_box_link name="link3" length="${L3}" axis="x" rgba="0.95 0.70 0.10 1"/>
+    <xacro:pipeweld_actuator q="4" parent="link3" xyz="${L3} 0 0" axis="z"/>
     <xacro:pipeweld_revolute name="joint4" parent="link3" child="link4" xyz="${L3} 0 ${-layer_offset if layer_offset != 0 else 0}" rpy="0 0 0"/>
     <xacro:pipeweld_box_link name="link4" length="${L4}" axis="x" rgba="0.95 0.55 0.10 1"/>
+    <xacro:pipeweld_actuator q="5" parent="link4" xyz="${L4} 0 0" axis="z"/>
     <xacro:pipeweld_revolute name="joint5" parent="link4" child="link5" xyz="${L4} 0 ${-layer_offset if layer_offset != 0 else 0}" rpy="0 0 0"/>
     <xacro:pipeweld_box_link name="link5" length="${L5}" axis="x" rgba="0.95 0.70 0.10 1"/>
+    <xacro:pipeweld_actuator q="6" parent="link5" xyz="${L5} 0 0" axis="z"/>
     <xacro:pipeweld_revolute name="joint6" parent="link5" child="link6" xyz="${L5} 0 ${-layer_offset if layer_offset != 0 else 0}" rpy="0 0 0"/>
     <!-- inertial: the paper's uniform bar of length L6; the box ends at the torch's back -->
     <xacro:pipeweld_box_link name="link6" length="${L6}" axis="x" rgba="0.95 0.55 0.10 1"

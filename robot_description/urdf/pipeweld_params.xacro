@@ -35,6 +35,12 @@
   <xacro:arg name="torch_length" default=""/>  <!-- torch body length along link 6 [m]; empty: from the YAML, else 0.25 -->
   <xacro:arg name="torch_radius" default=""/>  <!-- torch body radius [m]; empty: from the YAML, else 0.015 -->
   <xacro:arg name="torch_stickout" default=""/>  <!-- nozzle to electrode tip [m]; empty: from the YAML, else 0.015 -->
+  <xacro:arg name="actuator_q1" default=""/>  <!-- q1's actuator: "name mass transverse_inertia axial_inertia rotor_inertia joint_ratio" (SI); pipeweld passes it -->
+  <xacro:arg name="actuator_q2" default=""/>  <!-- q2's actuator, as actuator_q1 -->
+  <xacro:arg name="actuator_q3" default=""/>  <!-- q3's actuator, as actuator_q1 -->
+  <xacro:arg name="actuator_q4" default=""/>  <!-- q4's actuator, as actuator_q1 -->
+  <xacro:arg name="actuator_q5" default=""/>  <!-- q5's actuator, as actuator_q1 -->
+  <xacro:arg name="actuator_q6" default=""/>  <!-- q6's actuator, as actuator_q1 -->
   <xacro:property name="_cwd" value="$(optenv PWD .)" lazy_eval="false"/>
   <xacro:property name="_config_arg" value="${xacro.arg('config')}" lazy_eval="false"/>
   <xacro:property name="config_path" lazy_eval="false"
@@ -102,6 +108,13 @@
     value="${float(xacro.arg('torch_radius')) if xacro.arg('torch_radius') != '' else float(_torch.get('radius', 0.015))}"/>
   <xacro:property name="torch_stickout" lazy_eval="false"
     value="${float(xacro.arg('torch_stickout')) if xacro.arg('torch_stickout') != '' else float(_torch.get('stickout', 0.015))}"/>
+  <!-- The actuators (robot.actuators): their mass properties come from pipeweld's catalogue
+       (pipeweld/parts/actuators.py) through the args actuator_q1..q6, which pipeweld's render
+       always passes. A YAML that names actuators without those args is refused: the
+       catalogue's lookup (series, sizes, ratios, the housing estimate) is not repeated here. -->
+  <xacro:property name="_yaml_actuators" value="${cfg.get('robot', dict()).get('actuators') or list()}" lazy_eval="false"/>
+  <xacro:property name="actuators" lazy_eval="false"
+    value="${[(xacro.arg('actuator_q%d' % k).split() if xacro.arg('actuator_q%d' % k) != '' else (xacro.fatal('robot.actuators names %s for q%d: render with pipeweld (pipeweld urdf), which passes its mass properties as actuator_q%d' % (_yaml_actuators[k - 1], k, k)) if len(_yaml_actuators) == 6 and _yaml_actuators[k - 1] else list())) for k in [1, 2, 3, 4, 5, 6]]}"/>
   <!-- Derived values -->
   <!-- The construction (pipeweld/geometry/construction.py, arm_layout): link k (2..6) lies
        in layer k - 2, at world y = layer_sign * (k - 2) * layer_pitch; the column behind

@@ -6,7 +6,8 @@
   angles), and the floor (its top face at z = 0). The weld plane is the plane of
   link 6 (y = seam_y, see pipeweld_params.xacro), and the pipe is centred on it.
 -->
-<robot name="pipeweld_workcell" xmlns:xacro="http://www.ros.org/wiki/xacro">
+<robot name="pipeweld_workcell" xmlns:xacro="http://www.ros.org/wiki/xacro"
+       xmlns:drake="http://drake.mit.edu">
   <xacro:include filename="pipeweld_params.xacro"/>
   <xacro:include filename="pipeweld_macro.xacro"/>
   <!-- MuJoCo reads this element from a URDF (other parsers ignore it): keep the bodies of
