@@ -17,8 +17,8 @@ joint j is::
 with the planar cross product ``r x F = r_x F_z - r_z F_x`` (positive from x toward
 z, the joints' positive sense) and ``acc(J_{k+1}) = acc(J_k) + L_k (n_k a_k - u_k w_k^2)``.
 At rest this is the gravity effort ``tau_j = g [sum_{k>=j} m_k (x(c_k) - x(J_j)) +
-h_k (x(J_{k+1}) - x(J_j)) + m_t (x(tip) - x(J_j))]``, which needs only the joints' x (:func:`gravity_efforts`,
-:func:`gravity_efforts_by_joint`).
+h_k (x(J_{k+1}) - x(J_j)) + m_t (x(tip) - x(J_j))]``, which needs only the joints' x
+(:func:`gravity_efforts`, :func:`gravity_efforts_by_joint`).
 
 Along the weld, ``w = Theta'(phi) phi_dot`` and ``a = Theta''(phi) phi_dot^2 +
 Theta'(phi) phi_ddot``. The tests check both forms against Pinocchio's RNEA.

@@ -9,7 +9,13 @@ joint k (the joints are taken as rigid) and loaded by
   from joint k (gravity, and the inertial loads of the motion),
 * the distributed rotary inertia ``-mu w^2/12 alpha`` per metre,
 * the wrench passed on at joint k+1 by the links outboard of it (and the
-  torch point mass at the tip).
+  torch point mass at the tip),
+* the actuator housing of joint k+1 mounted on link k at its end
+  (:mod:`pipeweld.robot.mass_properties`): its d'Alembert force and the moment of its
+  axial inertia, at the end of link k, in link k's plane.
+
+The joint efforts add each joint's armature (reflected rotor inertia) times its
+acceleration; joint 2's housing rides on the carriage and loads q1.
 
 The loads are computed here by a planar recursion on (q, dq, ddq) with the
 section as parameters, rather than read from ``TrajectoryDynamics``, so that a
@@ -47,6 +53,7 @@ from pipeweld.config import Config
 from pipeweld.geometry.construction import arm_layout
 from pipeweld.geometry.kinematics import absolute_angles
 from pipeweld.materials import get_material
+from pipeweld.robot.mass_properties import mass_properties
 from pipeweld.robot.model import STANDARD_GRAVITY
 from pipeweld.sizing.beams import cantilever_end_deflection
 
@@ -159,6 +166,9 @@ def link_loads(
     m = mu * L
     i_com = m * (L**2 + w**2) / 12.0  # about the COM, about the joint axis [kg m^2]
     g = np.array([0.0, -STANDARD_GRAVITY])
+    mp = mass_properties(cfg)
+    end_mass = np.append(mp.housing_masses[2:], 0.0)  # on links 2..6 at their far ends
+    end_inertia = np.append(mp.housing_axial_inertias[2:], 0.0)
 
     # absolute link angles Theta_k; their rates are the same cumulative sums of dq, ddq
     theta, omega, alpha = (absolute_angles(v) for v in (q, dq, ddq))
@@ -183,11 +193,14 @@ def link_loads(
     m_out = np.zeros(q.shape[0])
     oop = np.zeros((q.shape[0], 2))  # the torch is in link 6's plane: no moment about it
     for j in range(4, -1, -1):
-        f_end[:, j], m_end[:, j] = f_out, m_out
         if j < 4:  # the wrench of joint j+3, passed on from link j+3's plane to link j+2's
             d = y[j + 1] - y[j]
             oop = oop + d * np.stack([f_out[:, 1], -f_out[:, 0]], axis=-1)
         m_oop[:, j] = oop
+        # the housing of joint j+3 sits on link j+2 at its end, in its plane
+        f_out = f_out + end_mass[j] * (g - a_joint[:, j + 1])
+        m_out = m_out - end_inertia[j] * alpha[:, j]
+        f_end[:, j], m_end[:, j] = f_out, m_out
         f_link = m[j] * (g - a_joint[:, j] - 0.5 * L[j] * rel[:, j])
         m_out = (_cross(0.5 * L[j] * e[:, j], f_link) - i_com[j] * alpha[:, j]
                  + _cross(L[j] * e[:, j], f_out) + m_out)
@@ -196,8 +209,10 @@ def link_loads(
         f_root[:, j] = f_out
     effort = np.zeros_like(q)
     effort[:, 1:] = -m_root  # the motor torque balances the outboard loads: tau_k = -M_k(0)
-    carriage_mass = r.density * cfg.pipe.centre_height * w * t  # link1, as in the URDF
+    # link1 as in the URDF, with joint 2's housing on it
+    carriage_mass = r.density * cfg.pipe.centre_height * w * t + float(mp.housing_masses[1])
     effort[:, 0] = -f_out[:, 1] + carriage_mass * (STANDARD_GRAVITY + ddq[:, 0])
+    effort += mp.armature * ddq  # the rotors', through the gearboxes
 
     s = np.linspace(0.0, 1.0, ns)[None, :] * L[:, None]  # (5,S)
     u = L[:, None] - s

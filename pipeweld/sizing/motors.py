@@ -33,6 +33,7 @@ from pipeweld.config import Config
 from pipeweld.motion.time_series import rms_in_time
 from pipeweld.motion.trajectory import SampledMotion
 from pipeweld.parts.motors import RAD_S_TO_RPM, StepperMotor, load_catalogue
+from pipeweld.robot.mass_properties import joint_gearing
 from pipeweld.sizing.link_loads import link_loads
 
 Array = NDArray[np.float64]
@@ -58,10 +59,14 @@ class DriveTrain:
 
 
 def drive_train(cfg: Config, joint: int, gear_ratio: float | None = None) -> DriveTrain:
-    """The drive train of joint ``joint`` (1..6) from ``cfg.motors``, optionally another ratio."""
+    """The drive train of joint ``joint`` (1..6), optionally at another ratio.
+
+    The ratio and efficiency are the mounted gearbox's (``robot.actuators``), else
+    ``cfg.motors``' (:func:`pipeweld.robot.mass_properties.joint_gearing`).
+    """
     mc = cfg.motors
-    g = mc.gear_ratios[joint - 1] if gear_ratio is None else gear_ratio
-    eta = mc.efficiencies[joint - 1]
+    ratio, eta = joint_gearing(cfg, joint)
+    g = ratio if gear_ratio is None else gear_ratio
     if joint == 1:
         eta = eta * mc.screw_efficiency
         return DriveTrain(mc.screw_lead / (2 * math.pi * g * eta), 2 * math.pi * g / mc.screw_lead,

@@ -42,6 +42,30 @@ def test_planar_efforts_equal_rnea(paper_cfg: Config, tip_mass: float) -> None:
     np.testing.assert_allclose(tau, expected, rtol=1e-10, atol=1e-10)
 
 
+MOUNTED = ["", "NEMA34-9.0Nm-CL+CSG-32-100", "NEMA23-3.0Nm+CSG-25-100",
+           "NEMA23-1.9Nm+PLE60-100", "NEMA23-1.26Nm", "NEMA17-0.59Nm+CSG-14-50"]
+
+
+def test_planar_efforts_with_housings_and_armature_equal_rnea(paper_cfg: Config) -> None:
+    """The housings (point masses and axial inertias) and the armature G^2 J, both ways."""
+    cfg = paper_cfg.replace(**{"robot.actuators": MOUNTED, "robot.torch_mass": 0.8})
+    robot = build_model(render_robot_urdf(cfg))
+    assert np.all(robot.armature[1:] > 0.0)
+    rng = np.random.default_rng(17)
+    theta, rates, acc, q, dq, ddq = _random_state(rng, 20, cfg.pipe.centre_height)
+    arm = planar_arm(cfg)
+    tau = planar_efforts(arm, (0.0, cfg.pipe.centre_height), theta, rates, acc)
+    expected = rnea_effort(robot, q, dq, ddq)[:, 1:]
+    np.testing.assert_allclose(tau, expected, rtol=1e-10, atol=1e-9)
+    bare = planar_efforts(planar_arm(paper_cfg.replace(**{"robot.torch_mass": 0.8})),
+                          (0.0, cfg.pipe.centre_height), theta, rates, acc)
+    assert np.max(np.abs(tau - bare)) > 1.0  # the masses matter: the test can fail
+    x = forward_kinematics(q, cfg.robot.lengths).joint_positions_in_world[..., 0]
+    zero = np.zeros_like(q)
+    np.testing.assert_allclose(gravity_efforts(arm, x), rnea_effort(robot, q, zero, zero)[:, 1:],
+                               rtol=1e-10, atol=1e-9)
+
+
 def test_gravity_efforts_equal_rnea_at_rest(paper_cfg: Config, paper_robot: RobotModel) -> None:
     rng = np.random.default_rng(3)
     theta, _, _, q, _, _ = _random_state(rng, 30, paper_cfg.pipe.centre_height)

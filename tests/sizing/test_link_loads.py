@@ -66,13 +66,20 @@ def test_paper_prototype_root_stress_about_222_mpa(paper_cfg):
     assert sigma == pytest.approx(222e6, rel=0.01)
 
 
-@pytest.mark.parametrize("which", ["paper", "other"])
+MOUNTED = ["NEMA23-3.0Nm", "NEMA34-9.0Nm-CL+CSG-32-100", "NEMA23-3.0Nm+CSG-25-100",
+           "NEMA23-1.9Nm+PLE60-100", "", "NEMA17-0.59Nm+CSG-14-50"]
+
+
+@pytest.mark.parametrize("which", ["paper", "other", "mounted"])
 def test_joint_efforts_match_pinocchio_rnea(which, paper_cfg, other_cfg):
+    """Also with actuators mounted: their housings and armature in both."""
     import pinocchio as pin
 
     from pipeweld.robot.model import load_model
 
     cfg = paper_cfg if which == "paper" else other_cfg
+    if which == "mounted":
+        cfg = other_cfg.replace(**{"robot.actuators": MOUNTED})
     robot = load_model(cfg)
     rng = np.random.default_rng(7)
     q = rng.uniform(-np.pi, np.pi, size=(8, 6))

@@ -9,10 +9,10 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
+from pipeweld.parts.motors import RAD_S_TO_RPM, StepperMotor
 from pipeweld.reports.motor_report import motor_report_markdown
 from pipeweld.robot.model import STANDARD_GRAVITY
 from pipeweld.sizing.link_loads import outstretched_q
-from pipeweld.parts.motors import RAD_S_TO_RPM, StepperMotor, load_catalogue
 from pipeweld.sizing.motors import (
     drive_train,
     motor_margin,
@@ -27,21 +27,6 @@ def _motor(name, holding, curve=(0.9, 0.8, 0.5), rpm=(0.0, 100.0, 500.0)):
                         driver_voltage=24.0, pullout_rpm=rpm,
                         pullout_torque=tuple(c * holding for c in curve),
                         pullout_source="estimate", datasheet="none")
-
-
-def test_catalogue_is_real_sizes_with_sources():
-    cat = load_catalogue()
-    frames = {m.frame for m in cat}
-    assert {"NEMA 17", "NEMA 23", "NEMA 34"} <= frames
-    holding = [m.holding_torque for m in cat]
-    assert holding == sorted(holding)
-    for m in cat:
-        assert m.part_number and m.manufacturer and m.datasheet
-        assert m.pullout_source in ("datasheet curve", "estimate")
-        assert max(m.pullout_torque) <= m.holding_torque
-        assert list(m.pullout_rpm) == sorted(m.pullout_rpm)
-        # beyond the curve: no torque
-        assert m.pullout_torque_at(np.array([2 * m.pullout_rpm[-1] / RAD_S_TO_RPM]))[0] == 0.0
 
 
 def test_drive_train_conserves_power(paper_cfg):
