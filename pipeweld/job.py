@@ -21,6 +21,7 @@ from contextlib import ExitStack
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
+from types import SimpleNamespace
 from typing import Any, Protocol
 
 import numpy as np
@@ -28,6 +29,7 @@ from numpy.typing import NDArray
 
 from pipeweld.animation.html_page import animation_html
 from pipeweld.config import Config
+from pipeweld.dynamics.rigid_body import rnea_effort
 from pipeweld.files import (
     atomic_output_dir,
     atomic_write_bytes,
@@ -57,7 +59,7 @@ from pipeweld.reports.diagnosis_report import PICTURE, diagnosis_markdown, diagn
 from pipeweld.reports.effort_report import effort_report, effort_summary
 from pipeweld.reports.feasibility import add_collision_verdict
 from pipeweld.reports.markdown import split_section
-from pipeweld.reports.motor_report import motor_report_markdown
+from pipeweld.reports.motor_report import motor_report_markdown, mounted_report_markdown
 from pipeweld.reports.structure_report import structure_report_markdown
 from pipeweld.reports.verification_report import (
     verification_report,
@@ -79,6 +81,7 @@ from pipeweld.robot.description import render_workcell_urdf
 from pipeweld.robot.model import RobotModel, load_model
 from pipeweld.simulation.verification import run_verification
 from pipeweld.sizing.motors import size_motors
+from pipeweld.sizing.mounted_motors import check_mounted, mounted_names
 from pipeweld.sizing.structure import check_structure
 
 Array = NDArray[np.float64]
@@ -236,6 +239,9 @@ def run_weld(
         )
 
         motors = run.stage("motor sizing", size_motors, traj, cfg)
+        mounted = None
+        if cfg.motors.include_masses and not cfg.robot.actuators:
+            mounted = run.stage("motors mounted", _size_with_masses, cfg, joints, motors)
         structure = run.stage("structural check", check_structure, traj, cfg)
         if pool is not None:
             pool.submit_all(structure_task(structure))
@@ -256,6 +262,7 @@ def run_weld(
         None if bound is None else effort_summary(cfg, path, bound, traj.dynamics.peak_effort[1:])
     )
     summary["motors"] = motors.to_dict()
+    summary["motors_mounted"] = None if mounted is None else mounted.to_dict()
     summary["structure"] = structure.to_dict()
     summary["collision_3d"] = collision.to_dict()
     add_collision_verdict(summary)  # coal's contacts and margins join the verdict
@@ -265,7 +272,7 @@ def run_weld(
     files = [*BASE_OUTPUTS, *(["verification.csv"] if verification is not None else [])]
     files += ["animation.html"] if page is not None else []
     files += sorted(f"plots/{name}" for name in plots)
-    report = weld_report(summary, _report_sections(summary, motors, structure, files))
+    report = weld_report(summary, _report_sections(summary, motors, structure, files, mounted))
     return WeldResult(
         cfg=cfg,
         robot_urdf=robot.urdf,
@@ -285,8 +292,23 @@ def run_weld(
     )
 
 
+def _size_with_masses(cfg: Config, joints: Any, motors: Any) -> Any:
+    """Mount the motors ``motors`` chose, recompute the same path's dynamics, size again.
+
+    Returns:
+        A :class:`pipeweld.sizing.mounted_motors.MountedMotors`.
+    """
+    cfg_with = cfg.replace(**{"robot.actuators": list(mounted_names(motors))})
+    robot = load_model(cfg_with)
+    effort = rnea_effort(robot.model, joints.q, joints.dq, joints.ddq)
+    traj = SimpleNamespace(t=joints.t, q=joints.q, dq=joints.dq, ddq=joints.ddq,
+                           dynamics=SimpleNamespace(effort=effort))
+    return check_mounted(motors, traj, cfg_with, size_motors(traj, cfg_with))
+
+
 def _report_sections(
-    summary: dict[str, Any], motors: Any, structure: Any, files: list[str]
+    summary: dict[str, Any], motors: Any, structure: Any, files: list[str],
+    mounted: Any = None,
 ) -> list[tuple[str, str]]:
     """The report.md sections: the weld's, motors, structure, verification, then the rest."""
     sections = report_sections(summary)
@@ -295,6 +317,7 @@ def _report_sections(
         extra.append(("Least-effort path", effort_report(summary["torque_bound"])))
     extra += [
         split_section(motor_report_markdown(motors)),
+        *([split_section(mounted_report_markdown(mounted))] if mounted is not None else []),
         split_section(structure_report_markdown(structure)),
     ]
     if "verification" in summary:

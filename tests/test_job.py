@@ -242,6 +242,57 @@ def test_paper_weld_is_feasible_exact_and_clear(paper_job):
     np.testing.assert_array_equal(tr.dq[:, 0], 0.0)
 
 
+def test_paper_weld_checks_its_motors_with_their_masses_mounted(paper_job):
+    """motors.include_masses: the chosen motors mounted, the same path's dynamics again."""
+    import pinocchio as pin
+
+    from pipeweld.parts.motors import motors_by_name
+    from pipeweld.robot.model import load_model
+
+    s, tr = paper_job.summary, paper_job.trajectory
+    m = s["motors_mounted"]
+    chosen = [s["motors"]["joints"][f"q{k}"]["motor"] for k in range(1, 7)]
+    assert m["actuators"] == [c or "" for c in chosen]
+    assert m["mounted_mass"] == pytest.approx(sum(motors_by_name()[c].mass for c in chosen if c))
+    # the same path on the model with the motors: the peaks, from Pinocchio directly
+    cfg_with = paper_job.cfg.replace(**{"robot.actuators": m["actuators"]})
+    model = load_model(cfg_with).model
+    data = model.createData()
+    rows = range(0, len(tr.t), 97)
+    tau = np.array([pin.rnea(model, data, tr.q[i], tr.dq[i], tr.ddq[i]) for i in rows])
+    for k in range(6):
+        j = m["joints"][f"q{k + 1}"]
+        assert j["peak_effort_without"] == pytest.approx(np.max(np.abs(tr.dynamics.effort[:, k])))
+        assert j["peak_effort_with"] >= np.max(np.abs(tau[:, k])) - 1e-9
+    # nothing mounted outboard of joint 6 (its own motor sits on link 5): q6 is unchanged
+    q6 = m["joints"]["q6"]
+    assert q6["factor_with"] == pytest.approx(q6["factor_without"], rel=1e-6)
+    # where the re-sizing keeps the motor, its margin is the factor measured with the masses
+    for k in range(1, 7):
+        again = m["resized"]["joints"][f"q{k}"]
+        if again["motor"] == m["joints"][f"q{k}"]["motor"]:
+            assert again["margin"] == pytest.approx(m["joints"][f"q{k}"]["factor_with"])
+    factors = {k: m["joints"][f"q{k}"]["factor_with"] for k in range(1, 7)}
+    failing = [k for k, f in factors.items() if f is not None and f < 2.0]
+    assert m["consistent"] is (not failing)
+    for k in failing:
+        assert any(msg.startswith(f"inconsistent: joint {k}'s motor fails with the masses "
+                                  "mounted (factor ") for msg in m["messages"])
+        assert f"| q{k} |" in paper_job.report
+    assert "## Motors with their masses mounted" in paper_job.report
+
+
+def test_given_actuators_are_in_the_model_from_the_start(paper_plan):
+    acts = ["", "NEMA34-9.0Nm-CL+CSG-32-100", "NEMA23-3.0Nm+CSG-25-100",
+            "NEMA23-1.9Nm+CSG-20-100", "NEMA23-1.26Nm+CSG-17-100", "NEMA17-0.59Nm+CSG-14-50"]
+    cfg = load_config(None, {"verify.enabled": False, "robot.actuators": acts})
+    result = run_weld(cfg, plan=lambda _: paper_plan, plot_format=None)
+    assert result.summary["motors_mounted"] is None  # nothing to mount: they are there
+    assert "housing_q2" in result.robot_urdf
+    q2 = result.summary["motors"]["joints"]["q2"]
+    assert (q2["gear_ratio"], q2["efficiency"]) == (100.0, 0.7)  # the CSG-32-100's
+
+
 def test_paper_weld_tip_velocity_and_speed(paper_job):
     cfg, tr, law = paper_job.cfg, paper_job.trajectory, paper_job.time_law
     twist = np.einsum("nij,nj->ni", task_jacobian(tr.q, cfg.robot.lengths), tr.dq)

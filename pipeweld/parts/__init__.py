@@ -5,4 +5,8 @@ catalogue (``pipeweld/data/*.yaml``), every entry naming its datasheet and marki
 its estimates. It imports only the base modules (files, resources, exceptions).
 """
 
-__all__: list[str] = []
+__all__ = [
+    "actuators",
+    "gearboxes",
+    "motors",
+]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pipeweld.sizing.motors import MotorSizing
+from pipeweld.sizing.mounted_motors import MountedMotors
 
 
 def motor_report_markdown(sizing: MotorSizing) -> str:
@@ -37,4 +38,40 @@ def motor_report_markdown(sizing: MotorSizing) -> str:
     lines += ["", "Pull-out curves marked 'estimate' are a typical shape anchored at the "
               "holding torque, not the vendor's curve (see pipeweld/data/motors.yaml): check "
               "the vendor curve before buying a choice that depends on one.", ""]
+    return "\n".join(lines)
+
+
+def mounted_report_markdown(mounted: MountedMotors) -> str:
+    """The "Motors with their masses mounted" section of report.md."""
+    sf = mounted.safety_factor
+    lines = [
+        "## Motors with their masses mounted",
+        "",
+        f"The motors chosen above, mounted on the arm ({mounted.mounted_mass:.3g} kg: each "
+        "on the link that carries it, with its rotor inertia G² J through the configured "
+        "ratio; gearbox masses not included), on the same path: the dynamics recomputed "
+        f"and the chosen motors' safety factors measured again (required {sf:g}). "
+        "`motors.include_masses: false` skips this.",
+        "",
+        "| joint | motor | peak effort without / with | factor without | factor with "
+        "| holds | chosen with the masses |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for j, again in zip(mounted.joints, mounted.resized.joints, strict=True):
+        unit = "N" if j.joint == 1 else "N·m"
+        without = "-" if j.factor_without is None else f"{j.factor_without:.3g}"
+        with_ = "-" if j.factor_with is None else f"{j.factor_with:.3g}"
+        holds = "-" if j.factor_with is None else ("yes" if j.factor_with >= sf else "**no**")
+        lines.append(
+            f"| q{j.joint} | {j.motor or 'none fits'} | {j.peak_effort_without:.4g} / "
+            f"{j.peak_effort_with:.4g} {unit} | {without} | {with_} | {holds} "
+            f"| {again.verdict} |"
+        )
+    lines.append("")
+    if mounted.messages:
+        lines += [f"- {m}" for m in mounted.messages]
+    elif mounted.consistent:
+        lines.append("Consistent: every chosen motor holds its factor with the masses mounted.")
+    else:
+        lines.append("Not all joints have a motor, so the choice cannot be checked in full.")
     return "\n".join(lines)

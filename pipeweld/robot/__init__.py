@@ -12,6 +12,7 @@ __all__ = [
     "collision_bounds",
     "collision_pairs",
     "description",
+    "mass_properties",
     "model",
     "reference_arms",
     "visual_geometry",

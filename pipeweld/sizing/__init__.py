@@ -5,9 +5,11 @@ to motion.
 """
 
 __all__ = [
+    "actuator_selection",
     "beams",
     "link_loads",
     "motors",
+    "mounted_motors",
     "out_of_plane",
     "section_sizing",
     "structure",

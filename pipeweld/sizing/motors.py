@@ -265,6 +265,24 @@ class MotorSizing:
         }
 
 
+def joint_efforts(traj: SampledMotion, cfg: Config) -> tuple[Array, Array]:
+    """(N, 6) efforts along ``traj`` and (6,) holding efforts [N, N m].
+
+    The efforts are ``traj.dynamics.effort`` when it has them, else the planar
+    recursion's (:func:`pipeweld.sizing.link_loads.link_loads`, with the mounted
+    actuators); the holding effort is the largest static effort over the poses.
+    """
+    q = np.atleast_2d(np.asarray(traj.q, dtype=float))
+    dyn = getattr(traj, "dynamics", None)
+    if dyn is not None and getattr(dyn, "effort", None) is not None:
+        effort = np.asarray(dyn.effort, dtype=float)
+    else:
+        dq, ddq = (np.asarray(v, dtype=float) for v in (traj.dq, traj.ddq))
+        effort = link_loads(q, dq, ddq, cfg, stations=3).joint_effort
+    static = link_loads(q, np.zeros_like(q), np.zeros_like(q), cfg, stations=3).joint_effort
+    return effort, np.max(np.abs(static), axis=0)
+
+
 def size_motors(traj: SampledMotion, cfg: Config,
                 catalogue: tuple[StepperMotor, ...] | None = None) -> MotorSizing:
     """Size the six joint motors along a trajectory.
@@ -282,15 +300,8 @@ def size_motors(traj: SampledMotion, cfg: Config,
     catalogue = load_catalogue() if catalogue is None else tuple(
         sorted(catalogue, key=lambda m: (m.holding_torque, m.mass)))
     t = np.asarray(traj.t, dtype=float).reshape(-1)
-    q = np.atleast_2d(np.asarray(traj.q, dtype=float))
     dq = np.atleast_2d(np.asarray(traj.dq, dtype=float))
-    dyn = getattr(traj, "dynamics", None)
-    if dyn is not None and getattr(dyn, "effort", None) is not None:
-        effort = np.asarray(dyn.effort, dtype=float)
-    else:
-        effort = link_loads(q, dq, np.asarray(traj.ddq, dtype=float), cfg, stations=3).joint_effort
-    static = link_loads(q, np.zeros_like(q), np.zeros_like(q), cfg, stations=3).joint_effort
-    holding = np.max(np.abs(static), axis=0)
+    effort, holding = joint_efforts(traj, cfg)
     joints = tuple(size_joint(j + 1, t, effort[:, j], dq[:, j], float(holding[j]), cfg, catalogue)
                    for j in range(6))
     return MotorSizing(joints=joints, safety_factor=cfg.motors.safety_factor, catalogue=catalogue)
