@@ -13,6 +13,10 @@ robot:
   plinth_travel: [0.0, 10.0]  # range of the prismatic plinth joint q1 [m]
   plinth_velocity_limit: 0.1  # plinth joint speed limit written to the URDF [m/s]
   plinth_effort_limit: 5000.0  # plinth joint force limit written to the URDF [N]
+  actuators: []             # q1..q6 actuator mounted, "<motor>" or "<motor>+<gearbox>" of pipeweld/data/motors.yaml
+                            # and gearboxes.yaml, e.g. NEMA34-9.0Nm-CL+CSG-32-100; "" = none at that joint,
+                            # [] = none at all (the paper's model carries no motors). A gearbox's ratio and
+                            # efficiency replace motors.gear_ratios/efficiencies at its joint [-]
 pipe:
   diameter: 1.0             # outer diameter, paper Sec. 4 [m]
   centre_height: 3.45       # pipe axis above the floor = L1, the plinth setting, paper Sec. 4 [m]
@@ -60,6 +64,8 @@ motors:
   screw_lead: 0.005         # q1 ball screw: carriage travel per screw turn [m]
   screw_efficiency: 0.9     # q1 ball screw efficiency (trapezoidal screw ~0.4) [-]
   safety_factor: 2.0        # motor torque available / required [-]
+  include_masses: true      # pipeweld weld mounts the motors it chose (robot.actuators empty) and checks them again [-]
+  inertia_ratio_limit: 10.0  # largest load-to-rotor inertia ratio J_joint / (G^2 J_rotor); Oriental Motor's rule for steppers [-]
 structure:
   material: pmma            # link material, key of pipeweld/data/materials.yaml (pmma, al6061_t6)
   deflection_limit: 0.0     # max arm tip deflection; 0 means weld.standoff [m]
