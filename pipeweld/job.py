@@ -241,7 +241,8 @@ def run_weld(
         motors = run.stage("motor sizing", size_motors, traj, cfg)
         mounted = None
         if cfg.motors.include_masses and not cfg.robot.actuators:
-            mounted = run.stage("motors mounted", _size_with_masses, cfg, joints, motors)
+            mounted = run.stage("motors mounted", _size_with_masses, cfg, joints, motors,
+                                load_model if load_robot is None else load_robot)
         structure = run.stage("structural check", check_structure, traj, cfg)
         if pool is not None:
             pool.submit_all(structure_task(structure))
@@ -292,14 +293,15 @@ def run_weld(
     )
 
 
-def _size_with_masses(cfg: Config, joints: Any, motors: Any) -> Any:
+def _size_with_masses(cfg: Config, joints: Any, motors: Any,
+                      load_robot: Callable[[Config], RobotModel]) -> Any:
     """Mount the motors ``motors`` chose, recompute the same path's dynamics, size again.
 
     Returns:
         A :class:`pipeweld.sizing.mounted_motors.MountedMotors`.
     """
     cfg_with = cfg.replace(**{"robot.actuators": list(mounted_names(motors))})
-    robot = load_model(cfg_with)
+    robot = load_robot(cfg_with)
     effort = rnea_effort(robot.model, joints.q, joints.dq, joints.ddq)
     traj = SimpleNamespace(t=joints.t, q=joints.q, dq=joints.dq, ddq=joints.ddq,
                            dynamics=SimpleNamespace(effort=effort))

@@ -128,8 +128,11 @@ def gravity_efforts_by_joint(
     moment: Any = arm.tip_mass * x[5]
     mass = arm.tip_mass
     for j in range(4, -1, -1):
-        moment = moment + arm.masses[j] * 0.5 * (x[j] + x[j + 1]) + arm.end_masses[j] * x[j + 1]
-        mass = mass + arm.masses[j] + arm.end_masses[j]
+        moment = moment + arm.masses[j] * 0.5 * (x[j] + x[j + 1])
+        mass = mass + arm.masses[j]
+        if arm.end_masses[j] != 0.0:  # a housing at J_{j+3} (skipped: the ladder's grids)
+            moment = moment + arm.end_masses[j] * x[j + 1]
+            mass = mass + arm.end_masses[j]
         out[j] = GRAVITY * (moment - mass * x[j])
     return out
 

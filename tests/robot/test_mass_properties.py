@@ -127,3 +127,25 @@ def test_plain_xacro_refuses_a_yaml_naming_actuators(tmp_path):
     assert out.returncode != 0
     assert "robot.actuators names NEMA23-3.0Nm for q1: render with pipeweld" in out.stderr
 
+
+
+@pytest.mark.parametrize("engine", ["mujoco", "pybullet", "yourdfpy"])
+def test_other_engines_read_the_housings_as_pinocchio_does(engine, mounted, tmp_path_factory):
+    """Each engine's own URDF parser: the housing links' masses, and g(q) (MuJoCo, PyBullet)."""
+    from tests.robot.test_engines import PinocchioArm, loaded
+
+    urdf = render_robot_urdf(mounted)
+    ref = PinocchioArm(urdf)
+    gen = loaded(engine, urdf, tmp_path_factory)
+    arm = next(gen)
+    try:
+        masses = arm.link_masses()
+        for k, name in enumerate(ACTUATORS, start=1):
+            if name:
+                assert masses[f"housing_q{k}"] == pytest.approx(_catalogue_mass(name), rel=1e-9)
+        if hasattr(arm, "gravity"):
+            rng = np.random.default_rng(4)
+            for q in random_q(rng, 5, mounted.pipe.centre_height):
+                np.testing.assert_allclose(arm.gravity(q), ref.gravity(q), rtol=1e-9, atol=1e-6)
+    finally:
+        gen.close()

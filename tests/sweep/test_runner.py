@@ -53,9 +53,10 @@ def test_feasible_point_row_equals_a_single_weld_run(small):
                                        structure["fails_deflection"] or
                                        structure["fails_stability"])
     assert urdf == alone.robot_urdf and row["error"] == "" and row["seconds"] > 0.0
-    # The worker's cache builds one model per robot and gives the same row again.
+    # The worker's cache builds one model per robot (the arm, and the arm with its chosen
+    # motors mounted: motors.include_masses) and gives the same row again.
     again, _ = run_point(_task(spec, point), cache)
-    assert (cache.misses, cache.hits) == (1, 1)
+    assert (cache.misses, cache.hits) == (2, 2)
     assert {k: v for k, v in row.items() if k != "seconds"} == {
         k: v for k, v in again.items() if k != "seconds"}
 

@@ -57,10 +57,12 @@ def test_sweep_on_a_local_cluster_writes_the_table_and_the_atlas(two_workers):
     best_08 = f"{rows[1]['peak_effort_q2']:.4g}"
     assert f"| 0.8 | 1 | 3 | {best_08} | " in atlas
     # The models are built once per worker: one robot (only the pipe moves), so at most
-    # one build per worker for the four points (the model is loaded before the plan).
+    # one build per worker for the four points (the model is loaded before the plan),
+    # and for each of the two feasible points the arm with its chosen motors mounted
+    # (motors.include_masses), at most one build each.
     cache = outcome.info["cache"]
-    assert sum(c["misses"] for c in cache.values()) <= 2
-    assert sum(c["hits"] + c["misses"] for c in cache.values()) == 4
+    assert sum(c["misses"] for c in cache.values()) <= 4
+    assert sum(c["hits"] + c["misses"] for c in cache.values()) == 6
 
 
 def test_same_table_with_one_worker(two_workers, tmp_path):
