@@ -5,6 +5,8 @@
 
 * each link's von Mises safety factor >= ``structure.target_factor``;
 * its lateral-torsional and Euler buckling factors >= ``structure.buckling_factor``;
+* no slender tube walls (EN 1999-1-1 class 4, :func:`pipeweld.parts.profiles.slender_wall_limit`:
+  local buckling is not modelled, so such tubes are left out unless asked for);
 * the varying part of the tip deflection normal to the pipe (max - min over the weld,
   :func:`pipeweld.sizing.structure.tip_normal_deflection`) <=
   ``structure.deflection_fraction`` x ``weld.standoff``: a whole-arm constraint.
@@ -44,7 +46,7 @@ from numpy.typing import NDArray
 from pipeweld.config import Config
 from pipeweld.materials import Material, load_materials
 from pipeweld.motion.trajectory import SampledMotion
-from pipeweld.parts.profiles import Profile, load_profiles
+from pipeweld.parts.profiles import Profile, load_profiles, slender_wall_limit
 from pipeweld.robot.link_sections import LinkSections, link_sections, sections_of
 from pipeweld.sizing.link_loads import LinkLoads, link_loads
 from pipeweld.sizing.out_of_plane import combined_stress
@@ -168,8 +170,10 @@ class _Evaluator:
                        varying=float(np.ptp(normal)), loads=loads, normal=normal)
 
 
-def _candidates(objective: str) -> list[Profile]:
-    table = list(load_profiles().values())
+def _candidates(objective: str, materials: dict[str, Material],
+                allow_slender_walls: bool) -> list[Profile]:
+    table = [p for p in load_profiles().values() if allow_slender_walls or not p.closed
+             or p.wall_slenderness <= slender_wall_limit(materials[p.material].strength)]
     if objective == "price":
         return sorted(table, key=lambda p: (p.price_per_metre is None,
                                             p.price_per_metre or 0.0, p.mass_per_metre))
@@ -239,7 +243,7 @@ def _stiffen(ev: _Evaluator, choice: list[Profile], cands: list[Profile],
 
 
 def select_profiles(traj: SampledMotion, cfg: Config, objective: str = "mass",
-                    keep: int = 8) -> ProfileSelection:
+                    keep: int = 8, allow_slender_walls: bool = False) -> ProfileSelection:
     """The lightest (``objective="price"``: cheapest) catalogue profiles that hold.
 
     Args:
@@ -247,14 +251,17 @@ def select_profiles(traj: SampledMotion, cfg: Config, objective: str = "mass",
         cfg: the configuration (link lengths, construction, structure limits, standoff).
         objective: ``mass`` or ``price`` (estimated prices, the catalogue's).
         keep: samples kept per criterion during the search.
+        allow_slender_walls: also consider tubes whose walls are slender (EN 1999-1-1
+            class 4: they buckle locally before yielding, which the check does not
+            model); by default they are left out.
 
     Returns:
         The selection, checked on every sample.
     """
     if objective not in ("mass", "price"):
         raise ValueError(f"objective must be 'mass' or 'price', got {objective!r}")
-    cands = _candidates(objective)
     materials = load_materials()
+    cands = _candidates(objective, materials, allow_slender_walls)
     full = _Evaluator(traj, cfg, None, materials)
     limit = cfg.structure.deflection_fraction * cfg.weld.standoff
     q = full.q

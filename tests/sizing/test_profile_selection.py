@@ -7,7 +7,8 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from pipeweld.parts.profiles import load_profiles
+from pipeweld.materials import load_materials
+from pipeweld.parts.profiles import load_profiles, slender_wall_limit
 from pipeweld.sizing.profile_selection import select_profiles, selection_overrides
 from pipeweld.sizing.structure import check_structure
 
@@ -38,7 +39,7 @@ def test_strength_choice_holds_and_no_single_lighter_profile_does(paper_cfg):
     cfg = _short_arm(paper_cfg, **{"weld.standoff": 1.0, "structure.deflection_fraction": 1.0})
     traj = _trajectory(cfg)
     sel = select_profiles(traj, cfg)
-    assert sel.ok and sel.binding is None
+    assert sel.ok and sel.binding is None and not any(sel.slender_walls)
     res = _checked(traj, cfg, sel)
     np.testing.assert_allclose(res.out_of_plane.von_mises_safety_factor, sel.safety_factor,
                                rtol=1e-9)
@@ -50,6 +51,7 @@ def test_strength_choice_holds_and_no_single_lighter_profile_does(paper_cfg):
     assert res.tip_normal_deflection_range == pytest.approx(sel.varying_deflection, rel=1e-9)
     L = np.asarray(cfg.robot.lengths)
     table = load_profiles()
+    mats = load_materials()  # slender tube walls are left out of the choice
     assert sel.total_mass == pytest.approx(
         sum(table[n].mass_per_metre * length for n, length in zip(sel.names, L, strict=True)),
         rel=1e-12)
@@ -57,7 +59,9 @@ def test_strength_choice_holds_and_no_single_lighter_profile_does(paper_cfg):
     # links' masses are all the link sees), checked by the full structural check
     for j in range(5):
         chosen = table[sel.names[j]].mass_per_metre
-        lighter = sorted((p for p in table.values() if p.mass_per_metre < chosen),
+        lighter = sorted((p for p in table.values() if p.mass_per_metre < chosen
+                          and not (p.closed and p.wall_slenderness
+                                   > slender_wall_limit(mats[p.material].strength))),
                          key=lambda p: -p.mass_per_metre)[:2]
         for p in lighter:
             names = list(sel.names)
