@@ -12,7 +12,9 @@ the section loads (:mod:`pipeweld.sizing.link_loads`) and the structural check.
   (:mod:`pipeweld.parts.profiles`); the profile's material sets its density, E, nu
   and strength (``robot.density`` and ``structure.material`` then apply to the
   carriage, link 1, only), and ``robot.width`` x ``robot.thickness`` is only the
-  envelope that the construction stacks and the planner clears.
+  envelope that the construction stacks and the planner clears. The carriage (link 1)
+  stays a solid box of that envelope (robot.density x L1 x width x thickness, in the
+  URDF and the q1 effort alike), so its mass grows with the envelope.
 """
 
 from __future__ import annotations

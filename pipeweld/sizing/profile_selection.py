@@ -79,6 +79,10 @@ class ProfileSelection:
         total_price: estimated price of links 2..6 [EUR] (estimate), None if unpriced.
         envelope: (largest depth, largest breadth) [m]: robot.width, robot.thickness.
         slender_walls: (5,) a tube wall beyond the EN 1999-1-1 class 3 limit.
+        effort_mismatch: max |joint effort of the recursion at the configured sections -
+            the trajectory's ``dynamics.effort``| [N or N m]: the search's loads carry
+            the same masses as the trajectory's dynamics (actuators included) when this
+            is ~0; None when the trajectory carries no dynamics.
     """
 
     names: tuple[str, ...]
@@ -93,6 +97,7 @@ class ProfileSelection:
     total_price: float | None
     envelope: tuple[float, float]
     slender_walls: tuple[bool, ...]
+    effort_mismatch: float | None = None
 
     def __post_init__(self) -> None:
         if len(self.names) != 5 or (self.ok != (self.binding is None)):
@@ -281,7 +286,13 @@ def select_profiles(traj: SampledMotion, cfg: Config, objective: str = "mass",
         if not missed or len(more) == len(rows):
             break
         rows = more
-    return _result(full, tuple(choice), limit, None if held else (failing, best_f))
+    result = _result(full, tuple(choice), limit, None if held else (failing, best_f))
+    dyn = getattr(traj, "dynamics", None)
+    effort = None if dyn is None else getattr(dyn, "effort", None)
+    if effort is None:
+        return result
+    mismatch = float(np.abs(np.asarray(effort, dtype=float) - start.joint_effort).max())
+    return dataclasses.replace(result, effort_mismatch=mismatch)
 
 
 def _bounding_rows(loads: LinkLoads, normal: Array, keep: int) -> NDArray[np.intp]:

@@ -100,3 +100,18 @@ def test_paper_lengths_cannot_meet_the_deflection_and_say_by_how_much(paper_cfg)
     assert np.all(sel.safety_factor >= 2.0)
     with pytest.raises(ValueError):
         select_profiles(traj, paper_cfg, objective="colour")
+
+
+def test_effort_mismatch_compares_the_loads_with_the_trajectory_dynamics(paper_cfg):
+    from pipeweld.sizing.link_loads import link_loads
+
+    cfg = _short_arm(paper_cfg, **{"weld.standoff": 1.0, "structure.deflection_fraction": 1.0})
+    traj = _trajectory(cfg, n=60)
+    assert select_profiles(traj, cfg).effort_mismatch is None
+    effort = link_loads(traj.q, traj.dq, traj.ddq, cfg).joint_effort
+    same = SimpleNamespace(**vars(traj), dynamics=SimpleNamespace(effort=effort))
+    assert select_profiles(same, cfg).effort_mismatch < 1e-9
+    heavier = effort.copy()
+    heavier[:, 1] += 12.5  # an actuator the recursion does not carry
+    other = SimpleNamespace(**vars(traj), dynamics=SimpleNamespace(effort=heavier))
+    assert select_profiles(other, cfg).effort_mismatch == pytest.approx(12.5, rel=1e-9)
