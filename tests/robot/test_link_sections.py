@@ -86,3 +86,29 @@ def test_plain_xacro_with_profiles_in_the_yaml_equals_the_python_render(tmp_path
         assert a.inertias[k].mass == pytest.approx(b.inertias[k].mass, rel=1e-15)
         np.testing.assert_allclose(a.inertias[k].inertia, b.inertias[k].inertia, rtol=1e-15)
     assert b.inertias[2].mass > 10  # the 100 x 100 x 6 tube, not the 30 x 4 mm bar
+
+
+def test_section_loads_and_planar_efforts_with_profiles_match_pinocchio_rnea():
+    """The recursion's and the closed form's joint efforts equal RNEA on the profile URDF."""
+    import pinocchio as pin
+
+    from pipeweld.dynamics.planar_effort import planar_efforts
+    from pipeweld.geometry.kinematics import absolute_angles
+    from pipeweld.robot.model import load_model
+    from pipeweld.sizing.link_loads import link_loads
+
+    cfg = _cfg()
+    robot = load_model(cfg)
+    rng = np.random.default_rng(21)
+    q = rng.uniform(-np.pi, np.pi, size=(6, 6))
+    q[:, 0] = cfg.pipe.centre_height
+    dq, ddq = rng.normal(size=(6, 6)), rng.normal(size=(6, 6))
+    dq[:, 0] = ddq[:, 0] = 0.0  # the closed form holds joint 2 fixed
+    data = robot.model.createData()
+    tau = np.array([pin.rnea(robot.model, data, q[i], dq[i], ddq[i]) for i in range(6)])
+    loads = link_loads(q, dq, ddq, cfg)
+    scale = np.abs(tau).max()
+    np.testing.assert_allclose(loads.joint_effort, tau, rtol=1e-10, atol=1e-10 * scale)
+    closed = planar_efforts(planar_arm(cfg), [0.0, cfg.pipe.centre_height], absolute_angles(q),
+                            absolute_angles(dq), absolute_angles(ddq))
+    np.testing.assert_allclose(closed, tau[:, 1:], rtol=1e-10, atol=1e-10 * scale)
