@@ -16,6 +16,7 @@ from typing import Any
 from pipeweld.exceptions import ConfigError
 from pipeweld.materials import load_materials
 from pipeweld.parts.actuators import parse_actuator
+from pipeweld.parts.profiles import load_profiles
 
 Check = Callable[[Any], "str | None"]
 
@@ -117,6 +118,15 @@ def known_actuator(name: str) -> str | None:
     except ConfigError as exc:
         return exc.expected
     return None
+
+
+def known_profile(name: str) -> str | None:
+    """Check a profile name against the catalogue robot_description/config/profiles.yaml."""
+    names = load_profiles()
+    if name in names:
+        return None
+    return "a profile of robot_description/config/profiles.yaml, e.g. " + ", ".join(
+        repr(n) for n in list(names)[::20])
 
 
 def spec(default: Any, check: Check | None = None, doc: str = "") -> Any:

@@ -9,4 +9,5 @@ __all__ = [
     "actuators",
     "gearboxes",
     "motors",
+    "profiles",
 ]

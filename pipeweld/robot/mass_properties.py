@@ -5,8 +5,9 @@ housings to the xacro), the planner's closed-form efforts
 (:func:`pipeweld.dynamics.planar_effort.planar_arm`), the link loads of the structural
 check (:mod:`pipeweld.sizing.link_loads`) and the motor sizing.
 
-* Link k (2..6) is a bar: today a uniform box ``density * L * width * thickness``
-  (:func:`link_bar`, the one place a link profile's mass per metre and inertia enter).
+* Link k (2..6) is a uniform bar of its section (:func:`link_bar`): the paper's solid
+  ``width x thickness`` of ``density``, or the catalogue profile of ``robot.profiles``
+  (:mod:`pipeweld.robot.link_sections`).
 * The actuator of joint k (``robot.actuators[k-1]``, :mod:`pipeweld.parts.actuators`) is
   mounted on the link that carries it, at J_k: joint k's (3..6) on link k-1 at its far
   end, joint 2's on the carriage link 1 at the top of the column, q1's on the fixed base
@@ -32,6 +33,7 @@ from numpy.typing import NDArray
 
 from pipeweld.config import Config
 from pipeweld.parts.actuators import Actuator, parse_actuator
+from pipeweld.robot.link_sections import LinkSections, link_sections
 
 Array = NDArray[np.float64]
 
@@ -56,14 +58,28 @@ class BarProperties:
     inertia: tuple[float, float, float]
 
 
-def link_bar(cfg: Config, k: int) -> BarProperties:
-    """Link k's (2..6) bar: a uniform box of the configured section and density."""
-    r = cfg.robot
-    length = float(r.link_lengths[k - 2])
-    w, t = r.width, r.thickness
-    m = r.density * length * w * t
-    inertia = (m * (w**2 + t**2) / 12.0, m * (length**2 + t**2) / 12.0,
-               m * (length**2 + w**2) / 12.0)
+def link_bar(cfg: Config, k: int, sections: LinkSections | None = None) -> BarProperties:
+    """Link k's (2..6) bar: a uniform bar of its section (:mod:`pipeweld.robot.link_sections`).
+
+    Mass ``mu L``; about the centre of mass, with ``rho = mu / A``:
+    ``ixx = rho L (I_strong + I_weak)``, ``iyy = m L^2 / 12 + rho L I_weak`` and
+    ``izz = m L^2 / 12 + rho L I_strong`` (for the solid w x t box these are the box's
+    ``m (w^2 + t^2) / 12``, ``m (L^2 + t^2) / 12`` and ``m (L^2 + w^2) / 12``), as the
+    xacro writes them.
+
+    Args:
+        cfg: the configuration.
+        k: the link, 2..6.
+        sections: the links' sections (default: :func:`link_sections` of ``cfg``).
+    """
+    sec = link_sections(cfg) if sections is None else sections
+    i = k - 2
+    length = float(cfg.robot.link_lengths[i])
+    m = float(sec.mass_per_length[i]) * length
+    rho_l = float(sec.mass_per_length[i] / sec.area[i]) * length
+    i_strong, i_weak = float(sec.i_strong[i]), float(sec.i_weak[i])
+    inertia = (rho_l * (i_strong + i_weak), m * length**2 / 12.0 + rho_l * i_weak,
+               m * length**2 / 12.0 + rho_l * i_strong)
     return BarProperties(link=k, length=length, mass=m, com=0.5 * length, inertia=inertia)
 
 
@@ -168,8 +184,9 @@ class ArmMassProperties:
 
 def mass_properties(cfg: Config) -> ArmMassProperties:
     """The arm's mass model from the configuration."""
+    sections = link_sections(cfg)
     return ArmMassProperties(
-        bars=tuple(link_bar(cfg, k) for k in range(2, 7)),
+        bars=tuple(link_bar(cfg, k, sections) for k in range(2, 7)),
         housings=tuple(housing(cfg, j) for j in range(1, 7)),
         tip_mass=cfg.robot.torch_mass,
     )

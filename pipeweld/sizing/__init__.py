@@ -11,6 +11,7 @@ __all__ = [
     "motors",
     "mounted_motors",
     "out_of_plane",
+    "profile_selection",
     "section_sizing",
     "structure",
 ]
