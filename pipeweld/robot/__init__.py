@@ -13,6 +13,7 @@ __all__ = [
     "collision_pairs",
     "description",
     "link_sections",
+    "mass_properties",
     "model",
     "reference_arms",
     "visual_geometry",

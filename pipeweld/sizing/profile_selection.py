@@ -5,6 +5,8 @@
 
 * each link's von Mises safety factor >= ``structure.target_factor``;
 * its lateral-torsional and Euler buckling factors >= ``structure.buckling_factor``;
+* no slender tube walls (EN 1999-1-1 class 4, :func:`pipeweld.parts.profiles.slender_wall_limit`:
+  local buckling is not modelled, so such tubes are left out unless asked for);
 * the varying part of the tip deflection normal to the pipe (max - min over the weld,
   :func:`pipeweld.sizing.structure.tip_normal_deflection`) <=
   ``structure.deflection_fraction`` x ``weld.standoff``: a whole-arm constraint.
@@ -44,7 +46,7 @@ from numpy.typing import NDArray
 from pipeweld.config import Config
 from pipeweld.materials import Material, load_materials
 from pipeweld.motion.trajectory import SampledMotion
-from pipeweld.parts.profiles import Profile, load_profiles
+from pipeweld.parts.profiles import Profile, load_profiles, slender_wall_limit
 from pipeweld.robot.link_sections import LinkSections, link_sections, sections_of
 from pipeweld.sizing.link_loads import LinkLoads, link_loads
 from pipeweld.sizing.out_of_plane import combined_stress
@@ -77,6 +79,10 @@ class ProfileSelection:
         total_price: estimated price of links 2..6 [EUR] (estimate), None if unpriced.
         envelope: (largest depth, largest breadth) [m]: robot.width, robot.thickness.
         slender_walls: (5,) a tube wall beyond the EN 1999-1-1 class 3 limit.
+        effort_mismatch: max |joint effort of the recursion at the configured sections -
+            the trajectory's ``dynamics.effort``| [N or N m]: the search's loads carry
+            the same masses as the trajectory's dynamics (actuators included) when this
+            is ~0; None when the trajectory carries no dynamics.
     """
 
     names: tuple[str, ...]
@@ -91,6 +97,7 @@ class ProfileSelection:
     total_price: float | None
     envelope: tuple[float, float]
     slender_walls: tuple[bool, ...]
+    effort_mismatch: float | None = None
 
     def __post_init__(self) -> None:
         if len(self.names) != 5 or (self.ok != (self.binding is None)):
@@ -168,8 +175,10 @@ class _Evaluator:
                        varying=float(np.ptp(normal)), loads=loads, normal=normal)
 
 
-def _candidates(objective: str) -> list[Profile]:
-    table = list(load_profiles().values())
+def _candidates(objective: str, materials: dict[str, Material],
+                allow_slender_walls: bool) -> list[Profile]:
+    table = [p for p in load_profiles().values() if allow_slender_walls or not p.closed
+             or p.wall_slenderness <= slender_wall_limit(materials[p.material].strength)]
     if objective == "price":
         return sorted(table, key=lambda p: (p.price_per_metre is None,
                                             p.price_per_metre or 0.0, p.mass_per_metre))
@@ -239,7 +248,7 @@ def _stiffen(ev: _Evaluator, choice: list[Profile], cands: list[Profile],
 
 
 def select_profiles(traj: SampledMotion, cfg: Config, objective: str = "mass",
-                    keep: int = 8) -> ProfileSelection:
+                    keep: int = 8, allow_slender_walls: bool = False) -> ProfileSelection:
     """The lightest (``objective="price"``: cheapest) catalogue profiles that hold.
 
     Args:
@@ -247,14 +256,17 @@ def select_profiles(traj: SampledMotion, cfg: Config, objective: str = "mass",
         cfg: the configuration (link lengths, construction, structure limits, standoff).
         objective: ``mass`` or ``price`` (estimated prices, the catalogue's).
         keep: samples kept per criterion during the search.
+        allow_slender_walls: also consider tubes whose walls are slender (EN 1999-1-1
+            class 4: they buckle locally before yielding, which the check does not
+            model); by default they are left out.
 
     Returns:
         The selection, checked on every sample.
     """
     if objective not in ("mass", "price"):
         raise ValueError(f"objective must be 'mass' or 'price', got {objective!r}")
-    cands = _candidates(objective)
     materials = load_materials()
+    cands = _candidates(objective, materials, allow_slender_walls)
     full = _Evaluator(traj, cfg, None, materials)
     limit = cfg.structure.deflection_fraction * cfg.weld.standoff
     q = full.q
@@ -274,7 +286,13 @@ def select_profiles(traj: SampledMotion, cfg: Config, objective: str = "mass",
         if not missed or len(more) == len(rows):
             break
         rows = more
-    return _result(full, tuple(choice), limit, None if held else (failing, best_f))
+    result = _result(full, tuple(choice), limit, None if held else (failing, best_f))
+    dyn = getattr(traj, "dynamics", None)
+    effort = None if dyn is None else getattr(dyn, "effort", None)
+    if effort is None:
+        return result
+    mismatch = float(np.abs(np.asarray(effort, dtype=float) - start.joint_effort).max())
+    return dataclasses.replace(result, effort_mismatch=mismatch)
 
 
 def _bounding_rows(loads: LinkLoads, normal: Array, keep: int) -> NDArray[np.intp]:
