@@ -47,7 +47,16 @@ def _materials_text() -> str:
 
 
 def load_materials() -> dict[str, Material]:
-    """Return the packaged material table ``pipeweld/data/materials.yaml`` by name."""
+    """Return the packaged material table ``pipeweld/data/materials.yaml`` by name.
+
+    Parsed once per process (the section, link-load and mass models ask for it many
+    times per design round); each call gets its own dict of the frozen entries.
+    """
+    return dict(_material_table())
+
+
+@cache
+def _material_table() -> tuple[tuple[str, Material], ...]:
     import yaml
 
     data = yaml.safe_load(_materials_text())
@@ -57,7 +66,7 @@ def load_materials() -> dict[str, Material]:
         # Parsed YAML: the fields are dynamic until Material checks their names.
         fields: dict[str, Any] = {f: float(v) if f in numeric else str(v) for f, v in d.items()}
         table[k] = Material(name=k, **fields)
-    return table
+    return tuple(table.items())
 
 
 def get_material(name: str) -> Material:
