@@ -466,6 +466,53 @@ def _run_plan(args: argparse.Namespace) -> int:
     return 0
 
 
+# --------------------------------------------------------------------------- design
+def _add_design(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "design",
+        help="size the arm: pick actuators and link profiles until the sizing repeats",
+        description="Run the fixed-point sizing loop: plan the least-torque weld with the "
+        "parts mounted, pick each joint's actuator (motor + gearbox) and each link's profile "
+        "from the catalogues for those loads, mount them, and repeat until the choice "
+        "repeats (at most design.max_rounds, 10). Writes design.yaml (a config that "
+        "`pipeweld weld --config design.yaml` runs as is), robot.urdf, bom.csv, bom.md, "
+        "design_report.md and design.json into the output folder (atomically). Exit "
+        "status 0 when the design meets every check with the parts' own masses, 1 when "
+        "no combination in the catalogues does (design_report.md and design.json say "
+        "which constraint binds and by how much), 2 on bad input.",
+    )
+    _add_config_args(p)
+    p.add_argument("-o", "--output", default=None, metavar="DIR",
+                   help="output folder (default: out/<config name>-design/)")
+    p.add_argument("--scale-lengths", action="store_true",
+                   help="also scale L2..L6 (their ratios kept) to the lightest arm that works; "
+                   "sets design.scale_lengths = true")
+    p.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    p.set_defaults(func=_run_design)
+
+
+def _run_design(args: argparse.Namespace) -> int:
+    from pipeweld.design.design_job import run_design
+
+    cfg = config_from_args(args, {"design.scale_lengths": True} if args.scale_lengths else {})
+    option = "-o" if args.output is not None else "-o (default out/<config name>-design)"
+    target = args.output if args.output is not None else Path("out") / f"{cfg.name}-design"
+    out = check_output_dir(target, option, parents=True)
+    progress = Progress(args.quiet)
+    result = progress.stage("design", run_design, cfg, progress.say)
+    progress.stage("write outputs", write_output_folder, result.files, out, option)
+    s = result.summary
+    if not result.feasible:
+        print(f"pipeweld design: no working design: {s['binding']['message']}; "
+              f"read {out / 'design_report.md'}", file=sys.stderr)
+        return EXIT_NOT_FEASIBLE
+    d = s["design"]
+    progress.say(f"[pipeweld] design works: {len(s['rounds'])} rounds, moving mass "
+                 f"{d['moving_mass']:.2f} kg, parts {d['parts_mass']:.2f} kg; "
+                 f"outputs in {out}/ (read {out / 'design_report.md'} first)")
+    return 0
+
+
 # --------------------------------------------------------------------------- sweep
 def _add_sweep(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
@@ -519,6 +566,7 @@ _SUBCOMMANDS: tuple[Callable[[argparse._SubParsersAction], None], ...] = (
     _add_plan,
     _add_weld,
     _add_animate,
+    _add_design,
     _add_sweep,
 )
 

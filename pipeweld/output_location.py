@@ -139,6 +139,8 @@ PIPEWELD_OUTPUTS = (
     "workcell.urdf", "workcell_D*.urdf",
     # pipeweld sweep (pipeweld.sweep.sweep_job)
     "atlas.md", "parts", "spec.yaml", "sweep.csv", "sweep.parquet", "urdf",
+    # pipeweld design (pipeweld.design.design_job)
+    "bom.csv", "bom.md", "design.json", "design.yaml", "design_report.md",
 )
 
 

@@ -6,12 +6,14 @@ and a sweep may run it at each point. Its stages: the parts a round mounts
 (:mod:`~pipeweld.design.evaluation`), the loop itself
 (:mod:`~pipeweld.design.fixed_point`), the link-length search
 (:mod:`~pipeweld.design.length_scale`), the bill of materials
-(:mod:`~pipeweld.design.bom`), the report (:mod:`~pipeweld.design.design_report`)
+(:mod:`~pipeweld.design.bom`), the report's columns (:mod:`~pipeweld.design.columns`)
+and text (:mod:`~pipeweld.design.design_report`)
 and the job that writes the folder (:mod:`~pipeweld.design.design_job`).
 """
 
 __all__ = [
     "bom",
+    "columns",
     "design_job",
     "design_report",
     "evaluation",

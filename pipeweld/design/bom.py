@@ -9,10 +9,15 @@ Prices are given where the catalogue has them, marked as estimates where it says
 from __future__ import annotations
 
 import csv
+import dataclasses
 import io
 import math
 from collections.abc import Iterable
 from dataclasses import dataclass
+
+from pipeweld.config import Config
+from pipeweld.parts.actuators import parse_actuator
+from pipeweld.parts.profiles import get_profile
 
 
 @dataclass(frozen=True)
@@ -27,7 +32,9 @@ class BomLine:
         count: pieces [-].
         length: length of each piece [m] (profiles), else None.
         unit_mass: mass of one piece [kg].
-        unit_price: price of one piece (catalogue currency), or None when unknown.
+        unit_price: price of one piece in ``currency``, or None when unknown (the
+            catalogues' prices are all estimates).
+        currency: ``USD`` or ``EUR``, as the catalogue gives it.
         estimate: True when the catalogue marks a value of this part as an estimate.
     """
 
@@ -39,6 +46,7 @@ class BomLine:
     length: float | None
     unit_mass: float
     unit_price: float | None
+    currency: str
     estimate: bool
 
     @property
@@ -68,9 +76,9 @@ def merge_lines(lines: Iterable[BomLine]) -> list[BomLine]:
             continue
         i = index[key]
         old = out[i]
-        out[i] = BomLine(old.part, old.kind, f"{old.where}, {line.where}", old.datasheet,
-                         old.count + line.count, old.length, old.unit_mass, old.unit_price,
-                         old.estimate or line.estimate)
+        out[i] = dataclasses.replace(old, where=f"{old.where}, {line.where}",
+                                     count=old.count + line.count,
+                                     estimate=old.estimate or line.estimate)
     return out
 
 
@@ -86,7 +94,17 @@ def _number(value: float | None, digits: int = 6) -> str:
 
 
 HEADER = ("part", "kind", "where", "datasheet", "count", "length_m", "unit_mass_kg",
-          "total_mass_kg", "unit_price", "total_price", "estimate")
+          "total_mass_kg", "unit_price", "total_price", "currency", "estimate")
+
+
+def total_prices(lines: Iterable[BomLine]) -> dict[str, float] | None:
+    """Total price per currency, or None when a part's price is unknown."""
+    totals: dict[str, float] = {}
+    for x in lines:
+        if x.total_price is None:
+            return None
+        totals[x.currency] = totals.get(x.currency, 0.0) + x.total_price
+    return totals
 
 
 def bom_csv(lines: list[BomLine]) -> str:
@@ -97,11 +115,12 @@ def bom_csv(lines: list[BomLine]) -> str:
     for x in lines:
         writer.writerow([x.part, x.kind, x.where, x.datasheet, x.count, _number(x.length),
                          _number(x.unit_mass), _number(x.total_mass), _number(x.unit_price),
-                         _number(x.total_price), "yes" if x.estimate else "no"])
-    prices = [x.total_price for x in lines]
-    price = sum(p for p in prices if p is not None) if all(p is not None for p in prices) else None
+                         _number(x.total_price), x.currency, "yes" if x.estimate else "no"])
+    prices = total_prices(lines) or {}
     writer.writerow(["TOTAL", "", "", "", sum(x.count for x in lines), "", "",
-                     _number(total_mass(lines)), "", _number(price), ""])
+                     _number(total_mass(lines)), "",
+                     " + ".join(f"{v:.6g}" for v in prices.values()),
+                     " + ".join(prices), "yes" if prices else ""])
     return buf.getvalue()
 
 
@@ -115,10 +134,42 @@ def bom_markdown(lines: list[BomLine]) -> str:
         mark = " (estimate)" if x.estimate else ""
         rows.append(f"| {x.part}{mark} | {x.kind} | {x.where} | {x.count} | "
                     f"{_number(x.length, 4)} | {x.unit_mass:.3f} | {x.total_mass:.3f} | "
-                    f"{_number(x.unit_price, 5)} | {x.datasheet} |")
-    rows += ["", f"Total mass of the parts: **{total_mass(lines):.3f} kg**.", ""]
+                    f"{_number(x.unit_price, 5)} {x.currency if x.unit_price else ''} | "
+                    f"{x.datasheet} |")
+    rows += ["", f"Total mass of the parts: **{total_mass(lines):.3f} kg**."]
+    prices = total_prices(lines)
+    rows += ["" if prices is None else "Total price (estimates): " + " + ".join(
+        f"{v:.0f} {c}" for c, v in prices.items()) + ".", ""]
     if any(x.estimate for x in lines):
         rows += ["Parts marked *(estimate)* have a catalogue value that is an estimate "
                  "(see the catalogue's notes); check the vendor's datasheet before ordering.",
                  ""]
     return "\n".join(rows)
+
+
+def bom_lines(cfg: Config) -> list[BomLine]:
+    """The parts ``cfg`` mounts: each joint's motor and gearbox, each link's profile.
+
+    Catalogue values marked as estimates (:attr:`~pipeweld.parts.motors.StepperMotor.estimates`,
+    the gearboxes' ``estimates``, the pull-out curve's source) mark the line.
+    """
+    lines: list[BomLine] = []
+    for j, name in enumerate(cfg.robot.actuators):
+        if not name:
+            continue
+        act = parse_actuator(name)
+        m = act.motor
+        lines.append(BomLine(m.name, "motor", f"q{j + 1}", m.datasheet, 1, None, m.mass,
+                             m.price, "USD",
+                             bool(m.estimates) or m.pullout_source == "estimate"))
+        g = act.gearbox
+        if g is not None:
+            lines.append(BomLine(g.name, "gearbox", f"q{j + 1}", g.datasheet, 1, None, g.mass,
+                                 g.price, "USD", bool(g.estimates)))
+    for k, name in enumerate(cfg.robot.profiles):
+        p = get_profile(name)
+        length = cfg.robot.link_lengths[k]
+        price = None if p.price_per_metre is None else p.price_per_metre * length
+        lines.append(BomLine(p.name, "profile", f"link {k + 2}", p.source, 1, length,
+                             p.mass_per_metre * length, price, "EUR", price is not None))
+    return lines

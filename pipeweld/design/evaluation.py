@@ -12,8 +12,21 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
+import numpy as np
+
+from pipeweld.config import Config
 from pipeweld.design.parts_choice import PartsChoice
+from pipeweld.motion.time_law import time_law_from_config
+from pipeweld.motion.trajectory import WeldTrajectory, joint_trajectory, weld_trajectory
+from pipeweld.parts.actuators import parse_actuator
+from pipeweld.parts.profiles import get_profile
+from pipeweld.planning.planner import plan_weld_path
+from pipeweld.robot.model import load_model
+from pipeweld.sizing.actuator_selection import ActuatorSelection, select_actuators
+from pipeweld.sizing.actuator_selection import Binding as ActuatorBinding
+from pipeweld.sizing.profile_selection import ProfileSelection, select_profiles
 
 
 @dataclass(frozen=True)
@@ -73,11 +86,15 @@ class RoundEvaluation:
     Attributes:
         picked: the parts the sizing picks for this round's loads.
         ok: every check passes with ``picked`` (for this round's loads).
-        binding: the constraint that fails, when not ``ok``.
+        binding: the constraint that fails by the largest factor, when not ``ok``.
         peak_efforts: (6,) peak |effort| of q1..q6 along the weld [N, N m].
         moving_mass: mass of the moving links and mounted parts of the model [kg].
-        checks: the design criteria for ``picked``, name -> value (e.g.
-            ``min_motor_factor``, ``min_link_factor``, ``varying_tip_deflection``).
+        checks: the design criteria for ``picked``, name -> value (the keys of
+            :func:`design_limits`, and the parts' masses ``actuators_mass``,
+            ``profiles_mass`` [kg]).
+        failures: every failing constraint (one per joint without a fitting actuator, and
+            the profile search's), the binding one among them.
+        trajectory: the round's weld trajectory, with its dynamics (None in tests).
     """
 
     picked: PartsChoice
@@ -86,3 +103,132 @@ class RoundEvaluation:
     peak_efforts: tuple[float, ...]
     moving_mass: float
     checks: dict[str, float]
+    failures: tuple[Binding, ...] = ()
+    trajectory: WeldTrajectory | None = None
+
+
+def _off(b: Binding) -> float:
+    return math.inf if b.shortfall is None else b.shortfall
+
+
+def worst(failures: list[Binding]) -> Binding | None:
+    """The failure that is off by the largest factor (one without a number first)."""
+    return max(failures, key=_off) if failures else None
+
+
+def mount_parts(cfg: Config, choice: PartsChoice) -> Config:
+    """``cfg`` with ``choice`` mounted: its actuators, its profiles and their envelope.
+
+    With profiles, ``robot.width`` x ``robot.thickness`` becomes the largest depth x the
+    largest breadth of the five, the envelope the construction stacks and the planner
+    clears (:func:`pipeweld.config.validate_derived` checks every profile fits in it).
+    """
+    overrides: dict[str, Any] = dict(choice.overrides())
+    if any(choice.profiles):
+        profiles = [get_profile(name) for name in choice.profiles]
+        overrides["robot.width"] = max(p.depth for p in profiles)
+        overrides["robot.thickness"] = max(p.breadth for p in profiles)
+    return cfg.replace(**overrides)
+
+
+def actuator_mass(name: str) -> float:
+    """An actuator's mass [kg] (motor and gearbox), by its ``robot.actuators`` name."""
+    return parse_actuator(name).mass
+
+
+def profile_mass(name: str) -> float:
+    """A profile's mass per metre [kg/m]."""
+    return get_profile(name).mass_per_metre
+
+
+def design_limits(cfg: Config) -> dict[str, float]:
+    """The limit of each design criterion (the keys of the report's ``CRITERIA``)."""
+    return {
+        "motor_factor": cfg.motors.safety_factor,
+        "gearbox_factor": 1.0,
+        "inertia_ratio": cfg.motors.inertia_ratio_limit,
+        "link_factor": cfg.structure.target_factor,
+        "buckling_factor": cfg.structure.buckling_factor,
+        "varying_deflection": cfg.structure.deflection_fraction * cfg.weld.standoff,
+    }
+
+
+def _finite_min(values: Any) -> float:
+    arr = np.asarray(values, dtype=float).reshape(-1)
+    arr = arr[np.isfinite(arr)]
+    return float(arr.min()) if arr.size else math.inf
+
+
+def actuator_checks(sel: ActuatorSelection) -> dict[str, float]:
+    """The actuator criteria of a selection: least factors, largest inertia ratio."""
+    return {
+        "motor_factor": _finite_min([j.motor_margin for j in sel.joints]),
+        "gearbox_factor": _finite_min([min(j.gearbox_peak_margin, j.gearbox_rated_margin)
+                                       for j in sel.joints]),
+        "inertia_ratio": float(max(j.inertia_ratio for j in sel.joints)),
+    }
+
+
+def profile_checks(sel: ProfileSelection) -> dict[str, float]:
+    """The structural criteria of a selection: least factors, the varying deflection."""
+    return {
+        "link_factor": _finite_min(sel.safety_factor),
+        "buckling_factor": _finite_min(np.minimum(sel.lateral_buckling_factor,
+                                                  sel.euler_buckling_factor)),
+        "varying_deflection": float(sel.varying_deflection),
+    }
+
+
+def actuator_binding(b: ActuatorBinding) -> Binding:
+    """The actuator sizing's binding as a design binding (what it needs, the best part)."""
+    if b.criterion == "inertia_ratio":
+        return Binding(f"q{b.joint} load-to-rotor inertia ratio", b.available, b.required,
+                       "-", False, "the best actuator of the catalogue")
+    if b.criterion == "motor_safety_factor":
+        return Binding(f"q{b.joint} motor safety factor", b.available, b.required, "-", True,
+                       "the best motor and gearbox of the catalogue")
+    unit = "N" if b.joint == 1 else "N m"
+    what = "peak" if b.criterion == "gearbox_peak_torque" else "rated"
+    return Binding(f"q{b.joint} gearbox {what} output torque", b.available, b.required, unit,
+                   True, "the largest rating in the catalogue against the load")
+
+
+def profile_binding(b: tuple[str, float, float]) -> Binding:
+    """The profile sizing's binding ``(constraint, required, best achieved)``."""
+    constraint, required, achieved = b
+    if "deflection" in constraint:
+        return Binding(constraint, achieved, required, "m", False,
+                       "the stiffest arm the greedy profile search reaches")
+    return Binding(constraint, achieved, required, "-", True, "the strongest catalogue profile")
+
+
+def evaluate_round(cfg: Config) -> RoundEvaluation:
+    """Plan the weld of ``cfg`` (its parts mounted) and size the parts for its loads.
+
+    Raises:
+        InfeasiblePath: when the planner finds no path.
+    """
+    robot = load_model(cfg)
+    path = plan_weld_path(cfg)
+    law = time_law_from_config(cfg)
+    joints = joint_trajectory(path.joint_path, law, law.sample_times(cfg.weld.dt))
+    traj = weld_trajectory(joints, robot.model, cfg)
+    objective = cfg.design.objective
+    actuators = select_actuators(traj, cfg, robot.model, objective)
+    profiles = select_profiles(traj, cfg, objective)
+    failures = [actuator_binding(j.binding) for j in actuators.joints if j.binding is not None]
+    if profiles.binding is not None:
+        failures.append(profile_binding(profiles.binding))
+    failures.sort(key=_off, reverse=True)
+    checks = {**actuator_checks(actuators), **profile_checks(profiles),
+              "actuators_mass": actuators.total_mass, "profiles_mass": profiles.total_mass}
+    return RoundEvaluation(
+        picked=PartsChoice(actuators.names, profiles.names),
+        ok=actuators.ok and profiles.ok,
+        binding=worst(failures),
+        failures=tuple(failures),
+        peak_efforts=tuple(float(v) for v in traj.dynamics.peak_effort),
+        moving_mass=robot.total_mass,
+        checks=checks,
+        trajectory=traj,
+    )

@@ -5,15 +5,17 @@ the URDF, their rotors' reflected inertia as armature, their profiles as the lin
 inertials), computes the dynamics along the planned path and picks, for those
 loads, each joint's actuator and each link's profile. The next round mounts them.
 
-**Why it converges.** Each slot only ever gets a heavier part (:func:`grow`): a
-catalogue is finite, so the mounted choice stops changing after at most as many
-rounds as there are parts. Heavier parts only raise the loads (more mass to carry
-and hold), so a part picked for lighter loads is never enough for heavier ones:
-starting from nothing and growing only where needed reaches the least fixed point,
-the lightest self-consistent choice, when the loads grow with the parts' masses.
-The loop stops when a round's sizing, made with a choice mounted, picks that same
-choice: the sizing then holds with the parts' own weight. It is also stopped after
-``design.max_rounds`` rounds (at most 10), and then reports that it did not converge.
+**Why it converges.** The next round mounts what this round picked; the loop stops
+when a round picks the parts it had mounted: the sizing then holds with the parts'
+own weight and reflected inertia, a fixed point. Heavier parts only raise the loads
+(more mass to carry and hold), so from nothing mounted the rounds pick ever heavier
+parts, and they stop at the least fixed point, the lightest self-consistent choice,
+within as many rounds as there are parts in a slot's catalogue. Where the loads do
+not grow with the mass (a different path, a gearbox ratio that changes the armature),
+a round may pick a choice mounted before: that cycle is broken by mounting, per slot,
+the heavier of the two (:func:`~pipeweld.design.parts_choice.grow`). The loop is
+stopped after ``design.max_rounds`` rounds (at most 10), and then reports that it did
+not converge.
 
 **Feasible** means converged and every check of the last round passed (motor
 factors, gearbox ratings, inertia ratios, link and buckling factors, the varying
@@ -81,6 +83,8 @@ class DesignOutcome:
     @property
     def feasible(self) -> bool:
         """Converged, and every check of the last round passed."""
+        if not self.rounds:
+            return False
         ev = self.final.evaluation
         return self.converged and ev is not None and ev.ok
 
@@ -115,13 +119,13 @@ def run_fixed_point(
     rounds: list[DesignRound] = []
     for index in range(1, cfg.design.max_rounds + 1):
         round_cfg = cfg if mounted is None else mount(cfg, mounted)
-        start = time.perf_counter()
+        began = time.perf_counter()
         try:
             evaluation, refusal = evaluate(round_cfg), None
         except InfeasiblePath as exc:
             evaluation, refusal = None, str(exc)
         done = DesignRound(index, round_cfg, mounted, evaluation, refusal,
-                           time.perf_counter() - start)
+                           time.perf_counter() - began)
         rounds.append(done)
         if on_round is not None:
             on_round(done)
@@ -130,12 +134,13 @@ def run_fixed_point(
                               f"the planner finds no path: {refusal}")
             return DesignOutcome(tuple(rounds), False, binding)
         picked = evaluation.picked
-        following = picked if mounted is None else grow(mounted, picked, actuator_mass,
-                                                        profile_mass)
-        if following == mounted:
+        if picked == mounted:
             return DesignOutcome(tuple(rounds), True, None if evaluation.ok else
                                  evaluation.binding)
-        mounted = following
+        seen = [r.mounted for r in rounds]
+        # a choice seen before is a cycle: break it by keeping, per slot, the heavier part
+        cycle = mounted is not None and picked in seen
+        mounted = grow(mounted, picked, actuator_mass, profile_mass) if cycle else picked
     last = rounds[-1]
     changed = ("every part" if mounted is None or last.mounted is None
                else ", ".join(mounted.differences(last.mounted)))

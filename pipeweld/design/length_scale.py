@@ -32,7 +32,9 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from pipeweld.config import Config
+from pipeweld.design.evaluation import Binding
 from pipeweld.design.fixed_point import DesignOutcome
+from pipeweld.exceptions import ConfigError
 
 #: Trial factors of the upward scan, before the bisection.
 SCAN_POINTS = 6
@@ -72,10 +74,16 @@ class LengthSearch:
     @property
     def nearest(self) -> ScaleTrial:
         """The trial to report when none works: the one whose binding is least off."""
-        def off(t: ScaleTrial) -> float:
+        def off(t: ScaleTrial) -> tuple[bool, float]:
             s = t.outcome.binding.shortfall if t.outcome.binding is not None else None
-            return math.inf if s is None else s
+            return (not t.outcome.rounds, math.inf if s is None else s)
         return min(self.trials, key=off)
+
+
+def refused_outcome(cfg: Config, exc: ConfigError) -> DesignOutcome:
+    """The outcome of a length factor whose configuration is not valid (no round runs)."""
+    binding = Binding("scaled configuration", None, None, "", True, str(exc))
+    return DesignOutcome((), False, binding)
 
 
 def scaled_config(cfg: Config, scale: float) -> Config:
@@ -109,8 +117,12 @@ def search_lengths(cfg: Config, run_design: RunDesign,
     trials: list[ScaleTrial] = []
 
     def trial(scale: float) -> ScaleTrial:
-        scaled = scaled_config(cfg, scale)
-        done = ScaleTrial(scale, scaled, run_design(scaled))
+        try:
+            scaled = scaled_config(cfg, scale)
+        except ConfigError as exc:  # e.g. the torch no longer fits on link 6
+            done = ScaleTrial(scale, cfg, refused_outcome(cfg, exc))
+        else:
+            done = ScaleTrial(scale, scaled, run_design(scaled))
         trials.append(done)
         if on_trial is not None:
             on_trial(done)

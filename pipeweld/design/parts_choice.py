@@ -1,8 +1,8 @@
 """The parts one design round mounts: an actuator per joint and a profile per link.
 
 A choice is what the sizing of a round picks, and what the next round's model
-carries. :func:`grow` keeps the loop monotone: a joint's actuator or a link's profile
-is only ever replaced by a heavier one (see :mod:`pipeweld.design.fixed_point`).
+carries. :func:`grow` breaks a cycle of the loop: per slot, the heavier part (see
+:mod:`pipeweld.design.fixed_point`).
 """
 
 from __future__ import annotations
@@ -27,8 +27,12 @@ class PartsChoice:
     profiles: tuple[str, ...]
 
     def overrides(self) -> dict[str, list[str]]:
-        """The config overrides that mount this choice (dotted keys, as ``--set`` takes)."""
-        return {"robot.actuators": list(self.actuators), "robot.profiles": list(self.profiles)}
+        """The config overrides that mount this choice (dotted keys, as ``--set`` takes).
+
+        No profile named (all ``""``) keeps the configured solid section (``[]``).
+        """
+        profiles = list(self.profiles) if any(self.profiles) else []
+        return {"robot.actuators": list(self.actuators), "robot.profiles": profiles}
 
     def differences(self, other: PartsChoice) -> list[str]:
         """The slots in which ``other`` differs, e.g. ``["q3 actuator", "link 2 profile"]``."""
@@ -55,7 +59,7 @@ def grow(
     actuator_mass: Callable[[str], float],
     profile_mass: Callable[[str], float],
 ) -> PartsChoice:
-    """Per slot, the heavier of the mounted and the picked part (the mounted on a tie).
+    """Per slot, the heavier of the mounted and the picked part (the picked on a tie).
 
     An empty slot (``""``) weighs nothing, so any part replaces it.
 
@@ -71,7 +75,7 @@ def grow(
             return a
         if not a:
             return b
-        return b if mass(b) > mass(a) else a
+        return a if mass(a) > mass(b) else b
 
     return PartsChoice(
         actuators=tuple(heavier(a, b, actuator_mass)

@@ -97,7 +97,7 @@ job:
   max_memory: 4.0e9         # refuse a job whose estimated peak memory is above this (pipeweld.workload) [B]
 design:
   max_rounds: 10            # most rounds of pipeweld design's fixed-point sizing loop [-]
-  objective: mass           # mass: the lightest parts; cost: the cheapest, where every candidate has a price [-]
+  objective: mass           # mass: the lightest parts; price: the cheapest, where every candidate has a list price (estimates) [-]
   scale_lengths: false      # also scale L2..L6, keeping their ratios, to the lightest arm that works (--scale-lengths) [-]
   length_scale_range: [0.1, 1.0]  # smallest and largest factor on L2..L6 the length search tries [-]
   scale_tolerance: 0.01     # the length search stops when the factor is known within this [-]

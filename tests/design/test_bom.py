@@ -10,11 +10,11 @@ from pipeweld.design.bom import BomLine, bom_csv, bom_markdown, merge_lines, tot
 
 def lines():
     return [
-        BomLine("M1", "motor", "q2", "ds M1", 1, None, 4.15, 300.0, False),
-        BomLine("G1", "gearbox", "q2", "ds G1", 1, None, 1.5, None, True),
-        BomLine("M1", "motor", "q3", "ds M1", 1, None, 4.15, 300.0, False),
-        BomLine("P1", "profile", "link 2", "EN 755", 1, 3.22, 3.22 * 0.8, 20.0, False),
-        BomLine("P1", "profile", "link 3", "EN 755", 1, 2.99, 2.99 * 0.8, 18.0, False),
+        BomLine("M1", "motor", "q2", "ds M1", 1, None, 4.15, 300.0, "USD", False),
+        BomLine("G1", "gearbox", "q2", "ds G1", 1, None, 1.5, None, "USD", True),
+        BomLine("M1", "motor", "q3", "ds M1", 1, None, 4.15, 300.0, "USD", False),
+        BomLine("P1", "profile", "link 2", "EN 755", 1, 3.22, 3.22 * 0.8, 20.0, "EUR", False),
+        BomLine("P1", "profile", "link 3", "EN 755", 1, 2.99, 2.99 * 0.8, 18.0, "EUR", False),
     ]
 
 

@@ -1,0 +1,188 @@
+"""The ``pipeweld design`` job: the sizing loop, the length search, the output folder.
+
+:func:`run_design` runs everything and returns a :class:`DesignResult` holding the
+contents of the output folder; :func:`pipeweld.job.write_output_folder` writes them
+atomically (the CLI calls it). When the design works the folder holds:
+
+* ``design.yaml``: the configuration with the parts (``robot.actuators``,
+  ``robot.profiles``, the envelope ``robot.width`` x ``robot.thickness``, scaled
+  ``robot.link_lengths``) that ``pipeweld weld --config design.yaml`` runs as is;
+* ``robot.urdf``: its robot, with the actuators' housings and armature;
+* ``bom.csv`` and ``bom.md``: the bill of materials;
+* ``design_report.md`` and ``design.json``: the configured arm and the design side by
+  side, every round (and every length trial), the binding constraint.
+
+When no design works only ``design_report.md`` and ``design.json`` are written.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+from pipeweld.config import Config
+from pipeweld.design.bom import bom_csv, bom_lines, bom_markdown, merge_lines
+from pipeweld.design.columns import configured_column, design_column
+from pipeweld.design.design_report import design_report
+from pipeweld.design.evaluation import (
+    actuator_mass,
+    design_limits,
+    evaluate_round,
+    mount_parts,
+    profile_mass,
+)
+from pipeweld.design.fixed_point import DesignOutcome, DesignRound, run_fixed_point
+from pipeweld.design.length_scale import LengthSearch, ScaleTrial, search_lengths
+from pipeweld.design.parts_choice import mounted_choice
+from pipeweld.files import json_text, yaml_text
+from pipeweld.robot.description import render_robot_urdf
+
+Say = Callable[[str], None]
+
+
+@dataclass(frozen=True)
+class DesignResult:
+    """What ``pipeweld design`` found, and the output folder's contents.
+
+    Attributes:
+        cfg: the configuration it started from.
+        outcome: the sizing loop of the design (the best length trial's when the
+            lengths were searched, the nearest failing one's when none works).
+        search: the length search, when ``design.scale_lengths`` is on.
+        summary: design.json's content.
+        files: relative path -> content of the output folder.
+    """
+
+    cfg: Config
+    outcome: DesignOutcome
+    search: LengthSearch | None
+    summary: dict[str, Any]
+    files: dict[str, str | bytes]
+
+    @property
+    def feasible(self) -> bool:
+        """The design works (exit status 0)."""
+        return bool(self.summary["feasible"])
+
+
+def design_loop(cfg: Config, say: Say | None = None) -> DesignOutcome:
+    """The sizing loop on ``cfg`` from the parts it names (none: the arm alone)."""
+    def report(r: DesignRound) -> None:
+        if say is not None:
+            ev = r.evaluation
+            state = (f"refused: {r.refusal}" if ev is None else
+                     f"moving mass {ev.moving_mass:.2f} kg, peak |tau2| "
+                     f"{ev.peak_efforts[1]:.4g} N m, checks {'pass' if ev.ok else 'fail'}")
+            say(f"[pipeweld] design round {r.index}: {state} ({r.seconds:.2f} s)")
+
+    return run_fixed_point(cfg, mounted_choice(cfg), evaluate_round, mount_parts,
+                           actuator_mass, profile_mass, report)
+
+
+def _round_summary(r: DesignRound) -> dict[str, Any]:
+    ev = r.evaluation
+    picked = None if ev is None else ev.picked
+    changed = ""
+    if picked is not None:
+        changed = ("every part" if r.mounted is None
+                   else ", ".join(r.mounted.differences(picked)))
+    return {
+        "index": r.index, "seconds": r.seconds,
+        "mounted": None if r.mounted is None else {
+            "actuators": list(r.mounted.actuators), "profiles": list(r.mounted.profiles)},
+        "picked": None if picked is None else {
+            "actuators": list(picked.actuators), "profiles": list(picked.profiles)},
+        "moving_mass": None if ev is None else ev.moving_mass,
+        "peak_efforts": None if ev is None else list(ev.peak_efforts),
+        "checks": None if ev is None else dict(ev.checks),
+        "ok": None if ev is None else ev.ok,
+        "binding": None if ev is None or ev.binding is None else ev.binding.to_dict(),
+        "failures": [] if ev is None else [b.message() for b in ev.failures],
+        "refusal": r.refusal, "changed": changed,
+    }
+
+
+def _trial_summary(t: ScaleTrial) -> dict[str, Any]:
+    b = t.outcome.binding
+    return {"scale": t.scale, "arm_length": t.scale * sum(t.cfg.robot.link_lengths)
+            if not t.outcome.rounds else sum(t.cfg.robot.link_lengths),
+            "rounds": len(t.outcome.rounds), "feasible": t.outcome.feasible,
+            "seconds": t.outcome.total_seconds, "binding": None if b is None else b.message()}
+
+
+def design_summary(cfg: Config, outcome: DesignOutcome, configured: dict[str, Any],
+                   search: LengthSearch | None, seconds: float) -> dict[str, Any]:
+    """design.json: the verdict, the two columns, every round and length trial."""
+    final = outcome.final
+    return {
+        "config_name": cfg.name,
+        "feasible": outcome.feasible,
+        "converged": outcome.converged,
+        "binding": None if outcome.binding is None else outcome.binding.to_dict(),
+        "objective": cfg.design.objective,
+        "seconds": seconds,
+        "limits": design_limits(final.cfg),
+        "configured": configured,
+        "design": design_column(final),
+        "rounds": [_round_summary(r) for r in outcome.rounds],
+        "length_scale": (search.best.scale if search is not None and search.best is not None
+                         else None if search is not None else 1.0),
+        "reach_scale": None if search is None else search.reach_scale,
+        "length_search": None if search is None else [_trial_summary(t) for t in search.trials],
+    }
+
+
+def design_files(summary: dict[str, Any], outcome: DesignOutcome) -> dict[str, str | bytes]:
+    """The output folder's contents (the design's files only when it works)."""
+    files: dict[str, str | bytes] = {
+        "design_report.md": design_report(summary),
+        "design.json": json_text(summary, "design.json"),
+    }
+    if outcome.feasible:
+        # the design's own configuration: re-running `pipeweld design` on it checks it
+        # at its lengths instead of searching again
+        final = outcome.final.cfg.replace(**{"design.scale_lengths": False})
+        lines = merge_lines(bom_lines(final))
+        files["design.yaml"] = yaml_text(final.to_dict(), "design.yaml")
+        files["robot.urdf"] = render_robot_urdf(final)
+        files["bom.csv"] = bom_csv(lines)
+        files["bom.md"] = bom_markdown(lines)
+    return files
+
+
+def run_design(cfg: Config, say: Say | None = None) -> DesignResult:
+    """Run the design of ``cfg``: the loop at its lengths, or the length search.
+
+    Args:
+        cfg: the configuration (``design.scale_lengths`` turns the length search on).
+        say: prints progress lines (None: silent).
+    """
+    import time
+
+    start = time.perf_counter()
+    search = None
+    if cfg.design.scale_lengths:
+        # round 1 at the configured lengths: the report's first column
+        first = design_loop(cfg.replace(**{"design.max_rounds": 1}), say)
+        search = search_lengths(cfg, lambda c: design_loop(c, say), _trial_reporter(say))
+        pick = search.best if search.best is not None else search.nearest
+        # a factor whose configuration is invalid ran no round: show the configured one
+        outcome = pick.outcome if pick.outcome.rounds else first
+    else:
+        first = outcome = design_loop(cfg, say)
+    configured = configured_column(first.rounds[0])
+    summary = design_summary(cfg, outcome, configured, search, time.perf_counter() - start)
+    return DesignResult(cfg, outcome, search, summary, design_files(summary, outcome))
+
+
+def _trial_reporter(say: Say | None) -> Callable[[ScaleTrial], None] | None:
+    if say is None:
+        return None
+
+    def report(t: ScaleTrial) -> None:
+        verdict = "works" if t.outcome.feasible else (
+            "fails: " + (t.outcome.binding.message() if t.outcome.binding else "?"))
+        say(f"[pipeweld] length factor {t.scale:.4f} "
+            f"(arm {sum(t.cfg.robot.link_lengths):.2f} m): {verdict}")
+    return report

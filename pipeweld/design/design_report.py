@@ -1,0 +1,112 @@
+"""design_report.md: the configured arm and the design side by side, and every round.
+
+Rendered from the design summary (design.json), so that every number in the report
+is the number in the JSON.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+#: The design criteria: summary key, label, unit, whether the value must be >= the limit.
+CRITERIA = (
+    ("motor_factor", "least motor safety factor (speed and holding)", "-", True),
+    ("gearbox_factor", "least gearbox rating / load (rated and peak)", "-", True),
+    ("inertia_ratio", "largest load-to-rotor inertia ratio", "-", False),
+    ("link_factor", "least link safety factor", "-", True),
+    ("buckling_factor", "least buckling factor (Euler, lateral-torsional)", "-", True),
+    ("varying_deflection", "varying part of the tip deflection", "mm", False),
+)
+
+
+def _value(value: Any, unit: str) -> str:
+    if value is None:
+        return "-"
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, int | float):
+        return f"{value * 1000.0:.3g}" if unit == "mm" else f"{value:.4g}"
+    return str(value)
+
+
+def _parts(names: list[str], prefix: str, first: int) -> str:
+    named = [f"{prefix}{k + first}: {n}" for k, n in enumerate(names) if n]
+    return "<br>".join(named) if named else "none"
+
+
+def side_by_side(summary: dict[str, Any]) -> list[str]:
+    """The table of the configured arm next to the design."""
+    a, d, lim = summary["configured"], summary["design"], summary["limits"]
+    rows = ["| | configured arm | design | limit |", "|---|---|---|---|"]
+    rows.append(f"| link lengths L2..L6 [m] | {', '.join(f'{v:.3f}' for v in a['link_lengths'])}"
+                f" | {', '.join(f'{v:.3f}' for v in d['link_lengths'])} | |")
+    rows.append(f"| link sections | {a['sections']} | {_parts(d['profiles'], 'link ', 2)} | |")
+    rows.append(f"| actuators | {_parts(a['actuators'], 'q', 1)} | "
+                f"{_parts(d['actuators'], 'q', 1)} | |")
+    rows.append(f"| moving mass [kg] | {a['moving_mass']:.2f} | {d['moving_mass']:.2f} | |")
+    for j in range(6):
+        unit = "N" if j == 0 else "N m"
+        rows.append(f"| peak abs(tau{j + 1}) [{unit}] | {a['peak_efforts'][j]:.4g} | "
+                    f"{d['peak_efforts'][j]:.4g} | |")
+    for key, label, unit, at_least in CRITERIA:
+        sign = ">=" if at_least else "<="
+        rows.append(f"| {label} [{unit}] | {_value(a['checks'].get(key), unit)} | "
+                    f"{_value(d['checks'].get(key), unit)} | {sign} {_value(lim[key], unit)} |")
+    return rows
+
+
+def failures_list(summary: dict[str, Any]) -> list[str]:
+    """Every constraint the last round fails, the binding one first."""
+    failures = summary["rounds"][-1]["failures"] if summary["rounds"] else []
+    if not failures:
+        return []
+    return ["Constraints the design fails (each with the best part of the catalogue):", "",
+            *[f"- {text}" for text in failures], ""]
+
+
+def rounds_table(summary: dict[str, Any]) -> list[str]:
+    """One row per round: time, mass, peak tau2, what changed, whether its checks pass."""
+    rows = ["| round | time [s] | moving mass [kg] | peak abs(tau2) [N m] | parts changed "
+            "| checks pass |", "|---:|---:|---:|---:|---|---|"]
+    for r in summary["rounds"]:
+        peak = "-" if r["peak_efforts"] is None else f"{r['peak_efforts'][1]:.4g}"
+        mass = "-" if r["moving_mass"] is None else f"{r['moving_mass']:.2f}"
+        rows.append(f"| {r['index']} | {r['seconds']:.2f} | {mass} | {peak} | "
+                    f"{r['changed'] or 'none (repeats)'} | {_value(r['ok'], '-')} |")
+    return rows
+
+
+def search_table(summary: dict[str, Any]) -> list[str]:
+    """The length search's trials, when it ran."""
+    trials = summary.get("length_search")
+    if not trials:
+        return []
+    rows = ["", "## Link-length search", "",
+            f"L2..L6 scaled by one factor, the paper's ratios kept; the reach bound is "
+            f"{summary['reach_scale']:.4f} (the tip reaches the seam's far side). Trials in "
+            "the order they ran:", "",
+            "| factor | arm length [m] | rounds | works | binding |", "|---:|---:|---:|---|---|"]
+    for t in trials:
+        rows.append(f"| {t['scale']:.4f} | {t['arm_length']:.3f} | {t['rounds']} | "
+                    f"{_value(t['feasible'], '-')} | {t['binding'] or ''} |")
+    return rows
+
+
+def design_report(summary: dict[str, Any]) -> str:
+    """The whole design_report.md."""
+    ok = summary["feasible"]
+    verdict = ("**The design works**: every check passes with the parts' own masses and "
+               "reflected inertias in the model, and the sizing repeats its choice."
+               if ok else f"**No working design**: {summary['binding']['message']}.")
+    lines = [f"# Design of the arm for '{summary['config_name']}'", "", verdict, "",
+             f"{len(summary['rounds'])} round(s) of the sizing loop in "
+             f"{summary['seconds']:.1f} s (objective: {summary['objective']}).", "",
+             "## The configured arm and the design", "", *side_by_side(summary), "",
+             "The configured arm's column is round 1: the arm as configured, with no "
+             "actuator mounted unless the configuration names them.", "",
+             *failures_list(summary),
+             "## Rounds", "", *rounds_table(summary), *search_table(summary), ""]
+    if ok:
+        lines += ["## Next", "", "`pipeweld weld --config design.yaml` runs the weld with "
+                  "this design; bom.csv / bom.md list the parts.", ""]
+    return "\n".join(lines)
