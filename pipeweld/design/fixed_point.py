@@ -139,8 +139,10 @@ def run_fixed_point(
                                  evaluation.binding)
         seen = [r.mounted for r in rounds]
         # a choice seen before is a cycle: break it by keeping, per slot, the heavier part
-        cycle = mounted is not None and picked in seen
-        mounted = grow(mounted, picked, actuator_mass, profile_mass) if cycle else picked
+        if mounted is not None and picked in seen:
+            mounted = grow(mounted, picked, actuator_mass, profile_mass)
+        else:
+            mounted = picked
     last = rounds[-1]
     changed = ("every part" if mounted is None or last.mounted is None
                else ", ".join(mounted.differences(last.mounted)))
