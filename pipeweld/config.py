@@ -351,6 +351,18 @@ class VerifyConfig:
 
 
 @dataclass(frozen=True)
+class ExportConfig:
+    """Export for controllers and ROS 2 (pipeweld.export): the rates of the resampled motion."""
+
+    rate: float = spec(
+        250.0, in_range(1.0, 1e4), "controller rate of joint_states.csv and bag JointStates [Hz]"
+    )
+    waypoint_step: float = spec(
+        0.1, in_range(1e-3, 100.0), "time between the JointTrajectory points (bag and YAML) [s]"
+    )
+
+
+@dataclass(frozen=True)
 class JobConfig:
     """Resources of the whole job (pipeweld.workload estimates them from the other sections)."""
 
@@ -372,6 +384,7 @@ class Config:
     motors: MotorsConfig = field(default_factory=MotorsConfig)
     structure: StructureConfig = field(default_factory=StructureConfig)
     verify: VerifyConfig = field(default_factory=VerifyConfig)
+    export: ExportConfig = field(default_factory=ExportConfig)
     job: JobConfig = field(default_factory=JobConfig)
     name: str = "config"
 

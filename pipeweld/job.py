@@ -28,6 +28,8 @@ from numpy.typing import NDArray
 
 from pipeweld.animation.html_page import animation_html
 from pipeweld.config import Config
+from pipeweld.export.controller_export import check_export, controller_export
+from pipeweld.export.controller_samples import WeldMotion
 from pipeweld.files import (
     atomic_output_dir,
     atomic_write_bytes,
@@ -106,6 +108,8 @@ class WeldResult:
             None when ``verify.enabled`` is false.
         animation_html: the self-contained meshcat page (pipeweld.animation.html_page), or
             None when not asked for.
+        exports: the ``ros/`` files for controllers and ROS 2 (pipeweld.export), keyed
+            by their path in the output folder.
     """
 
     cfg: Config
@@ -122,6 +126,7 @@ class WeldResult:
     plots: dict[str, bytes] = field(default_factory=dict)  # plots/<name>.<fmt> contents
     verification: Any = None  # pipeweld.simulation.verification.VerificationRun
     animation_html: str | None = None
+    exports: dict[str, str | bytes] = field(default_factory=dict)  # ros/... (pipeweld.export)
 
 
 class StageRunner(Protocol):
@@ -200,6 +205,7 @@ def run_weld(
     long = getattr(run, "long_stage", run.stage)  # shows progress while it runs, if it can
     # Cheap checks first, so that a bad setting fails before the planner runs.
     law, t = run.stage("time law", _time_law_and_samples, cfg)
+    check_export(cfg, law.duration)
     with ExitStack() as stack:
         pool = None
         if plot_format is not None:
@@ -228,6 +234,8 @@ def run_weld(
             if pool is not None:
                 data = verification_xy_data(verification, cfg.pipe.radius)
                 pool.submit("verification_xy", (verification_xy_figure, (data,)))
+        motion = WeldMotion(path.joint_path, law)
+        export = run.stage("controller export", controller_export, motion, robot.model, cfg)
         page = None
         if animation:
             page = run.stage("animation", animation_html, cfg, traj.t, traj.q, robot.urdf)
@@ -244,6 +252,7 @@ def run_weld(
     files = [*BASE_OUTPUTS, *(["verification.csv"] if verification is not None else [])]
     files += ["animation.html"] if page is not None else []
     files += sorted(f"plots/{name}" for name in plots)
+    files += list(export.files)
     report = weld_report(summary, _report_sections(summary, motors, structure, files))
     return WeldResult(
         cfg=cfg,
@@ -260,6 +269,7 @@ def run_weld(
         plots={f"plots/{name}": data for name, data in plots.items()},
         verification=verification,
         animation_html=page,
+        exports=export.files,
     )
 
 
@@ -303,6 +313,7 @@ def output_files(result: WeldResult) -> dict[str, str | bytes]:
         "report.md": result.report,
         "config.yaml": yaml_text(result.cfg.to_dict(), "config.yaml"),
         **result.plots,
+        **result.exports,
     }
     if result.verification is not None:
         table = verification_table(result.verification.closed_loop, period=result.cfg.weld.dt)

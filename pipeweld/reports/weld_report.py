@@ -21,6 +21,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.config import Config, config_digest
+from pipeweld.export.controller_export import EXPORT_NOTES
 from pipeweld.geometry.kinematics import task_jacobian
 from pipeweld.motion.time_law import TimeLaw
 from pipeweld.motion.time_series import rms_in_time
@@ -266,6 +267,7 @@ _OUTPUT_NOTES = {
     "config.yaml": "the configuration used",
     "verification.csv": "the simulated weld, one row per dt",
     "animation.html": "the weld in meshcat; open it in a browser",
+    **EXPORT_NOTES,
 }
 
 

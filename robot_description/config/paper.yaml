@@ -79,5 +79,8 @@ verify:
   seed: 0                   # seed of the sensor noise [-]
   open_loop: true           # also run the plan's feed-forward torques without feedback, to report the drift
   payload_error: 0.0        # what-if: extra tip payload of the simulated arm that the controller does not know [kg]
+export:
+  rate: 250.0               # controller rate of ros/joint_states.csv and the bag's /joint_states [Hz]
+  waypoint_step: 0.1        # time between the JointTrajectory points of the bag and the YAML [s]
 job:
   max_memory: 4.0e9         # refuse a job whose estimated peak memory is above this (pipeweld.workload) [B]
