@@ -57,3 +57,14 @@ def test_samples_refuse_non_finite_values_and_too_many_samples():
     with pytest.raises(ConfigError) as info:
         check_sample_count(636.6, 10000.0, 1_000_000, "export.rate")
     assert info.value.field == "export.rate" and "1570.84 Hz" in str(info.value)
+
+
+def test_a_repositioning_move_resamples_like_the_weld(paper_robot):
+    from pipeweld.motion.repositioning import JointLimits, time_optimal_move
+
+    way = np.array([[3.45, -0.3, 0.4, 0.3, 0.2, 0.1], [3.2, 0.5, -0.2, 0.6, -0.3, 0.4]])
+    move = time_optimal_move(way, JointLimits(np.full(6, 1.0), np.full(6, 2.0)))
+    s = controller_samples(move, 250.0, paper_robot.model)
+    assert s.t.size == math.floor(move.duration * 250.0) + 2 and s.t[-1] == move.duration
+    np.testing.assert_array_equal(s.q, move.states(s.t).q)
+    np.testing.assert_allclose(s.q[[0, -1]], way, rtol=0, atol=1e-9)

@@ -1,0 +1,179 @@
+"""Time-optimal repositioning moves: a joint path through waypoints, timed by TOPP-RA.
+
+Between welds the arm moves in free space (park -> approach, lift off -> unwind ->
+park). Such a move is a geometric joint path ``q(s)`` through waypoints (a natural
+cubic spline in the joint-space arc length ``s``, so a straight line for two
+waypoints) timed by TOPP-RA (the ``toppra`` package, reachability analysis on a grid
+of ``s``) at rest at both ends, under per-joint limits on
+
+* the velocity ``|dq_j| <= v_j``,
+* the acceleration ``|ddq_j| <= a_j``,
+* and, given the robot model, the effort ``|tau_j(q, dq, ddq)| <= e_j`` with
+  ``tau`` the inverse dynamics (``pin.rnea``, gravity included).
+
+The limits hold at the grid points (collocation); between them the
+piecewise-constant path acceleration (``ParametrizeConstAccel``) keeps the excess
+small: the tests check 2 % on a dense sampling. ``dq`` is continuous, ``ddq`` is
+bang-bang (it jumps where the active limit changes), as time-optimal profiles are.
+The move evaluates analytically at any time (``states``), as
+:class:`pipeweld.export.controller_samples.TimedMotion` asks.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from pipeweld.exceptions import InfeasiblePath
+from pipeweld.robot.model import RobotModel, pinocchio_model
+
+if TYPE_CHECKING:
+    import pinocchio as pin
+
+Array = NDArray[np.float64]
+
+#: Grid points of TOPP-RA along a move (the limits hold exactly there).
+DEFAULT_GRIDPOINTS = 200
+
+
+@dataclass(frozen=True)
+class JointLimits:
+    """Per-joint limits of a repositioning move (q1 in m, N; q2..q6 in rad, N m).
+
+    Attributes:
+        velocity: (6,) largest |dq| [m/s, rad/s], > 0.
+        acceleration: (6,) largest |ddq| [m/s^2, rad/s^2], > 0.
+        effort: (6,) largest |tau| [N, N m], > 0, or None for no effort limit.
+    """
+
+    velocity: Array
+    acceleration: Array
+    effort: Array | None = None
+
+    def __post_init__(self) -> None:
+        """Check that every limit is finite and > 0."""
+        for name in ("velocity", "acceleration", "effort"):
+            value = getattr(self, name)
+            if value is None:
+                continue
+            value = np.asarray(value, dtype=float)
+            if value.ndim != 1 or not (np.isfinite(value) & (value > 0.0)).all():
+                raise ValueError(f"{name} limits: expected finite values > 0, got {value}")
+            object.__setattr__(self, name, value)
+
+
+@dataclass(frozen=True)
+class MoveSample:
+    """Joint states of a move at the times ``t`` (as pipeweld.motion.trajectory.JointStates)."""
+
+    t: Array
+    q: Array
+    dq: Array
+    ddq: Array
+
+
+@dataclass(frozen=True)
+class RepositioningMove:
+    """A move timed by TOPP-RA.
+
+    Attributes:
+        waypoints: (K, 6) the joint positions it passes through, first and last at rest.
+        duration: the move's time [s].
+        trajectory: toppra's timed path (``trajectory(t, order)``).
+    """
+
+    waypoints: Array
+    duration: float
+    trajectory: Any
+
+    def states(self, t: ArrayLike) -> MoveSample:
+        """q, dq, ddq at ``t`` [s]; before 0 and after the end, at rest at the end points."""
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        tc = np.clip(t, 0.0, self.duration)
+        q = np.asarray(self.trajectory(tc), dtype=float).reshape(t.size, -1)
+        dq = np.asarray(self.trajectory(tc, 1), dtype=float).reshape(t.size, -1)
+        ddq = np.asarray(self.trajectory(tc, 2), dtype=float).reshape(t.size, -1)
+        outside = (t < 0.0) | (t > self.duration)
+        q[t <= 0.0] = self.waypoints[0]
+        q[t >= self.duration] = self.waypoints[-1]
+        dq[outside] = 0.0
+        ddq[outside] = 0.0
+        return MoveSample(t=t, q=q, dq=dq, ddq=ddq)
+
+
+def path_parameter(waypoints: Array) -> Array:
+    """(K,) cumulative joint-space distance of the waypoints, from 0 [m, rad mixed].
+
+    Raises:
+        ValueError: when two consecutive waypoints are equal (a zero-length segment).
+    """
+    steps = np.linalg.norm(np.diff(waypoints, axis=0), axis=1)
+    if not (steps > 0.0).all():
+        raise ValueError("two consecutive waypoints are equal")
+    return np.concatenate([[0.0], np.cumsum(steps)])
+
+
+def time_optimal_move(
+    waypoints: ArrayLike,
+    limits: JointLimits,
+    model: pin.Model | RobotModel | None = None,
+    gridpoints: int = DEFAULT_GRIDPOINTS,
+) -> RepositioningMove:
+    """Time the joint path through ``waypoints`` by TOPP-RA, at rest at both ends.
+
+    Args:
+        waypoints: (K, 6) joint positions, K >= 2, no two consecutive equal.
+        limits: the velocity, acceleration and (with ``model``) effort limits.
+        model: the robot's Pinocchio model for the effort limits; None: no effort limit.
+        gridpoints: TOPP-RA's grid points along the path.
+
+    Returns:
+        The timed move.
+
+    Raises:
+        InfeasiblePath: when TOPP-RA finds no timing (e.g. gravity alone exceeds an
+            effort limit somewhere on the path).
+    """
+    import toppra
+    import toppra.algorithm
+    import toppra.constraint
+
+    way = np.asarray(waypoints, dtype=float)
+    s = path_parameter(way)
+    path = toppra.SplineInterpolator(s, way, bc_type="natural")
+    bounds = [
+        toppra.constraint.JointVelocityConstraint(np.column_stack([-limits.velocity,
+                                                                   limits.velocity])),
+        toppra.constraint.JointAccelerationConstraint(np.column_stack([-limits.acceleration,
+                                                                       limits.acceleration])),
+    ]
+    if model is not None and limits.effort is not None:
+        bounds.append(_effort_constraint(pinocchio_model(model), limits.effort))
+    grid = np.linspace(0.0, s[-1], max(int(gridpoints), 2))
+    algorithm = toppra.algorithm.TOPPRA(bounds, path, gridpoints=grid,
+                                        parametrizer="ParametrizeConstAccel")
+    trajectory = algorithm.compute_trajectory(0.0, 0.0)
+    if trajectory is None:
+        raise InfeasiblePath("no timing of the repositioning move within the joint limits",
+                             valid="velocity, acceleration and effort limits that gravity "
+                             "alone does not exceed")
+    return RepositioningMove(waypoints=way, duration=float(trajectory.duration),
+                             trajectory=trajectory)
+
+
+def _effort_constraint(model: pin.Model, effort: Array) -> Any:
+    """TOPP-RA's joint-torque constraint with pin.rnea as the inverse dynamics."""
+    import pinocchio as pin
+    import toppra.constraint
+
+    data = model.createData()
+
+    def inverse_dynamics(q: Array, dq: Array, ddq: Array) -> Array:
+        return np.array(pin.rnea(model, data, q, dq, ddq))
+
+    return toppra.constraint.JointTorqueConstraint(
+        inverse_dynamics, np.column_stack([-effort, effort]), np.zeros(effort.size)
+    )

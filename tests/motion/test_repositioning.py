@@ -1,0 +1,78 @@
+import numpy as np
+import pytest
+
+from pipeweld.dynamics.rigid_body import gravity_torques, rnea_effort
+from pipeweld.exceptions import InfeasiblePath
+from pipeweld.motion.repositioning import JointLimits, path_parameter, time_optimal_move
+
+TOL = 1.02  # the limits hold at TOPP-RA's grid points; between them within 2 %
+
+
+def _dense(move, n=4001):
+    return move.states(np.linspace(0.0, move.duration, n))
+
+
+def test_one_joint_takes_the_closed_form_trapezoid_time():
+    way = np.zeros((2, 6))
+    way[1, 2] = 2.0  # 2 rad at 1 rad/s, 2 rad/s^2: 1 s + 2 x 0.5 s ramps... = 2.5 s
+    limits = JointLimits(velocity=np.ones(6), acceleration=np.full(6, 2.0))
+    move = time_optimal_move(way, limits, gridpoints=400)
+    assert move.duration == pytest.approx(2.5, rel=0.01)
+    s = _dense(move)
+    np.testing.assert_allclose(s.q[[0, -1]], way, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(s.dq[[0, -1]], 0.0, rtol=0, atol=1e-9)
+    assert np.abs(s.dq[:, 2]).max() == pytest.approx(1.0, rel=0.02)  # cruises at the limit
+    np.testing.assert_allclose(np.delete(s.q, 2, axis=1), 0.0, rtol=0, atol=1e-12)
+
+
+def test_limits_hold_densely_and_one_is_active_everywhere():
+    rng = np.random.default_rng(16)
+    way = np.cumsum(rng.normal(scale=0.8, size=(4, 6)), axis=0)
+    limits = JointLimits(velocity=rng.uniform(0.5, 2.0, 6), acceleration=rng.uniform(1.0, 4.0, 6))
+    move = time_optimal_move(way, limits)
+    s = _dense(move)
+    vel = np.abs(s.dq) / limits.velocity
+    acc = np.abs(s.ddq) / limits.acceleration
+    assert vel.max() <= TOL and acc.max() <= TOL
+    active = np.maximum(vel.max(axis=1), acc.max(axis=1))
+    assert np.median(active) > 0.95  # time-optimal: some limit is (nearly) active
+    h = 1e-6  # dq is the derivative of q (toppra's analytic evaluation)
+    t = np.linspace(0.1, move.duration - 0.1, 7)
+    dq_fd = (move.states(t + h).q - move.states(t - h).q) / (2 * h)
+    np.testing.assert_allclose(move.states(t).dq, dq_fd, rtol=0, atol=1e-5)
+    for k, point in enumerate(way):  # the path passes through every waypoint
+        assert np.min(np.linalg.norm(s.q - point, axis=1)) < 2e-3, k
+    before_after = move.states([-1.0, move.duration + 1.0])
+    np.testing.assert_array_equal(before_after.q, way[[0, -1]])
+    np.testing.assert_array_equal(before_after.dq, 0.0)
+
+
+def test_effort_limits_slow_the_move_and_hold(paper_robot):
+    model = paper_robot.model
+    start = np.array([3.45, -0.3, 0.4, 0.3, 0.2, 0.1])
+    end = np.array([3.2, 0.5, -0.2, 0.6, -0.3, 0.4])
+    way = np.array([start, end])
+    line = start + np.linspace(0.0, 1.0, 201)[:, None] * (end - start)
+    gravity = np.abs(gravity_torques(model, line)).max(axis=0)
+    effort = np.maximum(1.3 * gravity, 1.0)
+    fast = JointLimits(velocity=np.full(6, 2.0), acceleration=np.full(6, 50.0))
+    limited = JointLimits(velocity=fast.velocity, acceleration=fast.acceleration, effort=effort)
+    free = time_optimal_move(way, fast)
+    slow = time_optimal_move(way, limited, model)
+    assert slow.duration > 1.2 * free.duration
+    s = _dense(slow)
+    tau = rnea_effort(model, s.q, s.dq, s.ddq)  # independent: rnea on the dense samples
+    assert (np.abs(tau) <= TOL * effort + 1e-6).all()
+    assert (np.abs(tau) / effort).max() > 0.95  # the effort limit is what binds
+    with pytest.raises(InfeasiblePath, match="repositioning"):
+        time_optimal_move(way, JointLimits(velocity=fast.velocity, acceleration=fast.acceleration,
+                                           effort=0.5 * np.maximum(gravity, 1e-3)), model)
+
+
+def test_bad_waypoints_and_limits_are_refused():
+    with pytest.raises(ValueError, match="equal"):
+        path_parameter(np.zeros((2, 6)))
+    with pytest.raises(ValueError, match="velocity"):
+        JointLimits(velocity=np.array([1.0, 0.0]), acceleration=np.ones(2))
+    with pytest.raises(ValueError, match="effort"):
+        JointLimits(velocity=np.ones(2), acceleration=np.ones(2), effort=np.array([1.0, np.nan]))
