@@ -45,12 +45,19 @@ from pipeweld.motion.trajectory import (
     weld_trajectory,
 )
 from pipeweld.output_location import check_output_dir, make_parents, remove_empty
+from pipeweld.planning.diagnosis import Diagnosis
 from pipeweld.planning.planner import plan_weld_path
 from pipeweld.planning.torque_bound import torque_bound
+from pipeweld.plots.closest_poses import closest_poses_figure
 from pipeweld.plots.diagrams import diagram_tasks, structure_task
 from pipeweld.plots.figure_pool import DEFAULT_WORKERS, FigurePool
+from pipeweld.plots.rendering import figure_bytes
 from pipeweld.plots.verification_plot import verification_xy_data, verification_xy_figure
+from pipeweld.reports.collision_report import HEADING as COLLISION_HEADING
+from pipeweld.reports.collision_report import collision_report
+from pipeweld.reports.diagnosis_report import PICTURE, diagnosis_markdown, diagnosis_summary
 from pipeweld.reports.effort_report import effort_report, effort_summary
+from pipeweld.reports.feasibility import add_collision_verdict
 from pipeweld.reports.markdown import split_section
 from pipeweld.reports.motor_report import motor_report_markdown
 from pipeweld.reports.structure_report import structure_report_markdown
@@ -69,6 +76,7 @@ from pipeweld.reports.weld_report import (
     weld_report,
     weld_summary,
 )
+from pipeweld.robot.collision import workcell_collision_check
 from pipeweld.robot.description import render_workcell_urdf
 from pipeweld.robot.model import load_model
 from pipeweld.simulation.verification import run_verification
@@ -80,8 +88,10 @@ Array = NDArray[np.float64]
 __all__ = [
     "StageRunner",
     "WeldResult",
+    "diagnosis_files",
     "output_files",
     "run_weld",
+    "write_output_folder",
     "write_weld_outputs",
 ]
 
@@ -101,6 +111,7 @@ class WeldResult:
         summary: summary.json data.
         report: report.md text.
         timings: seconds per stage.
+        collision: the 3-D collision check over every sample (pipeweld.robot.collision).
         motors: stepper-motor sizing (pipeweld.sizing.motors).
         structure: structural check of the links (pipeweld.sizing.structure).
         plots: diagram file contents keyed ``plots/<name>.<fmt>`` (pipeweld.plots.diagrams).
@@ -121,6 +132,7 @@ class WeldResult:
     summary: dict[str, Any]
     report: str
     timings: dict[str, float] = field(default_factory=dict)
+    collision: Any = None  # pipeweld.robot.collision.CollisionCheck
     motors: Any = None  # pipeweld.sizing.motors.MotorSizing
     structure: Any = None  # pipeweld.sizing.structure.StructureCheck
     plots: dict[str, bytes] = field(default_factory=dict)  # plots/<name>.<fmt> contents
@@ -221,6 +233,10 @@ def run_weld(
         traj = run.stage("dynamics", weld_trajectory, joints, robot.model, cfg)
         if pool is not None:  # the workers render while this process goes on
             run.stage("diagram tasks", pool.submit_all, diagram_tasks(traj, cfg))
+        collision = run.stage(
+            "3-D collision check", workcell_collision_check, cfg, workcell, traj.q, traj.t,
+            traj.phi,
+        )
 
         motors = run.stage("motor sizing", size_motors, traj, cfg)
         structure = run.stage("structural check", check_structure, traj, cfg)
@@ -246,6 +262,8 @@ def run_weld(
     )
     summary["motors"] = motors.to_dict()
     summary["structure"] = structure.to_dict()
+    summary["collision_3d"] = collision.to_dict()
+    add_collision_verdict(summary)  # coal's contacts and margins join the verdict
     if verification is not None:
         summary["verification"] = verification_summary(verification, cfg)
     summary["provenance"] = provenance(cfg, datetime.now(UTC))
@@ -264,6 +282,7 @@ def run_weld(
         summary=summary,
         report=report,
         timings=dict(run.timings),
+        collision=collision,
         motors=motors,
         structure=structure,
         plots={f"plots/{name}": data for name, data in plots.items()},
@@ -278,7 +297,7 @@ def _report_sections(
 ) -> list[tuple[str, str]]:
     """The report.md sections: the weld's, motors, structure, verification, then the rest."""
     sections = report_sections(summary)
-    extra = []
+    extra = [(COLLISION_HEADING, collision_report(summary["collision_3d"]))]
     if summary["torque_bound"] is not None:
         extra.append(("Least-effort path", effort_report(summary["torque_bound"])))
     extra += [
@@ -302,6 +321,16 @@ def _report_sections(
 
 
 # --------------------------------------------------------------------------- outputs
+def diagnosis_files(cfg: Config, diagnosis: Diagnosis) -> dict[str, str | bytes]:
+    """The output folder of a refused weld: diagnosis.md, diagnosis.json and the picture."""
+    fig = closest_poses_figure(cfg, diagnosis)
+    return {
+        "diagnosis.md": diagnosis_markdown(diagnosis, cfg.name),
+        "diagnosis.json": json_text(diagnosis_summary(diagnosis), "diagnosis.json"),
+        PICTURE: figure_bytes(fig, "png"),
+    }
+
+
 def output_files(result: WeldResult) -> dict[str, str | bytes]:
     """Contents of the output folder, keyed by relative path (e.g. ``plots/q.png``)."""
     header, columns = trajectory_table(result.trajectory)
@@ -344,8 +373,18 @@ def write_weld_outputs(result: WeldResult, out_dir: str | Path, option: str | No
             (:func:`pipeweld.output_location.check_output_dir`) or writing fails.
         NonFiniteValueError: when an output would hold NaN or an infinity.
     """
+    return write_output_folder(output_files(result), out_dir, option)
+
+
+def write_output_folder(
+    files: dict[str, str | bytes], out_dir: str | Path, option: str | None = None
+) -> Path:
+    """Write ``files`` (relative path -> content) as the output folder, atomically.
+
+    As :func:`write_weld_outputs`: its missing parent folders are created, and removed
+    again on a failure; a previous ``out_dir`` is left as it was.
+    """
     out_dir = check_output_dir(out_dir, option, parents=True)
-    files = output_files(result)
     made = make_parents(out_dir, option)
     try:
         with atomic_output_dir(out_dir, option) as tmp:

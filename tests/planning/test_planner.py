@@ -206,6 +206,7 @@ def test_column_needs_distance_beyond_link6(cfg):
         {"weld.start_angle": math.pi, "weld.direction": "cw"},
         {"construction.kind": "coplanar", "pipe.distance": 3.5},  # no crossings at all
         {"construction.column": "in_plane"},  # the column in the links' plane
+        {"pipe.diameter": 2.2, "pipe.distance": 3.6, "pipe.centre_height": 4.0},  # a big pipe
     ],
     ids=lambda o: ",".join(f"{k.split('.')[-1]}={v}" for k, v in o.items()),
 )
@@ -249,14 +250,14 @@ def test_cli_plan_writes_path_csv_and_poses(tmp_path, path):
     assert (out / "poses.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
-def test_cli_plan_infeasible_exits_2_and_writes_nothing(tmp_path, capsys):
+def test_cli_plan_infeasible_exits_1_and_writes_only_the_diagnosis(tmp_path, capsys):
     from pipeweld.cli import main
 
     out = tmp_path / "plan"
-    assert main(["plan", "--set", "pipe.distance=9", "-o", str(out), "--quiet"]) == 2
-    assert not out.exists()
+    assert main(["plan", "--set", "pipe.distance=9", "-o", str(out), "--quiet"]) == 1
+    assert sorted(p.name for p in out.iterdir()) == ["diagnosis.json", "diagnosis.md", "plots"]
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "out of reach" in err[0] and "phi=0" in err[0]
+    assert len(err) == 3 and "out of reach" in err[0] and "phi=0" in err[0]
 
 
 def test_path_on_seam_in_the_urdf_model_by_pinocchio(cfg, path):
