@@ -28,6 +28,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pipeweld.exceptions import InfeasiblePath
+from pipeweld.motion.trajectory import JointPathLike
 from pipeweld.robot.model import RobotModel, pinocchio_model
 
 if TYPE_CHECKING:
@@ -80,7 +81,8 @@ class RepositioningMove:
     """A move timed by TOPP-RA.
 
     Attributes:
-        waypoints: (K, 6) the joint positions it passes through, first and last at rest.
+        waypoints: (K, 6) the joint positions it passes through (a path move: its two
+            ends), first and last at rest.
         duration: the move's time [s].
         trajectory: toppra's timed path (``trajectory(t, order)``).
     """
@@ -138,12 +140,84 @@ def time_optimal_move(
             effort limit somewhere on the path).
     """
     import toppra
-    import toppra.algorithm
-    import toppra.constraint
 
     way = np.asarray(waypoints, dtype=float)
     s = path_parameter(way)
     path = toppra.SplineInterpolator(s, way, bc_type="natural")
+    return _timed(path, float(s[-1]), way[[0, -1]], limits, model, gridpoints)
+
+
+def time_optimal_path_move(
+    joint_path: JointPathLike,
+    phi_from: float,
+    phi_to: float,
+    limits: JointLimits,
+    model: pin.Model | RobotModel | None = None,
+    gridpoints: int = DEFAULT_GRIDPOINTS,
+) -> RepositioningMove:
+    """Time the planner's joint path ``q(phi)`` from ``phi_from`` to ``phi_to`` by TOPP-RA.
+
+    The unwind after a weld goes back along the weld's own path, whose every sample the
+    planner checked against the obstacles with the margins (the tip stays at the
+    standoff, the arm winds back): only the timing is new. The path parameter is the
+    seam angle travelled, ``s = |phi - phi_from|``, with the path's analytic
+    derivatives (``dq/ds = ±q'(phi)``, ``d2q/ds2 = q''(phi)``).
+
+    Args:
+        joint_path: the planner's C² joint path (``evaluate(phi)``).
+        phi_from: seam angle of the start [rad].
+        phi_to: seam angle of the end [rad], != ``phi_from``.
+        limits: the velocity, acceleration and (with ``model``) effort limits.
+        model: the robot's Pinocchio model for the effort limits.
+        gridpoints: TOPP-RA's grid points along the path.
+
+    Raises:
+        ValueError: when ``phi_to == phi_from``.
+        InfeasiblePath: when TOPP-RA finds no timing.
+    """
+    if phi_to == phi_from:
+        raise ValueError("a path move needs phi_to != phi_from")
+    path = _seam_path(joint_path, float(phi_from), float(phi_to))
+    ends = np.asarray(joint_path.evaluate(np.array([phi_from, phi_to])).q, dtype=float)
+    return _timed(path, abs(phi_to - phi_from), ends, limits, model, gridpoints)
+
+
+def _seam_path(joint_path: JointPathLike, phi_from: float, phi_to: float) -> Any:
+    """``q(phi_from + sign s)`` as a toppra geometric path on ``s`` in [0, |phi_to - phi_from|]."""
+    from toppra.interpolator import AbstractGeometricPath
+
+    sign = 1.0 if phi_to > phi_from else -1.0
+    length = abs(phi_to - phi_from)
+
+    class SeamPath(AbstractGeometricPath):
+        """The planner's path on the travelled seam angle."""
+
+        def __call__(self, path_positions: Any, order: int = 0) -> Array:
+            ss = np.atleast_1d(np.asarray(path_positions, dtype=float))
+            sample = joint_path.evaluate(phi_from + sign * np.clip(ss, 0.0, length))
+            value = (sample.q, sign * np.asarray(sample.dq_dphi), sample.d2q_dphi2)[order]
+            out = np.asarray(value, dtype=float)
+            return out if np.ndim(path_positions) else out[0]
+
+        @property
+        def dof(self) -> int:
+            return 6
+
+        @property
+        def path_interval(self) -> Array:
+            return np.array([0.0, length])
+
+    return SeamPath()
+
+
+def _timed(
+    path: Any, length: float, ends: Array, limits: JointLimits,
+    model: pin.Model | RobotModel | None, gridpoints: int,
+) -> RepositioningMove:
+    """TOPP-RA on ``path`` (s in [0, length]) at rest at both ends."""
+    import toppra.algorithm
+    import toppra.constraint
+
     bounds = [
         toppra.constraint.JointVelocityConstraint(np.column_stack([-limits.velocity,
                                                                    limits.velocity])),
@@ -152,7 +226,7 @@ def time_optimal_move(
     ]
     if model is not None and limits.effort is not None:
         bounds.append(_effort_constraint(pinocchio_model(model), limits.effort))
-    grid = np.linspace(0.0, s[-1], max(int(gridpoints), 2))
+    grid = np.linspace(0.0, length, max(int(gridpoints), 2))
     algorithm = toppra.algorithm.TOPPRA(bounds, path, gridpoints=grid,
                                         parametrizer="ParametrizeConstAccel")
     trajectory = algorithm.compute_trajectory(0.0, 0.0)
@@ -160,7 +234,7 @@ def time_optimal_move(
         raise InfeasiblePath("no timing of the repositioning move within the joint limits",
                              valid="velocity, acceleration and effort limits that gravity "
                              "alone does not exceed")
-    return RepositioningMove(waypoints=way, duration=float(trajectory.duration),
+    return RepositioningMove(waypoints=ends, duration=float(trajectory.duration),
                              trajectory=trajectory)
 
 

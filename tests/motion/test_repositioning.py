@@ -76,3 +76,29 @@ def test_bad_waypoints_and_limits_are_refused():
         JointLimits(velocity=np.array([1.0, 0.0]), acceleration=np.ones(2))
     with pytest.raises(ValueError, match="effort"):
         JointLimits(velocity=np.ones(2), acceleration=np.ones(2), effort=np.array([1.0, np.nan]))
+
+
+def test_the_unwind_goes_back_along_the_weld_path(paper_cfg, paper_plan, paper_robot):
+    from pipeweld.geometry.kinematics import forward_kinematics
+    from pipeweld.motion.repositioning import time_optimal_path_move
+
+    jp = paper_plan.joint_path
+    limits = JointLimits(velocity=np.array([0.1, *[0.5] * 5]), acceleration=np.full(6, 1.0),
+                         effort=np.array([5000.0, *[2000.0] * 5]))
+    move = time_optimal_path_move(jp, jp.phi_end, jp.phi_start, limits, paper_robot.model)
+    ends = jp.evaluate(np.array([jp.phi_end, jp.phi_start])).q
+    s = _dense(move)
+    np.testing.assert_allclose(s.q[[0, -1]], ends, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(s.dq[[0, -1]], 0.0, rtol=0, atol=1e-9)
+    assert (np.abs(s.dq) <= TOL * limits.velocity).all()
+    assert (np.abs(s.ddq) <= TOL * limits.acceleration).all()
+    # on the seam all the way back: the tip at the standoff (by forward kinematics)
+    tip = forward_kinematics(s.q, paper_cfg.robot.lengths).tip_position_in_world
+    centre = np.array([paper_cfg.pipe.distance, paper_cfg.pipe.centre_height])
+    radius = np.linalg.norm(tip - centre, axis=1)
+    np.testing.assert_allclose(radius, paper_cfg.seam_radius, rtol=0, atol=1e-6)
+    weld_time = paper_cfg.seam_radius * (jp.phi_end - jp.phi_start) / paper_cfg.weld.travel_speed
+    assert move.duration < 0.2 * weld_time  # joint 3 turns back ~260 deg at 0.5 rad/s
+    assert move.duration > np.abs(ends[1] - ends[0]).max() / 0.5  # no faster than the limit
+    with pytest.raises(ValueError, match="phi_to"):
+        time_optimal_path_move(jp, 1.0, 1.0, limits)
