@@ -137,6 +137,8 @@ PIPEWELD_OUTPUTS = (
     "poses.png", "report.md",
     "robot.urdf", "robot_D*.urdf", "ros", "summary.json", "trajectory.csv", "verification.csv",
     "workcell.urdf", "workcell_D*.urdf",
+    # pipeweld sweep (pipeweld.sweep.sweep_job)
+    "atlas.md", "parts", "spec.yaml", "sweep.csv", "sweep.parquet", "urdf",
 )
 
 
