@@ -251,6 +251,12 @@ def _add_weld(sub: argparse._SubParsersAction) -> None:
         help="skip the forward-dynamics verification (ABA + RK4, closed loop; writes "
         "verification.csv and plots/verification_xy.*); sets verify.enabled = false",
     )
+    p.add_argument(
+        "--export",
+        action="store_true",
+        help="also write ros/: the weld alone at export.rate as a ROS 2 bag, a "
+        "JointTrajectory YAML and a controller CSV (pipeweld cycle exports the whole cycle)",
+    )
     p.add_argument("--quiet", action="store_true", help="print nothing but errors")
     p.set_defaults(func=_run_weld)
 
@@ -276,7 +282,8 @@ def _run_weld(args: argparse.Namespace) -> int:
     )
     progress = Progress(args.quiet)
     try:
-        result = run_weld(cfg, progress, plot_format=args.plot_format, animation=True)
+        result = run_weld(cfg, progress, plot_format=args.plot_format, animation=True,
+                          export=args.export)
     except InfeasiblePath as exc:
         return _refused(cfg, exc, out, option, progress, "weld")
     progress.stage("write outputs", write_weld_outputs, result, out, option)

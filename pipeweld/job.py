@@ -184,6 +184,7 @@ def run_weld(
     animation: bool = False,
     plot_workers: int = DEFAULT_WORKERS,
     load_robot: Callable[[Config], RobotModel] | None = None,
+    export: bool = False,
 ) -> WeldResult:
     """Run the weld job on ``cfg``: every stage, no file written.
 
@@ -206,6 +207,10 @@ def run_weld(
         plot_workers: processes rendering the diagrams; 0 renders them in this process.
         load_robot: builds the robot model of ``cfg``; ``None`` is
             :func:`pipeweld.robot.model.load_model` (a sweep passes its worker's cache).
+        export: also resample the weld for controllers and ROS 2 (``ros/``,
+            :mod:`pipeweld.export`; ``pipeweld weld --export``). Off by default: it cost
+            the paper weld 7.8 s and 100 MB, and a controller runs the whole cycle
+            (``pipeweld cycle`` exports it), not the weld alone.
 
     Returns:
         The result; ``summary["feasible"]`` tells whether the weld is feasible:
@@ -220,7 +225,8 @@ def run_weld(
     long = getattr(run, "long_stage", run.stage)  # shows progress while it runs, if it can
     # Cheap checks first, so that a bad setting fails before the planner runs.
     law, t = run.stage("time law", _time_law_and_samples, cfg)
-    check_export(cfg, law.duration)
+    if export:
+        check_export(cfg, law.duration)
     with ExitStack() as stack:
         pool = None
         if plot_format is not None:
@@ -253,8 +259,12 @@ def run_weld(
             if pool is not None:
                 data = verification_xy_data(verification, cfg.pipe.radius)
                 pool.submit("verification_xy", (verification_xy_figure, (data,)))
-        motion = WeldMotion(path.joint_path, law)
-        export = run.stage("controller export", controller_export, motion, robot.model, cfg)
+        exports: dict[str, str | bytes] = {}
+        if export:
+            motion = WeldMotion(path.joint_path, law)
+            exports = run.stage(
+                "controller export", controller_export, motion, robot.model, cfg
+            ).files
         page = None
         if animation:
             page = run.stage("animation", animation_html, cfg, traj.t, traj.q, robot.urdf)
@@ -273,7 +283,7 @@ def run_weld(
     files = [*BASE_OUTPUTS, *(["verification.csv"] if verification is not None else [])]
     files += ["animation.html"] if page is not None else []
     files += sorted(f"plots/{name}" for name in plots)
-    files += list(export.files)
+    files += list(exports)
     report = weld_report(summary, _report_sections(summary, motors, structure, files))
     return WeldResult(
         cfg=cfg,
@@ -291,7 +301,7 @@ def run_weld(
         plots={f"plots/{name}": data for name, data in plots.items()},
         verification=verification,
         animation_html=page,
-        exports=export.files,
+        exports=exports,
     )
 
 

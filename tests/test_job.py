@@ -205,6 +205,17 @@ def test_output_folder_contents_and_report(stand_in_job):
     assert reloaded.to_dict() == result.cfg.to_dict()
 
 
+def test_the_weld_exports_for_ros_only_when_asked(stand_in_job, fast_cfg):
+    result, out = stand_in_job
+    assert result.exports == {} and not (out / "ros").exists()
+    assert "ros/" not in result.report and "controller export" not in result.timings
+    asked = run_weld(fast_cfg, plan=lambda cfg: StandInWeldPath(StandInPath(cfg)), export=True)
+    assert set(asked.exports) >= {"ros/joint_states.csv", "ros/joint_trajectory.yaml",
+                                  "ros/bag/metadata.yaml", "ros/bag/bag.db3"}
+    assert "ros/joint_states.csv" in asked.report
+    np.testing.assert_allclose(asked.trajectory.q, result.trajectory.q, rtol=0, atol=0)
+
+
 # --------------------------------------------------------------------------- the real planner
 @pytest.fixture(scope="module")
 def paper_job(paper_plan):
