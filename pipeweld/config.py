@@ -363,6 +363,53 @@ class ExportConfig:
 
 
 @dataclass(frozen=True)
+class CycleConfig:
+    """The whole weld cycle (pipeweld.cycle): park, approach, touch down, weld, back to park.
+
+    Joint order q1..q6: q1 the plinth (m, m/s, m/s^2, N), q2..q6 revolute (rad, rad/s,
+    rad/s^2, N m).
+    """
+
+    park: tuple[float, ...] = spec(
+        (3.45, 1.82, -2.31, 0.04, 0.23, 3.35),
+        each(in_range(-1e3, 1e3), 6),
+        "park pose q1..q6 [m, rad]; the paper's: the torch about 1 m off the seam start",
+    )
+    lift: float = spec(
+        0.03, in_range(1e-4, 2.0), "torch off the seam, normal to it, before touch-down [m]"
+    )
+    park_dwell: float = spec(1.0, in_range(0.0, 3600.0), "time at the park pose at the start [s]")
+    pre_flow: float = spec(
+        0.5, in_range(0.0, 3600.0), "dwell on the seam after touch-down, before the arc [s]"
+    )
+    post_flow: float = spec(
+        1.0, in_range(0.0, 3600.0), "dwell on the seam after the arc, before lift-off [s]"
+    )
+    touch_speed: float = spec(
+        0.01, in_range(1e-5, 1.0), "peak tip speed of touch-down and lift-off [m/s]"
+    )
+    velocity_limits: tuple[float, ...] = spec(
+        (0.05, 0.5, 0.5, 0.5, 0.5, 0.5),
+        each(in_range(0.0, 1e3, True), 6),
+        "joint speed limits of the repositioning moves q1..q6 [m/s, rad/s]",
+    )
+    acceleration_limits: tuple[float, ...] = spec(
+        (0.05, 0.2, 0.2, 0.2, 0.5, 0.5),
+        each(in_range(0.0, 1e4, True), 6),
+        "joint acceleration limits of the repositioning moves q1..q6 [m/s^2, rad/s^2]",
+    )
+    effort_limits: tuple[float, ...] = spec(
+        (5000.0, 2000.0, 2000.0, 2000.0, 2000.0, 2000.0),
+        each(in_range(0.0, 1e9, True), 6),
+        "joint effort limits of the repositioning moves q1..q6 (inverse dynamics) [N, N m]",
+    )
+    check_spacing: float = spec(
+        0.005, in_range(1e-5, 0.1),
+        "largest move of any arm point between two clearance-checked samples [m]",
+    )
+
+
+@dataclass(frozen=True)
 class JobConfig:
     """Resources of the whole job (pipeweld.workload estimates them from the other sections)."""
 
@@ -385,6 +432,7 @@ class Config:
     structure: StructureConfig = field(default_factory=StructureConfig)
     verify: VerifyConfig = field(default_factory=VerifyConfig)
     export: ExportConfig = field(default_factory=ExportConfig)
+    cycle: CycleConfig = field(default_factory=CycleConfig)
     job: JobConfig = field(default_factory=JobConfig)
     name: str = "config"
 

@@ -106,5 +106,25 @@ class InfeasiblePath(PipeweldError):
         super().__init__(msg)
 
 
+class CycleCollision(PipeweldError):
+    """A phase of the weld cycle breaks a clearance or a joint limit (pipeweld.cycle).
+
+    Attributes:
+        phase: the phase's name (e.g. ``approach``).
+        reason: what fails (e.g. "links 2..5 too close to the pipe").
+        time: time since the start of the phase [s].
+        place: where (the arm's joint positions there, as text).
+        value: the offending quantity (e.g. a distance [m]).
+        valid: the valid range.
+    """
+
+    def __init__(self, phase: str, reason: str, time: float, place: str, value: float,
+                 valid: str) -> None:
+        self.phase, self.reason, self.time = phase, reason, time
+        self.place, self.value, self.valid = place, value, valid
+        super().__init__(f"cycle phase {phase!r}: {reason} at {time:.4g} s into the phase "
+                         f"({place}); value {value:.6g}; valid: {valid}")
+
+
 class ModelError(PipeweldError):
     """A robot model (URDF / Pinocchio) is missing something pipeweld needs."""

@@ -82,5 +82,16 @@ verify:
 export:
   rate: 250.0               # controller rate of ros/joint_states.csv and the bag's /joint_states [Hz]
   waypoint_step: 0.1        # time between the JointTrajectory points of the bag and the YAML [s]
+cycle:                      # pipeweld cycle: park -> approach -> touch down -> weld -> lift off -> unwind -> park
+  park: [3.45, 1.82, -2.31, 0.04, 0.23, 3.35]  # park pose q1..q6, the torch about 1 m off the seam start [m, rad]
+  lift: 0.03                # torch off the seam start/end, normal to it, in approach and unwind [m]
+  park_dwell: 1.0           # time at the park pose before the approach [s]
+  pre_flow: 0.5             # dwell on the seam after touch-down, before the arc (gas pre-flow) [s]
+  post_flow: 1.0            # dwell on the seam after the arc, before lift-off (gas post-flow) [s]
+  touch_speed: 0.01         # peak tip speed of touch-down and lift-off (quintic, rest to rest) [m/s]
+  velocity_limits: [0.05, 0.5, 0.5, 0.5, 0.5, 0.5]      # joint speed limits of the moves, q1 [m/s], q2..q6 [rad/s]
+  acceleration_limits: [0.05, 0.2, 0.2, 0.2, 0.5, 0.5]  # joint acceleration limits, q1 [m/s^2], q2..q6 [rad/s^2]
+  effort_limits: [5000.0, 2000.0, 2000.0, 2000.0, 2000.0, 2000.0]  # effort limits (RNEA), q1 [N], q2..q6 [N m]
+  check_spacing: 0.005      # largest move of any arm point between two clearance-checked samples [m]
 job:
   max_memory: 4.0e9         # refuse a job whose estimated peak memory is above this (pipeweld.workload) [B]

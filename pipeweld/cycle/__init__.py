@@ -1,0 +1,12 @@
+"""The whole weld cycle: park, approach, touch down, weld, lift off, unwind, park (issue 16).
+
+A layer between the weld job (whose planner, model and writers it uses) and the sweep.
+"""
+
+__all__ = [
+    "clearance_check",
+    "cycle_job",
+    "lifted",
+    "moves",
+    "plan",
+]

@@ -1,0 +1,134 @@
+"""Every phase of the cycle against the obstacles, with the planner's margins.
+
+Each phase is sampled densely, so that no point of the arm moves more than
+``cycle.check_spacing`` between two checked samples (the bound: each joint's step times
+the arm's length outboard of it), and every sample is checked by forward kinematics
+with the planner's clearance model (:func:`pipeweld.geometry.clearance.chain_clearance`,
+the obstacles and margins of :func:`pipeweld.geometry.clearance.obstacle_model`): links
+2..5 to the pipe, the floor, the plinth column, the in-plane pairs; the joint ranges;
+and, as the weld keeps them, the torch and link 6 at least ``weld.standoff`` from the
+pipe. The first failing sample raises :class:`pipeweld.exceptions.CycleCollision`
+naming the phase, the time and the place.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pipeweld.config import Config
+from pipeweld.cycle.plan import CyclePlan, Phase
+from pipeweld.exceptions import CycleCollision
+from pipeweld.geometry.clearance import (
+    ObstacleModel,
+    body_segments,
+    chain_clearance,
+    obstacle_model,
+    pipe_distance,
+)
+from pipeweld.geometry.kinematics import forward_kinematics
+
+Array = NDArray[np.float64]
+
+#: Samples of the first pass that measures how far the arm moves in a phase.
+SURVEY_SAMPLES = 2001
+#: Tolerance of the torch's standoff check [m] (the weld holds it exactly).
+STANDOFF_TOLERANCE = 1e-6
+
+
+@dataclass(frozen=True)
+class PhaseClearance:
+    """The smallest clearances of a phase [m] (inf: no such pair) and its samples."""
+
+    name: str
+    samples: int
+    pipe: float
+    floor: float
+    plinth: float
+    pair_slack: float
+    torch: float
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-able (inf as None)."""
+        return {k: (None if isinstance(v, float) and not np.isfinite(v) else v)
+                for k, v in self.__dict__.items()}
+
+
+def check_times(phase: Phase, cfg: Config) -> Array:
+    """Times from the phase's start, no arm point moving more than check_spacing between."""
+    duration = float(phase.motion.duration)
+    t = np.linspace(0.0, duration, SURVEY_SAMPLES)
+    q = phase.motion.states(t).q
+    lengths = np.asarray(cfg.robot.lengths)
+    reach = np.concatenate([[1.0], np.cumsum(lengths[::-1])[::-1]])  # outboard of each joint
+    step = np.abs(np.diff(q, axis=0)) @ reach
+    travel = np.concatenate([[0.0], np.cumsum(step)])
+    count = max(int(np.ceil(travel[-1] / cfg.cycle.check_spacing)) + 1, 2)
+    if travel[-1] <= 0.0:
+        return np.array([0.0, duration])
+    # twice as many: the travel between survey points is not uniform.
+    return np.interp(np.linspace(0.0, travel[-1], 2 * count), travel, t)
+
+
+def torch_clearance(pts: Array, model: ObstacleModel) -> Array:
+    """(N,) least surface distance [m] of the electrode, the torch body and link 6 to the pipe.
+
+    Args:
+        pts: (N, 6, 2) joints 2..6 and the tip (forward kinematics).
+        model: the obstacles (the torch's span and radius, link 6's half-width).
+    """
+    seg = body_segments([pts[:, k] for k in range(6)], model.torch_span)
+    c, radius = model.pipe_centre, model.pipe_radius
+    electrode = np.hypot(*(pts[:, 5] - c).T) - radius
+    body = pipe_distance(*seg["torch"], c, radius) - model.torch_radius
+    link6 = pipe_distance(*seg["link6"], c, radius) - model.half_width
+    return np.minimum(electrode, np.minimum(body, link6))
+
+
+def check_phase(phase: Phase, cfg: Config) -> PhaseClearance:
+    """Check one phase densely; raise CycleCollision at the first failing sample."""
+    t = check_times(phase, cfg)
+    q = phase.motion.states(t).q
+    model = obstacle_model(cfg)
+    pts = forward_kinematics(q, cfg.robot.lengths).joint_positions_in_world
+    clear = chain_clearance(pts, model, q[:, 0])
+    torch = torch_clearance(pts, model)
+    pl, r = cfg.planner, cfg.robot
+    # The weld pose's own: the electrode at the standoff, the nozzle stickout behind it.
+    torch_floor = min(cfg.weld.standoff, cfg.weld.standoff + cfg.torch.stickout - cfg.torch.radius)
+    lo, hi = r.plinth_travel
+    checks = [
+        ("links 2..5 too close to the pipe", clear.pipe_min, pl.clearance_margin,
+         f">= planner.clearance_margin {pl.clearance_margin:g} m"),
+        ("a link too close to the floor", clear.floor_min, pl.floor_margin,
+         f">= planner.floor_margin {pl.floor_margin:g} m"),
+        ("a body too close to the plinth column", clear.plinth_min, pl.plinth_margin,
+         f">= planner.plinth_margin {pl.plinth_margin:g} m"),
+        ("two bodies in one plane too close", clear.pair_slack_min, 0.0,
+         "planner.link_margin / torch_margin or more apart"),
+        ("link 6 or the torch closer to the pipe than on the seam", torch,
+         torch_floor - STANDOFF_TOLERANCE, f">= {torch_floor:.6g} m, as in the weld"),
+        ("revolute joint beyond robot.joint_limit", r.joint_limit - np.abs(q[:, 1:]).max(axis=1),
+         0.0, f"|q2..q6| <= {r.joint_limit:.6g} rad"),
+        ("plinth beyond robot.plinth_travel", np.minimum(q[:, 0] - lo, hi - q[:, 0]), 0.0,
+         f"q1 in [{lo:g}, {hi:g}] m"),
+    ]
+    for reason, value, least, valid in checks:
+        bad = ~(value >= least)
+        if bad.any():
+            i = int(np.argmax(bad))
+            place = "q = [" + ", ".join(f"{v:.4g}" for v in q[i]) + "], tip at x, z = " \
+                f"{pts[i, 5, 0]:.4g}, {pts[i, 5, 1]:.4g} m"
+            raise CycleCollision(phase.name, reason, float(t[i]), place, float(value[i]), valid)
+    return PhaseClearance(name=phase.name, samples=int(t.size), pipe=float(clear.pipe_min.min()),
+                          floor=float(clear.floor_min.min()),
+                          plinth=float(clear.plinth_min.min()),
+                          pair_slack=float(clear.pair_slack_min.min()), torch=float(torch.min()))
+
+
+def check_cycle(plan: CyclePlan, cfg: Config) -> tuple[PhaseClearance, ...]:
+    """Check every phase (:func:`check_phase`), in cycle order."""
+    return tuple(check_phase(phase, cfg) for phase in plan.phases)

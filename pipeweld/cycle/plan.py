@@ -1,0 +1,209 @@
+"""The weld cycle's phases, joined end to end into one motion of time.
+
+park (dwell) -> approach (TOPP-RA, park to the torch ``cycle.lift`` off the seam start,
+along the seam normal) -> touchdown (radial, quintic) -> pre_flow (dwell on the seam)
+-> weld (the planner's path at the weld's time law: overlap, constant travel speed, C²
+ramps) -> post_flow -> liftoff (radial) -> unwind (TOPP-RA along the lifted weld path,
+back to the lifted start) -> to_park (TOPP-RA, the approach's path reversed).
+
+Every phase starts and ends at rest, so the joins are continuous in position and
+velocity (both zero). The acceleration is continuous at the weld's and the radial
+moves' ends (they end at zero acceleration); a TOPP-RA move is bang-bang, so its
+acceleration jumps from 0 to a limit at its ends, as inside it. Zero-length dwells are
+left out.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from pipeweld.config import Config
+from pipeweld.cycle.lifted import lifted_poses
+from pipeweld.cycle.moves import RADIAL_KNOTS, Dwell, radial_move
+from pipeweld.exceptions import ConfigError
+from pipeweld.export.controller_samples import WeldMotion
+from pipeweld.motion.repositioning import JointLimits, time_optimal_move
+from pipeweld.motion.time_law import TimeLaw
+from pipeweld.motion.trajectory import JointPathLike
+from pipeweld.robot.model import RobotModel
+
+if TYPE_CHECKING:
+    import pinocchio as pin
+
+Array = NDArray[np.float64]
+
+#: The phases in cycle order (a dwell of zero length is left out).
+PHASES = ("park", "approach", "touchdown", "pre_flow", "weld", "post_flow", "liftoff",
+          "unwind", "to_park")
+#: Phases timed by TOPP-RA under cycle.velocity/acceleration/effort_limits.
+TOPPRA_PHASES = ("approach", "unwind", "to_park")
+#: Seam-angle spacing of the lifted poses the unwind passes through [rad] (0.5 deg).
+UNWIND_SPACING = math.radians(0.5)
+
+
+@dataclass(frozen=True)
+class Phase:
+    """One phase: its name, its start in the cycle [s] and its motion (time from its start)."""
+
+    name: str
+    start: float
+    motion: Any  # a pipeweld.export.controller_samples.TimedMotion
+
+    @property
+    def end(self) -> float:
+        """End of the phase in the cycle [s]."""
+        return self.start + float(self.motion.duration)
+
+
+@dataclass(frozen=True)
+class CycleStates:
+    """The cycle's joint states at times ``t`` and the index of the phase of each."""
+
+    t: Array
+    q: Array
+    dq: Array
+    ddq: Array
+    phase: NDArray[np.int64]
+
+
+@dataclass(frozen=True)
+class CyclePlan:
+    """The whole cycle as a :class:`pipeweld.export.controller_samples.TimedMotion`.
+
+    Attributes:
+        phases: the phases in order, each starting where the previous ends.
+        weld_path: the planner's joint path (the weld phase's).
+        time_law: the weld's time law.
+    """
+
+    phases: tuple[Phase, ...]
+    weld_path: JointPathLike
+    time_law: TimeLaw
+
+    @property
+    def duration(self) -> float:
+        """Cycle time [s]."""
+        return self.phases[-1].end
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        """The phases' names, in order."""
+        return tuple(p.name for p in self.phases)
+
+    def phase(self, name: str) -> Phase:
+        """The phase called ``name``."""
+        return self.phases[self.names.index(name)]
+
+    def phase_index(self, t: ArrayLike) -> NDArray[np.int64]:
+        """Index of the phase each time falls in (a join belongs to the later phase)."""
+        starts = np.array([p.start for p in self.phases])
+        return np.clip(np.searchsorted(starts, np.asarray(t, dtype=float), side="right") - 1,
+                       0, len(self.phases) - 1).astype(np.int64)
+
+    def states(self, t: ArrayLike) -> CycleStates:
+        """q, dq, ddq at cycle times ``t`` [s], each phase's own analytic motion."""
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        index = self.phase_index(t)
+        q, dq, ddq = (np.zeros((t.size, 6)) for _ in range(3))
+        for k, phase in enumerate(self.phases):
+            at = index == k
+            if at.any():
+                local = np.clip(t[at] - phase.start, 0.0, float(phase.motion.duration))
+                s = phase.motion.states(local)
+                q[at], dq[at], ddq[at] = s.q, s.dq, s.ddq
+        return CycleStates(t=t, q=q, dq=dq, ddq=ddq, phase=index)
+
+
+def cycle_limits(cfg: Config) -> JointLimits:
+    """The repositioning limits of ``cfg.cycle`` as JointLimits."""
+    c = cfg.cycle
+    return JointLimits(velocity=np.array(c.velocity_limits), acceleration=np.array(
+        c.acceleration_limits), effort=np.array(c.effort_limits))
+
+
+def check_cycle_config(cfg: Config) -> None:
+    """Refuse a park pose beyond the joint ranges and move limits beyond the URDF's.
+
+    Raises:
+        ConfigError: naming the field (``cycle.park[k]``, ``cycle.velocity_limits[k]``,
+            ``cycle.effort_limits[k]``).
+    """
+    r, c = cfg.robot, cfg.cycle
+    lo, hi = r.plinth_travel
+    if not lo <= c.park[0] <= hi:
+        raise ConfigError("cycle.park[0]", c.park[0], f"within robot.plinth_travel [{lo}, {hi}] m")
+    for k in range(1, 6):
+        if abs(c.park[k]) > r.joint_limit:
+            raise ConfigError(f"cycle.park[{k}]", c.park[k],
+                              f"within +-robot.joint_limit {r.joint_limit:.6g} rad")
+    urdf = {"velocity_limits": (r.plinth_velocity_limit, r.velocity_limit),
+            "effort_limits": (r.plinth_effort_limit, r.effort_limit)}
+    for name, (plinth, revolute) in urdf.items():
+        for k, value in enumerate(getattr(c, name)):
+            top = plinth if k == 0 else revolute
+            if value > top:
+                raise ConfigError(f"cycle.{name}[{k}]", value, f"at most the URDF's {top:.6g}")
+
+
+def _lifted(cfg: Config, joint_path: JointPathLike, phi: Array, lift: ArrayLike) -> Array:
+    seam = joint_path.seam  # type: ignore[attr-defined]
+    q = np.asarray(joint_path.evaluate(phi).q, dtype=float)
+    if q.shape[0] != np.size(lift):
+        q = np.repeat(q, np.size(lift), axis=0)
+        phi = np.repeat(phi, np.size(lift))
+    return lifted_poses(q, phi, lift, seam.centre_in_world, seam.radius, cfg.robot.lengths)
+
+
+def plan_cycle(
+    cfg: Config, joint_path: JointPathLike, law: TimeLaw, model: pin.Model | RobotModel
+) -> CyclePlan:
+    """Build the cycle's phases around the planned weld.
+
+    Args:
+        cfg: the configuration (``cycle`` section, the weld, the link lengths).
+        joint_path: the planner's joint path (with its ``seam``).
+        law: the weld's time law.
+        model: the robot's Pinocchio model (TOPP-RA's effort limits).
+
+    Raises:
+        ConfigError: on a park pose or limits :func:`check_cycle_config` refuses.
+        InfeasiblePath: when a lifted pose is out of reach or TOPP-RA finds no timing.
+    """
+    check_cycle_config(cfg)
+    c = cfg.cycle
+    limits = cycle_limits(cfg)
+    phi0, phi1 = float(joint_path.phi_start), float(joint_path.phi_end)
+    lifts = np.linspace(0.0, c.lift, RADIAL_KNOTS)
+    down = _lifted(cfg, joint_path, np.array([phi0]), lifts)
+    up = _lifted(cfg, joint_path, np.array([phi1]), lifts)
+    count = max(int(math.ceil(abs(phi1 - phi0) / UNWIND_SPACING)) + 1, 2)
+    back = np.linspace(phi1, phi0, count)
+    unwind_poses = _lifted(cfg, joint_path, back, np.full(count, c.lift))
+    park = np.asarray(c.park, dtype=float)
+    weld_start = np.asarray(joint_path.evaluate(np.array([phi0])).q, dtype=float)[0]
+    weld_end = np.asarray(joint_path.evaluate(np.array([phi1])).q, dtype=float)[0]
+    motions: list[tuple[str, Any]] = [
+        ("park", Dwell(park, c.park_dwell)),
+        ("approach", time_optimal_move(np.array([park, down[-1]]), limits, model)),
+        ("touchdown", radial_move(down, c.lift, True, c.touch_speed)),
+        ("pre_flow", Dwell(weld_start, c.pre_flow)),
+        ("weld", WeldMotion(joint_path, law)),
+        ("post_flow", Dwell(weld_end, c.post_flow)),
+        ("liftoff", radial_move(up, c.lift, False, c.touch_speed)),
+        ("unwind", time_optimal_move(unwind_poses, limits, model)),
+        ("to_park", time_optimal_move(np.array([unwind_poses[-1], park]), limits, model)),
+    ]
+    phases, start = [], 0.0
+    for name, motion in motions:
+        if float(motion.duration) <= 0.0:
+            continue
+        phases.append(Phase(name=name, start=start, motion=motion))
+        start += float(motion.duration)
+    return CyclePlan(phases=tuple(phases), weld_path=joint_path, time_law=law)
+
+
