@@ -19,7 +19,8 @@ from pathlib import Path
 from pipeweld import __version__
 from pipeweld.animation.live_server import live_viewer, play, wait_for_browser
 from pipeweld.config import Config, load_config, parse_override, resize_pipe
-from pipeweld.exceptions import ConfigError, InfeasiblePath, PipeweldError
+from pipeweld.cycle.cycle_job import cycle_files, run_cycle
+from pipeweld.exceptions import ConfigError, CycleCollision, InfeasiblePath, PipeweldError
 from pipeweld.files import (
     atomic_output_dir,
     atomic_write_bytes,
@@ -314,6 +315,55 @@ def _run_weld(args: argparse.Namespace) -> int:
     return 0
 
 
+# --------------------------------------------------------------------------- cycle
+def _add_cycle(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "cycle",
+        help="the whole weld cycle: park, approach, touch down, weld, lift off, unwind, park",
+        description="Plan the weld, then build the whole cycle around it (approach and "
+        "unwind timed by TOPP-RA under cycle.*_limits), check every phase against the "
+        "obstacles with the planner's margins, simulate it, and write trajectory.csv (with "
+        "a phase column), summary.json, report.md, plots/phase_timeline.png, "
+        "animation.html and ros/ (ROS 2 bag, JointTrajectory YAML, controller CSV of the "
+        "whole cycle). Exit status 0 when feasible, 1 when a phase collides (naming the "
+        "phase and the place) or the cycle is not feasible, 2 on bad input.",
+    )
+    _add_config_args(p)
+    p.add_argument("-o", "--output", default=None, metavar="DIR",
+                   help="output folder (default: out/<config name>-cycle/)")
+    p.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    p.set_defaults(func=_run_cycle)
+
+
+def _run_cycle(args: argparse.Namespace) -> int:
+    cfg = config_from_args(args)
+    option = "-o" if args.output is not None else "-o (default out/<config name>-cycle)"
+    out = check_output_dir(args.output if args.output is not None
+                           else Path("out") / f"{cfg.name}-cycle", option, parents=True)
+    progress = Progress(args.quiet)
+    try:
+        result = run_cycle(cfg, progress)
+    except (InfeasiblePath, CycleCollision) as exc:
+        print(f"pipeweld cycle: {exc}", file=sys.stderr)
+        return EXIT_NOT_FEASIBLE
+    files = progress.stage("cycle files", cycle_files, result)
+    progress.stage("write outputs", write_output_folder, files, out, option)
+    s = result.summary
+    times = ", ".join(f"{n} {p['duration']:.2f}" for n, p in s["phases"].items())
+    progress.say(f"[pipeweld] cycle {s['cycle_time']:.2f} s ({times} s); "
+                 f"{'feasible' if s['feasible'] else 'NOT FEASIBLE'}")
+    v = s["verification"]
+    if v is not None:
+        progress.say(f"[pipeweld] verification: weld standoff error "
+                     f"{v['weld_standoff_error'] * 1000.0:.2g} mm")
+    progress.say(f"[pipeweld] outputs in {out}/ (read {out / 'report.md'} first)")
+    if not s["feasible"]:
+        print(f"pipeweld cycle: the cycle is not feasible; read {out / 'report.md'}",
+              file=sys.stderr)
+        return EXIT_NOT_FEASIBLE
+    return 0
+
+
 # --------------------------------------------------------------------------- animate
 def _add_animate(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
@@ -525,6 +575,7 @@ _SUBCOMMANDS: tuple[Callable[[argparse._SubParsersAction], None], ...] = (
     _add_urdf,
     _add_plan,
     _add_weld,
+    _add_cycle,
     _add_animate,
     _add_sweep,
 )

@@ -9,6 +9,7 @@ __all__ = [
     "closest_poses",
     "diagrams",
     "figure_pool",
+    "phase_timeline",
     "rendering",
     "sweep_maps",
     "verification_plot",

@@ -1,0 +1,184 @@
+"""The cycle job (``pipeweld cycle``): plan the weld, build the cycle, check, time, export.
+
+:func:`run_cycle` runs the stages and returns a :class:`CycleResult`;
+:func:`cycle_files` makes the output folder's contents, which the CLI writes atomically
+with :func:`pipeweld.job.write_output_folder`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from datetime import UTC, datetime
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from pipeweld.animation.html_page import animation_html
+from pipeweld.config import Config
+from pipeweld.cycle.clearance_check import PhaseClearance, check_cycle
+from pipeweld.cycle.cycle_report import cycle_report, cycle_summary, trajectory_csv
+from pipeweld.cycle.plan import CyclePlan, plan_cycle
+from pipeweld.cycle.verification import CycleVerification, verify_cycle
+from pipeweld.dynamics.rigid_body import rnea_effort
+from pipeweld.export.controller_export import check_export, controller_export
+from pipeweld.export.controller_samples import tick_times
+from pipeweld.files import json_text, yaml_text
+from pipeweld.job import StageRunner, _SilentStages
+from pipeweld.motion.time_law import time_law_from_config
+from pipeweld.planning.planner import plan_weld_path
+from pipeweld.plots.phase_timeline import phase_timeline_figure
+from pipeweld.plots.rendering import figure_bytes
+from pipeweld.reports.weld_report import provenance
+from pipeweld.robot.collision import workcell_collision_check
+from pipeweld.robot.description import render_workcell_urdf
+from pipeweld.robot.model import RobotModel, load_model
+from pipeweld.sizing.motors import size_motors
+
+Array = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class CycleEfforts:
+    """The inverse-dynamics efforts of the sampled cycle (as size_motors reads them)."""
+
+    effort: Array
+
+
+@dataclass(frozen=True)
+class CycleSamples:
+    """The cycle sampled every ``weld.dt`` and at every phase's ends.
+
+    Attributes:
+        t: (N,) cycle time [s].
+        phase: (N,) phase index.
+        q, dq, ddq: (N, 6) joint states [m, rad and rates].
+        dynamics: the efforts (N, 6) [N, N m] (``dynamics.effort``).
+    """
+
+    t: Array
+    phase: NDArray[np.int64]
+    q: Array
+    dq: Array
+    ddq: Array
+    dynamics: CycleEfforts
+
+
+@dataclass(frozen=True)
+class CycleResult:
+    """Everything the cycle job computed (files made by :func:`cycle_files`)."""
+
+    cfg: Config
+    plan: CyclePlan
+    samples: CycleSamples
+    clearances: tuple[PhaseClearance, ...]
+    summary: dict[str, Any]
+    report: str
+    robot_urdf: str
+    workcell_urdf: str
+    verification: CycleVerification | None = None
+    plots: dict[str, bytes] = field(default_factory=dict)
+    exports: dict[str, str | bytes] = field(default_factory=dict)
+    animation_html: str | None = None
+
+
+def sample_cycle(plan: CyclePlan, dt: float, model: Any) -> CycleSamples:
+    """The cycle every ``dt`` [s] within each phase, from each phase's start; and its end.
+
+    A join is the first sample of the later phase (the same state as the earlier's end).
+    """
+    times, index = [], []
+    last = len(plan.phases) - 1
+    for k, p in enumerate(plan.phases):
+        local = tick_times(float(p.motion.duration), 1.0 / dt)
+        local = local if k == last else local[:-1]
+        times.append(p.start + local)
+        index.append(np.full(local.size, k))
+    t = np.concatenate(times)
+    phases = np.concatenate(index).astype(np.int64)
+    q, dq, ddq = _states_by_phase(plan, t, phases)
+    return CycleSamples(t=t, phase=phases, q=q, dq=dq, ddq=ddq,
+                        dynamics=CycleEfforts(rnea_effort(model, q, dq, ddq)))
+
+
+def _states_by_phase(plan: CyclePlan, t: Array, phase: NDArray[np.int64]) -> tuple[Array, ...]:
+    q, dq, ddq = (np.zeros((t.size, 6)) for _ in range(3))
+    for k, p in enumerate(plan.phases):
+        at = phase == k
+        s = p.motion.states(np.clip(t[at] - p.start, 0.0, float(p.motion.duration)))
+        q[at], dq[at], ddq[at] = s.q, s.dq, s.ddq
+    return q, dq, ddq
+
+
+def run_cycle(
+    cfg: Config,
+    stages: StageRunner | None = None,
+    plan: Callable[[Config], Any] | None = None,
+    load_robot: Callable[[Config], RobotModel] | None = None,
+    animation: bool = True,
+    plot_format: str | None = "png",
+) -> CycleResult:
+    """Run the cycle job on ``cfg``: every stage, no file written.
+
+    Raises:
+        ConfigError: on a bad setting (before the planner runs).
+        InfeasiblePath: when the planner finds no weld path or TOPP-RA no timing.
+        CycleCollision: when a phase breaks a clearance or a joint range.
+    """
+    run = stages if stages is not None else _SilentStages()
+    law = run.stage("time law", time_law_from_config, cfg)
+    robot = run.stage("robot model", load_model if load_robot is None else load_robot, cfg)
+    workcell = run.stage("workcell urdf", render_workcell_urdf, cfg)
+    path = run.stage("plan weld path", plan_weld_path if plan is None else plan, cfg)
+    cycle = run.stage("cycle phases", plan_cycle, cfg, path.joint_path, law, robot.model)
+    check_export(cfg, cycle.duration)
+    clear = run.stage("clearance check", check_cycle, cycle, cfg)
+    samples = run.stage("samples and efforts", sample_cycle, cycle, cfg.weld.dt, robot.model)
+    weld = cycle.phase("weld")
+    phi = law.evaluate(np.clip(samples.t - weld.start, 0.0, law.duration)).phi
+    coal = run.stage("3-D collision check", workcell_collision_check, cfg, workcell,
+                     samples.q, samples.t, phi)
+    motors = run.stage("motor sizing", size_motors, samples, cfg)
+    verification = None
+    if cfg.verify.enabled:
+        verification = run.stage("verification", verify_cycle, cfg, robot.model, cycle)
+    export = run.stage("controller export", controller_export, cycle, robot.model, cfg)
+    plots = {}
+    if plot_format is not None:
+        fig = run.stage("phase timeline", phase_timeline_figure, cycle.names,
+                        [p.start for p in cycle.phases], [p.end for p in cycle.phases],
+                        samples.t, samples.dq)
+        plots[f"plots/phase_timeline.{plot_format}"] = figure_bytes(fig, plot_format)
+    page = None
+    if animation:
+        page = run.stage("animation", animation_html, cfg, samples.t, samples.q, robot.urdf)
+    summary = cycle_summary(cfg, cycle, samples, clear, coal, motors, verification,
+                            dict(run.timings))
+    summary["provenance"] = provenance(cfg, datetime.now(UTC))
+    files = ["trajectory.csv", "summary.json", "report.md", "config.yaml", "robot.urdf",
+             "workcell.urdf", *plots, *export.files,
+             *(["animation.html"] if page is not None else [])]
+    return CycleResult(
+        cfg=cfg, plan=cycle, samples=samples, clearances=clear, summary=summary,
+        report=cycle_report(summary, files, motors), robot_urdf=robot.urdf,
+        workcell_urdf=workcell, verification=verification, plots=plots,
+        exports=export.files, animation_html=page,
+    )
+
+
+def cycle_files(result: CycleResult) -> dict[str, str | bytes]:
+    """The output folder's contents, keyed by relative path."""
+    files: dict[str, str | bytes] = {
+        "trajectory.csv": trajectory_csv(result.plan, result.samples),
+        "summary.json": json_text(result.summary, "summary.json"),
+        "report.md": result.report,
+        "config.yaml": yaml_text(result.cfg.to_dict(), "config.yaml"),
+        "robot.urdf": result.robot_urdf,
+        "workcell.urdf": result.workcell_urdf,
+        **result.plots,
+        **result.exports,
+    }
+    if result.animation_html is not None:
+        files["animation.html"] = result.animation_html
+    return files
