@@ -6,7 +6,10 @@ A layer between the weld job (whose planner, model and writers it uses) and the 
 __all__ = [
     "clearance_check",
     "cycle_job",
+    "cycle_report",
+    "export_pool",
     "lifted",
     "moves",
     "plan",
+    "verification",
 ]

@@ -19,10 +19,11 @@ from pipeweld.animation.html_page import animation_html
 from pipeweld.config import Config
 from pipeweld.cycle.clearance_check import PhaseClearance, check_cycle
 from pipeweld.cycle.cycle_report import cycle_report, cycle_summary, trajectory_csv
+from pipeweld.cycle.export_pool import ExportPool
 from pipeweld.cycle.plan import CyclePlan, plan_cycle
 from pipeweld.cycle.verification import CycleVerification, verify_cycle
 from pipeweld.dynamics.rigid_body import rnea_effort
-from pipeweld.export.controller_export import check_export, controller_export
+from pipeweld.export.controller_export import check_export, export_samples
 from pipeweld.export.controller_samples import tick_times
 from pipeweld.files import json_text, yaml_text
 from pipeweld.job import StageRunner, _SilentStages
@@ -118,8 +119,13 @@ def run_cycle(
     load_robot: Callable[[Config], RobotModel] | None = None,
     animation: bool = True,
     plot_format: str | None = "png",
+    export_workers: int = 1,
 ) -> CycleResult:
     """Run the cycle job on ``cfg``: every stage, no file written.
+
+    The ``ros/`` files are made by an :class:`pipeweld.cycle.export_pool.ExportPool` worker
+    (``export_workers``; 0: in this process) while this process simulates the cycle and
+    builds the animation; the "ros files" timing is the wait for it after that.
 
     Raises:
         ConfigError: on a bad setting (before the planner runs).
@@ -127,6 +133,14 @@ def run_cycle(
         CycleCollision: when a phase breaks a clearance or a joint range.
     """
     run = stages if stages is not None else _SilentStages()
+    with ExportPool(export_workers) as pool:
+        return _run_stages(cfg, run, pool, plan, load_robot, animation, plot_format)
+
+
+def _run_stages(
+    cfg: Config, run: StageRunner, pool: ExportPool, plan: Callable[[Config], Any] | None,
+    load_robot: Callable[[Config], RobotModel] | None, animation: bool, plot_format: str | None,
+) -> CycleResult:
     law = run.stage("time law", time_law_from_config, cfg)
     robot = run.stage("robot model", load_model if load_robot is None else load_robot, cfg)
     workcell = run.stage("workcell urdf", render_workcell_urdf, cfg)
@@ -140,10 +154,11 @@ def run_cycle(
     coal = run.stage("3-D collision check", workcell_collision_check, cfg, workcell,
                      samples.q, samples.t, phi)
     motors = run.stage("motor sizing", size_motors, samples, cfg)
+    ticks, waypoints = run.stage("export samples", export_samples, cycle, robot.model, cfg)
+    pool.submit(ticks, waypoints)
     verification = None
     if cfg.verify.enabled:
         verification = run.stage("verification", verify_cycle, cfg, robot.model, cycle)
-    export = run.stage("controller export", controller_export, cycle, robot.model, cfg)
     plots = {}
     if plot_format is not None:
         fig = run.stage("phase timeline", phase_timeline_figure, cycle.names,
@@ -153,17 +168,18 @@ def run_cycle(
     page = None
     if animation:
         page = run.stage("animation", animation_html, cfg, samples.t, samples.q, robot.urdf)
+    exports = run.stage("ros files", pool.files)
     summary = cycle_summary(cfg, cycle, samples, clear, coal, motors, verification,
                             dict(run.timings))
     summary["provenance"] = provenance(cfg, datetime.now(UTC))
     files = ["trajectory.csv", "summary.json", "report.md", "config.yaml", "robot.urdf",
-             "workcell.urdf", *plots, *export.files,
+             "workcell.urdf", *plots, *exports,
              *(["animation.html"] if page is not None else [])]
     return CycleResult(
         cfg=cfg, plan=cycle, samples=samples, clearances=clear, summary=summary,
         report=cycle_report(summary, files, motors), robot_urdf=robot.urdf,
         workcell_urdf=workcell, verification=verification, plots=plots,
-        exports=export.files, animation_html=page,
+        exports=exports, animation_html=page,
     )
 
 

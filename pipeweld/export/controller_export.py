@@ -105,12 +105,31 @@ def controller_export(
         ConfigError: when the rates ask for more than ``weld.max_samples`` samples.
     """
     check_export(cfg, motion.duration)
-    samples = controller_samples(motion, cfg.export.rate, model)
-    waypoints = controller_samples(motion, 1.0 / cfg.export.waypoint_step, model)
+    samples, waypoints = export_samples(motion, model, cfg)
+    return ControllerExport(samples=samples, waypoints=waypoints,
+                            files=export_files(samples, waypoints))
+
+
+def export_samples(
+    motion: TimedMotion, model: pin.Model | RobotModel, cfg: Config
+) -> tuple[ControllerSamples, ControllerSamples]:
+    """The motion at ``export.rate`` and every ``export.waypoint_step``, with efforts."""
+    return (controller_samples(motion, cfg.export.rate, model),
+            controller_samples(motion, 1.0 / cfg.export.waypoint_step, model))
+
+
+def export_files(
+    samples: ControllerSamples, waypoints: ControllerSamples
+) -> dict[str, str | bytes]:
+    """The ``ros/`` files of resampled motion: the bag, the YAML and joint_states.csv.
+
+    A function of arrays alone, so that a worker process can make them
+    (:mod:`pipeweld.cycle.export_pool`).
+    """
     files: dict[str, str | bytes] = {
         f"{EXPORT_FOLDER}/{name}": data
         for name, data in ros_bag_files(samples, waypoints, JOINT_NAMES, "bag").items()
     }
     files[f"{EXPORT_FOLDER}/joint_trajectory.yaml"] = joint_trajectory_yaml(waypoints, JOINT_NAMES)
     files[f"{EXPORT_FOLDER}/joint_states.csv"] = controller_csv(samples)
-    return ControllerExport(samples=samples, waypoints=waypoints, files=files)
+    return files
