@@ -22,6 +22,8 @@ Array = NDArray[np.float64]
 
 #: Gauss-Newton steps (quadratic convergence: machine precision after about 5).
 NEWTON_STEPS = 12
+#: Damping of the Gauss-Newton step (keeps a stretched arm's step finite) [m^2].
+DAMPING = 1e-12
 #: Largest task error [m, rad] of a solved pose.
 POSE_TOLERANCE = 1e-9
 
@@ -56,12 +58,13 @@ def lifted_poses(
     for _ in range(NEWTON_STEPS):
         error = target - tip_pose(q, link_lengths)
         jac = task_jacobian(q, link_lengths)[:, :, 1:]
-        gram = jac @ np.swapaxes(jac, 1, 2)
+        gram = jac @ np.swapaxes(jac, 1, 2) + DAMPING * np.eye(3)  # solvable when stretched
         step = np.swapaxes(jac, 1, 2) @ np.linalg.solve(gram, error[:, :, None])
         q[:, 1:] += step[:, :, 0]
     residual = np.abs(target - tip_pose(q, link_lengths)).max(axis=1)
-    if not (residual <= POSE_TOLERANCE).all():
-        i = int(np.argmax(residual))
+    bad = ~(residual <= POSE_TOLERANCE)
+    if bad.any():
+        i = int(np.argmax(bad))
         raise InfeasiblePath("the torch cannot be lifted off the seam here (out of reach)",
                              phi=float(phi[i]), value=float(residual[i]),
                              valid=f"a lifted pose within {POSE_TOLERANCE:g} m (a smaller "

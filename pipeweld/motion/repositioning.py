@@ -12,8 +12,12 @@ of ``s``) at rest at both ends, under per-joint limits on
   ``tau`` the inverse dynamics (``pin.rnea``, gravity included).
 
 The limits hold at the grid points (collocation); between them the
-piecewise-constant path acceleration (``ParametrizeConstAccel``) keeps the excess
-small: the tests check 2 % on a dense sampling. ``dq`` is continuous, ``ddq`` is
+piecewise-constant path acceleration (``ParametrizeConstAccel``) may exceed them by a few
+per cent on a curved path (2 to 5 % on the cycle's unwind). So each move is then sampled
+at :data:`DENSE_FACTOR` times its grid, and a kind of limit (velocity, acceleration,
+effort) it exceeds there by more than :data:`LIMIT_SLACK` is tightened by the excess and
+the move timed again (at most :data:`RETIMES` times): the limits then hold on the dense
+sampling within that slack. ``dq`` is continuous, ``ddq`` is
 bang-bang (it jumps where the active limit changes), as time-optimal profiles are.
 The move evaluates analytically at any time (``states``), as
 :class:`pipeweld.export.controller_samples.TimedMotion` asks.
@@ -38,6 +42,12 @@ Array = NDArray[np.float64]
 
 #: Grid points of TOPP-RA along a move (the limits hold exactly there).
 DEFAULT_GRIDPOINTS = 200
+#: Dense samples per grid interval on which the limits are checked after timing.
+DENSE_FACTOR = 10
+#: Largest excess of a limit on the dense sampling before the move is timed again [-].
+LIMIT_SLACK = 2e-3
+#: Most re-timings with tightened limits.
+RETIMES = 4
 
 
 @dataclass(frozen=True)
@@ -215,17 +225,47 @@ def _timed(
     model: pin.Model | RobotModel | None, gridpoints: int,
 ) -> RepositioningMove:
     """TOPP-RA on ``path`` (s in [0, length]) at rest at both ends."""
+    effort_model = None if model is None or limits.effort is None else pinocchio_model(model)
+    scale = np.ones(3)  # velocity, acceleration, effort
+    move = _timed_once(path, length, ends, limits, scale, effort_model, gridpoints)
+    for _ in range(RETIMES):
+        excess = _excess(move, limits, effort_model, gridpoints)
+        if (excess <= 1.0 + LIMIT_SLACK).all():
+            break
+        scale = scale / np.maximum(excess, 1.0)
+        move = _timed_once(path, length, ends, limits, scale, effort_model, gridpoints)
+    return move
+
+
+def _excess(move: RepositioningMove, limits: JointLimits, model: pin.Model | None,
+            gridpoints: int) -> Array:
+    """Largest |dq|/v, |ddq|/a and |tau|/e on a dense sampling of the move (1: at a limit)."""
+    s = move.states(np.linspace(0.0, move.duration, DENSE_FACTOR * max(gridpoints, 2) + 1))
+    out = [float((np.abs(s.dq) / limits.velocity).max()),
+           float((np.abs(s.ddq) / limits.acceleration).max()), 0.0]
+    if model is not None and limits.effort is not None:
+        from pipeweld.dynamics.rigid_body import rnea_effort
+
+        out[2] = float((np.abs(rnea_effort(model, s.q, s.dq, s.ddq)) / limits.effort).max())
+    return np.array(out)
+
+
+def _timed_once(
+    path: Any, length: float, ends: Array, limits: JointLimits, scale: Array,
+    model: pin.Model | None, gridpoints: int,
+) -> RepositioningMove:
+    """TOPP-RA on ``path`` under the limits times ``scale`` (velocity, acceleration, effort)."""
     import toppra.algorithm
     import toppra.constraint
 
+    velocity, acceleration = scale[0] * limits.velocity, scale[1] * limits.acceleration
     bounds = [
-        toppra.constraint.JointVelocityConstraint(np.column_stack([-limits.velocity,
-                                                                   limits.velocity])),
-        toppra.constraint.JointAccelerationConstraint(np.column_stack([-limits.acceleration,
-                                                                       limits.acceleration])),
+        toppra.constraint.JointVelocityConstraint(np.column_stack([-velocity, velocity])),
+        toppra.constraint.JointAccelerationConstraint(np.column_stack([-acceleration,
+                                                                       acceleration])),
     ]
     if model is not None and limits.effort is not None:
-        bounds.append(_effort_constraint(pinocchio_model(model), limits.effort))
+        bounds.append(_effort_constraint(model, scale[2] * limits.effort))
     grid = np.linspace(0.0, length, max(int(gridpoints), 2))
     algorithm = toppra.algorithm.TOPPRA(bounds, path, gridpoints=grid,
                                         parametrizer="ParametrizeConstAccel")
