@@ -20,7 +20,7 @@ from pipeweld.config import Config
 from pipeweld.cycle.clearance_check import PhaseClearance, check_cycle
 from pipeweld.cycle.cycle_report import cycle_report, cycle_summary, trajectory_csv
 from pipeweld.cycle.export_pool import ExportPool
-from pipeweld.cycle.plan import CyclePlan, plan_cycle
+from pipeweld.cycle.plan import CyclePlan, check_cycle_config, plan_cycle
 from pipeweld.cycle.verification import CycleVerification, verify_cycle
 from pipeweld.dynamics.rigid_body import rnea_effort
 from pipeweld.export.controller_export import check_export, export_samples
@@ -141,6 +141,7 @@ def _run_stages(
     cfg: Config, run: StageRunner, pool: ExportPool, plan: Callable[[Config], Any] | None,
     load_robot: Callable[[Config], RobotModel] | None, animation: bool, plot_format: str | None,
 ) -> CycleResult:
+    check_cycle_config(cfg)  # cheap checks first: a bad setting fails before the planner
     law = run.stage("time law", time_law_from_config, cfg)
     robot = run.stage("robot model", load_model if load_robot is None else load_robot, cfg)
     workcell = run.stage("workcell urdf", render_workcell_urdf, cfg)
