@@ -128,7 +128,7 @@ def _probe(folder: Path, name: str, fail: _Fail) -> None:
         raise fail(f"cannot create anything in {str(folder)!r} ({exc.strerror})") from None
 
 
-#: What pipeweld writes at the top of an output folder (``weld``, ``plan``,
+#: What pipeweld writes at the top of an output folder (``weld``, ``cycle``, ``plan``,
 #: ``scripts/regenerate_urdf.py``). An existing folder is replaced only when it is empty
 #: or holds nothing else, so that ``-o ~/Documents`` never deletes a user's files.
 #: tests/test_output_location.py holds this list to what the commands really write.

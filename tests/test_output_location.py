@@ -156,7 +156,7 @@ def test_an_existing_folder_with_foreign_files_is_not_replaced(tmp_path):
 
 
 def test_every_file_the_commands_write_is_a_replaceable_name(tmp_path):
-    """PIPEWELD_OUTPUTS covers what weld, plan and regenerate_urdf.py really write, so a
+    """PIPEWELD_OUTPUTS covers what weld, cycle, plan and regenerate_urdf.py write, so a
     second run into the same folder is never refused (the lists cannot drift apart)."""
     import fnmatch
     import subprocess
@@ -170,10 +170,15 @@ def test_every_file_the_commands_write_is_a_replaceable_name(tmp_path):
     weld, plan, urdf = tmp_path / "weld", tmp_path / "plan", tmp_path / "urdf"
     assert main(["weld", "--quiet", "--speed-mm-min", "3000", "-o", str(weld)]) == 0
     assert main(["plan", "--quiet", "-o", str(plan)]) == 0
+    cycle = tmp_path / "cycle"
+    assert main(["cycle", "--quiet", "--set", "weld.travel_speed=0.05", "-o", str(cycle)]) == 0
+    assert main(["cycle", "--quiet", "--set", "weld.travel_speed=0.05", "--set",
+                 "verify.enabled=false", "-o", str(cycle)]) == 0  # replaces its own folder
     subprocess.run([sys.executable, str(root / "scripts" / "regenerate_urdf.py"),
                     "--diameters", "1.0", "-o", str(urdf)], check=True, capture_output=True)
-    written = {p.name for d in (weld, plan, urdf) for p in d.iterdir()}
-    assert {"animation.html", "plots", "verification.csv", "path.csv", "poses.png"} <= written
+    written = {p.name for d in (weld, plan, urdf, cycle) for p in d.iterdir()}
+    assert {"animation.html", "plots", "verification.csv", "path.csv", "poses.png",
+            "ros"} <= written
     for name in written:
         assert any(fnmatch.fnmatchcase(name, pat) for pat in PIPEWELD_OUTPUTS), name
     assert main(["weld", "--quiet", "--speed-mm-min", "3000", "--no-verify", "-o", str(weld)]) == 0
