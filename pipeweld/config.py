@@ -403,6 +403,10 @@ class CycleConfig:
         each(in_range(0.0, 1e9, True), 6),
         "joint effort limits of the repositioning moves q1..q6 (inverse dynamics) [N, N m]",
     )
+    ramp_time: float = spec(
+        0.3, in_range(0.0, 60.0),
+        "acceleration ramp of the TOPP-RA moves at each end, so the joins are C2; 0 = none [s]",
+    )
     check_spacing: float = spec(
         0.005, in_range(1e-5, 0.1),
         "largest move of any arm point between two clearance-checked samples [m]",

@@ -6,11 +6,13 @@ along the seam normal) -> touchdown (radial, quintic) -> pre_flow (dwell on the 
 ramps) -> post_flow -> liftoff (radial) -> unwind (TOPP-RA along the lifted weld path,
 back to the lifted start) -> to_park (TOPP-RA, the approach's path reversed).
 
-Every phase starts and ends at rest, so the joins are continuous in position and
-velocity (both zero). The acceleration is continuous at the weld's and the radial
-moves' ends (they end at zero acceleration); a TOPP-RA move is bang-bang, so its
-acceleration jumps from 0 to a limit at its ends, as inside it. Zero-length dwells are
-left out.
+Every phase starts and ends at rest with zero acceleration, so the joins are
+continuous in position, velocity and acceleration: the weld's C² ramps and the radial
+moves' quintics end so, and a TOPP-RA move's bang-bang acceleration is ramped from 0
+over ``cycle.ramp_time`` at each end by a C² time warp
+(:class:`pipeweld.motion.repositioning.RepositioningMove`; inside a move the acceleration
+still jumps where the active limit changes, as time-optimal profiles do). Zero-length
+dwells are left out.
 """
 
 from __future__ import annotations
@@ -189,14 +191,16 @@ def plan_cycle(
     weld_end = np.asarray(joint_path.evaluate(np.array([phi1])).q, dtype=float)[0]
     motions: list[tuple[str, Any]] = [
         ("park", Dwell(park, c.park_dwell)),
-        ("approach", time_optimal_move(np.array([park, down[-1]]), limits, model)),
+        ("approach", time_optimal_move(np.array([park, down[-1]]), limits, model,
+                                       ramp=c.ramp_time)),
         ("touchdown", radial_move(down, c.lift, True, c.touch_speed)),
         ("pre_flow", Dwell(weld_start, c.pre_flow)),
         ("weld", WeldMotion(joint_path, law)),
         ("post_flow", Dwell(weld_end, c.post_flow)),
         ("liftoff", radial_move(up, c.lift, False, c.touch_speed)),
-        ("unwind", time_optimal_move(unwind_poses, limits, model)),
-        ("to_park", time_optimal_move(np.array([unwind_poses[-1], park]), limits, model)),
+        ("unwind", time_optimal_move(unwind_poses, limits, model, ramp=c.ramp_time)),
+        ("to_park", time_optimal_move(np.array([unwind_poses[-1], park]), limits, model,
+                                      ramp=c.ramp_time)),
     ]
     phases, start = [], 0.0
     for name, motion in motions:

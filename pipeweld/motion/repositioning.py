@@ -88,26 +88,54 @@ class MoveSample:
 
 @dataclass(frozen=True)
 class RepositioningMove:
-    """A move timed by TOPP-RA.
+    """A move timed by TOPP-RA, optionally with its acceleration ramped at both ends.
+
+    TOPP-RA's timing ``u`` in [0, T] is bang-bang: its acceleration jumps from 0 to a
+    limit at the start. With ``ramp`` = r > 0 the move runs on the warped time
+    ``u = w(t)``, t in [0, T + r]: ``w' = 3 σ² - 2 σ³`` rises from 0 to 1 over
+    σ = t / r in [0, 1] (and falls back symmetrically at the end), 1 in between, so
+    ``ddq = q_u'' w'^2 + q_u' w''`` starts and ends at 0 and is continuous: a join at
+    rest has continuous acceleration. The warp adds r to the duration.
 
     Attributes:
         waypoints: (K, 6) the joint positions it passes through (a path move: its two
             ends), first and last at rest.
-        duration: the move's time [s].
+        duration: the move's time [s] (TOPP-RA's plus ``ramp``).
         trajectory: toppra's timed path (``trajectory(t, order)``).
+        ramp: the warp's ramp time r [s], at most TOPP-RA's time; 0: none.
     """
 
     waypoints: Array
     duration: float
     trajectory: Any
+    ramp: float = 0.0
+
+    def warp(self, t: Array) -> tuple[Array, Array, Array]:
+        """TOPP-RA's time u and its first two derivatives at the move's times ``t``."""
+        r, total = self.ramp, self.duration
+        if r <= 0.0:
+            return t, np.ones_like(t), np.zeros_like(t)
+        topp = total - r  # TOPP-RA's own duration
+        head, tail = np.clip(t / r, 0.0, 1.0), np.clip((total - t) / r, 0.0, 1.0)
+        u = np.clip(t, r, total - r) - 0.5 * r
+        u = np.where(t < r, r * (head**3 - 0.5 * head**4), u)
+        u = np.where(t > total - r, topp - r * (tail**3 - 0.5 * tail**4), u)
+        rate = np.where(t < r, head**2 * (3.0 - 2.0 * head), 1.0)
+        rate = np.where(t > total - r, tail**2 * (3.0 - 2.0 * tail), rate)
+        accel = np.where(t < r, 6.0 * head * (1.0 - head) / r, 0.0)
+        accel = np.where(t > total - r, -6.0 * tail * (1.0 - tail) / r, accel)
+        return u, rate, accel
 
     def states(self, t: ArrayLike) -> MoveSample:
         """q, dq, ddq at ``t`` [s]; before 0 and after the end, at rest at the end points."""
         t = np.atleast_1d(np.asarray(t, dtype=float))
         tc = np.clip(t, 0.0, self.duration)
-        q = np.asarray(self.trajectory(tc), dtype=float).reshape(t.size, -1)
-        dq = np.asarray(self.trajectory(tc, 1), dtype=float).reshape(t.size, -1)
-        ddq = np.asarray(self.trajectory(tc, 2), dtype=float).reshape(t.size, -1)
+        u, rate, accel = self.warp(tc)
+        q = np.asarray(self.trajectory(u), dtype=float).reshape(t.size, -1)
+        dq_u = np.asarray(self.trajectory(u, 1), dtype=float).reshape(t.size, -1)
+        ddq_u = np.asarray(self.trajectory(u, 2), dtype=float).reshape(t.size, -1)
+        dq = dq_u * rate[:, None]
+        ddq = ddq_u * rate[:, None] ** 2 + dq_u * accel[:, None]
         outside = (t < 0.0) | (t > self.duration)
         q[t <= 0.0] = self.waypoints[0]
         q[t >= self.duration] = self.waypoints[-1]
@@ -133,6 +161,7 @@ def time_optimal_move(
     limits: JointLimits,
     model: pin.Model | RobotModel | None = None,
     gridpoints: int = DEFAULT_GRIDPOINTS,
+    ramp: float = 0.0,
 ) -> RepositioningMove:
     """Time the joint path through ``waypoints`` by TOPP-RA, at rest at both ends.
 
@@ -141,6 +170,8 @@ def time_optimal_move(
         limits: the velocity, acceleration and (with ``model``) effort limits.
         model: the robot's Pinocchio model for the effort limits; None: no effort limit.
         gridpoints: TOPP-RA's grid points along the path.
+        ramp: acceleration ramp time at each end [s] (:class:`RepositioningMove`); 0: the
+            bang-bang timing itself.
 
     Returns:
         The timed move.
@@ -154,7 +185,7 @@ def time_optimal_move(
     way = np.asarray(waypoints, dtype=float)
     s = path_parameter(way)
     path = toppra.SplineInterpolator(s, way, bc_type="natural")
-    return _timed(path, float(s[-1]), way[[0, -1]], limits, model, gridpoints)
+    return _timed(path, float(s[-1]), way[[0, -1]], limits, model, gridpoints, ramp)
 
 
 def time_optimal_path_move(
@@ -164,6 +195,7 @@ def time_optimal_path_move(
     limits: JointLimits,
     model: pin.Model | RobotModel | None = None,
     gridpoints: int = DEFAULT_GRIDPOINTS,
+    ramp: float = 0.0,
 ) -> RepositioningMove:
     """Time the planner's joint path ``q(phi)`` from ``phi_from`` to ``phi_to`` by TOPP-RA.
 
@@ -180,6 +212,7 @@ def time_optimal_path_move(
         limits: the velocity, acceleration and (with ``model``) effort limits.
         model: the robot's Pinocchio model for the effort limits.
         gridpoints: TOPP-RA's grid points along the path.
+        ramp: acceleration ramp time at each end [s] (:class:`RepositioningMove`).
 
     Raises:
         ValueError: when ``phi_to == phi_from``.
@@ -189,7 +222,7 @@ def time_optimal_path_move(
         raise ValueError("a path move needs phi_to != phi_from")
     path = _seam_path(joint_path, float(phi_from), float(phi_to))
     ends = np.asarray(joint_path.evaluate(np.array([phi_from, phi_to])).q, dtype=float)
-    return _timed(path, abs(phi_to - phi_from), ends, limits, model, gridpoints)
+    return _timed(path, abs(phi_to - phi_from), ends, limits, model, gridpoints, ramp)
 
 
 def _seam_path(joint_path: JointPathLike, phi_from: float, phi_to: float) -> Any:
@@ -222,18 +255,18 @@ def _seam_path(joint_path: JointPathLike, phi_from: float, phi_to: float) -> Any
 
 def _timed(
     path: Any, length: float, ends: Array, limits: JointLimits,
-    model: pin.Model | RobotModel | None, gridpoints: int,
+    model: pin.Model | RobotModel | None, gridpoints: int, ramp: float = 0.0,
 ) -> RepositioningMove:
-    """TOPP-RA on ``path`` (s in [0, length]) at rest at both ends."""
+    """TOPP-RA on ``path`` (s in [0, length]) at rest at both ends, warped by ``ramp``."""
     effort_model = None if model is None or limits.effort is None else pinocchio_model(model)
     scale = np.ones(3)  # velocity, acceleration, effort
-    move = _timed_once(path, length, ends, limits, scale, effort_model, gridpoints)
+    move = _timed_once(path, length, ends, limits, scale, effort_model, gridpoints, ramp)
     for _ in range(RETIMES):
         excess = _excess(move, limits, effort_model, gridpoints)
         if (excess <= 1.0 + LIMIT_SLACK).all():
             break
         scale = scale / np.maximum(excess, 1.0)
-        move = _timed_once(path, length, ends, limits, scale, effort_model, gridpoints)
+        move = _timed_once(path, length, ends, limits, scale, effort_model, gridpoints, ramp)
     return move
 
 
@@ -252,7 +285,7 @@ def _excess(move: RepositioningMove, limits: JointLimits, model: pin.Model | Non
 
 def _timed_once(
     path: Any, length: float, ends: Array, limits: JointLimits, scale: Array,
-    model: pin.Model | None, gridpoints: int,
+    model: pin.Model | None, gridpoints: int, ramp: float,
 ) -> RepositioningMove:
     """TOPP-RA on ``path`` under the limits times ``scale`` (velocity, acceleration, effort)."""
     import toppra.algorithm
@@ -274,8 +307,9 @@ def _timed_once(
         raise InfeasiblePath("no timing of the repositioning move within the joint limits",
                              valid="velocity, acceleration and effort limits that gravity "
                              "alone does not exceed")
-    return RepositioningMove(waypoints=ends, duration=float(trajectory.duration),
-                             trajectory=trajectory)
+    topp = float(trajectory.duration)
+    r = min(max(float(ramp), 0.0), topp)
+    return RepositioningMove(waypoints=ends, duration=topp + r, trajectory=trajectory, ramp=r)
 
 
 def _effort_constraint(model: pin.Model, effort: Array) -> Any:

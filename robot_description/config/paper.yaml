@@ -92,6 +92,7 @@ cycle:                      # pipeweld cycle: park -> approach -> touch down -> 
   velocity_limits: [0.05, 0.5, 0.5, 0.5, 0.5, 0.5]      # joint speed limits of the moves, q1 [m/s], q2..q6 [rad/s]
   acceleration_limits: [0.05, 0.2, 0.2, 0.2, 0.5, 0.5]  # joint acceleration limits, q1 [m/s^2], q2..q6 [rad/s^2]
   effort_limits: [5000.0, 2000.0, 2000.0, 2000.0, 2000.0, 2000.0]  # effort limits (RNEA), q1 [N], q2..q6 [N m]
+  ramp_time: 0.3            # TOPP-RA moves: acceleration ramps from 0 over this at each end (C2 joins) [s]
   check_spacing: 0.005      # largest move of any arm point between two clearance-checked samples [m]
 job:
   max_memory: 4.0e9         # refuse a job whose estimated peak memory is above this (pipeweld.workload) [B]

@@ -41,6 +41,11 @@ def test_the_joins_are_continuous_at_rest_by_finite_differences(cycle):
         np.testing.assert_allclose(s.dq[2], 0.0, atol=1e-9)  # at rest at every join
         fd = (s.q[2:] - s.q[:-2]) / (2.0 * h)  # velocity from the positions on either side
         assert np.abs(fd).max() <= 1e-3, phase.name
+        # continuous acceleration: zero at the join, O(jerk h) beside it on both sides
+        np.testing.assert_allclose(s.ddq[2], 0.0, atol=1e-9)
+        assert np.abs(s.ddq).max() <= 0.02, phase.name
+        fd2 = (s.dq[2:] - s.dq[:-2]) / (2.0 * h)
+        assert np.abs(fd2).max() <= 0.02, phase.name
 
 
 def test_a_dwell_of_zero_is_left_out(paper_cfg, paper_plan, paper_robot):
@@ -72,7 +77,11 @@ def test_the_approach_takes_the_synchronised_trapezoids_time(cycle, paper_cfg):
     dist = np.abs(move.waypoints[1] - move.waypoints[0])
     times = [_trapezoid_time(d, v, a) for d, v, a in
              zip(dist, c.velocity_limits, c.acceleration_limits, strict=True) if d > 0]
-    np.testing.assert_allclose(move.duration, max(times), rtol=0.02)
+    # + the acceleration ramps, which add cycle.ramp_time (and tighten the limits a little)
+    assert max(times) <= move.duration <= 1.2 * (max(times) + c.ramp_time)
+    bang = plan_cycle(paper_cfg.replace(**{"cycle.ramp_time": 0.0}), cycle.weld_path,
+                      cycle.time_law, None).phase("approach").motion
+    np.testing.assert_allclose(bang.duration, max(times), rtol=0.02)
 
 
 def test_the_unwind_is_faster_than_a_conservative_trapezoid(cycle, paper_cfg):

@@ -102,3 +102,24 @@ def test_the_unwind_goes_back_along_the_weld_path(paper_cfg, paper_plan, paper_r
     assert move.duration > np.abs(ends[1] - ends[0]).max() / 0.5  # no faster than the limit
     with pytest.raises(ValueError, match="phi_to"):
         time_optimal_path_move(jp, 1.0, 1.0, limits)
+
+
+def test_the_ramped_move_starts_and_ends_with_zero_acceleration_continuously():
+    rng = np.random.default_rng(7)
+    way = np.cumsum(rng.normal(scale=0.5, size=(3, 6)), axis=0)
+    limits = JointLimits(velocity=np.full(6, 0.8), acceleration=np.full(6, 1.5))
+    bang = time_optimal_move(way, limits)
+    ramped = time_optimal_move(way, limits, ramp=0.4)
+    assert ramped.ramp == 0.4 and ramped.duration >= bang.duration + 0.4 - 1e-12
+    t = np.linspace(0.0, ramped.duration, 40001)
+    s = ramped.states(t)
+    np.testing.assert_allclose(s.q[[0, -1]], way[[0, -1]], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(s.ddq[[0, -1]], 0.0, rtol=0, atol=1e-12)
+    assert np.abs(s.ddq[:40]).max() < 0.05 * 1.5  # ramps up from 0: no jump at the start
+    vel = np.abs(s.dq) / limits.velocity
+    acc = np.abs(s.ddq) / limits.acceleration
+    assert vel.max() <= 1.005 and acc.max() <= 1.005  # re-timed until the warp keeps them
+    dt = t[1] - t[0]
+    np.testing.assert_allclose(np.gradient(s.q, dt, axis=0)[1:-1], s.dq[1:-1], atol=1e-4)
+    inner = slice(int(0.45 / ramped.duration * t.size), None)  # past the first ramp
+    assert np.abs(np.diff(s.ddq[:inner.start], axis=0)).max() < 0.01  # continuous there
