@@ -143,6 +143,7 @@ def _run_stages(
 ) -> CycleResult:
     check_cycle_config(cfg)  # cheap checks first: a bad setting fails before the planner
     law = run.stage("time law", time_law_from_config, cfg)
+    check_export(cfg, law.duration)  # the cycle is longer than its weld
     robot = run.stage("robot model", load_model if load_robot is None else load_robot, cfg)
     workcell = run.stage("workcell urdf", render_workcell_urdf, cfg)
     path = run.stage("plan weld path", plan_weld_path if plan is None else plan, cfg)

@@ -41,14 +41,25 @@ def test_export_files_and_the_csv_at_the_controller_rate(paper_cfg, paper_robot,
 def test_too_many_samples_are_refused_before_the_planner_runs():
     cfg = load_config(None, {"export.rate": 10000.0})  # 636 s x 10 kHz = 6.4e6 samples
     with pytest.raises(ConfigError) as info:
-        run_weld(cfg, plan=lambda c: pytest.fail("planned"))
+        run_weld(cfg, plan=lambda c: pytest.fail("planned"), export=True)
     assert info.value.field == "export.rate" and "weld.max_samples" in str(info.value)
+    run_weld(cfg.replace(**{"weld.travel_speed": 0.05, "verify.enabled": False}),
+             plan=lambda c: StandInWeldPath(StandInPath(c)))  # not exporting: not refused
 
 
-def test_the_weld_job_writes_the_ros_folder_and_lists_it(tmp_path):
+def test_too_many_cycle_samples_are_refused_before_the_planner_runs():
+    from pipeweld.cycle.cycle_job import run_cycle
+
+    cfg = load_config(None, {"export.rate": 10000.0})  # the cycle is longer than the weld
+    with pytest.raises(ConfigError) as info:
+        run_cycle(cfg, plan=lambda c: pytest.fail("planned"), export_workers=0)
+    assert info.value.field == "export.rate"
+
+
+def test_the_weld_job_asked_to_export_writes_the_ros_folder_and_lists_it(tmp_path):
     cfg = load_config(None, {"weld.travel_speed": 0.05, "weld.ramp_time": 3.0,
                              "verify.enabled": False})
-    result = run_weld(cfg, plan=lambda c: StandInWeldPath(StandInPath(c)))
+    result = run_weld(cfg, plan=lambda c: StandInWeldPath(StandInPath(c)), export=True)
     out = write_weld_outputs(result, tmp_path / "job")
     written = sorted(str(p.relative_to(out)) for p in (out / "ros").rglob("*") if p.is_file())
     assert written == sorted(EXPORT_NOTES)
