@@ -371,9 +371,13 @@ class CycleConfig:
     """
 
     park: tuple[float, ...] = spec(
-        (3.45, 1.82, -2.31, 0.04, 0.23, 3.35),
-        each(in_range(-1e3, 1e3), 6),
-        "park pose q1..q6 [m, rad]; the paper's: the torch about 1 m off the seam start",
+        (),
+        each_or_empty(in_range(-1e3, 1e3), 6),
+        "park pose q1..q6 [m, rad]; [] = the torch cycle.park_lift off the seam start",
+    )
+    park_lift: float = spec(
+        1.0, in_range(1e-3, 5.0),
+        "with park = []: the park pose's torch this far off the seam start, normal to it [m]",
     )
     lift: float = spec(
         0.03, in_range(1e-4, 2.0), "torch off the seam, normal to it, before touch-down [m]"

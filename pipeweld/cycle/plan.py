@@ -1,7 +1,9 @@
 """The weld cycle's phases, joined end to end into one motion of time.
 
-park (dwell) -> approach (TOPP-RA, park to the torch ``cycle.lift`` off the seam start,
-along the seam normal) -> touchdown (radial, quintic) -> pre_flow (dwell on the seam)
+park (dwell; by default the torch ``cycle.park_lift`` off the seam start along its
+normal, else the pose ``cycle.park``) -> approach (TOPP-RA, to the torch ``cycle.lift``
+off the seam start: along the normal from the default park, on a straight joint line from
+a given one) -> touchdown (radial, quintic) -> pre_flow (dwell on the seam)
 -> weld (the planner's path at the weld's time law: overlap, constant travel speed, C²
 ramps) -> post_flow -> liftoff (radial) -> unwind (TOPP-RA along the lifted weld path,
 back to the lifted start) -> to_park (TOPP-RA, the approach's path reversed).
@@ -137,9 +139,11 @@ def check_cycle_config(cfg: Config) -> None:
     """
     r, c = cfg.robot, cfg.cycle
     lo, hi = r.plinth_travel
-    if not lo <= c.park[0] <= hi:
+    if not c.park and not c.park_lift > c.lift:
+        raise ConfigError("cycle.park_lift", c.park_lift, f"> cycle.lift = {c.lift:g} m")
+    if c.park and not lo <= c.park[0] <= hi:
         raise ConfigError("cycle.park[0]", c.park[0], f"within robot.plinth_travel [{lo}, {hi}] m")
-    for k in range(1, 6):
+    for k in range(1, 6 if c.park else 1):
         if abs(c.park[k]) > r.joint_limit:
             raise ConfigError(f"cycle.park[{k}]", c.park[k],
                               f"within +-robot.joint_limit {r.joint_limit:.6g} rad")
@@ -186,21 +190,24 @@ def plan_cycle(
     count = max(int(math.ceil(abs(phi1 - phi0) / UNWIND_SPACING)) + 1, 2)
     back = np.linspace(phi1, phi0, count)
     unwind_poses = _lifted(cfg, joint_path, back, np.full(count, c.lift))
-    park = np.asarray(c.park, dtype=float)
+    if c.park:  # a given pose: a straight joint line to the lifted start
+        approach = np.array([np.asarray(c.park, dtype=float), down[-1]])
+    else:  # the torch along the seam normal from park_lift down to lift
+        approach = _lifted(cfg, joint_path, np.array([phi0]),
+                           np.linspace(c.park_lift, c.lift, RADIAL_KNOTS))
+    park = approach[0]
     weld_start = np.asarray(joint_path.evaluate(np.array([phi0])).q, dtype=float)[0]
     weld_end = np.asarray(joint_path.evaluate(np.array([phi1])).q, dtype=float)[0]
     motions: list[tuple[str, Any]] = [
         ("park", Dwell(park, c.park_dwell)),
-        ("approach", time_optimal_move(np.array([park, down[-1]]), limits, model,
-                                       ramp=c.ramp_time)),
+        ("approach", time_optimal_move(approach, limits, model, ramp=c.ramp_time)),
         ("touchdown", radial_move(down, c.lift, True, c.touch_speed)),
         ("pre_flow", Dwell(weld_start, c.pre_flow)),
         ("weld", WeldMotion(joint_path, law)),
         ("post_flow", Dwell(weld_end, c.post_flow)),
         ("liftoff", radial_move(up, c.lift, False, c.touch_speed)),
         ("unwind", time_optimal_move(unwind_poses, limits, model, ramp=c.ramp_time)),
-        ("to_park", time_optimal_move(np.array([unwind_poses[-1], park]), limits, model,
-                                      ramp=c.ramp_time)),
+        ("to_park", time_optimal_move(approach[::-1], limits, model, ramp=c.ramp_time)),
     ]
     phases, start = [], 0.0
     for name, motion in motions:

@@ -10,6 +10,7 @@ import pytest
 
 from pipeweld.cycle.plan import PHASES, TOPPRA_PHASES, check_cycle_config, plan_cycle
 from pipeweld.exceptions import ConfigError
+from pipeweld.geometry.kinematics import tip_pose
 from pipeweld.motion.time_law import time_law_from_config
 
 
@@ -25,9 +26,15 @@ def test_the_phases_follow_each_other_in_cycle_order(cycle, paper_cfg):
         assert b.start == a.end
     np.testing.assert_allclose(cycle.phase("weld").motion.duration,
                                time_law_from_config(paper_cfg).duration, rtol=0, atol=0)
-    park = np.array(paper_cfg.cycle.park)
     s = cycle.states(np.array([0.0, cycle.duration]))
-    np.testing.assert_allclose(s.q, [park, park], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(s.q[0], s.q[1], rtol=0, atol=1e-12)  # back to the park pose
+    # the default park (cycle.park: []): the torch park_lift off the seam start, radial
+    jp = cycle.weld_path
+    tip = tip_pose(s.q[:1], paper_cfg.robot.lengths)[0]
+    radial = np.array([math.cos(jp.phi_start), math.sin(jp.phi_start)])
+    want = jp.seam.centre_in_world + (jp.seam.radius + paper_cfg.cycle.park_lift) * radial
+    np.testing.assert_allclose(tip[:2], want, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(s.q[0], [3.45, 1.82, -2.31, 0.04, 0.23, 3.35], atol=0.006)
 
 
 def test_the_joins_are_continuous_at_rest_by_finite_differences(cycle):
@@ -70,16 +77,18 @@ def _trapezoid_time(distance: float, speed: float, accel: float) -> float:
     return distance / speed + speed / accel
 
 
-def test_the_approach_takes_the_synchronised_trapezoids_time(cycle, paper_cfg):
+def test_the_approach_takes_the_synchronised_trapezoids_time(cycle, paper_cfg, paper_robot):
     """A straight joint line: time-optimal = the slowest joint's own trapezoid (closed form)."""
-    c = paper_cfg.cycle
+    cfg = paper_cfg.replace(**{"cycle.park": [3.45, 1.82, -2.31, 0.04, 0.23, 3.35]})
+    c = cfg.cycle
+    cycle = plan_cycle(cfg, cycle.weld_path, cycle.time_law, paper_robot.model)
     move = cycle.phase("approach").motion
     dist = np.abs(move.waypoints[1] - move.waypoints[0])
     times = [_trapezoid_time(d, v, a) for d, v, a in
              zip(dist, c.velocity_limits, c.acceleration_limits, strict=True) if d > 0]
     # + the acceleration ramps, which add cycle.ramp_time (and tighten the limits a little)
     assert max(times) <= move.duration <= 1.2 * (max(times) + c.ramp_time)
-    bang = plan_cycle(paper_cfg.replace(**{"cycle.ramp_time": 0.0}), cycle.weld_path,
+    bang = plan_cycle(cfg.replace(**{"cycle.ramp_time": 0.0}), cycle.weld_path,
                       cycle.time_law, None).phase("approach").motion
     np.testing.assert_allclose(bang.duration, max(times), rtol=0.02)
 
@@ -104,3 +113,30 @@ def test_limits_beyond_the_urdf_and_a_park_beyond_the_joints_are_refused(paper_c
         check_cycle_config(paper_cfg.replace(**{"cycle.park": [3.45, 0, 0, 20.0, 0, 0]}))
     with pytest.raises(ConfigError, match=r"cycle\.park\[0\]"):
         check_cycle_config(paper_cfg.replace(**{"cycle.park": [11.0, 0, 0, 0, 0, 0]}))
+    with pytest.raises(ConfigError, match=r"cycle\.park_lift"):
+        check_cycle_config(paper_cfg.replace(**{"cycle.park_lift": 0.02}))  # below the lift
+
+
+def test_the_default_approach_comes_down_the_seam_normal(cycle, paper_cfg):
+    move = cycle.phase("approach").motion
+    s = move.states(np.linspace(0.0, move.duration, 2001))
+    jp = cycle.weld_path
+    rel = tip_pose(s.q, paper_cfg.robot.lengths)[:, :2] - jp.seam.centre_in_world
+    radial = np.array([math.cos(jp.phi_start), math.sin(jp.phi_start)])
+    across = rel @ np.array([-radial[1], radial[0]])
+    np.testing.assert_allclose(across, 0.0, atol=1e-4)  # a spline through lifted poses
+    off = rel @ radial - jp.seam.radius
+    assert off[0] == pytest.approx(paper_cfg.cycle.park_lift, abs=1e-9)
+    assert off[-1] == pytest.approx(paper_cfg.cycle.lift, abs=1e-9)
+
+
+def test_a_clockwise_weld_has_a_clear_cycle_too(paper_cfg, paper_robot):
+    from pipeweld.cycle.clearance_check import check_cycle
+    from pipeweld.planning.planner import plan_weld_path
+
+    cfg = paper_cfg.replace(**{"weld.direction": "cw"})
+    path = plan_weld_path(cfg)
+    plan = plan_cycle(cfg, path.joint_path, time_law_from_config(cfg), paper_robot.model)
+    clear = check_cycle(plan, cfg)  # raises CycleCollision otherwise
+    assert [c.name for c in clear] == list(PHASES)
+    assert min(c.pipe for c in clear) >= cfg.planner.clearance_margin
