@@ -12,6 +12,8 @@ __all__ = [
     "collision_bounds",
     "collision_pairs",
     "description",
+    "link_sections",
+    "mass_properties",
     "model",
     "reference_arms",
     "visual_geometry",

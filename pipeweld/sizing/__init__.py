@@ -5,10 +5,13 @@ to motion.
 """
 
 __all__ = [
+    "actuator_selection",
     "beams",
     "link_loads",
     "motors",
+    "mounted_motors",
     "out_of_plane",
+    "profile_selection",
     "section_sizing",
     "structure",
 ]

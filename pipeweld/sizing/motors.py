@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import cache
 from typing import Any
 
 import numpy as np
@@ -33,76 +32,12 @@ from numpy.typing import NDArray
 from pipeweld.config import Config
 from pipeweld.motion.time_series import rms_in_time
 from pipeweld.motion.trajectory import SampledMotion
+from pipeweld.parts.motors import RAD_S_TO_RPM, StepperMotor, load_catalogue
+from pipeweld.robot.mass_properties import joint_gearing
 from pipeweld.sizing.link_loads import link_loads
 
 Array = NDArray[np.float64]
-RAD_S_TO_RPM = 60.0 / (2.0 * math.pi)
 MAX_RATIO_FACTOR = 1.0e4  # the ratio search goes up to this times the configured ratio
-
-
-@dataclass(frozen=True)
-class StepperMotor:
-    """A catalogue stepper motor (see ``pipeweld/data/motors.yaml``).
-
-    Attributes:
-        name: short name, e.g. ``NEMA23-3.0Nm``.
-        frame: NEMA frame size.
-        manufacturer: vendor.
-        part_number: vendor part number.
-        holding_torque: nameplate holding torque [N m].
-        rated_current: [A/phase].
-        mass: [kg].
-        driver_voltage: supply voltage of the pull-out curve [V].
-        pullout_rpm: speeds of the pull-out curve [rpm], increasing.
-        pullout_torque: pull-out torque at those speeds [N m].
-        pullout_source: ``datasheet curve`` (read off the vendor's curve) or ``estimate``.
-        datasheet: the datasheet the values refer to.
-    """
-
-    name: str
-    frame: str
-    manufacturer: str
-    part_number: str
-    holding_torque: float
-    rated_current: float
-    mass: float
-    driver_voltage: float
-    pullout_rpm: tuple[float, ...]
-    pullout_torque: tuple[float, ...]
-    pullout_source: str
-    datasheet: str
-
-    def pullout_torque_at(self, speed: Array) -> Array:
-        """Pull-out torque [N m] at motor speeds ``speed`` [rad/s]; 0 beyond the curve."""
-        rpm = np.abs(np.asarray(speed, dtype=float)) * RAD_S_TO_RPM
-        return np.interp(rpm, self.pullout_rpm, self.pullout_torque, right=0.0)
-
-
-@cache
-def _catalogue_text() -> str:
-    from importlib.resources import files
-
-    return files("pipeweld").joinpath("data/motors.yaml").read_text(encoding="utf-8")
-
-
-def load_catalogue() -> tuple[StepperMotor, ...]:
-    """The packaged catalogue, sorted by holding torque (smallest first)."""
-    import yaml
-
-    data = yaml.safe_load(_catalogue_text())["motors"]
-    motors = []
-    for d in data:
-        motors.append(StepperMotor(
-            name=str(d["name"]), frame=str(d["frame"]), manufacturer=str(d["manufacturer"]),
-            part_number=str(d["part_number"]), holding_torque=float(d["holding_torque"]),
-            rated_current=float(d["rated_current"]), mass=float(d["mass"]),
-            driver_voltage=float(d["driver_voltage"]),
-            pullout_rpm=tuple(float(v) for v in d["pullout_rpm"]),
-            pullout_torque=tuple(float(v) for v in d["pullout_torque"]),
-            pullout_source=str(d["pullout_source"]),
-            datasheet=str(d["datasheet"]),
-        ))
-    return tuple(sorted(motors, key=lambda m: (m.holding_torque, m.mass)))
 
 
 # --------------------------------------------------------------------------- per joint
@@ -124,10 +59,14 @@ class DriveTrain:
 
 
 def drive_train(cfg: Config, joint: int, gear_ratio: float | None = None) -> DriveTrain:
-    """The drive train of joint ``joint`` (1..6) from ``cfg.motors``, optionally another ratio."""
+    """The drive train of joint ``joint`` (1..6), optionally at another ratio.
+
+    The ratio and efficiency are the mounted gearbox's (``robot.actuators``), else
+    ``cfg.motors``' (:func:`pipeweld.robot.mass_properties.joint_gearing`).
+    """
     mc = cfg.motors
-    g = mc.gear_ratios[joint - 1] if gear_ratio is None else gear_ratio
-    eta = mc.efficiencies[joint - 1]
+    ratio, eta = joint_gearing(cfg, joint)
+    g = ratio if gear_ratio is None else gear_ratio
     if joint == 1:
         eta = eta * mc.screw_efficiency
         return DriveTrain(mc.screw_lead / (2 * math.pi * g * eta), 2 * math.pi * g / mc.screw_lead,
@@ -326,6 +265,24 @@ class MotorSizing:
         }
 
 
+def joint_efforts(traj: SampledMotion, cfg: Config) -> tuple[Array, Array]:
+    """(N, 6) efforts along ``traj`` and (6,) holding efforts [N, N m].
+
+    The efforts are ``traj.dynamics.effort`` when it has them, else the planar
+    recursion's (:func:`pipeweld.sizing.link_loads.link_loads`, with the mounted
+    actuators); the holding effort is the largest static effort over the poses.
+    """
+    q = np.atleast_2d(np.asarray(traj.q, dtype=float))
+    dyn = getattr(traj, "dynamics", None)
+    if dyn is not None and getattr(dyn, "effort", None) is not None:
+        effort = np.asarray(dyn.effort, dtype=float)
+    else:
+        dq, ddq = (np.asarray(v, dtype=float) for v in (traj.dq, traj.ddq))
+        effort = link_loads(q, dq, ddq, cfg, stations=3).joint_effort
+    static = link_loads(q, np.zeros_like(q), np.zeros_like(q), cfg, stations=3).joint_effort
+    return effort, np.max(np.abs(static), axis=0)
+
+
 def size_motors(traj: SampledMotion, cfg: Config,
                 catalogue: tuple[StepperMotor, ...] | None = None) -> MotorSizing:
     """Size the six joint motors along a trajectory.
@@ -343,15 +300,8 @@ def size_motors(traj: SampledMotion, cfg: Config,
     catalogue = load_catalogue() if catalogue is None else tuple(
         sorted(catalogue, key=lambda m: (m.holding_torque, m.mass)))
     t = np.asarray(traj.t, dtype=float).reshape(-1)
-    q = np.atleast_2d(np.asarray(traj.q, dtype=float))
     dq = np.atleast_2d(np.asarray(traj.dq, dtype=float))
-    dyn = getattr(traj, "dynamics", None)
-    if dyn is not None and getattr(dyn, "effort", None) is not None:
-        effort = np.asarray(dyn.effort, dtype=float)
-    else:
-        effort = link_loads(q, dq, np.asarray(traj.ddq, dtype=float), cfg, stations=3).joint_effort
-    static = link_loads(q, np.zeros_like(q), np.zeros_like(q), cfg, stations=3).joint_effort
-    holding = np.max(np.abs(static), axis=0)
+    effort, holding = joint_efforts(traj, cfg)
     joints = tuple(size_joint(j + 1, t, effort[:, j], dq[:, j], float(holding[j]), cfg, catalogue)
                    for j in range(6))
     return MotorSizing(joints=joints, safety_factor=cfg.motors.safety_factor, catalogue=catalogue)
