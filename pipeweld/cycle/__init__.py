@@ -9,6 +9,7 @@ __all__ = [
     "cycle_report",
     "export_pool",
     "lifted",
+    "motor_limits",
     "moves",
     "plan",
     "verification",

@@ -66,6 +66,7 @@ def cycle_summary(
                    "acceleration": list(cfg.cycle.acceleration_limits),
                    "effort": list(cfg.cycle.effort_limits)},
         "peak_effort": _peaks(samples.dynamics.effort),
+        "actuators": list(cfg.robot.actuators),
         "collision_3d": coal.to_dict(), "motors": motors.to_dict(),
         "verification": None if verification is None else verification.to_dict(),
         "feasible": feasible, "timings": timings,
@@ -99,8 +100,10 @@ def cycle_report(summary: dict[str, Any], files: list[str], motors: Any) -> str:
     lines += [f"| {n} | {_row(p['peak_velocity'])} |" for n, p in s["phases"].items()]
     lines += ["", f"Limits of the TOPP-RA moves: velocity {s['limits']['velocity']}, "
               f"acceleration {s['limits']['acceleration']}, effort {s['limits']['effort']}.",
-              "The speed-dependent effort limit of the motors' pull-out curves is not used "
-              "yet (the effort limit is constant).", ""]
+              ("The mounted motors' pull-out torque at speed (robot.actuators, over "
+               "motors.safety_factor) limits the efforts too." if s["actuators"] else
+               "No actuators mounted (robot.actuators): the effort limit is constant, not "
+               "the motors' speed-dependent pull-out torque."), ""]
     v = s["verification"]
     if v is not None:
         lines += ["## Forward-dynamics verification of the whole cycle", "",

@@ -28,6 +28,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from pipeweld.config import Config
 from pipeweld.cycle.lifted import lifted_poses
+from pipeweld.cycle.motor_limits import pullout_effort_limit
 from pipeweld.cycle.moves import RADIAL_KNOTS, Dwell, radial_move
 from pipeweld.exceptions import ConfigError
 from pipeweld.export.controller_samples import WeldMotion
@@ -124,10 +125,15 @@ class CyclePlan:
 
 
 def cycle_limits(cfg: Config) -> JointLimits:
-    """The repositioning limits of ``cfg.cycle`` as JointLimits."""
+    """The repositioning limits of ``cfg.cycle`` as JointLimits.
+
+    With ``robot.actuators``, the mounted motors' pull-out curves are speed-dependent
+    effort limits too (:func:`pipeweld.cycle.motor_limits.pullout_effort_limit`).
+    """
     c = cfg.cycle
     return JointLimits(velocity=np.array(c.velocity_limits), acceleration=np.array(
-        c.acceleration_limits), effort=np.array(c.effort_limits))
+        c.acceleration_limits), effort=np.array(c.effort_limits),
+        effort_at_speed=pullout_effort_limit(cfg))
 
 
 def check_cycle_config(cfg: Config) -> None:

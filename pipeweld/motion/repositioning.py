@@ -25,6 +25,7 @@ The move evaluates analytically at any time (``states``), as
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -47,7 +48,7 @@ DENSE_FACTOR = 10
 #: Largest excess of a limit on the dense sampling before the move is timed again [-].
 LIMIT_SLACK = 2e-3
 #: Most re-timings with tightened limits.
-RETIMES = 4
+RETIMES = 8
 
 
 @dataclass(frozen=True)
@@ -58,11 +59,18 @@ class JointLimits:
         velocity: (6,) largest |dq| [m/s, rad/s], > 0.
         acceleration: (6,) largest |ddq| [m/s^2, rad/s^2], > 0.
         effort: (6,) largest |tau| [N, N m], > 0, or None for no effort limit.
+        effort_at_speed: a speed-dependent effort limit, ``|dq| (N, 6) -> (N, 6)`` the
+            largest |tau| at those joint speeds (e.g. a motor's pull-out curve through its
+            gearing; inf where none), or None. TOPP-RA's constraints are fixed bounds, so
+            it is held by re-timing: a move that exceeds it on the dense sampling is timed
+            again with its velocity and acceleration limits lowered by the excess (slower:
+            less inertial effort, more pull-out torque).
     """
 
     velocity: Array
     acceleration: Array
     effort: Array | None = None
+    effort_at_speed: Callable[[Array], Array] | None = None
 
     def __post_init__(self) -> None:
         """Check that every limit is finite and > 0."""
@@ -258,28 +266,59 @@ def _timed(
     model: pin.Model | RobotModel | None, gridpoints: int, ramp: float = 0.0,
 ) -> RepositioningMove:
     """TOPP-RA on ``path`` (s in [0, length]) at rest at both ends, warped by ``ramp``."""
-    effort_model = None if model is None or limits.effort is None else pinocchio_model(model)
+    effort_model = None
+    if model is not None and (limits.effort is not None or limits.effort_at_speed is not None):
+        effort_model = pinocchio_model(model)
     scale = np.ones(3)  # velocity, acceleration, effort
     move = _timed_once(path, length, ends, limits, scale, effort_model, gridpoints, ramp)
     for _ in range(RETIMES):
         excess = _excess(move, limits, effort_model, gridpoints)
         if (excess <= 1.0 + LIMIT_SLACK).all():
-            break
-        scale = scale / np.maximum(excess, 1.0)
+            return move
+        scale = scale / np.maximum(excess[:3], 1.0)
+        # slower for the pull-out curve: gravity stays, so the dynamic part must shrink more
+        scale[:2] = scale[:2] / max(float(excess[3]), 1.0) ** 4
         move = _timed_once(path, length, ends, limits, scale, effort_model, gridpoints, ramp)
+    over = float(_excess(move, limits, effort_model, gridpoints)[3])
+    if over > 1.0 + LIMIT_SLACK:
+        where = _worst_joint(move, limits, effort_model)
+        raise InfeasiblePath("the speed-dependent effort limit (the motors' pull-out torque at "
+                             f"speed) is exceeded even slowed down, {where}", value=over,
+                             valid="motors that hold the arm against gravity at low speed")
     return move
+
+
+def _worst_joint(move: RepositioningMove, limits: JointLimits, model: pin.Model | None) -> str:
+    """Where the speed-dependent limit is exceeded most: joint, speed, effort, available."""
+    from pipeweld.dynamics.rigid_body import rnea_effort
+
+    if model is None or limits.effort_at_speed is None:
+        return "nowhere"
+    s = move.states(np.linspace(0.0, move.duration, 2001))
+    tau = np.abs(rnea_effort(model, s.q, s.dq, s.ddq))
+    avail = np.asarray(limits.effort_at_speed(np.abs(s.dq)), dtype=float)
+    ratio = tau / np.where(avail > 0.0, avail, 1e-300)
+    k, j = np.unravel_index(int(np.argmax(ratio)), ratio.shape)
+    return (f"most at q{j + 1}: |effort| {tau[k, j]:.4g} against {avail[k, j]:.4g} available "
+            f"at |dq| {abs(s.dq[k, j]):.4g}, {s.t[k]:.4g} s into the move")
 
 
 def _excess(move: RepositioningMove, limits: JointLimits, model: pin.Model | None,
             gridpoints: int) -> Array:
-    """Largest |dq|/v, |ddq|/a and |tau|/e on a dense sampling of the move (1: at a limit)."""
+    """Largest |dq|/v, |ddq|/a, |tau|/e and |tau|/e(|dq|) on a dense sampling (1: at a limit)."""
     s = move.states(np.linspace(0.0, move.duration, DENSE_FACTOR * max(gridpoints, 2) + 1))
     out = [float((np.abs(s.dq) / limits.velocity).max()),
-           float((np.abs(s.ddq) / limits.acceleration).max()), 0.0]
-    if model is not None and limits.effort is not None:
+           float((np.abs(s.ddq) / limits.acceleration).max()), 0.0, 0.0]
+    if model is not None:
         from pipeweld.dynamics.rigid_body import rnea_effort
 
-        out[2] = float((np.abs(rnea_effort(model, s.q, s.dq, s.ddq)) / limits.effort).max())
+        tau = np.abs(rnea_effort(model, s.q, s.dq, s.ddq))
+        if limits.effort is not None:
+            out[2] = float((tau / limits.effort).max())
+        if limits.effort_at_speed is not None:
+            avail = np.asarray(limits.effort_at_speed(np.abs(s.dq)), dtype=float)
+            ratio = np.where(tau > 0.0, tau / np.where(avail > 0.0, avail, 1e-300), 0.0)
+            out[3] = float(ratio.max())
     return np.array(out)
 
 

@@ -123,3 +123,32 @@ def test_the_ramped_move_starts_and_ends_with_zero_acceleration_continuously():
     np.testing.assert_allclose(np.gradient(s.q, dt, axis=0)[1:-1], s.dq[1:-1], atol=1e-4)
     inner = slice(int(0.45 / ramped.duration * t.size), None)  # past the first ramp
     assert np.abs(np.diff(s.ddq[:inner.start], axis=0)).max() < 0.01  # continuous there
+
+
+def test_a_speed_dependent_effort_limit_holds_and_slows_the_move(paper_robot):
+    """A pull-out-like curve: 2x gravity at rest, falling linearly to 0 at 3 rad/s."""
+    model = paper_robot.model
+    start = np.array([3.45, -0.3, 0.4, 0.3, 0.2, 0.1])
+    end = np.array([3.45, 0.5, -0.2, 0.6, -0.3, 0.4])
+    way = np.array([start, end])
+    line = start + np.linspace(0.0, 1.0, 201)[:, None] * (end - start)
+    at_rest = np.maximum(2.0 * np.abs(gravity_torques(model, line)).max(axis=0), 1.0)
+
+    def curve(speed):
+        return at_rest * np.clip(1.0 - np.asarray(speed) / 3.0, 0.0, None)
+
+    fast = JointLimits(velocity=np.full(6, 2.5), acceleration=np.full(6, 20.0))
+    free = time_optimal_move(way, fast, model)
+    curved = JointLimits(velocity=fast.velocity, acceleration=fast.acceleration,
+                         effort_at_speed=curve)
+    slow = time_optimal_move(way, curved, model)
+    s = _dense(slow, 20001)
+    tau = np.abs(rnea_effort(model, s.q, s.dq, s.ddq))  # independent: rnea on dense samples
+    f = _dense(free, 20001)
+    assert (np.abs(rnea_effort(model, f.q, f.dq, f.ddq)) / curve(np.abs(f.dq))).max() > 1.05
+    assert (tau <= 1.005 * curve(np.abs(s.dq)) + 1e-9).all()
+    assert slow.duration > free.duration
+    weak = JointLimits(velocity=fast.velocity, acceleration=fast.acceleration,
+                       effort_at_speed=lambda speed: 0.4 * curve(speed))  # below gravity
+    with pytest.raises(InfeasiblePath, match="pull-out"):
+        time_optimal_move(way, weak, model)
