@@ -30,6 +30,8 @@ from numpy.typing import NDArray
 from pipeweld.animation.html_page import animation_html
 from pipeweld.config import Config
 from pipeweld.dynamics.rigid_body import rnea_effort
+from pipeweld.export.controller_export import check_export, controller_export
+from pipeweld.export.controller_samples import WeldMotion
 from pipeweld.files import (
     atomic_output_dir,
     atomic_write_bytes,
@@ -120,6 +122,8 @@ class WeldResult:
             None when ``verify.enabled`` is false.
         animation_html: the self-contained meshcat page (pipeweld.animation.html_page), or
             None when not asked for.
+        exports: the ``ros/`` files for controllers and ROS 2 (pipeweld.export), keyed
+            by their path in the output folder.
     """
 
     cfg: Config
@@ -137,6 +141,7 @@ class WeldResult:
     plots: dict[str, bytes] = field(default_factory=dict)  # plots/<name>.<fmt> contents
     verification: Any = None  # pipeweld.simulation.verification.VerificationRun
     animation_html: str | None = None
+    exports: dict[str, str | bytes] = field(default_factory=dict)  # ros/... (pipeweld.export)
 
 
 class StageRunner(Protocol):
@@ -182,6 +187,7 @@ def run_weld(
     animation: bool = False,
     plot_workers: int = DEFAULT_WORKERS,
     load_robot: Callable[[Config], RobotModel] | None = None,
+    export: bool = False,
 ) -> WeldResult:
     """Run the weld job on ``cfg``: every stage, no file written.
 
@@ -204,6 +210,10 @@ def run_weld(
         plot_workers: processes rendering the diagrams; 0 renders them in this process.
         load_robot: builds the robot model of ``cfg``; ``None`` is
             :func:`pipeweld.robot.model.load_model` (a sweep passes its worker's cache).
+        export: also resample the weld for controllers and ROS 2 (``ros/``,
+            :mod:`pipeweld.export`; ``pipeweld weld --export``). Off by default: it cost
+            the paper weld 7.8 s and 100 MB, and a controller runs the whole cycle
+            (``pipeweld cycle`` exports it), not the weld alone.
 
     Returns:
         The result; ``summary["feasible"]`` tells whether the weld is feasible:
@@ -218,6 +228,8 @@ def run_weld(
     long = getattr(run, "long_stage", run.stage)  # shows progress while it runs, if it can
     # Cheap checks first, so that a bad setting fails before the planner runs.
     law, t = run.stage("time law", _time_law_and_samples, cfg)
+    if export:
+        check_export(cfg, law.duration)
     with ExitStack() as stack:
         pool = None
         if plot_format is not None:
@@ -254,6 +266,12 @@ def run_weld(
             if pool is not None:
                 data = verification_xy_data(verification, cfg.pipe.radius)
                 pool.submit("verification_xy", (verification_xy_figure, (data,)))
+        exports: dict[str, str | bytes] = {}
+        if export:
+            motion = WeldMotion(path.joint_path, law)
+            exports = run.stage(
+                "controller export", controller_export, motion, robot.model, cfg
+            ).files
         page = None
         if animation:
             page = run.stage("animation", animation_html, cfg, traj.t, traj.q, robot.urdf)
@@ -273,6 +291,7 @@ def run_weld(
     files = [*BASE_OUTPUTS, *(["verification.csv"] if verification is not None else [])]
     files += ["animation.html"] if page is not None else []
     files += sorted(f"plots/{name}" for name in plots)
+    files += list(exports)
     report = weld_report(summary, _report_sections(summary, motors, structure, files, mounted))
     return WeldResult(
         cfg=cfg,
@@ -290,6 +309,7 @@ def run_weld(
         plots={f"plots/{name}": data for name, data in plots.items()},
         verification=verification,
         animation_html=page,
+        exports=exports,
     )
 
 
@@ -360,6 +380,7 @@ def output_files(result: WeldResult) -> dict[str, str | bytes]:
         "report.md": result.report,
         "config.yaml": yaml_text(result.cfg.to_dict(), "config.yaml"),
         **result.plots,
+        **result.exports,
     }
     if result.verification is not None:
         table = verification_table(result.verification.closed_loop, period=result.cfg.weld.dt)
