@@ -87,10 +87,11 @@ def total_mass(lines: Iterable[BomLine]) -> float:
     return sum(line.total_mass for line in lines)
 
 
-def _number(value: float | None, digits: int = 6) -> str:
+def _number(value: float | None, digits: int | None = None) -> str:
+    """A number as text: full precision (``repr``) by default, for the CSV; "" for none."""
     if value is None or not math.isfinite(value):
         return ""
-    return f"{value:.{digits}g}"
+    return repr(float(value)) if digits is None else f"{value:.{digits}g}"
 
 
 HEADER = ("part", "kind", "where", "datasheet", "count", "length_m", "unit_mass_kg",
@@ -119,7 +120,7 @@ def bom_csv(lines: list[BomLine]) -> str:
     prices = total_prices(lines) or {}
     writer.writerow(["TOTAL", "", "", "", sum(x.count for x in lines), "", "",
                      _number(total_mass(lines)), "",
-                     " + ".join(f"{v:.6g}" for v in prices.values()),
+                     " + ".join(repr(float(v)) for v in prices.values()),
                      " + ".join(prices), "yes" if prices else ""])
     return buf.getvalue()
 

@@ -31,6 +31,7 @@ from pipeweld.design.evaluation import (
     evaluate_round,
     mount_parts,
     profile_mass,
+    verify_mounted,
 )
 from pipeweld.design.fixed_point import DesignOutcome, DesignRound, run_fixed_point
 from pipeweld.design.length_scale import LengthSearch, ScaleTrial, search_lengths
@@ -77,7 +78,7 @@ def design_loop(cfg: Config, say: Say | None = None) -> DesignOutcome:
             say(f"[pipeweld] design round {r.index}: {state} ({r.seconds:.2f} s)")
 
     return run_fixed_point(cfg, mounted_choice(cfg), evaluate_round, mount_parts,
-                           actuator_mass, profile_mass, report)
+                           actuator_mass, profile_mass, report, verify_mounted)
 
 
 def _round_summary(r: DesignRound) -> dict[str, Any]:
@@ -99,7 +100,8 @@ def _round_summary(r: DesignRound) -> dict[str, Any]:
         "ok": None if ev is None else ev.ok,
         "binding": None if ev is None or ev.binding is None else ev.binding.to_dict(),
         "failures": [] if ev is None else [b.message() for b in ev.failures],
-        "refusal": r.refusal, "changed": changed,
+        "refusal": r.refusal, "changed": "" if r.checked else changed,
+        "checked": r.checked,
     }
 
 

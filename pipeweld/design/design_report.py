@@ -64,6 +64,12 @@ def failures_list(summary: dict[str, Any]) -> list[str]:
             *[f"- {text}" for text in failures], ""]
 
 
+def _changed(r: dict[str, Any]) -> str:
+    if r["checked"]:
+        return "none heavier asked for: the mounted parts checked on their own loads"
+    return r["changed"] or "none (repeats)"
+
+
 def rounds_table(summary: dict[str, Any]) -> list[str]:
     """One row per round: time, mass, peak tau2, what changed, whether its checks pass."""
     rows = ["| round | time [s] | moving mass [kg] | peak abs(tau2) [N m] | parts changed "
@@ -72,7 +78,7 @@ def rounds_table(summary: dict[str, Any]) -> list[str]:
         peak = "-" if r["peak_efforts"] is None else f"{r['peak_efforts'][1]:.4g}"
         mass = "-" if r["moving_mass"] is None else f"{r['moving_mass']:.2f}"
         rows.append(f"| {r['index']} | {r['seconds']:.2f} | {mass} | {peak} | "
-                    f"{r['changed'] or 'none (repeats)'} | {_value(r['ok'], '-')} |")
+                    f"{_changed(r)} | {_value(r['ok'], '-')} |")
     return rows
 
 

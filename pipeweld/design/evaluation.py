@@ -10,9 +10,10 @@ masses), computes the trajectory's dynamics and asks the sizing for the actuator
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -23,10 +24,15 @@ from pipeweld.motion.trajectory import WeldTrajectory, joint_trajectory, weld_tr
 from pipeweld.parts.actuators import parse_actuator
 from pipeweld.parts.profiles import get_profile
 from pipeweld.planning.planner import plan_weld_path
+from pipeweld.robot.mass_properties import mass_properties
 from pipeweld.robot.model import load_model
 from pipeweld.sizing.actuator_selection import ActuatorSelection, select_actuators
 from pipeweld.sizing.actuator_selection import Binding as ActuatorBinding
 from pipeweld.sizing.profile_selection import ProfileSelection, select_profiles
+from pipeweld.sizing.structure import check_structure
+
+if TYPE_CHECKING:
+    import pinocchio as pin
 
 
 @dataclass(frozen=True)
@@ -95,6 +101,7 @@ class RoundEvaluation:
         failures: every failing constraint (one per joint without a fitting actuator, and
             the profile search's), the binding one among them.
         trajectory: the round's weld trajectory, with its dynamics (None in tests).
+        model: the round's ``pin.Model`` (its parts mounted; None in tests).
     """
 
     picked: PartsChoice
@@ -105,6 +112,7 @@ class RoundEvaluation:
     checks: dict[str, float]
     failures: tuple[Binding, ...] = ()
     trajectory: WeldTrajectory | None = None
+    model: pin.Model | None = None
 
 
 def _off(b: Binding) -> float:
@@ -231,4 +239,55 @@ def evaluate_round(cfg: Config) -> RoundEvaluation:
         moving_mass=robot.total_mass,
         checks=checks,
         trajectory=traj,
+        model=robot.model,
     )
+
+
+def structure_failures(cfg: Config, checks: dict[str, float]) -> list[Binding]:
+    """The structural criteria of ``checks`` that miss their limits."""
+    lim = design_limits(cfg)
+    out = []
+    if checks["link_factor"] < lim["link_factor"]:
+        out.append(Binding("least link safety factor (von Mises)", checks["link_factor"],
+                           lim["link_factor"], "-", True, "the mounted profiles"))
+    if checks["buckling_factor"] < lim["buckling_factor"]:
+        out.append(Binding("least buckling factor", checks["buckling_factor"],
+                           lim["buckling_factor"], "-", True, "the mounted profiles"))
+    if checks["varying_deflection"] > lim["varying_deflection"]:
+        out.append(Binding("varying tip deflection normal to the pipe",
+                           checks["varying_deflection"], lim["varying_deflection"], "m", False,
+                           "the mounted profiles"))
+    return out
+
+
+def verify_mounted(cfg: Config, ev: RoundEvaluation) -> RoundEvaluation:
+    """Check the parts ``cfg`` mounts on the loads of their own round ``ev``.
+
+    The actuators are checked as the sizing checks a candidate
+    (:func:`~pipeweld.sizing.actuator_selection.select_actuators` with ``only``), the
+    profiles by the weld job's structural check
+    (:func:`~pipeweld.sizing.structure.check_structure`) of those very links.
+
+    Raises:
+        ValueError: when ``ev`` holds no trajectory and model (a test's stand-in).
+    """
+    if ev.trajectory is None or ev.model is None:
+        raise ValueError("verify_mounted needs the round's trajectory and model")
+    traj, mounted = ev.trajectory, tuple(cfg.robot.actuators)
+    actuators = select_actuators(traj, cfg, ev.model, cfg.design.objective, only=mounted)
+    structure = check_structure(traj, cfg)
+    checks = {
+        **actuator_checks(actuators),
+        "link_factor": _finite_min(structure.out_of_plane.von_mises_safety_factor),
+        "buckling_factor": _finite_min(np.minimum(structure.lateral_buckling_factor,
+                                                  structure.euler_buckling_factor)),
+        "varying_deflection": float(structure.tip_normal_deflection_range),
+        "actuators_mass": actuators.total_mass,
+        "profiles_mass": float(sum(b.mass for b in mass_properties(cfg).bars)),
+    }
+    failures = [actuator_binding(j.binding) for j in actuators.joints if j.binding is not None]
+    failures += structure_failures(cfg, checks)
+    failures.sort(key=_off, reverse=True)
+    picked = PartsChoice(mounted, tuple(cfg.robot.profiles))
+    return dataclasses.replace(ev, picked=picked, ok=not failures, binding=worst(failures),
+                               failures=tuple(failures), checks=checks)

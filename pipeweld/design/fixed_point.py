@@ -13,7 +13,9 @@ parts, and they stop at the least fixed point, the lightest self-consistent choi
 within as many rounds as there are parts in a slot's catalogue. Where the loads do
 not grow with the mass (a different path, a gearbox ratio that changes the armature),
 a round may pick a choice mounted before: that cycle is broken by mounting, per slot,
-the heavier of the two (:func:`~pipeweld.design.parts_choice.grow`). The loop is
+the heavier of the two (:func:`~pipeweld.design.parts_choice.grow`); when the sizing
+then asks for nothing heavier than what is mounted, the mounted parts themselves are
+checked on their own loads (``verify``) and they are the design. The loop is
 stopped after ``design.max_rounds`` rounds (at most 10), and then reports that it did
 not converge.
 
@@ -25,6 +27,7 @@ binds and by how much.
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -37,6 +40,7 @@ from pipeweld.exceptions import InfeasiblePath
 Evaluate = Callable[[Config], RoundEvaluation]
 MassOf = Callable[[str], float]
 Mount = Callable[[Config, PartsChoice], Config]
+Verify = Callable[[Config, RoundEvaluation], RoundEvaluation]
 
 
 @dataclass(frozen=True)
@@ -51,6 +55,8 @@ class DesignRound:
         evaluation: the round's plan and sizing (None when the planner refused).
         refusal: the planner's reason when it found no path, else None.
         seconds: wall time of the round [s].
+        checked: the evaluation is a check of the mounted parts (the sizing cycled and
+            asked for nothing heavier), not a new pick.
     """
 
     index: int
@@ -59,6 +65,7 @@ class DesignRound:
     evaluation: RoundEvaluation | None
     refusal: str | None
     seconds: float
+    checked: bool = False
 
 
 @dataclass(frozen=True)
@@ -98,6 +105,7 @@ def run_fixed_point(
     cfg: Config, start: PartsChoice | None, evaluate: Evaluate, mount: Mount,
     actuator_mass: MassOf, profile_mass: MassOf,
     on_round: Callable[[DesignRound], None] | None = None,
+    verify: Verify | None = None,
 ) -> DesignOutcome:
     """Run the sizing loop from the parts ``start`` (None: the arm of ``cfg`` as it is).
 
@@ -111,6 +119,9 @@ def run_fixed_point(
         actuator_mass: an actuator's mass [kg] by name (for :func:`grow`).
         profile_mass: a profile's mass per metre [kg/m] by name.
         on_round: called after each round (progress output).
+        verify: checks the mounted parts of a round on its own loads
+            (:func:`pipeweld.design.evaluation.verify_mounted`); used when the sizing
+            cycles. None: a cycle runs on to ``design.max_rounds``.
 
     Returns:
         The rounds, whether they converged, and what binds when the design fails.
@@ -140,7 +151,13 @@ def run_fixed_point(
         seen = [r.mounted for r in rounds]
         # a choice seen before is a cycle: break it by keeping, per slot, the heavier part
         if mounted is not None and picked in seen:
-            mounted = grow(mounted, picked, actuator_mass, profile_mass)
+            grown = grow(mounted, picked, actuator_mass, profile_mass)
+            if grown == mounted and verify is not None:
+                # the sizing asks for nothing heavier than what is mounted: check those
+                checked = verify(round_cfg, evaluation)
+                rounds[-1] = dataclasses.replace(done, evaluation=checked, checked=True)
+                return DesignOutcome(tuple(rounds), True, checked.binding)
+            mounted = grown
         else:
             mounted = picked
     last = rounds[-1]

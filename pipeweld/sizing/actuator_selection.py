@@ -241,9 +241,24 @@ def _choose(c: _Candidates, fits: Array, objective: str) -> int:
     return int(idx[min(range(len(idx)), key=key.__getitem__)])
 
 
+def _only(c: _Candidates, name: str) -> _Candidates:
+    """The candidates restricted to the actuator ``name`` (to check a mounted one)."""
+    keep = np.array([a.name == name for a in c.actuators])
+    if not keep.any():
+        raise ValueError(f"{name!r} is not a candidate of its joint")
+    return _Candidates(
+        actuators=tuple(a for a, k in zip(c.actuators, keep, strict=True) if k),
+        ratio=c.ratio[keep], efficiency=c.efficiency[keep], rotor_side=c.rotor_side[keep],
+        rotor=c.rotor[keep], peak_rating=c.peak_rating[keep], rated=c.rated[keep],
+        mass=c.mass[keep])
+
+
 def _select_joint(cfg: Config, joint: int, t: Array, tau: Array, rate: Array, acc: Array,
-                  holding: float, inertia: float, objective: str) -> JointActuatorChoice:
+                  holding: float, inertia: float, objective: str,
+                  only: str | None = None) -> JointActuatorChoice:
     c = _candidates(cfg, joint)
+    if only is not None:
+        c = _only(c, only)
     sf, limit = cfg.motors.safety_factor, cfg.motors.inertia_ratio_limit
     motor = _motor_margins(c, tau, rate, acc, holding)
     peak = max(float(np.max(np.abs(tau))) if len(tau) else 0.0, holding)
@@ -276,7 +291,8 @@ def _select_joint(cfg: Config, joint: int, t: Array, tau: Array, rate: Array, ac
 
 
 def select_actuators(traj: SampledMotion, cfg: Config, model: pin.Model,
-                     objective: str = "mass") -> ActuatorSelection:
+                     objective: str = "mass",
+                     only: tuple[str, ...] | None = None) -> ActuatorSelection:
     """The lightest (or cheapest) fitting actuator of each joint along a trajectory.
 
     Args:
@@ -287,6 +303,8 @@ def select_actuators(traj: SampledMotion, cfg: Config, model: pin.Model,
         model: the ``pin.Model`` the trajectory's efforts were computed with (its
             armature is taken out of the efforts; its ``crba`` gives the joint inertias).
         objective: ``mass`` (lightest) or ``price`` (cheapest, where priced).
+        only: six actuator names (``robot.actuators`` form): check these instead of
+            choosing (each joint's only candidate; its margins and binding as usual).
 
     Returns:
         The selection of q1..q6.
@@ -304,7 +322,7 @@ def select_actuators(traj: SampledMotion, cfg: Config, model: pin.Model,
     inertia = diag.max(axis=0)
     joints = tuple(
         _select_joint(cfg, j + 1, t, tau[:, j], dq[:, j], ddq[:, j], float(holding[j]),
-                      float(inertia[j]), objective)
+                      float(inertia[j]), objective, None if only is None else only[j])
         for j in range(6)
     )
     return ActuatorSelection(joints=joints, safety_factor=cfg.motors.safety_factor,

@@ -121,3 +121,28 @@ def test_planner_refusal_stops_the_loop_and_names_it():
     assert not outcome.feasible and len(outcome.rounds) == 1
     assert outcome.binding.constraint == "weld path"
     assert "no path around the pipe" in outcome.binding.message()
+
+
+def test_a_cycle_ends_with_the_heavier_parts_checked_on_their_own_loads():
+    """The sizing alternates: with a3 mounted at q2 a2 suffices, with a2 it needs a3."""
+    def evaluate(cfg):
+        mounted = choice_of(cfg)
+        a2 = "a2" if mounted is not None and mounted.actuators[1] == "a3" else "a3"
+        picked = PartsChoice(("", a2, "", "", "", ""), ("p1", "", "", "", ""))
+        return RoundEvaluation(picked, True, None, (0.0,) * 6, 0.0, {})
+
+    checked = []
+
+    def verify(cfg, ev):
+        checked.append(choice_of(cfg))
+        return dataclasses.replace(ev, picked=choice_of(cfg), ok=True)
+
+    outcome = run_fixed_point(Config(), None, evaluate, mount, ACTUATORS.__getitem__,
+                              PROFILES.__getitem__, verify=verify)
+    assert outcome.converged and outcome.feasible and outcome.final.checked
+    assert outcome.final.mounted.actuators[1] == "a3"  # the heavier of the cycle
+    assert checked == [outcome.final.mounted]
+    assert outcome.final.evaluation.picked == outcome.final.mounted
+    without = run_fixed_point(Config(), None, evaluate, mount, ACTUATORS.__getitem__,
+                              PROFILES.__getitem__)
+    assert not without.converged and without.binding.constraint == "convergence"
