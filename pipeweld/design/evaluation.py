@@ -204,6 +204,7 @@ def actuator_binding(b: ActuatorBinding) -> Binding:
 def profile_binding(b: tuple[str, float, float]) -> Binding:
     """The profile sizing's binding ``(constraint, required, best achieved)``."""
     constraint, required, achieved = b
+    constraint = constraint.replace(" [m]", "")  # the unit goes with the numbers
     if "deflection" in constraint:
         return Binding(constraint, achieved, required, "m", False,
                        "the stiffest arm the greedy profile search reaches")

@@ -1,0 +1,87 @@
+"""Benchmark of ``pipeweld design``: the time per round of the sizing loop, and the whole job.
+
+Target (issue 14): ``pipeweld design`` for the paper's pipe <= 30 s on 2 cores.
+
+Baseline, measured in this same run: one weld round without the sizing, i.e. what
+every round must do anyway (build the robot model, plan the least-torque path, time it
+and compute its dynamics). A round's ratio to it shows what the sizing adds (the
+actuator and profile selections); the whole job's ratio shows how many rounds' worth
+of work the loop costs. Then the same for a small pipe (D = 0.2 m at 0.7 m, the paper's
+link ratios at 0.1439) whose design works, and its ``--scale-lengths`` search.
+
+Run: ``.venv/bin/python benchmarks/bench_design.py [--no-small]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+
+TARGET_S = 30.0  # issue 14: pipeweld design for the paper's pipe on 2 cores [s]
+SMALL = {"pipe.diameter": 0.2, "pipe.distance": 0.7}
+SMALL_SCALE = 0.1439
+
+
+def _baseline_round(cfg) -> float:
+    """Model, plan, time law and dynamics of one round, without the sizing [s]."""
+    from pipeweld.motion.time_law import time_law_from_config
+    from pipeweld.motion.trajectory import joint_trajectory, weld_trajectory
+    from pipeweld.planning.planner import plan_weld_path
+    from pipeweld.robot.model import load_model
+
+    start = time.perf_counter()
+    robot = load_model(cfg)
+    path = plan_weld_path(cfg)
+    law = time_law_from_config(cfg)
+    joints = joint_trajectory(path.joint_path, law, law.sample_times(cfg.weld.dt))
+    weld_trajectory(joints, robot.model, cfg)
+    return time.perf_counter() - start
+
+
+def _design_rows(label: str, cfg, baseline: float) -> list[tuple[str, float, str]]:
+    from pipeweld.design.design_job import run_design
+
+    start = time.perf_counter()
+    result = run_design(cfg)
+    total = time.perf_counter() - start
+    rows = []
+    for r in result.summary["rounds"]:
+        what = "checked" if r["checked"] else ("ok" if r["ok"] else "fails")
+        rows.append((f"{label}: round {r['index']} ({what})", r["seconds"], ""))
+    verdict = "works" if result.feasible else "no design: " + result.summary["binding"][
+        "constraint"]
+    rows.append((f"{label}: whole design job, {len(result.summary['rounds'])} rounds "
+                 f"({verdict})", total, ""))
+    return [(name, sec, f"{sec / baseline:6.2f}x") for name, sec, _ in rows]
+
+
+def main() -> None:
+    """Print the table."""
+    from pipeweld.config import load_config
+    from pipeweld.design.length_scale import scaled_config
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--no-small", action="store_true", help="only the paper's pipe")
+    args = parser.parse_args()
+    paper = load_config(None)
+    _baseline_round(paper)  # warm-up: imports, caches
+    baseline = statistics.median(_baseline_round(paper) for _ in range(3))
+    rows = [("baseline: one round without the sizing (median of 3)", baseline, "  1.00x")]
+    rows += _design_rows("paper pipe", paper, baseline)
+    paper_total = rows[-1][1]
+    if not args.no_small:
+        small = scaled_config(load_config(None, SMALL), SMALL_SCALE)
+        rows += _design_rows("D 0.2 m pipe", small, baseline)
+        search = load_config(None, {**SMALL, "design.scale_lengths": True})
+        rows += _design_rows("D 0.2 m pipe, --scale-lengths", search, baseline)[-1:]
+    width = max(len(r[0]) for r in rows)
+    print(f"{'stage':{width}s}  {'seconds':>8s}  {'/ baseline':>10s}")
+    for name, sec, ratio in rows:
+        print(f"{name:{width}s}  {sec:8.2f}  {ratio:>10s}")
+    met = "met" if paper_total <= TARGET_S else "NOT met"
+    print(f"\npaper pipe design: {paper_total:.1f} s against the {TARGET_S:.0f} s target: {met}")
+
+
+if __name__ == "__main__":
+    main()
