@@ -594,7 +594,8 @@ def _add_sweep(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--urdf", action="store_true",
                    help="also write the robot URDF of each feasible point into DIR/urdf/")
     p.add_argument("--design", action="store_true",
-                   help="run the design loop at each point (not available yet)")
+                   help="run the design loop at each point (not available yet: run "
+                   "`pipeweld design` on a point's configuration)")
     p.add_argument("--quiet", action="store_true", help="no progress bar; only errors")
     p.set_defaults(func=_run_sweep)
 
@@ -603,7 +604,8 @@ def _run_sweep(args: argparse.Namespace) -> int:
     from pipeweld.sweep.sweep_job import run_sweep
 
     if args.design:
-        raise ConfigError("--design", True, "no flag yet: the design loop is not available yet")
+        raise ConfigError("--design", True, "no flag yet: the design loop runs on one "
+                          "configuration at a time (pipeweld design), not per sweep point")
     out = args.output if args.output is not None else Path("out") / f"sweep-{args.spec.stem}"
     outcome = run_sweep(args.spec, out, args.scheduler, args.workers, args.resume, args.urdf,
                         args.quiet)

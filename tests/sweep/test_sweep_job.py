@@ -113,7 +113,7 @@ def test_cli_sweep_errors_are_one_line(tmp_path, capsys):
     spec_path = write_spec(tmp_path)
     assert main(["sweep", str(spec_path), "-o", str(tmp_path / "o"), "--design"]) == 2
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "design loop is not available yet" in err
+    assert err.count("\n") == 1 and "not per sweep point" in err
     bad = write_spec(tmp_path, {"pipe.diameter": [1.0, -1.0]}, name="bad.yaml")
     assert main(["sweep", str(bad), "-o", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err
