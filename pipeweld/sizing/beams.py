@@ -10,7 +10,7 @@ it may buckle about its weak axis ``I_y = w t^3 / 12``: lateral-torsional
 buckling under the in-plane bending moment, and Euler buckling under axial
 compression. Out of the plane it also bends about the weak axis (``I_y = w t^3/12``,
 ``Z_y = w t^2 / 6``) and twists (Saint-Venant torsion of a solid rectangle,
-:func:`torsion_coefficients`). Arrays broadcast; SI units.
+:func:`pipeweld.parts.profiles.rectangle_torsion`). Arrays broadcast; SI units.
 """
 
 from __future__ import annotations
@@ -87,34 +87,10 @@ def torsion_constant(width: float, thickness: float) -> float:
     """Saint-Venant torsion constant J = beta a b^3 of a solid rectangle [m^4].
 
     a, b are the longer and shorter sides (either order of width and thickness);
-    :func:`torsion_coefficients` gives beta and its source.
+    :func:`pipeweld.parts.profiles.rectangle_torsion` gives beta and its source.
     """
     a, b = max(width, thickness), min(width, thickness)
-    return torsion_coefficients(a, b)[1] * a * b**3
-
-
-def torsion_coefficients(width: float, thickness: float) -> tuple[float, float]:
-    """Saint-Venant coefficients (alpha, beta) of a solid a x b rectangle, a >= b [-].
-
-    ``tau_max = T / (alpha a b^2)`` (at the middle of each longer side) and
-    ``J = beta a b^3``, from the closed forms of Roark's Formulas for Stress and
-    Strain (Young & Budynas, 7th ed., 2002), Table 10.7, case 4 (solid rectangular
-    section, half-sides a/2 >= b/2):
-    ``K = (a/2)(b/2)^3 [16/3 - 3.36 r (1 - r^4/12)]`` and
-    ``tau_max = 3T / (8 (a/2)(b/2)^2) [1 + 0.6095 r + 0.8865 r^2 - 1.8023 r^3 + 0.91 r^4]``,
-    r = b/a in (0, 1]. Valid for any aspect a/b >= 1 (the tests hold them within
-    0.6 % of the exact series of Timoshenko & Goodier, Theory of Elasticity, Sec. 109),
-    in free-warping (Saint-Venant) torsion of a linear-elastic prismatic bar: near a
-    clamped end the restrained warping adds local normal stresses not counted here.
-
-    Args:
-        width: one side [m].
-        thickness: the other side [m]; the longer side is taken as a.
-
-    Returns:
-        alpha (1/3 for a thin strip, 0.208 for a square) and beta (1/3 and 0.141).
-    """
-    return rectangle_torsion(width, thickness)
+    return rectangle_torsion(a, b)[1] * a * b**3
 
 
 def lateral_buckling_moment(length: ArrayLike, width: float, thickness: float,

@@ -16,8 +16,9 @@ import numpy as np
 import pytest
 
 from pipeweld.materials import get_material
+from pipeweld.parts.profiles import rectangle_torsion
 from pipeweld.robot.model import STANDARD_GRAVITY
-from pipeweld.sizing.beams import torsion_coefficients, torsion_constant
+from pipeweld.sizing.beams import torsion_constant
 from pipeweld.sizing.link_loads import link_loads, outstretched_q
 from pipeweld.sizing.out_of_plane import (
     bearing_loads,
@@ -140,15 +141,15 @@ def test_torsion_coefficients_against_the_exact_series_and_the_table():
     table = {1.0: (0.208, 0.141), 1.5: (0.231, 0.196), 2.0: (0.246, 0.229),
              3.0: (0.267, 0.263), 5.0: (0.291, 0.291), 10.0: (0.312, 0.312)}
     for ratio, (alpha, beta) in table.items():
-        got = torsion_coefficients(ratio, 1.0)
+        got = rectangle_torsion(ratio, 1.0)
         np.testing.assert_allclose(got, (alpha, beta), atol=1.5e-3)
-        assert torsion_coefficients(1.0, ratio) == got  # either order of the sides
+        assert rectangle_torsion(1.0, ratio) == got  # either order of the sides
     for ratio in np.geomspace(1.0, 1000.0, 40):
-        np.testing.assert_allclose(torsion_coefficients(ratio, 1.0),
+        np.testing.assert_allclose(rectangle_torsion(ratio, 1.0),
                                    _series_coefficients(ratio, 1.0), rtol=6e-3)
-    assert torsion_coefficients(1e6, 1.0) == pytest.approx((1 / 3, 1 / 3), rel=1e-5)
+    assert rectangle_torsion(1e6, 1.0) == pytest.approx((1 / 3, 1 / 3), rel=1e-5)
     assert torsion_constant(0.03, 0.004) == pytest.approx(
-        torsion_coefficients(0.03, 0.004)[1] * 0.03 * 0.004**3)
+        rectangle_torsion(0.03, 0.004)[1] * 0.03 * 0.004**3)
 
 
 def test_combined_stress_of_the_straight_arm_by_hand(paper_cfg):
@@ -165,7 +166,7 @@ def test_combined_stress_of_the_straight_arm_by_hand(paper_cfg):
     z = np.zeros_like(q)
     loads = link_loads(q, z, z, cfg)
     s = combined_stress(loads)
-    alpha = torsion_coefficients(w, t)[0]
+    alpha = rectangle_torsion(w, t)[0]
     # out: T = -m_x, M_n = 0, in-plane moment and shear at the root
     m_in, v = abs(loads.bending_moment[0, 0, 0]), abs(loads.shear_force[0, 0, 0])
     normal = 6 * m_in / (t * w**2) + abs(loads.axial_force[0, 0, 0]) / (w * t)
