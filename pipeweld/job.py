@@ -4,8 +4,8 @@
 :func:`output_files` turns it into the contents of the output folder and
 :func:`write_weld_outputs` writes them atomically. Only the latter touches files.
 The trajectories are in :mod:`pipeweld.motion.trajectory` (chain rule on the planner's
-path), summary.json and report.md in :mod:`pipeweld.reports.weld_report`; their names
-are re-exported here.
+path), summary.json and report.md in :mod:`pipeweld.reports.weld_report` (import their
+names from there: this module re-exports none).
 
 To add a stage (motors, structure, verification, plots): compute it in
 :func:`run_weld` after the dynamics, keep its result in a new ``WeldResult``
