@@ -83,7 +83,7 @@ from pipeweld.robot.description import render_workcell_urdf
 from pipeweld.robot.model import RobotModel, load_model
 from pipeweld.simulation.verification import run_verification
 from pipeweld.sizing.motors import size_motors
-from pipeweld.sizing.mounted_motors import check_mounted, mounted_names
+from pipeweld.sizing.mounted_motors import check_mounted, links_summary, mounted_names
 from pipeweld.sizing.structure import check_structure
 
 Array = NDArray[np.float64]
@@ -317,6 +317,8 @@ def _size_with_masses(cfg: Config, joints: Any, motors: Any,
                       load_robot: Callable[[Config], RobotModel]) -> Any:
     """Mount the motors ``motors`` chose, recompute the same path's dynamics, size again.
 
+    The links are checked again on those dynamics too (their loads carry the housings).
+
     Returns:
         A :class:`pipeweld.sizing.mounted_motors.MountedMotors`.
     """
@@ -325,7 +327,8 @@ def _size_with_masses(cfg: Config, joints: Any, motors: Any,
     effort = rnea_effort(robot.model, joints.q, joints.dq, joints.ddq)
     traj = SimpleNamespace(t=joints.t, q=joints.q, dq=joints.dq, ddq=joints.ddq,
                            dynamics=SimpleNamespace(effort=effort))
-    return check_mounted(motors, traj, cfg_with, size_motors(traj, cfg_with))
+    links = links_summary(check_structure(traj, cfg_with))
+    return check_mounted(motors, traj, cfg_with, size_motors(traj, cfg_with), links)
 
 
 def _report_sections(

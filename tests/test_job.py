@@ -291,6 +291,12 @@ def test_paper_weld_checks_its_motors_with_their_masses_mounted(paper_job):
                                   "mounted (factor ") for msg in m["messages"])
         assert f"| q{k} |" in paper_job.report
     assert "## Motors with their masses mounted" in paper_job.report
+    # the links carry the housings too: weaker and more deflected than without them
+    links, st = m["links_with"], s["structure"]
+    assert links["min_von_mises_safety_factor"] < st["min_von_mises_safety_factor"]
+    assert links["varying_tip_deflection"] > st["tip_normal_deflection_range_m"]
+    assert links["varying_deflection_limit"] == pytest.approx(st["varying_deflection_limit_m"])
+    assert "The links with the motors mounted" in paper_job.report
 
 
 def test_given_actuators_are_in_the_model_from_the_start(paper_plan):

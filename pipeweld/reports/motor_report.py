@@ -74,4 +74,12 @@ def mounted_report_markdown(mounted: MountedMotors) -> str:
         lines.append("Consistent: every chosen motor holds its factor with the masses mounted.")
     else:
         lines.append("Not all joints have a motor, so the choice cannot be checked in full.")
+    links = mounted.links_with
+    if links is not None:
+        lines += ["", "The links with the motors mounted (the same path): least von Mises "
+                  f"safety factor {links['min_von_mises_safety_factor']:.3g}, least buckling "
+                  f"factor {links['min_buckling_factor']:.3g}, varying tip deflection normal "
+                  f"to the pipe {links['varying_tip_deflection'] * 1000.0:.3g} mm (limit "
+                  f"{links['varying_deflection_limit'] * 1000.0:.3g} mm). `pipeweld design` "
+                  "picks the parts with their masses in the loop."]
     return "\n".join(lines)

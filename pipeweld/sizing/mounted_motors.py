@@ -59,6 +59,9 @@ class MountedMotors:
         safety_factor: required [-].
         mounted_mass: mass of the mounted motors [kg].
         resized: the sizing of the arm with the motors mounted.
+        links_with: the links' structural check on the same path with the motors mounted
+            (:func:`links_summary`: least von Mises and buckling factors, the varying tip
+            deflection and its limit), None when not computed.
     """
 
     actuators: tuple[str, ...]
@@ -66,6 +69,7 @@ class MountedMotors:
     safety_factor: float
     mounted_mass: float
     resized: MotorSizing
+    links_with: dict[str, float] | None = None
 
     @property
     def messages(self) -> list[str]:
@@ -97,11 +101,26 @@ class MountedMotors:
                 "peak_effort_without": j.peak_effort_without,
                 "peak_effort_with": j.peak_effort_with} for j in self.joints},
             "resized": self.resized.to_dict(),
+            "links_with": None if self.links_with is None else {
+                k: num(v) for k, v in self.links_with.items()},
         }
 
 
+def links_summary(structure: Any) -> dict[str, float]:
+    """The link criteria of a :class:`pipeweld.sizing.structure.StructureCheck`."""
+    return {
+        "min_von_mises_safety_factor": float(np.min(
+            structure.out_of_plane.von_mises_safety_factor)),
+        "min_buckling_factor": float(min(np.min(structure.lateral_buckling_factor),
+                                         np.min(structure.euler_buckling_factor))),
+        "varying_tip_deflection": float(structure.tip_normal_deflection_range),
+        "varying_deflection_limit": float(structure.varying_deflection_limit),
+    }
+
+
 def check_mounted(before: MotorSizing, traj_with: SampledMotion, cfg_with: Config,
-                  resized: MotorSizing) -> MountedMotors:
+                  resized: MotorSizing,
+                  links_with: dict[str, float] | None = None) -> MountedMotors:
     """Measure the chosen motors' factors on the arm that carries them.
 
     Args:
@@ -110,6 +129,7 @@ def check_mounted(before: MotorSizing, traj_with: SampledMotion, cfg_with: Confi
             ``dynamics.effort`` computed on the model of ``cfg_with``).
         cfg_with: the configuration with ``robot.actuators`` = the chosen motors.
         resized: :func:`pipeweld.sizing.motors.size_motors` of ``traj_with``.
+        links_with: :func:`links_summary` of the structural check of ``traj_with``.
     """
     effort, holding = joint_efforts(traj_with, cfg_with)
     dq = np.atleast_2d(np.asarray(traj_with.dq, dtype=float))
@@ -132,4 +152,4 @@ def check_mounted(before: MotorSizing, traj_with: SampledMotion, cfg_with: Confi
     mass = sum(by_name[n].mass for n in names if n)
     return MountedMotors(actuators=names, joints=tuple(joints),
                          safety_factor=before.safety_factor, mounted_mass=mass,
-                         resized=resized)
+                         resized=resized, links_with=links_with)
