@@ -30,7 +30,7 @@ POSE_TOLERANCE = 1e-9
 
 def lifted_poses(
     q_on_seam: ArrayLike, phi: ArrayLike, lift: ArrayLike, centre: ArrayLike, radius: float,
-    link_lengths: ArrayLike,
+    link_lengths: ArrayLike, field: str = "cycle.lift",
 ) -> Array:
     """Joint positions with the tip ``lift`` farther from the pipe than on the seam.
 
@@ -41,6 +41,7 @@ def lifted_poses(
         centre: (2,) x, z of the pipe centre [m].
         radius: seam radius R + standoff [m].
         link_lengths: L2..L6 [m].
+        field: the setting the lift comes from, named when it is out of reach.
 
     Returns:
         (N, 6) the lifted poses (q1 as given).
@@ -68,5 +69,5 @@ def lifted_poses(
         raise InfeasiblePath("the torch cannot be lifted off the seam here (out of reach)",
                              phi=float(phi[i]), value=float(residual[i]),
                              valid=f"a lifted pose within {POSE_TOLERANCE:g} m (a smaller "
-                             "cycle.lift)")
+                             f"{field})")
     return q

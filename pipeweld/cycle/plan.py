@@ -162,13 +162,15 @@ def check_cycle_config(cfg: Config) -> None:
                 raise ConfigError(f"cycle.{name}[{k}]", value, f"at most the URDF's {top:.6g}")
 
 
-def _lifted(cfg: Config, joint_path: JointPathLike, phi: Array, lift: ArrayLike) -> Array:
+def _lifted(cfg: Config, joint_path: JointPathLike, phi: Array, lift: ArrayLike,
+            field: str = "cycle.lift") -> Array:
     seam = joint_path.seam  # type: ignore[attr-defined]
     q = np.asarray(joint_path.evaluate(phi).q, dtype=float)
     if q.shape[0] != np.size(lift):
         q = np.repeat(q, np.size(lift), axis=0)
         phi = np.repeat(phi, np.size(lift))
-    return lifted_poses(q, phi, lift, seam.centre_in_world, seam.radius, cfg.robot.lengths)
+    return lifted_poses(q, phi, lift, seam.centre_in_world, seam.radius, cfg.robot.lengths,
+                        field)
 
 
 def plan_cycle(
@@ -200,7 +202,7 @@ def plan_cycle(
         approach = np.array([np.asarray(c.park, dtype=float), down[-1]])
     else:  # the torch along the seam normal from park_lift down to lift
         approach = _lifted(cfg, joint_path, np.array([phi0]),
-                           np.linspace(c.park_lift, c.lift, RADIAL_KNOTS))
+                           np.linspace(c.park_lift, c.lift, RADIAL_KNOTS), "cycle.park_lift")
     park = approach[0]
     weld_start = np.asarray(joint_path.evaluate(np.array([phi0])).q, dtype=float)[0]
     weld_end = np.asarray(joint_path.evaluate(np.array([phi1])).q, dtype=float)[0]

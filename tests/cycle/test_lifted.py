@@ -54,3 +54,7 @@ def test_a_lift_out_of_reach_is_refused_naming_the_seam_angle(paper_cfg, seam_po
                      paper_cfg.robot.lengths)
     assert info.value.phi == pytest.approx(phi[0])  # the first that fails
     assert not info.value.value <= 1e-9
+    assert "a smaller cycle.lift" in str(info.value)
+    with pytest.raises(InfeasiblePath, match=r"a smaller cycle\.park_lift"):
+        lifted_poses(q[:1], phi[:1], 50.0, jp.seam.centre_in_world, jp.seam.radius,
+                     paper_cfg.robot.lengths, "cycle.park_lift")
