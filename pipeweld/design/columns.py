@@ -13,8 +13,6 @@ from __future__ import annotations
 import math
 from typing import Any
 
-import numpy as np
-
 from pipeweld.design.fixed_point import DesignRound
 from pipeweld.sizing.motors import size_motors
 from pipeweld.sizing.structure import check_structure
@@ -51,10 +49,8 @@ def configured_column(first: DesignRound) -> dict[str, Any]:
         checks={
             "motor_factor": None if any(m is None for m in margins) else min(
                 float(m) for m in margins if m is not None),
-            "link_factor": _finite(float(np.min(
-                structure.out_of_plane.von_mises_safety_factor))),
-            "buckling_factor": _finite(float(min(np.min(structure.lateral_buckling_factor),
-                                                 np.min(structure.euler_buckling_factor)))),
+            "link_factor": _finite(structure.min_von_mises_factor),
+            "buckling_factor": _finite(structure.min_buckling_factor),
             "varying_deflection": _finite(structure.tip_normal_deflection_range),
         },
         motors=[j.motor for j in motors.joints],

@@ -17,6 +17,7 @@ When no design works only ``design_report.md`` and ``design.json`` are written.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -96,7 +97,8 @@ def _round_summary(r: DesignRound) -> dict[str, Any]:
             "actuators": list(picked.actuators), "profiles": list(picked.profiles)},
         "moving_mass": None if ev is None else ev.moving_mass,
         "peak_efforts": None if ev is None else list(ev.peak_efforts),
-        "checks": None if ev is None else dict(ev.checks),
+        "checks": None if ev is None else {
+            k: v if math.isfinite(v) else None for k, v in ev.checks.items()},
         "ok": None if ev is None else ev.ok,
         "binding": None if ev is None or ev.binding is None else ev.binding.to_dict(),
         "failures": [] if ev is None else [b.message() for b in ev.failures],

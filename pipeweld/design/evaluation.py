@@ -279,9 +279,8 @@ def verify_mounted(cfg: Config, ev: RoundEvaluation) -> RoundEvaluation:
     structure = check_structure(traj, cfg)
     checks = {
         **actuator_checks(actuators),
-        "link_factor": _finite_min(structure.out_of_plane.von_mises_safety_factor),
-        "buckling_factor": _finite_min(np.minimum(structure.lateral_buckling_factor,
-                                                  structure.euler_buckling_factor)),
+        "link_factor": structure.min_von_mises_factor,
+        "buckling_factor": structure.min_buckling_factor,
         "varying_deflection": float(structure.tip_normal_deflection_range),
         "actuators_mass": actuators.total_mass,
         "profiles_mass": float(sum(b.mass for b in mass_properties(cfg).bars)),

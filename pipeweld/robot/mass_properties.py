@@ -182,9 +182,15 @@ class ArmMassProperties:
                 + self.tip_mass)
 
 
-def mass_properties(cfg: Config) -> ArmMassProperties:
-    """The arm's mass model from the configuration."""
-    sections = link_sections(cfg)
+def mass_properties(cfg: Config, sections: LinkSections | None = None) -> ArmMassProperties:
+    """The arm's mass model from the configuration.
+
+    Args:
+        cfg: the configuration.
+        sections: the links' sections (default: :func:`link_sections` of ``cfg``; a
+            caller that has them, e.g. a profile search's trial, passes its own).
+    """
+    sections = link_sections(cfg) if sections is None else sections
     return ArmMassProperties(
         bars=tuple(link_bar(cfg, k, sections) for k in range(2, 7)),
         housings=tuple(housing(cfg, j) for j in range(1, 7)),

@@ -176,7 +176,7 @@ def link_loads(
     m = mu * L
     i_com = m * L**2 / 12.0 + rot * L  # about the COM, about the joint axis [kg m^2]
     g = np.array([0.0, -STANDARD_GRAVITY])
-    mp = mass_properties(cfg)
+    mp = mass_properties(cfg, sections)
     end_mass = np.append(mp.housing_masses[2:], 0.0)  # on links 2..6 at their far ends
     end_inertia = np.append(mp.housing_axial_inertias[2:], 0.0)
 

@@ -109,10 +109,8 @@ class MountedMotors:
 def links_summary(structure: Any) -> dict[str, float]:
     """The link criteria of a :class:`pipeweld.sizing.structure.StructureCheck`."""
     return {
-        "min_von_mises_safety_factor": float(np.min(
-            structure.out_of_plane.von_mises_safety_factor)),
-        "min_buckling_factor": float(min(np.min(structure.lateral_buckling_factor),
-                                         np.min(structure.euler_buckling_factor))),
+        "min_von_mises_safety_factor": structure.min_von_mises_factor,
+        "min_buckling_factor": structure.min_buckling_factor,
         "varying_tip_deflection": float(structure.tip_normal_deflection_range),
         "varying_deflection_limit": float(structure.varying_deflection_limit),
     }

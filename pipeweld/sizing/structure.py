@@ -194,15 +194,25 @@ class StructureCheck:
         return tuple(bool(v) for v in self.sections.slender_walls)
 
     @property
+    def min_von_mises_factor(self) -> float:
+        """The least von Mises safety factor over links 2..6 [-]."""
+        return float(np.min(self.out_of_plane.von_mises_safety_factor))
+
+    @property
+    def min_buckling_factor(self) -> float:
+        """The least lateral-torsional or Euler buckling factor over links 2..6 [-]."""
+        return float(min(np.min(self.lateral_buckling_factor),
+                         np.min(self.euler_buckling_factor)))
+
+    @property
     def fails_strength(self) -> bool:
         """True when a link's von Mises safety factor is below 1 (it breaks)."""
-        return bool(np.min(self.out_of_plane.von_mises_safety_factor) < 1.0)
+        return self.min_von_mises_factor < 1.0
 
     @property
     def fails_stability(self) -> bool:
         """True when a link buckles (lateral-torsional or Euler factor below 1)."""
-        return bool(min(np.min(self.lateral_buckling_factor),
-                        np.min(self.euler_buckling_factor)) < 1.0)
+        return self.min_buckling_factor < 1.0
 
     @property
     def fails_deflection(self) -> bool:
@@ -257,7 +267,7 @@ class StructureCheck:
             "thickness_m": self.thickness,
             "links": links,
             "min_safety_factor": float(np.min(self.safety_factor)),
-            "min_von_mises_safety_factor": float(np.min(oop.von_mises_safety_factor)),
+            "min_von_mises_safety_factor": self.min_von_mises_factor,
             "bearings": oop.bearings(),
             "layer_y_m": [float(v) for v in oop.layer_y],
             "peak_tip_deflection_y_m": oop.peak_tip_deflection_y,

@@ -124,7 +124,8 @@ def test_length_search_finds_a_working_factor(tmp_path):
     works = [t["scale"] for t in trials if t["feasible"]]
     fails = [t["scale"] for t in trials if not t["feasible"]]
     assert summary["length_scale"] == min(works)
-    assert not fails or max(f for f in fails if f < min(works)) >= min(works) - 0.02
+    below = [f for f in fails if f < min(works)]
+    assert not below or max(below) >= min(works) - 0.02
 
 
 def test_bad_design_setting_is_one_line_and_exit_2(tmp_path, capsys):
