@@ -41,6 +41,28 @@ def test_import_does_not_load_the_heavy_libraries():
     assert out.stdout.strip() == "[]"
 
 
+def test_public_names_load_on_first_use_and_a_worker_imports_only_its_stage():
+    # `import pipeweld` loads no stage; the figure workers of the weld job import the
+    # plots (not the planner, the job or the animation) and nothing else.
+    code = ("import sys, pipeweld; before = sorted(m for m in sys.modules "
+            "if m.startswith('pipeweld.')); import pipeweld.worker_pool; "
+            "print(before, sorted(m for m in ('pipeweld.job', 'pipeweld.planning.planner', "
+            "'pipeweld.animation.html_page', 'pipeweld.simulation.simulator') "
+            "if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[] []"
+    assert dir(pipeweld) == sorted(pipeweld.__all__)
+    from pipeweld.job import run_weld
+
+    assert pipeweld.run_weld is run_weld
+    try:
+        pipeweld.no_such_name  # noqa: B018
+    except AttributeError as exc:
+        assert "no_such_name" in str(exc)
+    else:
+        raise AssertionError("pipeweld.no_such_name did not raise AttributeError")
+
+
 def test_no_import_cycles_between_modules():
     """No module imports itself through others, at the top or inside a function.
 
