@@ -7,6 +7,8 @@ other): it may import the base modules and every layer from geometry to simulati
 __all__ = [
     "frames",
     "html_page",
+    "keyframes",
     "live_server",
+    "packing",
     "scene",
 ]

@@ -21,6 +21,7 @@ from typing import Any
 from numpy.typing import ArrayLike
 
 from pipeweld.animation.frames import DEFAULT_SPEED, MAX_FRAMES
+from pipeweld.animation.packing import pack_animation, packb
 from pipeweld.animation.scene import build_scene
 from pipeweld.config import Config
 from pipeweld.files import atomic_write_text
@@ -35,38 +36,26 @@ class _StableIds:
     meshcat names every geometry, material and object with a fresh ``uuid1`` (clock and
     host), so two identical runs gave different pages. Each id met is renamed, in the
     order met, to ``uuid5(namespace, "<meshcat path>#<rank>")``; references to an id
-    (an object's ``geometry``, ``material``) follow it. Nothing of meshcat is patched:
-    the renaming is on the commands this page records, one map per page.
+    (an object's ``geometry``, ``material``) follow it: the packer replaces every string
+    value found in :attr:`ids` (:func:`pipeweld.animation.packing.pack`). Nothing of
+    meshcat is patched: the renaming is on the commands this page records, one map per page.
     """
 
     def __init__(self) -> None:
         self.ids: dict[str, str] = {}
 
-    def rename(self, data: Any, path: str) -> Any:
-        """``data`` (a lowered meshcat command) with every object id replaced."""
-        self._collect(data, path)
-        return self._replace(data)
-
-    def _collect(self, data: Any, path: str) -> None:
+    def collect(self, data: Any, path: str) -> None:
+        """Name every object id new in ``data`` (a lowered meshcat command at ``path``)."""
         if isinstance(data, dict):
             found = data.get("uuid")
             if isinstance(found, str) and found not in self.ids:
                 stable = uuid.uuid5(_ID_NAMESPACE, f"{path}#{len(self.ids)}")
                 self.ids[found] = str(stable)
             for value in data.values():
-                self._collect(value, path)
+                self.collect(value, path)
         elif isinstance(data, list):
             for value in data:
-                self._collect(value, path)
-
-    def _replace(self, data: Any) -> Any:
-        if isinstance(data, dict):
-            return {k: self._replace(v) for k, v in data.items()}
-        if isinstance(data, list):
-            return [self._replace(v) for v in data]
-        if isinstance(data, str):
-            return self.ids.get(data, data)
-        return data
+                self.collect(value, path)
 
 
 class _RecordingWindow:
@@ -86,16 +75,23 @@ class _RecordingWindow:
         self.ids = _StableIds()
 
     def send(self, command: Any) -> None:
-        import umsgpack
+        from meshcat.commands import SetAnimation
         from meshcat.servers.tree import SceneTree, find_node
 
-        data = command.lower()
-        data = self.ids.rename(data, str(data.get("path", "")))
-        path = [p for p in data["path"].split("/") if p]
-        # Single-precision floats halve the animation's size; 1e-7 relative is ample.
-        packed = umsgpack.packb(data, force_float_precision="single")
+        if isinstance(command, SetAnimation):
+            # The bytes umsgpack gives for the lowered command below, without lowering it.
+            # An animation holds paths, names and key values: no object id to collect.
+            packed = pack_animation(command, self.ids.ids)
+            kind, path = "set_animation", []
+        else:
+            data = command.lower()
+            self.ids.collect(data, str(data.get("path", "")))
+            path = [p for p in data["path"].split("/") if p]
+            # umsgpack.packb(data, force_float_precision="single") with the ids renamed.
+            # Single-precision floats halve the animation's size; 1e-7 relative is ample.
+            packed = packb(data, self.ids.ids)
+            kind = data["type"]
         node = find_node(self.tree, path)
-        kind = data["type"]
         if kind == "set_transform":
             node.transform = packed
         elif kind == "set_object":

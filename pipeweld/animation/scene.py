@@ -39,6 +39,7 @@ from pipeweld.animation.frames import (
     bead_segments,
     resample_frames,
 )
+from pipeweld.animation.keyframes import set_transform_track
 from pipeweld.config import Config
 from pipeweld.exceptions import ModelError
 from pipeweld.geometry.construction import arm_layout
@@ -254,9 +255,9 @@ def weld_animation(vis: Any, robot: RobotGeometry, frames: Frames, bead: Bead) -
 
     anim = Animation(default_framerate=1)  # key times are seconds
     poses = geometry_poses(robot, frames.q)
-    for f, tau in enumerate(frames.playback_time):
-        with anim.at_frame(vis[ROOT], float(tau)) as frame:
-            pose_robot(frame, robot, poses[f], robot.moving)
+    for i in robot.moving:  # all frames of a node at once, the keys meshcat's at_frame makes
+        path = vis[ROOT]["robot"][robot.names[i]].path
+        set_transform_track(anim, path, frames.playback_time, poses[:, i])
     t0 = frames.weld_time[0]
     for k, t_appear in enumerate(bead.appear_weld_time):
         tau = float((t_appear - t0) / frames.speed)
