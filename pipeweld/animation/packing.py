@@ -127,12 +127,12 @@ def _float_table(frames: Sequence[Any], values: Sequence[Any]) -> bytes | None:
     """The packed keys ``{"time": t, "value": [v...]}`` as one byte table, or None.
 
     None unless every time is a float, every value a list or tuple of the same number
-    (< 16) of floats, and every number finite and within float32's range.
+    (1 to 15) of floats, and every number finite and within float32's range.
     """
     if not values or not isinstance(values[0], list | tuple):
         return None
     width = len(values[0])
-    if width >= 16 or not all(isinstance(f, float) for f in frames):
+    if not 0 < width < 16 or not all(isinstance(f, float) for f in frames):
         return None
     if not all(
         isinstance(v, list | tuple) and len(v) == width and all(isinstance(x, float) for x in v)

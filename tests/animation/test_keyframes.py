@@ -84,7 +84,8 @@ def test_tracks_equal_meshcats_at_frame_keys():
     set_transform_track(ours, path, times, poses)
     assert ours.lower() == theirs.lower()
     assert list(ours.clips) == [path]
-    assert [type(k["time"]) for k in ours.lower()[0]["clip"]["tracks"][0]["keys"]] == [float] * len(poses)
+    keys = ours.lower()[0]["clip"]["tracks"][0]["keys"]
+    assert [type(k["time"]) for k in keys] == [float] * len(poses)
 
 
 def test_tracks_into_a_clip_with_keys_insert_in_time_order():
