@@ -14,8 +14,9 @@ against umsgpack itself.
 
 from __future__ import annotations
 
+import itertools
 import struct
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -123,6 +124,11 @@ def packb(obj: Any, rename: Mapping[str, str] | None = None) -> bytes:
     return b"".join(out)
 
 
+def _all_floats(items: Iterable[Any]) -> bool:
+    """Whether every item is a float (or a subclass: numpy's float64; never a bool or int)."""
+    return all(issubclass(t, float) for t in set(map(type, items)))
+
+
 def _float_table(frames: Sequence[Any], values: Sequence[Any]) -> bytes | None:
     """The packed keys ``{"time": t, "value": [v...]}`` as one byte table, or None.
 
@@ -132,12 +138,11 @@ def _float_table(frames: Sequence[Any], values: Sequence[Any]) -> bytes | None:
     if not values or not isinstance(values[0], list | tuple):
         return None
     width = len(values[0])
-    if not 0 < width < 16 or not all(isinstance(f, float) for f in frames):
+    if not 0 < width < 16 or not _all_floats(frames):
         return None
-    if not all(
-        isinstance(v, list | tuple) and len(v) == width and all(isinstance(x, float) for x in v)
-        for v in values
-    ):
+    if not set(map(type, values)) <= {list, tuple} or set(map(len, values)) != {width}:
+        return None
+    if not _all_floats(itertools.chain.from_iterable(values)):
         return None
     table = np.column_stack(
         [

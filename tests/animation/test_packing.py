@@ -78,6 +78,9 @@ def _animation(seed: int = 13):
         anim.at_frame(_Node(Path(("w",))), float(i)).set_property("v2", "x", (0.25, -1.0))
         anim.at_frame(_Node(Path(("w",))), i).set_property("int_times", "x", [0.5, 1.5])
     wide.set_property("mixed", "x", [1.0, 2])
+    for i in range(3):  # a bool or an int among the floats of a longer track
+        anim.at_frame(_Node(Path(("w",))), float(i)).set_property("boolmix", "x", [1.0, i == 1])
+        anim.at_frame(_Node(Path(("w",))), float(i)).set_property("intmix", "x", [1.0, i])
     wide.set_property("nan", "x", [math.nan, 1.0])
     anim.at_frame(_Node(Path(("e",))), 0.0).set_property("empty", "x", [])
     return SetAnimation(anim, play=True, repetitions=1)
