@@ -135,7 +135,7 @@ def _float_table(frames: Sequence[Any], values: Sequence[Any]) -> bytes | None:
     None unless every time is a float, every value a list or tuple of the same number
     (1 to 15) of floats, and every number finite and within float32's range.
     """
-    if not values or not isinstance(values[0], list | tuple):
+    if not values or len(values) != len(frames) or not isinstance(values[0], list | tuple):
         return None
     width = len(values[0])
     if not 0 < width < 16 or not _all_floats(frames):
