@@ -169,8 +169,9 @@ def csv_text(header: Sequence[str], columns: Sequence[np.ndarray], name: str = "
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow(header)
-    for row_values in matrix:
-        writer.writerow([repr(float(v)) for v in row_values])
+    # A finite float's repr has only digits, '.', '-', '+' and 'e': the csv writer would
+    # not quote it, so joining the reprs gives its bytes without its per-field work.
+    buf.writelines(",".join(map(repr, row_values)) + "\n" for row_values in matrix.tolist())
     return buf.getvalue()
 
 
