@@ -76,12 +76,13 @@ def xacro_args(cfg: Config) -> dict[str, str]:
 def actuator_args(cfg: Config) -> dict[str, str]:
     """The args ``actuator_q1..q6``: "name mass transverse axial rotor_inertia joint_ratio".
 
-    From :func:`pipeweld.robot.mass_properties.housing`; "" where no actuator is mounted.
+    From :func:`pipeweld.robot.mass_properties.housing`; "none" where no actuator is
+    mounted (not "", which would make the xacro read the YAML's robot.actuators).
     """
     out = {}
     for j in range(1, 7):
         h = housing(cfg, j)
-        out[f"actuator_q{j}"] = "" if h is None else " ".join(
+        out[f"actuator_q{j}"] = "none" if h is None else " ".join(
             [h.actuator] + [repr(float(v)) for v in (
                 h.mass, h.transverse_inertia, h.axial_inertia, h.rotor_inertia, h.joint_ratio)])
     return out

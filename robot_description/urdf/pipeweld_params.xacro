@@ -36,7 +36,7 @@
   <xacro:arg name="torch_length" default=""/>  <!-- torch body length along link 6 [m]; empty: from the YAML, else 0.25 -->
   <xacro:arg name="torch_radius" default=""/>  <!-- torch body radius [m]; empty: from the YAML, else 0.015 -->
   <xacro:arg name="torch_stickout" default=""/>  <!-- nozzle to electrode tip [m]; empty: from the YAML, else 0.015 -->
-  <xacro:arg name="actuator_q1" default=""/>  <!-- q1's actuator: "name mass transverse_inertia axial_inertia rotor_inertia joint_ratio" (SI); pipeweld passes it -->
+  <xacro:arg name="actuator_q1" default=""/>  <!-- q1's actuator: "name mass transverse_inertia axial_inertia rotor_inertia joint_ratio" (SI), or none (no actuator at q1); empty: from the YAML (which must name none); pipeweld passes it -->
   <xacro:arg name="actuator_q2" default=""/>  <!-- q2's actuator, as actuator_q1 -->
   <xacro:arg name="actuator_q3" default=""/>  <!-- q3's actuator, as actuator_q1 -->
   <xacro:arg name="actuator_q4" default=""/>  <!-- q4's actuator, as actuator_q1 -->
@@ -46,7 +46,9 @@
   <xacro:property name="_config_arg" value="${xacro.arg('config')}" lazy_eval="false"/>
   <xacro:property name="config_path" lazy_eval="false"
     value="${_config_arg if _config_arg.startswith('/') else (_cwd + '/' + _config_arg if _config_arg else '../config/paper.yaml')}"/>
-  <xacro:property name="cfg" value="${xacro.load_yaml(config_path)}" lazy_eval="false"/>
+  <!-- cfg and what is read from it are lazy (xacro's default): loaded only when an arg is
+       left empty, as pipeweld's render (which passes every arg) never does. -->
+  <xacro:property name="cfg" value="${xacro.load_yaml(config_path)}"/>
   <xacro:property name="L1" lazy_eval="false"
     value="${float(xacro.arg('L1')) if xacro.arg('L1') != '' else float(cfg['pipe']['centre_height'])}"/>
   <xacro:property name="L2" lazy_eval="false"
@@ -90,16 +92,16 @@
   <!-- The construction and torch sections; a YAML without them gets pipeweld's defaults
        (pipeweld/config.py), and the legacy key planner.plinth_obstacle maps to
        construction.column (true: in_plane, false: behind), as pipeweld's loader does. -->
-  <xacro:property name="_construction" value="${cfg.get('construction') or dict()}" lazy_eval="false"/>
-  <xacro:property name="_torch" value="${cfg.get('torch') or dict()}" lazy_eval="false"/>
-  <xacro:property name="_planner" value="${cfg.get('planner') or dict()}" lazy_eval="false"/>
+  <xacro:property name="_construction" value="${cfg.get('construction') or dict()}"/>
+  <xacro:property name="_torch" value="${cfg.get('torch') or dict()}"/>
+  <xacro:property name="_planner" value="${cfg.get('planner') or dict()}"/>
   <xacro:property name="construction_kind" lazy_eval="false"
     value="${xacro.arg('construction_kind') if xacro.arg('construction_kind') != '' else str(_construction.get('kind', 'stacked'))}"/>
   <xacro:property name="construction_gap" lazy_eval="false"
     value="${float(xacro.arg('construction_gap')) if xacro.arg('construction_gap') != '' else float(_construction.get('gap', 0.006))}"/>
   <xacro:property name="construction_side" lazy_eval="false"
     value="${xacro.arg('construction_side') if xacro.arg('construction_side') != '' else str(_construction.get('side', '+y'))}"/>
-  <xacro:property name="_legacy_column" lazy_eval="false"
+  <xacro:property name="_legacy_column"
     value="${('in_plane' if _planner['plinth_obstacle'] else 'behind') if 'plinth_obstacle' in _planner else 'auto'}"/>
   <xacro:property name="construction_column" lazy_eval="false"
     value="${xacro.arg('construction_column') if xacro.arg('construction_column') != '' else str(_construction.get('column', _legacy_column))}"/>
@@ -111,18 +113,19 @@
     value="${float(xacro.arg('torch_stickout')) if xacro.arg('torch_stickout') != '' else float(_torch.get('stickout', 0.015))}"/>
   <!-- The actuators (robot.actuators): their mass properties come from pipeweld's catalogue
        (pipeweld/parts/actuators.py) through the args actuator_q1..q6, which pipeweld's render
-       always passes. A YAML that names actuators without those args is refused: the
+       always passes ("none" where no actuator is mounted, so the YAML is not read). A YAML that names actuators without those args is refused: the
        catalogue's lookup (series, sizes, ratios, the housing estimate) is not repeated here. -->
-  <xacro:property name="_yaml_actuators" value="${cfg.get('robot', dict()).get('actuators') or list()}" lazy_eval="false"/>
+  <xacro:property name="_yaml_actuators" value="${cfg.get('robot', dict()).get('actuators') or list()}"/>
   <xacro:property name="actuators" lazy_eval="false"
-    value="${[(xacro.arg('actuator_q%d' % k).split() if xacro.arg('actuator_q%d' % k) != '' else (xacro.fatal('robot.actuators names %s for q%d: render with pipeweld (pipeweld urdf), which passes its mass properties as actuator_q%d' % (_yaml_actuators[k - 1], k, k)) if len(_yaml_actuators) == 6 and _yaml_actuators[k - 1] else list())) for k in [1, 2, 3, 4, 5, 6]]}"/>
+    value="${[((list() if xacro.arg('actuator_q%d' % k) == 'none' else xacro.arg('actuator_q%d' % k).split()) if xacro.arg('actuator_q%d' % k) != '' else (xacro.fatal('robot.actuators names %s for q%d: render with pipeweld (pipeweld urdf), which passes its mass properties as actuator_q%d' % (_yaml_actuators[k - 1], k, k)) if len(_yaml_actuators) == 6 and _yaml_actuators[k - 1] else list())) for k in [1, 2, 3, 4, 5, 6]]}"/>
   <!-- Link profiles (robot.profiles): names of ../config/profiles.yaml, the catalogue that
        pipeweld/parts/profiles.py reads too; [] or absent = the paper's solid links. -->
   <xacro:property name="_profiles_arg" value="${xacro.arg('profiles')}" lazy_eval="false"/>
   <xacro:property name="link_profiles" lazy_eval="false"
     value="${([] if _profiles_arg == '[]' else _profiles_arg.split(',')) if _profiles_arg != '' else list(cfg['robot'].get('profiles') or [])}"/>
-  <xacro:property name="profile_catalogue" value="${xacro.load_yaml('../config/profiles.yaml')}" lazy_eval="false"/>
-  <xacro:property name="profile_entries" lazy_eval="false"
+  <!-- Lazy: the catalogue is parsed only when a link has a profile. -->
+  <xacro:property name="profile_catalogue" value="${xacro.load_yaml('../config/profiles.yaml')}"/>
+  <xacro:property name="profile_entries"
     value="${dict([(e['name'], e) for e in profile_catalogue['profiles']])}"/>
   <!-- Derived values -->
   <!-- The construction (pipeweld/geometry/construction.py, arm_layout): link k (2..6) lies
