@@ -55,7 +55,7 @@ from pipeweld.config import Config
 from pipeweld.geometry.construction import arm_layout
 from pipeweld.geometry.kinematics import absolute_angles
 from pipeweld.robot.link_sections import LinkSections, link_sections
-from pipeweld.robot.mass_properties import mass_properties
+from pipeweld.robot.mass_properties import housing
 from pipeweld.robot.model import STANDARD_GRAVITY
 from pipeweld.sizing.beams import cantilever_end_deflection
 
@@ -122,6 +122,78 @@ def _cross(a: Array, b: Array) -> Array:
     return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
 
 
+@dataclass(frozen=True)
+class ArmMotion:
+    """What the loads take of a motion and need not rebuild for another section.
+
+    The kinematics of links 2..6 (they depend on the link lengths only) and the
+    actuator housings (on ``robot.actuators``): a width search
+    (:mod:`pipeweld.sizing.section_sizing`) builds it once and passes it to
+    :func:`link_loads` at every trial width.
+
+    Attributes:
+        q: (N, 6) joint positions; ``dq``, ``ddq`` their rates.
+        lengths: (5,) L_2..L_6 [m].
+        theta: (N, 5) absolute link angles [rad]; ``omega``, ``alpha`` their rates.
+        e: (N, 5, 2) link axes; ``n`` their in-plane normals.
+        rel: (N, 5, 2) acceleration per metre along each link [1/s^2].
+        a_joint: (N, 6, 2) accelerations of joints 2..6 and the tip [m/s^2].
+        p_joint: (N, 6, 2) their positions [m].
+        housing_masses: (6,) housing masses of q1..q6 [kg].
+        housing_axial_inertias: (6,) their inertias about the joint axes [kg m^2].
+        armature: (6,) armature of q1..q6 [kg, kg m^2].
+        layer_y: (5,) the construction's world y of links 2..6 [m].
+    """
+
+    q: Array
+    dq: Array
+    ddq: Array
+    lengths: Array
+    theta: Array
+    omega: Array
+    alpha: Array
+    e: Array
+    n: Array
+    rel: Array
+    a_joint: Array
+    p_joint: Array
+    housing_masses: Array
+    housing_axial_inertias: Array
+    armature: Array
+    layer_y: Array
+
+
+def arm_motion(q: ArrayLike, dq: ArrayLike, ddq: ArrayLike, cfg: Config) -> ArmMotion:
+    """The section-independent part of :func:`link_loads` (same arguments)."""
+    q, dq, ddq = (np.atleast_2d(np.asarray(v, dtype=float)) for v in (q, dq, ddq))
+    if q.shape[-1] != 6 or q.shape != dq.shape or q.shape != ddq.shape:
+        raise ValueError(f"q, dq, ddq must be (N, 6), got {q.shape}, {dq.shape}, {ddq.shape}")
+    L = np.asarray(cfg.robot.lengths, dtype=float)  # (5,)
+    layout = arm_layout(cfg)
+    housings = [housing(cfg, j) for j in range(1, 7)]
+    # absolute link angles Theta_k; their rates are the same cumulative sums of dq, ddq
+    theta, omega, alpha = (absolute_angles(v) for v in (q, dq, ddq))
+    e = np.stack([np.cos(theta), np.sin(theta)], axis=-1)  # (N,5,2)
+    n = np.stack([-np.sin(theta), np.cos(theta)], axis=-1)
+    rel = alpha[..., None] * n - (omega**2)[..., None] * e  # accel per metre along the link
+    a_joint = np.zeros((q.shape[0], 6, 2))
+    a_joint[:, 0, 1] = ddq[:, 0]
+    p_joint = np.zeros((q.shape[0], 6, 2))
+    p_joint[:, 0, 1] = q[:, 0]
+    for j in range(5):
+        a_joint[:, j + 1] = a_joint[:, j] + L[j] * rel[:, j]
+        p_joint[:, j + 1] = p_joint[:, j] + L[j] * e[:, j]
+    return ArmMotion(
+        q=q, dq=dq, ddq=ddq, lengths=L, theta=theta, omega=omega, alpha=alpha, e=e, n=n,
+        rel=rel, a_joint=a_joint, p_joint=p_joint,
+        housing_masses=np.array([0.0 if h is None else h.mass for h in housings]),
+        housing_axial_inertias=np.array([0.0 if h is None else h.axial_inertia
+                                         for h in housings]),
+        armature=np.array([0.0 if h is None else h.armature for h in housings]),
+        layer_y=np.array([layout.body(name).y_centre for name in LOADED_LINK_NAMES]),
+    )
+
+
 def link_loads(
     q: ArrayLike,
     dq: ArrayLike,
@@ -133,6 +205,7 @@ def link_loads(
     thickness: float | None = None,
     layer_y: ArrayLike | None = None,
     sections: LinkSections | None = None,
+    motion: ArmMotion | None = None,
 ) -> LinkLoads:
     """Planar Newton-Euler loads, section moments and deflections of links 2..6.
 
@@ -153,13 +226,13 @@ def link_loads(
         sections: the sections of links 2..6 (mass per metre, rotary inertia, E I);
             default :func:`pipeweld.robot.link_sections.link_sections` of ``cfg`` at
             ``width`` x ``thickness``.
+        motion: :func:`arm_motion` of ``q, dq, ddq, cfg``, when the caller has it (a
+            search over sections); default built here.
 
     Returns:
         The section loads and deflections.
     """
-    q, dq, ddq = (np.atleast_2d(np.asarray(v, dtype=float)) for v in (q, dq, ddq))
-    if q.shape[-1] != 6 or q.shape != dq.shape or q.shape != ddq.shape:
-        raise ValueError(f"q, dq, ddq must be (N, 6), got {q.shape}, {dq.shape}, {ddq.shape}")
+    mo = arm_motion(q, dq, ddq, cfg) if motion is None else motion
     r = cfg.robot
     w = float(r.width if width is None else width)
     t = float(r.thickness if thickness is None else thickness)
@@ -167,41 +240,71 @@ def link_loads(
         sections = link_sections(cfg, width, thickness)
     E = sections.youngs_modulus if youngs_modulus is None else float(youngs_modulus)
     ns = int(cfg.structure.stations if stations is None else stations)
-    L = np.asarray(r.lengths, dtype=float)  # (5,)
-    if layer_y is None:
-        layer_y = [arm_layout(cfg).body(name).y_centre for name in LOADED_LINK_NAMES]
-    y = np.asarray(layer_y, dtype=float).reshape(5)
+    L = mo.lengths
+    y = mo.layer_y if layer_y is None else np.asarray(layer_y, dtype=float).reshape(5)
     mu = sections.mass_per_length  # (5,) mass per metre [kg/m]
     rot = sections.rotary_inertia_per_length  # (5,) rho I per metre [kg m]
-    m = mu * L
-    i_com = m * L**2 / 12.0 + rot * L  # about the COM, about the joint axis [kg m^2]
     g = np.array([0.0, -STANDARD_GRAVITY])
-    mp = mass_properties(cfg, sections)
-    end_mass = np.append(mp.housing_masses[2:], 0.0)  # on links 2..6 at their far ends
-    end_inertia = np.append(mp.housing_axial_inertias[2:], 0.0)
+    end_mass = np.append(mo.housing_masses[2:], 0.0)  # on links 2..6 at their far ends
+    end_inertia = np.append(mo.housing_axial_inertias[2:], 0.0)
+    f_end, m_end, f_root, m_root, m_oop = _recursion(mo, mu * L, rot * L, r.torch_mass, y,
+                                                     end_mass, end_inertia)
+    ddq = mo.ddq
+    effort = np.zeros_like(mo.q)
+    effort[:, 1:] = -m_root  # the motor torque balances the outboard loads: tau_k = -M_k(0)
+    # link1 as in the URDF, with joint 2's housing on it
+    carriage_mass = r.density * cfg.pipe.centre_height * w * t + float(mo.housing_masses[1])
+    effort[:, 0] = -f_root[:, 0, 1] + carriage_mass * (STANDARD_GRAVITY + ddq[:, 0])
+    effort += mo.armature * ddq  # the rotors', through the gearboxes
 
-    # absolute link angles Theta_k; their rates are the same cumulative sums of dq, ddq
-    theta, omega, alpha = (absolute_angles(v) for v in (q, dq, ddq))
-    e = np.stack([np.cos(theta), np.sin(theta)], axis=-1)  # (N,5,2)
-    n = np.stack([-np.sin(theta), np.cos(theta)], axis=-1)
-    rel = alpha[..., None] * n - (omega**2)[..., None] * e  # accel per metre along the link
-    a_joint = np.zeros((q.shape[0], 6, 2))
-    a_joint[:, 0, 1] = ddq[:, 0]
-    p_joint = np.zeros((q.shape[0], 6, 2))
-    p_joint[:, 0, 1] = q[:, 0]
-    for j in range(5):
-        a_joint[:, j + 1] = a_joint[:, j] + L[j] * rel[:, j]
-        p_joint[:, j + 1] = p_joint[:, j] + L[j] * e[:, j]
+    alpha, n, e = mo.alpha, mo.n, mo.e
+    gn = np.einsum("nji,nji->nj", g - mo.a_joint[:, :5], n)  # (g - a_j).n
+    ge = np.einsum("nji,nji->nj", g - mo.a_joint[:, :5], e)
+    P = np.einsum("nji,nji->nj", f_end, n)[..., None]
+    Q = np.einsum("nji,nji->nj", f_end, e)[..., None]
+    s, moment, axial, shear = _section_loads(L, ns, mu, rot, gn, ge, mo.omega, alpha, P, Q,
+                                             m_end[..., None])
 
-    # Backward recursion: d'Alembert wrench of everything outboard of joint j+1, about it.
-    f_end = np.zeros((q.shape[0], 5, 2))
-    m_end = np.zeros((q.shape[0], 5))
-    m_root = np.zeros((q.shape[0], 5))
-    f_root = np.zeros((q.shape[0], 5, 2))
-    m_oop = np.zeros((q.shape[0], 5, 2))
-    f_out = r.torch_mass * (g - a_joint[:, 5])
-    m_out = np.zeros(q.shape[0])
-    oop = np.zeros((q.shape[0], 2))  # the torch is in link 6's plane: no moment about it
+    tip = cantilever_end_deflection(L, E * sections.i_strong, mu * gn, -mu * alpha,
+                                    -rot * alpha, P[..., 0], m_end)
+    lever = mo.p_joint[:, 5:6] - mo.p_joint[:, 1:6]  # tip minus the outer end of link j
+    perp = np.stack([-lever[..., 1], lever[..., 0]], axis=-1)
+    tip_disp = np.sum(tip.deflection[..., None] * n + tip.slope[..., None] * perp, axis=1)
+    return LinkLoads(stations=s, bending_moment=moment, axial_force=axial, shear_force=shear,
+                     end_deflection=tip.deflection, end_slope=tip.slope,
+                     tip_deflection_in_world=tip_disp, joint_effort=effort, width=w,
+                     link_angle=mo.theta, joint_force=f_root, out_of_plane_moment=m_oop,
+                     layer_y=y, sections=sections)
+
+
+def _recursion(mo: ArmMotion, m: Array, rot_l: Array, torch_mass: float, y: Array,
+               end_mass: Array, end_inertia: Array) -> tuple[Array, ...]:
+    """Backward recursion: d'Alembert wrench of everything outboard of joint j+1, about it.
+
+    Args:
+        mo: the motion.
+        m: (5,) link masses [kg].
+        rot_l: (5,) their rotary inertias rho I L [kg m^2].
+        torch_mass: the tip payload [kg].
+        y: (5,) world y of the links' mid-planes [m].
+        end_mass: (5,) housing mass at the end of each link [kg].
+        end_inertia: (5,) its axial inertia [kg m^2].
+
+    Returns:
+        f_end (N, 5, 2), m_end (N, 5), f_root (N, 5, 2), m_root (N, 5), m_oop (N, 5, 2).
+    """
+    L, e, rel, a_joint, alpha = mo.lengths, mo.e, mo.rel, mo.a_joint, mo.alpha
+    i_com = m * L**2 / 12.0 + rot_l  # about the COM, about the joint axis [kg m^2]
+    g = np.array([0.0, -STANDARD_GRAVITY])
+    N = mo.q.shape[0]
+    f_end = np.zeros((N, 5, 2))
+    m_end = np.zeros((N, 5))
+    m_root = np.zeros((N, 5))
+    f_root = np.zeros((N, 5, 2))
+    m_oop = np.zeros((N, 5, 2))
+    f_out = torch_mass * (g - a_joint[:, 5])
+    m_out = np.zeros(N)
+    oop = np.zeros((N, 2))  # the torch is in link 6's plane: no moment about it
     for j in range(4, -1, -1):
         if j < 4:  # the wrench of joint j+3, passed on from link j+3's plane to link j+2's
             d = y[j + 1] - y[j]
@@ -217,38 +320,44 @@ def link_loads(
         f_out = f_out + f_link
         m_root[:, j] = m_out
         f_root[:, j] = f_out
-    effort = np.zeros_like(q)
-    effort[:, 1:] = -m_root  # the motor torque balances the outboard loads: tau_k = -M_k(0)
-    # link1 as in the URDF, with joint 2's housing on it
-    carriage_mass = r.density * cfg.pipe.centre_height * w * t + float(mp.housing_masses[1])
-    effort[:, 0] = -f_out[:, 1] + carriage_mass * (STANDARD_GRAVITY + ddq[:, 0])
-    effort += mp.armature * ddq  # the rotors', through the gearboxes
+    return f_end, m_end, f_root, m_root, m_oop
 
+
+def _section_loads(L: Array, ns: int, mu: Array, rot: Array, gn: Array, ge: Array,
+                   omega: Array, alpha: Array, P: Array, Q: Array,
+                   m_end: Array) -> tuple[Array, Array, Array, Array]:
+    """Stations (5, S) and the (N, 5, S) moment, axial and shear force at them.
+
+    ``M = A u^2/2 - B (u^3/3 + s u^2/2) - C u + P u + M_end``,
+    ``N = mu (g-a).e u + mu omega^2 (L^2 - s^2)/2 + Q``, ``V = A u - B (L^2 - s^2)/2 + P``
+    with u = L - s, A = mu (g-a).n, B = mu alpha, C = rho I alpha. Built in place (the
+    largest arrays of the structural check), each operation as the formulas read.
+    """
     s = np.linspace(0.0, 1.0, ns)[None, :] * L[:, None]  # (5,S)
     u = L[:, None] - s
-    gn = np.einsum("nji,nji->nj", g - a_joint[:, :5], n)  # (g - a_j).n
-    ge = np.einsum("nji,nji->nj", g - a_joint[:, :5], e)
+    d2 = L[:, None] ** 2 - s**2
     A = (mu * gn)[..., None]
     B = (mu * alpha)[..., None]
     C = (rot * alpha)[..., None]
-    P = np.einsum("nji,nji->nj", f_end, n)[..., None]
-    Q = np.einsum("nji,nji->nj", f_end, e)[..., None]
-    moment = A * u**2 / 2 - B * (u**3 / 3 + s * u**2 / 2) - C * u + P * u + m_end[..., None]
     mu_s = mu[:, None]  # (5, 1), along the stations
-    axial = (mu_s * ge[..., None] * u + mu_s * (omega**2)[..., None] * (L[:, None] ** 2 - s**2) / 2
-             + Q)
-    shear = A * u - B * (L[:, None] ** 2 - s**2) / 2 + P
-
-    tip = cantilever_end_deflection(L, E * sections.i_strong, mu * gn, -mu * alpha,
-                                    -rot * alpha, P[..., 0], m_end)
-    lever = p_joint[:, 5:6] - p_joint[:, 1:6]  # tip minus the outer end of link j
-    perp = np.stack([-lever[..., 1], lever[..., 0]], axis=-1)
-    tip_disp = np.sum(tip.deflection[..., None] * n + tip.slope[..., None] * perp, axis=1)
-    return LinkLoads(stations=s, bending_moment=moment, axial_force=axial, shear_force=shear,
-                     end_deflection=tip.deflection, end_slope=tip.slope,
-                     tip_deflection_in_world=tip_disp, joint_effort=effort, width=w,
-                     link_angle=theta, joint_force=f_root, out_of_plane_moment=m_oop,
-                     layer_y=y, sections=sections)
+    tmp = np.empty(np.broadcast_shapes(A.shape, u.shape))
+    moment = A * u**2
+    moment /= 2
+    moment -= np.multiply(B, u**3 / 3 + s * u**2 / 2, out=tmp)
+    moment -= np.multiply(C, u, out=tmp)
+    moment += np.multiply(P, u, out=tmp)
+    moment += m_end
+    axial = mu_s * ge[..., None] * u
+    np.multiply(mu_s * (omega**2)[..., None], d2, out=tmp)
+    tmp /= 2
+    axial += tmp
+    axial += Q
+    shear = A * u
+    np.multiply(B, d2, out=tmp)
+    tmp /= 2
+    shear -= tmp
+    shear += P
+    return s, moment, axial, shear
 
 
 def section_stress(loads: LinkLoads) -> Array:

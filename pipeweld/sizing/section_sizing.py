@@ -1,7 +1,8 @@
 """Sizing the link section: buckling factors, and the smallest width or section scale.
 
 The searches rebuild the loads of :func:`pipeweld.sizing.link_loads.link_loads` at
-every trial section (heavier links carry more load) and log-bisect on a metric
+every trial section (heavier links carry more load; the motion's part,
+:func:`~pipeweld.sizing.link_loads.arm_motion`, built once) and log-bisect on a metric
 that decreases as the section grows: the peak von Mises stress (in-plane and
 out-of-plane bending, axial force, shear and torsion), the peak tip deflection,
 or minus the lowest buckling factor. To keep them cheap they run on the
@@ -19,7 +20,7 @@ from numpy.typing import NDArray
 from pipeweld.config import Config
 from pipeweld.materials import Material
 from pipeweld.sizing.beams import euler_buckling_load_of, lateral_buckling_moment_of
-from pipeweld.sizing.link_loads import LinkLoads, link_loads
+from pipeweld.sizing.link_loads import LinkLoads, arm_motion, link_loads
 from pipeweld.sizing.out_of_plane import combined_stress
 
 Array = NDArray[np.float64]
@@ -101,8 +102,10 @@ def width_for_stress(q: Array, dq: Array, ddq: Array, cfg: Config, youngs_modulu
 
     The layers keep their places (the thickness, hence the axial pitch, is kept).
     """
+    motion = arm_motion(q, dq, ddq, cfg)  # the same at every trial width
+
     def peak_stress(w: float) -> float:
-        loads = link_loads(q, dq, ddq, cfg, w, youngs_modulus)
+        loads = link_loads(q, dq, ddq, cfg, w, youngs_modulus, motion=motion)
         return float(combined_stress(loads).von_mises.max())
 
     return solve_width(peak_stress, limit, cfg.robot.width)
@@ -111,8 +114,11 @@ def width_for_stress(q: Array, dq: Array, ddq: Array, cfg: Config, youngs_modulu
 def width_for_deflection(q: Array, dq: Array, ddq: Array, cfg: Config, youngs_modulus: float,
                          limit: float) -> float:
     """Smallest width [m] (thickness kept) with the peak tip deflection <= ``limit`` [m]."""
+    motion = arm_motion(q, dq, ddq, cfg)
+
     def peak_tip_deflection(w: float) -> float:
-        tip = link_loads(q, dq, ddq, cfg, w, youngs_modulus, stations=3).tip_deflection_in_world
+        tip = link_loads(q, dq, ddq, cfg, w, youngs_modulus, stations=3,
+                         motion=motion).tip_deflection_in_world
         return float(np.linalg.norm(tip, axis=-1).max())
 
     return solve_width(peak_tip_deflection, limit, cfg.robot.width)
@@ -128,10 +134,11 @@ def section_scale_for_stability(q: Array, dq: Array, ddq: Array, cfg: Config,
     """
     r = cfg.robot
     lengths = np.asarray(r.lengths)
+    motion = arm_motion(q, dq, ddq, cfg)
 
     def instability(k: float) -> float:  # -(lowest buckling factor), decreases with k
         w, t = k * r.width, k * r.thickness
-        loads = link_loads(q, dq, ddq, cfg, w, material.youngs_modulus, None, t)
+        loads = link_loads(q, dq, ddq, cfg, w, material.youngs_modulus, None, t, motion=motion)
         lateral, euler = buckling_factors(loads, lengths)
         return -float(min(lateral.min(), euler.min()))
 

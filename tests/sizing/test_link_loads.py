@@ -9,7 +9,7 @@ import pytest
 
 from pipeweld.materials import get_material
 from pipeweld.robot.model import STANDARD_GRAVITY
-from pipeweld.sizing.link_loads import link_loads, outstretched_q, section_stress
+from pipeweld.sizing.link_loads import arm_motion, link_loads, outstretched_q, section_stress
 
 
 def _static(q):
@@ -182,3 +182,32 @@ def test_section_loads_match_the_joint_wrenches_of_the_dynamics(other_cfg):
                                rtol=1e-10, atol=1e-9)
     np.testing.assert_allclose(loads.axial_force[:, :4, -1], -np.sum(f_next * e[:, :4], -1),
                                rtol=1e-10, atol=1e-9)
+
+
+def test_a_shared_motion_gives_the_same_loads_bit_for_bit(paper_cfg):
+    """A search passes one arm_motion to every trial: the loads equal a fresh call's exactly."""
+    cfg = paper_cfg.replace(**{"robot.actuators": ("NEMA17-0.59Nm",) * 6})
+    rng = np.random.default_rng(7)
+    q, dq, ddq = (rng.uniform(-1.0, 1.0, (40, 6)) for _ in range(3))
+    q[:, 0] += cfg.pipe.centre_height
+    motion = arm_motion(q, dq, ddq, cfg)
+    for width, thickness, stations in ((0.03, None, None), (0.011, 0.007, 3), (0.2, 0.02, 9)):
+        fresh = link_loads(q, dq, ddq, cfg, width, 2e9, stations, thickness)
+        shared = link_loads(q, dq, ddq, cfg, width, 2e9, stations, thickness, motion=motion)
+        for name in ("bending_moment", "axial_force", "shear_force", "end_deflection",
+                     "end_slope", "tip_deflection_in_world", "joint_effort", "joint_force",
+                     "out_of_plane_moment", "layer_y"):
+            a, b = getattr(fresh, name), getattr(shared, name)
+            assert a.shape == b.shape and a.tobytes() == b.tobytes(), name
+    # and the motion is the arm's: joint 2..6 and tip positions of the forward kinematics
+    L = np.asarray(cfg.robot.lengths)
+    th = np.cumsum(q[:, 1:], axis=1)
+    tip_x = np.sum(L * np.cos(th), axis=1)
+    tip_z = q[:, 0] + np.sum(L * np.sin(th), axis=1)
+    np.testing.assert_allclose(motion.p_joint[:, 5], np.stack([tip_x, tip_z], axis=-1),
+                               rtol=0, atol=1e-12)
+
+
+def test_arm_motion_refuses_mismatched_shapes(paper_cfg):
+    with pytest.raises(ValueError, match="must be"):
+        arm_motion(np.zeros((3, 6)), np.zeros((2, 6)), np.zeros((3, 6)), paper_cfg)
