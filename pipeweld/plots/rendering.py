@@ -22,6 +22,9 @@ FORMATS = ("png", "pdf", "svg")
 
 # Metadata that would differ between runs (creation dates), removed.
 _NO_DATE = {"png": None, "pdf": {"CreationDate": None}, "svg": {"Date": None}}
+#: zlib level of the PNGs: 1 encodes a 1200 x 900 diagram in ~60 % of the time of
+#: Pillow's default 6 for files ~8 % larger (the pixels are the same).
+PNG_COMPRESS_LEVEL = 1
 
 
 def new_figure(size: tuple[float, float]) -> Figure:
@@ -56,5 +59,9 @@ def figure_bytes(fig: Figure, fmt: str = "png") -> bytes:
         FigureCanvasAgg(fig)
     buf = io.BytesIO()
     with matplotlib.rc_context({"svg.hashsalt": "pipeweld", "path.simplify": True}):
-        fig.savefig(buf, format=fmt, dpi=DPI, metadata=_NO_DATE[fmt])
+        if fmt == "png":
+            pil_kwargs = {"compress_level": PNG_COMPRESS_LEVEL}
+            fig.savefig(buf, format=fmt, dpi=DPI, metadata=_NO_DATE[fmt], pil_kwargs=pil_kwargs)
+        else:
+            fig.savefig(buf, format=fmt, dpi=DPI, metadata=_NO_DATE[fmt])
     return buf.getvalue()
