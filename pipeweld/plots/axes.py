@@ -10,7 +10,7 @@ ramps. Tick labels are plain numbers: no offset, no ×10ⁿ multiplier.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import NDArray
@@ -68,10 +68,15 @@ def si_unit(values: Array, unit: str, t: Array, ramp_time: float) -> tuple[float
 
 def shade_ramps(ax: Any, t_start: float, t_end: float, ramp_time: float) -> None:
     """Shade [t_start, t_start + ramp_time] and [t_end - ramp_time, t_end] (grey, behind)."""
+    from matplotlib.collections import PolyCollection
+
     if ramp_time <= 0.0:
         return
-    for lo, hi in ((t_start, t_start + ramp_time), (t_end - ramp_time, t_end)):
-        ax.axvspan(lo, hi, color="0.85", lw=0, zorder=0, gid=RAMP_GID)
+    spans = [[(lo, 0.0), (lo, 1.0), (hi, 1.0), (hi, 0.0)]
+             for lo, hi in ((t_start, t_start + ramp_time), (t_end - ramp_time, t_end))]
+    ax.add_collection(PolyCollection(spans, facecolors="0.85", edgecolors="none", linewidths=0,
+                                     zorder=0, gid=RAMP_GID, transform=ax.get_xaxis_transform()),
+                      autolim=False)
 
 
 def plain_ticks(ax: Any) -> None:
@@ -81,6 +86,48 @@ def plain_ticks(ax: Any) -> None:
     formatter = ScalarFormatter(useOffset=False)
     formatter.set_scientific(False)
     ax.yaxis.set_major_formatter(formatter)
+
+
+def fix_ticks_in_view(axis: Any, nbins: int | Literal["auto"] = "auto") -> Array:
+    """Fix an axis's major ticks to the ones matplotlib's default locator draws in its view.
+
+    The default locator (``MaxNLocator`` with the ``AutoLocator`` steps) also returns
+    one location beyond each end of the view, which matplotlib turns into a tick object
+    with its lines and labels and then leaves undrawn; on a diagram of six panels those
+    are a fifth of the ticks. This computes the locations once, keeps those inside the
+    view (with matplotlib's tolerance of 1e-10 of its width) and fixes them, so the same
+    ticks are drawn and only they are built. On shared axes the one call fixes the ticks
+    of all of them. Call it when the view is final (after the data and the limits are
+    set, without an aspect still to apply).
+
+    Args:
+        axis: a matplotlib ``XAxis`` or ``YAxis`` on a linear scale.
+        nbins: the locator's ``nbins`` (``"auto"``: from the axis length, as the default).
+
+    Returns:
+        The tick locations, in data units, ascending.
+    """
+    from matplotlib.ticker import FixedLocator, MaxNLocator
+
+    locator = MaxNLocator(nbins, steps=[1, 2, 2.5, 5, 10])
+    locator.set_axis(axis)
+    lo, hi = sorted(axis.get_view_interval())
+    locs = np.asarray(locator.tick_values(lo, hi), dtype=float)
+    tol = 1e-10 * (hi - lo)
+    locs = locs[(locs >= lo - tol) & (locs <= hi + tol)]
+    axis.set_major_locator(FixedLocator(locs))
+    return locs
+
+
+def fix_equal_aspect_ticks(ax: Any) -> None:
+    """:func:`fix_ticks_in_view` on both axes of an equal-aspect Axes, its box applied first.
+
+    ``apply_aspect`` shrinks the box as the draw would (the automatic number of ticks
+    depends on the box); call it when the limits are final.
+    """
+    ax.apply_aspect()
+    fix_ticks_in_view(ax.xaxis)
+    fix_ticks_in_view(ax.yaxis)
 
 
 def scale_to_steady_part(ax: Any, t: Array, values: Array, ramp_time: float, unit: str) -> None:

@@ -40,6 +40,8 @@ from pipeweld.config import Config
 from pipeweld.exceptions import ConfigError, OutputPathError
 from pipeweld.files import atomic_write_bytes
 from pipeweld.plots.axes import (
+    fix_equal_aspect_ticks,
+    fix_ticks_in_view,
     plain_ticks,
     round_off_level,
     scale_to_steady_part,
@@ -148,6 +150,9 @@ def joint_figure(series: JointSeries) -> Figure:
             ax.grid(True, alpha=0.3)
     for col in range(2):
         axes[2, col].set_xlabel("time t [s]")
+    for ax in axes.ravel():  # the views are final: build only the ticks that are drawn
+        fix_ticks_in_view(ax.yaxis)
+    fix_ticks_in_view(axes[0, 0].xaxis)  # shared by the six panels
     name = "plinth (prismatic) q1" if k == 1 else f"joint {k} (revolute)"
     fig.suptitle(f"{name}: motion and the force and torque through the joint (world frame)\n"
                  f"grey: the {series.ramp_time:g} s start and stop ramps; axes scaled to the "
@@ -183,6 +188,7 @@ def overview_poses_figure(data: OverviewData, cfg: Config, poses: int = STROBE_P
     ax.legend(loc="upper left", fontsize="small")
     ax.set_title(f"The arm at {len(idx)} moments of the weld, coloured by time "
                  "(tip ×; seam circle dashed over the tip path)")
+    fix_equal_aspect_ticks(ax)
     return fig
 
 
@@ -204,6 +210,8 @@ def clearance_figure(data: Any, cfg: Config) -> Figure:
     ax.grid(True, alpha=0.3)
     ax.legend()
     ax.set_title("Clearance against the seam angle")
+    fix_ticks_in_view(ax.xaxis)
+    fix_ticks_in_view(ax.yaxis)
     return fig
 
 
@@ -241,6 +249,7 @@ def tip_path_figure(data: Any, cfg: Config) -> Figure:
     ax.set_ylabel("tip z [m]")
     ax.legend(loc="lower left", fontsize="small")
     ax.set_title("Tip path (XY graph)")
+    fix_equal_aspect_ticks(ax)
     ax1 = fig.add_subplot(grid[0, 1])
     _error_panel(ax1, phi, err, "radial error", [(1e-3, "mm"), (1e-6, "µm")], "C3",
                  round_off_level(rs))
@@ -248,6 +257,7 @@ def tip_path_figure(data: Any, cfg: Config) -> Figure:
     _error_panel(ax2, phi, np.degrees(tool), "tool-angle error", [(1.0, "deg"), (1e-3, "millideg")],
                  "C2", np.degrees(round_off_level(2.0 * math.pi)))
     ax2.set_xlabel("seam angle φ [deg]")
+    fix_ticks_in_view(ax2.xaxis)  # shared by the two error panels
     return fig
 
 
@@ -269,6 +279,7 @@ def _error_panel(ax: Any, phi: Array, err: Array, name: str, units: list[tuple[f
     plain_ticks(ax)
     ax.set_ylabel(f"{name} [{unit}]")
     ax.grid(True, alpha=0.3)
+    fix_ticks_in_view(ax.yaxis)
 
 
 def structure_figure(check: Any) -> Figure:
@@ -292,6 +303,8 @@ def structure_figure(check: Any) -> Figure:
     ax2.set_xlabel("time t [s]")
     ax2.legend()
     ax2.grid(True, alpha=0.3, which="both")
+    fix_ticks_in_view(ax1.yaxis)
+    fix_ticks_in_view(ax1.xaxis)  # shared with the (log-scale) deflection panel
     fig.suptitle(f"Links 2..6, {m.label}, {check.width * 1e3:.1f} x {check.thickness * 1e3:.1f} mm")
     return fig
 

@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
+from pipeweld.plots.axes import fix_equal_aspect_ticks, fix_ticks_in_view
 from pipeweld.plots.rendering import figure_bytes, new_figure
 from pipeweld.simulation.seam_errors import STANDOFF_TOLERANCE
 
@@ -124,6 +125,8 @@ def verification_xy_figure(data: VerificationXY) -> Figure:
     )
     ax_err.legend(loc="upper right", fontsize=7)
     ax_err.grid(True, alpha=0.3)
+    fix_equal_aspect_ticks(ax)  # build only the ticks that are drawn (see pipeweld.plots.axes)
+    fix_ticks_in_view(ax_err.xaxis)
     return fig
 
 

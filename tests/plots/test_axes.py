@@ -10,7 +10,14 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from pipeweld.plots.axes import RAMP_GID, round_off_level, si_unit, steady_mask
+from pipeweld.plots.axes import (
+    RAMP_GID,
+    fix_equal_aspect_ticks,
+    fix_ticks_in_view,
+    round_off_level,
+    si_unit,
+    steady_mask,
+)
 from pipeweld.plots.diagrams import JointSeries, joint_figure, tip_path_figure
 
 RAMP = 2.0  # [s]
@@ -46,18 +53,18 @@ def drawn():
 def test_ramp_shading_spans_exactly_the_ramps(drawn):
     _, fig, _ = drawn
     for ax in fig.axes:
-        spans = sorted(_x_span(p) for p in ax.patches if p.get_gid() == RAMP_GID)
+        (shading,) = [c for c in ax.collections if c.get_gid() == RAMP_GID]
+        spans = sorted(_x_span(path) for path in shading.get_paths())
         assert spans == [(0.0, RAMP), (T - RAMP, T)]
+        # full height: the spans are in the blended (data x, axes y) coordinates
+        assert shading.get_transform() == ax.get_xaxis_transform()
+        for path in shading.get_paths():
+            assert sorted({float(y) for y in path.vertices[:, 1]}) == [0.0, 1.0]
 
 
-def _x_span(patch) -> tuple[float, float]:
-    """(x_min, x_max) of an axvspan patch in data units.
-
-    matplotlib >= 3.9 draws axvspan as a Rectangle, 3.8 as a Polygon; both are a
-    path under a patch transform, in the axis's blended (data x) coordinates.
-    """
-    x = patch.get_patch_transform().transform(patch.get_path().vertices)[:, 0]
-    return float(x.min()), float(x.max())
+def _x_span(path) -> tuple[float, float]:
+    """(x_min, x_max) of a shading polygon in data units."""
+    return float(path.vertices[:, 0].min()), float(path.vertices[:, 0].max())
 
 
 def test_no_offset_text_and_tick_labels_are_the_tick_values(drawn):
@@ -140,3 +147,56 @@ def test_tip_path_states_round_off_and_plots_real_errors_in_micrometres(paper_cf
 def test_round_off_level_is_a_thousand_ulps():
     assert round_off_level(4.0) == pytest.approx(1000 * 4.0 * 2.0**-52)
     assert round_off_level(-2.0 * math.pi) > 0.0
+
+
+def _default_ticks_drawn(axis) -> list[float]:
+    """The major tick locations matplotlib's default locator draws: its locations inside
+    the view (with matplotlib's 1e-10 tolerance), on an axis that still has it."""
+    lo, hi = sorted(axis.get_view_interval())
+    tol = 1e-10 * (hi - lo)
+    return [float(x) for x in axis.get_majorticklocs() if lo - tol <= x <= hi + tol]
+
+
+@pytest.mark.parametrize("limits", [(0.0, 1.0), (-0.0157, 0.0213), (19.33158, 19.33243),
+                                    (-1053.0, 437.0), (-3.0, 643.0)])
+def test_fixed_ticks_are_the_default_ones_in_view_and_only_they_are_built(limits):
+    from matplotlib.ticker import AutoLocator, FixedLocator
+
+    from pipeweld.plots.rendering import new_figure
+
+    fig = new_figure((12.0, 9.0))
+    ref, ax = fig.subplots(1, 2)
+    for a in (ref, ax):
+        a.set_ylim(*limits)
+        a.set_xlim(*limits)
+    for ref_axis, axis in ((ref.yaxis, ax.yaxis), (ref.xaxis, ax.xaxis)):
+        assert isinstance(ref_axis.get_major_locator(), AutoLocator)
+        expected = _default_ticks_drawn(ref_axis)
+        locs = fix_ticks_in_view(axis)
+        assert isinstance(axis.get_major_locator(), FixedLocator)
+        np.testing.assert_allclose(locs, expected, rtol=0, atol=1e-12 * max(map(abs, limits)))
+        beyond = len(ref_axis.get_majorticklocs()) - len(expected)
+        assert beyond == (0 if limits == (0.0, 1.0) else 2)  # none when the ends are ticks
+    fig.canvas.draw()
+    for ref_axis, axis in ((ref.yaxis, ax.yaxis), (ref.xaxis, ax.xaxis)):
+        drawn = [t.get_text() for t in axis.get_ticklabels()]
+        assert drawn == [t.get_text() for t in ref_axis.get_ticklabels()
+                         if t.get_text() in drawn]  # the same labels, in order
+        assert len(axis.majorTicks) == len(axis.get_majorticklocs())  # no tick built in vain
+        assert len(ref_axis.majorTicks) == len(ref_axis.get_majorticklocs())
+
+
+def test_equal_aspect_ticks_are_those_of_the_shrunk_box():
+    """The automatic tick count depends on the box, which the aspect shrinks at draw time."""
+    from pipeweld.plots.rendering import new_figure
+
+    fig = new_figure((10.0, 4.0))
+    ref, ax = fig.subplots(1, 2)
+    for a in (ref, ax):
+        a.plot([0.0, 7.3], [-0.4, 1.1])
+        a.set_aspect("equal")
+    fix_equal_aspect_ticks(ax)
+    fig.canvas.draw()  # the reference's box and view are final only now
+    np.testing.assert_allclose(ax.get_xticks(), _default_ticks_drawn(ref.xaxis), atol=1e-12)
+    np.testing.assert_allclose(ax.get_yticks(), _default_ticks_drawn(ref.yaxis), atol=1e-12)
+    np.testing.assert_allclose(ax.get_position().size, ref.get_position().size, rtol=1e-12)
