@@ -119,6 +119,38 @@ def fix_ticks_in_view(axis: Any, nbins: int | Literal["auto"] = "auto") -> Array
     return locs
 
 
+def bare_x_ticks(ax: Any, locs: Array, grid_alpha: float) -> None:
+    """Tick marks and grid lines at ``locs`` on an x axis whose labels are hidden, as two artists.
+
+    The upper panels of a ``sharex`` column hide their x tick labels; matplotlib would
+    still build a tick object (two lines, a grid line and two labels) per location. This
+    turns the axis's own ticks off, which builds none of them, and draws the same marks
+    (``xtick.major.*`` and ``xtick.direction`` of the rc) and grid lines (``grid.*``)
+    with one line each: the same pixels.
+
+    Args:
+        ax: a matplotlib Axes on a linear x scale.
+        locs: (N,) tick locations in data units, e.g. from :func:`fix_ticks_in_view`.
+        grid_alpha: opacity of the grid lines (as given to ``Axes.grid``).
+    """
+    import matplotlib as mpl
+    from matplotlib.lines import Line2D
+    from matplotlib.markers import TICKDOWN, TICKUP
+
+    ax.tick_params(axis="x", which="major", bottom=False, top=False, labelbottom=False,
+                   labeltop=False, gridOn=False)
+    x = np.asarray(locs, dtype=float)
+    rc = mpl.rcParams
+    gx = np.column_stack([x, x, np.full_like(x, np.nan)]).ravel()
+    gy = np.tile([0.0, 1.0, np.nan], len(x))
+    ax.add_line(Line2D(gx, gy, color=rc["grid.color"], alpha=grid_alpha, lw=rc["grid.linewidth"],
+                       ls=rc["grid.linestyle"], transform=ax.get_xaxis_transform(), zorder=1.5))
+    marker: Any = TICKDOWN if rc["xtick.direction"] == "out" else TICKUP  # "out" or "in"
+    ax.add_line(Line2D(x, np.zeros_like(x), ls="none", marker=marker, color=rc["xtick.color"],
+                       ms=rc["xtick.major.size"], mew=rc["xtick.major.width"], clip_on=False,
+                       transform=ax.get_xaxis_transform(), zorder=1.5))
+
+
 def fix_equal_aspect_ticks(ax: Any) -> None:
     """:func:`fix_ticks_in_view` on both axes of an equal-aspect Axes, its box applied first.
 

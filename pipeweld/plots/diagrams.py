@@ -40,6 +40,7 @@ from pipeweld.config import Config
 from pipeweld.exceptions import ConfigError, OutputPathError
 from pipeweld.files import atomic_write_bytes
 from pipeweld.plots.axes import (
+    bare_x_ticks,
     fix_equal_aspect_ticks,
     fix_ticks_in_view,
     plain_ticks,
@@ -62,6 +63,8 @@ Array = NDArray[np.float64]
 JOINT_FIGSIZE = (12.0, 9.0)
 OVERVIEW_FIGSIZE = (10.0, 8.0)
 STROBE_POSES = 12
+#: Opacity of the grid lines of the joint diagrams.
+GRID_ALPHA = 0.3
 #: A task: figure maker and its arguments, ``make(*args) -> Figure``.
 FigureTask = tuple[Callable[..., Any], tuple[Any, ...]]
 
@@ -147,12 +150,14 @@ def joint_figure(series: JointSeries) -> Figure:
             ax.plot(t, values, color="C0" if col == 0 else "C3", lw=1.2)
             scale_to_steady_part(ax, t, values, series.ramp_time, unit)
             ax.set_ylabel(f"{name} [{unit}]")
-            ax.grid(True, alpha=0.3)
+            ax.grid(True, alpha=GRID_ALPHA)
     for col in range(2):
         axes[2, col].set_xlabel("time t [s]")
     for ax in axes.ravel():  # the views are final: build only the ticks that are drawn
         fix_ticks_in_view(ax.yaxis)
-    fix_ticks_in_view(axes[0, 0].xaxis)  # shared by the six panels
+    t_ticks = fix_ticks_in_view(axes[0, 0].xaxis)  # shared by the six panels
+    for ax in axes[:2].ravel():  # no x labels: marks and grid lines without tick objects
+        bare_x_ticks(ax, t_ticks, GRID_ALPHA)
     name = "plinth (prismatic) q1" if k == 1 else f"joint {k} (revolute)"
     fig.suptitle(f"{name}: motion and the force and torque through the joint (world frame)\n"
                  f"grey: the {series.ramp_time:g} s start and stop ramps; axes scaled to the "

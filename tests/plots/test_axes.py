@@ -12,6 +12,7 @@ import pytest
 
 from pipeweld.plots.axes import (
     RAMP_GID,
+    bare_x_ticks,
     fix_equal_aspect_ticks,
     fix_ticks_in_view,
     round_off_level,
@@ -200,3 +201,30 @@ def test_equal_aspect_ticks_are_those_of_the_shrunk_box():
     np.testing.assert_allclose(ax.get_xticks(), _default_ticks_drawn(ref.xaxis), atol=1e-12)
     np.testing.assert_allclose(ax.get_yticks(), _default_ticks_drawn(ref.yaxis), atol=1e-12)
     np.testing.assert_allclose(ax.get_position().size, ref.get_position().size, rtol=1e-12)
+
+
+def test_bare_x_ticks_draw_the_pixels_of_matplotlibs_ticks_without_building_them():
+    """Two identical sharex columns, one with matplotlib's ticks (labels hidden by sharex),
+    one with bare_x_ticks: the rendered images are the same, pixel for pixel."""
+    from matplotlib.image import imread
+
+    from pipeweld.plots.rendering import figure_bytes, new_figure
+
+    def column(bare):
+        fig = new_figure((4.0, 5.0))
+        top, bottom = fig.subplots(2, 1, sharex=True)
+        for ax in (top, bottom):
+            ax.plot([-3.0, 643.0], [0.2, 0.9], color="C3")
+            ax.grid(True, alpha=0.3)
+        locs = fix_ticks_in_view(bottom.xaxis)
+        if bare:
+            bare_x_ticks(top, locs, 0.3)
+        fig.canvas.draw()
+        return fig, top, locs
+
+    import io
+
+    (ref, ref_top, locs), (new, new_top, _) = column(False), column(True)
+    assert len(new_top.xaxis.majorTicks) == 1 < len(ref_top.xaxis.majorTicks) == len(locs) == 4
+    images = [imread(io.BytesIO(figure_bytes(fig, "png"))) for fig in (ref, new)]
+    np.testing.assert_array_equal(images[0], images[1])
