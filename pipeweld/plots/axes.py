@@ -6,6 +6,10 @@ be many times the steady values; drawn to scale, they would flatten the steady w
 into a line. :func:`scale_to_steady_part` scales an axis to the samples between the
 ramps and marks each clipped extreme with its value; :func:`shade_ramps` shades the
 ramps. Tick labels are plain numbers: no offset, no ×10ⁿ multiplier.
+
+Ticks cost most of a diagram's drawing time (a tick object is two lines, a grid line
+and two labels): :func:`fix_ticks_in_view` builds only the ticks matplotlib draws, and
+:func:`bare_x_ticks` draws the label-less ticks of a shared x axis as two lines.
 """
 
 from __future__ import annotations
