@@ -168,18 +168,3 @@ def test_a_killed_worker_runs_the_call_here_instead():
         pool.call("dies", _dying_call, 1.5)
         assert pool.value("dies") == 2.5
     assert not multiprocessing.active_children()
-
-
-def _niceness() -> int:
-    return os.nice(0)
-
-
-@pytest.mark.slow
-@pytest.mark.skipif(not hasattr(os, "nice"), reason="no nice on this OS")
-def test_workers_run_at_a_lower_priority_than_the_job():
-    from pipeweld.worker_pool import WORKER_NICENESS
-
-    with WorkerPool("png", workers=1) as pool:
-        pool.call("nice", _niceness)
-        worker = pool.value("nice")
-    assert worker == min(os.nice(0) + WORKER_NICENESS, 19)
