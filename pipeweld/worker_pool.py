@@ -28,7 +28,6 @@ the results, or raises the error, of the code without a pool.
 from __future__ import annotations
 
 import importlib
-import os
 import traceback
 from collections.abc import Callable, Sequence
 from concurrent.futures import Future, ProcessPoolExecutor
@@ -44,8 +43,6 @@ from pipeweld.plots.diagrams import FigureTask, check_format, render_task
 #: with it, one running the verification while the other renders figures, then both
 #: rendering (measured, benchmarks/bench_weld.py).
 DEFAULT_WORKERS = 2
-#: How much lower the workers' scheduling priority is than the job's (Unix ``nice``).
-WORKER_NICENESS = 5
 
 
 @dataclass(frozen=True)
@@ -75,15 +72,7 @@ def _call_portably(func: Callable[..., Any], args: tuple[Any, ...]) -> Any:
 
 
 def _warm_up(preload: tuple[str, ...]) -> None:
-    """Import matplotlib, load the font and import ``preload`` in a fresh worker.
-
-    The worker first lowers its own priority by :data:`WORKER_NICENESS` (where the OS
-    has ``nice``): while the parent plans, its imports then take the idle core rather
-    than the planner's.
-    """
-    nice = getattr(os, "nice", None)
-    if nice is not None:
-        nice(WORKER_NICENESS)
+    """Import matplotlib, load the font and import ``preload`` in a fresh worker."""
     from pipeweld.plots.rendering import figure_bytes, new_figure
 
     fig = new_figure((1.0, 1.0))
