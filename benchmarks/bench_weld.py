@@ -12,12 +12,11 @@ the imports, each stage's share, the planner's share.
 Then the diagrams (issue 11 item 8): the old rendering path, i.e. pipeweld/plots/diagrams.py
 as of commit 82f5f45 (read with ``git show`` and loaded as a module, so the baseline is the
 code that shipped, measured in this same run on the same trajectory), against the new one
-rendered in this process and by a WorkerPool of 1 and 2 (the job's default) worker
+rendered in this process and by a FigurePool of 1 (the job's default) and 2 worker
 processes (cold: includes starting the workers; warm: a second batch in the same pool).
 Last, the full ``pipeweld weld`` (diagrams, verification, animation) as a subprocess,
 end to end with the imports, against the 5 s target, with its "diagrams" stage (the
-job's wait for the figures after the verification and the animation); then the same job
-with 0 (the baseline: every stage in one process), 1 and 2 pool workers, in this run.
+job's wait for the figures after the verification and the animation).
 
 Run: ``.venv/bin/python benchmarks/bench_weld.py [--runs N] [--no-full] [--no-diagrams]``.
 """
@@ -68,28 +67,6 @@ def _full_cli_run(out: Path) -> tuple[float, dict[str, float]]:
     return wall, json.loads((out / "summary.json").read_text())["timings"]
 
 
-_JOB_CODE = """
-import sys
-from pipeweld.cli import Progress
-from pipeweld.config import load_config
-from pipeweld.job import run_weld, write_weld_outputs
-progress = Progress(quiet=True)
-result = run_weld(load_config(), progress, plot_format="png", animation=True,
-                  plot_workers=int(sys.argv[2]))
-write_weld_outputs(result, sys.argv[1])
-"""
-
-
-def _full_job_run(out: Path, workers: int) -> float:
-    """The CLI's weld job in a fresh interpreter with ``workers`` pool workers: wall [s].
-
-    ``workers=0`` is the baseline: every stage in one process, one after the other.
-    """
-    start = time.perf_counter()
-    subprocess.run([sys.executable, "-c", _JOB_CODE, str(out), str(workers)], check=True)
-    return time.perf_counter() - start
-
-
 def _old_diagrams_module() -> types.ModuleType | None:
     """pipeweld/plots/diagrams.py of commit 82f5f45 as a module, or None without git."""
     try:
@@ -113,8 +90,8 @@ def _diagram_rows() -> list[tuple[str, float]]:
     from pipeweld.config import load_config
     from pipeweld.job import run_weld
     from pipeweld.plots.diagrams import diagram_tasks, render_diagrams
+    from pipeweld.plots.figure_pool import FigurePool
     from pipeweld.plots.rendering import figure_bytes, new_figure
-    from pipeweld.worker_pool import WorkerPool
 
     cfg = load_config(None, {"verify.enabled": False})
     result = run_weld(cfg)
@@ -129,13 +106,13 @@ def _diagram_rows() -> list[tuple[str, float]]:
                  _timed(render_diagrams, traj, cfg, "png", structure)[0]))
     tasks = diagram_tasks(traj, cfg, structure)
 
-    def pooled(pool: WorkerPool) -> dict[str, bytes]:
+    def pooled(pool: FigurePool) -> dict[str, bytes]:
         pool.submit_all(tasks)
         return pool.results()
 
     for workers in (1, 2):
         start = time.perf_counter()
-        with WorkerPool("png", workers=workers) as pool:
+        with FigurePool("png", workers=workers) as pool:
             pooled(pool)
             rows.append((f"new diagrams, {workers} worker(s), cold (with start)",
                          time.perf_counter() - start))
@@ -149,7 +126,6 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--no-full", action="store_true", help="skip the full `pipeweld weld`")
     parser.add_argument("--no-diagrams", action="store_true", help="skip the diagram timings")
     args = parser.parse_args(argv)
-    from pipeweld.worker_pool import DEFAULT_WORKERS
 
     with tempfile.TemporaryDirectory(prefix="bench_weld.") as tmp:
         out = Path(tmp) / "paper"
@@ -157,9 +133,6 @@ def main(argv: list[str] | None = None) -> int:
         runs = [_issue5_run(out) for _ in range(max(args.runs, 1))]
         diagrams = [] if args.no_diagrams else _diagram_rows()
         full = None if args.no_full else _full_cli_run(Path(tmp) / "full")
-        pools = {} if args.no_full else {
-            w: statistics.median(_full_job_run(Path(tmp) / f"pool{w}.{i}", w) for i in range(3))
-            for w in (0, 1, 2)}
 
     walls = [w for w, _ in runs]
     names = list(runs[0][1])
@@ -206,13 +179,6 @@ def main(argv: list[str] | None = None) -> int:
               f"{DIAGRAMS_TARGET_S:10.1f} {d / DIAGRAMS_TARGET_S:7.3f}")
         for name in ("plan weld path", "structural check", "verification", "animation"):
             print(f"{'  its ' + name:44s} {stages.get(name, float('nan')):9.3f}")
-        print()
-        print(f"{'weld job by pool workers (median of 3)':44s} {'time [s]':>9s} "
-              f"{'0 / this':>10s}")
-        for workers, seconds in pools.items():
-            label = "0 workers: every stage in one process" if workers == 0 else \
-                f"{workers} worker(s){' (default)' if workers == DEFAULT_WORKERS else ''}"
-            print(f"{label:44s} {seconds:9.3f} {pools[0] / seconds:10.2f}")
     return 0
 
 

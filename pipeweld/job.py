@@ -52,6 +52,7 @@ from pipeweld.planning.planner import plan_weld_path
 from pipeweld.planning.torque_bound import torque_bound
 from pipeweld.plots.closest_poses import closest_poses_figure
 from pipeweld.plots.diagrams import diagram_tasks, structure_task
+from pipeweld.plots.figure_pool import DEFAULT_WORKERS, FigurePool
 from pipeweld.plots.rendering import figure_bytes
 from pipeweld.plots.verification_plot import verification_xy_data, verification_xy_figure
 from pipeweld.reports.collision_report import HEADING as COLLISION_HEADING
@@ -84,7 +85,6 @@ from pipeweld.simulation.verification import run_verification
 from pipeweld.sizing.motors import size_motors
 from pipeweld.sizing.mounted_motors import check_mounted, links_summary, mounted_names
 from pipeweld.sizing.structure import check_structure
-from pipeweld.worker_pool import DEFAULT_WORKERS, WorkerPool
 
 Array = NDArray[np.float64]
 
@@ -191,13 +191,12 @@ def run_weld(
 ) -> WeldResult:
     """Run the weld job on ``cfg``: every stage, no file written.
 
-    With a ``plot_format``, a :class:`pipeweld.worker_pool.WorkerPool` of ``plot_workers``
-    processes is started first: its workers build the robot model and the workcell URDF
-    while this process plans the weld, then (once the dynamics are done) run the
-    verification and render the diagrams while this process checks collisions, sizes the
-    motors and links and builds the animation. The "robot model", "workcell urdf",
-    "verification" and "diagrams" timings are then the waits for them. The results do not
-    depend on ``plot_workers``.
+    The diagrams are rendered by a :class:`pipeweld.plots.figure_pool.FigurePool` of
+    ``plot_workers`` processes, started first (they import matplotlib while this
+    process plans the weld) and fed once the dynamics are done, so that they render
+    while this process sizes the motors and links, runs the verification and builds the
+    animation; the "diagrams" timing is the wait for them after that. The results do not depend on
+    ``plot_workers``.
 
     Args:
         cfg: the configuration.
@@ -208,8 +207,7 @@ def run_weld(
         plot_format: format of the diagrams in ``plots/`` (``png``, ``pdf``, ``svg``);
             ``None`` (the default) renders none; the CLI asks for png.
         animation: also build ``animation.html`` (the CLI does).
-        plot_workers: worker processes of the pool (with ``plot_format``); 0 runs their work
-            in this process.
+        plot_workers: processes rendering the diagrams; 0 renders them in this process.
         load_robot: builds the robot model of ``cfg``; ``None`` is
             :func:`pipeweld.robot.model.load_model` (a sweep passes its worker's cache).
         export: also resample the weld for controllers and ROS 2 (``ros/``,
@@ -235,23 +233,23 @@ def run_weld(
     with ExitStack() as stack:
         pool = None
         if plot_format is not None:
-            pool = stack.enter_context(WorkerPool(plot_format, plot_workers, _PRELOAD))
-        robot, workcell, path = _model_and_plan(cfg, run, pool, plan, load_robot)
+            pool = stack.enter_context(FigurePool(plot_format, plot_workers))
+        plan = plan_weld_path if plan is None else plan
+        robot = run.stage("robot model", load_model if load_robot is None else load_robot, cfg)
+        workcell = run.stage("workcell urdf", render_workcell_urdf, cfg)
+        path = long("plan weld path", plan, cfg)
         bound = None
         if path.ladder is not None:  # a path from pipeweld's search (not a stand-in)
             bound = run.stage("torque bound", torque_bound, path.ladder)
         joints = run.stage("joint trajectory", joint_trajectory, path.joint_path, law, t)
         traj = run.stage("dynamics", weld_trajectory, joints, robot.model, cfg)
-        verify = cfg.verify.enabled
-        if pool is not None:  # the workers verify and render while this process goes on
-            if verify:  # first: the longest piece of work
-                pool.call("verification", run_verification, cfg, robot.model, path.joint_path,
-                          law)
+        if pool is not None:  # the workers render while this process goes on
             run.stage("diagram tasks", pool.submit_all, diagram_tasks(traj, cfg))
         collision = run.stage(
             "3-D collision check", workcell_collision_check, cfg, workcell, traj.q, traj.t,
             traj.phi,
         )
+
         motors = run.stage("motor sizing", size_motors, traj, cfg)
         mounted = None
         if cfg.motors.include_masses and not cfg.robot.actuators:
@@ -260,6 +258,14 @@ def run_weld(
         structure = run.stage("structural check", check_structure, traj, cfg)
         if pool is not None:
             pool.submit_all(structure_task(structure))
+        verification = None
+        if cfg.verify.enabled:
+            verification = long(
+                "verification", run_verification, cfg, robot.model, path.joint_path, law
+            )
+            if pool is not None:
+                data = verification_xy_data(verification, cfg.pipe.radius)
+                pool.submit("verification_xy", (verification_xy_figure, (data,)))
         exports: dict[str, str | bytes] = {}
         if export:
             motion = WeldMotion(path.joint_path, law)
@@ -269,15 +275,6 @@ def run_weld(
         page = None
         if animation:
             page = run.stage("animation", animation_html, cfg, traj.t, traj.q, robot.urdf)
-        verification = None
-        if verify and pool is not None:
-            verification = long("verification", pool.value, "verification")
-            data = verification_xy_data(verification, cfg.pipe.radius)
-            pool.submit("verification_xy", (verification_xy_figure, (data,)))
-        elif verify:
-            verification = long(
-                "verification", run_verification, cfg, robot.model, path.joint_path, law
-            )
         plots = {} if pool is None else long("diagrams", pool.results)
     summary = run.stage("summary", weld_summary, cfg, path, law, traj, dict(run.timings))
     summary["torque_bound"] = (
@@ -314,41 +311,6 @@ def run_weld(
         animation_html=page,
         exports=exports,
     )
-
-
-#: What the job's workers import while the planner runs: the modules of its calls.
-_PRELOAD = ("pinocchio", "pipeweld.robot.model", "pipeweld.simulation.verification")
-
-
-def _model_and_plan(
-    cfg: Config,
-    run: StageRunner,
-    pool: WorkerPool | None,
-    plan: Callable[[Config], Any] | None,
-    load_robot: Callable[[Config], RobotModel] | None,
-) -> tuple[RobotModel, str, Any]:
-    """The robot model, the workcell URDF and the planned path of ``cfg``.
-
-    With a pool, the model and the workcell URDF are built by its workers while this
-    process plans (the planner needs neither); their stages then time the wait. A bad
-    model setting is still reported before a planner failure, as without a pool.
-    """
-    plan = plan_weld_path if plan is None else plan
-    if pool is None or load_robot is not None:  # a sweep's cache stays in its process
-        robot = run.stage("robot model", load_model if load_robot is None else load_robot, cfg)
-        workcell = run.stage("workcell urdf", render_workcell_urdf, cfg)
-        return robot, workcell, getattr(run, "long_stage", run.stage)("plan weld path", plan, cfg)
-    pool.call("robot model", load_model, cfg)
-    pool.call("workcell urdf", render_workcell_urdf, cfg)
-    try:
-        path = getattr(run, "long_stage", run.stage)("plan weld path", plan, cfg)
-    except Exception:
-        pool.value("robot model")  # raises the model's error instead, if it has one
-        pool.value("workcell urdf")
-        raise
-    robot = run.stage("robot model", pool.value, "robot model")
-    workcell = run.stage("workcell urdf", pool.value, "workcell urdf")
-    return robot, workcell, path
 
 
 def _size_with_masses(cfg: Config, joints: Any, motors: Any,

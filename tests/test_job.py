@@ -408,50 +408,12 @@ def test_figures_in_workers_equal_figures_in_process(fast_cfg):
 
 
 @pytest.mark.slow
-def test_model_and_verification_in_workers_equal_this_process(fast_cfg):
-    """The pool's workers build the model and run the verification: the same numbers."""
-    plan = lambda _cfg: StandInWeldPath(StandInPath(_cfg))  # noqa: E731
-    pooled = run_weld(fast_cfg, plan=plan, plot_format="png", plot_workers=2)
-    local = run_weld(fast_cfg, plan=plan)  # no pool: every stage in this process
-    assert pooled.robot_urdf == local.robot_urdf and pooled.workcell_urdf == local.workcell_urdf
-    for run in ("closed_loop", "open_loop"):
-        a, b = getattr(pooled.verification, run), getattr(local.verification, run)
-        np.testing.assert_array_equal(a.simulation.q, b.simulation.q)
-        np.testing.assert_array_equal(a.standoff_error, b.standoff_error)
-    assert pooled.summary["verification"] == local.summary["verification"]
-    assert "plots/verification_xy.png" in pooled.plots
-    for stage in ("robot model", "workcell urdf", "verification", "diagrams"):
-        assert stage in pooled.timings
-
-
-def test_a_model_error_is_reported_before_a_failing_planner(fast_cfg, monkeypatch):
-    """With the model built by the pool, its error still wins over the planner's."""
-    import pipeweld.job
-    from pipeweld.exceptions import InfeasiblePath, ModelError
-    from pipeweld.worker_pool import WorkerPool
-
-    def failing_plan(_cfg):
-        raise InfeasiblePath("no path (stand-in)")
-
-    def bad_model(_cfg):
-        raise ModelError("stand-in model failure")
-
-    with WorkerPool("png", workers=0) as pool, pytest.raises(InfeasiblePath):
-        pipeweld.job._model_and_plan(fast_cfg, pipeweld.job._SilentStages(), pool,
-                                     failing_plan, None)  # the model is fine: the planner's
-    monkeypatch.setattr(pipeweld.job, "load_model", bad_model)
-    with WorkerPool("png", workers=0) as pool, pytest.raises(ModelError, match="stand-in"):
-        pipeweld.job._model_and_plan(fast_cfg, pipeweld.job._SilentStages(), pool,
-                                     failing_plan, None)
-
-
-@pytest.mark.slow
 def test_a_failing_figure_worker_fails_the_job_with_its_error(fast_cfg, monkeypatch, tmp_path):
     import multiprocessing
 
     import pipeweld.job
     from pipeweld.exceptions import ConfigError
-    from tests.test_worker_pool import failing_figure
+    from tests.plots.test_figure_pool import failing_figure
 
     tasks = pipeweld.job.diagram_tasks
     monkeypatch.setattr(pipeweld.job, "diagram_tasks",

@@ -8,6 +8,7 @@ __all__ = [
     "axes",
     "closest_poses",
     "diagrams",
+    "figure_pool",
     "phase_timeline",
     "rendering",
     "sweep_maps",

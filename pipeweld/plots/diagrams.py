@@ -20,7 +20,7 @@ and ``structure`` when a structural check is given (peak link stress and tip
 deflection against time).
 
 Each figure is built from small picklable inputs (:class:`JointSeries`,
-:class:`OverviewData`) so that :mod:`pipeweld.worker_pool` can render them in
+:class:`OverviewData`) so that :mod:`pipeweld.plots.figure_pool` can render them in
 worker processes; :func:`diagram_tasks` lists them, :func:`render_diagrams` renders
 them in this process. Only :func:`write_diagrams` writes files.
 """

@@ -1,4 +1,4 @@
-"""Tests of pipeweld.worker_pool: the same bytes as in this process, errors surface as the same
+"""Tests of plots.figure_pool: the same bytes as in this process, errors surface as the same
 exception, no worker outlives the pool."""
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import pytest
 
 from pipeweld.exceptions import ConfigError
 from pipeweld.plots.diagrams import JointSeries, clearance_figure, joint_figure, render_task
-from pipeweld.worker_pool import WorkerPool
+from pipeweld.plots.figure_pool import FigurePool
 
 
 def failing_figure(value: float):
@@ -54,7 +54,7 @@ def _alive(pid: int) -> bool:
 @pytest.mark.slow
 def test_workers_give_the_same_bytes_as_this_process_and_exit(paper_cfg):
     tasks = _tasks(paper_cfg)
-    with WorkerPool("png", workers=2) as pool:
+    with FigurePool("png", workers=2) as pool:
         pool.submit_all(tasks)
         pids = [p.pid for p in pool._executor._processes.values()]
         got = pool.results()
@@ -63,7 +63,7 @@ def test_workers_give_the_same_bytes_as_this_process_and_exit(paper_cfg):
     assert not any(_alive(pid) for pid in pids)
     expected = {f"{name}.png": render_task(task, "png") for name, task in tasks.items()}
     assert got == dict(sorted(expected.items()))
-    with WorkerPool("png", workers=0) as pool:  # in process: the same again
+    with FigurePool("png", workers=0) as pool:  # in process: the same again
         pool.submit_all(tasks)
         assert pool.results() == got
 
@@ -71,7 +71,7 @@ def test_workers_give_the_same_bytes_as_this_process_and_exit(paper_cfg):
 @pytest.mark.slow
 def test_a_failing_worker_raises_the_same_error_and_leaves_no_process(paper_cfg):
     with pytest.raises(ConfigError) as info:
-        with WorkerPool("png", workers=1) as pool:
+        with FigurePool("png", workers=1) as pool:
             pool.submit_all(_tasks(paper_cfg))
             pool.submit("bad", (failing_figure, (-1.0,)))
             pids = [p.pid for p in pool._executor._processes.values()]
@@ -79,7 +79,7 @@ def test_a_failing_worker_raises_the_same_error_and_leaves_no_process(paper_cfg)
     err = info.value
     assert (err.field, err.value, err.expected) == ("weld.ramp_time", -1.0, "a positive number")
     assert str(err) == str(ConfigError("weld.ramp_time", -1.0, "a positive number"))
-    assert any("worker process" in note for note in err.__notes__)
+    assert any("figure worker" in note for note in err.__notes__)
     assert not multiprocessing.active_children()
     assert not any(_alive(pid) for pid in pids)
 
@@ -87,7 +87,7 @@ def test_a_failing_worker_raises_the_same_error_and_leaves_no_process(paper_cfg)
 @pytest.mark.slow
 def test_an_error_in_the_job_cancels_the_queue_and_joins_the_workers(paper_cfg):
     with pytest.raises(RuntimeError, match="planner failed"):
-        with WorkerPool("png", workers=1) as pool:
+        with FigurePool("png", workers=1) as pool:
             pool.submit_all(_tasks(paper_cfg))
             pids = [p.pid for p in pool._executor._processes.values()]
             raise RuntimeError("planner failed")
@@ -98,7 +98,7 @@ def test_an_error_in_the_job_cancels_the_queue_and_joins_the_workers(paper_cfg):
 @pytest.mark.slow
 def test_a_killed_worker_falls_back_to_this_process_with_the_same_bytes(paper_cfg):
     tasks = _tasks(paper_cfg)
-    with WorkerPool("png", workers=1) as pool:
+    with FigurePool("png", workers=1) as pool:
         pool.submit("dies", (dying_in_a_worker, tasks["joint_q4"][1]))
         pool.submit_all(tasks)
         got = pool.results()
@@ -109,62 +109,5 @@ def test_a_killed_worker_falls_back_to_this_process_with_the_same_bytes(paper_cf
 
 def test_a_bad_format_fails_before_any_process_starts():
     with pytest.raises(ConfigError, match="--format"):
-        WorkerPool("jpeg")
-    assert not multiprocessing.active_children()
-
-
-def _square_and_pid(x: float):
-    """A call for the pool: its value, and the process that computed it."""
-    return x * x, os.getpid()
-
-
-def _refusing_call(value: float):
-    raise ConfigError("verify.dt", value, "a positive number")
-
-
-def _dying_call(x: float):
-    """Kills its worker process; in the main process, returns x + 1."""
-    if multiprocessing.parent_process() is not None:
-        os._exit(3)
-    return x + 1.0
-
-
-@pytest.mark.slow
-def test_calls_run_in_workers_and_give_their_values():
-    with WorkerPool("png", workers=2) as pool:
-        pool.call("a", _square_and_pid, 3.0)
-        pool.call("b", _square_and_pid, -0.5)
-        (a, pid_a), (b, pid_b) = pool.value("b"), pool.value("a")
-    assert (a, b) == (0.25, 9.0)
-    assert os.getpid() not in (pid_a, pid_b)
-    assert not multiprocessing.active_children()
-
-
-def test_without_workers_a_call_runs_here_when_its_value_is_asked_for():
-    calls = []
-    with WorkerPool("png", workers=0) as pool:
-        pool.call("late", lambda x: calls.append(x) or 2 * x, 21)
-        assert calls == []  # not yet: the job times the stage at value()
-        assert pool.value("late") == 42 and calls == [21]
-        with pytest.raises(KeyError):
-            pool.value("never queued")
-
-
-@pytest.mark.slow
-def test_a_failing_call_raises_its_error_in_the_parent():
-    with WorkerPool("png", workers=1) as pool:
-        pool.call("bad", _refusing_call, -0.01)
-        with pytest.raises(ConfigError) as info:
-            pool.value("bad")
-    err = info.value
-    assert (err.field, err.value, err.expected) == ("verify.dt", -0.01, "a positive number")
-    assert any("worker process" in note for note in err.__notes__)
-    assert not multiprocessing.active_children()
-
-
-@pytest.mark.slow
-def test_a_killed_worker_runs_the_call_here_instead():
-    with WorkerPool("png", workers=1) as pool:
-        pool.call("dies", _dying_call, 1.5)
-        assert pool.value("dies") == 2.5
+        FigurePool("jpeg")
     assert not multiprocessing.active_children()
