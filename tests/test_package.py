@@ -45,7 +45,7 @@ def test_public_names_load_on_first_use_and_a_worker_imports_only_its_stage():
     # `import pipeweld` loads no stage; the figure workers of the weld job import the
     # plots (not the planner, the job or the animation) and nothing else.
     code = ("import sys, pipeweld; before = sorted(m for m in sys.modules "
-            "if m.startswith('pipeweld.')); import pipeweld.worker_pool; "
+            "if m.startswith('pipeweld.')); import pipeweld.plots.figure_pool; "
             "print(before, sorted(m for m in ('pipeweld.job', 'pipeweld.planning.planner', "
             "'pipeweld.animation.html_page', 'pipeweld.simulation.simulator') "
             "if m in sys.modules))")
