@@ -128,7 +128,8 @@ def bare_x_ticks(ax: Any, locs: Array, grid_alpha: float) -> None:
 
     The upper panels of a ``sharex`` column hide their x tick labels; matplotlib would
     still build a tick object (two lines, a grid line and two labels) per location. This
-    turns the axis's own ticks off, which builds none of them, and draws the same marks
+    turns the axis's own ticks off, which builds none of them (matplotlib >= 3.11; older
+    versions still build them, tried with 3.8.4-3.10.0), and draws the same marks
     (``xtick.major.*`` and ``xtick.direction`` of the rc) and grid lines (``grid.*``)
     with one line each: the same pixels.
 

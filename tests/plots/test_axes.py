@@ -224,7 +224,14 @@ def test_bare_x_ticks_draw_the_pixels_of_matplotlibs_ticks_without_building_them
 
     import io
 
+    import matplotlib
+
     (ref, ref_top, locs), (new, new_top, _) = column(False), column(True)
-    assert len(new_top.xaxis.majorTicks) == 1 < len(ref_top.xaxis.majorTicks) == len(locs) == 4
     images = [imread(io.BytesIO(figure_bytes(fig, "png"))) for fig in (ref, new)]
     np.testing.assert_array_equal(images[0], images[1])
+    assert len(ref_top.xaxis.majorTicks) == len(locs) == 4
+    # matplotlib 3.11 builds no tick object for an axis whose ticks are all off (the
+    # saving); 3.8.4, 3.9.4 and 3.10.0 still build them (tried), so there bare_x_ticks
+    # only adds its two lines.
+    if tuple(int(p) for p in matplotlib.__version__.split(".")[:2]) >= (3, 11):
+        assert len(new_top.xaxis.majorTicks) == 1
