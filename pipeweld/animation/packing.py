@@ -32,16 +32,18 @@ def _header(n: int, fix: int, small: bytes, large: bytes) -> bytes:
     return large + struct.pack(">I", n)
 
 
+def _length(n: int, codes: bytes) -> bytes:
+    """The msgpack prefix of a length ``n``: ``codes`` of its 8-, 16- and 32-bit forms."""
+    for code, fmt, limit in zip(codes, ("B", ">H", ">I"), (2**8, 2**16, 2**32), strict=True):
+        if n < limit:
+            return bytes([code]) + struct.pack(fmt, n)
+    raise OverflowError(f"length {n} does not fit msgpack")
+
+
 def _string(s: str) -> bytes:
     raw = s.encode("utf-8")
     n = len(raw)
-    if n < 32:
-        return bytes([0xA0 | n]) + raw
-    if n < 2**8:
-        return b"\xd9" + struct.pack("B", n) + raw
-    if n < 2**16:
-        return b"\xda" + struct.pack(">H", n) + raw
-    return b"\xdb" + struct.pack(">I", n) + raw
+    return (bytes([0xA0 | n]) if n < 32 else _length(n, b"\xd9\xda\xdb")) + raw
 
 
 def _integer(i: int) -> bytes:
@@ -79,13 +81,7 @@ def pack(obj: Any, out: list[bytes], rename: Mapping[str, str] | None = None) ->
     elif isinstance(obj, str):
         out.append(_string(rename.get(obj, obj) if rename else obj))
     elif isinstance(obj, bytes):
-        n = len(obj)
-        code = (
-            b"\xc4" + struct.pack("B", n)
-            if n < 2**8
-            else (b"\xc5" + struct.pack(">H", n) if n < 2**16 else b"\xc6" + struct.pack(">I", n))
-        )
-        out.append(code + obj)
+        out.append(_length(len(obj), b"\xc4\xc5\xc6") + obj)
     elif isinstance(obj, list | tuple):
         out.append(_header(len(obj), 0x90, b"\xdc", b"\xdd"))
         for item in obj:
@@ -107,14 +103,7 @@ def _pack_ext(obj: Any, out: list[bytes]) -> None:
         raise TypeError(f"cannot pack {type(obj).__name__}")
     n, kind = len(obj.data), struct.pack("B", obj.type & 0xFF)
     fixed = {1: b"\xd4", 2: b"\xd5", 4: b"\xd6", 8: b"\xd7", 16: b"\xd8"}
-    if n in fixed:
-        out.append(fixed[n] + kind + obj.data)
-    elif n < 2**8:
-        out.append(b"\xc7" + struct.pack("B", n) + kind + obj.data)
-    elif n < 2**16:
-        out.append(b"\xc8" + struct.pack(">H", n) + kind + obj.data)
-    else:
-        out.append(b"\xc9" + struct.pack(">I", n) + kind + obj.data)
+    out.append((fixed[n] if n in fixed else _length(n, b"\xc7\xc8\xc9")) + kind + obj.data)
 
 
 def packb(obj: Any, rename: Mapping[str, str] | None = None) -> bytes:

@@ -10,7 +10,7 @@ fixed salt.
 from __future__ import annotations
 
 import io
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -59,9 +59,7 @@ def figure_bytes(fig: Figure, fmt: str = "png") -> bytes:
         FigureCanvasAgg(fig)
     buf = io.BytesIO()
     with matplotlib.rc_context({"svg.hashsalt": "pipeweld", "path.simplify": True}):
-        if fmt == "png":
-            pil_kwargs = {"compress_level": PNG_COMPRESS_LEVEL}
-            fig.savefig(buf, format=fmt, dpi=DPI, metadata=_NO_DATE[fmt], pil_kwargs=pil_kwargs)
-        else:
-            fig.savefig(buf, format=fmt, dpi=DPI, metadata=_NO_DATE[fmt])
+        png: dict[str, Any] = (
+            {"pil_kwargs": {"compress_level": PNG_COMPRESS_LEVEL}} if fmt == "png" else {})
+        fig.savefig(buf, format=fmt, dpi=DPI, metadata=_NO_DATE[fmt], **png)
     return buf.getvalue()

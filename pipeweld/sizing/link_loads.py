@@ -132,7 +132,7 @@ class ArmMotion:
     :func:`link_loads` at every trial width.
 
     Attributes:
-        q: (N, 6) joint positions; ``dq``, ``ddq`` their rates.
+        q: (N, 6) joint positions; ``ddq`` their accelerations (the rates are in ``omega``).
         lengths: (5,) L_2..L_6 [m].
         theta: (N, 5) absolute link angles [rad]; ``omega``, ``alpha`` their rates.
         e: (N, 5, 2) link axes; ``n`` their in-plane normals.
@@ -146,7 +146,6 @@ class ArmMotion:
     """
 
     q: Array
-    dq: Array
     ddq: Array
     lengths: Array
     theta: Array
@@ -184,7 +183,7 @@ def arm_motion(q: ArrayLike, dq: ArrayLike, ddq: ArrayLike, cfg: Config) -> ArmM
         a_joint[:, j + 1] = a_joint[:, j] + L[j] * rel[:, j]
         p_joint[:, j + 1] = p_joint[:, j] + L[j] * e[:, j]
     return ArmMotion(
-        q=q, dq=dq, ddq=ddq, lengths=L, theta=theta, omega=omega, alpha=alpha, e=e, n=n,
+        q=q, ddq=ddq, lengths=L, theta=theta, omega=omega, alpha=alpha, e=e, n=n,
         rel=rel, a_joint=a_joint, p_joint=p_joint,
         housing_masses=np.array([0.0 if h is None else h.mass for h in housings]),
         housing_axial_inertias=np.array([0.0 if h is None else h.axial_inertia
