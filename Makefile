@@ -4,8 +4,10 @@ PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 CONFIG ?= robot_description/config/paper.yaml
+# pytest-xdist workers for `make test` (both cores of the 2-core machines it targets).
+TEST_WORKERS ?= 2
 
-.PHONY: demo test lint bench venv dev clean docs docs-images docs-animation chromium package-check mutation
+.PHONY: demo test lint lock bench venv dev clean docs docs-images docs-animation chromium package-check mutation
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -16,8 +18,13 @@ $(VENV)/.installed: pyproject.toml | $(BIN)/python
 	$(BIN)/python -m pip install --quiet -e .
 	touch $@
 
-$(VENV)/.dev-installed: pyproject.toml | $(BIN)/python
-	$(BIN)/python -m pip install --quiet -e '.[dev]'
+# The tools that judge the code (ruff, mypy, import-linter, pytest and its plugins,
+# hypothesis, the stubs, the reference engines) come at the exact versions of the lock
+# constraints/dev.txt; the runtime dependencies keep their range. `make lock` refreshes it.
+DEV_LOCK := constraints/dev.txt
+
+$(VENV)/.dev-installed: pyproject.toml $(DEV_LOCK) | $(BIN)/python
+	$(BIN)/python -m pip install --quiet -c $(DEV_LOCK) -e '.[dev]'
 	touch $(VENV)/.installed $@
 
 venv: $(VENV)/.installed
@@ -53,6 +60,18 @@ chromium:
 	  $$SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium; \
 	} || echo "make: could not install chromium; the browser tests will skip"
 
+# Refresh the lock: the newest `.[dev]` in a fresh venv, its versions written to
+# constraints/dev.txt (scripts/lock_dev_tools.py). Then run `make test` and commit the
+# lock if it passes.
+LOCK_VENV := .venv-lock
+lock:
+	rm -rf $(LOCK_VENV)
+	$(PYTHON) -m venv $(LOCK_VENV)
+	$(LOCK_VENV)/bin/python -m pip install --quiet --upgrade pip
+	$(LOCK_VENV)/bin/python -m pip install --quiet -e '.[dev]'
+	$(LOCK_VENV)/bin/python scripts/lock_dev_tools.py $(DEV_LOCK)
+	rm -rf $(LOCK_VENV)
+
 lint: dev
 	$(BIN)/ruff check .
 
@@ -60,7 +79,7 @@ test: dev chromium
 	$(BIN)/ruff check .
 	$(BIN)/lint-imports
 	$(BIN)/mypy
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n $(TEST_WORKERS)
 
 # What users do (issue 11): build the wheel and check its files, install it (not editable)
 # in a fresh venv and run `pipeweld weld` outside the checkout, then run the test suite

@@ -75,7 +75,7 @@ def solve_width(metric: Callable[[float], float], limit: float, width: float,
     return hi
 
 
-def worst_samples(stress: Array, tip_norm: Array, keep: int = 64) -> Array:
+def worst_samples(stress: Array, tip_norm: Array, keep: int = 64) -> NDArray[np.intp]:
     """Indices of the samples that bound the width search: worst per link and for the tip.
 
     The loads scale with w the same way at every sample (up to the torch mass and
