@@ -1,5 +1,4 @@
 import math
-import time
 
 import numpy as np
 import pytest
@@ -161,22 +160,32 @@ def test_same_inputs_identical_output(cfg, path):
     )
 
 
-def test_out_of_reach_fails_fast_with_reason_and_sample(cfg):
-    start = time.perf_counter()
+def _no_search(monkeypatch):
+    """Make the path search fail if it runs: a geometric impossibility must stop before it."""
+
+    def build_ladder(*args, **kwargs):
+        raise AssertionError("the search ran for a geometrically impossible weld")
+
+    monkeypatch.setattr("pipeweld.planning.planner.build_ladder", build_ladder)
+
+
+def test_out_of_reach_fails_fast_with_reason_and_sample(cfg, monkeypatch):
+    _no_search(monkeypatch)
     with pytest.raises(InfeasiblePath) as info:
         plan_weld_path(cfg.replace(**{"pipe.distance": 9.0}))
-    assert time.perf_counter() - start < 1.0
     err = info.value
     assert "out of reach" in err.reason and err.phi == 0.0
     assert err.value == pytest.approx(9.0 + 2.805)
     assert "phi=0" in str(err)
 
 
-def test_column_needs_distance_beyond_link6(cfg):
-    start = time.perf_counter()
-    with pytest.raises(InfeasiblePath) as info:
-        plan_weld_path(cfg.replace(**{"pipe.distance": 2.7, "construction.column": "in_plane"}))
-    assert time.perf_counter() - start < 1.0
+def test_column_needs_distance_beyond_link6(cfg, monkeypatch):
+    with monkeypatch.context() as patched:
+        _no_search(patched)
+        with pytest.raises(InfeasiblePath) as info:
+            plan_weld_path(
+                cfg.replace(**{"pipe.distance": 2.7, "construction.column": "in_plane"})
+            )
     assert "plinth column" in info.value.reason
     assert info.value.phi == pytest.approx(math.pi)
     assert "2.885" in str(info.value)  # R + standoff + L6 + plinth_margin + robot.width
