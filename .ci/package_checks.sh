@@ -85,7 +85,7 @@ step "install the lowest declared versions (constraints/lowest.txt) and the test
 "$PYTHON" -m venv "$WORK/venv-lowest"
 VL=$WORK/venv-lowest/bin
 pip_quiet "$VL/python" -m pip install --quiet --upgrade pip
-pip_quiet "$VL/python" -m pip install --quiet -c constraints/lowest.txt -e ".[test]"
+pip_quiet "$VL/python" -m pip install --quiet -c constraints/lowest.txt -c constraints/dev.txt -e ".[test]"
 "$VL/python" - constraints/lowest.txt <<'EOF'
 import sys
 from importlib.metadata import version
@@ -98,7 +98,7 @@ if wrong:
 print("[package-check] lowest:", " ".join(f"{n}=={v}" for n, v in pins))
 EOF
 step "the test suite against the lowest versions"
-"$VL/python" -m pytest -q -p no:cacheprovider
+"$VL/python" -m pytest -n 2 -q -p no:cacheprovider
 
 step "the lowest versions' weld trajectory against the wheel's (informational)"
 (cd "$WORK/elsewhere" && "$VL/pipeweld" weld --no-verify -o OUT-lowest --quiet)

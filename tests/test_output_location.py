@@ -50,7 +50,12 @@ BAD_FOLDERS = [
 ]
 
 
-@pytest.mark.parametrize(("path", "needle"), BAD_FOLDERS)
+# Test ids without the random TAG: pytest-xdist's workers must collect the same names.
+@pytest.mark.parametrize(
+    ("path", "needle"),
+    BAD_FOLDERS,
+    ids=[f"{i}-{needle[:40]}" for i, (_, needle) in enumerate(BAD_FOLDERS)],
+)
 def test_bad_folders_are_refused_with_one_line_and_no_trace(in_cwd, path, needle):
     before = _listing(in_cwd, in_cwd.parent, Path("/dev"))
     with pytest.raises(OutputPathError) as info:

@@ -9,7 +9,7 @@ import pytest
 
 from pipeweld.cli import main
 from pipeweld.config import load_config
-from pipeweld.design.design_job import design_loop, run_design
+from pipeweld.design.design_job import run_design
 from pipeweld.design.length_scale import scaled_config
 from pipeweld.job import run_weld, write_output_folder
 from pipeweld.parts.actuators import parse_actuator
@@ -45,10 +45,23 @@ def test_paper_pipe_converges_and_names_what_binds(paper_design, capsys):
     assert sorted(p.name for p in out.iterdir()) == ["design.json", "design_report.md"]
 
 
+@pytest.fixture(scope="module")
+def small_designs():
+    """``run_design`` of each small pipe, run once per module (and xdist worker) on first use."""
+    done = {}
+
+    def design(pipe):
+        if pipe not in done:
+            overrides, scale = SMALL_PIPES[pipe]
+            done[pipe] = run_design(scaled_config(load_config(None, overrides), scale))
+        return done[pipe]
+
+    return design
+
+
 @pytest.mark.parametrize("pipe", sorted(SMALL_PIPES))
-def test_small_pipes_converge_to_a_working_design(pipe):
-    overrides, scale = SMALL_PIPES[pipe]
-    outcome = design_loop(scaled_config(load_config(None, overrides), scale))
+def test_small_pipes_converge_to_a_working_design(pipe, small_designs):
+    outcome = small_designs(pipe).outcome
     assert outcome.converged and outcome.feasible, outcome.binding
     final = outcome.final
     assert final.mounted == final.evaluation.picked
@@ -57,9 +70,8 @@ def test_small_pipes_converge_to_a_working_design(pipe):
 
 
 @pytest.fixture(scope="module")
-def small_design(tmp_path_factory):
-    overrides, scale = SMALL_PIPES["D0.2"]
-    result = run_design(scaled_config(load_config(None, overrides), scale))
+def small_design(small_designs, tmp_path_factory):
+    result = small_designs("D0.2")
     out = write_output_folder(result.files, tmp_path_factory.mktemp("small") / "design")
     return result, out
 
