@@ -196,14 +196,15 @@ def test_sample_period_must_resolve_the_seam():
 
 
 def test_readme_input_limits_table_has_every_range():
-    """Each ranged field's row in README "Input limits" shows the range the check enforces."""
+    """Each ranged field's row in docs/configuration.md "Input limits" shows the checked range."""
     import dataclasses
     from pathlib import Path
     from typing import get_type_hints
 
     from pipeweld.config import Config
 
-    text = (Path(__file__).resolve().parent.parent / "README.md").read_text(encoding="utf-8")
+    text = (Path(__file__).resolve().parent.parent / "docs" / "configuration.md").read_text(
+        encoding="utf-8")
     table = text.split("### Input limits", 1)[1].split("\n## ", 1)[0]
     rows = [line for line in table.splitlines() if line.startswith("| `")]
     hints = get_type_hints(Config)
