@@ -42,7 +42,7 @@ def _canonical(name: str) -> str:
 
 
 def _closure(roots: list[tuple[str, set[str]]]) -> dict[str, str]:
-    """Installed distributions reachable from ``roots`` (name, extras): canonical name -> version."""
+    """Installed distributions reachable from ``roots`` (name, extras): name -> version."""
     seen: dict[str, str] = {}
     todo = list(roots)
     while todo:
