@@ -1,7 +1,7 @@
 """pipeweld: design, analyse and simulate a pipe-welding robot with a fixed plinth.
 
 The stages are subpackages, each a layer that imports only the layers below it
-(README, "How it works"): geometry, robot, dynamics, planning, motion, sizing,
+(docs/architecture.md, "Layers"): geometry, robot, dynamics, planning, motion, sizing,
 simulation, then reports, plots and animation; :mod:`pipeweld.job` runs them in
 order and :mod:`pipeweld.cli` is the command line.
 

@@ -1,6 +1,6 @@
 """summary.json and report.md of the weld job: per-joint peaks, limits, clearances.
 
-:func:`weld_summary` gathers the numbers (SI units; the README lists the keys),
+:func:`weld_summary` gathers the numbers (SI units; docs/outputs.md lists the keys),
 :func:`report_sections` turns them into report.md sections (heading, markdown)
 that later stages extend, and :func:`weld_report` assembles the text.
 :func:`provenance` is the ``provenance`` key (pipeweld version, configuration digest,
@@ -83,7 +83,7 @@ def joint_statistics(traj: WeldTrajectory, cfg: Config) -> dict[str, dict[str, A
 def weld_summary(
     cfg: Config, path: Any, law: TimeLaw, traj: WeldTrajectory, timings: dict[str, float]
 ) -> dict[str, Any]:
-    """The summary.json data (SI units; the README lists them).
+    """The summary.json data (SI units; docs/outputs.md lists them).
 
     Args:
         cfg: the configuration.

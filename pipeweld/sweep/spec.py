@@ -1,6 +1,6 @@
 """The sweep SPEC: which configuration keys vary, over which values, and how they combine.
 
-A SPEC is a YAML mapping (README, "Parameter sweeps")::
+A SPEC is a YAML mapping (docs/sweep.md)::
 
     config: paper.yaml          # base configuration, relative to the SPEC; default the paper's
     set: {weld.dt: 0.5}         # fixed overrides of every point (dotted keys, as --set)
