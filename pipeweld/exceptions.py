@@ -31,6 +31,24 @@ class ConfigError(PipeweldError, ValueError):
         super().__init__(f"{field}: invalid value {value!r} (expected {expected})")
 
 
+class DuplicateKeyError(ConfigError):
+    """A YAML mapping gives one key twice (YAML itself would keep the last without a word).
+
+    Attributes:
+        source: where the YAML came from, e.g. ``config.yaml`` or ``--set robot.density``.
+        key: dotted path of the key from the top of the document, e.g. ``robot.density``.
+        lines: the 1-based line numbers of its first and its second occurrence.
+    """
+
+    def __init__(self, source: str, key: str, first: int, second: int) -> None:
+        super().__init__(key, [first, second], "each key once in its mapping")
+        self.source = source
+        self.key = key
+        self.lines = (first, second)
+        where = f"both on line {first}" if first == second else f"lines {first} and {second}"
+        self.args = (f"{source}: key {key!r} given twice ({where})",)
+
+
 def _shown_path(path: str | os.PathLike[str]) -> str:
     """``path`` quoted for a one-line message; a path of more than 160 characters is cut."""
     text = os.fspath(path)

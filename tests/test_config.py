@@ -13,7 +13,7 @@ from pipeweld.config import (
     parse_override,
     resize_pipe,
 )
-from pipeweld.exceptions import ConfigError
+from pipeweld.exceptions import ConfigError, DuplicateKeyError
 from pipeweld.resources import paper_config_path
 
 
@@ -79,6 +79,43 @@ def test_malformed_and_missing_files(tmp_path):
         load_config(bad)
     with pytest.raises(ConfigError, match="readable YAML"):
         load_config(tmp_path / "missing.yaml")
+
+
+#: A key given twice (issue 23): YAML keeps the last without a word; pipeweld refuses it,
+#: naming the dotted key and both lines. (text, dotted key, first line, second line)
+DUPLICATES = {
+    "key in a section": ("robot:\n  density: 1000\n  width: 0.03\n  density: 2000\n",
+                         "robot.density", 2, 4),
+    "whole section": ("robot:\n  density: 1000\npipe:\n  diameter: 1.0\nrobot:\n"
+                      "  width: 0.03\n", "robot", 1, 5),
+    "nested": ("# a comment\nrobot:\n  link_lengths: [3.22, 2.99, 2.76, 2.53, 2.3]\n"
+               "cycle:\n  park: []\n  park: {a: 1, a: 2}\n", "cycle.park", 5, 6),
+    "inside a flow mapping": ("weld: {dt: 0.1, dt: 0.2}\n", "weld.dt", 1, 1),
+    "in a list's mapping": ("robot:\n  profiles:\n    - {x: 1,\n       x: 2}\n",
+                            "robot.profiles[0].x", 3, 4),
+}
+
+
+@pytest.mark.parametrize("case", sorted(DUPLICATES))
+def test_a_key_given_twice_is_refused_naming_it_and_both_lines(tmp_path, case):
+    text, key, first, second = DUPLICATES[case]
+    path = tmp_path / "config.yaml"
+    path.write_text(text)
+    with pytest.raises(DuplicateKeyError) as info:
+        load_config(path)
+    assert (info.value.key, info.value.lines) == (key, (first, second))
+    assert isinstance(info.value, ConfigError)  # the CLI's exit 2
+    where = (f"both on line {first}" if first == second else f"lines {first} and {second}")
+    assert str(info.value) == f"config.yaml: key {key!r} given twice ({where})"
+
+
+def test_a_merge_key_may_override_and_a_set_value_may_not_repeat_a_key(tmp_path):
+    # YAML's merge key overrides on purpose: not a key given twice
+    path = tmp_path / "merge.yaml"
+    path.write_text("robot:\n  <<: {density: 1000.0, width: 0.03}\n  density: 1100.0\n")
+    assert load_config(path).robot.density == 1100.0
+    with pytest.raises(DuplicateKeyError, match=r"--set robot\.density: key 'a' given twice"):
+        parse_override("robot.density={a: 1, a: 2}")
 
 
 def test_overrides_parse_as_yaml(paper_cfg):

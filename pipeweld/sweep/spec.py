@@ -30,7 +30,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from pipeweld.config import Config, load_config
+from pipeweld.config import Config, load_config, load_user_yaml
 from pipeweld.exceptions import ConfigError
 
 #: The derived axis that scales every link length L2..L6 of the base configuration.
@@ -179,17 +179,11 @@ def range_values(start: float, stop: float, num: int) -> list[float | int]:
 
 
 def _read(path: Path) -> dict[str, Any]:
-    import yaml
-
     try:
         text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError, ValueError) as exc:
         raise ConfigError("SPEC", str(path), f"a readable UTF-8 YAML file ({exc})") from None
-    try:
-        data = yaml.safe_load(text)
-    except (yaml.YAMLError, RecursionError, ValueError) as exc:
-        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-        raise ConfigError(f"SPEC {path.name}", problem, "well-formed YAML") from None
+    data = load_user_yaml(text, f"SPEC {path.name}")  # a key given twice is an error
     if not isinstance(data, dict):
         raise ConfigError("SPEC", str(path), "a YAML mapping with at least `axes`")
     for key in data:

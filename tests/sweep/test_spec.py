@@ -2,7 +2,7 @@ from __future__ import annotations
 
 import pytest
 
-from pipeweld.exceptions import ConfigError
+from pipeweld.exceptions import ConfigError, DuplicateKeyError
 from pipeweld.sweep.points import check_axis_values
 from pipeweld.sweep.spec import DEFAULT_MAX_POINTS, load_spec, range_values
 from tests.sweep.support import write_spec
@@ -96,3 +96,19 @@ def test_spec_file_errors(tmp_path):
     (tmp_path / "bad.yaml").write_text("axes: [\n")
     with pytest.raises(ConfigError, match="well-formed YAML"):
         load_spec(tmp_path / "bad.yaml")
+
+
+@pytest.mark.parametrize(("text", "key", "lines"), [
+    ("axes:\n  pipe.diameter: [1.0]\n  pipe.diameter: [0.8]\n", "axes.pipe.diameter", (2, 3)),
+    ("axes:\n  pipe.diameter: [1.0]\nsampling: grid\naxes:\n  pipe.distance: [3.0]\n",
+     "axes", (1, 4)),
+    ("set:\n  weld.dt: 0.5\naxes:\n  pipe.diameter: {start: 0.5,\n    stop: 1.5, start: 0.6}\n",
+     "axes.pipe.diameter.start", (4, 5)),
+])
+def test_a_spec_key_given_twice_is_refused(tmp_path, text, key, lines):
+    path = tmp_path / "twice.yaml"
+    path.write_text(text)
+    with pytest.raises(DuplicateKeyError) as info:
+        load_spec(path)
+    assert (info.value.key, info.value.lines) == (key, lines)
+    assert str(info.value).startswith(f"SPEC twice.yaml: key {key!r} given twice")
