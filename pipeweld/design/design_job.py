@@ -117,11 +117,18 @@ def _trial_summary(t: ScaleTrial) -> dict[str, Any]:
 
 def design_summary(cfg: Config, outcome: DesignOutcome, configured: dict[str, Any],
                    search: LengthSearch | None, seconds: float) -> dict[str, Any]:
-    """design.json: the verdict, the two columns, every round and length trial."""
+    """design.json: the verdict, the two columns, every round and length trial.
+
+    ``path_found`` is false when no round (of the design's loop, nor the configured
+    arm's round) found a weld path: then nothing was sized, and ``moving_mass``,
+    ``peak_efforts`` and the criteria of both columns are null.
+    """
     final = outcome.final
     return {
         "config_name": cfg.name,
         "feasible": outcome.feasible,
+        "path_found": (configured["moving_mass"] is not None
+                       or any(r.evaluation is not None for r in outcome.rounds)),
         "converged": outcome.converged,
         "binding": None if outcome.binding is None else outcome.binding.to_dict(),
         "objective": cfg.design.objective,

@@ -19,9 +19,16 @@ CRITERIA = (
 )
 
 
-def _value(value: Any, unit: str) -> str:
+#: A cell whose value is missing: the criterion was not computed for that column.
+MISSING = "—"
+#: The cells of a column whose round found no weld path: nothing was planned, so no
+#: mass was sized and no effort computed.
+NO_PATH = "no path"
+
+
+def _value(value: Any, unit: str, missing: str = "-") -> str:
     if value is None:
-        return "-"
+        return missing
     if isinstance(value, bool):
         return "yes" if value else "no"
     if isinstance(value, int | float):
@@ -29,29 +36,49 @@ def _value(value: Any, unit: str) -> str:
     return str(value)
 
 
+def _number(value: float | None, spec: str, missing: str) -> str:
+    """``value`` formatted with ``spec``, or ``missing`` when there is none."""
+    return missing if value is None else format(value, spec)
+
+
 def _parts(names: list[str], prefix: str, first: int) -> str:
     named = [f"{prefix}{k + first}: {n}" for k, n in enumerate(names) if n]
     return "<br>".join(named) if named else "none"
 
 
+def _gap(column: dict[str, Any]) -> str:
+    """What a missing cell of a column says: "no path" when its round planned nothing."""
+    return NO_PATH if column["moving_mass"] is None else MISSING
+
+
 def side_by_side(summary: dict[str, Any]) -> list[str]:
-    """The table of the configured arm next to the design."""
+    """The table of the configured arm next to the design.
+
+    A column whose round found no weld path (``moving_mass`` is None) says "no path"
+    in its mass, effort and criteria cells; a criterion missing otherwise is a dash.
+    """
     a, d, lim = summary["configured"], summary["design"], summary["limits"]
+    ga, gd = _gap(a), _gap(d)
+    ea, ed = a["peak_efforts"] or [None] * 6, d["peak_efforts"] or [None] * 6
     rows = ["| | configured arm | design | limit |", "|---|---|---|---|"]
     rows.append(f"| link lengths L2..L6 [m] | {', '.join(f'{v:.3f}' for v in a['link_lengths'])}"
                 f" | {', '.join(f'{v:.3f}' for v in d['link_lengths'])} | |")
-    rows.append(f"| link sections | {a['sections']} | {_parts(d['profiles'], 'link ', 2)} | |")
-    rows.append(f"| actuators | {_parts(a['actuators'], 'q', 1)} | "
-                f"{_parts(d['actuators'], 'q', 1)} | |")
-    rows.append(f"| moving mass [kg] | {a['moving_mass']:.2f} | {d['moving_mass']:.2f} | |")
+    picked = d["moving_mass"] is not None  # the design column's parts were sized
+    profiles = _parts(d["profiles"], "link ", 2) if picked else NO_PATH
+    actuators = _parts(d["actuators"], "q", 1) if picked else NO_PATH
+    rows.append(f"| link sections | {a['sections']} | {profiles} | |")
+    rows.append(f"| actuators | {_parts(a['actuators'], 'q', 1)} | {actuators} | |")
+    rows.append(f"| moving mass [kg] | {_number(a['moving_mass'], '.2f', ga)} | "
+                f"{_number(d['moving_mass'], '.2f', gd)} | |")
     for j in range(6):
         unit = "N" if j == 0 else "N m"
-        rows.append(f"| peak abs(tau{j + 1}) [{unit}] | {a['peak_efforts'][j]:.4g} | "
-                    f"{d['peak_efforts'][j]:.4g} | |")
+        rows.append(f"| peak abs(tau{j + 1}) [{unit}] | {_number(ea[j], '.4g', ga)} | "
+                    f"{_number(ed[j], '.4g', gd)} | |")
     for key, label, unit, at_least in CRITERIA:
         sign = ">=" if at_least else "<="
-        rows.append(f"| {label} [{unit}] | {_value(a['checks'].get(key), unit)} | "
-                    f"{_value(d['checks'].get(key), unit)} | {sign} {_value(lim[key], unit)} |")
+        rows.append(f"| {label} [{unit}] | {_value(a['checks'].get(key), unit, ga)} | "
+                    f"{_value(d['checks'].get(key), unit, gd)} | "
+                    f"{sign} {_value(lim[key], unit, MISSING)} |")
     return rows
 
 
@@ -65,6 +92,8 @@ def failures_list(summary: dict[str, Any]) -> list[str]:
 
 
 def _changed(r: dict[str, Any]) -> str:
+    if r["refusal"] is not None:
+        return "none: the round found no weld path"
     if r["checked"]:
         return "none heavier asked for: the mounted parts checked on their own loads"
     return r["changed"] or "none (repeats)"
@@ -75,10 +104,11 @@ def rounds_table(summary: dict[str, Any]) -> list[str]:
     rows = ["| round | time [s] | moving mass [kg] | peak abs(tau2) [N m] | parts changed "
             "| checks pass |", "|---:|---:|---:|---:|---|---|"]
     for r in summary["rounds"]:
-        peak = "-" if r["peak_efforts"] is None else f"{r['peak_efforts'][1]:.4g}"
-        mass = "-" if r["moving_mass"] is None else f"{r['moving_mass']:.2f}"
-        rows.append(f"| {r['index']} | {r['seconds']:.2f} | {mass} | {peak} | "
-                    f"{_changed(r)} | {_value(r['ok'], '-')} |")
+        gap = NO_PATH if r["moving_mass"] is None else MISSING
+        peak = _number(None if r["peak_efforts"] is None else r["peak_efforts"][1], ".4g", gap)
+        rows.append(f"| {r['index']} | {r['seconds']:.2f} | "
+                    f"{_number(r['moving_mass'], '.2f', gap)} | {peak} | "
+                    f"{_changed(r)} | {_value(r['ok'], '-', gap)} |")
     return rows
 
 
@@ -104,6 +134,10 @@ def design_report(summary: dict[str, Any]) -> str:
     verdict = ("**The design works**: every check passes with the parts' own masses and "
                "reflected inertias in the model, and the sizing repeats its choice."
                if ok else f"**No working design**: {summary['binding']['message']}.")
+    if not summary["path_found"]:
+        verdict += (" No round found a weld path, so no part was sized: the table has no "
+                    "masses, efforts or criteria (\"no path\"). Change the pipe placement or "
+                    "the link lengths until `pipeweld plan` finds a path.")
     lines = [f"# Design of the arm for '{summary['config_name']}'", "", verdict, "",
              f"{len(summary['rounds'])} round(s) of the sizing loop in "
              f"{summary['seconds']:.1f} s (objective: {summary['objective']}).", "",
