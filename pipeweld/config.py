@@ -952,8 +952,9 @@ def load_user_yaml(text: str, source: str) -> Any:
         ConfigError: naming ``source`` (and the line) when the text is not well-formed
             YAML, nests too deeply or holds an integer too long to convert.
     """
-    loader = UniqueKeyLoader(text, source)
+    loader = None
     try:
+        loader = UniqueKeyLoader(text, source)  # its reader refuses control characters
         return loader.get_single_data()
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
@@ -965,7 +966,8 @@ def load_user_yaml(text: str, source: str) -> Any:
     except (RecursionError, ValueError) as exc:  # deep nesting; an int of > 4300 digits
         raise ConfigError(source, str(exc)[:80], "well-formed YAML") from None
     finally:
-        loader.dispose()
+        if loader is not None:
+            loader.dispose()
 
 
 def _read_yaml_mapping(path: Path) -> dict[str, Any]:
