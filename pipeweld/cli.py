@@ -10,23 +10,34 @@ atomic.
 from __future__ import annotations
 
 import argparse
+import contextlib
+import io
 import math
+import os
 import sys
+import tempfile
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from pipeweld import __version__
 from pipeweld.animation.live_server import live_viewer, play, wait_for_browser
 from pipeweld.config import Config, load_config, parse_override, resize_pipe
 from pipeweld.cycle.cycle_job import cycle_files, run_cycle
-from pipeweld.exceptions import ConfigError, CycleCollision, InfeasiblePath, PipeweldError
+from pipeweld.exceptions import (
+    ConfigError,
+    CycleCollision,
+    DuplicateKeyError,
+    InfeasiblePath,
+    ModelError,
+    PipeweldError,
+)
 from pipeweld.files import (
     atomic_output_dir,
     atomic_write_bytes,
     atomic_write_text,
     csv_text,
-    read_csv_columns,
 )
 from pipeweld.job import diagnosis_files, run_weld, write_output_folder, write_weld_outputs
 from pipeweld.motion.time_law import time_law_from_config
@@ -39,6 +50,9 @@ from pipeweld.plots.workcell import poses_figure
 from pipeweld.reports.diagnosis_report import summary_lines
 from pipeweld.robot.description import render_robot_urdf, render_workcell_urdf
 from pipeweld.robot.model import model_summary
+
+if TYPE_CHECKING:
+    import numpy as np
 
 EXIT_USAGE = 2
 #: Exit status of a weld whose outputs are written but that is not feasible.
@@ -404,9 +418,6 @@ def _animate_inputs(args: argparse.Namespace) -> tuple[Config, object, object, s
     """The configuration, times [s], joint positions and robot URDF to animate."""
     import dataclasses
 
-    import numpy as np
-
-
     if args.from_dir is None:
         cfg = config_from_args(args)
         law = time_law_from_config(cfg)
@@ -420,18 +431,145 @@ def _animate_inputs(args: argparse.Namespace) -> tuple[Config, object, object, s
     if not csv_path.is_file():
         raise ConfigError("--from", str(folder), "a `pipeweld weld` folder with trajectory.csv")
     if args.config is None and cfg_path.is_file():
-        cfg = load_config(cfg_path, dict(parse_override(text) for text in args.overrides))
+        cfg = _folder_config(cfg_path, dict(parse_override(text) for text in args.overrides))
         cfg = dataclasses.replace(cfg, name=folder.resolve().name)
     else:
         cfg = config_from_args(args)
+    t, q = _weld_trajectory(csv_path)
+    return cfg, t, q, _folder_urdf(urdf_path)
+
+
+def _folder_config(path: Path, overrides: dict) -> Config:
+    """The configuration of a weld folder, its errors naming the file unless --set's own.
+
+    Raises:
+        ConfigError: naming ``path`` and the field, or the ``--set`` field at fault.
+    """
     try:
-        columns = read_csv_columns(csv_path)
-        t = columns["t"]
-        q = np.column_stack([columns[f"q{i}"] for i in range(1, 7)])
-    except (KeyError, ValueError, StopIteration) as exc:
-        raise ConfigError(str(csv_path), str(exc), "CSV with columns t, q1..q6") from None
-    urdf = urdf_path.read_text(encoding="utf-8") if urdf_path.is_file() else None
-    return cfg, t, q, urdf
+        return load_config(path, overrides)
+    except DuplicateKeyError:
+        raise  # names config.yaml, the key and both lines
+    except ConfigError as exc:
+        given = {key.partition("[")[0] for key in overrides}
+        if exc.field.startswith(path.name) or exc.field.partition("[")[0] in given:
+            raise  # a YAML error (config.yaml line N) or the --set field
+        if exc.field == "--config":  # the file as a whole: empty, a list, not UTF-8
+            raise ConfigError(f"--from {path.parent}", path.name, exc.expected) from None
+        raise ConfigError(f"{path}: {exc.field}", exc.value, exc.expected) from None
+
+
+#: What ``animate --from`` needs of DIR/trajectory.csv.
+_TRAJECTORY = "a `pipeweld weld` trajectory.csv: columns t, q1..q6 of finite numbers, t rising"
+_TRAJECTORY_COLUMNS = ("t", "q1", "q2", "q3", "q4", "q5", "q6")
+
+
+def _weld_trajectory(path: Path) -> tuple[np.ndarray, np.ndarray]:
+    """Times t (N,) [s] and joint positions q (N, 6) [m, rad] of a weld's trajectory.csv.
+
+    Only the columns t, q1..q6 are read; the others may hold anything.
+
+    Raises:
+        ConfigError: naming the file and the line of the first bad row when it is not
+            UTF-8 CSV, lacks t or q1..q6, has a row of another length than the header or
+            a value there that is not a finite number, fewer than 2 rows, or times that
+            do not increase.
+    """
+    import csv
+
+    import numpy as np
+
+    name = str(path)
+    try:
+        with open(path, newline="", encoding="utf-8") as fh:
+            table = list(csv.reader(fh))
+    except OSError as exc:
+        raise ConfigError(name, exc.strerror, _TRAJECTORY) from None
+    except (UnicodeDecodeError, csv.Error) as exc:
+        raise ConfigError(name, str(exc)[:80], _TRAJECTORY) from None
+    if not table:
+        raise ConfigError(name, "an empty file", _TRAJECTORY)
+    header = table[0]
+    missing = [c for c in _TRAJECTORY_COLUMNS if c not in header]
+    if missing:
+        raise ConfigError(name, f"no column {missing[0]!r}", _TRAJECTORY)
+    index = [header.index(c) for c in _TRAJECTORY_COLUMNS]
+    rows = np.empty((len(table) - 1, len(index)))
+    for n, row in enumerate(table[1:]):
+        if len(row) != len(header):
+            raise ConfigError(name, f"line {n + 2}: {len(row)} values, the header has "
+                              f"{len(header)}", _TRAJECTORY)
+        for k, i in enumerate(index):
+            try:
+                rows[n, k] = value = float(row[i])
+            except ValueError:
+                raise ConfigError(name, f"line {n + 2}: {header[i]} = {row[i]!r}",
+                                  _TRAJECTORY) from None
+            if not math.isfinite(value):
+                raise ConfigError(name, f"line {n + 2}: {header[i]} = {row[i]!r}", _TRAJECTORY)
+    if len(rows) < 2:
+        raise ConfigError(name, f"{len(rows)} rows", _TRAJECTORY + ", at least 2 rows")
+    t = rows[:, 0]
+    back = np.flatnonzero(np.diff(t) <= 0.0)
+    if back.size:
+        i = int(back[0])
+        raise ConfigError(name, f"line {i + 3}: t = {float(t[i + 1])!r} after "
+                          f"{float(t[i])!r}", _TRAJECTORY)
+    return t, rows[:, 1:]
+
+
+def _folder_urdf(path: Path) -> str | None:
+    """The robot URDF of a weld folder, checked to be the pipeweld arm; None when absent.
+
+    urdfdom prints its parse errors on file descriptor 2, and skips an element it cannot
+    parse (a mass of ``nan``) with only that message: they are caught, any of them
+    refuses the file, and they become part of the one-line error.
+
+    Raises:
+        ConfigError: naming the file when it is not UTF-8, not a URDF or not the arm.
+    """
+    from pipeweld.robot.visual_geometry import robot_geometry
+
+    if not path.is_file():
+        return None
+    expected = "the robot URDF of a `pipeweld weld` folder (or no robot.urdf)"
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, ValueError) as exc:
+        raise ConfigError(str(path), str(exc)[:80], expected) from None
+    failure: str | None = None
+    with _fd2_caught() as printed:
+        try:
+            robot_geometry(text)
+        except (ModelError, ValueError, RuntimeError) as exc:
+            failure = str(exc)
+    if failure is None and "Error" in printed.getvalue():  # urdfdom skipped a bad element
+        failure = "urdfdom could not parse all of it"
+    if failure is not None:
+        lines = [line.strip() for line in (failure + "\n" + printed.getvalue()).splitlines()]
+        reason = "; ".join(line for line in lines if line and not line.startswith("at line"))
+        raise ConfigError(str(path), reason[:160], expected)
+    return text
+
+
+@contextlib.contextmanager
+def _fd2_caught() -> Iterator[io.StringIO]:
+    """What a C library writes to file descriptor 2 meanwhile, caught instead of shown."""
+    sink = io.StringIO()
+    try:
+        saved = os.dup(2)
+    except OSError:  # no descriptor 2: nothing to catch
+        yield sink
+        return
+    sys.stderr.flush()
+    with tempfile.TemporaryFile() as tmp:
+        os.dup2(tmp.fileno(), 2)
+        try:
+            yield sink
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+            tmp.seek(0)
+            sink.write(tmp.read().decode("utf-8", "replace"))
 
 
 def _run_animate(args: argparse.Namespace) -> int:

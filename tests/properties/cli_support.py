@@ -26,6 +26,7 @@ import json
 import math
 import os
 import re
+import sys
 import tempfile
 import warnings
 from collections.abc import Callable, Iterable, Iterator, Sequence
@@ -90,10 +91,30 @@ class Run:
         return [line for line in self.stderr.splitlines() if line.strip()]
 
 
+@contextlib.contextmanager
+def _fd2_to(sink: io.StringIO) -> Iterator[None]:
+    """File descriptor 2 into ``sink``: what C libraries print (urdfdom's errors) is caught."""
+    sys.stderr.flush()
+    saved = os.dup(2)
+    with tempfile.TemporaryFile() as tmp:
+        os.dup2(tmp.fileno(), 2)
+        try:
+            yield
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+            tmp.seek(0)
+            sink.write(tmp.read().decode("utf-8", "replace"))
+
+
 def run_cli(argv: Sequence[str]) -> Run:
-    """``pipeweld.cli.main(argv)`` with stdout and stderr captured (argparse's exit too)."""
-    out, err = io.StringIO(), io.StringIO()
-    with (contextlib.redirect_stdout(out), contextlib.redirect_stderr(err),
+    """``pipeweld.cli.main(argv)`` with stdout and stderr captured (argparse's exit too).
+
+    stderr is the Python-level stream and, after it, whatever reached file descriptor 2
+    directly (a C library's messages), as a terminal would show both.
+    """
+    out, err, fd2 = io.StringIO(), io.StringIO(), io.StringIO()
+    with (_fd2_to(fd2), contextlib.redirect_stdout(out), contextlib.redirect_stderr(err),
           warnings.catch_warnings(record=True) as caught):
         warnings.simplefilter("always", RuntimeWarning)
         try:
@@ -101,7 +122,7 @@ def run_cli(argv: Sequence[str]) -> Run:
         except SystemExit as exc:  # argparse's usage errors (exit 2) and --help
             status = exc.code if isinstance(exc.code, int) else 2
     runtime = tuple(str(w.message) for w in caught if issubclass(w.category, RuntimeWarning))
-    return Run(tuple(argv), status, out.getvalue(), err.getvalue(), runtime)
+    return Run(tuple(argv), status, out.getvalue(), err.getvalue() + fd2.getvalue(), runtime)
 
 
 def yaml_value(value: Any) -> str:
@@ -202,7 +223,8 @@ def assert_finite_files(folder: Path) -> None:
 
 def check_ends_well(run: Run, command: str, ws: Workspace, output: Path,
                     complete: Callable[[Path, int], None],
-                    names: Sequence[str] = (), bare_refusal: bool = False) -> str:
+                    names: Sequence[str] = (), bare_refusal: bool = False,
+                    writes: bool = True) -> str:
     """Valid outputs or a typed error (see the module docstring); return the outcome's name.
 
     Args:
@@ -216,6 +238,7 @@ def check_ends_well(run: Run, command: str, ws: Workspace, output: Path,
             (``section.key``, an option or a file), not be a bare sentence.
         bare_refusal: exit 1 may also be one stderr line and nothing written (``cycle``
             refuses a phase that collides, or a weld it cannot plan, so).
+        writes: the command writes ``output`` (``animate`` writes nothing at all).
     """
     err = run.stderr
     where = f"argv {list(run.argv)}\nstderr:\n{err[-3000:]}"
@@ -234,7 +257,10 @@ def check_ends_well(run: Run, command: str, ws: Workspace, output: Path,
             assert re.search(r"[a-z_]+\.[a-z_]+|--[a-z]|\.yaml|\.csv|\.urdf|-o\b", lines[0]), where
         assert written == set(), (sorted(written), where)
         return "exit 2"
-    assert written <= {output.name}, (sorted(written), where)
+    assert written <= ({output.name} if writes else set()), (sorted(written), where)
+    if not writes:
+        assert run.status == 0 and run.err_lines == [], where
+        return "exit 0"
     if bare_refusal and run.status == 1 and not written:
         assert len(run.err_lines) == 1, where
         assert run.err_lines[0].startswith(f"pipeweld {command}: "), where
