@@ -753,7 +753,12 @@ def _run_sweep(args: argparse.Namespace) -> int:
               f"{outcome.resumed} resumed), {feasible} feasible, {outcome.errors} failed, "
               f"{outcome.info['seconds']:.1f} s; outputs in {outcome.out_dir}/ "
               f"(read {outcome.out_dir / 'atlas.md'} first)")
-    return EXIT_NOT_FEASIBLE if outcome.errors else 0
+    if outcome.errors:  # said even with --quiet: exit 1 is not a silent success
+        print(f"pipeweld sweep: {outcome.errors} of {len(outcome.rows)} points raised (the "
+              f"error column of their rows says why); read {outcome.out_dir / 'atlas.md'}",
+              file=sys.stderr)
+        return EXIT_NOT_FEASIBLE
+    return 0
 
 
 # --------------------------------------------------------------------------- main
