@@ -435,7 +435,7 @@ def _animate_inputs(args: argparse.Namespace) -> tuple[Config, object, object, s
         cfg = dataclasses.replace(cfg, name=folder.resolve().name)
     else:
         cfg = config_from_args(args)
-    t, q = _weld_trajectory(csv_path)
+    t, q = _weld_trajectory(csv_path, cfg.weld.max_samples)
     return cfg, t, q, _folder_urdf(urdf_path)
 
 
@@ -463,49 +463,58 @@ _TRAJECTORY = "a `pipeweld weld` trajectory.csv: columns t, q1..q6 of finite num
 _TRAJECTORY_COLUMNS = ("t", "q1", "q2", "q3", "q4", "q5", "q6")
 
 
-def _weld_trajectory(path: Path) -> tuple[np.ndarray, np.ndarray]:
+def _weld_trajectory(path: Path, max_rows: int) -> tuple[np.ndarray, np.ndarray]:
     """Times t (N,) [s] and joint positions q (N, 6) [m, rad] of a weld's trajectory.csv.
 
-    Only the columns t, q1..q6 are read; the others may hold anything.
+    Only the columns t, q1..q6 are kept, row by row as the file is read (8 bytes a
+    value); the others may hold anything. A file of more rows than ``max_rows`` (the
+    configuration's ``weld.max_samples``, the most a weld job writes) is refused before
+    they are read.
 
     Raises:
         ConfigError: naming the file and the line of the first bad row when it is not
             UTF-8 CSV, lacks t or q1..q6, has a row of another length than the header or
-            a value there that is not a finite number, fewer than 2 rows, or times that
-            do not increase.
+            a value there that is not a finite number, fewer than 2 or more than
+            ``max_rows`` rows, or times that do not increase.
     """
+    import array
     import csv
 
     import numpy as np
 
     name = str(path)
+    values = array.array("d")
     try:
         with open(path, newline="", encoding="utf-8") as fh:
-            table = list(csv.reader(fh))
+            reader = csv.reader(fh)
+            header = next(reader, None)
+            if header is None:
+                raise ConfigError(name, "an empty file", _TRAJECTORY)
+            missing = [c for c in _TRAJECTORY_COLUMNS if c not in header]
+            if missing:
+                raise ConfigError(name, f"no column {missing[0]!r}", _TRAJECTORY)
+            index = [header.index(c) for c in _TRAJECTORY_COLUMNS]
+            for line, row in enumerate(reader, start=2):
+                if line - 1 > max_rows:
+                    raise ConfigError(name, f"more than {max_rows} rows",
+                                      f"{_TRAJECTORY}, at most weld.max_samples rows")
+                if len(row) != len(header):
+                    raise ConfigError(name, f"line {line}: {len(row)} values, the header "
+                                      f"has {len(header)}", _TRAJECTORY)
+                for i in index:
+                    try:
+                        value = float(row[i])
+                    except ValueError:
+                        value = math.nan
+                    if not math.isfinite(value):
+                        raise ConfigError(name, f"line {line}: {header[i]} = {row[i]!r}",
+                                          _TRAJECTORY)
+                    values.append(value)
     except OSError as exc:
         raise ConfigError(name, exc.strerror, _TRAJECTORY) from None
     except (UnicodeDecodeError, csv.Error) as exc:
         raise ConfigError(name, str(exc)[:80], _TRAJECTORY) from None
-    if not table:
-        raise ConfigError(name, "an empty file", _TRAJECTORY)
-    header = table[0]
-    missing = [c for c in _TRAJECTORY_COLUMNS if c not in header]
-    if missing:
-        raise ConfigError(name, f"no column {missing[0]!r}", _TRAJECTORY)
-    index = [header.index(c) for c in _TRAJECTORY_COLUMNS]
-    rows = np.empty((len(table) - 1, len(index)))
-    for n, row in enumerate(table[1:]):
-        if len(row) != len(header):
-            raise ConfigError(name, f"line {n + 2}: {len(row)} values, the header has "
-                              f"{len(header)}", _TRAJECTORY)
-        for k, i in enumerate(index):
-            try:
-                rows[n, k] = value = float(row[i])
-            except ValueError:
-                raise ConfigError(name, f"line {n + 2}: {header[i]} = {row[i]!r}",
-                                  _TRAJECTORY) from None
-            if not math.isfinite(value):
-                raise ConfigError(name, f"line {n + 2}: {header[i]} = {row[i]!r}", _TRAJECTORY)
+    rows = np.frombuffer(values, dtype=float).reshape(-1, len(_TRAJECTORY_COLUMNS))
     if len(rows) < 2:
         raise ConfigError(name, f"{len(rows)} rows", _TRAJECTORY + ", at least 2 rows")
     t = rows[:, 0]
@@ -514,7 +523,7 @@ def _weld_trajectory(path: Path) -> tuple[np.ndarray, np.ndarray]:
         i = int(back[0])
         raise ConfigError(name, f"line {i + 3}: t = {float(t[i + 1])!r} after "
                           f"{float(t[i])!r}", _TRAJECTORY)
-    return t, rows[:, 1:]
+    return t.copy(), rows[:, 1:].copy()
 
 
 def _folder_urdf(path: Path) -> str | None:

@@ -67,6 +67,11 @@ class DesignResult:
         """The design works (exit status 0)."""
         return bool(self.summary["feasible"])
 
+    @property
+    def path_found(self) -> bool:
+        """Some round found a weld path; False: nothing was planned, so nothing sized."""
+        return bool(self.summary["path_found"])
+
 
 def design_loop(cfg: Config, say: Say | None = None) -> DesignOutcome:
     """The sizing loop on ``cfg`` from the parts it names (none: the arm alone)."""

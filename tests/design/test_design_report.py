@@ -66,3 +66,15 @@ def test_the_issues_design_without_a_path_ends_in_exit_1_and_an_honest_report(tm
     report = (out / "design_report.md").read_text()
     assert f"| moving mass [kg] | {NO_PATH} | {NO_PATH} | |" in report
     assert "None" not in report and not re.search(r"\b(nan|inf)\b", report, re.I)
+
+
+def test_a_design_without_a_path_says_so():
+    from pipeweld.config import load_config
+    from pipeweld.design.design_job import run_design
+
+    cfg = load_config(None, {"pipe.distance": 1.2,
+                             "robot.link_lengths": [0.6762, 0.6279, 0.5796, 0.5313, 0.4830]})
+    result = run_design(cfg)
+    assert not result.path_found and not result.feasible
+    assert result.outcome.rounds[0].refusal is not None
+    assert sorted(result.files) == ["design.json", "design_report.md"]

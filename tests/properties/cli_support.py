@@ -235,7 +235,8 @@ def check_ends_well(run: Run, command: str, ws: Workspace, output: Path,
         complete: checks a complete output, given the exit status (0 or 1).
         names: on exit 2, the message must name one of these (the field drawn out of
             range, the option, the file); empty: it must name a field all the same
-            (``section.key``, an option or a file), not be a bare sentence.
+            (``error: <field>: ...``, as every PipeweldError's message starts), not be a
+            bare sentence.
         bare_refusal: exit 1 may also be one stderr line and nothing written (``cycle``
             refuses a phase that collides, or a weld it cannot plan, so).
         writes: the command writes ``output`` (``animate`` writes nothing at all).
@@ -249,12 +250,11 @@ def check_ends_well(run: Run, command: str, ws: Workspace, output: Path,
     if run.status == 2:
         lines = run.err_lines
         assert len(lines) == 1, where
-        assert lines[0].startswith(f"pipeweld {command}: error: ") or lines[0].startswith(
-            f"pipeweld {command}: error:"), where
+        assert lines[0].startswith(f"pipeweld {command}: error: "), where
         if names:
             assert any(n in lines[0] for n in names), (names, where)
-        else:
-            assert re.search(r"[a-z_]+\.[a-z_]+|--[a-z]|\.yaml|\.csv|\.urdf|-o\b", lines[0]), where
+        else:  # "error: <field>: invalid value ..." (the field, option or file first)
+            assert re.match(rf"pipeweld {command}: error: [^\s:][^:]*: ", lines[0]), where
         assert written == set(), (sorted(written), where)
         return "exit 2"
     assert written <= ({output.name} if writes else set()), (sorted(written), where)

@@ -237,8 +237,6 @@ def _config_file_ends_well(text: str, expected: str | None) -> str:
         robot = ws.parent / "out.urdf"
         run = run_cli(["urdf", "--config", str(path), "-o", str(robot), "--quiet"])
         names = [] if expected is None else [f"config.yaml: {expected}"]
-        if expected is None and run.status == 2:
-            names = ["config.yaml", "--config", "."]
         return check_ends_well(run, "urdf", ws, robot, _complete_urdf, names)
 
 
