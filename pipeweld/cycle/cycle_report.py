@@ -46,7 +46,12 @@ def cycle_summary(
     """summary.json: cycle time, and by phase its time, peaks, clearances; motors; checks."""
     phases = {}
     for k, (phase, clear) in enumerate(zip(plan.phases, clearances, strict=True)):
-        at = samples.phase == k
+        at = np.flatnonzero(samples.phase == k)
+        if at.size == 0:
+            # A phase shorter than 1e-9 of a sample period (cycle.park_dwell = 1e-300) has
+            # only its end sampled, the join, which is the next phase's first sample: its
+            # peaks are the state there (the phase moves the arm by nothing in between).
+            at = np.flatnonzero(samples.t >= phase.start)[:1]
         phases[phase.name] = {
             "start": phase.start, "duration": float(phase.motion.duration),
             "timing": "TOPP-RA" if phase.name in TOPPRA_PHASES else (

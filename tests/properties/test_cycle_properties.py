@@ -47,7 +47,9 @@ INSIDE = {
     "cycle.pre_flow": st.floats(0.0, 1.0),
     "cycle.post_flow": st.floats(0.0, 1.0),
     "cycle.touch_speed": st.floats(0.005, 0.05),
-    "cycle.velocity_limits": st.lists(st.floats(0.05, 1.0), min_size=6, max_size=6),
+    # within the URDF's: the plinth's 0.1 m/s, the revolute joints' 1 rad/s
+    "cycle.velocity_limits": st.tuples(st.floats(0.02, 0.1), *[st.floats(0.05, 1.0)] * 5)
+    .map(list),
     "cycle.acceleration_limits": st.lists(st.floats(0.05, 1.0), min_size=6, max_size=6),
     "cycle.ramp_time": st.floats(0.0, 0.5),
     "cycle.check_spacing": st.floats(0.003, 0.02),
@@ -109,7 +111,10 @@ def _cycle_ends_well(args: list[str], names: list[str]) -> str:
 @pytest.mark.slow
 @settings(max_examples=8, deadline=None, phases=[Phase.explicit, Phase.generate],
           suppress_health_check=[HealthCheck.too_slow])
-@example(args=(set_args({**CHEAP, "cycle.park_lift": 0.5, "export.rate": 50.0}), []))
+# a whole cycle; its pre_flow shorter than 1e-9 of a sample period has no sample of its
+# own (its summary ended in "zero-size array to reduction operation maximum")
+@example(args=(set_args({**CHEAP, "cycle.park_lift": 0.5, "export.rate": 50.0,
+                         "cycle.pre_flow": 1e-300}), []))
 @example(args=(set_args({**CHEAP, "cycle.park": COLLIDING_PARK}), []))  # exit 1
 @given(args=cycle_arguments())
 def test_every_cycle_input_gives_a_cycle_a_refusal_or_a_one_line_error(args):
