@@ -221,6 +221,36 @@ def assert_finite_files(folder: Path) -> None:
             assert_finite_text(path.read_text(encoding="utf-8"), str(path.relative_to(folder)))
 
 
+def _check_value_shown(line: str, argv: Sequence[str], where: str) -> None:
+    """A refusal of a ``--set key=text`` field shows the value it was given.
+
+    Checked where the message is ``<key>: invalid value <shown> (...)`` for a key set
+    with ``--set`` to a number or a string (a list's element is named ``key[i]``).
+    """
+    import yaml
+
+    match = re.match(r"pipeweld \w+: error: ([\w.]+): invalid value (.*) \(expected ", line)
+    if match is None:
+        return
+    field, shown = match.groups()
+    given = {a.partition("=")[0]: a.partition("=")[2]
+             for a, prev in zip(argv[1:], argv[:-1], strict=True) if prev == "--set"}
+    if field not in given:
+        return
+    try:
+        value = yaml.safe_load(given[field])
+    except yaml.YAMLError:
+        return
+    if isinstance(value, bool) or not isinstance(value, (int, float, str)):
+        return
+    if isinstance(value, int) and abs(value) >= 2**63:
+        return  # shown by its number of digits
+    accepted = {repr(value)}
+    with contextlib.suppress(ValueError, OverflowError):
+        accepted.add(repr(float(value)))
+    assert shown in accepted, (shown, sorted(accepted), where)
+
+
 def check_ends_well(run: Run, command: str, ws: Workspace, output: Path,
                     complete: Callable[[Path, int], None],
                     names: Sequence[str] = (), bare_refusal: bool = False,
@@ -256,6 +286,7 @@ def check_ends_well(run: Run, command: str, ws: Workspace, output: Path,
         else:  # "error: <field>: invalid value ..." (the field, option or file first)
             assert re.match(rf"pipeweld {command}: error: [^\s:][^:]*: ", lines[0]), where
         assert written == set(), (sorted(written), where)
+        _check_value_shown(lines[0], run.argv, where)
         return "exit 2"
     assert written <= ({output.name} if writes else set()), (sorted(written), where)
     if not writes:
