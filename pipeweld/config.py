@@ -4,7 +4,7 @@ The YAML file (``robot_description/config/paper.yaml`` holds the paper's
 robot) has one section per concern. Every value is in SI units. Each section
 is a frozen dataclass below; each field declares its check, so that a bad
 value fails with a :class:`~pipeweld.exceptions.ConfigError` that names the
-dotted field and the value. Every number has a range (README, "Input limits")
+dotted field and the value. Every number has a range (docs/configuration.md, "Input limits")
 that keeps what is derived from it finite and the geometry meaningful.
 
 :func:`config_from_dict`, which every loaded or overridden configuration passes,

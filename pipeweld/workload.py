@@ -105,7 +105,7 @@ class WorkInputs:
 
 @dataclass(frozen=True)
 class WorkLimits:
-    """The limits of a configuration's work (config fields, see README "Input limits").
+    """The limits of a configuration's work (config fields, docs/configuration.md).
 
     Attributes:
         max_samples: most trajectory samples (``weld.max_samples``).
