@@ -5,14 +5,30 @@
 parent; :func:`live_viewer` draws the weld scene (:func:`pipeweld.animation.scene.build_scene`)
 on it (for Jupyter or ``pipeweld animate``); :func:`wait_for_browser` waits for a
 browser to open it and :func:`play` drives it frame by frame in playback time.
+
+Stopping: the server runs in a session of its own, so Ctrl-C in a terminal reaches
+only the process that drives it. There, SIGINT (and SIGTERM, which ``pipeweld
+animate`` raises as an exception too) interrupts whatever runs at that moment (the
+server's start, the scene being sent, the wait for a browser, a frame, the loop's
+rewind); the server is stopped on the way out (:meth:`Server.stop` waits for it),
+so no server process outlives the run. :func:`start_server` holds the two signals
+back while it forks the server, so that none is lost between the fork and the
+handle. Nothing here changes how SIGINT is disposed of: a process started with
+SIGINT ignored (``nohup``, ``cmd &`` in a script) keeps ignoring it, by the Unix
+convention, and stops on SIGTERM. Should the driving process die before it can
+stop the server (SIGKILL), the server notices within 0.5 s that its parent is
+gone and exits.
 """
 
 from __future__ import annotations
 
 import contextlib
 import io
+import os
+import signal
 import subprocess
 import sys
+import threading
 import time
 from collections.abc import Callable, Generator
 from dataclasses import dataclass
@@ -30,19 +46,21 @@ from pipeweld.robot.visual_geometry import geometry_poses
 #: Runs meshcat's server with its web server bound to 127.0.0.1 (meshcat 0.3.2
 #: binds its ZeroMQ socket to 127.0.0.1 but calls ``app.listen(port)``, which
 #: listens on every interface). The server exits when its parent process dies,
-#: however it dies (Ctrl-C, SIGTERM, SIGKILL, a Jupyter kernel restart).
+#: however it dies (Ctrl-C, SIGTERM, SIGKILL, a Jupyter kernel restart), even
+#: before the server got going (the parent passes its pid as ``argv[1]``, and the
+#: watch starts before the slow imports).
 _SERVER_CODE = """
 import os
 import sys
 import threading
 import time
-import tornado.web
-_parent = os.getppid()
+_parent = int(sys.argv[1])
 def _exit_with_parent():
     while os.getppid() == _parent:
         time.sleep(0.5)
     os._exit(0)
 threading.Thread(target=_exit_with_parent, daemon=True).start()
+import tornado.web
 _listen = tornado.web.Application.listen
 def _listen_localhost(self, port, address="127.0.0.1", **kwargs):
     return _listen(self, port, address="127.0.0.1", **kwargs)
@@ -51,6 +69,49 @@ from meshcat.servers import zmqserver
 sys.argv = ["meshcat-server"]
 zmqserver.main()
 """
+
+
+class _HeldSignals:
+    """Ctrl-C and SIGTERM held back while a child process is forked, then raised.
+
+    ``Popen`` returns no handle when a signal's exception interrupts it after the
+    fork, so the child would run on with nobody to stop it. While held, the
+    Python-level handlers of SIGINT and SIGTERM (``KeyboardInterrupt``, pipeweld's
+    SIGTERM) only note the signal; :meth:`release` puts them back and runs the
+    noted ones. An ignored or default disposition is left alone (an inherited
+    ignore stays ignored), and outside the main thread, where Python runs no
+    signal handler, nothing is held.
+    """
+
+    def __init__(self) -> None:
+        self.previous: dict[int, Callable[[int, Any], Any]] = {}
+        self.noted: list[tuple[int, Any]] = []
+        self.released = False
+        if threading.current_thread() is not threading.main_thread():
+            return
+        try:
+            for signum in (signal.SIGINT, signal.SIGTERM):
+                handler = signal.getsignal(signum)
+                if callable(handler):
+                    self.previous[signum] = handler
+                    signal.signal(signum, self._note)
+        except BaseException:  # the other signal came first: hold none
+            self.release()
+            raise
+
+    def _note(self, signum: int, frame: Any) -> None:
+        if self.released:  # a signal in the middle of release: as if never held
+            self.previous[signum](signum, frame)
+        else:
+            self.noted.append((signum, frame))
+
+    def release(self) -> None:
+        """Put the handlers back, then run those of the signals noted meanwhile (may raise)."""
+        self.released = True
+        for signum, handler in self.previous.items():
+            signal.signal(signum, handler)
+        for signum, frame in self.noted:
+            self.previous[signum](signum, frame)
 
 
 @dataclass(frozen=True)
@@ -111,25 +172,40 @@ def _lines(
 def start_server(timeout: float = 30.0) -> Server:
     """Start meshcat's server on 127.0.0.1 in a subprocess and return its URLs.
 
+    Args:
+        timeout: how long to wait for the server to print its URLs [s].
+
     Raises:
         ModelError: when the server does not start within ``timeout`` [s].
+        KeyboardInterrupt: Ctrl-C (or SIGTERM in ``pipeweld animate``) while the
+            server starts; the server is stopped first.
     """
-    proc = subprocess.Popen(
-        [sys.executable, "-u", "-c", _SERVER_CODE],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,  # read by wait_for_browser; a few lines per connection
-        stdin=subprocess.DEVNULL,
-        bufsize=0,  # unbuffered: select() then sees every line that is not read yet
-        start_new_session=True,  # Ctrl-C in a terminal reaches us, we stop the server
-    )
+    held = _HeldSignals()
+    try:
+        proc = subprocess.Popen(
+            [sys.executable, "-u", "-c", _SERVER_CODE, str(os.getpid())],
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,  # read by wait_for_browser; a few lines per connection
+            stdin=subprocess.DEVNULL,
+            bufsize=0,  # unbuffered: select() then sees every line that is not read yet
+            start_new_session=True,  # Ctrl-C in a terminal reaches us, we stop the server
+        )
+    except BaseException:
+        held.release()
+        raise
     urls: dict[str, str] = {}
-    with contextlib.closing(_lines(proc, proc.stdout, timeout)) as lines:
-        for line in lines:
-            key, _, value = line.decode("utf-8").strip().partition("=")
-            if key in ("zmq_url", "web_url"):
-                urls[key] = value
-                if len(urls) == 2:
-                    break
+    try:
+        held.release()  # a Ctrl-C or SIGTERM of the fork raises here, the server ours to stop
+        with contextlib.closing(_lines(proc, proc.stdout, timeout)) as lines:
+            for line in lines:
+                key, _, value = line.decode("utf-8").strip().partition("=")
+                if key in ("zmq_url", "web_url"):
+                    urls[key] = value
+                    if len(urls) == 2:
+                        break
+    except BaseException:  # Ctrl-C or SIGTERM while it starts: leave no server behind
+        Server(proc, "", "").stop()
+        raise
     server = Server(proc, urls.get("zmq_url", ""), urls.get("web_url", ""))
     if len(urls) < 2:
         server.stop()
@@ -179,6 +255,7 @@ def live_viewer(
     speed: float = DEFAULT_SPEED,
     max_frames: int = MAX_FRAMES,
     animate_in_browser: bool = True,
+    server: Server | None = None,
 ) -> LiveViewer:
     """Start a local meshcat server, draw the weld on it and return the viewer (for Jupyter).
 
@@ -186,13 +263,27 @@ def live_viewer(
     scrubber (Open Controls > Animations); otherwise drive it with :func:`play`.
     Call ``.close()`` (or use it as a context manager) to stop the server.
 
+    Args:
+        cfg: the configuration (pipe, seam, link lengths).
+        t: (N,) weld times [s].
+        q: (N, 6) joint positions [m, rad].
+        urdf: robot URDF text; ``None`` renders it from ``cfg``.
+        speed: weld seconds per playback second.
+        max_frames: most animation frames.
+        animate_in_browser: send meshcat's own animation (play in the browser).
+        server: a server from :func:`start_server` to draw on (``pipeweld animate``
+            starts it as a stage of its own); ``None`` starts one. Either way the
+            viewer owns it from this call on: an error or an interrupt while the
+            scene is drawn stops it, and so does ``.close()``.
+
     Example:
         >>> lv = live_viewer(cfg, traj.t, traj.q)  # doctest: +SKIP
         >>> lv.jupyter_cell()  # doctest: +SKIP
     """
     import meshcat
 
-    server = start_server()
+    if server is None:
+        server = start_server()
     try:
         with contextlib.redirect_stdout(io.StringIO()):  # meshcat prints the URL itself
             vis = meshcat.Visualizer(zmq_url=server.zmq_url)
