@@ -17,7 +17,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from pipeweld import __version__
-from pipeweld.animation.live_server import live_viewer, play, wait_for_browser
+from pipeweld.animation.live_server import live_viewer, play, start_server, wait_for_browser
 from pipeweld.config import Config, load_config, parse_override, resize_pipe
 from pipeweld.cycle.cycle_job import cycle_files, run_cycle
 from pipeweld.exceptions import ConfigError, CycleCollision, InfeasiblePath, PipeweldError
@@ -443,10 +443,11 @@ def _run_animate(args: argparse.Namespace) -> int:
         raise ConfigError("--wait", args.wait, "a finite number >= 0")
     progress = Progress()
     cfg, t, q, urdf = progress.stage("weld trajectory", _animate_inputs, args)
-    viewer = progress.stage(
-        "meshcat scene", live_viewer, cfg, t, q, urdf, args.speed, args.frames, False
-    )
-    with viewer:
+    server = progress.stage("meshcat server", start_server)
+    try:  # whatever ends the run from here on (Ctrl-C, SIGTERM, an error) stops the server
+        viewer = progress.stage(
+            "meshcat scene", live_viewer, cfg, t, q, urdf, args.speed, args.frames, False, server
+        )
         frames = viewer.scene.frames
         weld_s, play_s = frames.weld_time[-1] - frames.weld_time[0], frames.playback_time[-1]
         print(f"[pipeweld] meshcat viewer: {viewer.url}", flush=True)
@@ -470,6 +471,8 @@ def _run_animate(args: argparse.Namespace) -> int:
                 print(f"[pipeweld] weld time {weld_time:7.1f} s of {weld_s:.1f} s", flush=True)
 
         play(viewer, loop=args.loop, on_frame=report)
+    finally:
+        server.stop()
     return 0
 
 

@@ -17,6 +17,7 @@ import numpy as np
 import pytest
 import yaml
 
+from pipeweld import cli
 from pipeweld.animation import live_server as meshcat_server
 from pipeweld.cli import main
 from pipeweld.files import csv_text
@@ -96,9 +97,7 @@ def weld_dir(tmp_path, paper_cfg, paper_urdf) -> Path:
 def test_animate_from_dir_plays_once_and_stops_the_server(weld_dir, monkeypatch, capsys):
     started = []
     real = meshcat_server.start_server
-    monkeypatch.setattr(
-        meshcat_server, "start_server", lambda: started.append(real()) or started[-1]
-    )
+    monkeypatch.setattr(cli, "start_server", lambda: started.append(real()) or started[-1])
     start = time.monotonic()
     status = main(["animate", "--from", str(weld_dir), "--wait", "0", "--speed", "600"])
     elapsed = time.monotonic() - start
