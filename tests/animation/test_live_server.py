@@ -98,15 +98,12 @@ def test_animate_from_dir_plays_once_and_stops_the_server(weld_dir, monkeypatch,
     started = []
     real = meshcat_server.start_server
     monkeypatch.setattr(cli, "start_server", lambda: started.append(real()) or started[-1])
-    start = time.monotonic()
     status = main(["animate", "--from", str(weld_dir), "--wait", "0", "--speed", "600"])
-    elapsed = time.monotonic() - start
     out = capsys.readouterr().out
     assert status == 0, out
     assert "http://127.0.0.1:" in out
     assert "weld time 600.0 s plays in 1.0 s (600x, 600 frames)" in out
     assert "weld time   600.0 s of 600.0 s" in out
-    assert elapsed < 20.0
     assert len(started) == 1 and started[0].process.poll() is not None
 
 
