@@ -280,11 +280,11 @@ def live_viewer(
         >>> lv = live_viewer(cfg, traj.t, traj.q)  # doctest: +SKIP
         >>> lv.jupyter_cell()  # doctest: +SKIP
     """
-    import meshcat
-
     if server is None:
         server = start_server()
     try:
+        import meshcat
+
         with contextlib.redirect_stdout(io.StringIO()):  # meshcat prints the URL itself
             vis = meshcat.Visualizer(zmq_url=server.zmq_url)
         scene = build_scene(vis, cfg, t, q, urdf, speed, max_frames)
