@@ -386,7 +386,8 @@ def _add_animate(sub: argparse._SubParsersAction) -> None:
         description="Start meshcat's server on 127.0.0.1, print its URL and play the weld: "
         "the robot from the URDF, the pipe, floor, plinth, seam circle, electrode tip and a "
         "weld bead growing behind the tip. A 10-minute weld plays in 20 s (--speed 30). "
-        "Ctrl-C stops it. Without --from, the weld is planned from the configuration.",
+        "Ctrl-C (exit 130) or SIGTERM (exit 143) stops it. Without --from, the weld is "
+        "planned from the configuration.",
     )
     _add_config_args(p)
     p.add_argument(
