@@ -17,7 +17,7 @@ say "a fresh venv with the newest releases of everything, tools included (no loc
 "$PYTHON" -m venv "$WORK/venv"
 V=$WORK/venv/bin
 if ! { "$V/python" -m pip install --quiet --upgrade pip \
-       && "$V/python" -m pip install --quiet --upgrade --upgrade-strategy eager '.[dev]'; } \
+       && "$V/python" -m pip install --quiet --upgrade --upgrade-strategy eager -e '.[dev]'; } \
      > "$WORK/install.log" 2>&1; then
   tag < "$WORK/install.log" | tail -20
   say "REPORT: the newest releases do not install together (above); CI goes on"
