@@ -69,7 +69,17 @@ class _Viewer:
         pass
 
 
-def _live_viewer(cfg, t, q, urdf=None, speed=30.0, max_frames=600, animate_in_browser=True):
+class _NoServer:
+    """Stands in for the meshcat server process that ``pipeweld animate`` starts."""
+
+    stopped = False
+
+    def stop(self) -> None:
+        self.stopped = True
+
+
+def _live_viewer(cfg, t, q, urdf=None, speed=30.0, max_frames=600, animate_in_browser=True,
+                 server=None):
     import meshcat
 
     window = _Window()
@@ -243,10 +253,13 @@ def _animate_ends_well(weld: Path, damage: dict[str, tuple[str, int]], args: lis
             viewers.append(_live_viewer(*a, **k))
             return viewers[-1]
 
+        server = _NoServer()
         with (mock.patch("pipeweld.cli.live_viewer", live_viewer),
+              mock.patch("pipeweld.cli.start_server", lambda: server),
               mock.patch("pipeweld.cli.wait_for_browser", lambda viewer, timeout: True),
               mock.patch("pipeweld.cli.play", _play)):
             run = run_cli(["animate", "--from", str(target), "--wait", "0", *args])
+        assert server.stopped or not viewers, "animate left its server running"
         assert _snapshot(src) == before, "animate changed its input folder"
         if run.status == 2:
             names = names + [f"--from {where}" if where != "folder" else "--from",
