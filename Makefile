@@ -79,7 +79,7 @@ test: dev chromium
 	$(BIN)/ruff check .
 	$(BIN)/lint-imports
 	$(BIN)/mypy
-	$(BIN)/python -m pytest -n $(TEST_WORKERS)
+	$(BIN)/python -m pytest -n $(TEST_WORKERS) --dist worksteal
 
 # What users do (issue 11): build the wheel and check its files, install it (not editable)
 # in a fresh venv and run `pipeweld weld` outside the checkout, then run the test suite

@@ -50,7 +50,7 @@ check() {
 check "ruff check ." "$V/ruff" check .
 check "lint-imports" "$V/lint-imports"
 check "mypy" "$V/mypy"
-check "pytest -n 2" "$V/python" -m pytest -n 2 -q -p no:cacheprovider
+check "pytest -n 2" "$V/python" -m pytest -n 2 --dist worksteal -q -p no:cacheprovider
 
 if [ ${#failed[@]} -eq 0 ]; then
   say "REPORT: everything passes with the newest releases"

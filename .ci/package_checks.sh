@@ -98,7 +98,7 @@ if wrong:
 print("[package-check] lowest:", " ".join(f"{n}=={v}" for n, v in pins))
 EOF
 step "the test suite against the lowest versions"
-"$VL/python" -m pytest -n 2 -q -p no:cacheprovider
+"$VL/python" -m pytest -n 2 --dist worksteal -q -p no:cacheprovider
 
 step "the lowest versions' weld trajectory against the wheel's (informational)"
 (cd "$WORK/elsewhere" && "$VL/pipeweld" weld --no-verify -o OUT-lowest --quiet)

@@ -19,7 +19,8 @@ from pipeweld.sweep.table import TABLE_PARQUET
 from tests.sweep.support import write_spec
 
 pytestmark = pytest.mark.slow
-START_TIMEOUT = 90.0
+START_TIMEOUT = 90.0  # [s] for the scheduler and its workers to come up
+STOP_TIMEOUT = 10.0  # [s] for all of them to stop on SIGTERM before they are killed
 
 
 def _free_port() -> int:
@@ -64,11 +65,13 @@ def scheduler(tmp_path_factory):
         _wait_for_workers(address, 2)
         yield address
     finally:
+        # All at once, so that their graceful shutdowns overlap; a straggler is killed.
         for proc in reversed(procs):
             proc.terminate()
+        deadline = time.monotonic() + STOP_TIMEOUT
         for proc in procs:
             try:
-                proc.wait(timeout=30)
+                proc.wait(timeout=max(0.1, deadline - time.monotonic()))
             except subprocess.TimeoutExpired:
                 proc.kill()
                 proc.wait()
