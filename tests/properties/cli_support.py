@@ -303,3 +303,15 @@ def check_ends_well(run: Run, command: str, ws: Workspace, output: Path,
         assert run.err_lines == [], where
     complete(output, run.status)
     return f"exit {run.status}"
+
+
+def folder_command_ends_well(command: str, args: list[str], names: Sequence[str],
+                             complete: Callable[[Path, int], None], **options: bool) -> str:
+    """Run ``pipeweld COMMAND ARGS -o OUT --quiet`` in a fresh workspace; its outcome.
+
+    For the commands that write one output folder (plan, design, cycle): the run must
+    end well (:func:`check_ends_well`, with ``options`` passed on).
+    """
+    with workspace() as ws:
+        run = run_cli([command, *args, "-o", str(ws.out), "--quiet"])
+        return check_ends_well(run, command, ws, ws.out, complete, names, **options)

@@ -28,6 +28,7 @@ from tests.properties.cli_support import (
     assert_finite_files,
     check_ends_well,
     entries,
+    folder_command_ends_well,
     overrides,
     run_cli,
     set_args,
@@ -106,9 +107,7 @@ def design_arguments(draw: st.DrawFn) -> tuple[list[str], list[str]]:
 
 
 def _design_ends_well(args: list[str], names: list[str]) -> str:
-    with workspace() as ws:
-        run = run_cli(["design", *args, "-o", str(ws.out), "--quiet"])
-        return check_ends_well(run, "design", ws, ws.out, _complete_design, names)
+    return folder_command_ends_well("design", args, names, _complete_design)
 
 
 @pytest.mark.slow

@@ -22,13 +22,11 @@ from tests.properties.cli_support import (
     NON_FINITE,
     assert_finite_csv,
     assert_finite_files,
-    check_ends_well,
     entries,
+    folder_command_ends_well,
     overrides,
-    run_cli,
     set_args,
     strict_json,
-    workspace,
 )
 
 L = load_config().robot.link_lengths
@@ -115,9 +113,7 @@ def plan_arguments(draw: st.DrawFn) -> tuple[list[str], list[str]]:
 
 
 def _plan_ends_well(args: list[str], names: list[str]) -> str:
-    with workspace() as ws:
-        run = run_cli(["plan", *args, "-o", str(ws.out), "--quiet"])
-        return check_ends_well(run, "plan", ws, ws.out, _complete_plan, names)
+    return folder_command_ends_well("plan", args, names, _complete_plan)
 
 
 @pytest.mark.slow
