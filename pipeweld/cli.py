@@ -19,7 +19,6 @@ import tempfile
 import time
 from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 from pipeweld import __version__
 from pipeweld.animation.live_server import live_viewer, play, start_server, wait_for_browser
@@ -38,6 +37,7 @@ from pipeweld.files import (
     atomic_write_bytes,
     atomic_write_text,
     csv_text,
+    read_trajectory_csv,
 )
 from pipeweld.job import diagnosis_files, run_weld, write_output_folder, write_weld_outputs
 from pipeweld.motion.time_law import time_law_from_config
@@ -50,9 +50,6 @@ from pipeweld.plots.workcell import poses_figure
 from pipeweld.reports.diagnosis_report import summary_lines
 from pipeweld.robot.description import render_robot_urdf, render_workcell_urdf
 from pipeweld.robot.model import model_summary
-
-if TYPE_CHECKING:
-    import numpy as np
 
 EXIT_USAGE = 2
 #: Exit status of a weld whose outputs are written but that is not feasible.
@@ -436,7 +433,7 @@ def _animate_inputs(args: argparse.Namespace) -> tuple[Config, object, object, s
         cfg = dataclasses.replace(cfg, name=folder.resolve().name)
     else:
         cfg = config_from_args(args)
-    t, q = _weld_trajectory(csv_path, cfg.weld.max_samples)
+    t, q = read_trajectory_csv(csv_path, cfg.weld.max_samples)
     return cfg, t, q, _folder_urdf(urdf_path)
 
 
@@ -457,74 +454,6 @@ def _folder_config(path: Path, overrides: dict) -> Config:
         if exc.field == "--config":  # the file as a whole: empty, a list, not UTF-8
             raise ConfigError(f"--from {path.parent}", path.name, exc.expected) from None
         raise ConfigError(f"{path}: {exc.field}", exc.value, exc.expected) from None
-
-
-#: What ``animate --from`` needs of DIR/trajectory.csv.
-_TRAJECTORY = "a `pipeweld weld` trajectory.csv: columns t, q1..q6 of finite numbers, t rising"
-_TRAJECTORY_COLUMNS = ("t", "q1", "q2", "q3", "q4", "q5", "q6")
-
-
-def _weld_trajectory(path: Path, max_rows: int) -> tuple[np.ndarray, np.ndarray]:
-    """Times t (N,) [s] and joint positions q (N, 6) [m, rad] of a weld's trajectory.csv.
-
-    Only the columns t, q1..q6 are kept, row by row as the file is read (8 bytes a
-    value); the others may hold anything. A file of more rows than ``max_rows`` (the
-    configuration's ``weld.max_samples``, the most a weld job writes) is refused before
-    they are read.
-
-    Raises:
-        ConfigError: naming the file and the line of the first bad row when it is not
-            UTF-8 CSV, lacks t or q1..q6, has a row of another length than the header or
-            a value there that is not a finite number, fewer than 2 or more than
-            ``max_rows`` rows, or times that do not increase.
-    """
-    import array
-    import csv
-
-    import numpy as np
-
-    name = str(path)
-    values = array.array("d")
-    try:
-        with open(path, newline="", encoding="utf-8") as fh:
-            reader = csv.reader(fh)
-            header = next(reader, None)
-            if header is None:
-                raise ConfigError(name, "an empty file", _TRAJECTORY)
-            missing = [c for c in _TRAJECTORY_COLUMNS if c not in header]
-            if missing:
-                raise ConfigError(name, f"no column {missing[0]!r}", _TRAJECTORY)
-            index = [header.index(c) for c in _TRAJECTORY_COLUMNS]
-            for line, row in enumerate(reader, start=2):
-                if line - 1 > max_rows:
-                    raise ConfigError(name, f"more than {max_rows} rows",
-                                      f"{_TRAJECTORY}, at most weld.max_samples rows")
-                if len(row) != len(header):
-                    raise ConfigError(name, f"line {line}: {len(row)} values, the header "
-                                      f"has {len(header)}", _TRAJECTORY)
-                for i in index:
-                    try:
-                        value = float(row[i])
-                    except ValueError:
-                        value = math.nan
-                    if not math.isfinite(value):
-                        raise ConfigError(name, f"line {line}: {header[i]} = {row[i]!r}",
-                                          _TRAJECTORY)
-                    values.append(value)
-    except OSError as exc:
-        raise ConfigError(name, exc.strerror, _TRAJECTORY) from None
-    except (UnicodeDecodeError, csv.Error) as exc:
-        raise ConfigError(name, str(exc)[:80], _TRAJECTORY) from None
-    rows = np.frombuffer(values, dtype=float).reshape(-1, len(_TRAJECTORY_COLUMNS))
-    if len(rows) < 2:
-        raise ConfigError(name, f"{len(rows)} rows", _TRAJECTORY + ", at least 2 rows")
-    t = rows[:, 0]
-    back = np.flatnonzero(np.diff(t) <= 0.0)
-    if back.size:
-        i = int(back[0])
-        raise ConfigError(name, f"line {i + 3}: t = {float(t[i + 1])!r} after "
-                          f"{float(t[i])!r}", _TRAJECTORY)
-    return t.copy(), rows[:, 1:].copy()
 
 
 def _folder_urdf(path: Path) -> str | None:

@@ -5,7 +5,8 @@ output folder is built in a temporary sibling folder and swapped in at the end,
 so a failed job leaves the previous folder (or none) in place; its location is
 checked first by :mod:`pipeweld.output_location`. :func:`json_text` and
 :func:`csv_text` (and :func:`yaml_text`) refuse NaN and infinities, naming the key or
-the column and row.
+the column and row. :func:`read_csv_columns` and :func:`read_trajectory_csv` read
+such CSVs back (the latter checks a weld's trajectory.csv row by row, with bounds).
 
 What a user may find after a run killed by ``kill -9`` or a power cut (no code runs
 then, so nothing can clean up): hidden siblings of the output folder ``DIR`` named
@@ -20,6 +21,7 @@ removed and ``DIR`` is as it was.
 
 from __future__ import annotations
 
+import array
 import contextlib
 import csv
 import errno
@@ -35,7 +37,7 @@ from typing import Any
 
 import numpy as np
 
-from pipeweld.exceptions import NonFiniteValueError, OutputPathError
+from pipeweld.exceptions import ConfigError, NonFiniteValueError, OutputPathError
 from pipeweld.output_location import check_output_dir, temp_prefix
 
 
@@ -183,6 +185,69 @@ def read_csv_columns(path: str | Path) -> dict[str, np.ndarray]:
         rows = np.array([[float(v) for v in row] for row in reader], dtype=float)
     rows = rows.reshape(-1, len(header))
     return {name: rows[:, i] for i, name in enumerate(header)}
+
+
+#: What a weld trajectory.csv read back must be (``pipeweld animate --from``).
+_TRAJECTORY = "a `pipeweld weld` trajectory.csv: columns t, q1..q6 of finite numbers, t rising"
+_TRAJECTORY_COLUMNS = ("t", "q1", "q2", "q3", "q4", "q5", "q6")
+
+
+def read_trajectory_csv(path: Path, max_rows: int) -> tuple[np.ndarray, np.ndarray]:
+    """Times t (N,) [s] and joint positions q (N, 6) [m, rad] of a weld's trajectory.csv.
+
+    Only the columns t, q1..q6 are kept, row by row as the file is read (8 bytes a
+    value); the others may hold anything. A file of more rows than ``max_rows`` (the
+    configuration's ``weld.max_samples``, the most a weld job writes) is refused before
+    they are read.
+
+    Raises:
+        ConfigError: naming the file and the line of the first bad row when it is not
+            UTF-8 CSV, lacks t or q1..q6, has a row of another length than the header or
+            a value there that is not a finite number, fewer than 2 or more than
+            ``max_rows`` rows, or times that do not increase.
+    """
+    name = str(path)
+    values = array.array("d")
+    try:
+        with open(path, newline="", encoding="utf-8") as fh:
+            reader = csv.reader(fh)
+            header = next(reader, None)
+            if header is None:
+                raise ConfigError(name, "an empty file", _TRAJECTORY)
+            missing = [c for c in _TRAJECTORY_COLUMNS if c not in header]
+            if missing:
+                raise ConfigError(name, f"no column {missing[0]!r}", _TRAJECTORY)
+            index = [header.index(c) for c in _TRAJECTORY_COLUMNS]
+            for line, row in enumerate(reader, start=2):
+                if line - 1 > max_rows:
+                    raise ConfigError(name, f"more than {max_rows} rows",
+                                      f"{_TRAJECTORY}, at most weld.max_samples rows")
+                if len(row) != len(header):
+                    raise ConfigError(name, f"line {line}: {len(row)} values, the header "
+                                      f"has {len(header)}", _TRAJECTORY)
+                for i in index:
+                    try:
+                        value = float(row[i])
+                    except ValueError:
+                        value = math.nan
+                    if not math.isfinite(value):
+                        raise ConfigError(name, f"line {line}: {header[i]} = {row[i]!r}",
+                                          _TRAJECTORY)
+                    values.append(value)
+    except OSError as exc:
+        raise ConfigError(name, exc.strerror, _TRAJECTORY) from None
+    except (UnicodeDecodeError, csv.Error) as exc:
+        raise ConfigError(name, str(exc)[:80], _TRAJECTORY) from None
+    rows = np.frombuffer(values, dtype=float).reshape(-1, len(_TRAJECTORY_COLUMNS))
+    if len(rows) < 2:
+        raise ConfigError(name, f"{len(rows)} rows", _TRAJECTORY + ", at least 2 rows")
+    t = rows[:, 0]
+    back = np.flatnonzero(np.diff(t) <= 0.0)
+    if back.size:
+        i = int(back[0])
+        raise ConfigError(name, f"line {i + 3}: t = {float(t[i + 1])!r} after "
+                          f"{float(t[i])!r}", _TRAJECTORY)
+    return t.copy(), rows[:, 1:].copy()
 
 
 @contextlib.contextmanager
