@@ -144,11 +144,32 @@ PIPEWELD_OUTPUTS = (
 )
 
 
+def _is_folder_or_gone(target: Path) -> bool:
+    """Whether ``target`` is a folder or absent, seen again if it vanishes between two looks.
+
+    A concurrent run into the same folder moves it aside and swaps its own in, so one
+    look can find it present (``lexists``) and then missing (``is_dir`` False); a file
+    stays a file on every look.
+    """
+    for _ in range(_LOOKS):
+        if target.is_dir():
+            return True
+        if not os.path.lexists(target):
+            return True
+    return False
+
+
+#: Looks at an output folder that concurrent runs keep moving aside and swapping in.
+_LOOKS = 3
+
+
 def _check_replaceable(target: Path, fail: _Fail) -> None:
     """Refuse to replace a folder that holds anything pipeweld did not write."""
     try:
         foreign = sorted(e.name for e in os.scandir(target)
                          if not any(fnmatch.fnmatchcase(e.name, p) for p in PIPEWELD_OUTPUTS))
+    except FileNotFoundError:  # a concurrent run moved it aside meanwhile: nothing to keep
+        return
     except OSError as exc:
         raise fail(f"cannot be read ({exc.strerror})") from None
     if foreign:
@@ -202,7 +223,7 @@ def check_output_path(
     if existing != given.parent and not parents:
         raise fail(f"folder {str(given.parent)!r} does not exist")
     if folder and os.path.lexists(target):
-        if not target.is_dir():
+        if not _is_folder_or_gone(target):
             raise fail("exists and is not a folder")
         if os.path.ismount(target):
             raise fail("is a mount point, which cannot be replaced; give a folder inside it")

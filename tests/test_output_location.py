@@ -187,3 +187,36 @@ def test_every_file_the_commands_write_is_a_replaceable_name(tmp_path):
     for name in written:
         assert any(fnmatch.fnmatchcase(name, pat) for pat in PIPEWELD_OUTPUTS), name
     assert main(["weld", "--quiet", "--speed-mm-min", "3000", "--no-verify", "-o", str(weld)]) == 0
+
+
+@pytest.mark.parametrize("vanishes_in", ["is_dir", "scandir"])
+def test_a_folder_a_concurrent_run_moves_aside_mid_check_is_not_refused(
+        tmp_path, monkeypatch, vanishes_in):
+    """The CI failure of stop 29: one look saw the folder, the next found it gone."""
+    import pipeweld.output_location as where
+
+    out = tmp_path / "job"
+    out.mkdir()
+    (out / "report.md").write_text("a run")
+    moved = tmp_path / ".job.x.old"
+    real = Path.is_dir if vanishes_in == "is_dir" else os.scandir
+    calls = []
+
+    def move_aside_then(*args):
+        if not calls:
+            out.rename(moved)  # the concurrent run's swap, between lexists and this look
+        calls.append(args)
+        return real(*args)
+
+    if vanishes_in == "is_dir":
+        monkeypatch.setattr(Path, "is_dir", move_aside_then)
+    else:
+        monkeypatch.setattr(where.os, "scandir", move_aside_then)
+    assert check_output_dir(out) == out and calls and not out.exists()
+
+
+def test_a_file_in_place_of_the_folder_is_still_refused_on_every_look(tmp_path):
+    out = tmp_path / "job"
+    out.write_text("not a folder")
+    with pytest.raises(OutputPathError, match="exists and is not a folder"):
+        check_output_dir(out)
