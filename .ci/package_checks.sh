@@ -74,7 +74,7 @@ for f in trajectory.csv summary.json report.md robot.urdf workcell.urdf; do
   test -s "OUT/$f" || fail "pipeweld weld wrote no OUT/$f"
 done
 "$VW/python" -c "import json; json.load(open('OUT/summary.json'))"
-"$VW/python" -c "import pipeweld.config as c; c.load_config()"
+"$VW/python" -c "import pipeweld.config.loading as c; c.load_config()"
 test "$("$VW/python" -m pipeweld --version)" = "$("$VW/pipeweld" --version)" \
   || fail "python -m pipeweld --version differs from pipeweld --version"
 echo "[package-check] OUT: $(ls OUT | tr '\n' ' ')"

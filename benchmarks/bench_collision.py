@@ -46,7 +46,7 @@ def main(argv: list[str] | None = None) -> int:
 
     import numpy as np
 
-    from pipeweld.config import load_config
+    from pipeweld.config.loading import load_config
     from pipeweld.motion.time_law import time_law_from_config
     from pipeweld.motion.trajectory import joint_trajectory
     from pipeweld.planning.planner import plan_weld_path

@@ -65,7 +65,7 @@ def main() -> None:
     parser.add_argument("--no-cli", action="store_true", help="skip the end-to-end CLI runs")
     args = parser.parse_args()
 
-    from pipeweld.config import load_config
+    from pipeweld.config.loading import load_config
     from pipeweld.planning.planner import plan_weld_path
 
     cfg = load_config(None)

@@ -58,7 +58,7 @@ def _design_rows(label: str, cfg, baseline: float) -> list[tuple[str, float, str
 
 def main() -> None:
     """Print the table."""
-    from pipeweld.config import load_config
+    from pipeweld.config.loading import load_config
     from pipeweld.design.length_scale import scaled_config
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])

@@ -56,7 +56,7 @@ def main(argv: list[str] | None = None) -> int:
     import numpy as np
     import pinocchio as pin
 
-    from pipeweld.config import load_config
+    from pipeweld.config.loading import load_config
     from pipeweld.dynamics.chain import chain_from_model
     from pipeweld.dynamics.newton_euler import newton_euler
     from pipeweld.dynamics.rigid_body import trajectory_dynamics

@@ -14,7 +14,7 @@ microseconds per tick:
 * ``bag``: the whole bag (cdr, the JointTrajectory, rosbags' sqlite writer);
 * ``yaml``: the JointTrajectory YAML (waypoints every ``export.waypoint_step``);
 * ``csv``: joint_states.csv (full-precision ``repr`` of every float, one join), and
-  ``csv, csv_text``: the same text by pipeweld.files.csv_text (per-row writer);
+  ``csv, csv_text``: the same text by pipeweld.outputs.text_formats.csv_text (per-row writer);
 * ``total``: ``controller_export`` itself.
 
 Run: ``.venv/bin/python benchmarks/bench_export.py [--rate HZ] [--repeats R]``.
@@ -33,14 +33,14 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=3)
     args = parser.parse_args()
 
-    from pipeweld.config import load_config
+    from pipeweld.config.loading import load_config
     from pipeweld.dynamics.rigid_body import rnea_effort
     from pipeweld.export import controller_export as ce
     from pipeweld.export import controller_samples as cs
     from pipeweld.export import ros_bag as rb
     from pipeweld.export import trajectory_yaml as ty
-    from pipeweld.files import csv_text
     from pipeweld.motion.time_law import time_law_from_config
+    from pipeweld.outputs.text_formats import csv_text
     from pipeweld.planning.planner import plan_weld_path
     from pipeweld.robot.description import JOINT_NAMES
     from pipeweld.robot.model import load_model

@@ -36,7 +36,7 @@ INFEASIBLE = {"planner.max_joint_rate": 0.5}
 _PROBE = r"""
 import json, sys, time, warnings
 warnings.simplefilter("ignore")
-from pipeweld.config import load_config
+from pipeweld.config.loading import load_config
 from pipeweld.exceptions import InfeasiblePath
 from pipeweld.planning.planner import plan_weld_path
 repeats, infeasible = int(sys.argv[1]), json.loads(sys.argv[2])

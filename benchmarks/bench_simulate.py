@@ -39,7 +39,7 @@ def main(argv: list[str] | None = None) -> int:
     import pipeweld.simulation.seam_errors as seam_mod
     import pipeweld.simulation.simulator as sim_mod
     import pipeweld.simulation.verification as ver_mod
-    from pipeweld.config import load_config
+    from pipeweld.config.loading import load_config
     from pipeweld.motion.time_law import time_law_from_config
     from pipeweld.planning.planner import plan_weld_path
     from pipeweld.robot.model import load_model

@@ -32,14 +32,14 @@ GRID = {"pipe.diameter": {"start": 0.4, "stop": 2.2, "num": 10},
 
 def _warm(dask_worker) -> int:
     """Import the point runner's stack on a worker."""
-    import pipeweld.job  # noqa: F401
     import pipeweld.sweep.runner  # noqa: F401
+    import pipeweld.weld.weld_job  # noqa: F401
 
     return os.getpid()
 
 
 def _tasks(n: int, offset: int = 0):
-    from pipeweld.config import load_config
+    from pipeweld.config.loading import load_config
     from pipeweld.sweep.points import data_digest
     from pipeweld.sweep.runner import PointTask
 

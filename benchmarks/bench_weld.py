@@ -45,8 +45,8 @@ OTHER_ISSUES = ("motor sizing", "structural check")  # always run, not issue 5's
 def _issue5_run(out: Path) -> tuple[float, dict[str, float]]:
     """One run of the issue-5 pipeline; returns the wall time [s] and seconds per stage."""
     from pipeweld.cli import Progress
-    from pipeweld.config import load_config
-    from pipeweld.job import run_weld, write_weld_outputs
+    from pipeweld.config.loading import load_config
+    from pipeweld.weld.weld_job import run_weld, write_weld_outputs
 
     start = time.perf_counter()
     progress = Progress(quiet=True)
@@ -87,11 +87,11 @@ def _timed(func, *args) -> tuple[float, object]:
 
 def _diagram_rows() -> list[tuple[str, float]]:
     """Seconds to render every diagram of the paper's weld, old code and new, one run each."""
-    from pipeweld.config import load_config
-    from pipeweld.job import run_weld
+    from pipeweld.config.loading import load_config
     from pipeweld.plots.diagrams import diagram_tasks, render_diagrams
     from pipeweld.plots.figure_pool import FigurePool
     from pipeweld.plots.rendering import figure_bytes, new_figure
+    from pipeweld.weld.weld_job import run_weld
 
     cfg = load_config(None, {"verify.enabled": False})
     result = run_weld(cfg)

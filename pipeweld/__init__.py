@@ -2,7 +2,7 @@
 
 The stages are subpackages, each a layer that imports only the layers below it
 (docs/architecture.md, "Layers"): geometry, robot, dynamics, planning, motion, sizing,
-simulation, then reports, plots and animation; :mod:`pipeweld.job` runs them in
+simulation, then reports, plots and animation; :mod:`pipeweld.weld.weld_job` runs them in
 order and :mod:`pipeweld.cli` is the command line.
 
 The public names below are loaded on first use (PEP 562), so that ``import pipeweld``
@@ -16,7 +16,8 @@ from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     from pipeweld.animation.live_server import LiveViewer, live_viewer
-    from pipeweld.config import Config, load_config, resize_pipe
+    from pipeweld.config.job_config import Config, resize_pipe
+    from pipeweld.config.loading import load_config
     from pipeweld.dynamics.newton_euler import NewtonEulerResult, newton_euler_from_model
     from pipeweld.dynamics.rigid_body import (
         TrajectoryDynamics,
@@ -31,7 +32,6 @@ if TYPE_CHECKING:
         PipeweldError,
     )
     from pipeweld.geometry.kinematics import PlanarPose, forward_kinematics, task_jacobian
-    from pipeweld.job import WeldResult, run_weld, write_weld_outputs
     from pipeweld.motion.time_law import TimeLaw, time_law_from_config
     from pipeweld.motion.trajectory import JointTrajectory, WeldTrajectory, joint_trajectory
     from pipeweld.planning.planner import WeldPath, plan_weld_path
@@ -42,6 +42,7 @@ if TYPE_CHECKING:
     from pipeweld.simulation.verification import verify_weld
     from pipeweld.sizing.motors import MotorSizing, size_motors
     from pipeweld.sizing.structure import StructureCheck, check_structure
+    from pipeweld.weld.weld_job import WeldResult, run_weld, write_weld_outputs
 
 __version__ = "0.1.0"
 
@@ -91,7 +92,7 @@ __all__ = [
 
 #: Where each public name is defined: ``pipeweld.<name>`` imports it from there on first use.
 _DEFINED_IN = {
-    "Config": "pipeweld.config",
+    "Config": "pipeweld.config.job_config",
     "ConfigError": "pipeweld.exceptions",
     "InfeasiblePath": "pipeweld.exceptions",
     "JointPath": "pipeweld.planning.smoothing",
@@ -110,27 +111,27 @@ _DEFINED_IN = {
     "TimeLaw": "pipeweld.motion.time_law",
     "TrajectoryDynamics": "pipeweld.dynamics.rigid_body",
     "WeldPath": "pipeweld.planning.planner",
-    "WeldResult": "pipeweld.job",
+    "WeldResult": "pipeweld.weld.weld_job",
     "WeldTrajectory": "pipeweld.motion.trajectory",
     "check_structure": "pipeweld.sizing.structure",
     "forward_dynamics": "pipeweld.dynamics.rigid_body",
     "forward_kinematics": "pipeweld.geometry.kinematics",
     "joint_trajectory": "pipeweld.motion.trajectory",
     "live_viewer": "pipeweld.animation.live_server",
-    "load_config": "pipeweld.config",
+    "load_config": "pipeweld.config.loading",
     "load_model": "pipeweld.robot.model",
     "newton_euler_from_model": "pipeweld.dynamics.newton_euler",
     "plan_weld_path": "pipeweld.planning.planner",
     "render_robot_urdf": "pipeweld.robot.description",
     "render_workcell_urdf": "pipeweld.robot.description",
-    "resize_pipe": "pipeweld.config",
-    "run_weld": "pipeweld.job",
+    "resize_pipe": "pipeweld.config.job_config",
+    "run_weld": "pipeweld.weld.weld_job",
     "size_motors": "pipeweld.sizing.motors",
     "task_jacobian": "pipeweld.geometry.kinematics",
     "time_law_from_config": "pipeweld.motion.time_law",
     "trajectory_dynamics": "pipeweld.dynamics.rigid_body",
     "verify_weld": "pipeweld.simulation.verification",
-    "write_weld_outputs": "pipeweld.job",
+    "write_weld_outputs": "pipeweld.weld.weld_job",
 }
 
 

@@ -22,7 +22,8 @@ from pathlib import Path
 
 from pipeweld import __version__
 from pipeweld.animation.live_server import live_viewer, play, start_server, wait_for_browser
-from pipeweld.config import Config, load_config, parse_override, resize_pipe
+from pipeweld.config.job_config import Config, resize_pipe
+from pipeweld.config.loading import load_config, parse_override
 from pipeweld.cycle.cycle_job import cycle_files, run_cycle
 from pipeweld.exceptions import (
     ConfigError,
@@ -32,17 +33,11 @@ from pipeweld.exceptions import (
     ModelError,
     PipeweldError,
 )
-from pipeweld.files import (
-    atomic_output_dir,
-    atomic_write_bytes,
-    atomic_write_text,
-    csv_text,
-    read_trajectory_csv,
-)
-from pipeweld.job import diagnosis_files, run_weld, write_output_folder, write_weld_outputs
 from pipeweld.motion.time_law import time_law_from_config
 from pipeweld.motion.trajectory import joint_trajectory
-from pipeweld.output_location import check_output_dir, check_output_file
+from pipeweld.outputs.atomic import atomic_output_dir, atomic_write_bytes, atomic_write_text
+from pipeweld.outputs.location import check_output_dir, check_output_file
+from pipeweld.outputs.text_formats import csv_text, read_trajectory_csv
 from pipeweld.planning.diagnosis import diagnose
 from pipeweld.planning.planner import plan_weld_path
 from pipeweld.plots.rendering import figure_bytes
@@ -50,6 +45,12 @@ from pipeweld.plots.workcell import poses_figure
 from pipeweld.reports.diagnosis_report import summary_lines
 from pipeweld.robot.description import render_robot_urdf, render_workcell_urdf
 from pipeweld.robot.model import model_summary
+from pipeweld.weld.weld_job import (
+    diagnosis_files,
+    run_weld,
+    write_output_folder,
+    write_weld_outputs,
+)
 
 EXIT_USAGE = 2
 #: Exit status of a weld whose outputs are written but that is not feasible.
@@ -741,7 +742,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     SIGTERM (``kill``, ``timeout``) is raised as an exception while a command runs, as
     Ctrl-C is, so that a half-built output folder is removed; only ``kill -9`` leaves one
-    (see :mod:`pipeweld.files`).
+    (see :mod:`pipeweld.outputs.atomic`).
     """
     import signal
     import threading

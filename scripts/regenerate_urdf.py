@@ -8,7 +8,7 @@ Example::
 For each diameter D it writes ``robot_D<D>.urdf`` and ``workcell_D<D>.urdf``
 (D in metres, 3 decimals) and prints where the pipe sits. A new pipe size
 changes the pipe body and, with the default ``--placement keep-surface``, its
-placement and the plinth height (see :func:`pipeweld.config.resize_pipe`); the
+placement and the plinth height (see :func:`pipeweld.config.job_config.resize_pipe`); the
 link lengths stay as configured. The output folder is checked before any URDF is
 rendered and written atomically (built in a hidden sibling, then swapped in).
 """
@@ -20,10 +20,11 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from pipeweld.config import PIPE_PLACEMENTS, load_config, parse_override, resize_pipe
+from pipeweld.config.job_config import PIPE_PLACEMENTS, resize_pipe
+from pipeweld.config.loading import load_config, parse_override
 from pipeweld.exceptions import PipeweldError
-from pipeweld.files import atomic_output_dir, atomic_write_text
-from pipeweld.output_location import check_output_dir
+from pipeweld.outputs.atomic import atomic_output_dir, atomic_write_text
+from pipeweld.outputs.location import check_output_dir
 from pipeweld.robot.description import render_robot_urdf, render_workcell_urdf
 
 DEFAULT_OUTPUT = "out/urdf"

@@ -61,7 +61,7 @@ def screenshot_html(html_path: Any, png_path: Any, weld_time: float | None = Non
     """
     from pathlib import Path
 
-    from pipeweld.files import atomic_write_bytes
+    from pipeweld.outputs.atomic import atomic_write_bytes
 
     with chromium_page(Path(html_path).resolve().as_uri()) as page:
         page.wait_for_function("window.pipeweld !== undefined")

@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 from hypothesis import settings
 
-from pipeweld.config import Config, load_config
+from pipeweld.config.job_config import Config
+from pipeweld.config.loading import load_config
 from pipeweld.robot.model import RobotModel, load_model
 
 # Property tests draw the same examples on every run (seeded), and keep no example database.

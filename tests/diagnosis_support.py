@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.planning.binding import ClosestPose
 from pipeweld.planning.continuity import ContinuityFailure
 from pipeweld.planning.diagnosis import Diagnosis, SeamInterval

@@ -25,7 +25,7 @@ def test_urdf_writes_robot_and_workcell(tmp_path, paper_cfg, capsys):
 
 
 def test_urdf_pipe_diameter_and_scaling(tmp_path, paper_cfg):
-    from pipeweld.config import resize_pipe
+    from pipeweld.config.job_config import resize_pipe
 
     out = tmp_path / "r.urdf"
     assert main(["urdf", "--pipe-diameter", "1.5", "-o", str(out), "--quiet",
@@ -81,7 +81,7 @@ def test_installed_command_exit_status_and_help(tmp_path):
 
 
 def test_regenerate_script_writes_every_size(tmp_path, paper_cfg):
-    from pipeweld.config import resize_pipe
+    from pipeweld.config.job_config import resize_pipe
 
     script = ROOT / "scripts" / "regenerate_urdf.py"
     out = tmp_path / "urdfs"
@@ -190,7 +190,7 @@ _COMMANDS = {
 
 
 # Every bad path for weld; three for the other commands (the check itself, shared by all,
-# is tested path by path in tests/test_output_location.py).
+# is tested path by path in tests/outputs/test_location.py).
 _CASES = [("weld", p) for p in _BAD_OUTPUTS] + [
     (c, p) for c in _COMMANDS if c != "weld" for p in ("", f"/dev/{_TAG}", "sub/" + "f" * 300)
 ]
@@ -272,13 +272,13 @@ def test_weld_refused_exits_1_with_the_diagnosis_in_a_new_folder(tmp_path, capsy
 
 @pytest.mark.slow
 def test_a_failed_diagnosis_write_leaves_nothing_half_written(tmp_path, capsys, monkeypatch):
-    import pipeweld.job
+    import pipeweld.weld.weld_job
 
     out = tmp_path / "plan"
     out.mkdir()
     (out / "poses.png").write_bytes(b"previous run")
     calls = []
-    real = pipeweld.job.atomic_write_bytes
+    real = pipeweld.weld.weld_job.atomic_write_bytes
 
     def second_fails(path, data):
         calls.append(path)
@@ -286,7 +286,7 @@ def test_a_failed_diagnosis_write_leaves_nothing_half_written(tmp_path, capsys, 
             raise OSError(28, "No space left on device")
         return real(path, data)
 
-    monkeypatch.setattr(pipeweld.job, "atomic_write_bytes", second_fails)
+    monkeypatch.setattr(pipeweld.weld.weld_job, "atomic_write_bytes", second_fails)
     assert main(["plan", "--set", "pipe.distance=9", "-o", str(out), "--quiet"]) == 2
     assert len(calls) == 2
     err = capsys.readouterr().err

@@ -46,13 +46,14 @@ def test_public_names_load_on_first_use_and_a_worker_imports_only_its_stage():
     # plots (not the planner, the job or the animation) and nothing else.
     code = ("import sys, pipeweld; before = sorted(m for m in sys.modules "
             "if m.startswith('pipeweld.')); import pipeweld.plots.figure_pool; "
-            "print(before, sorted(m for m in ('pipeweld.job', 'pipeweld.planning.planner', "
+            "print(before, sorted(m for m in ('pipeweld.weld.weld_job', "
+            "'pipeweld.planning.planner', "
             "'pipeweld.animation.html_page', 'pipeweld.simulation.simulator') "
             "if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[] []"
     assert dir(pipeweld) == sorted(pipeweld.__all__)
-    from pipeweld.job import run_weld
+    from pipeweld.weld.weld_job import run_weld
 
     assert pipeweld.run_weld is run_weld
     try:

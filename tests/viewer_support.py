@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 import umsgpack
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from tests.browser_support import CHROMIUM
 
 

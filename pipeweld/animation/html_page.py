@@ -23,8 +23,8 @@ from numpy.typing import ArrayLike
 from pipeweld.animation.frames import DEFAULT_SPEED, MAX_FRAMES
 from pipeweld.animation.packing import pack_animation, packb
 from pipeweld.animation.scene import build_scene
-from pipeweld.config import Config
-from pipeweld.files import atomic_write_text
+from pipeweld.config.job_config import Config
+from pipeweld.outputs.atomic import atomic_write_text
 
 #: Namespace of the page's object ids (uuid5 of the object's path and its rank).
 _ID_NAMESPACE = uuid.UUID("8a6f2a7e-2d0c-5b8e-9f4e-70697065776c")

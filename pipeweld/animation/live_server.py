@@ -39,7 +39,7 @@ from numpy.typing import ArrayLike
 
 from pipeweld.animation.frames import DEFAULT_SPEED, MAX_FRAMES
 from pipeweld.animation.scene import ROOT, WeldScene, bead_node, build_scene, pose_robot
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.exceptions import ModelError
 from pipeweld.robot.visual_geometry import geometry_poses
 

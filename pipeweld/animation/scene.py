@@ -40,7 +40,7 @@ from pipeweld.animation.frames import (
     resample_frames,
 )
 from pipeweld.animation.keyframes import set_transform_track
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.exceptions import ModelError
 from pipeweld.geometry.construction import arm_layout
 from pipeweld.geometry.kinematics import forward_kinematics

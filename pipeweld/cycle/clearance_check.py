@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.cycle.plan import CyclePlan, Phase
 from pipeweld.exceptions import CycleCollision
 from pipeweld.geometry.clearance import (

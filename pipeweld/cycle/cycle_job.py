@@ -2,7 +2,7 @@
 
 :func:`run_cycle` runs the stages and returns a :class:`CycleResult`;
 :func:`cycle_files` makes the output folder's contents, which the CLI writes atomically
-with :func:`pipeweld.job.write_output_folder`.
+with :func:`pipeweld.weld.weld_job.write_output_folder`.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.animation.html_page import animation_html
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.cycle.clearance_check import PhaseClearance, check_cycle
 from pipeweld.cycle.cycle_report import cycle_report, cycle_summary, trajectory_csv
 from pipeweld.cycle.export_pool import ExportPool
@@ -25,9 +25,8 @@ from pipeweld.cycle.verification import CycleVerification, verify_cycle
 from pipeweld.dynamics.rigid_body import rnea_effort
 from pipeweld.export.controller_export import check_export, export_samples
 from pipeweld.export.controller_samples import tick_times
-from pipeweld.files import json_text, yaml_text
-from pipeweld.job import StageRunner, _SilentStages
 from pipeweld.motion.time_law import time_law_from_config
+from pipeweld.outputs.text_formats import json_text, yaml_text
 from pipeweld.planning.planner import plan_weld_path
 from pipeweld.plots.phase_timeline import phase_timeline_figure
 from pipeweld.plots.rendering import figure_bytes
@@ -36,6 +35,7 @@ from pipeweld.robot.collision import workcell_collision_check
 from pipeweld.robot.description import render_workcell_urdf
 from pipeweld.robot.model import RobotModel, load_model
 from pipeweld.sizing.motors import size_motors
+from pipeweld.weld.weld_job import StageRunner, _SilentStages
 
 Array = NDArray[np.float64]
 

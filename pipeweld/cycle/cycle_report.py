@@ -6,10 +6,10 @@ from typing import Any
 
 import numpy as np
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.cycle.clearance_check import PhaseClearance
 from pipeweld.cycle.plan import TOPPRA_PHASES, CyclePlan
-from pipeweld.files import csv_text
+from pipeweld.outputs.text_formats import csv_text
 from pipeweld.reports.markdown import split_section
 from pipeweld.reports.motor_report import motor_report_markdown
 

@@ -15,7 +15,7 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import NDArray
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.parts.motors import StepperMotor
 from pipeweld.robot.mass_properties import mounted_actuators
 from pipeweld.sizing.motors import DriveTrain, drive_train

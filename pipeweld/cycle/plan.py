@@ -26,7 +26,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.cycle.lifted import lifted_poses
 from pipeweld.cycle.motor_limits import pullout_effort_limit
 from pipeweld.cycle.moves import RADIAL_KNOTS, Dwell, radial_move

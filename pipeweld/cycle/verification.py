@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.cycle.plan import CyclePlan
 from pipeweld.geometry.clearance import chain_clearance, obstacle_model
 from pipeweld.geometry.kinematics import forward_kinematics

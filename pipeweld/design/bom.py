@@ -15,7 +15,7 @@ import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.parts.actuators import parse_actuator
 from pipeweld.parts.profiles import get_profile
 

@@ -1,7 +1,7 @@
 """The ``pipeweld design`` job: the sizing loop, the length search, the output folder.
 
 :func:`run_design` runs everything and returns a :class:`DesignResult` holding the
-contents of the output folder; :func:`pipeweld.job.write_output_folder` writes them
+contents of the output folder; :func:`pipeweld.weld.weld_job.write_output_folder` writes them
 atomically (the CLI calls it). When the design works the folder holds:
 
 * ``design.yaml``: the configuration with the parts (``robot.actuators``,
@@ -22,7 +22,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.design.bom import bom_csv, bom_lines, bom_markdown, merge_lines
 from pipeweld.design.columns import configured_column, design_column
 from pipeweld.design.design_report import design_report
@@ -37,7 +37,7 @@ from pipeweld.design.evaluation import (
 from pipeweld.design.fixed_point import DesignOutcome, DesignRound, run_fixed_point
 from pipeweld.design.length_scale import LengthSearch, ScaleTrial, search_lengths
 from pipeweld.design.parts_choice import mounted_choice
-from pipeweld.files import json_text, yaml_text
+from pipeweld.outputs.text_formats import json_text, yaml_text
 from pipeweld.robot.description import render_robot_urdf
 
 Say = Callable[[str], None]

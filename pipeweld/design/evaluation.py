@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.design.parts_choice import PartsChoice
 from pipeweld.motion.time_law import time_law_from_config
 from pipeweld.motion.trajectory import WeldTrajectory, joint_trajectory, weld_trajectory
@@ -129,7 +129,7 @@ def mount_parts(cfg: Config, choice: PartsChoice) -> Config:
 
     With profiles, ``robot.width`` x ``robot.thickness`` becomes the largest depth x the
     largest breadth of the five, the envelope the construction stacks and the planner
-    clears (:func:`pipeweld.config.validate_derived` checks every profile fits in it).
+    clears (:func:`pipeweld.config.job_config.validate_derived` checks every profile fits in it).
     """
     overrides: dict[str, Any] = dict(choice.overrides())
     if any(choice.profiles):

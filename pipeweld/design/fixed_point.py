@@ -32,7 +32,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.design.evaluation import Binding, RoundEvaluation
 from pipeweld.design.parts_choice import PartsChoice, grow
 from pipeweld.exceptions import InfeasiblePath

@@ -31,7 +31,7 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.design.evaluation import Binding
 from pipeweld.design.fixed_point import DesignOutcome
 from pipeweld.exceptions import ConfigError

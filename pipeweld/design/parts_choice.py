@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 
 
 @dataclass(frozen=True)

@@ -33,7 +33,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.robot.link_sections import link_sections
 from pipeweld.robot.mass_properties import mass_properties
 from pipeweld.robot.model import STANDARD_GRAVITY as GRAVITY

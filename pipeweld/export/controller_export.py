@@ -3,7 +3,7 @@
 :func:`controller_export` resamples a motion at ``export.rate`` (the JointState
 messages and ``joint_states.csv``) and every ``export.waypoint_step`` (the
 JointTrajectory's points) and returns the files' contents; the job writes them into
-its output folder, atomically with the rest (:func:`pipeweld.files.atomic_output_dir`).
+its output folder, atomically with the rest (:func:`pipeweld.outputs.atomic.atomic_output_dir`).
 Joint names are the URDF's (:data:`pipeweld.robot.description.JOINT_NAMES`).
 """
 
@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.export.controller_samples import (
     ControllerSamples,
     TimedMotion,
@@ -81,7 +81,7 @@ def controller_table(samples: ControllerSamples) -> tuple[tuple[str, ...], list]
 
 
 def controller_csv(samples: ControllerSamples) -> str:
-    """joint_states.csv: the text :func:`pipeweld.files.csv_text` makes of the table.
+    """joint_states.csv: the text :func:`pipeweld.outputs.text_formats.csv_text` makes of the table.
 
     Built in one join (the samples are finite by construction); csv_text's per-row
     writer took 40 % longer on the paper weld's 0.16 M rows (benchmarks/bench_export.py).

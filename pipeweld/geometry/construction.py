@@ -27,7 +27,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 
 #: The bodies of the arm that can collide, in chain order (the torch rides on link 6).
 ARM_BODIES = ("column", "link2", "link3", "link4", "link5", "link6", "torch")

@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Protocol
 import numpy as np
 from numpy.typing import NDArray
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.dynamics.rigid_body import TrajectoryDynamics, trajectory_dynamics
 from pipeweld.geometry.clearance import chain_clearance, obstacle_model
 from pipeweld.geometry.kinematics import forward_kinematics, wrap_angle

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.geometry.clearance import body_segments, pair_clearances
 from pipeweld.geometry.ik import ELBOW_SIGN, unit
 from pipeweld.geometry.seam import Seam, seam_points

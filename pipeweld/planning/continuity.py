@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.geometry.seam import Seam
 from pipeweld.planning.ladder import bottleneck, edge_routes
 from pipeweld.planning.nodes import CONSTRAINTS

@@ -24,7 +24,7 @@ import math
 import time
 from dataclasses import dataclass
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.exceptions import InfeasiblePath
 from pipeweld.geometry.seam import Seam, seam_angles, seam_from_config
 from pipeweld.planning.binding import (

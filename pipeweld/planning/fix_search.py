@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.exceptions import ConfigError, InfeasiblePath
 from pipeweld.geometry.seam import seam_angles, seam_from_config
 from pipeweld.planning.ladder import bottleneck

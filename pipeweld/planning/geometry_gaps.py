@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.geometry.seam import Seam, seam_angles, seam_points
 
 #: Seam-angle spacing of the evaluation [rad].

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.exceptions import InfeasiblePath
 from pipeweld.geometry.kinematics import forward_kinematics, wrap_angle
 from pipeweld.geometry.seam import Seam, seam_points

@@ -38,7 +38,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.dynamics.planar_effort import effort_weights, planar_arm, weighted_peak
 from pipeweld.exceptions import InfeasiblePath
 from pipeweld.geometry.clearance import obstacle_model

@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.geometry.clearance import obstacle_model
 from pipeweld.geometry.seam import seam_from_config, seam_points
 from pipeweld.planning.diagnosis import Diagnosis

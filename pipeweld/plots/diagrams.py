@@ -36,9 +36,9 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.exceptions import ConfigError, OutputPathError
-from pipeweld.files import atomic_write_bytes
+from pipeweld.outputs.atomic import atomic_write_bytes
 from pipeweld.plots.axes import (
     bare_x_ticks,
     fix_equal_aspect_ticks,

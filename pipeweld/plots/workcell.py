@@ -3,7 +3,7 @@
 Matplotlib is imported lazily inside the functions (it is slow to import and
 needs a non-interactive backend for files). Nothing here writes files; callers
 turn the returned figure into bytes with :func:`pipeweld.plots.rendering.figure_bytes`
-and save them through :mod:`pipeweld.files`.
+and save them through :mod:`pipeweld.outputs.atomic`.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.geometry.kinematics import forward_kinematics
 from pipeweld.plots.rendering import new_figure
 

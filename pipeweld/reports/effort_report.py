@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.dynamics.planar_effort import effort_weights
 from pipeweld.planning.planner import WeldPath
 from pipeweld.planning.torque_bound import TorqueBound

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 
 def split_section(markdown: str) -> tuple[str, str]:
-    """Split a ``## Heading`` section into (heading, body), as pipeweld.job assembles them.
+    """Split a ``## Heading`` section into (heading, body), as the weld job assembles them.
 
     Args:
         markdown: a section that starts with a level-2 heading and a blank line.

@@ -3,7 +3,7 @@
 :func:`verification_summary`, :func:`verification_report`,
 :func:`verification_table` gives the
 ``verification`` key of summary.json, the report.md section, the columns of
-verification.csv (written by :func:`pipeweld.files.csv_text`) and
+verification.csv (written by :func:`pipeweld.outputs.text_formats.csv_text`) and
 plots/verification_xy.png of a :class:`pipeweld.simulation.verification.VerificationRun`;
 none of them touches a file.
 """

@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from pipeweld.config import Config, config_digest
+from pipeweld.config.job_config import Config, config_digest
 from pipeweld.export.controller_export import EXPORT_NOTES
 from pipeweld.geometry.kinematics import task_jacobian
 from pipeweld.motion.time_law import TimeLaw
@@ -342,7 +342,7 @@ def provenance(cfg: Config, created: datetime) -> dict[str, Any]:
 
     Returns:
         ``pipeweld_version`` (of the installed distribution), ``config_sha256``
-        (:func:`pipeweld.config.config_digest`) and ``created_utc`` (ISO 8601, seconds,
+        (:func:`pipeweld.config.job_config.config_digest`) and ``created_utc`` (ISO 8601, seconds,
         ``Z``). The date differs from run to run, as the timings do.
     """
     from importlib.metadata import PackageNotFoundError, version

@@ -32,7 +32,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.exceptions import ModelError
 from pipeweld.robot.batch_placements import batch_geometry_placements
 from pipeweld.robot.collision_bounds import (

@@ -2,7 +2,7 @@
 
 The xacro files in ``robot_description/urdf/`` read a YAML configuration and
 take every value as an overridable xacro arg. From Python, every value of the
-:class:`~pipeweld.config.Config` is passed as an arg, so the rendered URDF
+:class:`~pipeweld.config.job_config.Config` is passed as an arg, so the rendered URDF
 depends on the configuration only (not on the YAML file it came from).
 
 xacro's Python module keeps global state between calls (its file stack,
@@ -15,7 +15,7 @@ from __future__ import annotations
 import xml.dom.minidom
 from pathlib import Path
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.exceptions import ModelError
 from pipeweld.resources import urdf_dir
 from pipeweld.robot.mass_properties import housing

@@ -24,8 +24,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from pipeweld.config import Config
-from pipeweld.materials import Material, get_material
+from pipeweld.config.job_config import Config
+from pipeweld.parts.materials import Material, get_material
 from pipeweld.parts.profiles import Profile, get_profile, slender_wall_limit, solid_rectangle
 
 Array = NDArray[np.float64]
@@ -103,7 +103,7 @@ def sections_of(profiles: tuple[Profile, ...],
 
     Args:
         profiles: links 2..6 (or any profiles, for a table of them).
-        materials: the material table (:func:`pipeweld.materials.load_materials`), to
+        materials: the material table (:func:`pipeweld.parts.materials.load_materials`), to
             spare re-reading it in a search; default read here.
     """
     mats = [get_material(p.material) if materials is None else materials[p.material]

@@ -31,7 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.parts.actuators import Actuator, parse_actuator
 from pipeweld.robot.link_sections import LinkSections, link_sections
 

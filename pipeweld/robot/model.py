@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.exceptions import ModelError
 from pipeweld.robot.description import JOINT_NAMES, LINK_NAMES, TIP_FRAME, render_robot_urdf
 

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.geometry.kinematics import forward_kinematics, wrap_angle
 from pipeweld.geometry.seam import seam_from_config
 from pipeweld.simulation.simulator import SimulationResult
@@ -45,7 +45,7 @@ class SeamCircle:
 
     @classmethod
     def from_config(cls, cfg: Config) -> SeamCircle:
-        """The seam circle of a :class:`~pipeweld.config.Config`."""
+        """The seam circle of a :class:`~pipeweld.config.job_config.Config`."""
         seam = seam_from_config(cfg)
         return cls(centre_in_world=seam.centre_in_world, radius=seam.radius)
 

@@ -20,7 +20,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.motion.time_law import TimeLaw
 from pipeweld.motion.trajectory import JointPathLike
 from pipeweld.robot.model import RobotModel, load_model

@@ -39,7 +39,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.dynamics.rigid_body import gravity_torques, mass_matrix, rnea_effort
 from pipeweld.motion.time_series import rms_in_time
 from pipeweld.motion.trajectory import SampledMotion

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from pipeweld.materials import Material
+from pipeweld.parts.materials import Material
 from pipeweld.parts.profiles import rectangle_torsion
 
 Array = NDArray[np.float64]

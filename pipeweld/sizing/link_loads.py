@@ -51,7 +51,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.geometry.construction import arm_layout
 from pipeweld.geometry.kinematics import absolute_angles
 from pipeweld.robot.link_sections import LinkSections, link_sections

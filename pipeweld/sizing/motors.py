@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.motion.time_series import rms_in_time
 from pipeweld.motion.trajectory import SampledMotion
 from pipeweld.parts.motors import RAD_S_TO_RPM, StepperMotor, load_catalogue

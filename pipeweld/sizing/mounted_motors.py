@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.motion.trajectory import SampledMotion
 from pipeweld.parts.motors import motors_by_name
 from pipeweld.sizing.motors import MotorSizing, drive_train, joint_efforts, motor_margin

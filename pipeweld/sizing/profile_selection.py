@@ -43,9 +43,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from pipeweld.config import Config
-from pipeweld.materials import Material, load_materials
+from pipeweld.config.job_config import Config
 from pipeweld.motion.trajectory import SampledMotion
+from pipeweld.parts.materials import Material, load_materials
 from pipeweld.parts.profiles import Profile, load_profiles, slender_wall_limit
 from pipeweld.robot.link_sections import LinkSections, link_sections, sections_of
 from pipeweld.sizing.link_loads import LinkLoads, link_loads

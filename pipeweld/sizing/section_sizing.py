@@ -17,8 +17,8 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import NDArray
 
-from pipeweld.config import Config
-from pipeweld.materials import Material
+from pipeweld.config.job_config import Config
+from pipeweld.parts.materials import Material
 from pipeweld.sizing.beams import euler_buckling_load_of, lateral_buckling_moment_of
 from pipeweld.sizing.link_loads import LinkLoads, arm_motion, link_loads
 from pipeweld.sizing.out_of_plane import combined_stress

@@ -4,7 +4,7 @@ Each link is a beam clamped at its inner joint (the joints are taken as rigid),
 bending in the arm plane under its own weight and inertia and the wrench of the
 outer links; the section loads come from the planar recursion of
 :mod:`pipeweld.sizing.link_loads`, the closed forms from :mod:`pipeweld.sizing.beams`, the
-material from :mod:`pipeweld.materials` and the width searches from
+material from :mod:`pipeweld.parts.materials` and the width searches from
 :mod:`pipeweld.sizing.section_sizing`; :mod:`pipeweld.reports.structure_report` writes the
 report.md section. The joint efforts of the recursion are the same quantity as
 ``TrajectoryDynamics.effort``; :func:`check_structure` reports the largest
@@ -62,10 +62,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.geometry.kinematics import absolute_angles
-from pipeweld.materials import Material, get_material
 from pipeweld.motion.trajectory import SampledMotion
+from pipeweld.parts.materials import Material, get_material
 from pipeweld.robot.link_sections import LinkSections
 from pipeweld.robot.model import STANDARD_GRAVITY
 from pipeweld.sizing.link_loads import (

@@ -16,7 +16,7 @@ import re
 from collections import Counter
 from typing import Any
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.sweep.spec import ELEMENT_KEY, LINK_SCALE, SweepSpec
 
 #: The pipe axis the best points are grouped by.

@@ -6,7 +6,7 @@ stratum of each axis with ``numpy.random.default_rng(seed)``, axis by axis in SP
 order, so the points depend on the SPEC only. A point's configuration data is the base
 configuration with its axis values applied and the forward-dynamics verification off;
 its digest (with its index, the key of ``--resume``) is the SHA-256 of that data's
-canonical JSON. The data is turned into a :class:`~pipeweld.config.Config` (and
+canonical JSON. The data is turned into a :class:`~pipeweld.config.job_config.Config` (and
 validated) by the worker, so that a combination the configuration refuses (a pipe in
 the floor) becomes a row of its own, not a refused sweep.
 """
@@ -22,7 +22,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import Any
 
-from pipeweld.config import config_from_dict
+from pipeweld.config.job_config import config_from_dict
 from pipeweld.exceptions import ConfigError
 from pipeweld.sweep.spec import ELEMENT_KEY, LINK_SCALE, Axis, SweepSpec
 

@@ -1,7 +1,7 @@
 """One point of a sweep: the weld job without its files, reduced to one table row.
 
 :func:`run_point` builds the point's configuration, runs
-:func:`pipeweld.job.run_weld` on it (plan, time law, dynamics, motor sizing, structural
+:func:`pipeweld.weld.weld_job.run_weld` on it (plan, time law, dynamics, motor sizing, structural
 check; no verification, no diagrams, no animation) with the robot model from a
 :class:`ModelCache`, and returns the row (:data:`RESULT_COLUMNS`) with the robot URDF
 when asked. It never raises for a point: a configuration the checks refuse, a seam the
@@ -19,11 +19,11 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from pipeweld.config import Config, config_from_dict
+from pipeweld.config.job_config import Config, config_from_dict
 from pipeweld.exceptions import ConfigError, InfeasiblePath
-from pipeweld.job import run_weld
 from pipeweld.robot.description import TIP_FRAME, render_robot_urdf
 from pipeweld.robot.model import RobotModel, build_model
+from pipeweld.weld.weld_job import run_weld
 
 if TYPE_CHECKING:
     import pinocchio as pin

@@ -30,7 +30,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from pipeweld.config import Config, load_config, load_user_yaml
+from pipeweld.config.job_config import Config
+from pipeweld.config.loading import load_config, load_user_yaml
 from pipeweld.exceptions import ConfigError
 
 #: The derived axis that scales every link length L2..L6 of the base configuration.
@@ -193,7 +194,7 @@ def _read(path: Path) -> dict[str, Any]:
 
 
 def _base(path: Path, data: Mapping[str, Any]) -> Config:
-    from pipeweld.config import parse_override
+    from pipeweld.config.loading import parse_override
 
     fixed = data.get("set") or {}
     if not isinstance(fixed, Mapping):

@@ -15,10 +15,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TextIO
 
-from pipeweld.config import config_from_dict
+from pipeweld.config.job_config import config_from_dict
 from pipeweld.exceptions import ConfigError, OutputPathError
-from pipeweld.files import atomic_write_bytes, atomic_write_text
-from pipeweld.output_location import check_output_dir, make_parents
+from pipeweld.outputs.atomic import atomic_write_bytes, atomic_write_text
+from pipeweld.outputs.location import check_output_dir, make_parents
 from pipeweld.robot.description import render_robot_urdf
 from pipeweld.sweep.atlas import atlas_markdown, map_figures
 from pipeweld.sweep.execution import run_on_dask

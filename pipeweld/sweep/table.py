@@ -19,7 +19,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from pipeweld.files import atomic_write_bytes, atomic_write_text
+from pipeweld.outputs.atomic import atomic_write_bytes, atomic_write_text
 from pipeweld.sweep.runner import RESULT_COLUMNS
 from pipeweld.sweep.spec import SweepSpec
 

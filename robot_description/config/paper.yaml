@@ -110,7 +110,7 @@ cycle:                      # pipeweld cycle: park -> approach -> touch down -> 
   ramp_time: 0.3            # TOPP-RA moves: acceleration ramps from 0 over this at each end (C2 joins) [s]
   check_spacing: 0.005      # largest move of any arm point between two clearance-checked samples [m]
 job:
-  max_memory: 4.0e9         # refuse a job whose estimated peak memory is above this (pipeweld.workload) [B]
+  max_memory: 4.0e9         # refuse a job whose estimated peak memory is above this (pipeweld.config.workload) [B]
 design:
   max_rounds: 10            # most rounds of pipeweld design's fixed-point sizing loop [-]
   objective: mass           # mass: the lightest parts; price: the cheapest, where every candidate has a list price (estimates) [-]

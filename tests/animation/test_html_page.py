@@ -145,7 +145,7 @@ _BUILD = """
 import sys
 import numpy as np
 from pipeweld.animation.html_page import animation_html
-from pipeweld.config import load_config
+from pipeweld.config.loading import load_config
 from tests.viewer_support import synthetic_q
 
 t = np.linspace(0.0, 30.0, 61)

@@ -33,7 +33,7 @@ import yaml
 from pipeweld import cli
 from pipeweld.animation import live_server as meshcat_server
 from pipeweld.cli import main
-from pipeweld.files import csv_text
+from pipeweld.outputs.text_formats import csv_text
 from tests.browser_support import chromium_page
 from tests.viewer_support import browser_or_skip, colour_masks, png_pixels, synthetic_q
 

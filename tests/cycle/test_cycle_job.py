@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 
 from pipeweld.cli import main
-from pipeweld.config import load_config
+from pipeweld.config.loading import load_config
 from pipeweld.cycle.cycle_job import cycle_files, run_cycle
-from pipeweld.job import write_output_folder
 from pipeweld.robot.description import JOINT_NAMES
+from pipeweld.weld.weld_job import write_output_folder
 
 FAST = {"weld.travel_speed": 0.05, "weld.ramp_time": 3.0}  # a 64 s weld
 

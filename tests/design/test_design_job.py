@@ -8,12 +8,12 @@ import numpy as np
 import pytest
 
 from pipeweld.cli import main
-from pipeweld.config import load_config
+from pipeweld.config.loading import load_config
 from pipeweld.design.design_job import run_design
 from pipeweld.design.length_scale import scaled_config
-from pipeweld.job import run_weld, write_output_folder
 from pipeweld.parts.actuators import parse_actuator
 from pipeweld.robot.description import render_robot_urdf
+from pipeweld.weld.weld_job import run_weld, write_output_folder
 
 pytestmark = pytest.mark.slow
 
@@ -102,7 +102,7 @@ def test_design_yaml_round_trips_through_the_weld(small_design):
 def test_every_design_output_is_among_pipeweld_outputs(small_design):
     import fnmatch
 
-    from pipeweld.output_location import PIPEWELD_OUTPUTS
+    from pipeweld.outputs.location import PIPEWELD_OUTPUTS
 
     _, out = small_design
     names = sorted(p.name for p in out.iterdir())

@@ -69,7 +69,7 @@ def test_the_issues_design_without_a_path_ends_in_exit_1_and_an_honest_report(tm
 
 
 def test_a_design_without_a_path_says_so():
-    from pipeweld.config import load_config
+    from pipeweld.config.loading import load_config
     from pipeweld.design.design_job import run_design
 
     cfg = load_config(None, {"pipe.distance": 1.2,

@@ -5,7 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from pipeweld.config import Config, load_config
+from pipeweld.config.job_config import Config
+from pipeweld.config.loading import load_config
 from pipeweld.design.evaluation import (
     Binding,
     actuator_binding,

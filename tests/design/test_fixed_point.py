@@ -11,7 +11,7 @@ import json
 import numpy as np
 import pytest
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.design.evaluation import Binding, RoundEvaluation
 from pipeweld.design.fixed_point import run_fixed_point
 from pipeweld.design.parts_choice import PartsChoice

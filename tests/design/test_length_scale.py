@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.design.evaluation import Binding, RoundEvaluation
 from pipeweld.design.fixed_point import DesignOutcome, DesignRound
 from pipeweld.design.length_scale import reach_scale, scaled_config, search_lengths

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.export.controller_samples import WeldMotion
 from pipeweld.motion.time_law import time_law_from_config
 from tests.weld_support import StandInPath

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import yaml
 
-from pipeweld.config import load_config
+from pipeweld.config.loading import load_config
 from pipeweld.exceptions import ConfigError
 from pipeweld.export.controller_export import (
     CONTROLLER_COLUMNS,
@@ -12,10 +12,10 @@ from pipeweld.export.controller_export import (
     controller_export,
     controller_table,
 )
-from pipeweld.files import csv_text, read_csv_columns
-from pipeweld.job import run_weld, write_weld_outputs
 from pipeweld.motion.trajectory import joint_trajectory
+from pipeweld.outputs.text_formats import csv_text, read_csv_columns
 from pipeweld.robot.description import JOINT_NAMES
+from pipeweld.weld.weld_job import run_weld, write_weld_outputs
 from tests.export.export_support import fast_weld
 from tests.weld_support import StandInPath, StandInWeldPath
 

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.geometry.clearance import (
     body_segments,
     chain_clearance,

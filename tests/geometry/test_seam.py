@@ -3,7 +3,7 @@ import math
 import numpy as np
 import pytest
 
-from pipeweld.config import load_config
+from pipeweld.config.loading import load_config
 from pipeweld.geometry.seam import seam_angles, seam_from_config, seam_points
 
 

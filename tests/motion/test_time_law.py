@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from pipeweld.config import load_config
+from pipeweld.config.loading import load_config
 from pipeweld.exceptions import ConfigError
 from pipeweld.geometry.seam import seam_angles, seam_from_config
 from pipeweld.motion.time_law import TimeLaw, smoothstep, time_law_from_config

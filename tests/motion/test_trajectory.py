@@ -6,7 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from pipeweld.config import Config, load_config
+from pipeweld.config.job_config import Config
+from pipeweld.config.loading import load_config
 from pipeweld.geometry.kinematics import forward_kinematics, task_jacobian
 from pipeweld.motion.time_law import time_law_from_config
 from pipeweld.motion.trajectory import TRAJECTORY_COLUMNS, joint_trajectory

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from pipeweld.exceptions import ConfigError
-from pipeweld.materials import load_materials
+from pipeweld.parts.materials import load_materials
 from pipeweld.parts.profiles import (
     catalogue_data,
     get_profile,

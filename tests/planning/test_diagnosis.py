@@ -13,7 +13,7 @@ import math
 import numpy as np
 import pytest
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.exceptions import InfeasiblePath
 from pipeweld.planning.binding import RungCounts, binding_constraint
 from pipeweld.planning.diagnosis import Diagnosis, diagnose

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from pipeweld.config import load_config
+from pipeweld.config.loading import load_config
 from pipeweld.dynamics.planar_effort import gravity_efforts, planar_arm
 from pipeweld.geometry.clearance import chain_clearance, obstacle_model
 from pipeweld.geometry.ik import relative_from_absolute

@@ -3,7 +3,7 @@ import math
 import numpy as np
 import pytest
 
-from pipeweld.config import load_config
+from pipeweld.config.loading import load_config
 from pipeweld.dynamics.planar_effort import gravity_efforts, planar_arm
 from pipeweld.exceptions import InfeasiblePath
 from pipeweld.geometry.clearance import point_segment_distance, segment_segment_distance
@@ -246,7 +246,7 @@ def test_forced_elbow_branch(cfg, path):
 
 def test_cli_plan_writes_path_csv_and_poses(tmp_path, path):
     from pipeweld.cli import main
-    from pipeweld.files import read_csv_columns
+    from pipeweld.outputs.text_formats import read_csv_columns
 
     out = tmp_path / "plan"
     assert main(["plan", "-o", str(out), "--quiet"]) == 0

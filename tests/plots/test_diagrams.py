@@ -108,7 +108,7 @@ def test_renders_without_display_or_pyplot(tmp_path):
     code = (
         "import sys, numpy as np\n"
         "from types import SimpleNamespace\n"
-        "from pipeweld.config import load_config\n"
+        "from pipeweld.config.loading import load_config\n"
         "from pipeweld.plots.diagrams import clearance_figure\n"
         "from pipeweld.plots.rendering import figure_bytes\n"
         "cfg = load_config()\n"
@@ -124,8 +124,8 @@ def test_weld_job_writes_plots_motors_and_structure(tmp_path):
     """run_weld with plot_format: DIR/plots/, summary.json keys and report.md sections."""
     import json
 
-    from pipeweld.config import load_config
-    from pipeweld.job import run_weld, write_weld_outputs
+    from pipeweld.config.loading import load_config
+    from pipeweld.weld.weld_job import run_weld, write_weld_outputs
 
     cfg = load_config(None, {"weld.travel_speed": 0.05, "weld.ramp_time": 3.0})
     result = run_weld(cfg, plot_format="png")

@@ -20,7 +20,7 @@ import pytest
 from hypothesis import HealthCheck, Phase, event, example, given, settings
 from hypothesis import strategies as st
 
-from pipeweld.config import load_config
+from pipeweld.config.loading import load_config
 from pipeweld.design.design_report import NO_PATH
 from pipeweld.parts.actuators import all_actuators
 from tests.properties.cli_support import (

@@ -17,7 +17,7 @@ import pytest
 from hypothesis import HealthCheck, Phase, event, example, given, settings
 from hypothesis import strategies as st
 
-from pipeweld.config import load_config
+from pipeweld.config.loading import load_config
 from tests.properties.cli_support import (
     NON_FINITE,
     assert_finite_csv,

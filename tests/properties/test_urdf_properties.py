@@ -18,9 +18,9 @@ import pytest
 from hypothesis import HealthCheck, Phase, event, example, given, settings
 from hypothesis import strategies as st
 
-from pipeweld.config import load_config
-from pipeweld.materials import load_materials
+from pipeweld.config.loading import load_config
 from pipeweld.parts.actuators import all_actuators
+from pipeweld.parts.materials import load_materials
 from tests.properties.cli_support import (
     NON_FINITE,
     check_ends_well,

@@ -34,12 +34,13 @@ import pytest
 from hypothesis import HealthCheck, Phase, event, given, settings
 from hypothesis import strategies as st
 
-from pipeweld.config import Config, load_config
+from pipeweld.config.job_config import Config
+from pipeweld.config.loading import load_config
 from pipeweld.exceptions import PipeweldError
-from pipeweld.files import json_text
 from pipeweld.geometry.kinematics import forward_kinematics
-from pipeweld.job import run_weld
 from pipeweld.motion.trajectory import trajectory_table
+from pipeweld.outputs.text_formats import json_text
+from pipeweld.weld.weld_job import run_weld
 
 TIP_TOL = 1e-6  # [m] tip off the seam circle
 TOOL_TOL = 1e-6  # [rad] tool off the radial direction

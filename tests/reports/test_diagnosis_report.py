@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 import math
 
-from pipeweld.files import json_text
+from pipeweld.outputs.text_formats import json_text
 from pipeweld.reports.diagnosis_report import (
     diagnosis_markdown,
     diagnosis_summary,

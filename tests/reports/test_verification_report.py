@@ -25,7 +25,7 @@ def model(paper_robot):
 
 
 def test_summary_table_report_and_plot_of_the_paper_weld(paper_cfg, paper_run):
-    from pipeweld.files import csv_text, json_text, read_csv_columns
+    from pipeweld.outputs.text_formats import csv_text, json_text, read_csv_columns
 
     s = verification_summary(paper_run, paper_cfg)
     ver = paper_run.closed_loop

@@ -45,7 +45,7 @@ def _synthetic(cfg, n=501):
 
 
 def test_joint_statistics_closed_form_and_limits():
-    from pipeweld.config import load_config
+    from pipeweld.config.loading import load_config
     from pipeweld.reports.weld_report import JOINT_STATISTICS, joint_statistics
 
     cfg = load_config()
@@ -74,7 +74,7 @@ def test_joint_statistics_closed_form_and_limits():
 def test_summary_and_report_flag_the_limits():
     from types import SimpleNamespace
 
-    from pipeweld.config import load_config
+    from pipeweld.config.loading import load_config
     from pipeweld.motion.time_law import time_law_from_config
     from pipeweld.reports.weld_report import report_sections, weld_report, weld_summary
 
@@ -119,7 +119,8 @@ def _independent_digest(data):
 
 
 def test_config_digest_changes_iff_the_config_changes(paper_cfg):
-    from pipeweld.config import config_digest, config_from_dict, load_config
+    from pipeweld.config.job_config import config_digest, config_from_dict
+    from pipeweld.config.loading import load_config
 
     digest = config_digest(paper_cfg)
     assert digest == _independent_digest(paper_cfg.to_dict()) and len(digest) == 64
@@ -141,7 +142,7 @@ def test_provenance_has_version_digest_and_utc_date(paper_cfg):
     from datetime import datetime, timedelta, timezone
     from importlib.metadata import version
 
-    from pipeweld.config import config_digest
+    from pipeweld.config.job_config import config_digest
     from pipeweld.reports.weld_report import provenance, provenance_section
 
     when = datetime(2026, 12, 15, 23, 30, 5, 999_000, tzinfo=timezone(timedelta(hours=2)))
@@ -196,7 +197,7 @@ def test_clearance_below_a_margin_is_a_reason_and_not_collision_free():
     import dataclasses
     from types import SimpleNamespace
 
-    from pipeweld.config import load_config
+    from pipeweld.config.loading import load_config
     from pipeweld.motion.time_law import time_law_from_config
     from pipeweld.reports.weld_report import weld_summary
 

@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pytest
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.exceptions import ModelError
 from pipeweld.geometry.clearance import chain_clearance, obstacle_model, pipe_distance
 from pipeweld.geometry.construction import arm_layout

@@ -305,7 +305,7 @@ def test_plain_xacro_reads_the_construction_and_torch_as_pipeweld_does(edit, tmp
     """xacro on the YAML (a ROS user) and pipeweld's render of the loaded config agree."""
     import yaml
 
-    from pipeweld.config import load_config
+    from pipeweld.config.loading import load_config
 
     data = paper_yaml_data()
     data["planner"].pop("plinth_obstacle", None)
@@ -328,7 +328,7 @@ def test_plain_xacro_maps_the_legacy_plinth_obstacle_key(tmp_path):
     """planner.plinth_obstacle: true (no construction.column) puts the column in the plane."""
     import yaml
 
-    from pipeweld.config import load_config
+    from pipeweld.config.loading import load_config
 
     data = paper_yaml_data()
     data["planner"]["plinth_obstacle"] = True

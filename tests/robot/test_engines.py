@@ -32,7 +32,7 @@ import pinocchio as pin
 import pytest
 import yourdfpy
 
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.geometry.construction import arm_layout
 from pipeweld.robot.description import (
     JOINT_NAMES,

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pipeweld.config import load_config
+from pipeweld.config.loading import load_config
 from pipeweld.dynamics.planar_effort import planar_arm
 from pipeweld.exceptions import ConfigError
 from pipeweld.resources import paper_config_path, urdf_dir

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from pipeweld.materials import get_material
+from pipeweld.parts.materials import get_material
 from pipeweld.sizing.beams import (
     cantilever_end_deflection,
     euler_buckling_load,

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from pipeweld.materials import get_material
+from pipeweld.parts.materials import get_material
 from pipeweld.robot.model import STANDARD_GRAVITY
 from pipeweld.sizing.link_loads import arm_motion, link_loads, outstretched_q, section_stress
 

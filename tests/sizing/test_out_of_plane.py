@@ -15,7 +15,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from pipeweld.materials import get_material
+from pipeweld.parts.materials import get_material
 from pipeweld.parts.profiles import rectangle_torsion
 from pipeweld.robot.model import STANDARD_GRAVITY
 from pipeweld.sizing.beams import torsion_constant

@@ -7,7 +7,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from pipeweld.materials import load_materials
+from pipeweld.parts.materials import load_materials
 from pipeweld.parts.profiles import load_profiles, slender_wall_limit
 from pipeweld.sizing.profile_selection import select_profiles, selection_overrides
 from pipeweld.sizing.structure import check_structure

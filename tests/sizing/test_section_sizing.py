@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from pipeweld.materials import get_material
+from pipeweld.parts.materials import get_material
 from pipeweld.sizing.beams import euler_buckling_load, lateral_buckling_moment
 from pipeweld.sizing.link_loads import link_loads, outstretched_q
 from pipeweld.sizing.out_of_plane import combined_stress

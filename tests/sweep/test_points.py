@@ -2,7 +2,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from pipeweld.config import config_digest, config_from_dict
+from pipeweld.config.job_config import config_digest, config_from_dict
 from pipeweld.sweep.points import data_digest, sweep_points
 from pipeweld.sweep.spec import load_spec
 from tests.sweep.support import write_spec

@@ -5,12 +5,12 @@ import math
 import numpy as np
 import pytest
 
-from pipeweld.config import config_from_dict
-from pipeweld.job import run_weld
+from pipeweld.config.job_config import config_from_dict
 from pipeweld.sweep.points import sweep_points
 from pipeweld.sweep.runner import RESULT_COLUMNS, ModelCache, PointTask, run_point
 from pipeweld.sweep.spec import load_spec
 from pipeweld.sweep.table import input_cells, table_columns
+from pipeweld.weld.weld_job import run_weld
 from tests.sweep.support import write_spec
 
 

@@ -9,7 +9,7 @@ import pyarrow.parquet as pq
 import pytest
 
 from pipeweld.cli import main
-from pipeweld.config import config_from_dict
+from pipeweld.config.job_config import config_from_dict
 from pipeweld.exceptions import OutputPathError
 from pipeweld.robot.description import render_robot_urdf
 from pipeweld.sweep.points import sweep_points

@@ -131,7 +131,7 @@ def _probe(folder: Path, name: str, fail: _Fail) -> None:
 #: What pipeweld writes at the top of an output folder (``weld``, ``cycle``, ``plan``,
 #: ``scripts/regenerate_urdf.py``). An existing folder is replaced only when it is empty
 #: or holds nothing else, so that ``-o ~/Documents`` never deletes a user's files.
-#: tests/test_output_location.py holds this list to what the commands really write.
+#: tests/outputs/test_location.py holds this list to what the commands really write.
 PIPEWELD_OUTPUTS = (
     "animation.html", "config.yaml", "diagnosis.json", "diagnosis.md", "path.csv", "plots",
     "poses.png", "report.md",

@@ -6,7 +6,7 @@ weld last 3.2e7 s, and at ``weld.dt = 0.1`` s that is 3.2e8 trajectory rows; a
 work from the configuration alone and refuses it with a
 :class:`~pipeweld.exceptions.ConfigError` naming the field that causes it and the
 limit (itself a config field) before a single array exists. The counts are
-those the stages compute (``tests/test_workload.py`` checks them against the
+those the stages compute (``tests/config/test_workload.py`` checks them against the
 stages):
 
 * weld samples, :meth:`pipeweld.motion.time_law.TimeLaw.sample_times`: the weld lasts

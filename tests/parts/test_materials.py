@@ -1,11 +1,11 @@
-"""Tests of pipeweld.materials: the packaged material table."""
+"""Tests of pipeweld.parts.materials: the packaged material table."""
 
 from __future__ import annotations
 
 import pytest
 
 from pipeweld.exceptions import ConfigError
-from pipeweld.materials import get_material, load_materials
+from pipeweld.parts.materials import get_material, load_materials
 
 
 def test_materials_table():

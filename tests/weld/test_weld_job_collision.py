@@ -13,11 +13,11 @@ import json
 import numpy as np
 import pytest
 
-from pipeweld.config import load_config
-from pipeweld.files import read_csv_columns
-from pipeweld.job import run_weld, write_weld_outputs
+from pipeweld.config.loading import load_config
+from pipeweld.outputs.text_formats import read_csv_columns
 from pipeweld.reports.collision_report import HEADING
 from pipeweld.robot.collision import MARGIN_TOLERANCE, collision_scene, distance_table
+from pipeweld.weld.weld_job import run_weld, write_weld_outputs
 
 
 @pytest.fixture(scope="module")
@@ -58,8 +58,8 @@ def test_coplanar_links_on_the_stacked_path_are_contacts_and_exit_1(paper_plan, 
                                                                     capsys, monkeypatch):
     """The paper's (stacked) path with every link in one plane: the links cross, coal
     reports the contacts, the outputs are written and the CLI exits 1."""
-    from pipeweld import job
     from pipeweld.cli import main
+    from pipeweld.weld import weld_job as job
 
     monkeypatch.setattr(job, "plan_weld_path", lambda _: paper_plan)
     out = tmp_path / "coplanar"

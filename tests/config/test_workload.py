@@ -7,19 +7,20 @@ import math
 import numpy as np
 import pytest
 
-from pipeweld.config import load_config, work_estimate, work_inputs
+from pipeweld.config.job_config import work_estimate, work_inputs
+from pipeweld.config.loading import load_config
+from pipeweld.config.workload import (
+    RK4_REAL_AXIS_LIMIT,
+    ladder_grid_count,
+    rk4_amplification,
+    rk4_stability_limit,
+)
 from pipeweld.exceptions import ConfigError
 from pipeweld.geometry.seam import seam_angles, seam_from_config
 from pipeweld.motion.time_law import time_law_from_config
 from pipeweld.simulation.control import ControlGains
 from pipeweld.simulation.integrators import rk4_tableau
 from pipeweld.simulation.simulator import simulate
-from pipeweld.workload import (
-    RK4_REAL_AXIS_LIMIT,
-    ladder_grid_count,
-    rk4_amplification,
-    rk4_stability_limit,
-)
 
 
 def _seeded_overrides(seed: int) -> dict:
@@ -195,7 +196,7 @@ def test_unstable_rk4_step_is_refused_up_front():
 
 
 def test_rung_spacing_matches_the_planner():
+    from pipeweld.config.workload import RUNG_STEPS as ESTIMATED
     from pipeweld.planning.search import RUNG_STEPS
-    from pipeweld.workload import RUNG_STEPS as ESTIMATED
 
     assert ESTIMATED == RUNG_STEPS

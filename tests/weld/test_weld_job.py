@@ -1,4 +1,4 @@
-"""Tests of the weld job (pipeweld.job): CLI bad input, the output folder and its files,
+"""Tests of the weld job (pipeweld.weld.weld_job): CLI bad input, the output folder and its files,
 the paper's weld with the real planner, progress, atomic writing.
 
 Most output tests use the exact analytic stand-in path of tests.weld_support, so
@@ -12,11 +12,12 @@ import json
 import numpy as np
 import pytest
 
-from pipeweld.config import Config, load_config
+from pipeweld.config.job_config import Config
+from pipeweld.config.loading import load_config
 from pipeweld.geometry.kinematics import forward_kinematics, task_jacobian
-from pipeweld.job import run_weld, write_weld_outputs
 from pipeweld.motion.trajectory import TRAJECTORY_COLUMNS, joint_trajectory
 from pipeweld.reports.weld_report import JOINT_STATISTICS
+from pipeweld.weld.weld_job import run_weld, write_weld_outputs
 from tests.weld_support import StandInPath, StandInWeldPath
 from tests.weld_support import normal as _n
 from tests.weld_support import unit as _u
@@ -92,7 +93,7 @@ def stand_in_job(fast_cfg, tmp_path_factory):
 
 
 def test_trajectory_csv_header_and_full_precision_round_trip(stand_in_job):
-    from pipeweld.files import read_csv_columns
+    from pipeweld.outputs.text_formats import read_csv_columns
 
     result, out = stand_in_job
     tr = result.trajectory
@@ -118,7 +119,7 @@ def test_csv_is_consistent_with_the_model(stand_in_job, fast_cfg):
     """Recompute from the CSV alone: FK tip on the seam, RNEA efforts, static joint-1 force."""
     import pinocchio as pin
 
-    from pipeweld.files import read_csv_columns
+    from pipeweld.outputs.text_formats import read_csv_columns
     from pipeweld.robot.model import build_model
 
     result, out = stand_in_job
@@ -336,7 +337,7 @@ def test_paper_weld_chain_rule_matches_central_differences(paper_job):
 
 def test_cli_weld_end_to_end_fast(tmp_path, capsys, monkeypatch):
     from pipeweld.cli import main
-    from pipeweld.files import read_csv_columns
+    from pipeweld.outputs.text_formats import read_csv_columns
 
     out = tmp_path / "fast"
     status = main(["weld", "--speed-mm-min", "3000", "--set", "verify.enabled=false",
@@ -370,7 +371,7 @@ def _check_figures_provenance_and_units(out, again):
     from datetime import datetime
     from importlib.metadata import version
 
-    from pipeweld.config import config_digest
+    from pipeweld.config.job_config import config_digest
 
     report = (out / "report.md").read_text()
     links = re.findall(r"\]\((plots/[^)]+)\)", report)
@@ -411,12 +412,12 @@ def test_figures_in_workers_equal_figures_in_process(fast_cfg):
 def test_a_failing_figure_worker_fails_the_job_with_its_error(fast_cfg, monkeypatch, tmp_path):
     import multiprocessing
 
-    import pipeweld.job
+    import pipeweld.weld.weld_job
     from pipeweld.exceptions import ConfigError
     from tests.plots.test_figure_pool import failing_figure
 
-    tasks = pipeweld.job.diagram_tasks
-    monkeypatch.setattr(pipeweld.job, "diagram_tasks",
+    tasks = pipeweld.weld.weld_job.diagram_tasks
+    monkeypatch.setattr(pipeweld.weld.weld_job, "diagram_tasks",
                         lambda *a: {**tasks(*a), "bad": (failing_figure, (-2.0,))})
     cfg = fast_cfg.replace(**{"verify.enabled": False})
     with pytest.raises(ConfigError, match="weld.ramp_time: invalid value -2.0"):
@@ -442,14 +443,14 @@ def test_long_stage_shows_progress_then_its_time(capsys):
 
 
 def test_failure_while_writing_leaves_the_previous_folder(stand_in_job, tmp_path, monkeypatch):
-    import pipeweld.files
-    import pipeweld.job
+    import pipeweld.outputs.atomic
+    import pipeweld.weld.weld_job
 
     result, _ = stand_in_job
     out = tmp_path / "job"
     write_weld_outputs(result, out)
     before = {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()}
-    real = pipeweld.files.atomic_write_bytes
+    real = pipeweld.outputs.atomic.atomic_write_bytes
     calls = []
 
     def failing(path, data):
@@ -458,7 +459,7 @@ def test_failure_while_writing_leaves_the_previous_folder(stand_in_job, tmp_path
             raise OSError(28, "No space left on device")
         return real(path, data)
 
-    monkeypatch.setattr(pipeweld.job, "atomic_write_bytes", failing)
+    monkeypatch.setattr(pipeweld.weld.weld_job, "atomic_write_bytes", failing)
     with pytest.raises(OSError, match="No space"):
         write_weld_outputs(result, out)
     assert len(calls) == 3
@@ -472,7 +473,7 @@ def test_cli_weld_beyond_the_urdf_limits_exits_1_with_outputs_and_reasons(tmp_pa
     breaks the effort limits, so exit 1, every output written, and the reasons (checked here
     against the efforts of trajectory.csv) in summary.json, report.md and on stderr."""
     from pipeweld.cli import main
-    from pipeweld.files import read_csv_columns
+    from pipeweld.outputs.text_formats import read_csv_columns
 
     out = tmp_path / "heavy"
     status = main(["weld", "--quiet", "--speed-mm-min", "3000", "--set", "verify.enabled=false",
@@ -567,13 +568,13 @@ def test_cli_weld_with_an_infinite_result_exits_2_with_one_line(stand_in_job, tm
 
 
 def test_a_failed_write_removes_the_parent_folders_it_made(stand_in_job, tmp_path, monkeypatch):
-    import pipeweld.job
+    import pipeweld.weld.weld_job
     from pipeweld.exceptions import OutputPathError
 
     def full(path, data):
         raise OSError(28, "No space left on device")
 
-    monkeypatch.setattr(pipeweld.job, "atomic_write_bytes", full)
+    monkeypatch.setattr(pipeweld.weld.weld_job, "atomic_write_bytes", full)
     with pytest.raises(OutputPathError, match=r"-o: output path .*c': writing failed \(No space"):
         write_weld_outputs(stand_in_job[0], tmp_path / "a" / "b" / "c", "-o")
     assert list(tmp_path.iterdir()) == []
@@ -582,17 +583,17 @@ def test_a_failed_write_removes_the_parent_folders_it_made(stand_in_job, tmp_pat
 _TERMINATED_CHILD = """
 import sys, time
 sys.path.insert(0, sys.argv[2])
-import pipeweld.cli, pipeweld.job
+import pipeweld.cli, pipeweld.weld.weld_job
 from tests.weld_support import StandInPath, StandInWeldPath
 
-real_run, real_write = pipeweld.job.run_weld, pipeweld.job.atomic_write_bytes
+real_run, real_write = pipeweld.weld.weld_job.run_weld, pipeweld.weld.weld_job.atomic_write_bytes
 def run(cfg, stages, **kwargs):  # the stand-in path, no figures: the test is the writing
     return real_run(cfg, stages, plan=lambda c: StandInWeldPath(StandInPath(c)))
 def write(path, data):
     real_write(path, data)
     print("writing", flush=True)
     time.sleep(60)
-pipeweld.cli.run_weld, pipeweld.job.atomic_write_bytes = run, write
+pipeweld.cli.run_weld, pipeweld.weld.weld_job.atomic_write_bytes = run, write
 sys.exit(pipeweld.cli.main(["weld", "--quiet", "--speed-mm-min", "3000", "-o", sys.argv[1]]))
 """
 
@@ -606,7 +607,7 @@ def test_sigterm_while_writing_cleans_up_and_keeps_the_previous_folder(tmp_path)
     out = tmp_path / "job"
     out.mkdir()
     (out / "summary.json").write_text("previous run")
-    root = str(Path(__file__).resolve().parent.parent)
+    root = str(Path(__file__).resolve().parents[2])
     proc = subprocess.Popen([sys.executable, "-c", _TERMINATED_CHILD, str(out), root],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:

@@ -28,17 +28,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.animation.html_page import animation_html
-from pipeweld.config import Config
+from pipeweld.config.job_config import Config
 from pipeweld.dynamics.rigid_body import rnea_effort
 from pipeweld.export.controller_export import check_export, controller_export
 from pipeweld.export.controller_samples import WeldMotion
-from pipeweld.files import (
-    atomic_output_dir,
-    atomic_write_bytes,
-    csv_text,
-    json_text,
-    yaml_text,
-)
 from pipeweld.motion.time_law import TimeLaw, time_law_from_config
 from pipeweld.motion.trajectory import (
     WeldTrajectory,
@@ -46,7 +39,9 @@ from pipeweld.motion.trajectory import (
     trajectory_table,
     weld_trajectory,
 )
-from pipeweld.output_location import check_output_dir, make_parents, remove_empty
+from pipeweld.outputs.atomic import atomic_output_dir, atomic_write_bytes
+from pipeweld.outputs.location import check_output_dir, make_parents, remove_empty
+from pipeweld.outputs.text_formats import csv_text, json_text, yaml_text
 from pipeweld.planning.diagnosis import Diagnosis
 from pipeweld.planning.planner import plan_weld_path
 from pipeweld.planning.torque_bound import torque_bound
@@ -397,7 +392,8 @@ def write_weld_outputs(result: WeldResult, out_dir: str | Path, option: str | No
     """Write the output folder atomically: built in a temporary folder, then swapped in.
 
     Every file's content is made first, so a NaN or an infinity (refused by
-    :func:`pipeweld.files.json_text` and :func:`pipeweld.files.csv_text`) or a bad location
+    :func:`~pipeweld.outputs.text_formats.json_text` and
+    :func:`~pipeweld.outputs.text_formats.csv_text`) or a bad location
     stops the job before anything is written. On any failure the parent folders this
     call created are removed again and a previous ``out_dir`` is left as it was.
 
@@ -411,7 +407,7 @@ def write_weld_outputs(result: WeldResult, out_dir: str | Path, option: str | No
 
     Raises:
         OutputPathError: when ``out_dir`` cannot be written
-            (:func:`pipeweld.output_location.check_output_dir`) or writing fails.
+            (:func:`pipeweld.outputs.location.check_output_dir`) or writing fails.
         NonFiniteValueError: when an output would hold NaN or an infinity.
     """
     return write_output_folder(output_files(result), out_dir, option)

@@ -1,7 +1,7 @@
 """Checks of single configuration values, and the field declaration that carries one.
 
 Each check takes a value and returns None when it is valid, else a short text of
-what is valid (``"a finite number > 0"``); :func:`pipeweld.config.config_from_dict`
+what is valid (``"a finite number > 0"``); :func:`pipeweld.config.job_config.config_from_dict`
 turns that text into a :class:`~pipeweld.exceptions.ConfigError` naming the field.
 :func:`spec` declares a dataclass field with its default, check and doc.
 """
@@ -14,8 +14,8 @@ from dataclasses import field
 from typing import Any
 
 from pipeweld.exceptions import ConfigError
-from pipeweld.materials import load_materials
 from pipeweld.parts.actuators import parse_actuator
+from pipeweld.parts.materials import load_materials
 from pipeweld.parts.profiles import load_profiles
 
 Check = Callable[[Any], "str | None"]

@@ -6,13 +6,12 @@ import math
 
 import pytest
 
-from pipeweld.config import (
+from pipeweld.config.job_config import (
     apply_overrides,
     config_from_dict,
-    load_config,
-    parse_override,
     resize_pipe,
 )
+from pipeweld.config.loading import load_config, parse_override
 from pipeweld.exceptions import ConfigError, DuplicateKeyError
 from pipeweld.resources import paper_config_path
 
@@ -238,9 +237,9 @@ def test_readme_input_limits_table_has_every_range():
     from pathlib import Path
     from typing import get_type_hints
 
-    from pipeweld.config import Config
+    from pipeweld.config.job_config import Config
 
-    text = (Path(__file__).resolve().parent.parent / "docs" / "configuration.md").read_text(
+    text = (Path(__file__).resolve().parents[2] / "docs" / "configuration.md").read_text(
         encoding="utf-8")
     table = text.split("### Input limits", 1)[1].split("\n## ", 1)[0]
     rows = [line for line in table.splitlines() if line.startswith("| `")]

@@ -13,13 +13,8 @@ import numpy as np
 import pytest
 
 from pipeweld.exceptions import OutputPathError
-from pipeweld.files import (
-    atomic_output_dir,
-    atomic_write_text,
-    csv_text,
-    json_text,
-    read_csv_columns,
-)
+from pipeweld.outputs.atomic import atomic_output_dir, atomic_write_text
+from pipeweld.outputs.text_formats import csv_text, json_text, read_csv_columns
 
 
 def test_atomic_write_replaces_and_is_readable(tmp_path):
@@ -136,7 +131,7 @@ def test_ctrl_c_while_building_removes_the_temporary_and_keeps_the_previous(tmp_
 
 @pytest.mark.parametrize("error", [KeyboardInterrupt(), OSError(28, "No space left on device")])
 def test_failure_in_the_swap_puts_the_previous_folder_back(tmp_path, monkeypatch, error):
-    import pipeweld.files
+    import pipeweld.outputs.atomic
 
     out = tmp_path / "job"
     with atomic_output_dir(out) as tmp:
@@ -150,7 +145,7 @@ def test_failure_in_the_swap_puts_the_previous_folder_back(tmp_path, monkeypatch
             raise error
         return real(src, dst)
 
-    monkeypatch.setattr(pipeweld.files.os, "replace", replace)
+    monkeypatch.setattr(pipeweld.outputs.atomic.os, "replace", replace)
     with pytest.raises(type(error)):
         with atomic_output_dir(out) as tmp:
             (tmp / "trajectory.csv").write_text("second")
@@ -183,8 +178,8 @@ def test_names_at_name_max_are_written(tmp_path, char):
 # --------------------------------------------------------------------- killed and concurrent runs
 _CHILD = """
 import os, sys, time
-import pipeweld.files
-from pipeweld.files import atomic_output_dir
+import pipeweld.outputs.atomic
+from pipeweld.outputs.atomic import atomic_output_dir
 out, where = sys.argv[1], sys.argv[2]
 if where == "swap":  # stop for good between moving the previous folder aside and renaming in
     real = os.replace
@@ -193,7 +188,7 @@ if where == "swap":  # stop for good between moving the previous folder aside an
             print("swapping", flush=True)
             time.sleep(60)
         return real(src, dst)
-    pipeweld.files.os.replace = replace
+    pipeweld.outputs.atomic.os.replace = replace
 with atomic_output_dir(out) as tmp:
     (tmp / "trajectory.csv").write_text("half")
     if where == "write":
@@ -232,7 +227,7 @@ def test_kill_9_leaves_the_previous_folder_and_one_hidden_leftover(tmp_path, whe
 
 _WRITER = """
 import sys, time
-from pipeweld.files import atomic_output_dir
+from pipeweld.outputs.atomic import atomic_output_dir
 out, me = sys.argv[1], sys.argv[2]
 NAMES = ("config.yaml", "path.csv", "report.md", "summary.json", "trajectory.csv")
 for run in range(8):
@@ -259,7 +254,7 @@ def test_yaml_refuses_nan_and_inf_and_otherwise_is_safe_dump():
     import yaml
 
     from pipeweld.exceptions import NonFiniteValueError
-    from pipeweld.files import yaml_text
+    from pipeweld.outputs.text_formats import yaml_text
 
     data = {"robot": {"density": 1190.0, "link_lengths": [0.5, 0.4]}, "name": "paper"}
     assert yaml_text(data) == yaml.safe_dump(data, sort_keys=False)

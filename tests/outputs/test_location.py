@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from pipeweld.exceptions import OutputPathError
-from pipeweld.output_location import check_output_dir, check_output_file, make_parents
+from pipeweld.outputs.location import check_output_dir, check_output_file, make_parents
 
 
 def _listing(*folders: Path) -> dict[Path, list[str]]:
@@ -112,7 +112,7 @@ def test_good_folders_pass_and_only_weld_may_create_parents(in_cwd, tmp_path):
 
 
 def test_a_folder_the_file_system_refuses_is_caught_by_the_probe(in_cwd, monkeypatch):
-    import pipeweld.output_location as loc
+    import pipeweld.outputs.location as loc
 
     asked = []
 
@@ -145,7 +145,7 @@ def test_an_existing_folder_with_foreign_files_is_not_replaced(tmp_path):
     import pytest
 
     from pipeweld.exceptions import OutputPathError
-    from pipeweld.output_location import check_output_dir
+    from pipeweld.outputs.location import check_output_dir
 
     docs = tmp_path / "Documents"
     docs.mkdir()
@@ -169,9 +169,9 @@ def test_every_file_the_commands_write_is_a_replaceable_name(tmp_path):
     from pathlib import Path
 
     from pipeweld.cli import main
-    from pipeweld.output_location import PIPEWELD_OUTPUTS
+    from pipeweld.outputs.location import PIPEWELD_OUTPUTS
 
-    root = Path(__file__).resolve().parents[1]
+    root = Path(__file__).resolve().parents[2]
     weld, plan, urdf = tmp_path / "weld", tmp_path / "plan", tmp_path / "urdf"
     assert main(["weld", "--quiet", "--speed-mm-min", "3000", "-o", str(weld)]) == 0
     assert main(["plan", "--quiet", "-o", str(plan)]) == 0
@@ -193,7 +193,7 @@ def test_every_file_the_commands_write_is_a_replaceable_name(tmp_path):
 def test_a_folder_a_concurrent_run_moves_aside_mid_check_is_not_refused(
         tmp_path, monkeypatch, vanishes_in):
     """The CI failure of stop 29: one look saw the folder, the next found it gone."""
-    import pipeweld.output_location as where
+    import pipeweld.outputs.location as where
 
     out = tmp_path / "job"
     out.mkdir()

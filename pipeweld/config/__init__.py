@@ -1,0 +1,17 @@
+"""The configuration of a job: its sections, the whole, its loading and its checks.
+
+A base layer above the parts catalogues: :mod:`~pipeweld.config.sections` holds one
+frozen dataclass per YAML section, :mod:`~pipeweld.config.job_config` the whole
+:class:`~pipeweld.config.job_config.Config` and its cross-field checks,
+:mod:`~pipeweld.config.loading` the strict YAML reader, :mod:`~pipeweld.config.field_checks`
+the single-value checks and :mod:`~pipeweld.config.workload` the work a configuration
+implies, estimated before anything is allocated.
+"""
+
+__all__ = [
+    "field_checks",
+    "job_config",
+    "loading",
+    "sections",
+    "workload",
+]
