@@ -32,7 +32,7 @@ import threading
 import time
 from collections.abc import Callable, Generator
 from dataclasses import dataclass
-from typing import IO, Any
+from typing import IO, TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -42,6 +42,9 @@ from pipeweld.animation.scene import ROOT, WeldScene, bead_node, build_scene, po
 from pipeweld.config.job_config import Config
 from pipeweld.exceptions import ModelError
 from pipeweld.robot.visual_geometry import geometry_poses
+
+if TYPE_CHECKING:
+    from meshcat import Visualizer
 
 #: Runs meshcat's server with its web server bound to 127.0.0.1 (meshcat 0.3.2
 #: binds its ZeroMQ socket to 127.0.0.1 but calls ``app.listen(port)``, which
@@ -224,7 +227,7 @@ class LiveViewer:
     """
 
     server: Server
-    vis: Any
+    vis: Visualizer
     scene: WeldScene
 
     @property

@@ -26,7 +26,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -46,6 +46,10 @@ from pipeweld.geometry.construction import arm_layout
 from pipeweld.geometry.kinematics import forward_kinematics
 from pipeweld.robot.description import render_robot_urdf
 from pipeweld.robot.visual_geometry import RobotGeometry, geometry_poses, robot_geometry
+
+if TYPE_CHECKING:
+    from meshcat import Visualizer
+    from meshcat.animation import Animation
 
 Array = NDArray[np.float64]
 
@@ -71,12 +75,12 @@ ROOT = "pipeweld"  # meshcat path of the scene
 
 
 # --------------------------------------------------------------------------- nodes
-def bead_node(root: Any, k: int) -> Any:
+def bead_node(root: Visualizer, k: int) -> Visualizer:
     """The meshcat node of bead segment ``k`` under the scene node ``root``."""
     return root["bead"][f"s{k:03d}"]
 
 
-def pose_robot(root: Any, robot: RobotGeometry, poses: Array, which: Iterable[int]) -> None:
+def pose_robot(root: Visualizer, robot: RobotGeometry, poses: Array, which: Iterable[int]) -> None:
     """Set the world poses (G, 4, 4) of the visual geometries ``which`` under ``root``.
 
     ``root`` is the scene node, live or an animation frame of it.
@@ -107,7 +111,7 @@ def scene_bounds(cfg: Config, frames: Frames) -> tuple[Array, Array]:
     return pts.min(axis=0), pts.max(axis=0)
 
 
-def _draw_stage(vis: Any, cfg: Config, lo: Array, hi: Array) -> None:
+def _draw_stage(vis: Visualizer, cfg: Config, lo: Array, hi: Array) -> None:
     """Centre the scene on meshcat's origin, hide grid and axes, set background and camera."""
     mid = 0.5 * (lo + hi)
     size = hi - lo
@@ -128,7 +132,9 @@ def _draw_stage(vis: Any, cfg: Config, lo: Array, hi: Array) -> None:
     )
 
 
-def _draw_workcell(root: Any, cfg: Config, lo: Array, hi: Array, plinth_height: float) -> None:
+def _draw_workcell(
+    root: Visualizer, cfg: Config, lo: Array, hi: Array, plinth_height: float
+) -> None:
     """Draw the floor, the plinth mast (``plinth_height`` [m]), the pipe and the seam.
 
     The mast stands at the column's y with the column's depth; the pipe and the seam
@@ -163,7 +169,7 @@ def _draw_workcell(root: Any, cfg: Config, lo: Array, hi: Array, plinth_height: 
     )
 
 
-def _draw_bead(root: Any, cfg: Config, bead: Bead) -> None:
+def _draw_bead(root: Visualizer, cfg: Config, bead: Bead) -> None:
     """Draw every bead segment on the pipe surface, hidden."""
     import meshcat.geometry as g
 
@@ -193,7 +199,7 @@ CYLINDER_TO_URDF = np.array(
 )
 
 
-def _draw_robot(root: Any, robot: RobotGeometry, q: Array) -> None:
+def _draw_robot(root: Visualizer, robot: RobotGeometry, q: Array) -> None:
     """Draw the URDF's boxes and cylinders at ``q`` (6,), the joint axles and the tip.
 
     A cylinder (the torch) is drawn on a child node ``shape`` turned by
@@ -227,7 +233,9 @@ def _draw_robot(root: Any, robot: RobotGeometry, q: Array) -> None:
             marker.set_transform(local @ CYLINDER_TO_URDF)
 
 
-def draw_scene(vis: Any, cfg: Config, robot: RobotGeometry, frames: Frames, bead: Bead) -> None:
+def draw_scene(
+    vis: Visualizer, cfg: Config, robot: RobotGeometry, frames: Frames, bead: Bead
+) -> None:
     """Draw the scene at the first frame on a meshcat ``Visualizer``, bead hidden.
 
     Everything lies under the node :data:`ROOT`, translated so that the middle of
@@ -242,7 +250,7 @@ def draw_scene(vis: Any, cfg: Config, robot: RobotGeometry, frames: Frames, bead
 
 
 # --------------------------------------------------------------------------- animation
-def weld_animation(vis: Any, robot: RobotGeometry, frames: Frames, bead: Bead) -> Any:
+def weld_animation(vis: Visualizer, robot: RobotGeometry, frames: Frames, bead: Bead) -> Animation:
     """Return the meshcat ``Animation`` of the robot and the bead, times in playback seconds.
 
     Args:
@@ -281,11 +289,11 @@ class WeldScene:
     frames: Frames
     robot: RobotGeometry
     bead: Bead
-    animation: Any
+    animation: Animation
 
 
 def build_scene(
-    vis: Any,
+    vis: Visualizer,
     cfg: Config,
     t: ArrayLike,
     q: ArrayLike,

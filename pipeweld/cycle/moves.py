@@ -11,12 +11,15 @@ speed ``cycle.touch_speed``.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pipeweld.motion.repositioning import MoveSample
+
+if TYPE_CHECKING:
+    from scipy.interpolate import CubicSpline
 
 Array = NDArray[np.float64]
 
@@ -58,7 +61,7 @@ class RadialMove:
         duration: the move's time [s].
     """
 
-    path: Any
+    path: CubicSpline
     d_from: float
     d_to: float
     duration: float

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -31,7 +31,7 @@ from pipeweld.cycle.lifted import lifted_poses
 from pipeweld.cycle.motor_limits import pullout_effort_limit
 from pipeweld.cycle.moves import RADIAL_KNOTS, Dwell, radial_move
 from pipeweld.exceptions import ConfigError
-from pipeweld.export.controller_samples import WeldMotion
+from pipeweld.export.controller_samples import TimedMotion, WeldMotion
 from pipeweld.motion.repositioning import JointLimits, time_optimal_move
 from pipeweld.motion.time_law import TimeLaw
 from pipeweld.motion.trajectory import JointPathLike
@@ -57,7 +57,7 @@ class Phase:
 
     name: str
     start: float
-    motion: Any  # a pipeweld.export.controller_samples.TimedMotion
+    motion: TimedMotion
 
     @property
     def end(self) -> float:
@@ -206,7 +206,7 @@ def plan_cycle(
     park = approach[0]
     weld_start = np.asarray(joint_path.evaluate(np.array([phi0])).q, dtype=float)[0]
     weld_end = np.asarray(joint_path.evaluate(np.array([phi1])).q, dtype=float)[0]
-    motions: list[tuple[str, Any]] = [
+    motions: list[tuple[str, TimedMotion]] = [
         ("park", Dwell(park, c.park_dwell)),
         ("approach", time_optimal_move(approach, limits, model, ramp=c.ramp_time)),
         ("touchdown", radial_move(down, c.lift, True, c.touch_speed)),

@@ -31,6 +31,27 @@ STANDOFF_TOLERANCE = 1e-4
 
 
 @dataclass(frozen=True)
+class PhaseErrors:
+    """How closely one phase of the simulated cycle followed its plan.
+
+    Attributes:
+        joint_error: largest |joint error| of each joint (q1 [m], q2..q6 [rad]).
+        tip_tracking_error: largest tip tracking error [m].
+        min_pipe_clearance: smallest simulated pipe clearance of links 2..5 [m].
+    """
+
+    joint_error: tuple[float, ...]
+    tip_tracking_error: float
+    min_pipe_clearance: float
+
+    def to_dict(self) -> dict[str, list[float] | float]:
+        """JSON-able: one phase of the ``verification.phases`` key of summary.json."""
+        return {"joint_error": list(self.joint_error),
+                "tip_tracking_error": self.tip_tracking_error,
+                "min_pipe_clearance": self.min_pipe_clearance}
+
+
+@dataclass(frozen=True)
 class CycleVerification:
     """The simulated cycle, by phase.
 
@@ -39,15 +60,14 @@ class CycleVerification:
         law: the torque law.
         dt: the RK4 step [s].
         weld_standoff_error: largest |standoff error| in the weld phase [m].
-        phases: per phase: largest joint error (q1 [m], q2..q6 [rad]), largest tip
-            tracking error [m], smallest simulated pipe clearance of links 2..5 [m].
+        phases: the errors of each simulated phase, by phase name, in cycle order.
     """
 
     completed: bool
     law: str
     dt: float
     weld_standoff_error: float
-    phases: dict[str, dict[str, Any]]
+    phases: dict[str, PhaseErrors]
 
     @property
     def on_seam(self) -> bool:
@@ -59,7 +79,7 @@ class CycleVerification:
         return {"completed": self.completed, "law": self.law, "step": self.dt,
                 "weld_standoff_error": self.weld_standoff_error,
                 "standoff_tolerance": STANDOFF_TOLERANCE, "on_seam": self.on_seam,
-                "phases": self.phases}
+                "phases": {name: e.to_dict() for name, e in self.phases.items()}}
 
 
 def verify_cycle(cfg: Config, model: pin.Model | RobotModel, plan: CyclePlan) -> CycleVerification:
@@ -74,17 +94,17 @@ def verify_cycle(cfg: Config, model: pin.Model | RobotModel, plan: CyclePlan) ->
     pts = forward_kinematics(sim.q, cfg.robot.lengths).joint_positions_in_world
     pipe = chain_clearance(pts, obstacle_model(cfg), sim.q[:, 0]).pipe_min
     joint_error = np.abs(sim.joint_error)
-    phases: dict[str, dict[str, Any]] = {}
+    phases: dict[str, PhaseErrors] = {}
     weld_error = 0.0
     for k, name in enumerate(plan.names):
         at = index == k
         if not at.any():
             continue
-        phases[name] = {
-            "joint_error": joint_error[at].max(axis=0).tolist(),
-            "tip_tracking_error": float(errors.tracking_error[at].max()),
-            "min_pipe_clearance": float(pipe[at].min()),
-        }
+        phases[name] = PhaseErrors(
+            joint_error=tuple(joint_error[at].max(axis=0).tolist()),
+            tip_tracking_error=float(errors.tracking_error[at].max()),
+            min_pipe_clearance=float(pipe[at].min()),
+        )
         if name == "weld":
             weld_error = float(np.abs(errors.standoff_error[at]).max())
     return CycleVerification(completed=bool(sim.completed), law=sim.law, dt=sim.dt,

@@ -38,6 +38,7 @@ from pipeweld.robot.model import RobotModel, pinocchio_model
 
 if TYPE_CHECKING:
     import pinocchio as pin
+    from toppra.interpolator import AbstractGeometricPath
 
 Array = NDArray[np.float64]
 
@@ -115,7 +116,7 @@ class RepositioningMove:
 
     waypoints: Array
     duration: float
-    trajectory: Any
+    trajectory: AbstractGeometricPath
     ramp: float = 0.0
 
     def warp(self, t: Array) -> tuple[Array, Array, Array]:
@@ -233,7 +234,9 @@ def time_optimal_path_move(
     return _timed(path, abs(phi_to - phi_from), ends, limits, model, gridpoints, ramp)
 
 
-def _seam_path(joint_path: JointPathLike, phi_from: float, phi_to: float) -> Any:
+def _seam_path(
+    joint_path: JointPathLike, phi_from: float, phi_to: float
+) -> AbstractGeometricPath:
     """``q(phi_from + sign s)`` as a toppra geometric path on ``s`` in [0, |phi_to - phi_from|]."""
     from toppra.interpolator import AbstractGeometricPath
 
