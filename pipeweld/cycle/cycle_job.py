@@ -25,6 +25,7 @@ from pipeweld.cycle.verification import CycleVerification, verify_cycle
 from pipeweld.dynamics.rigid_body import rnea_effort
 from pipeweld.export.controller_export import check_export, export_samples
 from pipeweld.export.controller_samples import tick_times
+from pipeweld.motion.loaded_motion import LoadedMotion
 from pipeweld.motion.time_law import time_law_from_config
 from pipeweld.outputs.text_formats import json_text, yaml_text
 from pipeweld.planning.planner import plan_weld_path
@@ -155,7 +156,8 @@ def _run_stages(
     phi = law.evaluate(np.clip(samples.t - weld.start, 0.0, law.duration)).phi
     coal = run.stage("3-D collision check", workcell_collision_check, cfg, workcell,
                      samples.q, samples.t, phi)
-    motors = run.stage("motor sizing", size_motors, samples, cfg)
+    motors = run.stage("motor sizing", size_motors,
+                       LoadedMotion.of_states(samples, samples.dynamics.effort), cfg)
     ticks, waypoints = run.stage("export samples", export_samples, cycle, robot.model, cfg)
     pool.submit(ticks, waypoints)
     verification = None

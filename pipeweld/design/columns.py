@@ -14,6 +14,7 @@ import math
 from typing import Any
 
 from pipeweld.design.fixed_point import DesignRound
+from pipeweld.motion.loaded_motion import LoadedMotion
 from pipeweld.sizing.motors import size_motors
 from pipeweld.sizing.structure import check_structure
 
@@ -40,9 +41,9 @@ def configured_column(first: DesignRound) -> dict[str, Any]:
     }
     if ev is None or ev.trajectory is None:
         return column
-    traj = ev.trajectory
-    structure = check_structure(traj, cfg)
-    motors = size_motors(traj, cfg)
+    loaded = LoadedMotion.of_weld(ev.trajectory)
+    structure = check_structure(loaded, cfg)
+    motors = size_motors(loaded, cfg)
     margins = [j.margin for j in motors.joints]
     column.update(
         moving_mass=ev.moving_mass, peak_efforts=list(ev.peak_efforts),

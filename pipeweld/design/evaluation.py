@@ -19,6 +19,7 @@ import numpy as np
 
 from pipeweld.config.job_config import Config
 from pipeweld.design.parts_choice import PartsChoice
+from pipeweld.motion.loaded_motion import LoadedMotion
 from pipeweld.motion.time_law import time_law_from_config
 from pipeweld.motion.trajectory import WeldTrajectory, joint_trajectory, weld_trajectory
 from pipeweld.parts.actuators import parse_actuator
@@ -222,9 +223,10 @@ def evaluate_round(cfg: Config) -> RoundEvaluation:
     law = time_law_from_config(cfg)
     joints = joint_trajectory(path.joint_path, law, law.sample_times(cfg.weld.dt))
     traj = weld_trajectory(joints, robot.model, cfg)
+    loaded = LoadedMotion.of_weld(traj)
     objective = cfg.design.objective
-    actuators = select_actuators(traj, cfg, robot.model, objective)
-    profiles = select_profiles(traj, cfg, objective)
+    actuators = select_actuators(loaded, cfg, robot.model, objective)
+    profiles = select_profiles(loaded, cfg, objective)
     failures = [actuator_binding(j.binding) for j in actuators.joints if j.binding is not None]
     if profiles.binding is not None:
         failures.append(profile_binding(profiles.binding))
@@ -274,9 +276,9 @@ def verify_mounted(cfg: Config, ev: RoundEvaluation) -> RoundEvaluation:
     """
     if ev.trajectory is None or ev.model is None:
         raise ValueError("verify_mounted needs the round's trajectory and model")
-    traj, mounted = ev.trajectory, tuple(cfg.robot.actuators)
-    actuators = select_actuators(traj, cfg, ev.model, cfg.design.objective, only=mounted)
-    structure = check_structure(traj, cfg)
+    loaded, mounted = LoadedMotion.of_weld(ev.trajectory), tuple(cfg.robot.actuators)
+    actuators = select_actuators(loaded, cfg, ev.model, cfg.design.objective, only=mounted)
+    structure = check_structure(loaded, cfg)
     checks = {
         **actuator_checks(actuators),
         "link_factor": structure.min_von_mises_factor,

@@ -40,9 +40,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.config.job_config import Config
-from pipeweld.dynamics.rigid_body import gravity_torques, mass_matrix, rnea_effort
+from pipeweld.dynamics.rigid_body import gravity_torques, mass_matrix
+from pipeweld.motion.loaded_motion import LoadedMotion
 from pipeweld.motion.time_series import rms_in_time
-from pipeweld.motion.trajectory import SampledMotion
 from pipeweld.parts.actuators import Actuator, all_actuators
 from pipeweld.parts.motors import RAD_S_TO_RPM
 
@@ -290,14 +290,13 @@ def _select_joint(cfg: Config, joint: int, t: Array, tau: Array, rate: Array, ac
     )
 
 
-def select_actuators(traj: SampledMotion, cfg: Config, model: pin.Model,
+def select_actuators(motion: LoadedMotion, cfg: Config, model: pin.Model,
                      objective: str = "mass",
                      only: tuple[str, ...] | None = None) -> ActuatorSelection:
     """The lightest (or cheapest) fitting actuator of each joint along a trajectory.
 
     Args:
-        traj: the trajectory (``t``, ``q``, ``dq``, ``ddq``; its ``dynamics.effort`` when
-            it has one, else the efforts come from ``pin.rnea`` on ``model``).
+        motion: the sampled motion with its joint efforts (computed on ``model``).
         cfg: the configuration (``motors``: safety factor, inertia-ratio limit, the
             screw and q1's ratio).
         model: the ``pin.Model`` the trajectory's efforts were computed with (its
@@ -311,10 +310,7 @@ def select_actuators(traj: SampledMotion, cfg: Config, model: pin.Model,
     """
     if objective not in OBJECTIVES:
         raise ValueError(f"objective {objective!r}: expected one of {OBJECTIVES}")
-    t = np.asarray(traj.t, dtype=float).reshape(-1)
-    q, dq, ddq = (np.atleast_2d(np.asarray(v, dtype=float)) for v in (traj.q, traj.dq, traj.ddq))
-    given = getattr(getattr(traj, "dynamics", None), "effort", None)
-    effort = rnea_effort(model, q, dq, ddq) if given is None else np.asarray(given, dtype=float)
+    t, q, dq, ddq, effort = motion.t, motion.q, motion.dq, motion.ddq, motion.effort
     armature = np.asarray(model.armature, dtype=float)
     tau = effort - armature[None, :] * ddq
     holding = np.max(np.abs(gravity_torques(model, q)), axis=0)

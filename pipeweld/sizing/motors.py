@@ -30,8 +30,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.config.job_config import Config
+from pipeweld.motion.loaded_motion import LoadedMotion
 from pipeweld.motion.time_series import rms_in_time
-from pipeweld.motion.trajectory import SampledMotion
 from pipeweld.parts.motors import RAD_S_TO_RPM, StepperMotor, load_catalogue
 from pipeweld.robot.mass_properties import joint_gearing
 from pipeweld.sizing.link_loads import link_loads
@@ -265,32 +265,24 @@ class MotorSizing:
         }
 
 
-def joint_efforts(traj: SampledMotion, cfg: Config) -> tuple[Array, Array]:
-    """(N, 6) efforts along ``traj`` and (6,) holding efforts [N, N m].
+def joint_efforts(motion: LoadedMotion, cfg: Config) -> tuple[Array, Array]:
+    """(N, 6) efforts along ``motion`` and (6,) holding efforts [N, N m].
 
-    The efforts are ``traj.dynamics.effort`` when it has them, else the planar
-    recursion's (:func:`pipeweld.sizing.link_loads.link_loads`, with the mounted
-    actuators); the holding effort is the largest static effort over the poses.
+    The efforts are ``motion.effort``; the holding effort is the largest static effort
+    over the poses (the planar recursion of :func:`pipeweld.sizing.link_loads.link_loads`,
+    with the mounted actuators).
     """
-    q = np.atleast_2d(np.asarray(traj.q, dtype=float))
-    dyn = getattr(traj, "dynamics", None)
-    if dyn is not None and getattr(dyn, "effort", None) is not None:
-        effort = np.asarray(dyn.effort, dtype=float)
-    else:
-        dq, ddq = (np.asarray(v, dtype=float) for v in (traj.dq, traj.ddq))
-        effort = link_loads(q, dq, ddq, cfg, stations=3).joint_effort
+    q = motion.q
     static = link_loads(q, np.zeros_like(q), np.zeros_like(q), cfg, stations=3).joint_effort
-    return effort, np.max(np.abs(static), axis=0)
+    return motion.effort, np.max(np.abs(static), axis=0)
 
 
-def size_motors(traj: SampledMotion, cfg: Config,
+def size_motors(motion: LoadedMotion, cfg: Config,
                 catalogue: tuple[StepperMotor, ...] | None = None) -> MotorSizing:
     """Size the six joint motors along a trajectory.
 
     Args:
-        traj: a ``WeldTrajectory`` (``t``, ``q``, ``dq``, ``ddq`` and ``dynamics.effort``);
-            without ``dynamics`` (a ``JointTrajectory``) the efforts come from the
-            planar recursion of :func:`pipeweld.sizing.link_loads.link_loads`.
+        motion: the sampled motion with its joint efforts.
         cfg: the configuration (``cfg.motors``, and the robot for the holding effort).
         catalogue: motors to choose from; default the packaged catalogue.
 
@@ -299,9 +291,8 @@ def size_motors(traj: SampledMotion, cfg: Config,
     """
     catalogue = load_catalogue() if catalogue is None else tuple(
         sorted(catalogue, key=lambda m: (m.holding_torque, m.mass)))
-    t = np.asarray(traj.t, dtype=float).reshape(-1)
-    dq = np.atleast_2d(np.asarray(traj.dq, dtype=float))
-    effort, holding = joint_efforts(traj, cfg)
+    t, dq = motion.t, motion.dq
+    effort, holding = joint_efforts(motion, cfg)
     joints = tuple(size_joint(j + 1, t, effort[:, j], dq[:, j], float(holding[j]), cfg, catalogue)
                    for j in range(6))
     return MotorSizing(joints=joints, safety_factor=cfg.motors.safety_factor, catalogue=catalogue)

@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from pipeweld.config.job_config import Config
-from pipeweld.motion.trajectory import SampledMotion
+from pipeweld.motion.loaded_motion import LoadedMotion
 from pipeweld.parts.motors import motors_by_name
 from pipeweld.sizing.motors import MotorSizing, drive_train, joint_efforts, motor_margin
 
@@ -116,21 +116,21 @@ def links_summary(structure: Any) -> dict[str, float]:
     }
 
 
-def check_mounted(before: MotorSizing, traj_with: SampledMotion, cfg_with: Config,
+def check_mounted(before: MotorSizing, motion_with: LoadedMotion, cfg_with: Config,
                   resized: MotorSizing,
                   links_with: dict[str, float] | None = None) -> MountedMotors:
     """Measure the chosen motors' factors on the arm that carries them.
 
     Args:
         before: the sizing without the masses.
-        traj_with: the same path's trajectory with the motors mounted (its
-            ``dynamics.effort`` computed on the model of ``cfg_with``).
+        motion_with: the same path's motion with the motors mounted (its ``effort``
+            computed on the model of ``cfg_with``).
         cfg_with: the configuration with ``robot.actuators`` = the chosen motors.
-        resized: :func:`pipeweld.sizing.motors.size_motors` of ``traj_with``.
-        links_with: :func:`links_summary` of the structural check of ``traj_with``.
+        resized: :func:`pipeweld.sizing.motors.size_motors` of ``motion_with``.
+        links_with: :func:`links_summary` of the structural check of ``motion_with``.
     """
-    effort, holding = joint_efforts(traj_with, cfg_with)
-    dq = np.atleast_2d(np.asarray(traj_with.dq, dtype=float))
+    effort, holding = joint_efforts(motion_with, cfg_with)
+    dq = motion_with.dq
     by_name = motors_by_name()
     joints = []
     for j in before.joints:

@@ -285,7 +285,7 @@ def check_out_of_plane(loads: LinkLoads, stresses: SectionStresses, t: Array,
         peak_radial_force=bearing.radial_force.max(axis=0),
         peak_axial_force=np.abs(bearing.axial_force).max(axis=0),
         peak_tilting_moment=bearing.tilting_moment.max(axis=0),
-        peak_tilting_moment_time=(t[i_tilt] if len(t) == len(tip_y) else 0.0 * i_tilt),
+        peak_tilting_moment_time=t[i_tilt],
         peak_twist=np.abs(loads.torsion).max(axis=0) * L / gj,
         peak_out_of_plane_end_deflection=(np.abs(loads.out_of_plane_bending).max(axis=0)
                                           * L**2 / (2.0 * ei_weak)),

@@ -44,7 +44,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.config.job_config import Config
-from pipeweld.motion.trajectory import SampledMotion
+from pipeweld.motion.loaded_motion import LoadedMotion
 from pipeweld.parts.materials import Material, load_materials
 from pipeweld.parts.profiles import Profile, load_profiles, slender_wall_limit
 from pipeweld.robot.link_sections import LinkSections, link_sections, sections_of
@@ -80,9 +80,8 @@ class ProfileSelection:
         envelope: (largest depth, largest breadth) [m]: robot.width, robot.thickness.
         slender_walls: (5,) a tube wall beyond the EN 1999-1-1 class 3 limit.
         effort_mismatch: max |joint effort of the recursion at the configured sections -
-            the trajectory's ``dynamics.effort``| [N or N m]: the search's loads carry
-            the same masses as the trajectory's dynamics (actuators included) when this
-            is ~0; None when the trajectory carries no dynamics.
+            the motion's ``effort``| [N or N m]: the search's loads carry the same masses
+            as the motion's dynamics (actuators included) when this is ~0.
     """
 
     names: tuple[str, ...]
@@ -97,7 +96,7 @@ class ProfileSelection:
     total_price: float | None
     envelope: tuple[float, float]
     slender_walls: tuple[bool, ...]
-    effort_mismatch: float | None = None
+    effort_mismatch: float
 
     def __post_init__(self) -> None:
         if len(self.names) != 5 or (self.ok != (self.binding is None)):
@@ -124,10 +123,9 @@ class _Scores:
 class _Evaluator:
     """Loads and scores of a choice of five profiles on a set of samples."""
 
-    def __init__(self, traj: SampledMotion, cfg: Config, rows: NDArray[np.intp] | None,
+    def __init__(self, motion: LoadedMotion, cfg: Config, rows: NDArray[np.intp] | None,
                  materials: dict[str, Material], stations: int | None = None):
-        q, dq, ddq = (np.atleast_2d(np.asarray(v, dtype=float))
-                      for v in (traj.q, traj.dq, traj.ddq))
+        q, dq, ddq = motion.q, motion.dq, motion.ddq
         self.q, self.dq, self.ddq = (q, dq, ddq) if rows is None else (q[rows], dq[rows],
                                                                           ddq[rows])
         self.cfg = cfg
@@ -247,12 +245,12 @@ def _stiffen(ev: _Evaluator, choice: list[Profile], cands: list[Profile],
     return choice
 
 
-def select_profiles(traj: SampledMotion, cfg: Config, objective: str = "mass",
+def select_profiles(motion: LoadedMotion, cfg: Config, objective: str = "mass",
                     keep: int = 8, allow_slender_walls: bool = False) -> ProfileSelection:
     """The lightest (``objective="price"``: cheapest) catalogue profiles that hold.
 
     Args:
-        traj: the trajectory (``q``, ``dq``, ``ddq`` (N, 6), ``t``).
+        motion: the sampled motion with its joint efforts.
         cfg: the configuration (link lengths, construction, structure limits, standoff).
         objective: ``mass`` or ``price`` (estimated prices, the catalogue's).
         keep: samples kept per criterion during the search.
@@ -267,13 +265,13 @@ def select_profiles(traj: SampledMotion, cfg: Config, objective: str = "mass",
         raise ValueError(f"objective must be 'mass' or 'price', got {objective!r}")
     materials = load_materials()
     cands = _candidates(objective, materials, allow_slender_walls)
-    full = _Evaluator(traj, cfg, None, materials)
+    full = _Evaluator(motion, cfg, None, materials)
     limit = cfg.structure.deflection_fraction * cfg.weld.standoff
     q = full.q
     start = link_loads(q, full.dq, full.ddq, cfg, stations=3, sections=link_sections(cfg))
     rows = _bounding_rows(start, tip_normal_deflection(start, q, cfg), keep)
     for _ in range(MAX_ROUNDS):
-        ev = _Evaluator(traj, cfg, rows, materials, SEARCH_STATIONS)
+        ev = _Evaluator(motion, cfg, rows, materials, SEARCH_STATIONS)
         choice = [cands[0]] * 5
         held, failing, best_f = _fix_strength(ev, choice, range(4, -1, -1), cands)
         if held:
@@ -286,13 +284,8 @@ def select_profiles(traj: SampledMotion, cfg: Config, objective: str = "mass",
         if not missed or len(more) == len(rows):
             break
         rows = more
-    result = _result(full, tuple(choice), limit, None if held else (failing, best_f))
-    dyn = getattr(traj, "dynamics", None)
-    effort = None if dyn is None else getattr(dyn, "effort", None)
-    if effort is None:
-        return result
-    mismatch = float(np.abs(np.asarray(effort, dtype=float) - start.joint_effort).max())
-    return dataclasses.replace(result, effort_mismatch=mismatch)
+    mismatch = float(np.abs(motion.effort - start.joint_effort).max())
+    return _result(full, tuple(choice), limit, None if held else (failing, best_f), mismatch)
 
 
 def _bounding_rows(loads: LinkLoads, normal: Array, keep: int) -> NDArray[np.intp]:
@@ -307,7 +300,7 @@ def _bounding_rows(loads: LinkLoads, normal: Array, keep: int) -> NDArray[np.int
 
 
 def _result(full: _Evaluator, choice: tuple[Profile, ...], limit: float,
-            failed: tuple[int, float] | None) -> ProfileSelection:
+            failed: tuple[int, float] | None, effort_mismatch: float) -> ProfileSelection:
     s = full.scores(choice)
     sec = full.sections(choice)
     st = full.cfg.structure
@@ -331,4 +324,4 @@ def _result(full: _Evaluator, choice: tuple[Profile, ...], limit: float,
         varying_deflection=s.varying, deflection_limit=limit, ok=binding is None,
         binding=binding, total_mass=mass, total_price=price,
         envelope=(float(sec.depth.max()), float(sec.breadth.max())),
-        slender_walls=tuple(bool(v) for v in sec.slender_walls))
+        slender_walls=tuple(bool(v) for v in sec.slender_walls), effort_mismatch=effort_mismatch)

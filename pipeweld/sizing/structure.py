@@ -64,7 +64,7 @@ from numpy.typing import NDArray
 
 from pipeweld.config.job_config import Config
 from pipeweld.geometry.kinematics import absolute_angles
-from pipeweld.motion.trajectory import SampledMotion
+from pipeweld.motion.loaded_motion import LoadedMotion
 from pipeweld.parts.materials import Material, get_material
 from pipeweld.robot.link_sections import LinkSections
 from pipeweld.robot.model import STANDARD_GRAVITY
@@ -129,8 +129,8 @@ class StructureCheck:
         euler_buckling_factor: (5,) Euler load / peak axial compression [-] (inf: none).
         section_scale_for_stability: smallest factor k on both w and t (aspect kept,
             loads recomputed) with both buckling factors at ``target_factor`` [-] (inf: none).
-        effort_mismatch: max |joint effort of this recursion - trajectory dynamics|
-            [N or N m], None when the trajectory carries no dynamics.
+        effort_mismatch: max |joint effort of this recursion - the motion's ``effort``|
+            [N or N m].
         out_of_plane: torsion, weak-axis bending, von Mises stress and its safety
             factor, bearing loads (:class:`pipeweld.sizing.out_of_plane.OutOfPlaneCheck`).
         stress_history: (N, 5) peak von Mises stress along each link at each sample [Pa].
@@ -170,7 +170,7 @@ class StructureCheck:
     lateral_buckling_factor: Array
     euler_buckling_factor: Array
     section_scale_for_stability: float
-    effort_mismatch: float | None
+    effort_mismatch: float
     out_of_plane: OutOfPlaneCheck
     stress_history: Array
     tip_deflection_history: Array
@@ -296,12 +296,12 @@ def _finite_or_none(x: float) -> float | None:
     return float(x) if math.isfinite(x) else None
 
 
-def check_structure(traj: SampledMotion, cfg: Config) -> StructureCheck:
+def check_structure(motion: LoadedMotion, cfg: Config) -> StructureCheck:
     """Check links 2..6 along a trajectory: stress, safety factor, deflection, width needed.
 
     Args:
-        traj: a ``WeldTrajectory`` (or any object with ``t`` (N,), ``q``, ``dq``,
-            ``ddq`` (N, 6), and optionally ``dynamics.effort`` (N, 6)).
+        motion: the sampled motion with its joint efforts (and, when it has them, the
+            joint wrenches, checked against those of the recursion).
         cfg: the configuration (robot section, ``structure`` and ``weld.standoff``).
 
     Returns:
@@ -312,8 +312,7 @@ def check_structure(traj: SampledMotion, cfg: Config) -> StructureCheck:
     """
     r = cfg.robot
     mat = get_material(_profile_material(cfg) if r.profiles else cfg.structure.material)
-    q, dq, ddq = (np.atleast_2d(np.asarray(v, dtype=float)) for v in (traj.q, traj.dq, traj.ddq))
-    t = np.asarray(traj.t, dtype=float).reshape(-1)
+    t, q, dq, ddq = motion.t, motion.q, motion.dq, motion.ddq
     loads = link_loads(q, dq, ddq, cfg)
     sec = loads.sections
     # the in-plane peaks first, so that their (N, 5, S) arrays are gone before the others
@@ -343,23 +342,19 @@ def check_structure(traj: SampledMotion, cfg: Config) -> StructureCheck:
     lateral, euler = buckling_factors(loads, L)
     q0 = outstretched_q(cfg)[None]
     straight = link_loads(q0, 0 * q0, 0 * q0, cfg)
-    mismatch, wrench = None, None
-    dyn = getattr(traj, "dynamics", None)
-    if dyn is not None and getattr(dyn, "effort", None) is not None:
-        mismatch = float(np.abs(np.asarray(dyn.effort) - loads.joint_effort).max())
-    if dyn is not None and getattr(dyn, "spatial_force_local", None) is not None:
-        wrench = np.asarray(dyn.spatial_force_local)[:, 1:6]  # joints 2..6
+    mismatch = float(np.abs(motion.effort - loads.joint_effort).max())
+    wrench = None if motion.wrench_local is None else motion.wrench_local[:, 1:6]  # joints 2..6
     oop = check_out_of_plane(loads, combined, t, L, wrench)
     return StructureCheck(
         material=mat, width=r.width, thickness=r.thickness,
         peak_moment=peak_moment, peak_moment_station=loads.stations[
-            np.arange(5), i_s], peak_moment_time=t[i_t] if len(t) == len(q) else i_t * 0.0,
+            np.arange(5), i_s], peak_moment_time=t[i_t],
         peak_stress=peak,
         peak_bending_stress=peak_moment / sec.z_strong,
         safety_factor=sec.strength / peak,
         peak_link_deflection=np.abs(loads.end_deflection).max(axis=0),
         peak_tip_deflection=float(tip_norm.max()),
-        peak_tip_deflection_time=float(t[int(tip_norm.argmax())]) if len(t) == len(q) else 0.0,
+        peak_tip_deflection_time=float(t[int(tip_norm.argmax())]),
         tip_deflection_range=tip_range,
         peak_tool_angle_error=float(np.abs(loads.end_slope.sum(axis=1)).max()),
         deflection_limit=float(limit), target_factor=target,

@@ -21,7 +21,6 @@ from contextlib import ExitStack
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
-from types import SimpleNamespace
 from typing import Any, Protocol
 
 import numpy as np
@@ -32,6 +31,7 @@ from pipeweld.config.job_config import Config
 from pipeweld.dynamics.rigid_body import rnea_effort
 from pipeweld.export.controller_export import check_export, controller_export
 from pipeweld.export.controller_samples import WeldMotion
+from pipeweld.motion.loaded_motion import LoadedMotion
 from pipeweld.motion.time_law import TimeLaw, time_law_from_config
 from pipeweld.motion.trajectory import (
     WeldTrajectory,
@@ -245,12 +245,12 @@ def run_weld(
             traj.phi,
         )
 
-        motors = run.stage("motor sizing", size_motors, traj, cfg)
+        motors = run.stage("motor sizing", size_motors, LoadedMotion.of_weld(traj), cfg)
         mounted = None
         if cfg.motors.include_masses and not cfg.robot.actuators:
             mounted = run.stage("motors mounted", _size_with_masses, cfg, joints, motors,
                                 load_model if load_robot is None else load_robot)
-        structure = run.stage("structural check", check_structure, traj, cfg)
+        structure = run.stage("structural check", check_structure, LoadedMotion.of_weld(traj), cfg)
         if pool is not None:
             pool.submit_all(structure_task(structure))
         verification = None
@@ -319,11 +319,10 @@ def _size_with_masses(cfg: Config, joints: Any, motors: Any,
     """
     cfg_with = cfg.replace(**{"robot.actuators": list(mounted_names(motors))})
     robot = load_robot(cfg_with)
-    effort = rnea_effort(robot.model, joints.q, joints.dq, joints.ddq)
-    traj = SimpleNamespace(t=joints.t, q=joints.q, dq=joints.dq, ddq=joints.ddq,
-                           dynamics=SimpleNamespace(effort=effort))
-    links = links_summary(check_structure(traj, cfg_with))
-    return check_mounted(motors, traj, cfg_with, size_motors(traj, cfg_with), links)
+    loaded = LoadedMotion.of_states(joints, rnea_effort(robot.model, joints.q, joints.dq,
+                                                        joints.ddq))
+    links = links_summary(check_structure(loaded, cfg_with))
+    return check_mounted(motors, loaded, cfg_with, size_motors(loaded, cfg_with), links)
 
 
 def _report_sections(

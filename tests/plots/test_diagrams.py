@@ -69,9 +69,11 @@ def _png_size(data: bytes) -> tuple[int, int]:
 def test_every_png_has_the_expected_size(traj, paper_cfg, tmp_path):
     from matplotlib.image import imread
 
+    from pipeweld.motion.loaded_motion import LoadedMotion
     from pipeweld.sizing.structure import check_structure
 
-    check = check_structure(traj, paper_cfg)
+    check = check_structure(LoadedMotion(t=traj.t, q=traj.q, dq=traj.dq, ddq=traj.ddq,
+                                         effort=traj.dynamics.effort), paper_cfg)
     files = write_diagrams(traj, paper_cfg, tmp_path / "plots", structure=check)
     assert sorted(p.name for p in files) == sorted(f"{n}.png" for n in NAMES + ["structure"])
     for path in files:

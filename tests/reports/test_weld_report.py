@@ -175,6 +175,7 @@ def test_figures_section_embeds_key_figures_that_exist_and_links_the_rest():
 def test_report_sections_spell_newton_metre_one_way(paper_run, paper_cfg):
     import re
 
+    from pipeweld.motion.loaded_motion import LoadedMotion
     from pipeweld.reports.motor_report import motor_report_markdown
     from pipeweld.reports.structure_report import structure_report_markdown
     from pipeweld.reports.verification_report import verification_report, verification_summary
@@ -182,8 +183,9 @@ def test_report_sections_spell_newton_metre_one_way(paper_run, paper_cfg):
     from pipeweld.sizing.structure import check_structure
 
     tr = _synthetic(paper_cfg)
-    texts = [motor_report_markdown(size_motors(tr, paper_cfg)),
-             structure_report_markdown(check_structure(tr, paper_cfg)),
+    loaded = LoadedMotion(t=tr.t, q=tr.q, dq=tr.dq, ddq=tr.ddq, effort=tr.dynamics.effort)
+    texts = [motor_report_markdown(size_motors(loaded, paper_cfg)),
+             structure_report_markdown(check_structure(loaded, paper_cfg)),
              verification_report(verification_summary(paper_run, paper_cfg.replace(
                  **{"verify.torque_limit": 5.0})))]
     for text in texts:

@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import math
-from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
+from pipeweld.dynamics.rigid_body import rnea_effort
+from pipeweld.motion.loaded_motion import LoadedMotion
 from pipeweld.motion.time_series import rms_in_time
 from pipeweld.parts.actuators import all_actuators
 from pipeweld.parts.motors import RAD_S_TO_RPM
@@ -32,8 +33,8 @@ def case(paper_cfg):
     dq = rng.normal(0.0, 0.02, (n, 6))
     ddq = rng.normal(0.0, 0.01, (n, 6))
     dq[:, 0] = rng.normal(0.0, 0.002, n)
-    traj = SimpleNamespace(t=t, q=q, dq=dq, ddq=ddq)  # no dynamics: select uses rnea
-    return cfg, robot.model, traj
+    effort = rnea_effort(robot.model, q, dq, ddq)
+    return cfg, robot.model, LoadedMotion(t=t, q=q, dq=dq, ddq=ddq, effort=effort)
 
 
 def _brute_force(cfg, model, traj, joint):

@@ -4,15 +4,15 @@ from __future__ import annotations
 
 import json
 import math
-from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
+from pipeweld.motion.loaded_motion import LoadedMotion
 from pipeweld.parts.motors import RAD_S_TO_RPM, StepperMotor
 from pipeweld.reports.motor_report import motor_report_markdown
 from pipeweld.robot.model import STANDARD_GRAVITY
-from pipeweld.sizing.link_loads import outstretched_q
+from pipeweld.sizing.link_loads import link_loads, outstretched_q
 from pipeweld.sizing.motors import (
     drive_train,
     motor_margin,
@@ -85,8 +85,9 @@ def test_holding_effort_of_the_outstretched_arm(paper_cfg):
     cfg = paper_cfg
     r = cfg.robot
     q = np.tile(outstretched_q(cfg), (5, 1))
-    traj = SimpleNamespace(t=np.linspace(0, 1, 5), q=q, dq=0 * q, ddq=0 * q)
-    res = size_motors(traj, cfg)
+    static = link_loads(q, 0 * q, 0 * q, cfg, stations=3).joint_effort
+    res = size_motors(LoadedMotion(t=np.linspace(0, 1, 5), q=q, dq=0 * q, ddq=0 * q,
+                                   effort=static), cfg)
     mu_g = r.density * r.width * r.thickness * STANDARD_GRAVITY
     total = sum(r.lengths)
     assert res.joints[1].holding_effort == pytest.approx(mu_g * total**2 / 2, rel=1e-12)
@@ -102,12 +103,11 @@ def test_holding_effort_of_the_outstretched_arm(paper_cfg):
     assert "## Motor sizing" in text and "q6" in text
 
 
-def test_uses_the_trajectory_dynamics_when_present(paper_cfg):
+def test_sizes_the_efforts_of_the_motion(paper_cfg):
     q = np.tile(outstretched_q(paper_cfg), (4, 1))
     effort = np.tile(np.arange(1.0, 7.0), (4, 1)) * 3.0
-    traj = SimpleNamespace(t=np.arange(4.0), q=q, dq=0 * q, ddq=0 * q,
-                           dynamics=SimpleNamespace(effort=effort))
-    res = size_motors(traj, paper_cfg)
+    motion = LoadedMotion(t=np.arange(4.0), q=q, dq=0 * q, ddq=0 * q, effort=effort)
+    res = size_motors(motion, paper_cfg)
     np.testing.assert_allclose([j.peak_effort for j in res.joints], effort[0])
 
 

@@ -10,11 +10,11 @@ the torch point mass on link 6 move with its joint (offsets 0 give a coplanar ar
 from __future__ import annotations
 
 import math
-from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
+from pipeweld.motion.loaded_motion import LoadedMotion
 from pipeweld.parts.materials import get_material
 from pipeweld.parts.profiles import rectangle_torsion
 from pipeweld.robot.model import STANDARD_GRAVITY
@@ -238,7 +238,9 @@ def test_check_structure_reports_the_wrench_mismatch_of_a_coplanar_urdf(paper_cf
     for model, agrees in ((load_model(paper_cfg).model, True),
                           (layered_model(paper_cfg, 0.0 * y), False)):
         dyn = trajectory_dynamics(model, q, dq, ddq)
-        res = check_structure(SimpleNamespace(t=t, q=q, dq=dq, ddq=ddq, dynamics=dyn), paper_cfg)
+        motion = LoadedMotion(t=t, q=q, dq=dq, ddq=ddq, effort=dyn.effort,
+                              wrench_local=dyn.spatial_force_local)
+        res = check_structure(motion, paper_cfg)
         mismatch = res.out_of_plane.wrench_mismatch
         text = structure_report_markdown(res)
         tilt = float(res.out_of_plane.peak_tilting_moment.max())
@@ -279,7 +281,7 @@ def test_paper_weld_tilting_moments_are_the_static_closed_form(paper_cfg, paper_
     r = paper_cfg.robot
     y = link_loads(*[outstretched_q(paper_cfg)[None]] * 3, paper_cfg).layer_y
     traj = _paper_weld_trajectory(paper_cfg, paper_plan, paper_robot.model)
-    res = check_structure(traj, paper_cfg)
+    res = check_structure(LoadedMotion.of_weld(traj), paper_cfg)
     oop = res.out_of_plane
     mass = r.density * r.width * r.thickness * np.asarray(r.lengths)
     closed = np.array([STANDARD_GRAVITY * np.sum(mass[k:] * (y[k:] - y[k])) for k in range(5)])

@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
-from types import SimpleNamespace
+import dataclasses
 
 import numpy as np
 import pytest
 
+from pipeweld.motion.loaded_motion import LoadedMotion
 from pipeweld.parts.materials import load_materials
 from pipeweld.parts.profiles import load_profiles, slender_wall_limit
+from pipeweld.sizing.link_loads import link_loads
 from pipeweld.sizing.profile_selection import select_profiles, selection_overrides
 from pipeweld.sizing.structure import check_structure
 
@@ -22,7 +24,8 @@ def _trajectory(cfg, n=200, seed=3):
     q[:, 1:] = base + 0.4 * np.sin(0.3 * t[:, None] + rng.uniform(0, 6, size=5))
     dq = np.gradient(q, t, axis=0)
     ddq = np.gradient(dq, t, axis=0)
-    return SimpleNamespace(t=t, q=q, dq=dq, ddq=ddq)
+    return LoadedMotion(t=t, q=q, dq=dq, ddq=ddq,
+                        effort=link_loads(q, dq, ddq, cfg, stations=3).joint_effort)
 
 
 def _short_arm(paper_cfg, **more):
@@ -102,16 +105,11 @@ def test_paper_lengths_cannot_meet_the_deflection_and_say_by_how_much(paper_cfg)
         select_profiles(traj, paper_cfg, objective="colour")
 
 
-def test_effort_mismatch_compares_the_loads_with_the_trajectory_dynamics(paper_cfg):
-    from pipeweld.sizing.link_loads import link_loads
-
+def test_effort_mismatch_compares_the_loads_with_the_motion_efforts(paper_cfg):
     cfg = _short_arm(paper_cfg, **{"weld.standoff": 1.0, "structure.deflection_fraction": 1.0})
-    traj = _trajectory(cfg, n=60)
-    assert select_profiles(traj, cfg).effort_mismatch is None
-    effort = link_loads(traj.q, traj.dq, traj.ddq, cfg).joint_effort
-    same = SimpleNamespace(**vars(traj), dynamics=SimpleNamespace(effort=effort))
+    same = _trajectory(cfg, n=60)  # its efforts are the recursion's
     assert select_profiles(same, cfg).effort_mismatch < 1e-9
-    heavier = effort.copy()
+    heavier = same.effort.copy()
     heavier[:, 1] += 12.5  # an actuator the recursion does not carry
-    other = SimpleNamespace(**vars(traj), dynamics=SimpleNamespace(effort=heavier))
+    other = dataclasses.replace(same, effort=heavier)
     assert select_profiles(other, cfg).effort_mismatch == pytest.approx(12.5, rel=1e-9)

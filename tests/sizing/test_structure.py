@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import json
 import math
-from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
+from pipeweld.motion.loaded_motion import LoadedMotion
 from pipeweld.reports.structure_report import structure_report_markdown
 from pipeweld.sizing.link_loads import link_loads, outstretched_q
 from pipeweld.sizing.structure import check_structure
@@ -23,7 +23,13 @@ def _trajectory(cfg, n=300, seed=9):
     q[:, 1:] = base + 0.3 * np.sin(0.2 * t[:, None] + rng.uniform(0, 6, size=5))
     dq = np.gradient(q, t, axis=0)
     ddq = np.gradient(dq, t, axis=0)
-    return SimpleNamespace(t=t, q=q, dq=dq, ddq=ddq)
+    return _loaded(cfg, t, q, dq, ddq)
+
+
+def _loaded(cfg, t, q, dq, ddq):
+    """The motion with the efforts of the planar recursion (as the dynamics' are)."""
+    return LoadedMotion(t=t, q=q, dq=dq, ddq=ddq,
+                        effort=link_loads(q, dq, ddq, cfg, stations=3).joint_effort)
 
 
 @pytest.mark.parametrize("kind", ["coplanar", "stacked"])
@@ -89,7 +95,7 @@ def test_peak_can_sit_inside_a_link(paper_cfg):
     interior = np.argwhere((where > 40) & (where < 360))
     assert len(interior) > 0
     n, j = interior[0]
-    one = SimpleNamespace(t=np.zeros(1), q=q[n:n + 1], dq=dq[n:n + 1], ddq=ddq[n:n + 1])
+    one = _loaded(paper_cfg, np.zeros(1), q[n:n + 1], dq[n:n + 1], ddq[n:n + 1])
     res = check_structure(one, paper_cfg.replace(**{"structure.stations": 401}))
     L = paper_cfg.robot.lengths[j]
     assert 0.1 * L < res.peak_moment_station[j] < 0.9 * L
@@ -115,7 +121,7 @@ def test_paper_links_buckle_and_the_section_scale_is_sqrt_of_the_factor(paper_cf
     q = np.tile(outstretched_q(paper_cfg), (3, 1))
     q[1, 1:] = [np.pi / 2, 0, 0, 0, 0]  # straight up: compression
     q[2, 1:] = [np.pi / 2, -np.pi / 2, 0.3, -0.4, 0.2]
-    traj = SimpleNamespace(t=np.arange(3.0), q=q, dq=0 * q, ddq=0 * q)
+    traj = _loaded(paper_cfg, np.arange(3.0), q, 0 * q, 0 * q)
     res = check_structure(traj, paper_cfg)
     assert res.fails_stability
     low = min(res.lateral_buckling_factor.min(), res.euler_buckling_factor.min())
