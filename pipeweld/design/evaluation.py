@@ -13,9 +13,10 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from pipeweld.config.job_config import Config
 from pipeweld.design.parts_choice import PartsChoice
@@ -30,7 +31,8 @@ from pipeweld.robot.model import load_model
 from pipeweld.sizing.actuator_selection import ActuatorSelection, select_actuators
 from pipeweld.sizing.actuator_selection import Binding as ActuatorBinding
 from pipeweld.sizing.profile_selection import ProfileSelection, select_profiles
-from pipeweld.sizing.structure import check_structure
+from pipeweld.sizing.structural_limits import VARYING_DEFLECTION, Shortfall, StructuralLimits
+from pipeweld.sizing.structure import StructureCheck, check_structure
 
 if TYPE_CHECKING:
     import pinocchio as pin
@@ -132,7 +134,7 @@ def mount_parts(cfg: Config, choice: PartsChoice) -> Config:
     largest breadth of the five, the envelope the construction stacks and the planner
     clears (:func:`pipeweld.config.job_config.validate_derived` checks every profile fits in it).
     """
-    overrides: dict[str, Any] = dict(choice.overrides())
+    overrides: dict[str, object] = dict(choice.overrides())
     if any(choice.profiles):
         profiles = [get_profile(name) for name in choice.profiles]
         overrides["robot.width"] = max(p.depth for p in profiles)
@@ -151,18 +153,19 @@ def profile_mass(name: str) -> float:
 
 
 def design_limits(cfg: Config) -> dict[str, float]:
-    """The limit of each design criterion (the keys of the report's ``CRITERIA``)."""
+    """The limit of each design criterion (the keys of the report's ``CRITERIA``).
+
+    The structural ones are :meth:`StructuralLimits.thresholds`.
+    """
     return {
         "motor_factor": cfg.motors.safety_factor,
         "gearbox_factor": 1.0,
         "inertia_ratio": cfg.motors.inertia_ratio_limit,
-        "link_factor": cfg.structure.target_factor,
-        "buckling_factor": cfg.structure.buckling_factor,
-        "varying_deflection": cfg.structure.deflection_fraction * cfg.weld.standoff,
+        **StructuralLimits.from_config(cfg).thresholds(),
     }
 
 
-def _finite_min(values: Any) -> float:
+def _finite_min(values: ArrayLike) -> float:
     arr = np.asarray(values, dtype=float).reshape(-1)
     arr = arr[np.isfinite(arr)]
     return float(arr.min()) if arr.size else math.inf
@@ -180,12 +183,7 @@ def actuator_checks(sel: ActuatorSelection) -> dict[str, float]:
 
 def profile_checks(sel: ProfileSelection) -> dict[str, float]:
     """The structural criteria of a selection: least factors, the varying deflection."""
-    return {
-        "link_factor": _finite_min(sel.safety_factor),
-        "buckling_factor": _finite_min(np.minimum(sel.lateral_buckling_factor,
-                                                  sel.euler_buckling_factor)),
-        "varying_deflection": float(sel.varying_deflection),
-    }
+    return sel.factors.values()
 
 
 def actuator_binding(b: ActuatorBinding) -> Binding:
@@ -202,14 +200,16 @@ def actuator_binding(b: ActuatorBinding) -> Binding:
                    True, "the largest rating in the catalogue against the load")
 
 
-def profile_binding(b: tuple[str, float, float]) -> Binding:
-    """The profile sizing's binding ``(constraint, required, best achieved)``."""
-    constraint, required, achieved = b
-    constraint = constraint.replace(" [m]", "")  # the unit goes with the numbers
-    if "deflection" in constraint:
-        return Binding(constraint, achieved, required, "m", False,
-                       "the stiffest arm the greedy profile search reaches")
-    return Binding(constraint, achieved, required, "-", True, "the strongest catalogue profile")
+def shortfall_binding(s: Shortfall, detail: str) -> Binding:
+    """A structural criterion's shortfall as a design binding."""
+    return Binding(s.constraint, s.achieved, s.required, s.unit, s.at_least, detail)
+
+
+def profile_binding(b: Shortfall) -> Binding:
+    """The profile sizing's binding: what misses, and the best the search reaches."""
+    return shortfall_binding(b, "the stiffest arm the greedy profile search reaches"
+                             if b.criterion == VARYING_DEFLECTION
+                             else "the strongest catalogue profile")
 
 
 def evaluate_round(cfg: Config) -> RoundEvaluation:
@@ -246,21 +246,10 @@ def evaluate_round(cfg: Config) -> RoundEvaluation:
     )
 
 
-def structure_failures(cfg: Config, checks: dict[str, float]) -> list[Binding]:
-    """The structural criteria of ``checks`` that miss their limits."""
-    lim = design_limits(cfg)
-    out = []
-    if checks["link_factor"] < lim["link_factor"]:
-        out.append(Binding("least link safety factor (von Mises)", checks["link_factor"],
-                           lim["link_factor"], "-", True, "the mounted profiles"))
-    if checks["buckling_factor"] < lim["buckling_factor"]:
-        out.append(Binding("least buckling factor", checks["buckling_factor"],
-                           lim["buckling_factor"], "-", True, "the mounted profiles"))
-    if checks["varying_deflection"] > lim["varying_deflection"]:
-        out.append(Binding("varying tip deflection normal to the pipe",
-                           checks["varying_deflection"], lim["varying_deflection"], "m", False,
-                           "the mounted profiles"))
-    return out
+def structure_failures(structure: StructureCheck) -> list[Binding]:
+    """The structural criteria the mounted links miss (:meth:`StructuralLimits.shortfalls`)."""
+    return [shortfall_binding(s, "the mounted profiles")
+            for s in structure.limits.shortfalls(structure.factors)]
 
 
 def verify_mounted(cfg: Config, ev: RoundEvaluation) -> RoundEvaluation:
@@ -281,14 +270,12 @@ def verify_mounted(cfg: Config, ev: RoundEvaluation) -> RoundEvaluation:
     structure = check_structure(loaded, cfg)
     checks = {
         **actuator_checks(actuators),
-        "link_factor": structure.min_von_mises_factor,
-        "buckling_factor": structure.min_buckling_factor,
-        "varying_deflection": float(structure.tip_normal_deflection_range),
+        **structure.factors.values(),
         "actuators_mass": actuators.total_mass,
         "profiles_mass": float(sum(b.mass for b in mass_properties(cfg).bars)),
     }
     failures = [actuator_binding(j.binding) for j in actuators.joints if j.binding is not None]
-    failures += structure_failures(cfg, checks)
+    failures += structure_failures(structure)
     failures.sort(key=_off, reverse=True)
     picked = PartsChoice(mounted, tuple(cfg.robot.profiles))
     return dataclasses.replace(ev, picked=picked, ok=not failures, binding=worst(failures),

@@ -13,5 +13,6 @@ __all__ = [
     "out_of_plane",
     "profile_selection",
     "section_sizing",
+    "structural_limits",
     "structure",
 ]

@@ -22,6 +22,7 @@ from pipeweld.config.job_config import Config
 from pipeweld.motion.loaded_motion import LoadedMotion
 from pipeweld.parts.motors import motors_by_name
 from pipeweld.sizing.motors import MotorSizing, drive_train, joint_efforts, motor_margin
+from pipeweld.sizing.structure import StructureCheck
 
 
 def mounted_names(sizing: MotorSizing) -> tuple[str, ...]:
@@ -106,13 +107,14 @@ class MountedMotors:
         }
 
 
-def links_summary(structure: Any) -> dict[str, float]:
-    """The link criteria of a :class:`pipeweld.sizing.structure.StructureCheck`."""
+def links_summary(structure: StructureCheck) -> dict[str, float]:
+    """The link criteria of a structural check (the ``links_with`` of summary.json)."""
+    factors = structure.factors
     return {
-        "min_von_mises_safety_factor": structure.min_von_mises_factor,
-        "min_buckling_factor": structure.min_buckling_factor,
-        "varying_tip_deflection": float(structure.tip_normal_deflection_range),
-        "varying_deflection_limit": float(structure.varying_deflection_limit),
+        "min_von_mises_safety_factor": factors.least_von_mises,
+        "min_buckling_factor": factors.least_buckling,
+        "varying_tip_deflection": float(factors.varying_deflection),
+        "varying_deflection_limit": float(structure.limits.varying_deflection),
     }
 
 

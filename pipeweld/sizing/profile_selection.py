@@ -50,7 +50,13 @@ from pipeweld.parts.profiles import Profile, load_profiles, slender_wall_limit
 from pipeweld.robot.link_sections import LinkSections, link_sections, sections_of
 from pipeweld.sizing.link_loads import LinkLoads, link_loads
 from pipeweld.sizing.out_of_plane import combined_stress
-from pipeweld.sizing.section_sizing import buckling_factors, worst_samples
+from pipeweld.sizing.section_sizing import worst_samples
+from pipeweld.sizing.structural_limits import (
+    LinkFactors,
+    Shortfall,
+    StructuralLimits,
+    link_factors,
+)
 from pipeweld.sizing.structure import pipe_normals, tip_normal_deflection
 
 Array = NDArray[np.float64]
@@ -68,13 +74,11 @@ class ProfileSelection:
 
     Attributes:
         names: five catalogue names, usable as robot.profiles (with ``envelope``).
-        safety_factor: (5,) von Mises safety factors [-].
-        lateral_buckling_factor: (5,) [-].
-        euler_buckling_factor: (5,) [-] (inf: never compressed).
-        varying_deflection: max - min of the tip deflection normal to the pipe [m].
-        deflection_limit: structure.deflection_fraction x weld.standoff [m].
+        factors: the von Mises and buckling factors of each link and the varying part of
+            the tip deflection normal to the pipe.
+        limits: the thresholds the selection holds them to.
         ok: every constraint holds.
-        binding: when not ok, (constraint, required, best achieved); else None.
+        binding: when not ok, the criterion that misses and the best achieved; else None.
         total_mass: mass of links 2..6 [kg].
         total_price: estimated price of links 2..6 [EUR] (estimate), None if unpriced.
         envelope: (largest depth, largest breadth) [m]: robot.width, robot.thickness.
@@ -85,13 +89,10 @@ class ProfileSelection:
     """
 
     names: tuple[str, ...]
-    safety_factor: Array
-    lateral_buckling_factor: Array
-    euler_buckling_factor: Array
-    varying_deflection: float
-    deflection_limit: float
+    factors: LinkFactors
+    limits: StructuralLimits
     ok: bool
-    binding: tuple[str, float, float] | None
+    binding: Shortfall | None
     total_mass: float
     total_price: float | None
     envelope: tuple[float, float]
@@ -111,13 +112,14 @@ def selection_overrides(selection: ProfileSelection) -> dict[str, object]:
 
 @dataclass(frozen=True)
 class _Scores:
-    factor: Array  # (5,) min(vm / target, buckling / target), per link
-    vm: Array
-    lateral: Array
-    euler: Array
-    varying: float
+    factor: Array  # (5,) StructuralLimits.link_margins: min(vm / target, buckling / target)
+    factors: LinkFactors
     loads: LinkLoads
     normal: Array
+
+    @property
+    def varying(self) -> float:
+        return self.factors.varying_deflection
 
 
 class _Evaluator:
@@ -129,6 +131,7 @@ class _Evaluator:
         self.q, self.dq, self.ddq = (q, dq, ddq) if rows is None else (q[rows], dq[rows],
                                                                           ddq[rows])
         self.cfg = cfg
+        self.limits = StructuralLimits.from_config(cfg)
         self.stations = stations
         self.lengths = np.asarray(cfg.robot.lengths, dtype=float)
         self.materials = materials
@@ -163,14 +166,10 @@ class _Evaluator:
         pitch = float(sec.breadth.max()) + c.gap if c.kind == "stacked" else 0.0
         loads = link_loads(self.q, self.dq, self.ddq, self.cfg, stations=self.stations,
                            layer_y=side * pitch * np.arange(5), sections=sec)
-        vm = sec.strength / combined_stress(loads).von_mises.max(axis=(0, 2))
-        lateral, euler = buckling_factors(loads, self.lengths)
-        s = self.cfg.structure
-        factor = np.minimum(vm / s.target_factor,
-                            np.minimum(lateral, euler) / s.buckling_factor)
         normal = np.einsum("ni,ni->n", loads.tip_deflection_in_world, self.normals)
-        return _Scores(factor=factor, vm=vm, lateral=lateral, euler=euler,
-                       varying=float(np.ptp(normal)), loads=loads, normal=normal)
+        factors = link_factors(loads, combined_stress(loads), self.lengths, normal)
+        return _Scores(factor=self.limits.link_margins(factors), factors=factors, loads=loads,
+                       normal=normal)
 
 
 def _candidates(objective: str, materials: dict[str, Material],
@@ -209,13 +208,12 @@ def _fix_strength(ev: _Evaluator, choice: list[Profile], links: range,
     return True, -1, 1.0
 
 
-def _stiffen(ev: _Evaluator, choice: list[Profile], cands: list[Profile],
-             limit: float) -> list[Profile]:
+def _stiffen(ev: _Evaluator, choice: list[Profile], cands: list[Profile]) -> list[Profile]:
     """Greedy: the feasible one-link stiffening with the best deflection drop per kg."""
     L = ev.lengths
     current = ev.scores(tuple(choice)).varying
     for _ in range(MAX_STEPS):
-        if current <= limit:
+        if ev.limits.holds_deflection(current):
             break
         best: tuple[float, list[Profile], float] | None = None
         mass0 = sum(p.mass_per_metre * length for p, length in zip(choice, L, strict=True))
@@ -266,26 +264,26 @@ def select_profiles(motion: LoadedMotion, cfg: Config, objective: str = "mass",
     materials = load_materials()
     cands = _candidates(objective, materials, allow_slender_walls)
     full = _Evaluator(motion, cfg, None, materials)
-    limit = cfg.structure.deflection_fraction * cfg.weld.standoff
     q = full.q
     start = link_loads(q, full.dq, full.ddq, cfg, stations=3, sections=link_sections(cfg))
     rows = _bounding_rows(start, tip_normal_deflection(start, q, cfg), keep)
     for _ in range(MAX_ROUNDS):
         ev = _Evaluator(motion, cfg, rows, materials, SEARCH_STATIONS)
         choice = [cands[0]] * 5
-        held, failing, best_f = _fix_strength(ev, choice, range(4, -1, -1), cands)
+        held, failing, _ = _fix_strength(ev, choice, range(4, -1, -1), cands)
         if held:
-            choice = _stiffen(ev, choice, cands, limit)
+            choice = _stiffen(ev, choice, cands)
         final = full.scores(tuple(choice))
         seen = ev.scores(tuple(choice))
         missed = (np.any((final.factor < 1.0) & (seen.factor >= 1.0))
-                  or (final.varying > limit >= seen.varying))
+                  or (not full.limits.holds_deflection(final.varying)
+                      and full.limits.holds_deflection(seen.varying)))
         more = np.union1d(rows, _bounding_rows(final.loads, final.normal, keep))
         if not missed or len(more) == len(rows):
             break
         rows = more
     mismatch = float(np.abs(motion.effort - start.joint_effort).max())
-    return _result(full, tuple(choice), limit, None if held else (failing, best_f), mismatch)
+    return _result(full, tuple(choice), None if held else failing, mismatch)
 
 
 def _bounding_rows(loads: LinkLoads, normal: Array, keep: int) -> NDArray[np.intp]:
@@ -299,29 +297,22 @@ def _bounding_rows(loads: LinkLoads, normal: Array, keep: int) -> NDArray[np.int
         *per_link, order[:keep], order[-keep:]]))
 
 
-def _result(full: _Evaluator, choice: tuple[Profile, ...], limit: float,
-            failed: tuple[int, float] | None, effort_mismatch: float) -> ProfileSelection:
+def _result(full: _Evaluator, choice: tuple[Profile, ...], failed: int | None,
+            effort_mismatch: float) -> ProfileSelection:
+    """The selection ``choice``; ``failed``: the link the strength pass could not hold."""
     s = full.scores(choice)
     sec = full.sections(choice)
-    st = full.cfg.structure
-    binding: tuple[str, float, float] | None = None
-    j = int(np.argmin(s.factor)) if failed is None else failed[0]
-    if s.factor[j] < 1.0:
-        vm_short = s.vm[j] / st.target_factor <= min(s.lateral[j], s.euler[j]) / st.buckling_factor
-        binding = ((f"link{j + 2} safety factor", st.target_factor, float(s.vm[j])) if vm_short
-                   else (f"link{j + 2} buckling factor", st.buckling_factor,
-                         float(min(s.lateral[j], s.euler[j]))))
-    elif s.varying > limit:
-        binding = ("varying tip deflection normal to the pipe [m]", limit, s.varying)
+    limits = full.limits
+    j = int(np.argmin(s.factor)) if failed is None else failed
+    binding = limits.link_shortfall(s.factors, j) or limits.deflection_shortfall(s.varying)
     mass = float(np.sum(sec.mass_per_length * full.lengths))
     prices = [p.price_per_metre for p in choice]
     price = (None if any(v is None for v in prices)
              else float(sum(v * length for v, length in zip(prices, full.lengths, strict=True)
                             if v is not None)))
     return ProfileSelection(
-        names=tuple(p.name for p in choice), safety_factor=s.vm,
-        lateral_buckling_factor=s.lateral, euler_buckling_factor=s.euler,
-        varying_deflection=s.varying, deflection_limit=limit, ok=binding is None,
+        names=tuple(p.name for p in choice), factors=s.factors, limits=limits,
+        ok=binding is None,
         binding=binding, total_mass=mass, total_price=price,
         envelope=(float(sec.depth.max()), float(sec.breadth.max())),
         slender_walls=tuple(bool(v) for v in sec.slender_walls), effort_mismatch=effort_mismatch)

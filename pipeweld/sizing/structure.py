@@ -83,6 +83,12 @@ from pipeweld.sizing.section_sizing import (
     width_for_stress,
     worst_samples,
 )
+from pipeweld.sizing.structural_limits import (
+    BREAKING_FACTOR,
+    LinkFactors,
+    StructuralLimits,
+    varying_deflection,
+)
 
 __all__ = [
     "SMALL_DEFLECTION_RATIO",
@@ -116,8 +122,8 @@ class StructureCheck:
         tip_deflection_range: max distance between two tip displacements of the
             trajectory, the part a static calibration cannot remove [m].
         peak_tool_angle_error: max |sum of link end slopes| [rad].
-        deflection_limit: allowed tip deflection [m].
-        target_factor: the safety factor the width search aims at [-].
+        limits: the thresholds of the criteria (:attr:`deflection_limit`,
+            :attr:`target_factor`, :attr:`varying_deflection_limit`, :attr:`buckling_target`).
         width_for_target_factor: smallest w whose von Mises safety factor reaches
             ``target_factor`` [m] (inf: none).
         width_for_deflection_limit: smallest w with the tip deflection within the limit [m].
@@ -141,8 +147,6 @@ class StructureCheck:
         tip_normal_deflection_history: (N,) tip displacement along the pipe's outward
             normal at the tip [m].
         tip_normal_deflection_range: its max - min over the weld [m].
-        varying_deflection_limit: ``structure.deflection_fraction`` x ``weld.standoff`` [m].
-        buckling_target: ``structure.buckling_factor`` [-].
         profiles: ``robot.profiles`` (empty: the solid rectangle).
     """
 
@@ -160,8 +164,7 @@ class StructureCheck:
     peak_tip_deflection_time: float
     tip_deflection_range: float
     peak_tool_angle_error: float
-    deflection_limit: float
-    target_factor: float
+    limits: StructuralLimits
     width_for_target_factor: float
     width_for_deflection_limit: float
     outstretched_root_stress: float
@@ -179,14 +182,40 @@ class StructureCheck:
     sections: LinkSections
     tip_normal_deflection_history: Array
     tip_normal_deflection_range: float
-    varying_deflection_limit: float
-    buckling_target: float
     profiles: tuple[str, ...] = ()
+
+    @property
+    def deflection_limit(self) -> float:
+        """Allowed tip deflection [m] (``structure.deflection_limit``, 0: ``weld.standoff``)."""
+        return self.limits.tip_deflection
+
+    @property
+    def target_factor(self) -> float:
+        """The von Mises safety factor the width search aims at [-]."""
+        return self.limits.strength_factor
+
+    @property
+    def varying_deflection_limit(self) -> float:
+        """``structure.deflection_fraction`` x ``weld.standoff`` [m]."""
+        return self.limits.varying_deflection
+
+    @property
+    def buckling_target(self) -> float:
+        """``structure.buckling_factor`` [-]."""
+        return self.limits.buckling_factor
+
+    @property
+    def factors(self) -> LinkFactors:
+        """What the links achieve against the structural criteria."""
+        return LinkFactors(von_mises=self.out_of_plane.von_mises_safety_factor,
+                           lateral_buckling=self.lateral_buckling_factor,
+                           euler_buckling=self.euler_buckling_factor,
+                           varying_deflection=self.tip_normal_deflection_range)
 
     @property
     def fails_varying_deflection(self) -> bool:
         """True when the varying normal tip deflection exceeds its limit."""
-        return self.tip_normal_deflection_range > self.varying_deflection_limit
+        return not self.limits.holds_deflection(self.tip_normal_deflection_range)
 
     @property
     def slender_walls(self) -> tuple[bool, ...]:
@@ -196,28 +225,27 @@ class StructureCheck:
     @property
     def min_von_mises_factor(self) -> float:
         """The least von Mises safety factor over links 2..6 [-]."""
-        return float(np.min(self.out_of_plane.von_mises_safety_factor))
+        return self.factors.least_von_mises
 
     @property
     def min_buckling_factor(self) -> float:
         """The least lateral-torsional or Euler buckling factor over links 2..6 [-]."""
-        return float(min(np.min(self.lateral_buckling_factor),
-                         np.min(self.euler_buckling_factor)))
+        return self.factors.least_buckling
 
     @property
     def fails_strength(self) -> bool:
         """True when a link's von Mises safety factor is below 1 (it breaks)."""
-        return self.min_von_mises_factor < 1.0
+        return self.min_von_mises_factor < BREAKING_FACTOR
 
     @property
     def fails_stability(self) -> bool:
         """True when a link buckles (lateral-torsional or Euler factor below 1)."""
-        return self.min_buckling_factor < 1.0
+        return self.min_buckling_factor < BREAKING_FACTOR
 
     @property
     def fails_deflection(self) -> bool:
         """True when the tip deflection exceeds the limit (the standoff by default)."""
-        return self.peak_tip_deflection > self.deflection_limit
+        return self.peak_tip_deflection > self.limits.tip_deflection
 
     @property
     def linear_theory_valid(self) -> bool:
@@ -327,9 +355,9 @@ def check_structure(motion: LoadedMotion, cfg: Config) -> StructureCheck:
     tip_normal = tip_normal_deflection(loads, q, cfg)
     tip_norm = np.linalg.norm(tip, axis=-1)
     tip_range = _diameter(tip)
-    limit = cfg.structure.deflection_limit or cfg.weld.standoff
+    limits = StructuralLimits.from_config(cfg)
+    limit, target = limits.tip_deflection, limits.strength_factor
     sel = worst_samples(combined.von_mises, tip_norm)
-    target = cfg.structure.target_factor
     L = np.asarray(r.lengths)
     w_strength = w_deflection = k_stable = math.inf  # the searches scale the solid only
     if not r.profiles:
@@ -357,7 +385,7 @@ def check_structure(motion: LoadedMotion, cfg: Config) -> StructureCheck:
         peak_tip_deflection_time=float(t[int(tip_norm.argmax())]),
         tip_deflection_range=tip_range,
         peak_tool_angle_error=float(np.abs(loads.end_slope.sum(axis=1)).max()),
-        deflection_limit=float(limit), target_factor=target,
+        limits=limits,
         width_for_target_factor=w_strength, width_for_deflection_limit=w_deflection,
         outstretched_root_stress=float(section_stress(straight)[0, 0, 0]),
         outstretched_tip_deflection=float(np.linalg.norm(straight.tip_deflection_in_world)),
@@ -369,9 +397,8 @@ def check_structure(motion: LoadedMotion, cfg: Config) -> StructureCheck:
         stress_history=combined.von_mises.max(axis=2),
         tip_deflection_history=tip, t=t, link_lengths=tuple(r.lengths),
         sections=sec, tip_normal_deflection_history=tip_normal,
-        tip_normal_deflection_range=float(np.ptp(tip_normal)) if len(tip_normal) else 0.0,
-        varying_deflection_limit=cfg.structure.deflection_fraction * cfg.weld.standoff,
-        buckling_target=cfg.structure.buckling_factor, profiles=tuple(r.profiles),
+        tip_normal_deflection_range=varying_deflection(tip_normal),
+        profiles=tuple(r.profiles),
     )
 
 

@@ -19,6 +19,7 @@ from pipeweld.design.parts_choice import PartsChoice
 from pipeweld.parts.actuators import parse_actuator
 from pipeweld.parts.profiles import get_profile
 from pipeweld.sizing.actuator_selection import Binding as ActuatorBinding
+from pipeweld.sizing.structural_limits import STRENGTH, VARYING_DEFLECTION, Shortfall
 
 #: A small pipe near the plinth with the paper's link ratios scaled to 0.1439: a design works.
 SMALL_PIPE = {"pipe.diameter": 0.2, "pipe.distance": 0.7}
@@ -93,8 +94,12 @@ def test_bindings_say_how_far_off():
     assert b.shortfall == pytest.approx(6.72, rel=1e-12)
     m = actuator_binding(ActuatorBinding(3, "motor_safety_factor", 2.0, 0.5))
     assert m.shortfall == pytest.approx(4.0, rel=1e-12) and "q3 motor" in m.message()
-    d = profile_binding(("varying tip deflection normal to the pipe [m]", 0.001, 0.0389))
+    d = profile_binding(Shortfall(VARYING_DEFLECTION, 0.0389, 0.001))
     assert not d.at_least and d.shortfall == pytest.approx(38.9, rel=1e-12)
+    assert d.unit == "m" and d.constraint == "varying tip deflection normal to the pipe"
+    s = profile_binding(Shortfall(STRENGTH, 1.5, 2.0, link=4))
+    assert s.at_least and s.constraint == "link4 safety factor" and s.unit == "-"
+    assert s.shortfall == pytest.approx(2.0 / 1.5, rel=1e-12)
     assert worst([b, m, d]) is d
     none = Binding("weld path", None, None, "", True, "no path")
     assert worst([b, none]) is none and none.shortfall is None

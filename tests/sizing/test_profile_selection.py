@@ -12,6 +12,7 @@ from pipeweld.parts.materials import load_materials
 from pipeweld.parts.profiles import load_profiles, slender_wall_limit
 from pipeweld.sizing.link_loads import link_loads
 from pipeweld.sizing.profile_selection import select_profiles, selection_overrides
+from pipeweld.sizing.structural_limits import VARYING_DEFLECTION
 from pipeweld.sizing.structure import check_structure
 
 
@@ -44,14 +45,15 @@ def test_strength_choice_holds_and_no_single_lighter_profile_does(paper_cfg):
     sel = select_profiles(traj, cfg)
     assert sel.ok and sel.binding is None and not any(sel.slender_walls)
     res = _checked(traj, cfg, sel)
-    np.testing.assert_allclose(res.out_of_plane.von_mises_safety_factor, sel.safety_factor,
+    np.testing.assert_allclose(res.out_of_plane.von_mises_safety_factor, sel.factors.von_mises,
                                rtol=1e-9)
-    np.testing.assert_allclose(res.lateral_buckling_factor, sel.lateral_buckling_factor,
+    np.testing.assert_allclose(res.lateral_buckling_factor, sel.factors.lateral_buckling,
                                rtol=1e-9)
-    assert np.all(sel.safety_factor >= cfg.structure.target_factor)
-    assert np.all(np.minimum(sel.lateral_buckling_factor, sel.euler_buckling_factor)
+    assert np.all(sel.factors.von_mises >= cfg.structure.target_factor)
+    assert np.all(np.minimum(sel.factors.lateral_buckling, sel.factors.euler_buckling)
                   >= cfg.structure.buckling_factor)
-    assert res.tip_normal_deflection_range == pytest.approx(sel.varying_deflection, rel=1e-9)
+    assert res.tip_normal_deflection_range == pytest.approx(sel.factors.varying_deflection,
+                                                            rel=1e-9)
     L = np.asarray(cfg.robot.lengths)
     table = load_profiles()
     mats = load_materials()  # slender tube walls are left out of the choice
@@ -81,12 +83,12 @@ def test_deflection_limit_is_met_by_stiffening(paper_cfg):
     loose = _short_arm(paper_cfg, **{"weld.standoff": 1.0, "structure.deflection_fraction": 1.0})
     traj = _trajectory(loose)
     first = select_profiles(traj, loose)
-    limit = 0.5 * first.varying_deflection  # weld.standoff x deflection_fraction
+    limit = 0.5 * first.factors.varying_deflection  # weld.standoff x deflection_fraction
     cfg = _short_arm(paper_cfg, **{"weld.standoff": 1.0, "structure.deflection_fraction": limit})
     sel = select_profiles(traj, cfg)
-    assert sel.deflection_limit == pytest.approx(limit, rel=1e-12)
+    assert sel.limits.varying_deflection == pytest.approx(limit, rel=1e-12)
     assert sel.ok, sel.binding
-    assert sel.varying_deflection <= limit
+    assert sel.factors.varying_deflection <= limit
     assert sel.total_mass > first.total_mass
     assert _checked(traj, cfg, sel).tip_normal_deflection_range <= limit
 
@@ -95,12 +97,13 @@ def test_paper_lengths_cannot_meet_the_deflection_and_say_by_how_much(paper_cfg)
     traj = _trajectory(paper_cfg, n=120)
     sel = select_profiles(traj, paper_cfg)
     assert not sel.ok
-    constraint, required, achieved = sel.binding
-    assert "deflection" in constraint
-    assert required == pytest.approx(0.2 * paper_cfg.weld.standoff, rel=1e-12)
-    assert achieved == pytest.approx(sel.varying_deflection, rel=1e-12) and achieved > required
+    b = sel.binding
+    assert b.criterion == VARYING_DEFLECTION and b.link is None and not b.at_least
+    assert b.required == pytest.approx(0.2 * paper_cfg.weld.standoff, rel=1e-12)
+    assert b.achieved == pytest.approx(sel.factors.varying_deflection, rel=1e-12)
+    assert b.achieved > b.required
     # strength and buckling hold all the same
-    assert np.all(sel.safety_factor >= 2.0)
+    assert np.all(sel.factors.von_mises >= 2.0)
     with pytest.raises(ValueError):
         select_profiles(traj, paper_cfg, objective="colour")
 
