@@ -34,7 +34,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
@@ -116,9 +116,9 @@ class JointActuatorChoice:
     candidates: int
     binding: Binding | None
 
-    def to_dict(self) -> dict[str, Any]:
+    def to_dict(self) -> dict[str, object]:
         """JSON-able (inf as None)."""
-        out: dict[str, Any] = {}
+        out: dict[str, object] = {}
         for k in self.__dataclass_fields__:
             v = getattr(self, k)
             if isinstance(v, float) and not math.isfinite(v):
@@ -164,7 +164,7 @@ class ActuatorSelection:
         """Mass of the six actuators [kg]."""
         return float(sum(j.mass for j in self.joints))
 
-    def to_dict(self) -> dict[str, Any]:
+    def to_dict(self) -> dict[str, object]:
         """JSON-able summary."""
         b = self.binding
         return {"ok": self.ok, "names": list(self.names), "total_mass": self.total_mass,

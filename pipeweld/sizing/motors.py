@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -149,7 +148,7 @@ class JointMotorSizing:
         return (f"none fits, need ratio >= {self.required_ratio:.4g} "
                 f"(then {self.required_ratio_motor})")
 
-    def to_dict(self) -> dict[str, Any]:
+    def to_dict(self) -> dict[str, object]:
         """JSON-able entry (SI units)."""
         out = {k: getattr(self, k) for k in self.__dataclass_fields__}
         for k, v in out.items():
@@ -250,7 +249,7 @@ class MotorSizing:
         """True when every joint has a catalogue motor."""
         return all(j.motor is not None for j in self.joints)
 
-    def to_dict(self) -> dict[str, Any]:
+    def to_dict(self) -> dict[str, object]:
         """JSON-able summary, the ``motors`` key of summary.json."""
         return {
             "safety_factor": self.safety_factor,

@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
@@ -87,7 +86,7 @@ class MountedMotors:
         """True when every chosen motor still holds its factor with the masses mounted."""
         return not self.messages and all(j.motor is not None for j in self.joints)
 
-    def to_dict(self) -> dict[str, Any]:
+    def to_dict(self) -> dict[str, object]:
         """JSON-able, the ``motors_mounted`` key of summary.json."""
         def num(v: float | None) -> float | None:
             return None if v is None or not math.isfinite(v) else v

@@ -22,7 +22,6 @@ along the joint axes) or a catalogue profile. SI units.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -236,7 +235,7 @@ class OutOfPlaneCheck:
             "peak_out_of_plane_end_deflection_m": float(self.peak_out_of_plane_end_deflection[j]),
         }
 
-    def bearings(self) -> list[dict[str, Any]]:
+    def bearings(self) -> list[dict[str, object]]:
         """Peak bearing loads of joints 2..6, the ``bearings`` list of summary.json."""
         return [
             {

@@ -57,7 +57,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -260,7 +259,7 @@ class StructureCheck:
         return bool(np.all(deflection <= SMALL_DEFLECTION_RATIO * lengths)
                     and np.all(oop.peak_twist <= SMALL_DEFLECTION_RATIO))
 
-    def to_dict(self) -> dict[str, Any]:
+    def to_dict(self) -> dict[str, object]:
         """JSON-able summary (SI units), the ``structure`` key of summary.json."""
         oop = self.out_of_plane
         links = []
