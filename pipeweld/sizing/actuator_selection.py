@@ -34,15 +34,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.config.job_config import Config
-from pipeweld.dynamics.rigid_body import gravity_torques, mass_matrix, rnea_effort
+from pipeweld.dynamics.rigid_body import gravity_torques, mass_matrix
+from pipeweld.motion.loaded_motion import LoadedMotion
 from pipeweld.motion.time_series import rms_in_time
-from pipeweld.motion.trajectory import SampledMotion
 from pipeweld.parts.actuators import Actuator, all_actuators
 from pipeweld.parts.motors import RAD_S_TO_RPM
 
@@ -116,9 +116,9 @@ class JointActuatorChoice:
     candidates: int
     binding: Binding | None
 
-    def to_dict(self) -> dict[str, Any]:
+    def to_dict(self) -> dict[str, object]:
         """JSON-able (inf as None)."""
-        out: dict[str, Any] = {}
+        out: dict[str, object] = {}
         for k in self.__dataclass_fields__:
             v = getattr(self, k)
             if isinstance(v, float) and not math.isfinite(v):
@@ -164,7 +164,7 @@ class ActuatorSelection:
         """Mass of the six actuators [kg]."""
         return float(sum(j.mass for j in self.joints))
 
-    def to_dict(self) -> dict[str, Any]:
+    def to_dict(self) -> dict[str, object]:
         """JSON-able summary."""
         b = self.binding
         return {"ok": self.ok, "names": list(self.names), "total_mass": self.total_mass,
@@ -290,14 +290,13 @@ def _select_joint(cfg: Config, joint: int, t: Array, tau: Array, rate: Array, ac
     )
 
 
-def select_actuators(traj: SampledMotion, cfg: Config, model: pin.Model,
+def select_actuators(motion: LoadedMotion, cfg: Config, model: pin.Model,
                      objective: str = "mass",
                      only: tuple[str, ...] | None = None) -> ActuatorSelection:
     """The lightest (or cheapest) fitting actuator of each joint along a trajectory.
 
     Args:
-        traj: the trajectory (``t``, ``q``, ``dq``, ``ddq``; its ``dynamics.effort`` when
-            it has one, else the efforts come from ``pin.rnea`` on ``model``).
+        motion: the sampled motion with its joint efforts (computed on ``model``).
         cfg: the configuration (``motors``: safety factor, inertia-ratio limit, the
             screw and q1's ratio).
         model: the ``pin.Model`` the trajectory's efforts were computed with (its
@@ -311,10 +310,7 @@ def select_actuators(traj: SampledMotion, cfg: Config, model: pin.Model,
     """
     if objective not in OBJECTIVES:
         raise ValueError(f"objective {objective!r}: expected one of {OBJECTIVES}")
-    t = np.asarray(traj.t, dtype=float).reshape(-1)
-    q, dq, ddq = (np.atleast_2d(np.asarray(v, dtype=float)) for v in (traj.q, traj.dq, traj.ddq))
-    given = getattr(getattr(traj, "dynamics", None), "effort", None)
-    effort = rnea_effort(model, q, dq, ddq) if given is None else np.asarray(given, dtype=float)
+    t, q, dq, ddq, effort = motion.t, motion.q, motion.dq, motion.ddq, motion.effort
     armature = np.asarray(model.armature, dtype=float)
     tau = effort - armature[None, :] * ddq
     holding = np.max(np.abs(gravity_torques(model, q)), axis=0)

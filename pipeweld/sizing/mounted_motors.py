@@ -14,14 +14,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
 from pipeweld.config.job_config import Config
-from pipeweld.motion.trajectory import SampledMotion
+from pipeweld.motion.loaded_motion import LoadedMotion
 from pipeweld.parts.motors import motors_by_name
 from pipeweld.sizing.motors import MotorSizing, drive_train, joint_efforts, motor_margin
+from pipeweld.sizing.structure import StructureCheck
 
 
 def mounted_names(sizing: MotorSizing) -> tuple[str, ...]:
@@ -86,7 +86,7 @@ class MountedMotors:
         """True when every chosen motor still holds its factor with the masses mounted."""
         return not self.messages and all(j.motor is not None for j in self.joints)
 
-    def to_dict(self) -> dict[str, Any]:
+    def to_dict(self) -> dict[str, object]:
         """JSON-able, the ``motors_mounted`` key of summary.json."""
         def num(v: float | None) -> float | None:
             return None if v is None or not math.isfinite(v) else v
@@ -106,31 +106,32 @@ class MountedMotors:
         }
 
 
-def links_summary(structure: Any) -> dict[str, float]:
-    """The link criteria of a :class:`pipeweld.sizing.structure.StructureCheck`."""
+def links_summary(structure: StructureCheck) -> dict[str, float]:
+    """The link criteria of a structural check (the ``links_with`` of summary.json)."""
+    factors = structure.factors
     return {
-        "min_von_mises_safety_factor": structure.min_von_mises_factor,
-        "min_buckling_factor": structure.min_buckling_factor,
-        "varying_tip_deflection": float(structure.tip_normal_deflection_range),
-        "varying_deflection_limit": float(structure.varying_deflection_limit),
+        "min_von_mises_safety_factor": factors.least_von_mises,
+        "min_buckling_factor": factors.least_buckling,
+        "varying_tip_deflection": float(factors.varying_deflection),
+        "varying_deflection_limit": float(structure.limits.varying_deflection),
     }
 
 
-def check_mounted(before: MotorSizing, traj_with: SampledMotion, cfg_with: Config,
+def check_mounted(before: MotorSizing, motion_with: LoadedMotion, cfg_with: Config,
                   resized: MotorSizing,
                   links_with: dict[str, float] | None = None) -> MountedMotors:
     """Measure the chosen motors' factors on the arm that carries them.
 
     Args:
         before: the sizing without the masses.
-        traj_with: the same path's trajectory with the motors mounted (its
-            ``dynamics.effort`` computed on the model of ``cfg_with``).
+        motion_with: the same path's motion with the motors mounted (its ``effort``
+            computed on the model of ``cfg_with``).
         cfg_with: the configuration with ``robot.actuators`` = the chosen motors.
-        resized: :func:`pipeweld.sizing.motors.size_motors` of ``traj_with``.
-        links_with: :func:`links_summary` of the structural check of ``traj_with``.
+        resized: :func:`pipeweld.sizing.motors.size_motors` of ``motion_with``.
+        links_with: :func:`links_summary` of the structural check of ``motion_with``.
     """
-    effort, holding = joint_efforts(traj_with, cfg_with)
-    dq = np.atleast_2d(np.asarray(traj_with.dq, dtype=float))
+    effort, holding = joint_efforts(motion_with, cfg_with)
+    dq = motion_with.dq
     by_name = motors_by_name()
     joints = []
     for j in before.joints:

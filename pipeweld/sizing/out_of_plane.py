@@ -22,7 +22,6 @@ along the joint axes) or a catalogue profile. SI units.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -236,7 +235,7 @@ class OutOfPlaneCheck:
             "peak_out_of_plane_end_deflection_m": float(self.peak_out_of_plane_end_deflection[j]),
         }
 
-    def bearings(self) -> list[dict[str, Any]]:
+    def bearings(self) -> list[dict[str, object]]:
         """Peak bearing loads of joints 2..6, the ``bearings`` list of summary.json."""
         return [
             {
@@ -285,7 +284,7 @@ def check_out_of_plane(loads: LinkLoads, stresses: SectionStresses, t: Array,
         peak_radial_force=bearing.radial_force.max(axis=0),
         peak_axial_force=np.abs(bearing.axial_force).max(axis=0),
         peak_tilting_moment=bearing.tilting_moment.max(axis=0),
-        peak_tilting_moment_time=(t[i_tilt] if len(t) == len(tip_y) else 0.0 * i_tilt),
+        peak_tilting_moment_time=t[i_tilt],
         peak_twist=np.abs(loads.torsion).max(axis=0) * L / gj,
         peak_out_of_plane_end_deflection=(np.abs(loads.out_of_plane_bending).max(axis=0)
                                           * L**2 / (2.0 * ei_weak)),

@@ -44,13 +44,19 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.config.job_config import Config
-from pipeweld.motion.trajectory import SampledMotion
+from pipeweld.motion.loaded_motion import LoadedMotion
 from pipeweld.parts.materials import Material, load_materials
 from pipeweld.parts.profiles import Profile, load_profiles, slender_wall_limit
 from pipeweld.robot.link_sections import LinkSections, link_sections, sections_of
 from pipeweld.sizing.link_loads import LinkLoads, link_loads
 from pipeweld.sizing.out_of_plane import combined_stress
-from pipeweld.sizing.section_sizing import buckling_factors, worst_samples
+from pipeweld.sizing.section_sizing import worst_samples
+from pipeweld.sizing.structural_limits import (
+    LinkFactors,
+    Shortfall,
+    StructuralLimits,
+    link_factors,
+)
 from pipeweld.sizing.structure import pipe_normals, tip_normal_deflection
 
 Array = NDArray[np.float64]
@@ -68,36 +74,30 @@ class ProfileSelection:
 
     Attributes:
         names: five catalogue names, usable as robot.profiles (with ``envelope``).
-        safety_factor: (5,) von Mises safety factors [-].
-        lateral_buckling_factor: (5,) [-].
-        euler_buckling_factor: (5,) [-] (inf: never compressed).
-        varying_deflection: max - min of the tip deflection normal to the pipe [m].
-        deflection_limit: structure.deflection_fraction x weld.standoff [m].
+        factors: the von Mises and buckling factors of each link and the varying part of
+            the tip deflection normal to the pipe.
+        limits: the thresholds the selection holds them to.
         ok: every constraint holds.
-        binding: when not ok, (constraint, required, best achieved); else None.
+        binding: when not ok, the criterion that misses and the best achieved; else None.
         total_mass: mass of links 2..6 [kg].
         total_price: estimated price of links 2..6 [EUR] (estimate), None if unpriced.
         envelope: (largest depth, largest breadth) [m]: robot.width, robot.thickness.
         slender_walls: (5,) a tube wall beyond the EN 1999-1-1 class 3 limit.
         effort_mismatch: max |joint effort of the recursion at the configured sections -
-            the trajectory's ``dynamics.effort``| [N or N m]: the search's loads carry
-            the same masses as the trajectory's dynamics (actuators included) when this
-            is ~0; None when the trajectory carries no dynamics.
+            the motion's ``effort``| [N or N m]: the search's loads carry the same masses
+            as the motion's dynamics (actuators included) when this is ~0.
     """
 
     names: tuple[str, ...]
-    safety_factor: Array
-    lateral_buckling_factor: Array
-    euler_buckling_factor: Array
-    varying_deflection: float
-    deflection_limit: float
+    factors: LinkFactors
+    limits: StructuralLimits
     ok: bool
-    binding: tuple[str, float, float] | None
+    binding: Shortfall | None
     total_mass: float
     total_price: float | None
     envelope: tuple[float, float]
     slender_walls: tuple[bool, ...]
-    effort_mismatch: float | None = None
+    effort_mismatch: float
 
     def __post_init__(self) -> None:
         if len(self.names) != 5 or (self.ok != (self.binding is None)):
@@ -112,25 +112,26 @@ def selection_overrides(selection: ProfileSelection) -> dict[str, object]:
 
 @dataclass(frozen=True)
 class _Scores:
-    factor: Array  # (5,) min(vm / target, buckling / target), per link
-    vm: Array
-    lateral: Array
-    euler: Array
-    varying: float
+    factor: Array  # (5,) StructuralLimits.link_margins: min(vm / target, buckling / target)
+    factors: LinkFactors
     loads: LinkLoads
     normal: Array
+
+    @property
+    def varying(self) -> float:
+        return self.factors.varying_deflection
 
 
 class _Evaluator:
     """Loads and scores of a choice of five profiles on a set of samples."""
 
-    def __init__(self, traj: SampledMotion, cfg: Config, rows: NDArray[np.intp] | None,
+    def __init__(self, motion: LoadedMotion, cfg: Config, rows: NDArray[np.intp] | None,
                  materials: dict[str, Material], stations: int | None = None):
-        q, dq, ddq = (np.atleast_2d(np.asarray(v, dtype=float))
-                      for v in (traj.q, traj.dq, traj.ddq))
+        q, dq, ddq = motion.q, motion.dq, motion.ddq
         self.q, self.dq, self.ddq = (q, dq, ddq) if rows is None else (q[rows], dq[rows],
                                                                           ddq[rows])
         self.cfg = cfg
+        self.limits = StructuralLimits.from_config(cfg)
         self.stations = stations
         self.lengths = np.asarray(cfg.robot.lengths, dtype=float)
         self.materials = materials
@@ -165,14 +166,10 @@ class _Evaluator:
         pitch = float(sec.breadth.max()) + c.gap if c.kind == "stacked" else 0.0
         loads = link_loads(self.q, self.dq, self.ddq, self.cfg, stations=self.stations,
                            layer_y=side * pitch * np.arange(5), sections=sec)
-        vm = sec.strength / combined_stress(loads).von_mises.max(axis=(0, 2))
-        lateral, euler = buckling_factors(loads, self.lengths)
-        s = self.cfg.structure
-        factor = np.minimum(vm / s.target_factor,
-                            np.minimum(lateral, euler) / s.buckling_factor)
         normal = np.einsum("ni,ni->n", loads.tip_deflection_in_world, self.normals)
-        return _Scores(factor=factor, vm=vm, lateral=lateral, euler=euler,
-                       varying=float(np.ptp(normal)), loads=loads, normal=normal)
+        factors = link_factors(loads, combined_stress(loads), self.lengths, normal)
+        return _Scores(factor=self.limits.link_margins(factors), factors=factors, loads=loads,
+                       normal=normal)
 
 
 def _candidates(objective: str, materials: dict[str, Material],
@@ -211,13 +208,12 @@ def _fix_strength(ev: _Evaluator, choice: list[Profile], links: range,
     return True, -1, 1.0
 
 
-def _stiffen(ev: _Evaluator, choice: list[Profile], cands: list[Profile],
-             limit: float) -> list[Profile]:
+def _stiffen(ev: _Evaluator, choice: list[Profile], cands: list[Profile]) -> list[Profile]:
     """Greedy: the feasible one-link stiffening with the best deflection drop per kg."""
     L = ev.lengths
     current = ev.scores(tuple(choice)).varying
     for _ in range(MAX_STEPS):
-        if current <= limit:
+        if ev.limits.holds_deflection(current):
             break
         best: tuple[float, list[Profile], float] | None = None
         mass0 = sum(p.mass_per_metre * length for p, length in zip(choice, L, strict=True))
@@ -247,12 +243,12 @@ def _stiffen(ev: _Evaluator, choice: list[Profile], cands: list[Profile],
     return choice
 
 
-def select_profiles(traj: SampledMotion, cfg: Config, objective: str = "mass",
+def select_profiles(motion: LoadedMotion, cfg: Config, objective: str = "mass",
                     keep: int = 8, allow_slender_walls: bool = False) -> ProfileSelection:
     """The lightest (``objective="price"``: cheapest) catalogue profiles that hold.
 
     Args:
-        traj: the trajectory (``q``, ``dq``, ``ddq`` (N, 6), ``t``).
+        motion: the sampled motion with its joint efforts.
         cfg: the configuration (link lengths, construction, structure limits, standoff).
         objective: ``mass`` or ``price`` (estimated prices, the catalogue's).
         keep: samples kept per criterion during the search.
@@ -267,32 +263,27 @@ def select_profiles(traj: SampledMotion, cfg: Config, objective: str = "mass",
         raise ValueError(f"objective must be 'mass' or 'price', got {objective!r}")
     materials = load_materials()
     cands = _candidates(objective, materials, allow_slender_walls)
-    full = _Evaluator(traj, cfg, None, materials)
-    limit = cfg.structure.deflection_fraction * cfg.weld.standoff
+    full = _Evaluator(motion, cfg, None, materials)
     q = full.q
     start = link_loads(q, full.dq, full.ddq, cfg, stations=3, sections=link_sections(cfg))
     rows = _bounding_rows(start, tip_normal_deflection(start, q, cfg), keep)
     for _ in range(MAX_ROUNDS):
-        ev = _Evaluator(traj, cfg, rows, materials, SEARCH_STATIONS)
+        ev = _Evaluator(motion, cfg, rows, materials, SEARCH_STATIONS)
         choice = [cands[0]] * 5
-        held, failing, best_f = _fix_strength(ev, choice, range(4, -1, -1), cands)
+        held, failing, _ = _fix_strength(ev, choice, range(4, -1, -1), cands)
         if held:
-            choice = _stiffen(ev, choice, cands, limit)
+            choice = _stiffen(ev, choice, cands)
         final = full.scores(tuple(choice))
         seen = ev.scores(tuple(choice))
         missed = (np.any((final.factor < 1.0) & (seen.factor >= 1.0))
-                  or (final.varying > limit >= seen.varying))
+                  or (not full.limits.holds_deflection(final.varying)
+                      and full.limits.holds_deflection(seen.varying)))
         more = np.union1d(rows, _bounding_rows(final.loads, final.normal, keep))
         if not missed or len(more) == len(rows):
             break
         rows = more
-    result = _result(full, tuple(choice), limit, None if held else (failing, best_f))
-    dyn = getattr(traj, "dynamics", None)
-    effort = None if dyn is None else getattr(dyn, "effort", None)
-    if effort is None:
-        return result
-    mismatch = float(np.abs(np.asarray(effort, dtype=float) - start.joint_effort).max())
-    return dataclasses.replace(result, effort_mismatch=mismatch)
+    mismatch = float(np.abs(motion.effort - start.joint_effort).max())
+    return _result(full, tuple(choice), None if held else failing, mismatch)
 
 
 def _bounding_rows(loads: LinkLoads, normal: Array, keep: int) -> NDArray[np.intp]:
@@ -306,29 +297,22 @@ def _bounding_rows(loads: LinkLoads, normal: Array, keep: int) -> NDArray[np.int
         *per_link, order[:keep], order[-keep:]]))
 
 
-def _result(full: _Evaluator, choice: tuple[Profile, ...], limit: float,
-            failed: tuple[int, float] | None) -> ProfileSelection:
+def _result(full: _Evaluator, choice: tuple[Profile, ...], failed: int | None,
+            effort_mismatch: float) -> ProfileSelection:
+    """The selection ``choice``; ``failed``: the link the strength pass could not hold."""
     s = full.scores(choice)
     sec = full.sections(choice)
-    st = full.cfg.structure
-    binding: tuple[str, float, float] | None = None
-    j = int(np.argmin(s.factor)) if failed is None else failed[0]
-    if s.factor[j] < 1.0:
-        vm_short = s.vm[j] / st.target_factor <= min(s.lateral[j], s.euler[j]) / st.buckling_factor
-        binding = ((f"link{j + 2} safety factor", st.target_factor, float(s.vm[j])) if vm_short
-                   else (f"link{j + 2} buckling factor", st.buckling_factor,
-                         float(min(s.lateral[j], s.euler[j]))))
-    elif s.varying > limit:
-        binding = ("varying tip deflection normal to the pipe [m]", limit, s.varying)
+    limits = full.limits
+    j = int(np.argmin(s.factor)) if failed is None else failed
+    binding = limits.link_shortfall(s.factors, j) or limits.deflection_shortfall(s.varying)
     mass = float(np.sum(sec.mass_per_length * full.lengths))
     prices = [p.price_per_metre for p in choice]
     price = (None if any(v is None for v in prices)
              else float(sum(v * length for v, length in zip(prices, full.lengths, strict=True)
                             if v is not None)))
     return ProfileSelection(
-        names=tuple(p.name for p in choice), safety_factor=s.vm,
-        lateral_buckling_factor=s.lateral, euler_buckling_factor=s.euler,
-        varying_deflection=s.varying, deflection_limit=limit, ok=binding is None,
+        names=tuple(p.name for p in choice), factors=s.factors, limits=limits,
+        ok=binding is None,
         binding=binding, total_mass=mass, total_price=price,
         envelope=(float(sec.depth.max()), float(sec.breadth.max())),
-        slender_walls=tuple(bool(v) for v in sec.slender_walls))
+        slender_walls=tuple(bool(v) for v in sec.slender_walls), effort_mismatch=effort_mismatch)

@@ -57,14 +57,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.config.job_config import Config
 from pipeweld.geometry.kinematics import absolute_angles
-from pipeweld.motion.trajectory import SampledMotion
+from pipeweld.motion.loaded_motion import LoadedMotion
 from pipeweld.parts.materials import Material, get_material
 from pipeweld.robot.link_sections import LinkSections
 from pipeweld.robot.model import STANDARD_GRAVITY
@@ -82,6 +81,12 @@ from pipeweld.sizing.section_sizing import (
     width_for_deflection,
     width_for_stress,
     worst_samples,
+)
+from pipeweld.sizing.structural_limits import (
+    BREAKING_FACTOR,
+    LinkFactors,
+    StructuralLimits,
+    varying_deflection,
 )
 
 __all__ = [
@@ -116,8 +121,8 @@ class StructureCheck:
         tip_deflection_range: max distance between two tip displacements of the
             trajectory, the part a static calibration cannot remove [m].
         peak_tool_angle_error: max |sum of link end slopes| [rad].
-        deflection_limit: allowed tip deflection [m].
-        target_factor: the safety factor the width search aims at [-].
+        limits: the thresholds of the criteria (:attr:`deflection_limit`,
+            :attr:`target_factor`, :attr:`varying_deflection_limit`, :attr:`buckling_target`).
         width_for_target_factor: smallest w whose von Mises safety factor reaches
             ``target_factor`` [m] (inf: none).
         width_for_deflection_limit: smallest w with the tip deflection within the limit [m].
@@ -129,8 +134,8 @@ class StructureCheck:
         euler_buckling_factor: (5,) Euler load / peak axial compression [-] (inf: none).
         section_scale_for_stability: smallest factor k on both w and t (aspect kept,
             loads recomputed) with both buckling factors at ``target_factor`` [-] (inf: none).
-        effort_mismatch: max |joint effort of this recursion - trajectory dynamics|
-            [N or N m], None when the trajectory carries no dynamics.
+        effort_mismatch: max |joint effort of this recursion - the motion's ``effort``|
+            [N or N m].
         out_of_plane: torsion, weak-axis bending, von Mises stress and its safety
             factor, bearing loads (:class:`pipeweld.sizing.out_of_plane.OutOfPlaneCheck`).
         stress_history: (N, 5) peak von Mises stress along each link at each sample [Pa].
@@ -141,8 +146,6 @@ class StructureCheck:
         tip_normal_deflection_history: (N,) tip displacement along the pipe's outward
             normal at the tip [m].
         tip_normal_deflection_range: its max - min over the weld [m].
-        varying_deflection_limit: ``structure.deflection_fraction`` x ``weld.standoff`` [m].
-        buckling_target: ``structure.buckling_factor`` [-].
         profiles: ``robot.profiles`` (empty: the solid rectangle).
     """
 
@@ -160,8 +163,7 @@ class StructureCheck:
     peak_tip_deflection_time: float
     tip_deflection_range: float
     peak_tool_angle_error: float
-    deflection_limit: float
-    target_factor: float
+    limits: StructuralLimits
     width_for_target_factor: float
     width_for_deflection_limit: float
     outstretched_root_stress: float
@@ -170,7 +172,7 @@ class StructureCheck:
     lateral_buckling_factor: Array
     euler_buckling_factor: Array
     section_scale_for_stability: float
-    effort_mismatch: float | None
+    effort_mismatch: float
     out_of_plane: OutOfPlaneCheck
     stress_history: Array
     tip_deflection_history: Array
@@ -179,14 +181,40 @@ class StructureCheck:
     sections: LinkSections
     tip_normal_deflection_history: Array
     tip_normal_deflection_range: float
-    varying_deflection_limit: float
-    buckling_target: float
     profiles: tuple[str, ...] = ()
+
+    @property
+    def deflection_limit(self) -> float:
+        """Allowed tip deflection [m] (``structure.deflection_limit``, 0: ``weld.standoff``)."""
+        return self.limits.tip_deflection
+
+    @property
+    def target_factor(self) -> float:
+        """The von Mises safety factor the width search aims at [-]."""
+        return self.limits.strength_factor
+
+    @property
+    def varying_deflection_limit(self) -> float:
+        """``structure.deflection_fraction`` x ``weld.standoff`` [m]."""
+        return self.limits.varying_deflection
+
+    @property
+    def buckling_target(self) -> float:
+        """``structure.buckling_factor`` [-]."""
+        return self.limits.buckling_factor
+
+    @property
+    def factors(self) -> LinkFactors:
+        """What the links achieve against the structural criteria."""
+        return LinkFactors(von_mises=self.out_of_plane.von_mises_safety_factor,
+                           lateral_buckling=self.lateral_buckling_factor,
+                           euler_buckling=self.euler_buckling_factor,
+                           varying_deflection=self.tip_normal_deflection_range)
 
     @property
     def fails_varying_deflection(self) -> bool:
         """True when the varying normal tip deflection exceeds its limit."""
-        return self.tip_normal_deflection_range > self.varying_deflection_limit
+        return not self.limits.holds_deflection(self.tip_normal_deflection_range)
 
     @property
     def slender_walls(self) -> tuple[bool, ...]:
@@ -196,28 +224,27 @@ class StructureCheck:
     @property
     def min_von_mises_factor(self) -> float:
         """The least von Mises safety factor over links 2..6 [-]."""
-        return float(np.min(self.out_of_plane.von_mises_safety_factor))
+        return self.factors.least_von_mises
 
     @property
     def min_buckling_factor(self) -> float:
         """The least lateral-torsional or Euler buckling factor over links 2..6 [-]."""
-        return float(min(np.min(self.lateral_buckling_factor),
-                         np.min(self.euler_buckling_factor)))
+        return self.factors.least_buckling
 
     @property
     def fails_strength(self) -> bool:
         """True when a link's von Mises safety factor is below 1 (it breaks)."""
-        return self.min_von_mises_factor < 1.0
+        return self.min_von_mises_factor < BREAKING_FACTOR
 
     @property
     def fails_stability(self) -> bool:
         """True when a link buckles (lateral-torsional or Euler factor below 1)."""
-        return self.min_buckling_factor < 1.0
+        return self.min_buckling_factor < BREAKING_FACTOR
 
     @property
     def fails_deflection(self) -> bool:
         """True when the tip deflection exceeds the limit (the standoff by default)."""
-        return self.peak_tip_deflection > self.deflection_limit
+        return self.peak_tip_deflection > self.limits.tip_deflection
 
     @property
     def linear_theory_valid(self) -> bool:
@@ -232,7 +259,7 @@ class StructureCheck:
         return bool(np.all(deflection <= SMALL_DEFLECTION_RATIO * lengths)
                     and np.all(oop.peak_twist <= SMALL_DEFLECTION_RATIO))
 
-    def to_dict(self) -> dict[str, Any]:
+    def to_dict(self) -> dict[str, object]:
         """JSON-able summary (SI units), the ``structure`` key of summary.json."""
         oop = self.out_of_plane
         links = []
@@ -296,12 +323,12 @@ def _finite_or_none(x: float) -> float | None:
     return float(x) if math.isfinite(x) else None
 
 
-def check_structure(traj: SampledMotion, cfg: Config) -> StructureCheck:
+def check_structure(motion: LoadedMotion, cfg: Config) -> StructureCheck:
     """Check links 2..6 along a trajectory: stress, safety factor, deflection, width needed.
 
     Args:
-        traj: a ``WeldTrajectory`` (or any object with ``t`` (N,), ``q``, ``dq``,
-            ``ddq`` (N, 6), and optionally ``dynamics.effort`` (N, 6)).
+        motion: the sampled motion with its joint efforts (and, when it has them, the
+            joint wrenches, checked against those of the recursion).
         cfg: the configuration (robot section, ``structure`` and ``weld.standoff``).
 
     Returns:
@@ -312,8 +339,7 @@ def check_structure(traj: SampledMotion, cfg: Config) -> StructureCheck:
     """
     r = cfg.robot
     mat = get_material(_profile_material(cfg) if r.profiles else cfg.structure.material)
-    q, dq, ddq = (np.atleast_2d(np.asarray(v, dtype=float)) for v in (traj.q, traj.dq, traj.ddq))
-    t = np.asarray(traj.t, dtype=float).reshape(-1)
+    t, q, dq, ddq = motion.t, motion.q, motion.dq, motion.ddq
     loads = link_loads(q, dq, ddq, cfg)
     sec = loads.sections
     # the in-plane peaks first, so that their (N, 5, S) arrays are gone before the others
@@ -328,9 +354,9 @@ def check_structure(traj: SampledMotion, cfg: Config) -> StructureCheck:
     tip_normal = tip_normal_deflection(loads, q, cfg)
     tip_norm = np.linalg.norm(tip, axis=-1)
     tip_range = _diameter(tip)
-    limit = cfg.structure.deflection_limit or cfg.weld.standoff
+    limits = StructuralLimits.from_config(cfg)
+    limit, target = limits.tip_deflection, limits.strength_factor
     sel = worst_samples(combined.von_mises, tip_norm)
-    target = cfg.structure.target_factor
     L = np.asarray(r.lengths)
     w_strength = w_deflection = k_stable = math.inf  # the searches scale the solid only
     if not r.profiles:
@@ -343,26 +369,22 @@ def check_structure(traj: SampledMotion, cfg: Config) -> StructureCheck:
     lateral, euler = buckling_factors(loads, L)
     q0 = outstretched_q(cfg)[None]
     straight = link_loads(q0, 0 * q0, 0 * q0, cfg)
-    mismatch, wrench = None, None
-    dyn = getattr(traj, "dynamics", None)
-    if dyn is not None and getattr(dyn, "effort", None) is not None:
-        mismatch = float(np.abs(np.asarray(dyn.effort) - loads.joint_effort).max())
-    if dyn is not None and getattr(dyn, "spatial_force_local", None) is not None:
-        wrench = np.asarray(dyn.spatial_force_local)[:, 1:6]  # joints 2..6
+    mismatch = float(np.abs(motion.effort - loads.joint_effort).max())
+    wrench = None if motion.wrench_local is None else motion.wrench_local[:, 1:6]  # joints 2..6
     oop = check_out_of_plane(loads, combined, t, L, wrench)
     return StructureCheck(
         material=mat, width=r.width, thickness=r.thickness,
         peak_moment=peak_moment, peak_moment_station=loads.stations[
-            np.arange(5), i_s], peak_moment_time=t[i_t] if len(t) == len(q) else i_t * 0.0,
+            np.arange(5), i_s], peak_moment_time=t[i_t],
         peak_stress=peak,
         peak_bending_stress=peak_moment / sec.z_strong,
         safety_factor=sec.strength / peak,
         peak_link_deflection=np.abs(loads.end_deflection).max(axis=0),
         peak_tip_deflection=float(tip_norm.max()),
-        peak_tip_deflection_time=float(t[int(tip_norm.argmax())]) if len(t) == len(q) else 0.0,
+        peak_tip_deflection_time=float(t[int(tip_norm.argmax())]),
         tip_deflection_range=tip_range,
         peak_tool_angle_error=float(np.abs(loads.end_slope.sum(axis=1)).max()),
-        deflection_limit=float(limit), target_factor=target,
+        limits=limits,
         width_for_target_factor=w_strength, width_for_deflection_limit=w_deflection,
         outstretched_root_stress=float(section_stress(straight)[0, 0, 0]),
         outstretched_tip_deflection=float(np.linalg.norm(straight.tip_deflection_in_world)),
@@ -374,9 +396,8 @@ def check_structure(traj: SampledMotion, cfg: Config) -> StructureCheck:
         stress_history=combined.von_mises.max(axis=2),
         tip_deflection_history=tip, t=t, link_lengths=tuple(r.lengths),
         sections=sec, tip_normal_deflection_history=tip_normal,
-        tip_normal_deflection_range=float(np.ptp(tip_normal)) if len(tip_normal) else 0.0,
-        varying_deflection_limit=cfg.structure.deflection_fraction * cfg.weld.standoff,
-        buckling_target=cfg.structure.buckling_factor, profiles=tuple(r.profiles),
+        tip_normal_deflection_range=varying_deflection(tip_normal),
+        profiles=tuple(r.profiles),
     )
 
 
