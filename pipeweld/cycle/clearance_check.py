@@ -3,11 +3,12 @@
 Each phase is sampled densely, so that no point of the arm moves more than
 ``cycle.check_spacing`` between two checked samples (the bound: each joint's step times
 the arm's length outboard of it), and every sample is checked by forward kinematics
-with the planner's clearance model (:func:`pipeweld.geometry.clearance.chain_clearance`,
-the obstacles and margins of :func:`pipeweld.geometry.clearance.obstacle_model`): links
-2..5 to the pipe, the floor, the plinth column, the in-plane pairs; the joint ranges;
-and, as the weld keeps them, the torch and link 6 at least ``weld.standoff`` from the
-pipe. The first failing sample raises :class:`pipeweld.exceptions.CycleCollision`
+with the planner's clearance model (:func:`pipeweld.geometry.clearance.chain_clearance`)
+against every cycle check of the weld's requirements
+(:meth:`pipeweld.planning.requirements.requirement_set.RequirementSet.cycle_checks`):
+links 2..5 to the pipe, the floor, the plinth column, the in-plane pairs; as the weld
+keeps them, the torch and link 6 at least ``weld.standoff`` from the pipe; the joint
+ranges. The first failing sample raises :class:`pipeweld.exceptions.CycleCollision`
 naming the phase, the time and the place.
 """
 
@@ -26,17 +27,16 @@ from pipeweld.geometry.clearance import (
     ObstacleModel,
     body_segments,
     chain_clearance,
-    obstacle_model,
     pipe_distance,
 )
 from pipeweld.geometry.kinematics import forward_kinematics
+from pipeweld.planning.requirements.requirement import CycleSample
+from pipeweld.planning.requirements.requirement_set import requirement_set
 
 Array = NDArray[np.float64]
 
 #: Samples of the first pass that measures how far the arm moves in a phase.
 SURVEY_SAMPLES = 2001
-#: Tolerance of the torch's standoff check [m] (the weld holds it exactly).
-STANDOFF_TOLERANCE = 1e-6
 
 
 @dataclass(frozen=True)
@@ -92,37 +92,19 @@ def check_phase(phase: Phase, cfg: Config) -> PhaseClearance:
     """Check one phase densely; raise CycleCollision at the first failing sample."""
     t = check_times(phase, cfg)
     q = phase.motion.states(t).q
-    model = obstacle_model(cfg)
+    reqs = requirement_set(cfg)
+    model = reqs.obstacles
     pts = forward_kinematics(q, cfg.robot.lengths).joint_positions_in_world
     clear = chain_clearance(pts, model, q[:, 0])
     torch = torch_clearance(pts, model)
-    pl, r = cfg.planner, cfg.robot
-    # The weld pose's own: the electrode at the standoff, the nozzle stickout behind it.
-    torch_floor = min(cfg.weld.standoff, cfg.weld.standoff + cfg.torch.stickout - cfg.torch.radius)
-    lo, hi = r.plinth_travel
-    checks = [
-        ("links 2..5 too close to the pipe", clear.pipe_min, pl.clearance_margin,
-         f">= planner.clearance_margin {pl.clearance_margin:g} m"),
-        ("a link too close to the floor", clear.floor_min, pl.floor_margin,
-         f">= planner.floor_margin {pl.floor_margin:g} m"),
-        ("a body too close to the plinth column", clear.plinth_min, pl.plinth_margin,
-         f">= planner.plinth_margin {pl.plinth_margin:g} m"),
-        ("two bodies in one plane too close", clear.pair_slack_min, 0.0,
-         "planner.link_margin / torch_margin or more apart"),
-        ("link 6 or the torch closer to the pipe than on the seam", torch,
-         torch_floor - STANDOFF_TOLERANCE, f">= {torch_floor:.6g} m, as in the weld"),
-        ("revolute joint beyond robot.joint_limit", r.joint_limit - np.abs(q[:, 1:]).max(axis=1),
-         0.0, f"|q2..q6| <= {r.joint_limit:.6g} rad"),
-        ("plinth beyond robot.plinth_travel", np.minimum(q[:, 0] - lo, hi - q[:, 0]), 0.0,
-         f"q1 in [{lo:g}, {hi:g}] m"),
-    ]
-    for reason, value, least, valid in checks:
-        bad = ~(value >= least)
+    for check in reqs.cycle_checks(CycleSample(q, clear, torch)):
+        bad = ~check.ok
         if bad.any():
             i = int(np.argmax(bad))
             place = "q = [" + ", ".join(f"{v:.4g}" for v in q[i]) + "], tip at x, z = " \
                 f"{pts[i, 5, 0]:.4g}, {pts[i, 5, 1]:.4g} m"
-            raise CycleCollision(phase.name, reason, float(t[i]), place, float(value[i]), valid)
+            raise CycleCollision(phase.name, check.reason, float(t[i]), place,
+                                 float(check.value[i]), check.valid)
     return PhaseClearance(name=phase.name, samples=int(t.size), pipe=float(clear.pipe_min.min()),
                           floor=float(clear.floor_min.min()),
                           plinth=float(clear.plinth_min.min()),

@@ -28,6 +28,7 @@ from pipeweld.export.controller_samples import tick_times
 from pipeweld.motion.time_law import time_law_from_config
 from pipeweld.outputs.text_formats import json_text, yaml_text
 from pipeweld.planning.planner import plan_weld_path
+from pipeweld.planning.requirements.requirement_set import workcell_pairs
 from pipeweld.plots.phase_timeline import phase_timeline_figure
 from pipeweld.plots.rendering import figure_bytes
 from pipeweld.reports.weld_report import provenance
@@ -153,8 +154,8 @@ def _run_stages(
     samples = run.stage("samples and efforts", sample_cycle, cycle, cfg.weld.dt, robot.model)
     weld = cycle.phase("weld")
     phi = law.evaluate(np.clip(samples.t - weld.start, 0.0, law.duration)).phi
-    coal = run.stage("3-D collision check", workcell_collision_check, cfg, workcell,
-                     samples.q, samples.t, phi)
+    coal = run.stage("3-D collision check", workcell_collision_check, workcell_pairs(cfg),
+                     workcell, samples.q, samples.t, phi)
     motors = run.stage("motor sizing", size_motors, samples, cfg)
     ticks, waypoints = run.stage("export samples", export_samples, cycle, robot.model, cfg)
     pool.submit(ticks, waypoints)

@@ -16,8 +16,9 @@ import numpy as np
 
 from pipeweld.config.job_config import Config
 from pipeweld.cycle.plan import CyclePlan
-from pipeweld.geometry.clearance import chain_clearance, obstacle_model
+from pipeweld.geometry.clearance import chain_clearance
 from pipeweld.geometry.kinematics import forward_kinematics
+from pipeweld.planning.requirements.requirement_set import requirement_set
 from pipeweld.robot.model import RobotModel
 from pipeweld.simulation.control import ControlGains
 from pipeweld.simulation.seam_errors import SeamCircle, seam_errors
@@ -72,7 +73,7 @@ def verify_cycle(cfg: Config, model: pin.Model | RobotModel, plan: CyclePlan) ->
     errors = seam_errors(sim, SeamCircle.from_config(cfg), cfg.robot.lengths)
     index = plan.phase_index(sim.t)
     pts = forward_kinematics(sim.q, cfg.robot.lengths).joint_positions_in_world
-    pipe = chain_clearance(pts, obstacle_model(cfg), sim.q[:, 0]).pipe_min
+    pipe = chain_clearance(pts, requirement_set(cfg).obstacles, sim.q[:, 0]).pipe_min
     joint_error = np.abs(sim.joint_error)
     phases: dict[str, dict[str, Any]] = {}
     weld_error = 0.0

@@ -19,14 +19,14 @@ Every function broadcasts over leading axes; points are (..., 2) arrays of
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pipeweld.config.job_config import Config
-from pipeweld.geometry.construction import arm_layout, in_plane_margin, torch_span
+from pipeweld.geometry.construction import arm_layout, torch_span
 
 Array = NDArray[np.float64]
 
@@ -148,7 +148,7 @@ def column_distance(
 
 @dataclass(frozen=True)
 class ObstacleModel:
-    """What the arm is kept away from in its plane, and by how much.
+    """What the arm is kept away from in its plane, and the margins of its in-plane pairs.
 
     Distances are body-surface distances, as a 3-D distance measures them: a link is
     its centre line widened by ``half_width``, the column the line x = 0, z in [0, q1]
@@ -165,8 +165,9 @@ class ObstacleModel:
         pairs: the pairs of bodies that share a plane (``column``, ``link2``..``link6``,
             ``torch``), from :func:`pipeweld.geometry.construction.arm_layout`.
         pair_margins: (P,) the surface margin of each pair [m].
-        pipe_margin: links 2..5 to the pipe [m].
-        floor_margin: the arm above the floor [m].
+
+    The margins to the pipe and the floor are the requirements'
+    (:mod:`pipeweld.planning.requirements`).
     """
 
     pipe_centre: Array
@@ -177,8 +178,6 @@ class ObstacleModel:
     torch_span: tuple[float, float]
     pairs: tuple[tuple[str, str], ...]
     pair_margins: Array
-    pipe_margin: float
-    floor_margin: float
 
     def half_width_of(self, body: str) -> float:
         """In-plane half-width [m] of a body."""
@@ -187,11 +186,16 @@ class ObstacleModel:
         return self.column_half_width if body == "column" else self.half_width
 
 
-def obstacle_model(cfg: Config) -> ObstacleModel:
-    """The obstacles and margins of ``cfg``: pipe, floor, and the pairs its construction sets."""
-    pl = cfg.planner
+def obstacle_model(cfg: Config, pair_margin: Callable[[str, str], float]) -> ObstacleModel:
+    """The obstacles of ``cfg``: pipe, floor, and the pairs its construction sets.
+
+    Args:
+        cfg: the configuration (pipe, link width, torch, construction).
+        pair_margin: the surface margin [m] of two in-plane bodies, by name (the
+            requirements': :mod:`pipeweld.planning.requirements.requirement_set`).
+    """
     layout = arm_layout(cfg)
-    margins = [in_plane_margin(cfg, a, b)[0] for a, b in layout.in_plane_pairs]
+    margins = [pair_margin(a, b) for a, b in layout.in_plane_pairs]
     return ObstacleModel(
         pipe_centre=np.array([cfg.pipe.distance, cfg.pipe.centre_height]),
         pipe_radius=cfg.pipe.radius,
@@ -201,8 +205,6 @@ def obstacle_model(cfg: Config) -> ObstacleModel:
         torch_span=torch_span(cfg),
         pairs=layout.in_plane_pairs,
         pair_margins=np.asarray(margins, dtype=float),
-        pipe_margin=pl.clearance_margin,
-        floor_margin=pl.floor_margin,
     )
 
 

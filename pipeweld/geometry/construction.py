@@ -1,4 +1,4 @@
-"""The arm's construction along the joint axes: which bodies share a plane, and the margins.
+"""The arm's construction along the joint axes: which bodies share a plane.
 
 Every joint axis is parallel to world y, so the arm moves in x-z planes; the
 construction (``construction`` section) decides at which y each body lies.
@@ -17,8 +17,8 @@ the seam plane (the pipe's weld plane) is the plane of link 6.
 
 Two bodies can touch only where their extents along y overlap. Those pairs
 (:attr:`ArmLayout.in_plane_pairs`), apart from bodies joined at a joint, are the
-ones the planner must keep apart in the plane, each with its margin
-(:func:`in_plane_margin`). Margins are body-surface distances (what a 3-D distance
+ones the planner must keep apart in the plane, each with its margin (the requirements',
+:mod:`pipeweld.planning.requirements`). Margins are body-surface distances (what a 3-D distance
 such as coal's measures); the planner works on centre lines, so it subtracts the
 bodies' in-plane half-widths (:mod:`pipeweld.geometry.clearance`).
 """
@@ -143,26 +143,6 @@ def arm_layout(cfg: Config) -> ArmLayout:
         if (a.name, b.name) not in JOINED and a.overlaps(b)
     )
     return ArmLayout(kind=c.kind, pitch=pitch, side=side, bodies=bodies, in_plane_pairs=pairs)
-
-
-def in_plane_margin(cfg: Config, a: str, b: str) -> tuple[float, str]:
-    """Surface margin [m] of two arm bodies that share a plane, and the key it comes from.
-
-    The column and the torch keep the larger of ``planner.plinth_margin`` and
-    ``planner.torch_margin``; the column and a link ``plinth_margin``; the torch and a link
-    ``torch_margin``; two links ``planner.link_margin``.
-    """
-    pl = cfg.planner
-    if {a, b} == {"column", "torch"}:
-        return (
-            max(pl.plinth_margin, pl.torch_margin),
-            "max(planner.plinth_margin, planner.torch_margin)",
-        )
-    if "column" in (a, b):
-        return pl.plinth_margin, "planner.plinth_margin"
-    if "torch" in (a, b):
-        return pl.torch_margin, "planner.torch_margin"
-    return pl.link_margin, "planner.link_margin"
 
 
 def torch_span(cfg: Config) -> tuple[float, float]:

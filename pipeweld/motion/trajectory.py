@@ -21,10 +21,11 @@ from numpy.typing import NDArray
 
 from pipeweld.config.job_config import Config
 from pipeweld.dynamics.rigid_body import TrajectoryDynamics, trajectory_dynamics
-from pipeweld.geometry.clearance import chain_clearance, obstacle_model
+from pipeweld.geometry.clearance import chain_clearance
 from pipeweld.geometry.kinematics import forward_kinematics, wrap_angle
 from pipeweld.geometry.seam import seam_from_config, seam_points
 from pipeweld.motion.time_law import TimeLaw
+from pipeweld.planning.requirements.requirement_set import requirement_set
 from pipeweld.robot.model import RobotModel
 
 if TYPE_CHECKING:
@@ -231,7 +232,8 @@ def weld_trajectory(
     seam = seam_from_config(cfg)
     target = seam_points(seam, joints.phi)
     tip = pose.tip_position_in_world
-    clear = chain_clearance(pose.joint_positions_in_world, obstacle_model(cfg), joints.q[:, 0])
+    obstacles = requirement_set(cfg).obstacles
+    clear = chain_clearance(pose.joint_positions_in_world, obstacles, joints.q[:, 0])
     dynamics = trajectory_dynamics(model, joints.q, joints.dq, joints.ddq)
     tool_angle = seam_tool_angle(pose.tool_angle, target.tool_angle)
     return WeldTrajectory(

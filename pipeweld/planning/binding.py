@@ -2,7 +2,8 @@
 
 The planner's node grid (:func:`pipeweld.planning.nodes.node_grid`, the planner's own
 grid step and rungs, both elbow branches) says, node by node and constraint by
-constraint (:data:`pipeweld.planning.nodes.CONSTRAINTS`), what each arm pose meets.
+constraint (:data:`pipeweld.planning.requirements.requirement_set.NODE_CONSTRAINTS`),
+what each arm pose meets.
 Here that is reduced to what a refusal must say:
 
 * the seam intervals in which no rung has a feasible pose, their edges refined by
@@ -28,7 +29,9 @@ from pipeweld.geometry.clearance import body_segments, pair_clearances
 from pipeweld.geometry.ik import ELBOW_SIGN, unit
 from pipeweld.geometry.seam import Seam, seam_points
 from pipeweld.planning.geometry_gaps import pose_free_shortfall
-from pipeweld.planning.nodes import CONSTRAINTS, NodeModel, Nodes, node_grid, proximal_links
+from pipeweld.planning.nodes import NodeModel, Nodes, node_grid, proximal_links
+from pipeweld.planning.requirements.requirement_set import NODE_CONSTRAINTS
+from pipeweld.planning.requirements.singularity import ElbowSingularity
 from pipeweld.planning.search import grid_count, node_model
 
 Array = NDArray[np.float64]
@@ -57,10 +60,10 @@ def node_passes(nodes: Nodes) -> dict[str, NDArray[np.bool_]]:
 
 
 def _pass_stack(nodes: Nodes) -> NDArray[np.bool_]:
-    """(C, S, N) passes of each constraint, in :data:`CONSTRAINTS` order."""
+    """(C, S, N) passes of each constraint, in :data:`NODE_CONSTRAINTS` order."""
     rungs = nodes.theta4.shape[0]
     passes = node_passes(nodes)
-    return np.stack([passes[c].reshape(rungs, -1) for c in CONSTRAINTS])
+    return np.stack([passes[c].reshape(rungs, -1) for c in NODE_CONSTRAINTS])
 
 
 @dataclass(frozen=True)
@@ -83,14 +86,15 @@ def rung_counts(cfg: Config, seam: Seam, phi: Array) -> RungCounts:
     """Count, at rungs ``phi``, the poses that meet every constraint, and all but one or two."""
     n = grid_count(cfg)
     total = np.zeros(len(phi), dtype=np.int64)
-    keys = list(CONSTRAINTS) + [f"{a}+{b}" for a, b in itertools.combinations(CONSTRAINTS, 2)]
+    pairs = itertools.combinations(NODE_CONSTRAINTS, 2)
+    keys = list(NODE_CONSTRAINTS) + [f"{a}+{b}" for a, b in pairs]
     without = {k: np.zeros(len(phi), dtype=np.int64) for k in keys}
     for _, model in branch_models(cfg):
         p = _pass_stack(node_grid(seam, phi, n, model))
         total += p.all(axis=0).sum(axis=-1)
-        for i, c in enumerate(CONSTRAINTS):
+        for i, c in enumerate(NODE_CONSTRAINTS):
             without[c] += np.delete(p, i, axis=0).all(axis=0).sum(axis=-1)
-        for (i, a), (j, b) in itertools.combinations(enumerate(CONSTRAINTS), 2):
+        for (i, a), (j, b) in itertools.combinations(enumerate(NODE_CONSTRAINTS), 2):
             without[f"{a}+{b}"] += np.delete(p, [i, j], axis=0).all(axis=0).sum(axis=-1)
     return RungCounts(phi=phi, feasible=total, without=without)
 
@@ -104,8 +108,8 @@ def binding_constraint(counts: RungCounts, rungs: NDArray[np.int64]) -> tuple[tu
         or () when no pair does either; and the poses given back per constraint (and per
         pair, when the pairs were needed).
     """
-    single = {c: int(counts.without[c][rungs].sum()) for c in CONSTRAINTS}
-    best = max(CONSTRAINTS, key=lambda c: single[c])  # ties: the order of CONSTRAINTS
+    single = {c: int(counts.without[c][rungs].sum()) for c in NODE_CONSTRAINTS}
+    best = max(NODE_CONSTRAINTS, key=lambda c: single[c])  # ties: the constraints' order
     if single[best] > 0:
         return (best,), single
     pairs = {k: int(v[rungs].sum()) for k, v in counts.without.items() if "+" in k}
@@ -195,7 +199,7 @@ def binding_pair(cfg: Config, seam: Seam, phi: float) -> str | None:
                   p6, tip)
         slack = pair_clearances(o, body_segments(points, o.torch_span), m.column_height)
         others = np.ones(nodes.theta4.shape[1:], dtype=bool)
-        for c in CONSTRAINTS:
+        for c in NODE_CONSTRAINTS:
             if c != "bodies":
                 others &= nodes.passes[c][0]
         failing = ~nodes.passes["bodies"][0]
@@ -253,10 +257,11 @@ def closest_poses(
         nodes = node_grid(seam, np.array([phi]), n, m)
         passes = node_passes(nodes)
         prox = proximal_links(seam, grid[None, :, None], grid[None, None, :], m)
-        fails = np.stack([~passes[c][0] for c in CONSTRAINTS])  # (C, n, n)
+        fails = np.stack([~passes[c][0] for c in NODE_CONSTRAINTS])  # (C, n, n)
         dist = np.hypot(*np.moveaxis(p6 - prox.joint4_in_world[0], -1, 0))
         reach = np.maximum(np.maximum(dist - (l4 + l5), abs(l4 - l5) - dist), 0.0)
-        sine = np.maximum(m.min_elbow_sine - np.abs(nodes.elbow_sine[0]), 0.0) * min(l4, l5)
+        least = m.requirements.of(ElbowSingularity).search_sine
+        sine = np.maximum(least - np.abs(nodes.elbow_sine[0]), 0.0) * min(l4, l5)
         short = np.maximum(-nodes.clearance[0], 0.0) + reach + sine + extra
         for i, j in zip(*np.unravel_index(np.arange(n * n), (n, n)), strict=True):
             ranked.append((int(fails[:, i, j].sum()), float(short[i, j]), name, i, j, m, nodes,
@@ -272,7 +277,7 @@ def closest_poses(
         pts_ij = np.array(joints)
         if any(np.abs(p.joints_in_world - pts_ij).max() < DISTINCT for p in chosen):
             continue
-        failed = tuple(c for c in CONSTRAINTS if not passes[c][0, i, j])
+        failed = tuple(c for c in NODE_CONSTRAINTS if not passes[c][0, i, j])
         failed += tuple(c for c in also_failed if c not in failed)
         chosen.append(ClosestPose(phi, name, theta, pts_ij, failed, short))
         if len(chosen) == count:

@@ -22,7 +22,7 @@ from numpy.typing import NDArray
 from pipeweld.config.job_config import Config
 from pipeweld.geometry.seam import Seam
 from pipeweld.planning.ladder import bottleneck, edge_routes
-from pipeweld.planning.nodes import CONSTRAINTS
+from pipeweld.planning.requirements.requirement_set import NODE_CONSTRAINTS
 from pipeweld.planning.search import COARSE_RATE, BranchGrid, Ladder, build_ladder, candidates
 
 #: Relative resolution of the joint rate needed.
@@ -81,7 +81,7 @@ def _routes(ladder: Ladder, grid: BranchGrid, nodes: NDArray[np.bool_]) -> NDArr
 
 def _without(grid: BranchGrid, winding: int, skip: str) -> NDArray[np.bool_]:
     ok = grid.nodes.winding == winding
-    for c in CONSTRAINTS:
+    for c in NODE_CONSTRAINTS:
         if c != skip:
             ok = ok & grid.nodes.passes[c]
     return ok.reshape(ok.shape[0], -1)
@@ -129,7 +129,7 @@ def continuity_failure(cfg: Config, seam: Seam) -> ContinuityFailure | None:
     if _any_path(ladder, [None] * len(ladder.branches)):
         rate = needed_joint_rate(ladder, cfg.planner.max_joint_rate)
         return ContinuityFailure(reached, dead, True, rate, None)
-    for c in CONSTRAINTS:
+    for c in NODE_CONSTRAINTS:
         if any(
             _has_path(relaxed, ladder.edges.gather, _routes(ladder, g, relaxed))
             for g in ladder.branches

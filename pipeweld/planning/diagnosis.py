@@ -64,7 +64,8 @@ class SeamInterval:
         last_ok: the seam angle before it where the arm still has a way [rad], or None.
         next_ok: the seam angle after it where it has one again [rad], or None.
         binding: the binding constraint, two when only a pair gives poses back, () when
-            no pair does; names of :data:`pipeweld.planning.nodes.CONSTRAINTS` or
+            no pair does; names of
+            :data:`pipeweld.planning.requirements.requirement_set.NODE_CONSTRAINTS` or
             ``joint rate``, ``joint limit``, ``continuity``.
         given_back: poses each constraint's removal gives back in the interval (and each
             pair's, when needed).

@@ -26,6 +26,10 @@ from pipeweld.exceptions import ConfigError, InfeasiblePath
 from pipeweld.geometry.seam import seam_angles, seam_from_config
 from pipeweld.planning.ladder import bottleneck
 from pipeweld.planning.path_checks import check_geometry
+from pipeweld.planning.requirements.column_clearance import ColumnClearance
+from pipeweld.planning.requirements.floor_clearance import FloorClearance
+from pipeweld.planning.requirements.pipe_clearance import PipeClearance
+from pipeweld.planning.requirements.requirement_set import requirement_set
 from pipeweld.planning.search import build_ladder
 
 #: Grid step of the scan's searches [rad] (the planner's own when that is coarser).
@@ -118,16 +122,16 @@ class SettingFix:
 def search_window(cfg: Config, field: str) -> tuple[float, float] | None:
     """The window scanned for ``field``: the analytic limits of the planner's pre-check."""
     wrist = cfg.seam_radius + cfg.robot.lengths[4]
-    pl = cfg.planner
+    reqs = requirement_set(cfg)
     if field == "pipe.distance":
-        lo = cfg.pipe.radius + pl.clearance_margin
+        lo = cfg.pipe.radius + reqs.of(PipeClearance).margin
         if cfg.construction.column_in_plane:
-            lo = max(lo, wrist + pl.plinth_margin + cfg.robot.width)
+            lo = max(lo, wrist + reqs.of(ColumnClearance).margin + cfg.robot.width)
         hi = min(float(sum(cfg.robot.lengths[:4])) - wrist, 1e3)
         lo = max(lo, 0.01)
     elif field == "pipe.centre_height":
         travel_lo, travel_hi = cfg.robot.plinth_travel
-        floor = wrist + 0.5 * cfg.robot.width + pl.floor_margin
+        floor = wrist + 0.5 * cfg.robot.width + reqs.of(FloorClearance).margin
         lo, hi = max(travel_lo, floor, cfg.pipe.radius * (1.0 + 1e-9)), travel_hi
     else:
         now = cfg.weld.start_angle

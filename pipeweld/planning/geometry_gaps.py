@@ -19,6 +19,10 @@ from numpy.typing import NDArray
 
 from pipeweld.config.job_config import Config
 from pipeweld.geometry.seam import Seam, seam_angles, seam_points
+from pipeweld.planning.requirements.column_clearance import ColumnClearance
+from pipeweld.planning.requirements.floor_clearance import FloorClearance
+from pipeweld.planning.requirements.pipe_clearance import PipeClearance
+from pipeweld.planning.requirements.requirement_set import requirement_set
 
 #: Seam-angle spacing of the evaluation [rad].
 SPACING = math.radians(0.05)
@@ -50,19 +54,19 @@ def _conditions(
 ) -> list[tuple[str, NDArray[np.bool_]]]:
     """(constraint, failing mask) of each of check_geometry's conditions at ``phi``."""
     lengths = cfg.robot.lengths
-    pl = cfg.planner
+    reqs = requirement_set(cfg)
     p6 = seam_points(seam, phi).joint6_position_in_world
     dist = np.hypot(*(p6 - seam.joint2_in_world).T)
     reach = float(sum(lengths[:4]))
     inner = 2.0 * max(lengths[:4]) - reach
     gap = float(np.hypot(*(seam.joint2_in_world - seam.centre_in_world))) - cfg.pipe.radius
     out = [
-        ("pipe", np.full(phi.shape, gap < pl.clearance_margin)),
+        ("pipe", np.full(phi.shape, gap < reqs.of(PipeClearance).margin)),
         ("reach", (dist > reach) | (dist < inner)),
     ]
     if cfg.construction.column_in_plane:
-        out.append(("bodies", p6[:, 0] < pl.plinth_margin + cfg.robot.width))
-    out.append(("floor", p6[:, 1] - 0.5 * cfg.robot.width < pl.floor_margin))
+        out.append(("bodies", p6[:, 0] < reqs.of(ColumnClearance).margin + cfg.robot.width))
+    out.append(("floor", p6[:, 1] - 0.5 * cfg.robot.width < reqs.of(FloorClearance).margin))
     return out
 
 
@@ -90,13 +94,13 @@ def pose_free_shortfall(cfg: Config, seam: Seam, phi: float, constraint: str) ->
     column's need less joint 6's x; ``pipe``: the margin less joint 2's gap to the pipe;
     ``reach``: 0 (the node's own reach shortfall counts it).
     """
-    pl = cfg.planner
+    reqs = requirement_set(cfg)
     p6 = seam_points(seam, np.array([phi])).joint6_position_in_world[0]
     if constraint == "floor":
-        return max(0.0, pl.floor_margin - (float(p6[1]) - 0.5 * cfg.robot.width))
+        return max(0.0, reqs.of(FloorClearance).margin - (float(p6[1]) - 0.5 * cfg.robot.width))
     if constraint == "bodies":
-        return max(0.0, pl.plinth_margin + cfg.robot.width - float(p6[0]))
+        return max(0.0, reqs.of(ColumnClearance).margin + cfg.robot.width - float(p6[0]))
     if constraint == "pipe":
         gap = float(np.hypot(*(seam.joint2_in_world - seam.centre_in_world))) - cfg.pipe.radius
-        return max(0.0, pl.clearance_margin - gap)
+        return max(0.0, reqs.of(PipeClearance).margin - gap)
     return 0.0

@@ -3,18 +3,17 @@
 A node is a rung (a seam angle phi) and a pair of absolute angles (Theta2, Theta3)
 of links 2 and 3. Joints 4..6 follow from the closed form
 (:mod:`pipeweld.geometry.ik`) for one elbow branch. Each node carries, separately,
-the outcome of every constraint (so that a refusal can name the one that binds):
+the outcome of every node constraint of the weld's requirements
+(:data:`pipeweld.planning.requirements.requirement_set.NODE_CONSTRAINTS`: reach, the
+elbow singularity, the pipe, the floor, the bodies that share a plane), so that a
+refusal can name the one that binds; here the nodes are measured
+(:class:`~pipeweld.planning.requirements.requirement.NodeMeasures`), the requirements
+judge them.
 
-* ``reach``: joint 6 within reach of links 4 and 5;
-* ``singularity``: |sin theta5| at least ``planner.min_elbow_sine``;
-* ``pipe``: links 2..5 at least ``planner.clearance_margin`` from the pipe surface;
-* ``floor``: the arm at least ``planner.floor_margin`` above the floor;
-* ``bodies``: every pair of bodies that share a plane (links, torch, column) at
-  least its margin apart (:mod:`pipeweld.geometry.construction`);
-
-and the winding number k of the chain about the pipe (a path keeps one k), the
-gravity efforts of joints 2..6 (:func:`pipeweld.dynamics.planar_effort.gravity_efforts_by_joint`),
-the smallest surface clearance and |sin theta5|.
+Each node also carries the winding number k of the chain about the pipe (a path keeps
+one k), the gravity efforts of joints 2..6
+(:func:`pipeweld.dynamics.planar_effort.gravity_efforts_by_joint`), the smallest surface
+clearance less its margin and sin theta5.
 
 Links 2 and 3 do not depend on the rung: they are evaluated once per grid and
 broadcast (:func:`proximal_links`).
@@ -40,11 +39,10 @@ from pipeweld.geometry.clearance import (
 )
 from pipeweld.geometry.ik import solve_two_link, unit
 from pipeweld.geometry.seam import Seam, seam_points
+from pipeweld.planning.requirements.requirement import NodeMeasures
+from pipeweld.planning.requirements.requirement_set import NODE_CONSTRAINTS, RequirementSet
 
 Array = NDArray[np.float64]
-
-#: The constraints of a node, in the order a refusal names them when several bind.
-CONSTRAINTS = ("reach", "singularity", "pipe", "floor", "bodies")
 
 
 @dataclass(frozen=True)
@@ -56,7 +54,7 @@ class NodeModel:
         arm: mass properties for the efforts.
         obstacles: pipe, floor and in-plane pairs with their margins.
         sigma: elbow sign of the 2R closed form (+1 down, -1 up).
-        min_elbow_sine: smallest |sin theta5| of a feasible node.
+        requirements: the weld's requirements, which judge the nodes.
         column_height: top of the plinth column (q1) [m].
     """
 
@@ -64,7 +62,7 @@ class NodeModel:
     arm: PlanarArm
     obstacles: ObstacleModel
     sigma: float
-    min_elbow_sine: float
+    requirements: RequirementSet
     column_height: float
 
 
@@ -113,7 +111,7 @@ class Nodes:
     Attributes:
         theta4: raw absolute Theta4 [rad].
         theta5: raw absolute Theta5 [rad].
-        passes: constraint name -> True where the node meets it (:data:`CONSTRAINTS`).
+        passes: constraint name -> True where the node meets it (:data:`NODE_CONSTRAINTS`).
         winding: the chain's winding number k about the pipe.
         efforts: (5, S, ...) gravity efforts of joints 2..6 [N m], float32.
         clearance: smallest surface clearance less its margin over every obstacle [m].
@@ -159,20 +157,15 @@ def evaluate_nodes(seam: Seam, phi: Array, prox: Proximal, m: NodeModel) -> Node
     floor = np.minimum(prox.floor, j5[..., 1] - o.half_width)
     segs = body_segments((j2, prox.joint3_in_world, p4, j5, p6, tip), o.torch_span)
     slack = _pair_slack(o, segs, m.column_height, th4.shape)
-    passes = {
-        "reach": sol.valid,
-        "singularity": np.abs(sol.elbow_sine) >= m.min_elbow_sine,
-        "pipe": pipe >= o.pipe_margin,
-        "floor": floor >= o.floor_margin,
-        "bodies": slack >= 0.0,
-    }
+    measures = NodeMeasures(sol.valid, sol.elbow_sine, pipe, floor, slack)
+    passes = m.requirements.node_passes(measures)
     wind = prox.winding + subtended_angle(p4b, j5, c) + subtended_angle(j5, p6, c)
     j2_angle = math.atan2(j2[1] - c[1], j2[0] - c[0])
     k = np.rint((wind - (phi.reshape(rung) - j2_angle)) / (2.0 * np.pi)).astype(np.int8)
     shape = th4.shape
     x = [j2[0], prox.joint3_in_world[..., 0], p4[..., 0], j5[..., 0], p6[..., 0], tip[..., 0]]
     efforts = gravity_efforts_by_joint(m.arm, x, shape, np.float32)
-    clearance = np.minimum(np.minimum(pipe - o.pipe_margin, floor - o.floor_margin), slack)
+    clearance = m.requirements.node_clearance(measures)
     return Nodes(
         theta4=th4,
         theta5=th4 + sol.theta5_rel,
@@ -233,7 +226,7 @@ def node_grid(seam: Seam, phi: Array, count: int, m: NodeModel, block: int = 16)
     return Nodes(
         theta4=np.concatenate([p.theta4 for p in parts]),
         theta5=np.concatenate([p.theta5 for p in parts]),
-        passes={k: np.concatenate([p.passes[k] for p in parts]) for k in CONSTRAINTS},
+        passes={k: np.concatenate([p.passes[k] for p in parts]) for k in NODE_CONSTRAINTS},
         winding=np.concatenate([p.winding for p in parts]),
         efforts=np.concatenate([p.efforts for p in parts], axis=1),
         clearance=np.concatenate([p.clearance for p in parts]),

@@ -2,11 +2,12 @@
 
 :func:`check_geometry` rejects seams no search can follow (joint 2 in the pipe,
 out of reach, link 6 through the plinth column, the wrist circle below the
-floor). :func:`check_joint_path` checks a smooth joint path on a fine grid
-against every requirement of the weld, by forward kinematics: tip and tool
+floor), with the margins of the weld's requirements. :func:`check_joint_path` checks a
+smooth joint path on a fine grid against every requirement of the weld
+(:mod:`pipeweld.planning.requirements`), by forward kinematics: tip and tool
 errors, the elbow singularity, every clearance, the winding about the pipe,
-joint limits and the joint rate along the seam. The planner never returns a
-path that fails it.
+joint limits and the joint rate along the seam, in the set's order. The planner never
+returns a path that fails it.
 """
 
 from __future__ import annotations
@@ -21,6 +22,12 @@ from pipeweld.config.job_config import Config
 from pipeweld.exceptions import InfeasiblePath
 from pipeweld.geometry.kinematics import forward_kinematics, wrap_angle
 from pipeweld.geometry.seam import Seam, seam_points
+from pipeweld.planning.requirements import column_clearance
+from pipeweld.planning.requirements.column_clearance import ColumnClearance
+from pipeweld.planning.requirements.floor_clearance import FloorClearance
+from pipeweld.planning.requirements.pipe_clearance import PipeClearance
+from pipeweld.planning.requirements.requirement import PathSample
+from pipeweld.planning.requirements.requirement_set import requirement_set
 from pipeweld.planning.smoothing import JointPath
 
 Array = NDArray[np.float64]
@@ -35,13 +42,15 @@ def check_geometry(cfg: Config, seam: Seam, phi: Array) -> None:
             plinth column, or the wrist circle below the floor margin.
     """
     lengths = cfg.robot.lengths
+    reqs = requirement_set(cfg)
+    pipe_margin = reqs.of(PipeClearance).margin
     gap = float(np.hypot(*(seam.joint2_in_world - seam.centre_in_world))) - cfg.pipe.radius
-    if gap < cfg.planner.clearance_margin:
+    if gap < pipe_margin:
         raise InfeasiblePath(
             "joint 2 (top of the plinth) is inside the pipe or within the clearance margin of it",
             phi=float(phi[0]),
             value=cfg.pipe.distance,
-            valid=f"pipe.distance >= {cfg.pipe.radius + cfg.planner.clearance_margin:.4g} m",
+            valid=f"pipe.distance >= {cfg.pipe.radius + pipe_margin:.4g} m",
         )
     reach = float(sum(lengths[:4]))
     p6 = seam_points(seam, phi).joint6_position_in_world
@@ -66,30 +75,32 @@ def check_geometry(cfg: Config, seam: Seam, phi: Array) -> None:
             value=float(dist[i]),
             valid=f">= {inner:.4g} m",
         )
-    pl = cfg.planner
     if cfg.construction.column_in_plane:
         gap = cfg.pipe.distance - seam.wrist_radius
-        need = pl.plinth_margin + cfg.robot.width  # the surfaces: half a link, half the column
+        # the surfaces: half a link, half the column
+        need = reqs.of(ColumnClearance).margin + cfg.robot.width
         if gap < need:
             # phi where the tip faces the plinth: pi modulo 2 pi, within the weld range.
             k = math.ceil((min(seam.phi_start, seam.phi_end) - math.pi) / (2.0 * math.pi))
             raise InfeasiblePath(
                 "link 6 sweeps through the plinth column when the tip faces the plinth "
-                "(pipe.distance must exceed R + standoff + L6 + plinth_margin + robot.width, "
+                f"(pipe.distance must exceed R + standoff + L6 + {column_clearance.FIELD} + "
+                "robot.width, "
                 "or set construction.column: behind for a stacked arm)",
                 phi=math.pi + 2.0 * math.pi * k,
                 value=cfg.pipe.distance,
                 valid=f"pipe.distance >= {seam.wrist_radius + need:.4g} m",
             )
+    floor_least = reqs.of(FloorClearance).margin
     low = cfg.pipe.centre_height - seam.wrist_radius - 0.5 * cfg.robot.width
-    if low < pl.floor_margin:
+    if low < floor_least:
         k = math.ceil((min(seam.phi_start, seam.phi_end) - 1.5 * math.pi) / (2.0 * math.pi))
         raise InfeasiblePath(
             "joint 6 goes below the floor margin when the tip is under the pipe",
             phi=1.5 * math.pi + 2.0 * math.pi * k,
             value=float(low),
             valid=f"pipe.centre_height >= "
-            f"{seam.wrist_radius + 0.5 * cfg.robot.width + pl.floor_margin:.4g} m",
+            f"{seam.wrist_radius + 0.5 * cfg.robot.width + floor_least:.4g} m",
         )
 
 
@@ -114,8 +125,11 @@ class PathCheck:
 
 
 def check_joint_path(cfg: Config, path: JointPath, winding: int, phi: Array) -> PathCheck:
-    """Check a joint path at seam angles ``phi`` against every requirement of the weld."""
-    pl = cfg.planner
+    """Check a joint path at seam angles ``phi`` against every requirement of the weld.
+
+    The first failure in the requirement set's order, at its first failing sample, is the
+    check's failure.
+    """
     seam = path.seam
     sample = path.evaluate(phi)
     q = sample.q
@@ -129,63 +143,14 @@ def check_joint_path(cfg: Config, path: JointPath, winding: int, phi: Array) -> 
     expected = phi - math.atan2(j2[1], j2[0]) + 2.0 * math.pi * winding
     rate = np.abs(np.diff(q[:, 1:], axis=0)) / np.abs(np.diff(phi))[:, None]
     rate_max = rate.max(axis=1)
-    checks = [
-        ("tip off the seam by forward kinematics", tip_err, tip_err <= 1e-9, "<= 1e-9 m"),
-        ("electrode not radial by forward kinematics", tool_err, tool_err <= 1e-9, "<= 1e-9 rad"),
-        (
-            "3R elbow too close to its singularity",
-            np.abs(sample.elbow_sine),
-            np.abs(sample.elbow_sine) >= 0.5 * pl.min_elbow_sine,
-            f"|sin theta5| >= {0.5 * pl.min_elbow_sine:g}",
-        ),
-        (
-            "link 2..5 too close to the pipe",
-            clear.pipe_min,
-            clear.pipe_min >= pl.clearance_margin,
-            f">= planner.clearance_margin {pl.clearance_margin:g} m",
-        ),
-        (
-            "joint too close to the floor",
-            clear.floor_min,
-            clear.floor_min >= pl.floor_margin,
-            f">= planner.floor_margin {pl.floor_margin:g} m",
-        ),
-        (
-            "a body too close to the plinth column",
-            clear.plinth_min,
-            clear.plinth_min >= pl.plinth_margin,
-            f">= planner.plinth_margin {pl.plinth_margin:g} m",
-        ),
-        (
-            "two bodies that share a plane too close (links, torch, column)",
-            clear.pair_slack_min,
-            clear.pair_slack_min >= 0.0,
-            "planner.link_margin / planner.torch_margin or more apart",
-        ),
-        (
-            "arm wound about the pipe inconsistently (a link passed through it)",
-            wind - expected,
-            np.abs(wind - expected) < 1e-6,
-            "0 rad",
-        ),
-        (
-            "joint limit exceeded",
-            np.abs(q[:, 1:]).max(axis=1),
-            np.abs(q[:, 1:]).max(axis=1) <= cfg.robot.joint_limit,
-            f"|theta| <= robot.joint_limit {cfg.robot.joint_limit:g} rad",
-        ),
-        (
-            "joint moves too fast along the seam",
-            np.append(rate_max, 0.0),
-            np.append(rate_max, 0.0) <= pl.max_joint_rate,
-            f"|dq/dphi| <= planner.max_joint_rate {pl.max_joint_rate:g}",
-        ),
-    ]
+    checked = PathSample(q, tip_err, tool_err, sample.elbow_sine, clear, wind - expected,
+                         np.append(rate_max, 0.0))
     failure = None
-    for reason, value, ok, valid in checks:
-        if not ok.all():
-            i = int(np.argmin(ok))
-            failure = InfeasiblePath(reason, phi=float(phi[i]), value=float(value[i]), valid=valid)
+    for check in requirement_set(cfg).path_checks(checked):
+        if not check.ok.all():
+            i = int(np.argmin(check.ok))
+            failure = InfeasiblePath(check.reason, phi=float(phi[i]), value=float(check.value[i]),
+                                     valid=check.valid)
             break
     return PathCheck(
         failure=failure,

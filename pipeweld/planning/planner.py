@@ -41,10 +41,11 @@ from numpy.typing import NDArray
 from pipeweld.config.job_config import Config
 from pipeweld.dynamics.planar_effort import effort_weights, planar_arm, weighted_peak
 from pipeweld.exceptions import InfeasiblePath
-from pipeweld.geometry.clearance import obstacle_model
 from pipeweld.geometry.seam import Seam, seam_angles, seam_from_config
 from pipeweld.planning.ladder import LadderPath
 from pipeweld.planning.path_checks import PathCheck, check_geometry, check_joint_path
+from pipeweld.planning.requirements.pipe_clearance import PipeClearance
+from pipeweld.planning.requirements.requirement_set import requirement_set
 from pipeweld.planning.search import Candidate, Ladder, build_ladder, search_paths
 from pipeweld.planning.smoothing import (
     JointPath,
@@ -130,15 +131,13 @@ def _refine_settings(
     stiffness: float, headroom: float,
 ) -> RefineSettings:  # fmt: skip
     pl = cfg.planner
+    reqs = requirement_set(cfg)
     clearance = pl.objective == "clearance"
     return RefineSettings(
         sigma=sigma,
-        obstacles=obstacle_model(cfg),
+        requirements=reqs,
         column_height=cfg.pipe.centre_height,
-        clearance_target=max(pl.clearance_target, pl.clearance_margin) if clearance else None,
-        plinth_margin=pl.plinth_margin,
-        max_joint_rate=pl.max_joint_rate,
-        min_elbow_sine=pl.min_elbow_sine,
+        clearance_target=reqs.of(PipeClearance).soft_target if clearance else None,
         sample_spacing=max(2.0 * pl.sample_spacing, REFINE_SPACING),
         arm=planar_arm(cfg),
         effort_caps=caps,
@@ -151,6 +150,7 @@ def _refine_settings(
 
 def _joint_path(cfg: Config, seam: Seam, ladder: LadderPath, sigma: float, spline) -> JointPath:
     """Build a JointPath of the free-angle spline whose Theta4, Theta5 unwrap continuously."""
+    obstacles = requirement_set(cfg).obstacles
 
     def path(reference_phi: Array, reference_theta45: Array) -> JointPath:
         return JointPath(
@@ -163,7 +163,7 @@ def _joint_path(cfg: Config, seam: Seam, ladder: LadderPath, sigma: float, splin
             free_angles=spline,
             reference_phi=reference_phi,
             reference_theta45=reference_theta45,
-            obstacles=obstacle_model(cfg),
+            obstacles=obstacles,
         )
 
     order = np.argsort(ladder.phi)

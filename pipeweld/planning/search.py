@@ -25,7 +25,6 @@ from numpy.typing import NDArray
 from pipeweld.config.job_config import Config
 from pipeweld.dynamics.planar_effort import effort_weights, planar_arm
 from pipeweld.exceptions import InfeasiblePath
-from pipeweld.geometry.clearance import obstacle_model
 from pipeweld.geometry.ik import ELBOW_SIGN
 from pipeweld.geometry.seam import Seam, seam_angles
 from pipeweld.planning.ladder import (
@@ -40,6 +39,9 @@ from pipeweld.planning.ladder import (
     unwrap_path,
 )
 from pipeweld.planning.nodes import NodeModel, Nodes, node_grid
+from pipeweld.planning.requirements.pipe_clearance import PipeClearance
+from pipeweld.planning.requirements.requirement_set import requirement_set
+from pipeweld.planning.requirements.singularity import ElbowSingularity
 from pipeweld.planning.window import refine_path, window_nodes
 
 Array = NDArray[np.float64]
@@ -82,12 +84,13 @@ def ladder_settings(cfg: Config) -> LadderSettings:
 
 def node_model(cfg: Config, sigma: float) -> NodeModel:
     """The node evaluation's model of ``cfg`` for elbow sign ``sigma``."""
+    reqs = requirement_set(cfg)
     return NodeModel(
         lengths=cfg.robot.lengths,
         arm=planar_arm(cfg),
-        obstacles=obstacle_model(cfg),
+        obstacles=reqs.obstacles,
         sigma=sigma,
-        min_elbow_sine=cfg.planner.min_elbow_sine,
+        requirements=reqs,
         column_height=cfg.pipe.centre_height,
     )
 
@@ -293,15 +296,16 @@ def candidates(ladder: Ladder) -> list[Candidate]:
 def _penalty(grid: BranchGrid, cfg: Config, rungs: int) -> F32:
     """Node penalty of the smoothness pass.
 
-    Near-singular elbows, and with the clearance objective poses closer than
-    ``planner.clearance_target`` to any obstacle.
+    Near-singular elbows (:attr:`ElbowSingularity.penalty_sine`), and with the clearance
+    objective poses closer than :attr:`PipeClearance.soft_target` to any obstacle.
     """
-    pl = cfg.planner
+    reqs = grid.model.requirements
     sine = np.abs(grid.nodes.elbow_sine).reshape(rungs, -1)
-    pen = np.maximum(2.0 * pl.min_elbow_sine - sine, 0.0) ** 2
-    if pl.objective == "clearance":
-        clear = grid.nodes.clearance.reshape(rungs, -1) + pl.clearance_margin
-        pen = pen + np.maximum(max(pl.clearance_target, pl.clearance_margin) - clear, 0.0) ** 2
+    pen = np.maximum(reqs.of(ElbowSingularity).penalty_sine - sine, 0.0) ** 2
+    if cfg.planner.objective == "clearance":
+        pipe = reqs.of(PipeClearance)
+        clear = grid.nodes.clearance.reshape(rungs, -1) + pipe.margin
+        pen = pen + np.maximum(pipe.soft_target - clear, 0.0) ** 2
     return (10.0 * pen).astype(np.float32)
 
 
@@ -329,12 +333,13 @@ def grid_path(cfg: Config, seam: Seam, ladder: Ladder, cand: Candidate) -> Ladde
     ok = (nodes.feasible & (nodes.winding == cand.winding)).reshape(rungs, -1)
     efforts = nodes.efforts.reshape(5, rungs, -1).astype(float)
     levels = [np.max(np.abs(efforts) * w[:, None, None], axis=0) for w in ladder.levels]
+    reqs = grid.model.requirements
     sine = np.abs(nodes.elbow_sine).reshape(rungs, -1)
-    pen = 10.0 * np.maximum(2.0 * cfg.planner.min_elbow_sine - sine, 0.0) ** 2
+    pen = 10.0 * np.maximum(reqs.of(ElbowSingularity).penalty_sine - sine, 0.0) ** 2
     if cfg.planner.objective == "clearance":
-        clear = nodes.clearance.reshape(rungs, -1) + cfg.planner.clearance_margin
-        target = max(cfg.planner.clearance_target, cfg.planner.clearance_margin)
-        pen = pen + 10.0 * np.maximum(target - clear, 0.0) ** 2
+        pipe = reqs.of(PipeClearance)
+        clear = nodes.clearance.reshape(rungs, -1) + pipe.margin
+        pen = pen + 10.0 * np.maximum(pipe.soft_target - clear, 0.0) ** 2
     weighted = np.max(np.abs(efforts) * ladder.weights[:, None, None], axis=0)
     return refine_path(
         win, ladder.phi, tuple(levels), weighted, pen, ok, window_settings(cfg, ladder), FINE_SLACK,

@@ -29,6 +29,8 @@ if TYPE_CHECKING:  # scipy loads when a path is fitted, not at import
     from scipy.interpolate import BSpline
 from pipeweld.geometry.kinematics import forward_kinematics, wrap_angle
 from pipeweld.geometry.seam import Seam, seam_points
+from pipeweld.planning.requirements.requirement import HingeSample
+from pipeweld.planning.requirements.requirement_set import RequirementSet
 
 Array = NDArray[np.float64]
 
@@ -185,13 +187,10 @@ class RefineSettings:
 
     Attributes:
         sigma: elbow sign.
-        obstacles: the pipe, the floor and the in-plane pairs with their margins.
+        requirements: the weld's requirements (their hinges) and the obstacles.
         column_height: top of the plinth column, q1 [m].
         clearance_target: clearance below which the soft barrier acts [m]; None: no soft
             barrier (the torque objective: the margins alone are the constraints).
-        plinth_margin: the column's margin [m].
-        max_joint_rate: largest |dq/dphi| of joints 2..6.
-        min_elbow_sine: smallest |sin theta5|.
         sample_spacing: seam-angle spacing of the penalty samples [rad].
         stiffness: weight of the hard hinges (margins, rate limit, singularity, effort cap).
         headroom: the hard hinges act from this fraction inside the rate limit and
@@ -205,12 +204,9 @@ class RefineSettings:
     """
 
     sigma: float
-    obstacles: ObstacleModel
+    requirements: RequirementSet
     column_height: float
     clearance_target: float | None
-    plinth_margin: float
-    max_joint_rate: float
-    min_elbow_sine: float
     sample_spacing: float
     arm: PlanarArm
     effort_caps: tuple[tuple[Array, float], ...]
@@ -243,22 +239,18 @@ def _residual_terms(
         [np.full(len(phi), seam.joint2_in_world[1]), relative_from_absolute(ik.link_angles)]
     )
     pose = forward_kinematics(q, lengths)
-    o = s.obstacles
-    clear = chain_clearance(pose.joint_positions_in_world, o, s.column_height)
-    obst = np.column_stack(
-        [clear.pipe_min, clear.floor_min, np.minimum(clear.plinth_min, 1e3),
-         np.minimum(clear.pair_slack_min, 1e3)]
+    clear = chain_clearance(pose.joint_positions_in_world, s.requirements.obstacles,
+                            s.column_height)
+    wind = chain_winding(pose.joint_positions_in_world, seam.centre_in_world)
+    j2 = seam.joint2_in_world - seam.centre_in_world
+    expected = phi - np.arctan2(j2[1], j2[0]) + 2.0 * np.pi * s.winding
+    sample = HingeSample(
+        joint_rate=rate, elbow_sine=ik.elbow_sine, reach=ik.valid, clearance=clear,
+        winding_error=wind - expected, stiffness=s.stiffness, headroom=s.headroom,
+        clearance_target=s.clearance_target,
     )  # fmt: skip
-    margins = np.array([o.pipe_margin, o.floor_margin, s.plinth_margin, 0.0])
+    hinges = s.requirements.hinges(sample)
     w = s.stiffness
-    hard = np.maximum(margins + 0.2 * s.headroom - obst, 0.0) * (10.0 * w)  # safety first
-    if s.clearance_target is None:
-        soft = np.zeros((len(phi), 1))
-    else:
-        soft = np.maximum(s.clearance_target - obst[:, :3], 0.0) / s.clearance_target
-    fast = np.maximum(np.abs(rate) - (1.0 - s.headroom) * s.max_joint_rate, 0.0) * w
-    sine = np.maximum(2.0 * s.min_elbow_sine - np.abs(ik.elbow_sine), 0.0) * w
-    sine = np.where(ik.valid, sine, w)
     heavy = np.zeros((len(phi), len(s.effort_caps)))
     if s.effort_caps:
         with np.errstate(invalid="ignore", over="ignore"):  # a singular elbow: inf rates
@@ -269,13 +261,7 @@ def _residual_terms(
         tau = np.where(np.isfinite(tau), tau, 1e6)
         for i, (weights, cap) in enumerate(s.effort_caps):
             heavy[:, i] = np.maximum(weighted_peak(tau, weights) - cap, 0.0) / cap * w
-    wind = chain_winding(pose.joint_positions_in_world, seam.centre_in_world)
-    j2 = seam.joint2_in_world - seam.centre_in_world
-    expected = phi - np.arctan2(j2[1], j2[0]) + 2.0 * np.pi * s.winding
-    tunnel = np.abs(wind - expected) * w
-    return np.column_stack(
-        [0.03 * rate, fast, soft, hard, sine[:, None], tunnel[:, None], heavy]
-    )
+    return np.column_stack([0.03 * rate, *hinges, heavy])
 
 
 def violated_coefficients(

@@ -14,9 +14,10 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from pipeweld.config.job_config import Config
-from pipeweld.geometry.clearance import obstacle_model
 from pipeweld.geometry.seam import seam_from_config, seam_points
 from pipeweld.planning.diagnosis import Diagnosis
+from pipeweld.planning.requirements.floor_clearance import FloorClearance
+from pipeweld.planning.requirements.requirement_set import requirement_set
 from pipeweld.plots.rendering import new_figure
 
 if TYPE_CHECKING:
@@ -36,13 +37,14 @@ def closest_poses_figure(cfg: Config, diagnosis: Diagnosis) -> Figure:
     ax.add_patch(Circle(centre, cfg.pipe.radius, color="0.75", zorder=1, label="pipe"))
     ax.add_patch(Circle(centre, cfg.seam_radius, fill=False, ls="--", lw=1.0, color="tab:red",
                         zorder=2, label="seam circle"))
-    half = obstacle_model(cfg).column_half_width
+    reqs = requirement_set(cfg)
+    half = reqs.obstacles.column_half_width
     in_plane = cfg.construction.column_in_plane
     ax.add_patch(Rectangle((-half, 0.0), 2.0 * half, cfg.pipe.centre_height,
                            color="0.25" if in_plane else "0.6", zorder=2,
                            label="column (in the arm plane)" if in_plane else "column (behind)"))
 
-    ax.axhline(cfg.planner.floor_margin, color="0.3", lw=0.8, ls=":", label="floor margin")
+    ax.axhline(reqs.of(FloorClearance).margin, color="0.3", lw=0.8, ls=":", label="floor margin")
     seam = seam_from_config(cfg)
     target = seam_points(seam, np.array([diagnosis.phi_shown]))
     p6, tip = target.joint6_position_in_world[0], target.tip_position_in_world[0]

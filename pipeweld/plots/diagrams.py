@@ -39,6 +39,8 @@ from numpy.typing import NDArray
 from pipeweld.config.job_config import Config
 from pipeweld.exceptions import ConfigError, OutputPathError
 from pipeweld.outputs.atomic import atomic_write_bytes
+from pipeweld.planning.requirements.pipe_clearance import PipeClearance
+from pipeweld.planning.requirements.requirement_set import requirement_set
 from pipeweld.plots.axes import (
     bare_x_ticks,
     fix_equal_aspect_ticks,
@@ -205,8 +207,8 @@ def clearance_figure(data: Any, cfg: Config) -> Figure:
     fig = new_figure(OVERVIEW_FIGSIZE)
     ax = fig.add_axes((0.09, 0.08, 0.88, 0.85))
     ax.plot(phi, c * 1e3, color="C0", lw=1.2, label="min clearance of links 2..5")
-    ax.axhline(cfg.planner.clearance_margin * 1e3, color="C3", ls="--",
-               label=f"margin {cfg.planner.clearance_margin * 1e3:.0f} mm")
+    margin = requirement_set(cfg).of(PipeClearance).margin
+    ax.axhline(margin * 1e3, color="C3", ls="--", label=f"margin {margin * 1e3:.0f} mm")
     ax.axhline(0.0, color="k", lw=0.8)
     ax.plot(phi[i], c[i] * 1e3, "o", color="C3",
             label=f"minimum {c[i] * 1e3:.1f} mm at {phi[i]:.1f} deg")

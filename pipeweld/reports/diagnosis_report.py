@@ -13,17 +13,11 @@ from typing import Any
 
 from pipeweld.planning.diagnosis import Diagnosis, SeamInterval
 from pipeweld.planning.fix_search import SettingFix
+from pipeweld.planning.requirements.requirement_set import REGISTRY
 
-#: What each binding constraint means, and the setting behind it.
+#: What each binding constraint means, and the setting behind it (each requirement's own).
 CONSTRAINT_TEXT = {
-    "reach": "reach: joint 6 beyond what links 2..5 can reach (or nearer than they fold)",
-    "singularity": "elbow singularity: |sin theta5| below planner.min_elbow_sine",
-    "pipe": "pipe: a link within planner.clearance_margin of the pipe",
-    "floor": "floor: the arm below planner.floor_margin",
-    "bodies": "column/bodies sharing a plane: closer than planner.plinth_margin, "
-    "link_margin or torch_margin",
-    "joint rate": "joint rate: |dq/dphi| above planner.max_joint_rate",
-    "joint limit": "joint limit: |q| above robot.joint_limit",
+    **{r.name: r.explanation for r in REGISTRY if r.explanation is not None},
     "continuity": "continuity: the feasible poses either side are not connected on the grid",
 }
 

@@ -3,9 +3,11 @@
 A weld is **feasible** when both parts hold:
 
 * it is *collision-free with the margins*: at every sample of the timed trajectory,
-  links 2..5 keep ``planner.clearance_margin`` from the pipe, the arm keeps
-  ``planner.floor_margin`` above the floor and links 3..6 keep ``planner.plinth_margin``
-  from the plinth column (when it is an obstacle). The planner guarantees this on its
+  links 2..5 keep their margin from the pipe, the arm its margin above the floor, the
+  bodies in the column's planes theirs from the plinth column (when it is an obstacle)
+  and the in-plane pairs theirs (the weld requirements' margins,
+  :meth:`pipeweld.planning.requirements.requirement_set.RequirementSet.sampled_margins`).
+  The planner guarantees this on its
   own grid, or refuses the seam (:class:`pipeweld.exceptions.InfeasiblePath`, exit 2);
   here it is checked again on the samples that trajectory.csv holds; and in 3-D, coal
   finds no contact between the workcell.urdf bodies at any sample and every pair keeps
@@ -28,6 +30,8 @@ from numpy.typing import NDArray
 
 from pipeweld.config.job_config import Config
 from pipeweld.motion.trajectory import WeldTrajectory
+from pipeweld.planning.requirements.requirement import SampledClearance
+from pipeweld.planning.requirements.requirement_set import requirement_set
 
 Array = NDArray[np.float64]
 
@@ -117,26 +121,17 @@ def _limit_reasons(traj: WeldTrajectory, joints: dict[str, dict[str, Any]]) -> l
 
 
 def _clearance_reasons(traj: WeldTrajectory, cfg: Config) -> list[dict[str, Any]]:
-    """The obstacle margins the sampled trajectory breaks (pipe, floor, plinth column)."""
-    pl = cfg.planner
-    checks = [("pipe_clearance", "links 2..5 to the pipe", traj.clearance,
-               pl.clearance_margin, "planner.clearance_margin")]
-    if traj.floor_clearance is not None:
-        checks.append(("floor_clearance", "the arm above the floor", traj.floor_clearance,
-                       pl.floor_margin, "planner.floor_margin"))
-    if traj.plinth_clearance is not None and cfg.construction.column_in_plane:
-        checks.append(("plinth_clearance", "the bodies in the column's plane to the column",
-                       traj.plinth_clearance, pl.plinth_margin, "planner.plinth_margin"))
-    if traj.pair_slack is not None and np.isfinite(traj.pair_slack).any():
-        checks.append(("body_pair_clearance", "bodies that share a plane, less their margin",
-                       traj.pair_slack, 0.0, "planner.link_margin, planner.torch_margin"))
+    """The obstacle margins the sampled trajectory breaks (pipe, floor, plinth column, pairs)."""
+    sampled = SampledClearance(traj.clearance, traj.floor_clearance, traj.plinth_clearance,
+                               traj.pair_slack)
     out: list[dict[str, Any]] = []
-    for check, what, values, margin, field in checks:
+    for m in requirement_set(cfg).sampled_margins(sampled):
+        values, margin = m.values, m.margin
         i = int(np.argmin(values))
         if not values[i] >= margin:  # argmin finds a NaN first; it breaks the margin
             out.append(_reason(
-                check, what, values[i], margin, traj.t[i], traj.phi[i],
-                f"clearance of {what} {values[i] * 1000.0:.4g} mm below {field} "
+                m.check, m.subject, values[i], margin, traj.t[i], traj.phi[i],
+                f"clearance of {m.subject} {values[i] * 1000.0:.4g} mm below {m.source} "
                 f"{margin * 1000.0:.4g} mm at t = {traj.t[i]:.4g} s",
             ))
     return out

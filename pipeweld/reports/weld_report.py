@@ -26,6 +26,9 @@ from pipeweld.geometry.kinematics import task_jacobian
 from pipeweld.motion.time_law import TimeLaw
 from pipeweld.motion.time_series import rms_in_time
 from pipeweld.motion.trajectory import WeldTrajectory
+from pipeweld.planning.requirements import pipe_clearance
+from pipeweld.planning.requirements.pipe_clearance import PipeClearance
+from pipeweld.planning.requirements.requirement_set import requirement_set
 from pipeweld.reports.feasibility import infeasibility_reasons, joint_position_limits
 
 Array = NDArray[np.float64]
@@ -132,7 +135,7 @@ def weld_summary(
         "min_clearance": float(traj.clearance[i_min]),
         "min_clearance_phi": float(traj.phi[i_min]),
         "min_clearance_time": float(traj.t[i_min]),
-        "clearance_margin": cfg.planner.clearance_margin,
+        pipe_clearance.FIELD: requirement_set(cfg).of(PipeClearance).margin,
         "min_floor_clearance": _min_or_none(traj.floor_clearance),
         "min_plinth_clearance": _min_or_none(traj.plinth_clearance),
         "max_tip_error": tip_error,
@@ -220,7 +223,7 @@ def report_sections(summary: dict[str, Any]) -> list[tuple[str, str]]:
             f"- minimum clearance of links 2..5: {s['min_clearance'] * 1000.0:.2f} mm "
             f"at seam angle {math.degrees(s['min_clearance_phi']):.1f} deg, "
             f"t = {s['min_clearance_time']:.1f} s "
-            f"(margin {s['clearance_margin'] * 1000.0:.0f} mm)",
+            f"(margin {s[pipe_clearance.FIELD] * 1000.0:.0f} mm)",
             f"- largest tip error: {s['max_tip_error']:.3g} m; "
             f"largest tool-angle error: {s['max_tool_angle_error']:.3g} rad",
             f"- plinth (q1) held at {s['plinth_height']:.4g} m",

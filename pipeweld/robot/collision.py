@@ -32,7 +32,6 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from pipeweld.config.job_config import Config
 from pipeweld.exceptions import ModelError
 from pipeweld.robot.batch_placements import batch_geometry_placements
 from pipeweld.robot.collision_bounds import (
@@ -41,7 +40,7 @@ from pipeweld.robot.collision_bounds import (
     shape_bound,
     world_bounds,
 )
-from pipeweld.robot.collision_pairs import BODIES, BODY_LINKS, PairSpec, collision_pairs
+from pipeweld.robot.collision_pairs import BODIES, BODY_LINKS, PairSpec
 
 if TYPE_CHECKING:
     import pinocchio as pin
@@ -77,16 +76,17 @@ class CollisionScene:
     missing: tuple[str, ...]
 
 
-def collision_scene(workcell_urdf: str, pairs: tuple[PairSpec, ...] | Config) -> CollisionScene:
+def collision_scene(workcell_urdf: str, pairs: tuple[PairSpec, ...]) -> CollisionScene:
     """Build the collision geometry of ``workcell_urdf`` for the body pairs ``pairs``.
 
     Args:
         workcell_urdf: URDF text with the links of :data:`BODY_LINKS`.
-        pairs: the pairs to check, or a configuration (its :func:`collision_pairs`).
+        pairs: the pairs to check (the weld's:
+            :func:`pipeweld.planning.requirements.requirement_set.workcell_pairs`).
     """
     import pinocchio as pin
 
-    specs = collision_pairs(pairs) if isinstance(pairs, Config) else pairs
+    specs = pairs
     model = pin.buildModelFromXML(workcell_urdf)
     geometry = pin.buildGeomFromUrdfString(model, workcell_urdf, pin.GeometryType.COLLISION)
     by_body: dict[str, list[int]] = {}
@@ -430,12 +430,13 @@ def distance_table(scene: CollisionScene, q: ArrayLike) -> Array:
 
 
 def workcell_collision_check(
-    cfg: Config, workcell_urdf: str, q: ArrayLike, t: ArrayLike, phi: ArrayLike
+    pairs: tuple[PairSpec, ...], workcell_urdf: str, q: ArrayLike, t: ArrayLike, phi: ArrayLike
 ) -> CollisionCheck:
-    """The weld job's 3-D check: every pair of :func:`collision_pairs` of ``cfg`` over ``q``.
+    """The weld job's 3-D check: every pair of ``pairs`` over ``q``.
 
     Args:
-        cfg: the configuration (margins, construction).
+        pairs: the pairs to check with their margins
+            (:func:`pipeweld.planning.requirements.requirement_set.workcell_pairs`).
         workcell_urdf: the workcell URDF text (as workcell.urdf).
         q: (N, 6) joint positions [m, rad].
         t: (N,) times [s].
@@ -445,7 +446,7 @@ def workcell_collision_check(
         ModelError: when the URDF has no collision geometry for a link 2..6 or the pipe
             (a missing torch or floor is listed in the result's ``missing``).
     """
-    scene = collision_scene(workcell_urdf, cfg)
+    scene = collision_scene(workcell_urdf, pairs)
     absent = [b for b in scene.missing if b.startswith("link") or b == "pipe"]
     if absent:
         raise ModelError(f"workcell URDF has no collision geometry for {', '.join(absent)}")

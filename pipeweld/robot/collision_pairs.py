@@ -8,13 +8,9 @@ standing on the floor, and the pipe and floor, which do not move.
 
 Each pair's margin is a body-surface distance (what coal measures):
 
-* with the pipe: ``planner.clearance_margin``, or ``planner.torch_margin`` for the torch;
-* with the floor: ``planner.floor_margin``;
-* two arm bodies that share a plane (:attr:`ArmLayout.in_plane_pairs`): the column and a
-  link ``planner.plinth_margin``, the column and the torch the larger of
-  ``planner.plinth_margin`` and ``planner.torch_margin`` (the planner's own rule,
-  :func:`~pipeweld.geometry.construction.in_plane_margin`), the torch and a link
-  ``planner.torch_margin``, two links ``planner.link_margin``;
+* with the pipe, with the floor, and between two arm bodies that share a plane
+  (:attr:`ArmLayout.in_plane_pairs`): the margin the caller gives for the pair, the
+  weld requirements' (:func:`pipeweld.planning.requirements.requirement_set.workcell_pairs`);
 * two arm bodies in different layers: ``construction.gap``, the axial gap between
   neighbouring layers, or the axial clearance the layout leaves between the two bodies
   when that is smaller (a torch wider than a layer); a distance below it means a body is
@@ -23,6 +19,7 @@ Each pair's margin is a body-surface distance (what coal measures):
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from pipeweld.config.job_config import Config
@@ -31,8 +28,11 @@ from pipeweld.geometry.construction import (
     JOINED,
     ArmLayout,
     arm_layout,
-    in_plane_margin,
 )
+
+#: The margin [m] of two bodies that share a plane (or of a body and the pipe or the
+#: floor), and the config key(s) it comes from.
+PairMargin = Callable[[str, str], tuple[float, str]]
 
 #: The checked bodies, in report order.
 BODIES = (*ARM_BODIES, "pipe", "floor")
@@ -68,35 +68,41 @@ def _axial_clearance(layout: ArmLayout, a: str, b: str) -> float:
     return abs(ea.y_centre - eb.y_centre) - ea.half_depth - eb.half_depth
 
 
-def _arm_margin(cfg: Config, layout: ArmLayout, a: str, b: str) -> tuple[float, str, bool]:
-    """Margin [m], its source and in-plane flag for two arm bodies (a before b)."""
-    if (a, b) not in layout.in_plane_pairs:
-        gap, axial = cfg.construction.gap, _axial_clearance(layout, a, b)
-        if axial < gap:
-            return axial, "axial clearance of the layers (< construction.gap)", False
-        return gap, "construction.gap (different layers)", False
-    margin, source = in_plane_margin(cfg, a, b)
-    return margin, source, True
+def _layer_margin(cfg: Config, layout: ArmLayout, a: str, b: str) -> tuple[float, str]:
+    """Margin [m] and its source for two arm bodies in different layers (a before b)."""
+    gap, axial = cfg.construction.gap, _axial_clearance(layout, a, b)
+    if axial < gap:
+        return axial, "axial clearance of the layers (< construction.gap)"
+    return gap, "construction.gap (different layers)"
 
 
-def pair_spec(cfg: Config, layout: ArmLayout, a: str, b: str) -> PairSpec:
-    """The :class:`PairSpec` of bodies ``a`` and ``b`` (a before b in :data:`BODIES`)."""
-    pl = cfg.planner
-    if b == "floor":
-        return PairSpec(a, b, pl.floor_margin, "planner.floor_margin", True)
-    if b == "pipe":
-        if a == "torch":
-            return PairSpec(a, b, pl.torch_margin, "planner.torch_margin", True)
-        return PairSpec(a, b, pl.clearance_margin, "planner.clearance_margin", True)
-    margin, source, in_plane = _arm_margin(cfg, layout, a, b)
-    return PairSpec(a, b, margin, source, in_plane)
+def pair_spec(cfg: Config, layout: ArmLayout, a: str, b: str, margin_of: PairMargin) -> PairSpec:
+    """The :class:`PairSpec` of bodies ``a`` and ``b`` (a before b in :data:`BODIES`).
+
+    Args:
+        cfg: the configuration (construction).
+        layout: its arm layout.
+        a: first body.
+        b: second body.
+        margin_of: the margin of a pair in one plane or with the pipe or the floor.
+    """
+    if b in ("pipe", "floor") or (a, b) in layout.in_plane_pairs:
+        margin, source = margin_of(a, b)
+        return PairSpec(a, b, margin, source, True)
+    margin, source = _layer_margin(cfg, layout, a, b)
+    return PairSpec(a, b, margin, source, False)
 
 
-def collision_pairs(cfg: Config) -> tuple[PairSpec, ...]:
-    """Every checked pair of :data:`BODIES` with its margin, in :data:`BODIES` order."""
+def collision_pairs(cfg: Config, margin_of: PairMargin) -> tuple[PairSpec, ...]:
+    """Every checked pair of :data:`BODIES` with its margin, in :data:`BODIES` order.
+
+    Args:
+        cfg: the configuration (construction).
+        margin_of: the margin of a pair in one plane or with the pipe or the floor.
+    """
     layout = arm_layout(cfg)
     return tuple(
-        pair_spec(cfg, layout, a, b)
+        pair_spec(cfg, layout, a, b, margin_of)
         for i, a in enumerate(BODIES)
         for b in BODIES[i + 1:]
         if (a, b) not in UNCHECKED

@@ -44,6 +44,7 @@ from pipeweld.outputs.location import check_output_dir, make_parents, remove_emp
 from pipeweld.outputs.text_formats import csv_text, json_text, yaml_text
 from pipeweld.planning.diagnosis import Diagnosis
 from pipeweld.planning.planner import plan_weld_path
+from pipeweld.planning.requirements.requirement_set import workcell_pairs
 from pipeweld.planning.torque_bound import torque_bound
 from pipeweld.plots.closest_poses import closest_poses_figure
 from pipeweld.plots.diagrams import diagram_tasks, structure_task
@@ -241,8 +242,8 @@ def run_weld(
         if pool is not None:  # the workers render while this process goes on
             run.stage("diagram tasks", pool.submit_all, diagram_tasks(traj, cfg))
         collision = run.stage(
-            "3-D collision check", workcell_collision_check, cfg, workcell, traj.q, traj.t,
-            traj.phi,
+            "3-D collision check", workcell_collision_check, workcell_pairs(cfg), workcell,
+            traj.q, traj.t, traj.phi,
         )
 
         motors = run.stage("motor sizing", size_motors, traj, cfg)

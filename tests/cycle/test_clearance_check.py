@@ -9,10 +9,10 @@ from pipeweld.cycle.clearance_check import check_phase, check_times, torch_clear
 from pipeweld.cycle.moves import Dwell
 from pipeweld.cycle.plan import Phase, cycle_limits, plan_cycle
 from pipeweld.exceptions import CycleCollision
-from pipeweld.geometry.clearance import obstacle_model
 from pipeweld.geometry.kinematics import forward_kinematics
 from pipeweld.motion.repositioning import time_optimal_move
 from pipeweld.motion.time_law import time_law_from_config
+from pipeweld.planning.requirements.requirement_set import requirement_set
 
 
 @pytest.fixture(scope="module")
@@ -32,7 +32,7 @@ def test_no_arm_point_moves_more_than_the_spacing_between_checked_samples(cycle,
 
 
 def test_the_torch_is_at_the_standoff_on_the_seam_and_farther_when_lifted(cycle, paper_cfg):
-    model = obstacle_model(paper_cfg)
+    model = requirement_set(paper_cfg).obstacles
     for name, want in (("pre_flow", paper_cfg.weld.standoff),
                        ("unwind", paper_cfg.weld.standoff + paper_cfg.cycle.lift)):
         q = cycle.phase(name).motion.states(np.array([0.0])).q

@@ -82,7 +82,7 @@ def _obstacles(centre, radius, column, half_width=0.0):
     return ObstacleModel(
         pipe_centre=np.asarray(centre, dtype=float), pipe_radius=radius, half_width=half_width,
         column_half_width=half_width, torch_radius=0.0, torch_span=(0.0, 0.0), pairs=pairs,
-        pair_margins=np.zeros(len(pairs)), pipe_margin=0.0, floor_margin=0.0,
+        pair_margins=np.zeros(len(pairs)),
     )  # fmt: skip
 
 

@@ -64,7 +64,7 @@ def test_torch_span_and_link6_length():
 
 def test_surface_clearances_subtract_the_half_widths_by_hand():
     cfg = Config().replace(**{"construction.kind": "coplanar"})
-    model = obstacle_model(cfg)
+    model = obstacle_model(cfg, lambda a, b: 0.0)  # the margins play no part here
     w = cfg.robot.width / 2
     # A straight chain along x at z = 1 (well above the floor), far from the pipe.
     pts = np.array([[0.0, 1.0], [3.22, 1.0], [6.21, 1.0], [8.97, 1.0], [11.5, 1.0], [13.8, 1.0]])

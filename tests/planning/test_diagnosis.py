@@ -17,8 +17,8 @@ from pipeweld.config.job_config import Config
 from pipeweld.exceptions import InfeasiblePath
 from pipeweld.planning.binding import RungCounts, binding_constraint
 from pipeweld.planning.diagnosis import Diagnosis, diagnose
-from pipeweld.planning.nodes import CONSTRAINTS
 from pipeweld.planning.planner import plan_weld_path
+from pipeweld.planning.requirements.requirement_set import NODE_CONSTRAINTS
 
 pytestmark = pytest.mark.slow
 
@@ -181,9 +181,9 @@ def test_closest_poses_are_chains_of_the_link_lengths(too_far):
 
 def test_binding_constraint_single_and_pair():
     phi = np.zeros(3)
-    zero = {k: np.zeros(3, dtype=np.int64) for k in CONSTRAINTS}
+    zero = {k: np.zeros(3, dtype=np.int64) for k in NODE_CONSTRAINTS}
     pairs = {f"{a}+{b}": np.zeros(3, dtype=np.int64)
-             for i, a in enumerate(CONSTRAINTS) for b in CONSTRAINTS[i + 1:]}
+             for i, a in enumerate(NODE_CONSTRAINTS) for b in NODE_CONSTRAINTS[i + 1:]}
     rungs = np.array([1, 2])
     single = dict(zero, pipe=np.array([0, 4, 1]), floor=np.array([9, 0, 2]))
     counts = RungCounts(phi, np.zeros(3, dtype=np.int64), {**single, **pairs})

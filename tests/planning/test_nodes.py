@@ -7,11 +7,12 @@ import pytest
 
 from pipeweld.config.loading import load_config
 from pipeweld.dynamics.planar_effort import gravity_efforts, planar_arm
-from pipeweld.geometry.clearance import chain_clearance, obstacle_model
+from pipeweld.geometry.clearance import chain_clearance
 from pipeweld.geometry.ik import relative_from_absolute
 from pipeweld.geometry.kinematics import forward_kinematics
 from pipeweld.geometry.seam import seam_angles, seam_from_config, seam_points
 from pipeweld.planning.nodes import grid_angles, node_grid
+from pipeweld.planning.requirements.requirement_set import requirement_set
 from pipeweld.planning.search import node_model
 
 
@@ -47,7 +48,7 @@ def test_nodes_agree_with_forward_kinematics(overrides):
     tau = gravity_efforts(planar_arm(cfg), pts[..., 0])
     np.testing.assert_allclose(nodes.efforts[:, r, i, j].T[reach], tau[reach], rtol=2e-6, atol=2e-4)
     # Clearances: every constraint of a node is the arm's own surface clearance.
-    cl = chain_clearance(pts, obstacle_model(cfg), cfg.pipe.centre_height)
+    cl = chain_clearance(pts, requirement_set(cfg).obstacles, cfg.pipe.centre_height)
     pl = cfg.planner
     def same(name, expected):
         np.testing.assert_array_equal(nodes.passes[name][r, i, j][reach], expected[reach])

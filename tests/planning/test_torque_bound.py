@@ -7,10 +7,11 @@ import pytest
 
 from pipeweld.config.loading import load_config
 from pipeweld.dynamics.planar_effort import gravity_efforts, planar_arm
-from pipeweld.geometry.clearance import chain_clearance, obstacle_model
+from pipeweld.geometry.clearance import chain_clearance
 from pipeweld.geometry.ik import ELBOW_SIGN, arm_ik, relative_from_absolute
 from pipeweld.geometry.kinematics import forward_kinematics
 from pipeweld.geometry.seam import seam_from_config, seam_points
+from pipeweld.planning.requirements.requirement_set import requirement_set
 from pipeweld.planning.search import build_ladder
 from pipeweld.planning.torque_bound import torque_bound
 
@@ -35,7 +36,7 @@ def _brute_force_min_tau(cfg, phi: float, step_deg: float) -> np.ndarray:
         q = np.column_stack([np.full(t2.size, cfg.pipe.centre_height),
                              relative_from_absolute(ik.link_angles)])  # fmt: skip
         joints = forward_kinematics(q, cfg.robot.lengths).joint_positions_in_world
-        cl = chain_clearance(joints, obstacle_model(cfg), cfg.pipe.centre_height)
+        cl = chain_clearance(joints, requirement_set(cfg).obstacles, cfg.pipe.centre_height)
         ok = (
             ik.valid
             & (np.abs(ik.elbow_sine) >= pl.min_elbow_sine)

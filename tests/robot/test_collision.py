@@ -14,9 +14,10 @@ import pytest
 
 from pipeweld.config.job_config import Config
 from pipeweld.exceptions import ModelError
-from pipeweld.geometry.clearance import chain_clearance, obstacle_model, pipe_distance
+from pipeweld.geometry.clearance import chain_clearance, pipe_distance
 from pipeweld.geometry.construction import arm_layout
 from pipeweld.geometry.kinematics import forward_kinematics
+from pipeweld.planning.requirements.requirement_set import requirement_set, workcell_pairs
 from pipeweld.robot.batch_placements import batch_geometry_placements
 from pipeweld.robot.collision import (
     CollisionScene,
@@ -27,7 +28,7 @@ from pipeweld.robot.collision import (
     workcell_collision_check,
 )
 from pipeweld.robot.collision_bounds import segment_distance_3d
-from pipeweld.robot.collision_pairs import UNCHECKED, PairSpec, collision_pairs
+from pipeweld.robot.collision_pairs import UNCHECKED, PairSpec
 from pipeweld.robot.description import render_workcell_urdf
 
 # A hand-made scene: "link2", a box (half sizes A, B, C) on a slider along z and a
@@ -151,7 +152,7 @@ def test_segment_distance_matches_brute_force_including_parallel_segments():
 
 @pytest.fixture(scope="module")
 def paper_scene(paper_cfg: Config) -> CollisionScene:
-    return collision_scene(render_workcell_urdf(paper_cfg), paper_cfg)
+    return collision_scene(render_workcell_urdf(paper_cfg), workcell_pairs(paper_cfg))
 
 
 @pytest.fixture(scope="module")
@@ -160,7 +161,7 @@ def paper_q(paper_weld) -> np.ndarray:
 
 
 def test_the_pairs_are_every_unjoined_pair_with_the_configured_margins(paper_cfg):
-    specs = collision_pairs(paper_cfg)
+    specs = workcell_pairs(paper_cfg)
     names = [(p.a, p.b) for p in specs]
     assert len(names) == len(set(names)) == math.comb(9, 2) - len(UNCHECKED) == 28
     assert not set(names) & UNCHECKED
@@ -177,7 +178,7 @@ def test_the_pairs_are_every_unjoined_pair_with_the_configured_margins(paper_cfg
             ea, eb = layout.body(a), layout.body(b)
             axial = abs(ea.y_centre - eb.y_centre) - ea.half_depth - eb.half_depth
             assert p.margin == pytest.approx(min(paper_cfg.construction.gap, axial))
-    coplanar = collision_pairs(paper_cfg.replace(**{"construction.kind": "coplanar"}))
+    coplanar = workcell_pairs(paper_cfg.replace(**{"construction.kind": "coplanar"}))
     for p in coplanar:
         if p.a.startswith("link") and p.b.startswith("link"):
             assert p.in_plane and p.margin == pl.link_margin
@@ -218,13 +219,13 @@ def test_coal_agrees_with_the_planners_2d_clearances_within_the_half_widths(pape
     (centre lines less both half-widths) <= coal, and coal <= the centre-line distance
     for the column, which spans every layer."""
     q = paper_plan.q
-    scene = collision_scene(render_workcell_urdf(paper_cfg), paper_cfg)
+    scene = collision_scene(render_workcell_urdf(paper_cfg), workcell_pairs(paper_cfg))
     table = distance_table(scene, q)
     column = {(p.a, p.b): k for k, p in enumerate(scene.pairs)}
     pts = forward_kinematics(q, paper_cfg.robot.link_lengths).joint_positions_in_world
     centre = np.array([paper_cfg.pipe.distance, paper_cfg.pipe.centre_height])
     half = 0.5 * paper_cfg.robot.width
-    model = obstacle_model(paper_cfg)
+    model = requirement_set(paper_cfg).obstacles
     plane = chain_clearance(pts, model, q[:, 0])
     for k in range(2, 6):
         line = pipe_distance(pts[:, k - 2], pts[:, k - 1], centre, paper_cfg.pipe.radius)
@@ -251,7 +252,7 @@ def test_a_workcell_without_an_arm_link_is_refused(paper_cfg):
     urdf = urdf.replace('<child link="link3"/>', '<child link="bar3"/>').replace(
         '<parent link="link3"/>', '<parent link="bar3"/>')
     with pytest.raises(ModelError, match="link3"):
-        workcell_collision_check(paper_cfg, urdf, np.zeros((1, 6)), [0.0], [0.0])
+        workcell_collision_check(workcell_pairs(paper_cfg), urdf, np.zeros((1, 6)), [0.0], [0.0])
 
 
 def test_a_failed_coal_distance_is_retried_and_otherwise_refused(monkeypatch):

@@ -15,6 +15,7 @@ import pytest
 
 from pipeweld.config.loading import load_config
 from pipeweld.outputs.text_formats import read_csv_columns
+from pipeweld.planning.requirements.requirement_set import workcell_pairs
 from pipeweld.reports.collision_report import HEADING
 from pipeweld.robot.collision import MARGIN_TOLERANCE, collision_scene, distance_table
 from pipeweld.weld.weld_job import run_weld, write_weld_outputs
@@ -34,7 +35,7 @@ def test_paper_weld_has_no_contact_and_keeps_every_margin_in_3d(paper_outputs):
     and every distance >= its configured margin, every body of the workcell checked."""
     out = paper_outputs
     cfg = load_config(out / "config.yaml")
-    scene = collision_scene((out / "workcell.urdf").read_text(), cfg)
+    scene = collision_scene((out / "workcell.urdf").read_text(), workcell_pairs(cfg))
     cols = read_csv_columns(out / "trajectory.csv")
     q = np.column_stack([cols[f"q{j}"] for j in range(1, 7)])
     table = distance_table(scene, q)

@@ -1,0 +1,53 @@
+"""Torch clearance: the torch body ``planner.torch_margin`` from the pipe and its plane's links.
+
+On the seam the electrode is at ``weld.standoff`` from the pipe and the nozzle
+``torch.stickout`` behind it; away from the seam (the cycle's moves) link 6, the torch
+and the electrode keep at least that (:attr:`TorchClearance.seam_clearance`, to
+:attr:`TorchClearance.tolerance`). The torch's margin is the 3-D check's margin of the
+torch and the pipe, and of each in-plane pair that holds the torch.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import ClassVar
+
+from pipeweld.config.job_config import Config
+from pipeweld.planning.requirements.requirement import Check, CycleSample, Requirement, at_least
+
+#: The margin's config key.
+KEY = "planner.torch_margin"
+
+
+@dataclass(frozen=True)
+class TorchClearance(Requirement):
+    """The torch clear of the pipe and of the links in its plane.
+
+    Attributes:
+        margin: ``planner.torch_margin`` [m].
+        seam_clearance: the least clearance of the torch to the pipe on the seam [m].
+    """
+
+    name: ClassVar[str] = "torch"
+    keys: ClassVar[tuple[str, ...]] = (KEY, "weld.standoff", "torch.stickout", "torch.radius")
+    #: Tolerance of the standoff check [m] (the weld holds it exactly).
+    tolerance: ClassVar[float] = 1e-6
+
+    margin: float
+    seam_clearance: float
+
+    @classmethod
+    def from_config(cls, cfg: Config) -> TorchClearance:
+        """The margin and the weld pose's own clearance: the electrode at the standoff."""
+        w, t = cfg.weld, cfg.torch
+        return cls(cfg.planner.torch_margin, min(w.standoff, w.standoff + t.stickout - t.radius))
+
+    def pair_margin(self, a: str, b: str) -> tuple[float, str] | None:
+        """The torch's margin to the pipe and to the arm bodies in its plane."""
+        return (self.margin, KEY) if "torch" in (a, b) and b != "floor" else None
+
+    def cycle_checks(self, c: CycleSample) -> list[Check]:
+        """Link 6 and the torch no closer to the pipe than on the seam."""
+        least = self.seam_clearance
+        return [at_least("link 6 or the torch closer to the pipe than on the seam", c.torch,
+                         least - self.tolerance, f">= {least:.6g} m, as in the weld")]
