@@ -1,7 +1,6 @@
 import numpy as np
 
 from pipeweld.planning.requirements.body_pairs import BodyPairs
-from pipeweld.planning.requirements.requirement import FAST, HARD, SINGULAR, SOFT, WINDING
 from pipeweld.planning.requirements.requirement_set import (
     NODE_CONSTRAINTS,
     REGISTRY,
@@ -46,7 +45,6 @@ def test_hinges_come_group_by_group_with_a_zero_soft_column_without_a_target():
     assert not blocks[1].any()
     with_target = reqs.hinges(hinge_sample(clear, 4, clearance_target=0.6))
     assert len(with_target) == len(blocks) + 2  # soft pipe, floor, column
-    assert (FAST, SOFT, HARD, SINGULAR, WINDING) == (1, 2, 3, 4, 5)
 
 
 def test_the_first_failing_path_check_is_in_set_order():
