@@ -13,6 +13,7 @@ __all__ = [
     "nodes",
     "path_checks",
     "planner",
+    "requirements",
     "search",
     "smoothing",
     "torque_bound",

@@ -22,7 +22,8 @@ from numpy.typing import NDArray
 from pipeweld.config.job_config import Config
 from pipeweld.geometry.seam import Seam
 from pipeweld.planning.ladder import bottleneck, edge_routes
-from pipeweld.planning.requirements.requirement_set import NODE_CONSTRAINTS
+from pipeweld.planning.requirements.joint_rate import JointRate
+from pipeweld.planning.requirements.requirement_set import NODE_CONSTRAINTS, requirement_set
 from pipeweld.planning.search import COARSE_RATE, BranchGrid, Ladder, build_ladder, candidates
 
 #: Relative resolution of the joint rate needed.
@@ -127,7 +128,7 @@ def continuity_failure(cfg: Config, seam: Seam) -> ContinuityFailure | None:
     phi = ladder.phi
     reached, dead = float(phi[max(died - 1, 0)]), float(phi[died])
     if _any_path(ladder, [None] * len(ladder.branches)):
-        rate = needed_joint_rate(ladder, cfg.planner.max_joint_rate)
+        rate = needed_joint_rate(ladder, requirement_set(cfg).of(JointRate).limit)
         return ContinuityFailure(reached, dead, True, rate, None)
     for c in NODE_CONSTRAINTS:
         if any(

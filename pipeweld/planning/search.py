@@ -39,6 +39,7 @@ from pipeweld.planning.ladder import (
     unwrap_path,
 )
 from pipeweld.planning.nodes import NodeModel, Nodes, node_grid
+from pipeweld.planning.requirements.joint_rate import JointRate
 from pipeweld.planning.requirements.pipe_clearance import PipeClearance
 from pipeweld.planning.requirements.requirement_set import requirement_set
 from pipeweld.planning.requirements.singularity import ElbowSingularity
@@ -70,14 +71,14 @@ def grid_count(cfg: Config) -> int:
 
 
 def ladder_settings(cfg: Config) -> LadderSettings:
-    """The search's settings from ``cfg.planner``."""
-    pl = cfg.planner
+    """The search's settings from ``cfg.planner`` and the joint-rate requirement."""
+    limit = requirement_set(cfg).of(JointRate).limit
     h = RUNG_STEPS * 2.0 * math.pi / grid_count(cfg)  # the rung spacing [rad]
     return LadderSettings(
         grid_count=grid_count(cfg),
         reach=2,
-        max_step=COARSE_RATE * pl.max_joint_rate * h,
-        soft_step=0.8 * pl.max_joint_rate * h,
+        max_step=COARSE_RATE * limit * h,
+        soft_step=0.8 * limit * h,
         step_weight=10.0,
     )
 
@@ -350,7 +351,7 @@ def grid_path(cfg: Config, seam: Seam, ladder: Ladder, cand: Candidate) -> Ladde
 def window_settings(cfg: Config, ladder: Ladder) -> LadderSettings:
     """The window search's settings: the joint-rate limit hard (its fine grid resolves it)."""
     dphi = abs(float(ladder.phi[1] - ladder.phi[0]))
-    rate = cfg.planner.max_joint_rate * dphi
+    rate = requirement_set(cfg).of(JointRate).limit * dphi
     return dataclasses.replace(
         ladder.settings,
         max_step=WINDOW_MAX_RATE * rate,

@@ -13,6 +13,7 @@ from typing import Any
 
 from pipeweld.planning.diagnosis import Diagnosis, SeamInterval
 from pipeweld.planning.fix_search import SettingFix
+from pipeweld.planning.requirements import joint_rate
 from pipeweld.planning.requirements.requirement_set import REGISTRY
 
 #: What each binding constraint means, and the setting behind it (each requirement's own).
@@ -85,7 +86,7 @@ def summary_lines(d: Diagnosis) -> list[str]:
     first = f"{d.kind} at {where}; binding: {binding_text(iv)}"
     fixes = []
     if d.continuity is not None and d.continuity.needed_rate is not None:
-        fixes.append(f"planner.max_joint_rate >= {d.continuity.needed_rate:.4g}")
+        fixes.append(f"{joint_rate.KEY} >= {d.continuity.needed_rate:.4g}")
     best = d.best_fix
     if best is not None:
         fixes.append(fix_text(best))
@@ -113,7 +114,7 @@ def diagnosis_markdown(d: Diagnosis, name: str) -> str:
                   f"{_deg(c.phi_reached)} (last rung reached) and {_deg(c.phi_died)}."]
         if c.rate_binds and c.needed_rate is not None:
             lines.append(f"With the joint-rate limit lifted, paths exist: the rate binds. "
-                         f"The grid has a path from planner.max_joint_rate = "
+                         f"The grid has a path from {joint_rate.KEY} = "
                          f"{c.needed_rate:.4g} rad/rad.")
         else:
             lines.append(f"Lifting the joint-rate limit does not help; removing "

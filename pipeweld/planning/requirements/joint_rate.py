@@ -1,8 +1,9 @@
 """The joint rate: |dq/dphi| of joints 2..6 along the seam at most ``planner.max_joint_rate``.
 
 The smoother's hinge acts from ``(1 - headroom)`` of the limit; the path check measures
-the rate by finite steps on its fine grid. (The ladder search's edges resolve the limit
-on its grid: :data:`pipeweld.planning.search.COARSE_RATE`.)
+the rate by finite steps on its fine grid. The ladder search's edges take the limit from
+here and resolve it on their grids (:data:`pipeweld.planning.search.COARSE_RATE`,
+:data:`pipeweld.planning.search.WINDOW_RATE`).
 """
 
 from __future__ import annotations
