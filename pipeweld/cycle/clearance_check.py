@@ -23,15 +23,11 @@ from numpy.typing import NDArray
 from pipeweld.config.job_config import Config
 from pipeweld.cycle.plan import CyclePlan, Phase
 from pipeweld.exceptions import CycleCollision
-from pipeweld.geometry.clearance import (
-    ObstacleModel,
-    body_segments,
-    chain_clearance,
-    pipe_distance,
-)
+from pipeweld.geometry.clearance import chain_clearance
 from pipeweld.geometry.kinematics import forward_kinematics
 from pipeweld.planning.requirements.requirement import CycleSample
 from pipeweld.planning.requirements.requirement_set import requirement_set
+from pipeweld.planning.requirements.torch_clearance import torch_pipe_clearance
 
 Array = NDArray[np.float64]
 
@@ -73,21 +69,6 @@ def check_times(phase: Phase, cfg: Config) -> Array:
     return np.interp(np.linspace(0.0, travel[-1], 2 * count), travel, t)
 
 
-def torch_clearance(pts: Array, model: ObstacleModel) -> Array:
-    """(N,) least surface distance [m] of the electrode, the torch body and link 6 to the pipe.
-
-    Args:
-        pts: (N, 6, 2) joints 2..6 and the tip (forward kinematics).
-        model: the obstacles (the torch's span and radius, link 6's half-width).
-    """
-    seg = body_segments([pts[:, k] for k in range(6)], model.torch_span)
-    c, radius = model.pipe_centre, model.pipe_radius
-    electrode = np.hypot(*(pts[:, 5] - c).T) - radius
-    body = pipe_distance(*seg["torch"], c, radius) - model.torch_radius
-    link6 = pipe_distance(*seg["link6"], c, radius) - model.half_width
-    return np.minimum(electrode, np.minimum(body, link6))
-
-
 def check_phase(phase: Phase, cfg: Config) -> PhaseClearance:
     """Check one phase densely; raise CycleCollision at the first failing sample."""
     t = check_times(phase, cfg)
@@ -96,7 +77,7 @@ def check_phase(phase: Phase, cfg: Config) -> PhaseClearance:
     model = reqs.obstacles
     pts = forward_kinematics(q, cfg.robot.lengths).joint_positions_in_world
     clear = chain_clearance(pts, model, q[:, 0])
-    torch = torch_clearance(pts, model)
+    torch = torch_pipe_clearance(pts, model)
     for check in reqs.cycle_checks(CycleSample(q, clear, torch)):
         bad = ~check.ok
         if bad.any():

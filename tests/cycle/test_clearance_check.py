@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from pipeweld.cycle.clearance_check import check_phase, check_times, torch_clearance
+from pipeweld.cycle.clearance_check import check_phase, check_times
 from pipeweld.cycle.moves import Dwell
 from pipeweld.cycle.plan import Phase, cycle_limits, plan_cycle
 from pipeweld.exceptions import CycleCollision
@@ -13,6 +13,7 @@ from pipeweld.geometry.kinematics import forward_kinematics
 from pipeweld.motion.repositioning import time_optimal_move
 from pipeweld.motion.time_law import time_law_from_config
 from pipeweld.planning.requirements.requirement_set import requirement_set
+from pipeweld.planning.requirements.torch_clearance import torch_pipe_clearance
 
 
 @pytest.fixture(scope="module")
@@ -38,7 +39,7 @@ def test_the_torch_is_at_the_standoff_on_the_seam_and_farther_when_lifted(cycle,
         q = cycle.phase(name).motion.states(np.array([0.0])).q
         pts = forward_kinematics(q, paper_cfg.robot.lengths).joint_positions_in_world
         # electrode first: the torch body is stickout - radius = 0 m farther on the paper's
-        np.testing.assert_allclose(torch_clearance(pts, model), want, rtol=0, atol=1e-9)
+        np.testing.assert_allclose(torch_pipe_clearance(pts, model), want, rtol=0, atol=1e-9)
 
 
 def test_every_phase_of_the_paper_cycle_is_clear(cycle, paper_cfg):

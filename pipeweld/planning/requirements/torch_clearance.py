@@ -2,9 +2,10 @@
 
 On the seam the electrode is at ``weld.standoff`` from the pipe and the nozzle
 ``torch.stickout`` behind it; away from the seam (the cycle's moves) link 6, the torch
-and the electrode keep at least that (:attr:`TorchClearance.seam_clearance`, to
-:attr:`TorchClearance.tolerance`). The torch's margin is the 3-D check's margin of the
-torch and the pipe, and of each in-plane pair that holds the torch.
+and the electrode keep at least that (:func:`torch_pipe_clearance` against
+:attr:`TorchClearance.seam_clearance`, to :attr:`TorchClearance.tolerance`). The torch's
+margin is the 3-D check's margin of the torch and the pipe, and of each in-plane pair
+that holds the torch.
 """
 
 from __future__ import annotations
@@ -12,11 +13,35 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import ClassVar
 
+import numpy as np
+
 from pipeweld.config.job_config import Config
-from pipeweld.planning.requirements.requirement import Check, CycleSample, Requirement, at_least
+from pipeweld.geometry.clearance import ObstacleModel, body_segments, pipe_distance
+from pipeweld.planning.requirements.requirement import (
+    Array,
+    Check,
+    CycleSample,
+    Requirement,
+    at_least,
+)
 
 #: The margin's config key.
 KEY = "planner.torch_margin"
+
+
+def torch_pipe_clearance(pts: Array, model: ObstacleModel) -> Array:
+    """(N,) least surface distance [m] of the electrode, the torch body and link 6 to the pipe.
+
+    Args:
+        pts: (N, 6, 2) joints 2..6 and the tip (forward kinematics).
+        model: the obstacles (the torch's span and radius, link 6's half-width).
+    """
+    seg = body_segments([pts[:, k] for k in range(6)], model.torch_span)
+    c, radius = model.pipe_centre, model.pipe_radius
+    electrode = np.hypot(*(pts[:, 5] - c).T) - radius
+    body = pipe_distance(*seg["torch"], c, radius) - model.torch_radius
+    link6 = pipe_distance(*seg["link6"], c, radius) - model.half_width
+    return np.minimum(electrode, np.minimum(body, link6))
 
 
 @dataclass(frozen=True)

@@ -1,8 +1,7 @@
 import numpy as np
 
-from pipeweld.cycle.clearance_check import torch_clearance
 from pipeweld.planning.requirements.requirement_set import requirement_set
-from pipeweld.planning.requirements.torch_clearance import KEY, TorchClearance
+from pipeweld.planning.requirements.torch_clearance import KEY, TorchClearance, torch_pipe_clearance
 from tests.planning.requirements.small_arm import clearance, cycle_sample, small_cfg
 
 
@@ -21,7 +20,7 @@ def test_on_the_seam_the_torch_keeps_it_exactly():
     c, r = np.array([1.5, 1.2]), 0.3
     tip = c + [0.0, r + 0.005]
     pts = np.array([[[0.0, 1.2], [0.2, 2.5], [0.8, 2.9], [1.5, 2.9], [1.5, tip[1] + 0.6], tip]])
-    torch = torch_clearance(pts, reqs.obstacles)
+    torch = torch_pipe_clearance(pts, reqs.obstacles)
     assert abs(torch[0] - 0.005) < 1e-12
     (check,) = reqs.of(TorchClearance).cycle_checks(
         cycle_sample(clearance(cfg, pts), np.zeros((1, 6)), np.array([torch[0], ])))
