@@ -50,6 +50,7 @@ def main(argv: list[str] | None = None) -> int:
     from pipeweld.motion.time_law import time_law_from_config
     from pipeweld.motion.trajectory import joint_trajectory
     from pipeweld.planning.planner import plan_weld_path
+    from pipeweld.planning.requirements.requirement_set import workcell_pairs
     from pipeweld.robot.batch_placements import batch_geometry_placements
     from pipeweld.robot.collision import (
         _lower_bounds,
@@ -64,7 +65,7 @@ def main(argv: list[str] | None = None) -> int:
     t = law.sample_times(cfg.weld.dt)
     traj = joint_trajectory(plan_weld_path(cfg).joint_path, law, t)
     q, phi = traj.q, traj.phi
-    scene = collision_scene(render_workcell_urdf(cfg), cfg)
+    scene = collision_scene(render_workcell_urdf(cfg), workcell_pairs(cfg))
 
     def baseline():
         return distance_table(scene, q).min(axis=0)
