@@ -29,6 +29,7 @@ from pipeweld.motion.loaded_motion import LoadedMotion
 from pipeweld.motion.time_law import time_law_from_config
 from pipeweld.outputs.text_formats import json_text, yaml_text
 from pipeweld.planning.planner import plan_weld_path
+from pipeweld.planning.requirements.requirement_set import workcell_pairs
 from pipeweld.plots.phase_timeline import phase_timeline_figure
 from pipeweld.plots.rendering import figure_bytes
 from pipeweld.reports.weld_report import provenance
@@ -154,8 +155,8 @@ def _run_stages(
     samples = run.stage("samples and efforts", sample_cycle, cycle, cfg.weld.dt, robot.model)
     weld = cycle.phase("weld")
     phi = law.evaluate(np.clip(samples.t - weld.start, 0.0, law.duration)).phi
-    coal = run.stage("3-D collision check", workcell_collision_check, cfg, workcell,
-                     samples.q, samples.t, phi)
+    coal = run.stage("3-D collision check", workcell_collision_check, workcell_pairs(cfg),
+                     workcell, samples.q, samples.t, phi)
     motors = run.stage("motor sizing", size_motors,
                        LoadedMotion.of_states(samples, samples.dynamics.effort), cfg)
     ticks, waypoints = run.stage("export samples", export_samples, cycle, robot.model, cfg)
