@@ -249,3 +249,12 @@ def test_the_small_arms_distance_fix_is_where_the_reference_changes(too_far):
     assert not _reference_feasible(cfg.replace(**{"pipe.distance": r.above}))
     # The other settings cannot bring a pipe 9 m away into reach.
     assert all(f.nearest is None for f in fixes[1:])
+
+
+def test_search_feasible_tries_every_candidate(paper_cfg):
+    """Starting at -3 rad, the first (branch, winding) has a rung without nodes; others work."""
+    cfg = coarse_cfg(paper_cfg, **{"weld.start_angle": -3.0})
+    ladder = build_ladder(cfg, seam_from_config(cfg))
+    first = ladder.branches[0].allowed(ladder.windings[0])
+    assert not first.any(axis=1).all()
+    assert search_feasible(cfg) and _reference_feasible(cfg)

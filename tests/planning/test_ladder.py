@@ -175,14 +175,14 @@ def test_smoothest_path_refuses_where_no_path_continues():
 def test_unwrap_path_by_hand():
     two_pi = 2.0 * math.pi
     theta23 = np.array([[0.5, 0.7 + two_pi], [0.6, 0.9 + two_pi]])
-    raw45 = np.array([[3.0, -3.0], [-3.0, 3.0]])
+    raw45 = np.array([[3.0, -1.5], [-3.0, -1.4]])
     tool = np.array([1.0, 1.1])
     got = unwrap_path(theta23, raw45, tool)
     # Theta3 starts within half a turn of Theta2 (one turn less); Theta4 is unwrapped across
-    # +-pi; Theta5 starts within half a turn of Theta4 (one turn more) and is unwrapped.
+    # +-pi; Theta5 starts within half a turn of Theta4 (one turn more; of Theta3 it would not).
     want = np.array([
-        [0.5, 0.7, 3.0, two_pi - 3.0, 1.0],
-        [0.6, 0.9, two_pi - 3.0, 3.0, 1.1],
+        [0.5, 0.7, 3.0, two_pi - 1.5, 1.0],
+        [0.6, 0.9, two_pi - 3.0, two_pi - 1.4, 1.1],
     ])  # fmt: skip
     np.testing.assert_allclose(got, want, rtol=0, atol=1e-12)
 
