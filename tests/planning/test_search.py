@@ -238,28 +238,69 @@ def test_build_ladder_rungs_and_branches(small):
     np.testing.assert_array_equal(one.branches[0].effort, ladder.branches[1].effort)
 
 
-def test_candidate_peaks_equal_a_reference_programme_on_the_small_arm(small):
-    cfg, _, ladder = small
+CASES = {
+    "paper": {},
+    "cw": {"weld.direction": "cw"},
+    "start -3 rad": {"weld.start_angle": -3.0},  # some candidates have rungs without nodes
+    "weighted": {"planner.objective": "weighted",
+                 "planner.effort_weights": [1.0, 2.0, 0.5, 3.0, 1.5]},
+    "clearance": {"planner.objective": "clearance"},
+}  # fmt: skip
+
+
+@pytest.fixture(scope="module", params=list(CASES))
+def case(request, paper_cfg):
+    cfg = coarse_cfg(paper_cfg, **CASES[request.param])
+    seam = seam_from_config(cfg)
+    return cfg, seam, build_ladder(cfg, seam)
+
+
+def _reference_levels(ladder: Ladder, branch: int, winding: int, edges, slack: float):
+    """(path exists, died at, lexicographic peaks) of a candidate by the reference programme."""
+    grid = ladder.branches[branch]
+    allowed = grid.allowed(winding).reshape(grid.nodes.theta4.shape)
+    value, died = reference_minimax(np.where(allowed, 0.0, np.inf), edges, 2)
+    peaks = []
+    for level in grid.levels:
+        cost = level.reshape(allowed.shape).astype(float)
+        peaks.append(reference_minimax(np.where(allowed, cost, np.inf), edges, 2)[0])
+        if not math.isfinite(peaks[-1]):
+            break
+        allowed = allowed & (cost <= np.float32(peaks[-1] * (1.0 + slack)))
+    return math.isfinite(value), died, peaks
+
+
+def test_candidates_equal_a_reference_programme_on_the_small_arm(case):
+    _, _, ladder = case
     dphi = float(ladder.phi[1] - ladder.phi[0])
-    found = 0
-    for c in candidates(ladder):
-        grid = ladder.branches[c.branch]
-        edges = rate_edges(grid.nodes.theta4, grid.nodes.theta5, 2, dphi, ladder.settings.max_step)
-        allowed = grid.allowed(c.winding).reshape(grid.nodes.theta4.shape)
-        for level, peak in zip(grid.levels, c.peaks, strict=True):
-            cost = level.reshape(allowed.shape).astype(float)
-            value, died = reference_minimax(np.where(allowed, cost, np.inf), edges, 2)
-            if not c.feasible:
-                assert value == math.inf and c.died_at == died
-                break
-            assert peak == value
-            allowed = allowed & (cost <= np.float32(peak * (1.0 + COARSE_SLACK)))
-        found += c.feasible
-    assert found >= 1
+    edges = [rate_edges(g.nodes.theta4, g.nodes.theta5, 2, dphi, ladder.settings.max_step)
+             for g in ladder.branches]  # fmt: skip
+    cands = candidates(ladder)
+    ref = {(c.branch, c.winding): _reference_levels(ladder, c.branch, c.winding,
+                                                   edges[c.branch], COARSE_SLACK)
+           for c in cands}  # fmt: skip
+    levels = len(ladder.levels)
+    firsts = [peaks[0] for _, _, peaks in ref.values() if peaks]
+    best = min(firsts) if firsts else 0.0
+    for c in cands:
+        exists, died, peaks = ref[(c.branch, c.winding)]
+        assert (c.feasible, c.died_at) == (exists, died)
+        if not levels:
+            assert c.peaks == ()
+        elif not exists:
+            assert c.peaks == (math.inf,) * levels
+        elif peaks[0] <= best * (1.0 + COARSE_SLACK):  # a contender: every level capped
+            assert c.peaks == tuple(peaks)
+        else:  # it cannot win: the first level only
+            assert c.peaks == (peaks[0],) + (math.inf,) * (levels - 1)
+    assert cands[0].feasible
+    feasible = [c.peaks for c in cands if c.feasible]
+    assert feasible == sorted(feasible)
+    assert [c.feasible for c in cands] == sorted((c.feasible for c in cands), reverse=True)
 
 
-def test_grid_path_is_a_feasible_pose_sequence_on_the_seam(small):
-    cfg, seam, ladder = small
+def test_grid_path_is_a_feasible_pose_sequence_on_the_seam(case):
+    cfg, seam, ladder = case
     path, cand = next(search_paths(cfg, seam, ladder))
     # Every pose puts the tip on its seam target, the electrode radial.
     tips = link_chain(seam.joint2_in_world, cfg.robot.lengths, path.link_angles)
@@ -281,7 +322,9 @@ def test_grid_path_is_a_feasible_pose_sequence_on_the_seam(small):
     weighted = np.max(np.abs(nodes.efforts[..., 0]) * ladder.weights[:, None], axis=0)
     np.testing.assert_allclose(path.cost, weighted, rtol=1e-5)
     # The fine search is no worse than the coarse bottleneck (its window holds the coarse path).
-    assert path.peaks[0] <= cand.peaks[0] * (1.0 + COARSE_SLACK)
+    assert len(path.peaks) == len(ladder.levels)
+    if cand.peaks:
+        assert path.peaks[0] <= cand.peaks[0] * (1.0 + COARSE_SLACK)
 
 
 def test_search_paths_yields_the_feasible_candidates_best_first(small):
