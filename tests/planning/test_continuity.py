@@ -92,6 +92,7 @@ def test_no_failure_when_the_small_arm_has_a_path(paper_cfg):
     [
         {"planner.max_joint_rate": 0.3},
         {"planner.max_joint_rate": 0.6},
+        {"planner.max_joint_rate": 0.3, "weld.direction": "cw"},  # phi decreasing
         {"planner.max_joint_rate": 0.5, "pipe.centre_height": 2.0},
     ],
 )

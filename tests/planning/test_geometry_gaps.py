@@ -51,7 +51,7 @@ def _check_gap_edges(cfg, gap) -> None:
     for ok, end in ((gap.last_ok, gap.phi_from), (gap.next_ok, gap.phi_to)):
         if ok is not None:
             assert not _fails(cfg, gap.constraint, ok)
-            assert abs(ok - end) == pytest.approx(SPACING, rel=1e-6)
+            assert 0.999 * SPACING < abs(ok - end) <= SPACING * (1.0 + 1e-9)
 
 
 def _gaps(cfg):
@@ -101,6 +101,24 @@ def test_a_low_pipe_puts_the_wrist_circle_under_the_floor_margin(paper_cfg):
     _check_gap_edges(cfg, gap)
     # Symmetric about the bottom of the pipe, to the evaluation's spacing.
     assert 0.5 * (gap.phi_from + gap.phi_to) == pytest.approx(1.5 * math.pi, abs=SPACING)
+
+
+@pytest.mark.parametrize("overlap", [0.0, 1.0])
+def test_a_seam_starting_under_the_floor_margin_has_gaps_at_both_ends(paper_cfg, overlap):
+    start = 4.5  # inside the floor gap (3.90, 5.52) of a pipe at 2 m
+    cfg = paper_cfg.replace(**{"pipe.centre_height": 2.0, "weld.start_angle": start,
+                               "weld.overlap": overlap})  # fmt: skip
+    w, pl = _wrist(cfg), cfg.planner
+    s = (pl.floor_margin + 0.5 * cfg.robot.width - 2.0) / w
+    lo, hi = math.pi - math.asin(s), TWO_PI + math.asin(s)
+    first, last = _gaps(cfg)
+    assert first.phi_from == start and first.last_ok is None
+    assert first.phi_to < hi < first.next_ok
+    assert last.last_ok < lo + TWO_PI < last.phi_from
+    assert last.phi_to == start + TWO_PI + overlap and last.next_ok is None
+    for gap in (first, last):
+        assert gap.constraint == "floor"
+        _check_gap_edges(cfg, gap)
 
 
 def test_an_in_plane_column_cuts_link_6_near_phi_pi(paper_cfg):

@@ -17,6 +17,8 @@ from pipeweld.planning.search import (
     COARSE_SLACK,
     RUNG_STEPS,
     WINDOW_MAX_RATE,
+    WINDOW_RATE,
+    WINDOW_STEP_WEIGHT,
     BranchGrid,
     Ladder,
     build_ladder,
@@ -28,6 +30,7 @@ from pipeweld.planning.search import (
     objective_weights,
     search_paths,
     winding_candidates,
+    window_settings,
 )
 from tests.planning.small_arm import (
     coarse_cfg,
@@ -172,6 +175,16 @@ def test_grid_count_and_ladder_settings_follow_the_planner_section(paper_cfg):
     assert s.grid_count == 90 and s.reach == 2
     assert s.max_step == pytest.approx(COARSE_RATE * 2.0 * h, rel=1e-15)
     assert s.soft_step == pytest.approx(0.8 * 2.0 * h, rel=1e-15)
+
+
+def test_window_settings_make_the_rate_limit_hard_on_the_rung_spacing(small):
+    cfg, _, ladder = small
+    s = window_settings(cfg, ladder)
+    rate = cfg.planner.max_joint_rate * abs(float(ladder.phi[1] - ladder.phi[0]))
+    assert s.max_step == pytest.approx(WINDOW_MAX_RATE * rate, rel=1e-15)
+    assert s.soft_step == pytest.approx(WINDOW_RATE * rate, rel=1e-15)
+    assert s.step_weight == WINDOW_STEP_WEIGHT
+    assert (s.grid_count, s.reach) == (ladder.settings.grid_count, ladder.settings.reach)
 
 
 def test_objective_weights_and_level_costs():
