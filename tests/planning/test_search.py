@@ -255,6 +255,7 @@ CASES = {
     "paper": {},
     "cw": {"weld.direction": "cw"},
     "start -3 rad": {"weld.start_angle": -3.0},  # some candidates have rungs without nodes
+    "start 2 rad": {"weld.start_angle": 2.0},  # the tool angle a turn back (tool_offset)
     "weighted": {"planner.objective": "weighted",
                  "planner.effort_weights": [1.0, 2.0, 0.5, 3.0, 1.5]},
     "clearance": {"planner.objective": "clearance"},
@@ -359,3 +360,14 @@ def test_search_paths_raises_where_the_paths_died(paper_cfg):
         list(search_paths(cfg, seam, ladder))
     assert info.value.phi == float(ladder.phi[died])
     assert "no reachable feasible pose" in info.value.reason
+
+
+def test_search_paths_says_when_a_rung_has_no_feasible_pose_at_all(paper_cfg):
+    cfg = coarse_cfg(paper_cfg, **{"pipe.distance": 9.0})  # joint 6 out of reach at phi = 0
+    seam = seam_from_config(cfg)
+    ladder = build_ladder(cfg, seam)
+    assert not any(g.nodes.feasible[0].any() for g in ladder.branches)
+    with pytest.raises(InfeasiblePath) as info:
+        next(search_paths(cfg, seam, ladder))
+    assert info.value.phi == float(ladder.phi[0])
+    assert "no feasible arm pose" in info.value.reason
