@@ -68,7 +68,7 @@ def _tiny_ladder(seed: int, objective: str = "torque") -> Ladder:
     return Ladder(phi, s, edges, tuple(grids), (0, 1), weights, levels)
 
 
-def _path_facts(grid: BranchGrid, winding: int, slack_levels: tuple[np.ndarray, ...] = ()):
+def _path_facts(grid: BranchGrid, winding: int):
     """Every node sequence of the tiny grid: validity, the rung it fails at, level peaks."""
     flat, moves = enumerate_grid_paths(N, RUNGS, 1)
     h = 2.0 * math.pi / N
