@@ -16,7 +16,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.config.job_config import Config
-from pipeweld.planning.nodes import CONSTRAINTS, Nodes
+from pipeweld.planning.nodes import Nodes
+from pipeweld.planning.requirements.requirement_set import NODE_CONSTRAINTS
 
 Array = NDArray[np.float64]
 
@@ -122,7 +123,7 @@ def largest_step_edges(theta4: Array, theta5: Array, reach: int, dphi: float) ->
 def allowed_without(nodes: Nodes, winding: int, skip: str | None = None) -> NDArray[np.bool_]:
     """(S, n, n) nodes of winding ``winding`` that pass every constraint but ``skip``."""
     ok = nodes.winding == winding
-    for name in CONSTRAINTS:
+    for name in NODE_CONSTRAINTS:
         if name != skip:
             ok = ok & nodes.passes[name]
     return ok
@@ -150,8 +151,8 @@ def hand_nodes(rng: np.random.Generator, rungs: int, n: int, infeasible: float) 
     """Random nodes (S, n, n): wrist angles, winding 0 or 1, a fraction failing a constraint."""
     shape = (rungs, n, n)
     fail = rng.uniform(size=shape) < infeasible
-    which = rng.integers(0, len(CONSTRAINTS), size=shape)
-    passes = {c: ~(fail & (which == i)) for i, c in enumerate(CONSTRAINTS)}
+    which = rng.integers(0, len(NODE_CONSTRAINTS), size=shape)
+    passes = {c: ~(fail & (which == i)) for i, c in enumerate(NODE_CONSTRAINTS)}
     return Nodes(
         theta4=rng.uniform(-math.pi, math.pi, shape),
         theta5=rng.uniform(-math.pi, math.pi, shape),

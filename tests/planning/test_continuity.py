@@ -19,7 +19,7 @@ from pipeweld.planning.continuity import (
     continuity_failure,
     needed_joint_rate,
 )
-from pipeweld.planning.nodes import CONSTRAINTS
+from pipeweld.planning.requirements.requirement_set import NODE_CONSTRAINTS
 from pipeweld.planning.search import COARSE_RATE, Ladder, build_ladder
 from tests.planning.small_arm import (
     allowed_without,
@@ -133,7 +133,7 @@ def test_the_constraint_whose_removal_restores_a_path(paper_cfg, changes, want):
     edges = _edges(ladder)
     found, died = _reference_paths(ladder, edges)
     assert not found and not _reference_paths(ladder, _edges(ladder, rate=False))[0]  # no rate
-    restores = [c for c in CONSTRAINTS if _reference_paths(ladder, edges, skip=c)[0]]
+    restores = [c for c in NODE_CONSTRAINTS if _reference_paths(ladder, edges, skip=c)[0]]
     assert (restores[0] if restores else None) == want
     failure = continuity_failure(cfg, seam)
     assert failure is not None
