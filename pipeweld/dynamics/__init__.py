@@ -6,8 +6,6 @@ Layer 3 of the package: it may import the base modules and geometry, robot.
 __all__ = [
     "chain",
     "newton_euler",
-    "op_tape",
     "planar_effort",
     "rigid_body",
-    "sparse_vectors",
 ]

@@ -35,13 +35,10 @@ child' is ``ⁱ_{i+1}R = C Rz(q)`` (revolute) or ``C`` (prismatic), ``C``
 constant. The wrenches are rotated back to Pinocchio's joint frames
 (comparable to ``data.f``) and to world axes.
 
-Vectorisation: the loop runs over joints; every operation is over all N
-samples at once, on the :class:`~pipeweld.dynamics.sparse_vectors.Vec3` vectors whose
-constant components (mostly 0) cost nothing, so a planar arm pays only its
-non-zero terms. :func:`pipeweld.dynamics.op_tape.evaluate_rows` runs the recursion
-directly on the arrays or, for many samples, replays it in blocks to cut page
-faults (same bits). The outputs are filled in contiguous (..., N) buffers and
-returned as views with the samples first.
+Vectorisation: the loop runs over joints; every vector is a (3, N) array over
+the N samples, every operation is over all samples at once. The products are
+written out component by component, summed left to right (no BLAS): the order
+of the operations, and so the bits, do not depend on the numpy build.
 """
 
 from __future__ import annotations
@@ -53,19 +50,6 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pipeweld.dynamics.chain import Chain, chain_from_model
-from pipeweld.dynamics.op_tape import evaluate_rows
-from pipeweld.dynamics.sparse_vectors import (
-    Z_AXIS,
-    ZERO,
-    Comp,
-    ConstMat3,
-    RotZ,
-    Vec3,
-    add,
-    cross,
-    dot,
-    mul,
-)
 from pipeweld.exceptions import ModelError
 from pipeweld.robot.model import RobotModel
 
@@ -147,21 +131,9 @@ def newton_euler_unchecked(
     chain: Chain, q: Array, dq: Array, ddq: Array, world: bool = True
 ) -> NewtonEulerResult:
     """:func:`newton_euler` on float arrays of shape (N, nv) already checked by the caller."""
-    n, nv, nj = q.shape[0], chain.nv, len(chain.joints)
-    effort = np.empty((nv, n))
-    local = np.empty((nj, 6, n))
-    rows = [*effort, *local.reshape(-1, n)]
-    fw: Array | None = None
-    mw: Array | None = None
-    if world:
-        fw, mw = np.empty((nj, 3, n)), np.empty((nj, 3, n))
-        rows += [*fw.reshape(-1, n), *mw.reshape(-1, n)]
-
-    def program(x: list) -> list[Comp]:
-        return _recursion(chain, x[:nv], x[nv : 2 * nv], x[2 * nv :], world)
-
     # Rows of the transposed views, (nv, N): coordinate i over the samples (no copy).
-    evaluate_rows(program, [*q.T, *dq.T, *ddq.T], rows)
+    links = _outward(chain, q.T, dq.T, ddq.T, world)
+    effort, local, fw, mw = _inward(chain, links, ddq.T, world)
     return NewtonEulerResult(
         effort=effort.T,
         spatial_force_local=local.transpose(2, 0, 1),
@@ -170,95 +142,136 @@ def newton_euler_unchecked(
     )
 
 
-def _recursion(chain: Chain, q: list, dq: list, ddq: list, world: bool) -> list[Comp]:
-    """Craig's recursion; returns the output components in order.
+@dataclass
+class _Link:
+    """What the outward recursion gives for one link, every vector (3, N) in its frame i'.
 
-    ``q``, ``dq``, ``ddq`` are indexed by coordinate; their entries are (N,)
-    arrays (or tape symbols). Returns the efforts (nv), the joint-frame wrenches
-    (nj x 6) and, if ``world``, the world-axes forces and moments (nj x 3 each),
-    as a flat list of components.
+    Attributes:
+        origin: P_i, origin of i' in the parent' frame [m].
+        cos_sin: (cos q_i, sin q_i) of a revolute joint, else None.
+        axes: world x, y, z axes expressed in frame i' (empty unless world axes are asked).
+        force: F_i = m a_c, net force on the link [N].
+        moment: N_i + P_c x F_i, net moment about the origin of i' [N m].
     """
+
+    origin: Array
+    cos_sin: tuple[Array, Array] | None
+    axes: list[Array]
+    force: Array
+    moment: Array
+
+
+def _outward(chain: Chain, q: Array, dq: Array, ddq: Array, world: bool) -> list[_Link]:
+    """(17), outward from the base: each link's velocities, accelerations and net loads.
+
+    ``q``, ``dq``, ``ddq`` are (nv, N): row i is coordinate i over the samples.
+    """
+    n = q.shape[1]
+    zero = np.zeros((3, n))
     # Base (Craig): at rest, its origin accelerating at -g, which puts the weight into F.
-    a_base = Vec3.const(-chain.gravity_in_world + 0.0)
-    axes_base: tuple[Vec3, ...] = (Vec3(1.0, 0.0, 0.0), Vec3(0.0, 1.0, 0.0), Vec3(0.0, 0.0, 1.0))
-
-    omega: list[Vec3] = []  # ω_i: angular velocity of link i, frame i' [rad/s]
-    alpha: list[Vec3] = []  # ω̇_i: angular acceleration of link i, frame i' [rad/s^2]
-    accel: list[Vec3] = []  # v̇_i: acceleration of the origin of i' minus g, frame i' [m/s^2]
-    axes: list[tuple[Vec3, ...]] = []  # world x, y, z axes expressed in frame i'
-    origin: list[Vec3] = []  # P_i: origin of i' in the parent' frame [m]
-    rz: list[RotZ | None] = []  # Rz(q_i) of a revolute joint
-    force: list[Vec3] = []  # F_i = m a_c: net force on link i, frame i' [N]
-    moment: list[Vec3] = []  # N_i + P_c x F_i: net moment about the origin of i' [N m]
-
-    # (17), outward from the base.
+    axes = [_const(e, n) for e in np.eye(3)]
+    base = (zero, zero, _const(-chain.gravity_in_world + 0.0, n), axes)
+    state: list[tuple[Array, Array, Array, list[Array]]] = []  # (ω, ω̇, v̇, world axes)
+    links: list[_Link] = []
     for jt in chain.joints:
         i = jt.idx_v
-        if jt.parent < 0:
-            w_p, dw_p, a_p, ax_p = ZERO, ZERO, a_base, axes_base
-        else:
-            k = jt.parent
-            w_p, dw_p, a_p, ax_p = omega[k], alpha[k], accel[k], axes[k]
-        p = Vec3.const(jt.origin_in_parent)
+        w_p, dw_p, a_p, ax_p = base if jt.parent < 0 else state[jt.parent]
+        p = _const(jt.origin_in_parent, n)
         if not jt.revolute:  # a prismatic joint moves the origin along its axis
-            p = p + Vec3.const(jt.axis_in_parent) * q[i]
+            p = p + _const(jt.axis_in_parent, n) * q[i]
         # (17) line 3, the bracket, in the parent' frame: ω̇_p × P + ω_p × (ω_p × P) + v̇_p
         # (printed with the angular velocity in place of ω̇_p).
-        u = cross(dw_p, p) + cross(w_p, cross(w_p, p)) + a_p
+        u = _cross(dw_p, p) + _cross(w_p, _cross(w_p, p)) + a_p
         # To the child' frame: ⁱ⁺¹_iR = Rz(q)ᵀ Cᵀ.
-        c_t = ConstMat3(jt.rotation_from_parent.T)
-        w_r, dw_r, u_r = c_t @ w_p, c_t @ dw_p, c_t @ u
-        ax = tuple(c_t @ x for x in ax_p) if world else ()
+        c_t = jt.rotation_from_parent.T
+        w_r, dw_r, a = _rotate(c_t, w_p), _rotate(c_t, dw_p), _rotate(c_t, u)
+        ax = [_rotate(c_t, x) for x in ax_p] if world else []
+        z_dq, z_ddq = _along_z(dq[i]), _along_z(ddq[i])
+        cos_sin = None
         if jt.revolute:
-            r = RotZ(np.cos(q[i]), np.sin(q[i]))
-            w_r, dw_r, a = r.T @ w_r, r.T @ dw_r, r.T @ u_r
-            ax = tuple(r.T @ x for x in ax)
-            w = w_r + Z_AXIS * dq[i]  # (17) line 1: ω = R ω_p + θ̇ Ẑ
-            dw = dw_r + cross(w_r, Z_AXIS * dq[i]) + Z_AXIS * ddq[i]  # (17) line 2
-        else:
-            r = None
-            w, dw = w_r, dw_r  # prismatic (not in the paper): ω = R ω_p, ω̇ = R ω̇_p,
-            a = u_r + cross(w, Z_AXIS * (2.0 * dq[i])) + Z_AXIS * ddq[i]  # v̇ += 2ω × ḋẐ + d̈Ẑ
-        com, inertia = Vec3.const(jt.com), ConstMat3(jt.inertia)
-        a_c = cross(dw, com) + cross(w, cross(w, com)) + a  # (17) line 4: COM acceleration
+            cos_sin = np.cos(q[i]), np.sin(q[i])
+            w_r, dw_r, a = (_rotate_z(cos_sin, x, inverse=True) for x in (w_r, dw_r, a))
+            ax = [_rotate_z(cos_sin, x, inverse=True) for x in ax]
+            w = w_r + z_dq  # (17) line 1: ω = R ω_p + θ̇ Ẑ
+            dw = dw_r + _cross(w_r, z_dq) + z_ddq  # (17) line 2
+        else:  # prismatic (not in the paper): ω = R ω_p, ω̇ = R ω̇_p, v̇ += 2ω × ḋẐ + d̈Ẑ
+            w, dw = w_r, dw_r
+            a = a + _cross(w, _along_z(2.0 * dq[i])) + z_ddq
+        com = _const(jt.com, n)
+        a_c = _cross(dw, com) + _cross(w, _cross(w, com)) + a  # (17) line 4: COM acceleration
         f_net = a_c * jt.mass  # (17) line 5: F = m v̇_c
-        n_net = inertia @ dw + cross(w, inertia @ w)  # (17) line 6: N = I ω̇ + ω × I ω
-        omega.append(w)
-        alpha.append(dw)
-        accel.append(a)
-        axes.append(ax)
-        origin.append(p)
-        rz.append(r)
-        force.append(f_net)
-        moment.append(n_net + cross(com, f_net))  # (18)'s P_c × F_i, added here
+        n_net = _rotate(jt.inertia, dw) + _cross(w, _rotate(jt.inertia, w))  # (17) line 6
+        state.append((w, dw, a, ax))
+        # (18)'s P_c × F_i is added to the moment here.
+        links.append(_Link(p, cos_sin, ax, f_net, n_net + _cross(com, f_net)))
+    return links
 
-    # (18), inward from the tip: f_i = F_i + Σ_children R f_child,
-    # n_i = N_i + P_c × F_i + Σ_children (R n_child + P_child × R f_child).
-    nj = len(chain.joints)
-    effort: list[Comp] = [0.0] * chain.nv
-    local: list[Comp] = [0.0] * (6 * nj)
-    fw: list[Comp] = [0.0] * (3 * nj)
-    mw: list[Comp] = [0.0] * (3 * nj)
+
+def _inward(
+    chain: Chain, links: list[_Link], ddq: Array, world: bool
+) -> tuple[Array, Array, Array | None, Array | None]:
+    """(18), inward from the tip: efforts (nv, N), joint-frame wrenches (nj, 6, N), world ones.
+
+    f_i = F_i + Σ_children R f_child, n_i = N_i + P_c × F_i + Σ_children (R n_child +
+    P_child × R f_child). The world-axes forces and moments (nj, 3, N) are None unless
+    ``world``.
+    """
+    nj, n = len(chain.joints), ddq.shape[1]
+    force = [link.force for link in links]
+    moment = [link.moment for link in links]
+    effort, local = np.empty((chain.nv, n)), np.empty((nj, 6, n))
+    fw, mw = (np.empty((nj, 3, n)), np.empty((nj, 3, n))) if world else (None, None)
     for j in range(nj - 1, -1, -1):
-        jt, f, m = chain.joints[j], force[j], moment[j]
+        jt, link, f, m = chain.joints[j], links[j], force[j], moment[j]
         # (18) line 3: τ = n · Ẑ (revolute) or f · Ẑ (prismatic), plus rotor armature.
-        tau = m.z if jt.revolute else f.z
-        effort[jt.idx_v] = add(tau, mul(ddq[jt.idx_v], jt.armature))
-        basis = ConstMat3(jt.basis)  # to the Pinocchio joint frame
-        local[6 * j : 6 * j + 6] = [*(basis @ f), *(basis @ m)]
-        if world:
-            fw[3 * j : 3 * j + 3] = [dot(x, f) for x in axes[j]]
-            mw[3 * j : 3 * j + 3] = [dot(x, m) for x in axes[j]]
+        effort[jt.idx_v] = (m[2] if jt.revolute else f[2]) + ddq[jt.idx_v] * jt.armature
+        local[j, :3], local[j, 3:] = _rotate(jt.basis, f), _rotate(jt.basis, m)
+        if fw is not None and mw is not None:
+            fw[j] = [_dot(x, f) for x in link.axes]
+            mw[j] = [_dot(x, m) for x in link.axes]
         if jt.parent >= 0:  # to the parent' frame: ⁱ_{i+1}R = C Rz(q)
-            rz_j = rz[j]
-            if rz_j is not None:
-                f, m = rz_j @ f, rz_j @ m
-            c = ConstMat3(jt.rotation_from_parent)
-            f, m = c @ f, c @ m
+            if link.cos_sin is not None:
+                f, m = _rotate_z(link.cos_sin, f), _rotate_z(link.cos_sin, m)
+            f, m = _rotate(jt.rotation_from_parent, f), _rotate(jt.rotation_from_parent, m)
             k = jt.parent
             force[k] = force[k] + f
-            moment[k] = moment[k] + m + cross(origin[j], f)
-    return effort + local + (fw + mw if world else [])
+            moment[k] = moment[k] + m + _cross(link.origin, f)
+    return effort, local, fw, mw
+
+
+def _const(v: Array, n: int) -> Array:
+    """A constant 3-vector repeated over the n samples, (3, n)."""
+    return np.repeat(np.asarray(v, dtype=float)[:, None], n, axis=1)
+
+
+def _along_z(x: Array) -> Array:
+    """The (3, N) vector x Ẑ = (0, 0, x)."""
+    return np.stack([np.zeros_like(x), np.zeros_like(x), x])
+
+
+def _dot(u: Array, v: Array) -> Array:
+    """The dot product u · v over the samples, (N,)."""
+    return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
+
+
+def _cross(u: Array, v: Array) -> Array:
+    """The cross product u × v over the samples, (3, N)."""
+    return np.stack(
+        [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
+    )
+
+
+def _rotate(m: Array, v: Array) -> Array:
+    """A constant 3x3 matrix times v, (3, N)."""
+    return np.stack([m[r, 0] * v[0] + m[r, 1] * v[1] + m[r, 2] * v[2] for r in range(3)])
+
+
+def _rotate_z(cos_sin: tuple[Array, Array], v: Array, inverse: bool = False) -> Array:
+    """Rz(q) v, or Rz(q)ᵀ v if ``inverse``, given (cos q, sin q) over the samples."""
+    c, s = cos_sin
+    if inverse:
+        return np.stack([c * v[0] + s * v[1], c * v[1] - s * v[0], v[2]])
+    return np.stack([c * v[0] - s * v[1], s * v[0] + c * v[1], v[2]])
 
 
 def _as_samples(name: str, x: ArrayLike, nv: int) -> Array:

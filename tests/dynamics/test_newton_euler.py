@@ -8,7 +8,6 @@ import pytest
 
 from pipeweld.dynamics.chain import chain_from_model
 from pipeweld.dynamics.newton_euler import newton_euler, newton_euler_from_model
-from pipeweld.dynamics.op_tape import TAPE_BLOCK, TAPE_MIN_SAMPLES
 from pipeweld.exceptions import ModelError
 from pipeweld.robot.model import load_model
 from pipeweld.robot.reference_arms import load_robot_model
@@ -204,29 +203,6 @@ def test_robot_locator_finds_the_arms_and_names_what_exists():
     with pytest.raises(ModelError, match="no_such_arm.*known names: ur3.*ur_description"):
         robot_urdf_path("no_such_arm")
     assert load_robot_model("ur5").nv == 6
-
-
-@pytest.mark.parametrize("name", ["paper", "panda", "random_chain"])
-def test_tape_replay_is_bitwise_the_direct_recursion_and_matches_rnea(models, name):
-    model = models[name]
-    n = TAPE_BLOCK + 300  # two blocks, the second one short
-    assert n >= TAPE_MIN_SAMPLES
-    q, dq, ddq = random_states(model, seed=17, n=n)
-    chain = chain_from_model(model)
-    replayed = newton_euler(chain, q, dq, ddq)
-    k = TAPE_MIN_SAMPLES - 1  # below the threshold: the direct recursion
-    for lo in (0, n - k):  # the start of the first block and the end of the last
-        direct = newton_euler(chain, q[lo : lo + k], dq[lo : lo + k], ddq[lo : lo + k])
-        for field in ("effort", "spatial_force_local", "force_in_world", "moment_in_world"):
-            np.testing.assert_array_equal(
-                getattr(replayed, field)[lo : lo + k], getattr(direct, field)
-            )
-    sub = slice(None, None, 97)
-    tau, local, fw, mw = pinocchio_reference(model, q[sub], dq[sub], ddq[sub])
-    assert_rel(replayed.effort[sub], tau)
-    assert_rel(replayed.spatial_force_local[sub], local)
-    assert_rel(replayed.force_in_world[sub], fw)
-    assert_rel(replayed.moment_in_world[sub], mw)
 
 
 def test_a_robot_model_gives_the_numbers_of_its_pin_model(paper_robot):
