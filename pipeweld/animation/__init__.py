@@ -9,6 +9,5 @@ __all__ = [
     "html_page",
     "keyframes",
     "live_server",
-    "packing",
     "scene",
 ]

@@ -14,14 +14,15 @@ from __future__ import annotations
 
 import base64
 import json
+import os
 import uuid
 from pathlib import Path
 from typing import Any
 
+import umsgpack
 from numpy.typing import ArrayLike
 
 from pipeweld.animation.frames import DEFAULT_SPEED, MAX_FRAMES
-from pipeweld.animation.packing import pack_animation, packb
 from pipeweld.animation.scene import build_scene
 from pipeweld.config.job_config import Config
 from pipeweld.outputs.atomic import atomic_write_text
@@ -36,9 +37,9 @@ class _StableIds:
     meshcat names every geometry, material and object with a fresh ``uuid1`` (clock and
     host), so two identical runs gave different pages. Each id met is renamed, in the
     order met, to ``uuid5(namespace, "<meshcat path>#<rank>")``; references to an id
-    (an object's ``geometry``, ``material``) follow it: the packer replaces every string
-    value found in :attr:`ids` (:func:`pipeweld.animation.packing.pack`). Nothing of
-    meshcat is patched: the renaming is on the commands this page records, one map per page.
+    (an object's ``geometry``, ``material``) follow it: :func:`pack_command` replaces every
+    string value found in :attr:`ids`. Nothing of meshcat is patched: the renaming is on
+    the commands this page records, one map per page.
     """
 
     def __init__(self) -> None:
@@ -58,6 +59,27 @@ class _StableIds:
                 self.collect(value, path)
 
 
+def pack_command(data: Any, ids: dict[str, str]) -> bytes:
+    """The msgpack bytes of a lowered meshcat command, its object ids renamed by ``ids``.
+
+    Floats are packed in single precision: that halves the animation's size, and 1e-7
+    relative is ample for a picture. Dictionary keys are names, never ids: only values
+    are renamed.
+    """
+    return umsgpack.packb(_renamed(data, ids), force_float_precision="single")
+
+
+def _renamed(data: Any, ids: dict[str, str]) -> Any:
+    """``data`` with every string value found in ``ids`` replaced (lists and tuples as lists)."""
+    if isinstance(data, str):
+        return ids.get(data, data)
+    if isinstance(data, dict):
+        return {key: _renamed(value, ids) for key, value in data.items()}
+    if isinstance(data, list | tuple):
+        return [_renamed(value, ids) for value in data]
+    return data
+
+
 class _RecordingWindow:
     """In-process stand-in for meshcat's server: keeps the scene as the server would.
 
@@ -68,6 +90,7 @@ class _RecordingWindow:
     """
 
     def __init__(self) -> None:
+        # Here, not at the top: meshcat ~0.15 s more on `pipeweld --help`.
         from meshcat.servers.tree import SceneTree
 
         self.tree = SceneTree()
@@ -75,22 +98,19 @@ class _RecordingWindow:
         self.ids = _StableIds()
 
     def send(self, command: Any) -> None:
+        # Here, not at the top: meshcat ~0.15 s more on `pipeweld --help`.
         from meshcat.commands import SetAnimation
         from meshcat.servers.tree import SceneTree, find_node
 
+        data = command.lower()
         if isinstance(command, SetAnimation):
-            # The bytes umsgpack gives for the lowered command below, without lowering it.
             # An animation holds paths, names and key values: no object id to collect.
-            packed = pack_animation(command, self.ids.ids)
             kind, path = "set_animation", []
         else:
-            data = command.lower()
             self.ids.collect(data, str(data.get("path", "")))
             path = [p for p in data["path"].split("/") if p]
-            # umsgpack.packb(data, force_float_precision="single") with the ids renamed.
-            # Single-precision floats halve the animation's size; 1e-7 relative is ample.
-            packed = packb(data, self.ids.ids)
             kind = data["type"]
+        packed = pack_command(data, self.ids.ids)
         node = find_node(self.tree, path)
         if kind == "set_transform":
             node.transform = packed
@@ -109,6 +129,7 @@ class _RecordingWindow:
 
     def commands(self) -> list[bytes]:
         """The packed commands that rebuild the scene, animations last."""
+        # Here, not at the top: meshcat ~0.15 s more on `pipeweld --help`.
         from meshcat.servers.tree import walk
 
         out: list[bytes] = []
@@ -175,8 +196,7 @@ window.pipeweld = (function (info) {{
 
 
 def _viewer_js() -> str:
-    import os
-
+    # Here, not at the top: meshcat ~0.15 s more on `pipeweld --help`.
     import meshcat
 
     path = os.path.join(os.path.dirname(meshcat.__file__), "viewer", "dist", "main.min.js")
@@ -207,6 +227,7 @@ def animation_html(
         (autoplaying once, with meshcat's scrubber under Open Controls >
         Animations), and a caption with the weld time.
     """
+    # Here, not at the top: meshcat ~0.15 s more on `pipeweld --help`.
     import meshcat
 
     window = _RecordingWindow()

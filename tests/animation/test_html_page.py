@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 import umsgpack
 
-from pipeweld.animation.html_page import animation_html, write_animation
+from pipeweld.animation.html_page import animation_html, pack_command, write_animation
 from pipeweld.animation.live_server import start_server
 from pipeweld.animation.scene import build_scene
 from tests.browser_support import chromium_page
@@ -31,6 +31,24 @@ pytestmark = pytest.mark.filterwarnings("ignore:zmq.eventloop.ioloop:Deprecation
 
 
 # --------------------------------------------------------------------------- static HTML
+
+
+def test_pack_command_renames_id_values_and_rounds_floats_to_single_precision():
+    command = {
+        "uuid": "a",  # a value: renamed
+        "a": ["a", ("b", 1.1), {"a": "c"}],  # the key "a" is a name, never an id
+        "n": [None, True, 3, -40, 2**40, b"raw"],
+        "m": np.float64(0.1),
+    }
+    back = umsgpack.unpackb(pack_command(command, {"a": "A", "b": "B"}))
+    single = [float(np.float32(x)) for x in (1.1, 0.1)]
+    assert back == {
+        "uuid": "A",
+        "a": ["A", ["B", single[0]], {"a": "c"}],
+        "n": [None, True, 3, -40, 2**40, b"raw"],
+        "m": single[1],
+    }
+    assert single[0] != 1.1  # the floats went through float32
 def test_html_is_self_contained_and_small(paper_html):
     size = len(paper_html.encode("utf-8"))
     assert size <= 5_000_000, f"{size} bytes"
