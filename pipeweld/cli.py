@@ -11,12 +11,16 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import dataclasses
 import io
 import math
 import os
+import signal
 import sys
 import tempfile
+import threading
 import time
+import webbrowser
 from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 
@@ -45,6 +49,7 @@ from pipeweld.plots.workcell import poses_figure
 from pipeweld.reports.diagnosis_report import summary_lines
 from pipeweld.robot.description import render_robot_urdf, render_workcell_urdf
 from pipeweld.robot.model import model_summary
+from pipeweld.robot.visual_geometry import robot_geometry
 from pipeweld.weld.weld_job import (
     diagnosis_files,
     run_weld,
@@ -97,7 +102,6 @@ class Progress:
         """Run a long stage like :meth:`stage`, printing a dot every ``every`` seconds [s]."""
         if self.quiet:
             return self.stage(name, func, *args, **kwargs)
-        import threading
 
         done = threading.Event()
 
@@ -415,8 +419,6 @@ def _add_animate(sub: argparse._SubParsersAction) -> None:
 
 def _animate_inputs(args: argparse.Namespace) -> tuple[Config, object, object, str | None]:
     """The configuration, times [s], joint positions and robot URDF to animate."""
-    import dataclasses
-
     if args.from_dir is None:
         cfg = config_from_args(args)
         law = time_law_from_config(cfg)
@@ -467,8 +469,6 @@ def _folder_urdf(path: Path) -> str | None:
     Raises:
         ConfigError: naming the file when it is not UTF-8, not a URDF or not the arm.
     """
-    from pipeweld.robot.visual_geometry import robot_geometry
-
     if not path.is_file():
         return None
     expected = "the robot URDF of a `pipeweld weld` folder (or no robot.urdf)"
@@ -530,8 +530,6 @@ def _run_animate(args: argparse.Namespace) -> int:
         weld_s, play_s = frames.weld_time[-1] - frames.weld_time[0], frames.playback_time[-1]
         print(f"[pipeweld] meshcat viewer: {viewer.url}", flush=True)
         if args.open:
-            import webbrowser
-
             webbrowser.open(viewer.url, new=2)
         if not wait_for_browser(viewer, args.wait):
             print(f"[pipeweld] no browser opened the URL within {args.wait:g} s; playing anyway")
@@ -630,6 +628,7 @@ def _add_design(sub: argparse._SubParsersAction) -> None:
 
 
 def _run_design(args: argparse.Namespace) -> int:
+    # Here, not at the top: the design job's modules, ~0.03 s more on `pipeweld --help`.
     from pipeweld.design.design_job import run_design
 
     cfg = config_from_args(args, {"design.scale_lengths": True} if args.scale_lengths else {})
@@ -682,6 +681,7 @@ def _add_sweep(sub: argparse._SubParsersAction) -> None:
 
 
 def _run_sweep(args: argparse.Namespace) -> int:
+    # Here, not at the top: the sweep job's modules, ~0.03 s more on `pipeweld --help`.
     from pipeweld.sweep.sweep_job import run_sweep
 
     if args.design:
@@ -744,9 +744,6 @@ def main(argv: Sequence[str] | None = None) -> int:
     Ctrl-C is, so that a half-built output folder is removed; only ``kill -9`` leaves one
     (see :mod:`pipeweld.outputs.atomic`).
     """
-    import signal
-    import threading
-
     parser = build_parser()
     args = parser.parse_args(argv)
     in_main_thread = threading.current_thread() is threading.main_thread()

@@ -73,6 +73,7 @@ def set_transform_track(animation: Any, path: Any, times: ArrayLike, poses: Arra
         times: (F,) key times, in the animation's frames.
         poses: (F, 4, 4) homogeneous poses.
     """
+    # Here, not at the top: meshcat ~0.15 s more on `pipeweld --help`.
     from meshcat.animation import AnimationClip, AnimationTrack
 
     times = np.asarray(times, dtype=np.float64)

@@ -25,6 +25,7 @@ from __future__ import annotations
 import contextlib
 import io
 import os
+import selectors
 import signal
 import subprocess
 import sys
@@ -150,8 +151,6 @@ def _lines(
     ``stream`` must be unbuffered, so that ``select()`` sees every line not read yet;
     ``None`` (a stream that was not piped) yields nothing.
     """
-    import selectors
-
     if stream is None:
         return
 
@@ -283,6 +282,7 @@ def live_viewer(
     if server is None:
         server = start_server()
     try:
+        # Here, not at the top: meshcat ~0.15 s more on `pipeweld --help`.
         import meshcat
 
         with contextlib.redirect_stdout(io.StringIO()):  # meshcat prints the URL itself

@@ -134,6 +134,7 @@ def _draw_workcell(root: Any, cfg: Config, lo: Array, hi: Array, plinth_height: 
     The mast stands at the column's y with the column's depth; the pipe and the seam
     circle are centred on the seam plane (the plane of link 6).
     """
+    # Here, not at the top: meshcat ~0.15 s more on `pipeweld --help`.
     import meshcat.geometry as g
 
     p = cfg.pipe
@@ -165,6 +166,7 @@ def _draw_workcell(root: Any, cfg: Config, lo: Array, hi: Array, plinth_height: 
 
 def _draw_bead(root: Any, cfg: Config, bead: Bead) -> None:
     """Draw every bead segment on the pipe surface, hidden."""
+    # Here, not at the top: meshcat ~0.15 s more on `pipeweld --help`.
     import meshcat.geometry as g
 
     p = cfg.pipe
@@ -200,6 +202,7 @@ def _draw_robot(root: Any, robot: RobotGeometry, q: Array) -> None:
     :data:`CYLINDER_TO_URDF`, so that its geometry node keeps the URDF pose (and the
     animation moves every node the same way).
     """
+    # Here, not at the top: meshcat ~0.15 s more on `pipeweld --help`.
     import meshcat.geometry as g
 
     for i, geom in enumerate(robot.visual.geometryObjects):
@@ -251,6 +254,7 @@ def weld_animation(vis: Any, robot: RobotGeometry, frames: Frames, bead: Bead) -
         frames: the resampled weld.
         bead: the bead segments.
     """
+    # Here, not at the top: meshcat ~0.15 s more on `pipeweld --help`.
     from meshcat.animation import Animation
 
     anim = Animation(default_framerate=1)  # key times are seconds

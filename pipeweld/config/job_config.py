@@ -19,6 +19,8 @@ Overrides use dotted keys, as on the CLI: ``--set robot.density=1180``.
 from __future__ import annotations
 
 import dataclasses
+import hashlib
+import json
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -52,6 +54,7 @@ from pipeweld.config.workload import (
     estimate_work,
 )
 from pipeweld.exceptions import ConfigError
+from pipeweld.parts.profiles import get_profile
 
 
 @dataclass(frozen=True)
@@ -356,8 +359,6 @@ def _check_profile_envelope(r: RobotConfig) -> None:
     The construction stacks the layers at robot.thickness + gap and the planner clears
     half of robot.width: with profiles these two are the envelope of the sections.
     """
-    from pipeweld.parts.profiles import get_profile
-
     for i, name in enumerate(r.profiles):
         p = get_profile(name, f"robot.profiles[{i}]")
         if p.depth > r.width * (1 + 1e-9) or p.breadth > r.thickness * (1 + 1e-9):
@@ -449,8 +450,5 @@ def config_digest(cfg: Config) -> str:
     ``repr`` floats, so the digest depends on the values only (not on the YAML layout,
     the key order or ``cfg.name``).
     """
-    import hashlib
-    import json
-
     text = json.dumps(cfg.to_dict(), sort_keys=True, separators=(",", ":"), ensure_ascii=True)
     return hashlib.sha256(text.encode("ascii")).hexdigest()

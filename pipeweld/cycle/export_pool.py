@@ -24,6 +24,7 @@ from pipeweld.export.controller_samples import ControllerSamples
 
 def _warm() -> None:
     """Import the export's libraries in the worker."""
+    # The worker's warm-up is these imports (in the parent rosbags stays unimported).
     import rosbags.rosbag2  # noqa: F401
     import rosbags.typesys  # noqa: F401
 

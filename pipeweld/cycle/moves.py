@@ -84,6 +84,7 @@ def radial_move(poses: Array, lift: float, lowering: bool, touch_speed: float) -
         lowering: True for touch-down (from ``lift`` to 0), False for lift-off.
         touch_speed: peak tip speed [m/s].
     """
+    # Here, not at the top: scipy 0.1-0.5 s more on `pipeweld --help`.
     from scipy.interpolate import CubicSpline
 
     d = np.linspace(0.0, lift, poses.shape[0])

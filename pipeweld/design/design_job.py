@@ -18,6 +18,7 @@ When no design works only ``design_report.md`` and ``design.json`` are written.
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -174,8 +175,6 @@ def run_design(cfg: Config, say: Say | None = None) -> DesignResult:
         cfg: the configuration (``design.scale_lengths`` turns the length search on).
         say: prints progress lines (None: silent).
     """
-    import time
-
     start = time.perf_counter()
     search = None
     if cfg.design.scale_lengths:

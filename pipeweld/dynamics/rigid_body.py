@@ -117,6 +117,7 @@ def with_gravity(model: pin.Model | RobotModel, gravity_in_world: ArrayLike) -> 
             e.g. ``(0, 0, -9.81)``; zeros switch gravity off.
     """
     model = pinocchio_model(model)
+    # Here, not at the top: pinocchio ~0.1 s more on `pipeweld --help`.
     import pinocchio as pin
 
     g = np.asarray(gravity_in_world, dtype=float)
@@ -138,6 +139,7 @@ def rnea_effort(
 
 
 def _rnea_loop(model: pin.Model, q: Array, dq: Array, ddq: Array) -> Array:
+    # Here, not at the top: pinocchio ~0.1 s more on `pipeweld --help`.
     import pinocchio as pin
 
     n = q.shape[0]
@@ -153,6 +155,7 @@ def _wrenches_from_rnea(
     model: pin.Model, q: Array, dq: Array, ddq: Array
 ) -> tuple[Array, Array, Array]:
     """Per-sample ``data.f`` and ``data.oMi`` (slow path, for checks)."""
+    # Here, not at the top: pinocchio ~0.1 s more on `pipeweld --help`.
     import pinocchio as pin
 
     n, nj = q.shape[0], model.njoints - 1
@@ -242,6 +245,7 @@ def forward_dynamics(
     A single (nv,) sample gives an (nv,) result.
     """
     model = pinocchio_model(model)
+    # Here, not at the top: pinocchio ~0.1 s more on `pipeweld --help`.
     import pinocchio as pin
 
     one = np.ndim(q) == 1
@@ -262,6 +266,7 @@ def mass_matrix(model: pin.Model | RobotModel, q: ArrayLike) -> Array:
     A single (nv,) sample gives an (nv, nv) result.
     """
     model = pinocchio_model(model)
+    # Here, not at the top: pinocchio ~0.1 s more on `pipeweld --help`.
     import pinocchio as pin
 
     one = np.ndim(q) == 1
@@ -282,6 +287,7 @@ def gravity_torques(model: pin.Model | RobotModel, q: ArrayLike) -> Array:
     A single (nv,) sample gives an (nv,) result.
     """
     model = pinocchio_model(model)
+    # Here, not at the top: pinocchio ~0.1 s more on `pipeweld --help`.
     import pinocchio as pin
 
     one = np.ndim(q) == 1
@@ -296,6 +302,7 @@ def gravity_torques(model: pin.Model | RobotModel, q: ArrayLike) -> Array:
 def nonlinear_effort(model: pin.Model | RobotModel, q: ArrayLike, dq: ArrayLike) -> Array:
     """Coriolis, centrifugal and gravity efforts C(q, dq) dq + g(q), (N, nv) [N, N m]."""
     model = pinocchio_model(model)
+    # Here, not at the top: pinocchio ~0.1 s more on `pipeweld --help`.
     import pinocchio as pin
 
     one = np.ndim(q) == 1

@@ -124,6 +124,7 @@ def ros_bag_files(
     Returns:
         ``{"<name>/metadata.yaml": ..., "<name>/<name>.db3": ...}``.
     """
+    # Here, not at the top: rosbags ~0.05 s more on `pipeweld --help`.
     from rosbags.rosbag2 import Writer
 
     store = typestore()

@@ -32,6 +32,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from pipeweld.dynamics.rigid_body import rnea_effort
 from pipeweld.exceptions import InfeasiblePath
 from pipeweld.motion.trajectory import JointPathLike
 from pipeweld.robot.model import RobotModel, pinocchio_model
@@ -188,6 +189,7 @@ def time_optimal_move(
         InfeasiblePath: when TOPP-RA finds no timing (e.g. gravity alone exceeds an
             effort limit somewhere on the path).
     """
+    # Here, not at the top: toppra ~0.9 s more on `pipeweld --help`.
     import toppra
 
     way = np.asarray(waypoints, dtype=float)
@@ -235,6 +237,7 @@ def time_optimal_path_move(
 
 def _seam_path(joint_path: JointPathLike, phi_from: float, phi_to: float) -> Any:
     """``q(phi_from + sign s)`` as a toppra geometric path on ``s`` in [0, |phi_to - phi_from|]."""
+    # Here, not at the top: toppra ~0.9 s more on `pipeweld --help`.
     from toppra.interpolator import AbstractGeometricPath
 
     sign = 1.0 if phi_to > phi_from else -1.0
@@ -290,8 +293,6 @@ def _timed(
 
 def _worst_joint(move: RepositioningMove, limits: JointLimits, model: pin.Model | None) -> str:
     """Where the speed-dependent limit is exceeded most: joint, speed, effort, available."""
-    from pipeweld.dynamics.rigid_body import rnea_effort
-
     if model is None or limits.effort_at_speed is None:
         return "nowhere"
     s = move.states(np.linspace(0.0, move.duration, 2001))
@@ -310,8 +311,6 @@ def _excess(move: RepositioningMove, limits: JointLimits, model: pin.Model | Non
     out = [float((np.abs(s.dq) / limits.velocity).max()),
            float((np.abs(s.ddq) / limits.acceleration).max()), 0.0, 0.0]
     if model is not None:
-        from pipeweld.dynamics.rigid_body import rnea_effort
-
         tau = np.abs(rnea_effort(model, s.q, s.dq, s.ddq))
         if limits.effort is not None:
             out[2] = float((tau / limits.effort).max())
@@ -327,6 +326,7 @@ def _timed_once(
     model: pin.Model | None, gridpoints: int, ramp: float,
 ) -> RepositioningMove:
     """TOPP-RA on ``path`` under the limits times ``scale`` (velocity, acceleration, effort)."""
+    # Here, not at the top: toppra ~0.9 s more on `pipeweld --help`.
     import toppra.algorithm
     import toppra.constraint
 
@@ -353,6 +353,7 @@ def _timed_once(
 
 def _effort_constraint(model: pin.Model, effort: Array) -> Any:
     """TOPP-RA's joint-torque constraint with pin.rnea as the inverse dynamics."""
+    # Here, not at the top: pinocchio ~0.1 s, toppra ~0.9 s more on `pipeweld --help`.
     import pinocchio as pin
     import toppra.constraint
 

@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import yaml
 
 from pipeweld.exceptions import ConfigError, NonFiniteValueError
 
@@ -78,8 +79,6 @@ def yaml_text(data: Any, name: str = "YAML") -> str:
         NonFiniteValueError: naming the key path of the first NaN or infinity (YAML
             would write ``.nan``/``.inf``, which pipeweld never writes).
     """
-    import yaml
-
     found = _non_finite(data)
     if found is not None:
         raise NonFiniteValueError(name, f"key {found[0]!r}", found[1])

@@ -8,7 +8,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cache
+from importlib.resources import files
 from typing import Any
+
+import yaml
 
 
 @dataclass(frozen=True)
@@ -60,8 +63,6 @@ class Gearbox:
 
 @cache
 def _catalogue_text() -> str:
-    from importlib.resources import files
-
     return files("pipeweld").joinpath("data/gearboxes.yaml").read_text(encoding="utf-8")
 
 
@@ -89,8 +90,6 @@ def _size_entries(series: dict[str, Any], size: dict[str, Any]) -> list[Gearbox]
 @cache
 def load_gearboxes() -> tuple[Gearbox, ...]:
     """The packaged gearboxes, sorted by peak output torque, then mass."""
-    import yaml
-
     entries: list[Gearbox] = []
     for series in yaml.safe_load(_catalogue_text())["gearboxes"]:
         for size in series["sizes"]:

@@ -9,7 +9,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cache
+from importlib.resources import files
 from typing import Any
+
+import yaml
 
 from pipeweld.exceptions import ConfigError
 
@@ -41,8 +44,6 @@ class Material:
 
 @cache
 def _materials_text() -> str:
-    from importlib.resources import files
-
     return files("pipeweld").joinpath("data/materials.yaml").read_text(encoding="utf-8")
 
 
@@ -57,8 +58,6 @@ def load_materials() -> dict[str, Material]:
 
 @cache
 def _material_table() -> tuple[tuple[str, Material], ...]:
-    import yaml
-
     data = yaml.safe_load(_materials_text())
     numeric = ("density", "youngs_modulus", "strength", "poisson_ratio")
     table = {}

@@ -10,8 +10,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import cache
+from importlib.resources import files
 
 import numpy as np
+import yaml
 from numpy.typing import NDArray
 
 Array = NDArray[np.float64]
@@ -68,16 +70,12 @@ class StepperMotor:
 
 @cache
 def _catalogue_text() -> str:
-    from importlib.resources import files
-
     return files("pipeweld").joinpath("data/motors.yaml").read_text(encoding="utf-8")
 
 
 @cache
 def load_catalogue() -> tuple[StepperMotor, ...]:
     """The packaged catalogue, sorted by holding torque (smallest first)."""
-    import yaml
-
     data = yaml.safe_load(_catalogue_text())["motors"]
     motors = []
     for d in data:

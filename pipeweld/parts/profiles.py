@@ -32,7 +32,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import cache
+from importlib.resources import files
 from typing import Any
+
+import yaml
 
 from pipeweld.exceptions import ConfigError
 
@@ -207,16 +210,12 @@ def solid_rectangle(depth: float, breadth: float, material: str, density: float)
 
 @cache
 def _catalogue_text() -> str:
-    from importlib.resources import files
-
     return files("pipeweld.robot_description").joinpath(CATALOGUE_FILE).read_text(
         encoding="utf-8")
 
 
 def catalogue_data() -> dict[str, Any]:
     """The parsed catalogue file (``materials``, ``sources``, ``profiles``)."""
-    import yaml
-
     data: dict[str, Any] = yaml.safe_load(_catalogue_text())
     return data
 

@@ -211,6 +211,7 @@ def box_bottleneck(cost: F32, reach: int) -> Bottleneck:
         cost: (..., S, n, n) node costs, +inf where a node is not allowed.
         reach: m.
     """
+    # Here, not at the top: scipy 0.1-0.5 s more on `pipeweld --help`.
     from scipy.ndimage import minimum_filter
 
     size = (1,) * (cost.ndim - 3) + (2 * reach + 1, 2 * reach + 1)

@@ -174,6 +174,7 @@ def fit_free_angles(phi: ArrayLike, theta23: ArrayLike, knot_spacing: float) -> 
     pieces = min(pieces, max(1, (len(x) - 4) // 2))
     inner = np.linspace(lo, hi, pieces + 1)[1:-1]
     knots = np.concatenate([[lo] * 4, inner, [hi] * 4])
+    # Here, not at the top: scipy 0.1-0.5 s more on `pipeweld --help`.
     from scipy.interpolate import make_lsq_spline
 
     return make_lsq_spline(x, y, knots, k=3)
@@ -224,6 +225,7 @@ def _residual_terms(
     coef: Array, knots: Array, phi: Array, seam: Seam, lengths: tuple, s: RefineSettings
 ) -> Array:
     """Residuals (N, T) of the smoothing objective at seam angles ``phi``."""
+    # Here, not at the top: scipy 0.1-0.5 s more on `pipeweld --help`.
     from scipy.interpolate import BSpline
 
     spline = BSpline(knots, coef, 3, extrapolate=False)
@@ -327,6 +329,7 @@ def refine_free_angles(
     Returns:
         The refined spline on the same knots.
     """
+    # Here, not at the top: scipy 0.1-0.5 s more on `pipeweld --help`.
     from scipy.interpolate import BSpline
     from scipy.optimize import least_squares
     from scipy.sparse import lil_matrix

@@ -72,6 +72,7 @@ def si_unit(values: Array, unit: str, t: Array, ramp_time: float) -> tuple[float
 
 def shade_ramps(ax: Any, t_start: float, t_end: float, ramp_time: float) -> None:
     """Shade [t_start, t_start + ramp_time] and [t_end - ramp_time, t_end] (grey, behind)."""
+    # Here, not at the top: matplotlib ~0.4 s more on `pipeweld --help`.
     from matplotlib.collections import PolyCollection
 
     if ramp_time <= 0.0:
@@ -85,6 +86,7 @@ def shade_ramps(ax: Any, t_start: float, t_end: float, ramp_time: float) -> None
 
 def plain_ticks(ax: Any) -> None:
     """Plain y tick labels: no offset text, no scientific multiplier."""
+    # Here, not at the top: matplotlib ~0.4 s more on `pipeweld --help`.
     from matplotlib.ticker import ScalarFormatter
 
     formatter = ScalarFormatter(useOffset=False)
@@ -111,6 +113,7 @@ def fix_ticks_in_view(axis: Any, nbins: int | Literal["auto"] = "auto") -> Array
     Returns:
         The tick locations, in data units, ascending.
     """
+    # Here, not at the top: matplotlib ~0.4 s more on `pipeweld --help`.
     from matplotlib.ticker import FixedLocator, MaxNLocator
 
     locator = MaxNLocator(nbins, steps=[1, 2, 2.5, 5, 10])
@@ -138,6 +141,7 @@ def bare_x_ticks(ax: Any, locs: Array, grid_alpha: float) -> None:
         locs: (N,) tick locations in data units, e.g. from :func:`fix_ticks_in_view`.
         grid_alpha: opacity of the grid lines (as given to ``Axes.grid``).
     """
+    # Here, not at the top: matplotlib ~0.4 s more on `pipeweld --help`.
     import matplotlib as mpl
     from matplotlib.lines import Line2D
     from matplotlib.markers import TICKDOWN, TICKUP

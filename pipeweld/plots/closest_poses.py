@@ -27,6 +27,7 @@ _COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown", "t
 
 def closest_poses_figure(cfg: Config, diagnosis: Diagnosis) -> Figure:
     """The closest poses at the failing seam angle, with pipe, floor and column."""
+    # Here, not at the top: matplotlib ~0.4 s more on `pipeweld --help`.
     from matplotlib.patches import Circle, Rectangle
 
     fig = new_figure((8.0, 7.0))

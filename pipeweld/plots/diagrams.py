@@ -172,6 +172,7 @@ def overview_poses_figure(data: OverviewData, cfg: Config, poses: int = STROBE_P
     :func:`pipeweld.plots.workcell.plot_poses`; the poses are evenly spaced in time and
     coloured by time; the tip path (solid, under the dashed seam circle) is added.
     """
+    # Here, not at the top: matplotlib ~0.4 s more on `pipeweld --help`.
     from matplotlib import colormaps
     from matplotlib.cm import ScalarMappable
     from matplotlib.colors import Normalize

@@ -21,6 +21,7 @@ the error, of the code without a pool.
 
 from __future__ import annotations
 
+import multiprocessing
 import traceback
 from concurrent.futures import Future, ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
@@ -29,6 +30,7 @@ from types import TracebackType
 from typing import Any
 
 from pipeweld.plots.diagrams import FigureTask, check_format, render_task
+from pipeweld.plots.rendering import figure_bytes, new_figure
 
 #: Worker processes of the weld job's pool. The project targets 2 cores: the job's own
 #: process (planner, verification, animation) keeps one busy, one worker the other; a
@@ -64,8 +66,6 @@ def _render_portably(task: FigureTask, fmt: str) -> bytes | _Failure:
 
 def _warm_up() -> None:
     """Import matplotlib and load the font in a fresh worker (while the parent plans)."""
-    from pipeweld.plots.rendering import figure_bytes, new_figure
-
     fig = new_figure((1.0, 1.0))
     fig.text(0.5, 0.5, "pipeweld")
     figure_bytes(fig, "png")
@@ -99,8 +99,6 @@ class FigurePool:
 
     def __enter__(self) -> FigurePool:
         if self.workers > 0:
-            import multiprocessing
-
             self._executor = ProcessPoolExecutor(
                 max_workers=self.workers, mp_context=multiprocessing.get_context("spawn")
             )

@@ -29,6 +29,7 @@ PNG_COMPRESS_LEVEL = 1
 
 def new_figure(size: tuple[float, float]) -> Figure:
     """A figure of ``size`` [inch] at :data:`DPI`, with the Agg canvas (no pyplot, no display)."""
+    # Here, not at the top: matplotlib ~0.4 s more on `pipeweld --help`.
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
@@ -50,6 +51,7 @@ def figure_bytes(fig: Figure, fmt: str = "png") -> bytes:
     Raises:
         ValueError: on a format outside :data:`FORMATS` (callers validate user input first).
     """
+    # Here, not at the top: matplotlib ~0.4 s more on `pipeweld --help`.
     import matplotlib
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 

@@ -38,6 +38,7 @@ def plot_poses(
         labels: optional legend label of each pose.
         cmap: matplotlib colour map name for the poses.
     """
+    # Here, not at the top: matplotlib ~0.4 s more on `pipeweld --help`.
     from matplotlib import colormaps
     from matplotlib.patches import Circle
 

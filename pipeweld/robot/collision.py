@@ -84,6 +84,7 @@ def collision_scene(workcell_urdf: str, pairs: tuple[PairSpec, ...] | Config) ->
         workcell_urdf: URDF text with the links of :data:`BODY_LINKS`.
         pairs: the pairs to check, or a configuration (its :func:`collision_pairs`).
     """
+    # Here, not at the top: pinocchio ~0.1 s more on `pipeweld --help`.
     import pinocchio as pin
 
     specs = collision_pairs(pairs) if isinstance(pairs, Config) else pairs
@@ -211,6 +212,7 @@ class CollisionCheck:
 
 def _geometry_data(scene: CollisionScene) -> pin.GeometryData:
     """A ``pin.GeometryData`` of the scene whose distance requests use :data:`GJK_TOLERANCE`."""
+    # Here, not at the top: pinocchio ~0.1 s more on `pipeweld --help`.
     import pinocchio as pin
 
     data = pin.GeometryData(scene.geometry)
@@ -223,6 +225,7 @@ class _Evaluator:
     """Exact distances at one sample at a time, reusing one set of data objects."""
 
     def __init__(self, scene: CollisionScene, q: Array) -> None:
+        # Here, not at the top: pinocchio ~0.1 s more on `pipeweld --help`.
         import pinocchio
 
         self.pin, self.scene, self.q = pinocchio, scene, q
@@ -411,6 +414,7 @@ def distance_table(scene: CollisionScene, q: ArrayLike) -> Array:
     The plain way, one call for all pairs per sample (the reference of the tests and of
     benchmarks/bench_collision.py).
     """
+    # Here, not at the top: pinocchio ~0.1 s more on `pipeweld --help`.
     import pinocchio as pin
 
     q = np.ascontiguousarray(q, dtype=float)

@@ -98,7 +98,7 @@ def render_xacro(path: Path, args: dict[str, str]) -> str:
     Raises:
         ModelError: when xacro fails (the message names the file and xacro's reason).
     """
-    import xacro
+    import xacro  # here: tests/test_package.py keeps it out of `import pipeweld.cli`
 
     xacro.all_includes = []
     xacro.init_stacks(None)

@@ -9,6 +9,7 @@ The frame ``electrode_tip`` is the tool frame at L6 on link 6. Gravity is
 from __future__ import annotations
 
 import math
+import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -40,6 +41,7 @@ def build_model(
     Raises:
         ModelError: when the URDF lacks a joint or frame pipeweld needs.
     """
+    # Here, not at the top: pinocchio ~0.1 s more on `pipeweld --help`.
     import pinocchio as pin
 
     model = pin.buildModelFromXML(urdf)
@@ -74,8 +76,6 @@ def urdf_armature(urdf: str) -> dict[str, float]:
     Raises:
         ModelError: when a transmission's values are missing or not finite and >= 0.
     """
-    import xml.etree.ElementTree as ET
-
     out: dict[str, float] = {}
     for tr in ET.fromstring(urdf).iter("transmission"):
         joint, act = tr.find("joint"), tr.find("actuator")
@@ -147,6 +147,7 @@ def model_summary(cfg: Config, urdf: str | None = None) -> str:
     are read back from the Pinocchio model built from ``urdf`` (rendered from ``cfg``
     when not given), so the summary shows what the URDF really holds.
     """
+    # Here, not at the top: pinocchio ~0.1 s more on `pipeweld --help`.
     import pinocchio as pin
 
     urdf = render_robot_urdf(cfg) if urdf is None else urdf

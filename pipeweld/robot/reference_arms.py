@@ -51,7 +51,7 @@ def _candidate_dirs() -> list[Path]:
         dist = None
     if dist is not None:
         candidates.append(Path(str(dist.locate_file("cmeel.prefix"))) / ROBOTS_SUBDIR)
-    try:
+    try:  # here: cmeel is optional, and ~0.02 s more on `pipeweld --help`
         from cmeel.consts import CMEEL_PREFIX
     except ImportError:
         CMEEL_PREFIX = "cmeel.prefix"  # noqa: N806 - same name as the cmeel constant
@@ -125,6 +125,7 @@ def load_robot_model(name: str) -> pin.Model:
     Raises:
         ModelError: when the file is missing or Pinocchio cannot parse it.
     """
+    # Here, not at the top: pinocchio ~0.1 s more on `pipeweld --help`.
     import pinocchio as pin
 
     path = robot_urdf_path(name)

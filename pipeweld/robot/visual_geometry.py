@@ -80,6 +80,7 @@ def robot_geometry(urdf: str) -> RobotGeometry:
     Raises:
         ModelError: when the URDF is not the pipeweld arm or has no visual geometry.
     """
+    # Here, not at the top: pinocchio ~0.1 s more on `pipeweld --help`.
     import pinocchio as pin
 
     model = build_model(urdf)
@@ -117,6 +118,7 @@ def robot_geometry(urdf: str) -> RobotGeometry:
 
 def geometry_poses(robot: RobotGeometry, q: ArrayLike) -> Array:
     """World poses (F, G, 4, 4) of every visual geometry at each configuration (F, 6)."""
+    # Here, not at the top: pinocchio ~0.1 s more on `pipeweld --help`.
     import pinocchio as pin
 
     q = np.atleast_2d(np.asarray(q, dtype=float))

@@ -120,6 +120,7 @@ class RK4Loop:
         saturate: bool,
         metric: Array | None,
     ) -> None:
+        # Here, not at the top: pinocchio ~0.1 s more on `pipeweld --help`.
         import pinocchio
 
         if law == "feedforward_pd" and metric is None:

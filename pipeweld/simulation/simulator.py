@@ -298,6 +298,7 @@ def mechanical_energy(
         q: (N, nq) joint positions [m, rad].
         dq: (N, nv) joint velocities [m/s, rad/s].
     """
+    # Here, not at the top: pinocchio ~0.1 s more on `pipeweld --help`.
     import pinocchio as pin
 
     model = pinocchio_model(model)

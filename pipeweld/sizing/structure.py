@@ -66,6 +66,7 @@ from pipeweld.config.job_config import Config
 from pipeweld.geometry.kinematics import absolute_angles
 from pipeweld.motion.trajectory import SampledMotion
 from pipeweld.parts.materials import Material, get_material
+from pipeweld.parts.profiles import get_profile
 from pipeweld.robot.link_sections import LinkSections
 from pipeweld.robot.model import STANDARD_GRAVITY
 from pipeweld.sizing.link_loads import (
@@ -385,8 +386,6 @@ def check_structure(traj: SampledMotion, cfg: Config) -> StructureCheck:
 
 
 def _profile_material(cfg: Config) -> str:
-    from pipeweld.parts.profiles import get_profile
-
     return get_profile(cfg.robot.profiles[0], "robot.profiles[0]").material
 
 
@@ -423,6 +422,7 @@ def _diameter(points: Array) -> float:
     """
     pts = np.asarray(points, dtype=float)
     if len(pts) > 16:
+        # Here, not at the top: scipy 0.1-0.5 s more on `pipeweld --help`.
         from scipy.spatial import ConvexHull, QhullError
 
         try:

@@ -17,6 +17,8 @@ from collections import Counter
 from typing import Any
 
 from pipeweld.config.job_config import Config
+from pipeweld.plots.rendering import figure_bytes
+from pipeweld.plots.sweep_maps import feasibility_figure, heatmap_figure
 from pipeweld.sweep.spec import ELEMENT_KEY, LINK_SCALE, SweepSpec
 
 #: The pipe axis the best points are grouped by.
@@ -96,9 +98,6 @@ def map_cells(spec: SweepSpec, rows: list[dict[str, Any]]) -> dict[str, list[Any
 
 def map_figures(spec: SweepSpec, rows: list[dict[str, Any]]) -> dict[str, bytes]:
     """The three maps as PNG bytes, keyed ``plots/<name>.png``."""
-    from pipeweld.plots.rendering import figure_bytes
-    from pipeweld.plots.sweep_maps import feasibility_figure, heatmap_figure
-
     cells = map_cells(spec, rows)
     x_label = axis_label(spec.atlas_axes[0])
     y_label = axis_label(spec.atlas_axes[1]) if len(spec.atlas_axes) > 1 else "(one axis)"

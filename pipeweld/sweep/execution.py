@@ -17,6 +17,7 @@ from collections.abc import Callable, Sequence
 from contextlib import ExitStack
 from typing import Any
 
+from pipeweld import __version__
 from pipeweld.exceptions import ConfigError
 from pipeweld.sweep.runner import REASON_ERROR, PointTask, error_text, failed_row
 
@@ -44,6 +45,7 @@ WORKER_MALLOC = {"MALLOC_TRIM_THRESHOLD_": 268435456, "MALLOC_MMAP_THRESHOLD_": 
 
 
 def _local_client(stack: ExitStack, workers: int) -> Any:
+    # Here, not at the top: Dask ~0.4 s more on `pipeweld --help`.
     import dask
     from distributed import Client, LocalCluster
 
@@ -57,9 +59,9 @@ def _local_client(stack: ExitStack, workers: int) -> Any:
 
 
 def _remote_client(stack: ExitStack, address: str) -> Any:
+    # Here, not at the top: Dask ~0.4 s more on `pipeweld --help`.
     from distributed import Client
 
-    from pipeweld import __version__
     from pipeweld.sweep.worker import pipeweld_version
 
     try:
@@ -101,6 +103,7 @@ def run_on_dask(
     Raises:
         ConfigError: when the scheduler cannot be reached or its workers lack pipeweld.
     """
+    # Here, not at the top: Dask ~0.4 s more on `pipeweld --help`.
     from distributed import as_completed
 
     from pipeweld.sweep.worker import PLUGIN_NAME, ModelCachePlugin, cache_stats, run_task

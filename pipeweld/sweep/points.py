@@ -22,6 +22,8 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
+
 from pipeweld.config.job_config import config_from_dict
 from pipeweld.exceptions import ConfigError
 from pipeweld.sweep.spec import ELEMENT_KEY, LINK_SCALE, Axis, SweepSpec
@@ -83,8 +85,6 @@ def _grid_values(spec: SweepSpec) -> Iterator[tuple[Any, ...]]:
 
 def _lhs_values(spec: SweepSpec) -> list[tuple[Any, ...]]:
     """The Latin hypercube: each axis's [0, 1) split in ``points`` strata, one draw each."""
-    import numpy as np
-
     n = spec.points
     rng = np.random.default_rng(spec.seed)
     columns: list[list[Any]] = []

@@ -11,6 +11,7 @@ planner cannot follow, and any other exception each become a row that says so.
 from __future__ import annotations
 
 import hashlib
+import math
 import threading
 import time
 import traceback
@@ -142,8 +143,6 @@ def failed_row(task: PointTask, reason: str, text: str, error: str = "") -> dict
 
 
 def _finite(value: Any) -> float | None:
-    import math
-
     return float(value) if value is not None and math.isfinite(value) else None
 
 

@@ -31,7 +31,7 @@ from pathlib import Path
 from typing import Any
 
 from pipeweld.config.job_config import Config
-from pipeweld.config.loading import load_config, load_user_yaml
+from pipeweld.config.loading import load_config, load_user_yaml, parse_override
 from pipeweld.exceptions import ConfigError
 
 #: The derived axis that scales every link length L2..L6 of the base configuration.
@@ -194,8 +194,6 @@ def _read(path: Path) -> dict[str, Any]:
 
 
 def _base(path: Path, data: Mapping[str, Any]) -> Config:
-    from pipeweld.config.loading import parse_override
-
     fixed = data.get("set") or {}
     if not isinstance(fixed, Mapping):
         raise ConfigError("set", fixed, "a mapping of dotted config keys to values")

@@ -71,6 +71,7 @@ def table_columns(spec: SweepSpec) -> list[Column]:
 
 
 def _schema(columns: list[Column]) -> Any:
+    # Here, not at the top: pyarrow ~0.09 s more on `pipeweld --help`.
     import pyarrow as pa
 
     types = {"bool": pa.bool_(), "int": pa.int64(), "float": pa.float64(), "str": pa.string(),
@@ -80,6 +81,7 @@ def _schema(columns: list[Column]) -> Any:
 
 def parquet_bytes(rows: list[dict[str, Any]], columns: list[Column]) -> bytes:
     """A Parquet file of ``rows`` with the table's schema."""
+    # Here, not at the top: pyarrow ~0.09 s more on `pipeweld --help`.
     import pyarrow as pa
     import pyarrow.parquet as pq
 
@@ -150,6 +152,7 @@ def read_rows(out_dir: Path) -> list[dict[str, Any]]:
 
     A file that cannot be read (cut short by a crash) is skipped: its points run again.
     """
+    # Here, not at the top: pyarrow ~0.09 s more on `pipeweld --help`.
     import pyarrow.parquet as pq
 
     rows: list[dict[str, Any]] = []

@@ -13,6 +13,7 @@ from typing import Any
 from distributed import get_worker
 from distributed.diagnostics.plugin import WorkerPlugin
 
+from pipeweld import __version__
 from pipeweld.sweep.runner import ModelCache, PointTask, run_point
 
 #: Name under which the plugin is registered on every worker.
@@ -52,6 +53,4 @@ def cache_stats(dask_worker: Any) -> dict[str, int]:
 
 def pipeweld_version() -> str:
     """The pipeweld version this worker runs (for ``Client.run``)."""
-    from pipeweld import __version__
-
     return __version__

@@ -16,6 +16,7 @@ in :func:`output_files`.
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 from contextlib import ExitStack
 from dataclasses import dataclass, field
@@ -160,8 +161,6 @@ class _SilentStages:
         self.timings: dict[str, float] = {}
 
     def stage(self, name: str, func: Callable, *args: Any, **kwargs: Any) -> Any:
-        import time
-
         start = time.perf_counter()
         result = func(*args, **kwargs)
         self.timings[name] = time.perf_counter() - start
