@@ -9,7 +9,7 @@ rotated by a constant ``B_i`` so that the joint axis is +z, Craig's Ẑ. The
 rotation from parent' to child' is then ``C_i Rz(q_i)`` (revolute) or ``C_i``
 (prismatic), with ``C_i`` constant. Rounding noise in the constants (e.g.
 cos(pi/2) = 6e-17 from a URDF rpy) is snapped to exact 0 and +-1 so that the
-recursion can skip the products it makes identically zero.
+components a planar arm cannot have come out exactly zero.
 """
 
 from __future__ import annotations
@@ -30,8 +30,9 @@ Array = NDArray[np.float64]
 
 #: Constants smaller than this, relative to their vector's or matrix's size, are
 #: snapped to exactly 0 (and rotation entries this close to +-1 to +-1): they are
-#: rounding noise, e.g. cos(pi/2) = 6e-17 from a URDF rpy, and exact zeros let the
-#: recursion skip work. The change in the results is below 1e-14 relative.
+#: rounding noise, e.g. cos(pi/2) = 6e-17 from a URDF rpy; with exact zeros, what is
+#: zero by symmetry comes out exactly zero. The change in the results is below 1e-14
+#: relative.
 SNAP_TOLERANCE = 1e-14
 
 _REVOLUTE_AXES = {"JointModelRX": 0, "JointModelRY": 1, "JointModelRZ": 2}
