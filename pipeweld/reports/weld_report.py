@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import math
 from datetime import UTC, datetime
-from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 from typing import Any
 
@@ -346,6 +345,9 @@ def provenance(cfg: Config, created: datetime) -> dict[str, Any]:
         (:func:`pipeweld.config.job_config.config_digest`) and ``created_utc`` (ISO 8601, seconds,
         ``Z``). The date differs from run to run, as the timings do.
     """
+    # Here, not at the top: importlib.metadata, ~5 % more on `pipeweld --help`.
+    from importlib.metadata import PackageNotFoundError, version
+
     try:
         pipeweld_version = version("pipeweld")
     except PackageNotFoundError:  # run from a source tree that is not installed
