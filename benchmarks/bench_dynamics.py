@@ -10,10 +10,15 @@ Rows, for the paper's arm and the UR5, all measured in the same run:
 * ``newton_euler, efforts + data.f``: the vectorised hand recursion alone;
 * ``newton_euler, + world axes``: the same with the world-axes wrenches.
 
-Targets: the hand recursion <= 0.5 µs per sample; ``trajectory_dynamics`` <=
-1.5 x the rnea loop. The machine may be shared: the cases are timed in
-interleaved rounds; the table gives the median and best µs per sample and the
-median over rounds of the ratio to the same round's rnea loop.
+Target (issue 3): ``trajectory_dynamics`` <= 1.5 x the rnea loop. Issue 3 also
+asked for the hand recursion <= 0.5 µs per sample, met with constant-skipping vectors
+and a tape replay; issue 24 measured those at 0.1 % of the weld job
+(benchmarks/bench_speed_code.py) and put back the plain recursion, which misses both
+targets: a few µs per sample, some 20 ms of a 6-9 s weld job.
+
+The machine may be shared: the cases are timed in interleaved rounds; the table gives
+the median and best µs per sample and the median over rounds of the ratio to the same
+round's rnea loop.
 
 Run: ``.venv/bin/python benchmarks/bench_dynamics.py [--samples N] [--repeats R]``.
 """
@@ -25,7 +30,6 @@ import os
 import statistics
 import time
 
-TARGET_RECURSION_US = 0.5  # [µs per sample]
 TARGET_RATIO = 1.5  # trajectory_dynamics / rnea loop
 
 
@@ -126,8 +130,7 @@ def main(argv: list[str] | None = None) -> int:
         ratio = results["trajectory_dynamics"][1]
         recursion = results["newton_euler, efforts + data.f"][0]
         verdicts.append(
-            f"{name}: recursion {recursion:.3f} µs/sample (target <= {TARGET_RECURSION_US}) "
-            f"{'met' if recursion <= TARGET_RECURSION_US else 'NOT met'}; "
+            f"{name}: recursion {recursion:.3f} µs/sample; "
             f"trajectory_dynamics {ratio:.2f}x rnea loop (target <= {TARGET_RATIO}) "
             f"{'met' if ratio <= TARGET_RATIO else 'NOT met'}"
         )
