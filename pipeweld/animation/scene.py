@@ -140,6 +140,7 @@ def _draw_workcell(
     The mast stands at the column's y with the column's depth; the pipe and the seam
     circle are centred on the seam plane (the plane of link 6).
     """
+    # Here, not at the top: meshcat ~0.15 s more on `pipeweld --help`.
     import meshcat.geometry as g
 
     p = cfg.pipe
@@ -171,6 +172,7 @@ def _draw_workcell(
 
 def _draw_bead(root: Visualizer, cfg: Config, bead: Bead) -> None:
     """Draw every bead segment on the pipe surface, hidden."""
+    # Here, not at the top: meshcat ~0.15 s more on `pipeweld --help`.
     import meshcat.geometry as g
 
     p = cfg.pipe
@@ -206,6 +208,7 @@ def _draw_robot(root: Visualizer, robot: RobotGeometry, q: Array) -> None:
     :data:`CYLINDER_TO_URDF`, so that its geometry node keeps the URDF pose (and the
     animation moves every node the same way).
     """
+    # Here, not at the top: meshcat ~0.15 s more on `pipeweld --help`.
     import meshcat.geometry as g
 
     for i, geom in enumerate(robot.visual.geometryObjects):
@@ -259,6 +262,7 @@ def weld_animation(vis: Visualizer, robot: RobotGeometry, frames: Frames, bead: 
         frames: the resampled weld.
         bead: the bead segments.
     """
+    # Here, not at the top: meshcat ~0.15 s more on `pipeweld --help`.
     from meshcat.animation import Animation
 
     anim = Animation(default_framerate=1)  # key times are seconds

@@ -348,6 +348,7 @@ def provenance(cfg: Config, created: datetime) -> dict[str, Any]:
         (:func:`pipeweld.config.job_config.config_digest`) and ``created_utc`` (ISO 8601, seconds,
         ``Z``). The date differs from run to run, as the timings do.
     """
+    # Here, not at the top: importlib.metadata, ~5 % more on `pipeweld --help`.
     from importlib.metadata import PackageNotFoundError, version
 
     try:
