@@ -32,6 +32,7 @@ if TYPE_CHECKING:
         PipeweldError,
     )
     from pipeweld.geometry.kinematics import PlanarPose, forward_kinematics, task_jacobian
+    from pipeweld.motion.loaded_motion import LoadedMotion
     from pipeweld.motion.time_law import TimeLaw, time_law_from_config
     from pipeweld.motion.trajectory import JointTrajectory, WeldTrajectory, joint_trajectory
     from pipeweld.planning.planner import WeldPath, plan_weld_path
@@ -54,6 +55,7 @@ __all__ = [
     "JointPathSample",
     "JointTrajectory",
     "LiveViewer",
+    "LoadedMotion",
     "ModelError",
     "MotorSizing",
     "NewtonEulerResult",
@@ -99,6 +101,7 @@ _DEFINED_IN = {
     "JointPathSample": "pipeweld.planning.smoothing",
     "JointTrajectory": "pipeweld.motion.trajectory",
     "LiveViewer": "pipeweld.animation.live_server",
+    "LoadedMotion": "pipeweld.motion.loaded_motion",
     "ModelError": "pipeweld.exceptions",
     "MotorSizing": "pipeweld.sizing.motors",
     "NewtonEulerResult": "pipeweld.dynamics.newton_euler",
