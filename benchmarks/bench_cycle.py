@@ -30,11 +30,11 @@ REPO = Path(__file__).resolve().parent.parent
 
 def _job(cfg, plan, workers: int) -> tuple[float, dict[str, float]]:
     """One in-process cycle job; wall time [s] and seconds per stage (files made too)."""
-    from pipeweld.cli import Progress
     from pipeweld.cycle.cycle_job import cycle_files, run_cycle
+    from pipeweld.weld.stages import Stages
 
     start = time.perf_counter()
-    progress = Progress(quiet=True)
+    progress = Stages(quiet=True)
     result = run_cycle(cfg, progress, plan=lambda _: plan, export_workers=workers)
     progress.stage("cycle files", cycle_files, result)
     return time.perf_counter() - start, dict(progress.timings)

@@ -44,12 +44,12 @@ OTHER_ISSUES = ("motor sizing", "structural check")  # always run, not issue 5's
 
 def _issue5_run(out: Path) -> tuple[float, dict[str, float]]:
     """One run of the issue-5 pipeline; returns the wall time [s] and seconds per stage."""
-    from pipeweld.cli import Progress
     from pipeweld.config.loading import load_config
+    from pipeweld.weld.stages import Stages
     from pipeweld.weld.weld_job import run_weld, write_weld_outputs
 
     start = time.perf_counter()
-    progress = Progress(quiet=True)
+    progress = Stages(quiet=True)
     cfg = progress.stage("load config", load_config, None, {"verify.enabled": False})
     result = run_weld(cfg, progress, plot_format=None)
     progress.stage("write outputs", write_weld_outputs, result, out)

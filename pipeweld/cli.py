@@ -10,14 +10,9 @@ atomic.
 from __future__ import annotations
 
 import argparse
-import contextlib
-import io
 import math
-import os
 import sys
-import tempfile
-import time
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from pipeweld import __version__
@@ -25,32 +20,18 @@ from pipeweld.animation.live_server import live_viewer, play, start_server, wait
 from pipeweld.config.job_config import Config, resize_pipe
 from pipeweld.config.loading import load_config, parse_override
 from pipeweld.cycle.cycle_job import cycle_files, run_cycle
-from pipeweld.exceptions import (
-    ConfigError,
-    CycleCollision,
-    DuplicateKeyError,
-    InfeasiblePath,
-    ModelError,
-    PipeweldError,
-)
-from pipeweld.motion.time_law import time_law_from_config
-from pipeweld.motion.trajectory import joint_trajectory
-from pipeweld.outputs.atomic import atomic_output_dir, atomic_write_bytes, atomic_write_text
+from pipeweld.exceptions import ConfigError, CycleCollision, InfeasiblePath, PipeweldError
+from pipeweld.outputs.atomic import atomic_write_text
 from pipeweld.outputs.location import check_output_dir, check_output_file
-from pipeweld.outputs.text_formats import csv_text, read_trajectory_csv
-from pipeweld.planning.diagnosis import diagnose
-from pipeweld.planning.planner import plan_weld_path
-from pipeweld.plots.rendering import figure_bytes
-from pipeweld.plots.workcell import poses_figure
 from pipeweld.reports.diagnosis_report import summary_lines
 from pipeweld.robot.description import render_robot_urdf, render_workcell_urdf
 from pipeweld.robot.model import model_summary
-from pipeweld.weld.weld_job import (
-    diagnosis_files,
-    run_weld,
-    write_output_folder,
-    write_weld_outputs,
-)
+from pipeweld.weld.diagnosis_job import write_diagnosis
+from pipeweld.weld.output_folder import write_output_folder
+from pipeweld.weld.plan_job import PLAN_OUTPUTS, run_plan, weld_motion
+from pipeweld.weld.stages import Stages
+from pipeweld.weld.weld_folder import read_weld_folder
+from pipeweld.weld.weld_job import run_weld, write_weld_outputs
 
 EXIT_USAGE = 2
 #: Exit status of a weld whose outputs are written but that is not feasible.
@@ -62,59 +43,6 @@ class _Parser(argparse.ArgumentParser):
 
     def error(self, message: str) -> None:  # type: ignore[override]
         self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
-
-
-class Progress:
-    """Prints each stage with its wall time, unless quiet."""
-
-    def __init__(self, quiet: bool = False) -> None:
-        self.quiet = quiet
-        self.timings: dict[str, float] = {}
-
-    def say(self, text: str) -> None:
-        """Print a line (flushed) unless quiet."""
-        if not self.quiet:
-            print(text, flush=True)
-
-    def stage(self, name: str, func: Callable, *args, **kwargs):
-        """Run ``func(*args, **kwargs)`` as a named stage, record and print its time [s]."""
-        if not self.quiet:
-            print(f"[pipeweld] {name} ...", end="", flush=True)
-        start = time.perf_counter()
-        try:
-            result = func(*args, **kwargs)
-        except BaseException:
-            if not self.quiet:
-                print(" failed", flush=True)
-            raise
-        elapsed = time.perf_counter() - start
-        self.timings[name] = elapsed
-        if not self.quiet:
-            print(f" {elapsed:.2f} s", flush=True)
-        return result
-
-    def long_stage(self, name: str, func: Callable, *args, every: float = 1.0, **kwargs):
-        """Run a long stage like :meth:`stage`, printing a dot every ``every`` seconds [s]."""
-        if self.quiet:
-            return self.stage(name, func, *args, **kwargs)
-        import threading
-
-        done = threading.Event()
-
-        def beat() -> None:
-            while not done.wait(every):
-                print(".", end="", flush=True)
-
-        def run() -> object:
-            thread = threading.Thread(target=beat, name=f"progress: {name}", daemon=True)
-            thread.start()
-            try:
-                return func(*args, **kwargs)
-            finally:
-                done.set()
-                thread.join()
-
-        return self.stage(name, run)
 
 
 # --------------------------------------------------------------------------- common arguments
@@ -204,16 +132,13 @@ def _run_urdf(args: argparse.Namespace) -> int:
 
 # --------------------------------------------------------------------------- refusals
 def _refused(
-    cfg: Config, exc: InfeasiblePath, out: Path, option: str, progress: Progress, command: str
+    cfg: Config, exc: InfeasiblePath, out: Path, option: str, progress: Stages, command: str
 ) -> int:
     """Diagnose a refused weld, write diagnosis.md/.json and the picture to ``out``; exit 1.
 
     stderr gets three lines: the refusal, where and what binds, the nearest fix.
     """
-    diag = progress.stage("diagnosis", diagnose, cfg, exc)
-    files = progress.stage("diagnosis files", diagnosis_files, cfg, diag)
-    write_output_folder(files, out, option)
-    where, fix = summary_lines(diag)
+    where, fix = summary_lines(write_diagnosis(cfg, exc, out, option, progress))
     print(f"pipeweld {command}: {exc}\n  {where}\n  {fix}; read {out / 'diagnosis.md'}",
           file=sys.stderr)
     return EXIT_NOT_FEASIBLE
@@ -293,7 +218,7 @@ def _run_weld(args: argparse.Namespace) -> int:
     out = check_output_dir(
         args.output if args.output is not None else Path("out") / cfg.name, option, parents=True
     )
-    progress = Progress(args.quiet)
+    progress = Stages(args.quiet)
     try:
         result = run_weld(cfg, progress, plot_format=args.plot_format, animation=True,
                           export=args.export)
@@ -352,7 +277,7 @@ def _run_cycle(args: argparse.Namespace) -> int:
     option = "-o" if args.output is not None else "-o (default out/<config name>-cycle)"
     out = check_output_dir(args.output if args.output is not None
                            else Path("out") / f"{cfg.name}-cycle", option, parents=True)
-    progress = Progress(args.quiet)
+    progress = Stages(args.quiet)
     try:
         result = run_cycle(cfg, progress)
     except (InfeasiblePath, CycleCollision) as exc:
@@ -415,101 +340,13 @@ def _add_animate(sub: argparse._SubParsersAction) -> None:
 
 def _animate_inputs(args: argparse.Namespace) -> tuple[Config, object, object, str | None]:
     """The configuration, times [s], joint positions and robot URDF to animate."""
-    import dataclasses
-
     if args.from_dir is None:
         cfg = config_from_args(args)
-        law = time_law_from_config(cfg)
-        path = plan_weld_path(cfg)
-        joints = joint_trajectory(path.joint_path, law, law.sample_times(cfg.weld.dt))
-        return cfg, joints.t, joints.q, None
-    folder = args.from_dir
-    csv_path, urdf_path, cfg_path = (
-        folder / n for n in ("trajectory.csv", "robot.urdf", "config.yaml")
-    )
-    if not csv_path.is_file():
-        raise ConfigError("--from", str(folder), "a `pipeweld weld` folder with trajectory.csv")
-    if args.config is None and cfg_path.is_file():
-        cfg = _folder_config(cfg_path, dict(parse_override(text) for text in args.overrides))
-        cfg = dataclasses.replace(cfg, name=folder.resolve().name)
-    else:
-        cfg = config_from_args(args)
-    t, q = read_trajectory_csv(csv_path, cfg.weld.max_samples)
-    return cfg, t, q, _folder_urdf(urdf_path)
-
-
-def _folder_config(path: Path, overrides: dict) -> Config:
-    """The configuration of a weld folder, its errors naming the file unless --set's own.
-
-    Raises:
-        ConfigError: naming ``path`` and the field, or the ``--set`` field at fault.
-    """
-    try:
-        return load_config(path, overrides)
-    except DuplicateKeyError:
-        raise  # names config.yaml, the key and both lines
-    except ConfigError as exc:
-        given = {key.partition("[")[0] for key in overrides}
-        if exc.field.startswith(path.name) or exc.field.partition("[")[0] in given:
-            raise  # a YAML error (config.yaml line N) or the --set field
-        if exc.field == "--config":  # the file as a whole: empty, a list, not UTF-8
-            raise ConfigError(f"--from {path.parent}", path.name, exc.expected) from None
-        raise ConfigError(f"{path}: {exc.field}", exc.value, exc.expected) from None
-
-
-def _folder_urdf(path: Path) -> str | None:
-    """The robot URDF of a weld folder, checked to be the pipeweld arm; None when absent.
-
-    urdfdom prints its parse errors on file descriptor 2, and skips an element it cannot
-    parse (a mass of ``nan``) with only that message: they are caught, any of them
-    refuses the file, and they become part of the one-line error.
-
-    Raises:
-        ConfigError: naming the file when it is not UTF-8, not a URDF or not the arm.
-    """
-    from pipeweld.robot.visual_geometry import robot_geometry
-
-    if not path.is_file():
-        return None
-    expected = "the robot URDF of a `pipeweld weld` folder (or no robot.urdf)"
-    try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, ValueError) as exc:
-        raise ConfigError(str(path), str(exc)[:80], expected) from None
-    failure: str | None = None
-    with _fd2_caught() as printed:
-        try:
-            robot_geometry(text)
-        except (ModelError, ValueError, RuntimeError) as exc:
-            failure = str(exc)
-    if failure is None and "Error" in printed.getvalue():  # urdfdom skipped a bad element
-        failure = "urdfdom could not parse all of it"
-    if failure is not None:
-        lines = [line.strip() for line in (failure + "\n" + printed.getvalue()).splitlines()]
-        reason = "; ".join(line for line in lines if line and not line.startswith("at line"))
-        raise ConfigError(str(path), reason[:160], expected)
-    return text
-
-
-@contextlib.contextmanager
-def _fd2_caught() -> Iterator[io.StringIO]:
-    """What a C library writes to file descriptor 2 meanwhile, caught instead of shown."""
-    sink = io.StringIO()
-    try:
-        saved = os.dup(2)
-    except OSError:  # no descriptor 2: nothing to catch
-        yield sink
-        return
-    sys.stderr.flush()
-    with tempfile.TemporaryFile() as tmp:
-        os.dup2(tmp.fileno(), 2)
-        try:
-            yield sink
-        finally:
-            os.dup2(saved, 2)
-            os.close(saved)
-            tmp.seek(0)
-            sink.write(tmp.read().decode("utf-8", "replace"))
+        t, q = weld_motion(cfg)
+        return cfg, t, q, None
+    folder = read_weld_folder(args.from_dir, args.overrides, lambda: config_from_args(args),
+                              args.config is not None)
+    return folder.cfg, folder.t, folder.q, folder.urdf
 
 
 def _run_animate(args: argparse.Namespace) -> int:
@@ -519,7 +356,7 @@ def _run_animate(args: argparse.Namespace) -> int:
         raise ConfigError("--frames", args.frames, "an integer >= 2")
     if not (args.wait >= 0.0 and math.isfinite(args.wait)):
         raise ConfigError("--wait", args.wait, "a finite number >= 0")
-    progress = Progress()
+    progress = Stages()
     cfg, t, q, urdf = progress.stage("weld trajectory", _animate_inputs, args)
     server = progress.stage("meshcat server", start_server)
     try:  # whatever ends the run from here on (Ctrl-C, SIGTERM, an error) stops the server
@@ -581,19 +418,13 @@ def _run_plan(args: argparse.Namespace) -> int:
         raise ConfigError("--poses", args.poses, "an integer in [1, 24]")
     cfg = config_from_args(args)
     out = check_output_dir(args.output, "-o")
-    progress = Progress(args.quiet)
+    progress = Stages(args.quiet)
     try:
-        path = progress.stage("plan weld path", plan_weld_path, cfg)
+        result = run_plan(cfg, args.poses, progress)
     except InfeasiblePath as exc:
         return _refused(cfg, exc, out, "-o", progress, "plan")
-    header = ["phi"] + [f"q{i}" for i in range(1, 7)] + ["clearance"]
-    columns = [path.phi] + [path.q[:, i] for i in range(6)] + [path.clearance]
-    table = csv_text(header, columns, "path.csv")
-    fig = progress.stage("poses.png", poses_figure, cfg, path.phi, path.q, args.poses)
-    png = figure_bytes(fig, "png")
-    with atomic_output_dir(out, "-o") as tmp:  # everything made first: nothing half-written
-        atomic_write_text(tmp / "path.csv", table)
-        atomic_write_bytes(tmp / "poses.png", png)
+    write_output_folder(PLAN_OUTPUTS.files(result), out, "-o")  # all made first
+    path = result.path
     progress.say(
         f"[pipeweld] feasible: elbow {path.branch}, winding {path.winding}, "
         f"{len(path.phi)} samples, min clearance {path.min_fine_clearance * 1000.0:.1f} mm, "
@@ -636,8 +467,8 @@ def _run_design(args: argparse.Namespace) -> int:
     option = "-o" if args.output is not None else "-o (default out/<config name>-design)"
     target = args.output if args.output is not None else Path("out") / f"{cfg.name}-design"
     out = check_output_dir(target, option, parents=True)
-    progress = Progress(args.quiet)
-    result = progress.stage("design", run_design, cfg, progress.say)
+    progress = Stages(args.quiet)
+    result = progress.stage("design", run_design, cfg, progress)
     progress.stage("write outputs", write_output_folder, result.files, out, option)
     s = result.summary
     if not result.feasible:
@@ -690,12 +521,12 @@ def _run_sweep(args: argparse.Namespace) -> int:
     out = args.output if args.output is not None else Path("out") / f"sweep-{args.spec.stem}"
     outcome = run_sweep(args.spec, out, args.scheduler, args.workers, args.resume, args.urdf,
                         args.quiet)
-    if not args.quiet:
-        feasible = sum(bool(r["feasible"]) for r in outcome.rows)
-        print(f"[pipeweld] sweep: {len(outcome.rows)} points ({outcome.ran} run, "
-              f"{outcome.resumed} resumed), {feasible} feasible, {outcome.errors} failed, "
-              f"{outcome.info['seconds']:.1f} s; outputs in {outcome.out_dir}/ "
-              f"(read {outcome.out_dir / 'atlas.md'} first)")
+    feasible = sum(bool(r["feasible"]) for r in outcome.rows)
+    Stages(args.quiet).say(
+        f"[pipeweld] sweep: {len(outcome.rows)} points ({outcome.ran} run, "
+        f"{outcome.resumed} resumed), {feasible} feasible, {outcome.errors} failed, "
+        f"{outcome.info['seconds']:.1f} s; outputs in {outcome.out_dir}/ "
+        f"(read {outcome.out_dir / 'atlas.md'} first)")
     if outcome.errors:  # said even with --quiet: exit 1 is not a silent success
         print(f"pipeweld sweep: {outcome.errors} of {len(outcome.rows)} points raised (the "
               f"error column of their rows says why); read {outcome.out_dir / 'atlas.md'}",

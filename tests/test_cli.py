@@ -272,13 +272,13 @@ def test_weld_refused_exits_1_with_the_diagnosis_in_a_new_folder(tmp_path, capsy
 
 @pytest.mark.slow
 def test_a_failed_diagnosis_write_leaves_nothing_half_written(tmp_path, capsys, monkeypatch):
-    import pipeweld.weld.weld_job
+    import pipeweld.weld.output_folder
 
     out = tmp_path / "plan"
     out.mkdir()
     (out / "poses.png").write_bytes(b"previous run")
     calls = []
-    real = pipeweld.weld.weld_job.atomic_write_bytes
+    real = pipeweld.weld.output_folder.atomic_write_bytes
 
     def second_fails(path, data):
         calls.append(path)
@@ -286,7 +286,7 @@ def test_a_failed_diagnosis_write_leaves_nothing_half_written(tmp_path, capsys, 
             raise OSError(28, "No space left on device")
         return real(path, data)
 
-    monkeypatch.setattr(pipeweld.weld.weld_job, "atomic_write_bytes", second_fails)
+    monkeypatch.setattr(pipeweld.weld.output_folder, "atomic_write_bytes", second_fails)
     assert main(["plan", "--set", "pipe.distance=9", "-o", str(out), "--quiet"]) == 2
     assert len(calls) == 2
     err = capsys.readouterr().err

@@ -1,16 +1,16 @@
 """The cycle job (``pipeweld cycle``): plan the weld, build the cycle, check, time, export.
 
 :func:`run_cycle` runs the stages and returns a :class:`CycleResult`;
-:func:`cycle_files` makes the output folder's contents, which the CLI writes atomically
-with :func:`pipeweld.weld.weld_job.write_output_folder`.
+:data:`CYCLE_OUTPUTS` (:func:`cycle_files`) makes the output folder's contents, which the
+CLI writes atomically with :func:`pipeweld.weld.output_folder.write_output_folder`.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from datetime import UTC, datetime
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -23,11 +23,11 @@ from pipeweld.cycle.export_pool import ExportPool
 from pipeweld.cycle.plan import CyclePlan, check_cycle_config, plan_cycle
 from pipeweld.cycle.verification import CycleVerification, verify_cycle
 from pipeweld.dynamics.rigid_body import rnea_effort
-from pipeweld.export.controller_export import check_export, export_samples
+from pipeweld.export.controller_export import EXPORT_NOTES, check_export, export_samples
 from pipeweld.export.controller_samples import tick_times
 from pipeweld.motion.time_law import time_law_from_config
 from pipeweld.outputs.text_formats import json_text, yaml_text
-from pipeweld.planning.planner import plan_weld_path
+from pipeweld.planning.planner import WeldPath, plan_weld_path
 from pipeweld.plots.phase_timeline import phase_timeline_figure
 from pipeweld.plots.rendering import figure_bytes
 from pipeweld.reports.weld_report import provenance
@@ -35,7 +35,11 @@ from pipeweld.robot.collision import workcell_collision_check
 from pipeweld.robot.description import render_workcell_urdf
 from pipeweld.robot.model import RobotModel, load_model
 from pipeweld.sizing.motors import size_motors
-from pipeweld.weld.weld_job import StageRunner, _SilentStages
+from pipeweld.weld.manifest import Content, Manifest, OutputFile, OutputGroup
+from pipeweld.weld.stages import Stages, quiet_stages
+
+if TYPE_CHECKING:
+    import pinocchio as pin
 
 Array = NDArray[np.float64]
 
@@ -84,7 +88,7 @@ class CycleResult:
     animation_html: str | None = None
 
 
-def sample_cycle(plan: CyclePlan, dt: float, model: Any) -> CycleSamples:
+def sample_cycle(plan: CyclePlan, dt: float, model: pin.Model) -> CycleSamples:
     """The cycle every ``dt`` [s] within each phase, from each phase's start; and its end.
 
     A join is the first sample of the later phase (the same state as the earlier's end).
@@ -114,8 +118,8 @@ def _states_by_phase(plan: CyclePlan, t: Array, phase: NDArray[np.int64]) -> tup
 
 def run_cycle(
     cfg: Config,
-    stages: StageRunner | None = None,
-    plan: Callable[[Config], Any] | None = None,
+    stages: Stages | None = None,
+    plan: Callable[[Config], WeldPath] | None = None,
     load_robot: Callable[[Config], RobotModel] | None = None,
     animation: bool = True,
     plot_format: str | None = "png",
@@ -132,13 +136,13 @@ def run_cycle(
         InfeasiblePath: when the planner finds no weld path or TOPP-RA no timing.
         CycleCollision: when a phase breaks a clearance or a joint range.
     """
-    run = stages if stages is not None else _SilentStages()
+    run = quiet_stages(stages)
     with ExportPool(export_workers) as pool:
         return _run_stages(cfg, run, pool, plan, load_robot, animation, plot_format)
 
 
 def _run_stages(
-    cfg: Config, run: StageRunner, pool: ExportPool, plan: Callable[[Config], Any] | None,
+    cfg: Config, run: Stages, pool: ExportPool, plan: Callable[[Config], WeldPath] | None,
     load_robot: Callable[[Config], RobotModel] | None, animation: bool, plot_format: str | None,
 ) -> CycleResult:
     check_cycle_config(cfg)  # cheap checks first: a bad setting fails before the planner
@@ -174,29 +178,32 @@ def _run_stages(
     summary = cycle_summary(cfg, cycle, samples, clear, coal, motors, verification,
                             dict(run.timings))
     summary["provenance"] = provenance(cfg, datetime.now(UTC))
-    files = ["trajectory.csv", "summary.json", "report.md", "config.yaml", "robot.urdf",
-             "workcell.urdf", *plots, *exports,
-             *(["animation.html"] if page is not None else [])]
-    return CycleResult(
+    result = CycleResult(
         cfg=cfg, plan=cycle, samples=samples, clearances=clear, summary=summary,
-        report=cycle_report(summary, files, motors), robot_urdf=robot.urdf,
-        workcell_urdf=workcell, verification=verification, plots=plots,
-        exports=exports, animation_html=page,
+        report="", robot_urdf=robot.urdf, workcell_urdf=workcell,
+        verification=verification, plots=plots, exports=exports, animation_html=page,
     )
+    return replace(result, report=cycle_report(summary, CYCLE_OUTPUTS.names(result), motors))
 
 
-def cycle_files(result: CycleResult) -> dict[str, str | bytes]:
+#: The cycle job's output folder, in the order report.md lists it.
+CYCLE_OUTPUTS: Manifest[CycleResult] = Manifest((
+    OutputFile("trajectory.csv", "one row per sample of the whole cycle, with its phase",
+               lambda r: trajectory_csv(r.plan, r.samples)),
+    OutputFile("summary.json", "the numbers of report.md",
+               lambda r: json_text(r.summary, "summary.json")),
+    OutputFile("report.md", "the cycle's report", lambda r: r.report),
+    OutputFile("config.yaml", "the configuration used",
+               lambda r: yaml_text(r.cfg.to_dict(), "config.yaml")),
+    OutputFile("robot.urdf", "the robot", lambda r: r.robot_urdf),
+    OutputFile("workcell.urdf", "robot, pipe, seam frame, floor", lambda r: r.workcell_urdf),
+    OutputGroup("plots/", lambda r: r.plots, lambda name: "the phases against time"),
+    OutputGroup("ros/", lambda r: r.exports, lambda name: EXPORT_NOTES.get(name, "")),
+    OutputFile("animation.html", "the cycle in meshcat; open it in a browser",
+               lambda r: r.animation_html or "", lambda r: r.animation_html is not None),
+))
+
+
+def cycle_files(result: CycleResult) -> dict[str, Content]:
     """The output folder's contents, keyed by relative path."""
-    files: dict[str, str | bytes] = {
-        "trajectory.csv": trajectory_csv(result.plan, result.samples),
-        "summary.json": json_text(result.summary, "summary.json"),
-        "report.md": result.report,
-        "config.yaml": yaml_text(result.cfg.to_dict(), "config.yaml"),
-        "robot.urdf": result.robot_urdf,
-        "workcell.urdf": result.workcell_urdf,
-        **result.plots,
-        **result.exports,
-    }
-    if result.animation_html is not None:
-        files["animation.html"] = result.animation_html
-    return files
+    return CYCLE_OUTPUTS.files(result)

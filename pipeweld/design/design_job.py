@@ -1,8 +1,9 @@
 """The ``pipeweld design`` job: the sizing loop, the length search, the output folder.
 
 :func:`run_design` runs everything and returns a :class:`DesignResult` holding the
-contents of the output folder; :func:`pipeweld.weld.weld_job.write_output_folder` writes them
-atomically (the CLI calls it). When the design works the folder holds:
+contents of the output folder (:data:`DESIGN_OUTPUTS`);
+:func:`pipeweld.weld.output_folder.write_output_folder` writes them atomically (the CLI calls
+it). When the design works the folder holds:
 
 * ``design.yaml``: the configuration with the parts (``robot.actuators``,
   ``robot.profiles``, the envelope ``robot.width`` x ``robot.thickness``, scaled
@@ -23,7 +24,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from pipeweld.config.job_config import Config
-from pipeweld.design.bom import bom_csv, bom_lines, bom_markdown, merge_lines
+from pipeweld.design.bom import BomLine, bom_csv, bom_lines, bom_markdown, merge_lines
 from pipeweld.design.columns import configured_column, design_column
 from pipeweld.design.design_report import design_report
 from pipeweld.design.evaluation import (
@@ -39,6 +40,8 @@ from pipeweld.design.length_scale import LengthSearch, ScaleTrial, search_length
 from pipeweld.design.parts_choice import mounted_choice
 from pipeweld.outputs.text_formats import json_text, yaml_text
 from pipeweld.robot.description import render_robot_urdf
+from pipeweld.weld.manifest import Content, Manifest, OutputFile
+from pipeweld.weld.stages import Stages
 
 Say = Callable[[str], None]
 
@@ -65,7 +68,7 @@ class DesignResult:
     @property
     def feasible(self) -> bool:
         """The design works (exit status 0)."""
-        return bool(self.summary["feasible"])
+        return self.outcome.feasible
 
     @property
     def path_found(self) -> bool:
@@ -149,33 +152,60 @@ def design_summary(cfg: Config, outcome: DesignOutcome, configured: dict[str, An
     }
 
 
-def design_files(summary: dict[str, Any], outcome: DesignOutcome) -> dict[str, str | bytes]:
+@dataclass(frozen=True)
+class DesignFolder:
+    """What the design's output folder is made from.
+
+    Attributes:
+        summary: design.json's content.
+        outcome: the sizing loop of the design.
+        final: the design's own configuration (``design.scale_lengths`` off: re-running
+            ``pipeweld design`` on it checks it at its lengths instead of searching again).
+        bom: the bill of materials' lines (when the design works; else empty).
+    """
+
+    summary: dict[str, Any]
+    outcome: DesignOutcome
+    final: Config
+    bom: list[BomLine]
+
+
+def _works(folder: DesignFolder) -> bool:
+    return folder.outcome.feasible
+
+
+#: The design's output folder (the design's own files only when it works).
+DESIGN_OUTPUTS: Manifest[DesignFolder] = Manifest((
+    OutputFile("design_report.md", "the configured arm and the design side by side",
+               lambda f: design_report(f.summary)),
+    OutputFile("design.json", "the numbers of design_report.md",
+               lambda f: json_text(f.summary, "design.json")),
+    OutputFile("design.yaml", "the design's configuration (`pipeweld weld --config`)",
+               lambda f: yaml_text(f.final.to_dict(), "design.yaml"), _works),
+    OutputFile("robot.urdf", "the design's robot, with the actuators' housings",
+               lambda f: render_robot_urdf(f.final), _works),
+    OutputFile("bom.csv", "the bill of materials", lambda f: bom_csv(f.bom), _works),
+    OutputFile("bom.md", "the bill of materials", lambda f: bom_markdown(f.bom), _works),
+))
+
+
+def design_files(summary: dict[str, Any], outcome: DesignOutcome) -> dict[str, Content]:
     """The output folder's contents (the design's files only when it works)."""
-    files: dict[str, str | bytes] = {
-        "design_report.md": design_report(summary),
-        "design.json": json_text(summary, "design.json"),
-    }
-    if outcome.feasible:
-        # the design's own configuration: re-running `pipeweld design` on it checks it
-        # at its lengths instead of searching again
-        final = outcome.final.cfg.replace(**{"design.scale_lengths": False})
-        lines = merge_lines(bom_lines(final))
-        files["design.yaml"] = yaml_text(final.to_dict(), "design.yaml")
-        files["robot.urdf"] = render_robot_urdf(final)
-        files["bom.csv"] = bom_csv(lines)
-        files["bom.md"] = bom_markdown(lines)
-    return files
+    final = outcome.final.cfg.replace(**{"design.scale_lengths": False})
+    bom = merge_lines(bom_lines(final)) if outcome.feasible else []
+    return DESIGN_OUTPUTS.files(DesignFolder(summary, outcome, final, bom))
 
 
-def run_design(cfg: Config, say: Say | None = None) -> DesignResult:
+def run_design(cfg: Config, stages: Stages | None = None) -> DesignResult:
     """Run the design of ``cfg``: the loop at its lengths, or the length search.
 
     Args:
         cfg: the configuration (``design.scale_lengths`` turns the length search on).
-        say: prints progress lines (None: silent).
+        stages: prints a line per round and length trial unless quiet (None: quiet).
     """
     import time
 
+    say = None if stages is None else stages.say
     start = time.perf_counter()
     search = None
     if cfg.design.scale_lengths:

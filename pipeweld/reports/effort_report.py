@@ -14,7 +14,6 @@ from typing import Any
 import numpy as np
 
 from pipeweld.config.job_config import Config
-from pipeweld.dynamics.planar_effort import effort_weights
 from pipeweld.planning.planner import WeldPath
 from pipeweld.planning.torque_bound import TorqueBound
 
@@ -26,16 +25,23 @@ def effort_summary(
 ) -> dict[str, Any]:
     """The ``torque_bound`` entry of summary.json [N m].
 
+    The effort weights are the ones the planner's search used (``path.ladder.weights``).
+
     Args:
         cfg: the configuration.
-        path: the planned path.
+        path: the planned path, from pipeweld's search (it carries its ladder).
         bound: the bounds of its search grid.
         peak_effort: (5,) peak |effort| of joints 2..6 on the timed trajectory (RNEA) [N m].
+
+    Raises:
+        ValueError: when ``path`` has no ladder (a stand-in path: it has no bounds either).
     """
+    if path.ladder is None:
+        raise ValueError("the path has no search ladder, so no effort weights or bounds")
     out = bound.to_dict()
     peak = [float(x) for x in np.asarray(peak_effort, dtype=float)]
     out["objective"] = cfg.planner.objective
-    out["weights"] = [float(x) for x in effort_weights(cfg)]
+    out["weights"] = [float(x) for x in path.ladder.weights]
     out["peak"] = peak
     out["weighted_peak"] = path.weighted_peak
     out["grid_peaks"] = [float(x) for x in path.grid_peaks]

@@ -2,7 +2,8 @@
 
 :func:`weld_summary` gathers the numbers (SI units; docs/outputs.md lists the keys),
 :func:`report_sections` turns them into report.md sections (heading, markdown)
-that later stages extend, and :func:`weld_report` assembles the text.
+that the weld job extends (before Timings, the last), and :func:`weld_report`
+assembles the text; :func:`outputs_section` lists the files of a job's manifest.
 :func:`provenance` is the ``provenance`` key (pipeweld version, configuration digest,
 date) and :func:`figures_section` the report's embedded pictures.
 
@@ -13,6 +14,7 @@ Units are written one way throughout report.md: ``N·m`` for torques and moments
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
@@ -21,7 +23,6 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.config.job_config import Config, config_digest
-from pipeweld.export.controller_export import EXPORT_NOTES
 from pipeweld.geometry.kinematics import task_jacobian
 from pipeweld.motion.time_law import TimeLaw
 from pipeweld.motion.time_series import rms_in_time
@@ -184,7 +185,10 @@ def verdict_sentence(summary: dict[str, Any]) -> str:
 
 
 def report_sections(summary: dict[str, Any]) -> list[tuple[str, str]]:
-    """Sections of report.md as (heading, markdown body); later stages append theirs."""
+    """Sections of report.md as (heading, markdown body), Timings last.
+
+    The weld job inserts its other sections (3-D check, motors, outputs, ...) before Timings.
+    """
     s = summary
     limits = "stay within" if s["within_limits"] else "**do not stay within**"
     clear = "keeps" if s["collision_free"] else "**does not keep**"
@@ -244,40 +248,22 @@ def report_sections(summary: dict[str, Any]) -> list[tuple[str, str]]:
             f"| {st['peak_abs_power']:.4g} W | {ok} |"
         )
     timing = ", ".join(f"{k} {v:.2f} s" for k, v in s["timings"].items())
-    outputs = outputs_section(BASE_OUTPUTS)
     return [
         ("Configuration", config),
         ("Feasibility", feasibility),
         ("Joint peaks", "\n".join(rows)),
-        ("Outputs", outputs),
         ("Timings", timing),
     ]
 
 
-#: Files every weld job writes; verification.csv, animation.html and plots/ come on top.
-BASE_OUTPUTS = ("report.md", "trajectory.csv", "summary.json", "robot.urdf", "workcell.urdf",
-                "config.yaml")
+def outputs_section(files: Iterable[tuple[str, str]]) -> str:
+    """The report's Outputs section: one line per file written, with what it holds.
 
-_OUTPUT_NOTES = {
-    "report.md": "this report",
-    "trajectory.csv": "one row per sample, SI, world frame",
-    "summary.json": "the numbers of this report",
-    "robot.urdf": "the robot",
-    "workcell.urdf": "robot, pipe, seam frame, floor",
-    "config.yaml": "the configuration used",
-    "verification.csv": "the simulated weld, one row per dt",
-    "animation.html": "the weld in meshcat; open it in a browser",
-    **EXPORT_NOTES,
-}
-
-
-def outputs_section(files: Any) -> str:
-    """The report's Outputs section: one line per file written, with what it holds."""
-    lines = []
-    for name in files:
-        note = _OUTPUT_NOTES.get(name, "diagram" if name.startswith("plots/") else "")
-        lines.append(f"- `{name}`" + (f": {note}" if note else ""))
-    return "\n".join(lines)
+    Args:
+        files: (path, note) of each file written, in order (a job's manifest lists them;
+            an empty note leaves the line without one).
+    """
+    return "\n".join(f"- `{name}`" + (f": {note}" if note else "") for name, note in files)
 
 
 def weld_report(summary: dict[str, Any], sections: list[tuple[str, str]] | None = None) -> str:
@@ -302,7 +288,7 @@ _FIGURE_CAPTIONS = {
 _PICTURE_FORMATS = (".png", ".svg")
 
 
-def figures_section(files: Any) -> str:
+def figures_section(files: Iterable[str]) -> str:
     """The report's Figures section: the key figures embedded, the per-joint ones linked.
 
     Args:

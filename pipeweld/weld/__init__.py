@@ -1,10 +1,20 @@
-"""The weld job, a sibling of the cycle, design and sweep jobs.
+"""The weld job, a sibling of the cycle, design and sweep jobs, and what every job shares.
 
 :mod:`~pipeweld.weld.weld_job` plans the path, times it, computes the joint
 trajectories, the dynamics, the motor sizing, the structure check and the
-verification, and writes the output folder.
+verification, and writes the output folder; :mod:`~pipeweld.weld.plan_job` plans the
+path alone (``pipeweld plan``), :mod:`~pipeweld.weld.diagnosis_job` writes a refused
+weld's diagnosis, :mod:`~pipeweld.weld.weld_folder` reads a weld folder back.
+Every job runs its stages with :mod:`~pipeweld.weld.stages`, declares its output folder
+as a :mod:`~pipeweld.weld.manifest` and writes it with :mod:`~pipeweld.weld.output_folder`.
 """
 
 __all__ = [
+    "diagnosis_job",
+    "manifest",
+    "output_folder",
+    "plan_job",
+    "stages",
+    "weld_folder",
     "weld_job",
 ]

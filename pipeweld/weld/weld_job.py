@@ -18,11 +18,11 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from contextlib import ExitStack
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from datetime import UTC, datetime
 from pathlib import Path
 from types import SimpleNamespace
-from typing import Any, Protocol
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -30,7 +30,7 @@ from numpy.typing import NDArray
 from pipeweld.animation.html_page import animation_html
 from pipeweld.config.job_config import Config
 from pipeweld.dynamics.rigid_body import rnea_effort
-from pipeweld.export.controller_export import check_export, controller_export
+from pipeweld.export.controller_export import EXPORT_NOTES, check_export, controller_export
 from pipeweld.export.controller_samples import WeldMotion
 from pipeweld.motion.time_law import TimeLaw, time_law_from_config
 from pipeweld.motion.trajectory import (
@@ -39,20 +39,14 @@ from pipeweld.motion.trajectory import (
     trajectory_table,
     weld_trajectory,
 )
-from pipeweld.outputs.atomic import atomic_output_dir, atomic_write_bytes
-from pipeweld.outputs.location import check_output_dir, make_parents, remove_empty
 from pipeweld.outputs.text_formats import csv_text, json_text, yaml_text
-from pipeweld.planning.diagnosis import Diagnosis
-from pipeweld.planning.planner import plan_weld_path
+from pipeweld.planning.planner import WeldPath, plan_weld_path
 from pipeweld.planning.torque_bound import torque_bound
-from pipeweld.plots.closest_poses import closest_poses_figure
 from pipeweld.plots.diagrams import diagram_tasks, structure_task
 from pipeweld.plots.figure_pool import DEFAULT_WORKERS, FigurePool
-from pipeweld.plots.rendering import figure_bytes
 from pipeweld.plots.verification_plot import verification_xy_data, verification_xy_figure
 from pipeweld.reports.collision_report import HEADING as COLLISION_HEADING
 from pipeweld.reports.collision_report import collision_report
-from pipeweld.reports.diagnosis_report import PICTURE, diagnosis_markdown, diagnosis_summary
 from pipeweld.reports.effort_report import effort_report, effort_summary
 from pipeweld.reports.feasibility import add_collision_verdict
 from pipeweld.reports.markdown import split_section
@@ -64,7 +58,6 @@ from pipeweld.reports.verification_report import (
     verification_table,
 )
 from pipeweld.reports.weld_report import (
-    BASE_OUTPUTS,
     figures_section,
     outputs_section,
     provenance,
@@ -73,23 +66,29 @@ from pipeweld.reports.weld_report import (
     weld_report,
     weld_summary,
 )
-from pipeweld.robot.collision import workcell_collision_check
+from pipeweld.robot.collision import CollisionCheck, workcell_collision_check
 from pipeweld.robot.description import render_workcell_urdf
 from pipeweld.robot.model import RobotModel, load_model
-from pipeweld.simulation.verification import run_verification
-from pipeweld.sizing.motors import size_motors
-from pipeweld.sizing.mounted_motors import check_mounted, links_summary, mounted_names
-from pipeweld.sizing.structure import check_structure
+from pipeweld.simulation.verification import VerificationRun, run_verification
+from pipeweld.sizing.motors import MotorSizing, size_motors
+from pipeweld.sizing.mounted_motors import (
+    MountedMotors,
+    check_mounted,
+    links_summary,
+    mounted_names,
+)
+from pipeweld.sizing.structure import StructureCheck, check_structure
+from pipeweld.weld.manifest import Manifest, OutputFile, OutputGroup
+from pipeweld.weld.output_folder import write_output_folder
+from pipeweld.weld.stages import Stages, quiet_stages
 
 Array = NDArray[np.float64]
 
 __all__ = [
-    "StageRunner",
+    "WELD_OUTPUTS",
     "WeldResult",
-    "diagnosis_files",
     "output_files",
     "run_weld",
-    "write_output_folder",
     "write_weld_outputs",
 ]
 
@@ -103,18 +102,20 @@ class WeldResult:
         cfg: the configuration.
         robot_urdf: robot URDF text.
         workcell_urdf: workcell URDF text.
-        path: the planner's WeldPath.
+        path: the planner's path.
         time_law: the seam time law.
         trajectory: the weld trajectory with its dynamics.
         summary: summary.json data.
         report: report.md text.
+        collision: the 3-D collision check over every sample.
+        motors: the stepper-motor sizing.
+        structure: the structural check of the links.
         timings: seconds per stage.
-        collision: the 3-D collision check over every sample (pipeweld.robot.collision).
-        motors: stepper-motor sizing (pipeweld.sizing.motors).
-        structure: structural check of the links (pipeweld.sizing.structure).
+        mounted: the motors sized again with their own masses mounted, when
+            ``motors.include_masses`` is on and the configuration names no actuators.
         plots: diagram file contents keyed ``plots/<name>.<fmt>`` (pipeweld.plots.diagrams).
-        verification: the forward-dynamics verification (pipeweld.simulation.verification), or
-            None when ``verify.enabled`` is false.
+        verification: the forward-dynamics verification, or None when ``verify.enabled``
+            is false.
         animation_html: the self-contained meshcat page (pipeweld.animation.html_page), or
             None when not asked for.
         exports: the ``ros/`` files for controllers and ROS 2 (pipeweld.export), keyed
@@ -124,48 +125,20 @@ class WeldResult:
     cfg: Config
     robot_urdf: str
     workcell_urdf: str
-    path: Any
+    path: WeldPath
     time_law: TimeLaw
     trajectory: WeldTrajectory
     summary: dict[str, Any]
     report: str
+    collision: CollisionCheck
+    motors: MotorSizing
+    structure: StructureCheck
     timings: dict[str, float] = field(default_factory=dict)
-    collision: Any = None  # pipeweld.robot.collision.CollisionCheck
-    motors: Any = None  # pipeweld.sizing.motors.MotorSizing
-    structure: Any = None  # pipeweld.sizing.structure.StructureCheck
+    mounted: MountedMotors | None = None
     plots: dict[str, bytes] = field(default_factory=dict)  # plots/<name>.<fmt> contents
-    verification: Any = None  # pipeweld.simulation.verification.VerificationRun
+    verification: VerificationRun | None = None
     animation_html: str | None = None
     exports: dict[str, str | bytes] = field(default_factory=dict)  # ros/... (pipeweld.export)
-
-
-class StageRunner(Protocol):
-    """Runs a named stage and records its time (pipeweld.cli.Progress is one).
-
-    A runner may also have ``long_stage`` (same signature) that shows progress
-    while a long stage runs; :func:`run_weld` uses it for the planner, the
-    diagrams and the verification.
-    """
-
-    timings: dict[str, float]
-
-    def stage(self, name: str, func: Callable, *args: Any, **kwargs: Any) -> Any:
-        """Run ``func(*args, **kwargs)`` as the stage ``name``."""
-
-
-class _SilentStages:
-    """A quiet StageRunner: records each stage's wall time [s]."""
-
-    def __init__(self) -> None:
-        self.timings: dict[str, float] = {}
-
-    def stage(self, name: str, func: Callable, *args: Any, **kwargs: Any) -> Any:
-        import time
-
-        start = time.perf_counter()
-        result = func(*args, **kwargs)
-        self.timings[name] = time.perf_counter() - start
-        return result
 
 
 def _time_law_and_samples(cfg: Config) -> tuple[TimeLaw, Array]:
@@ -176,8 +149,8 @@ def _time_law_and_samples(cfg: Config) -> tuple[TimeLaw, Array]:
 
 def run_weld(
     cfg: Config,
-    stages: StageRunner | None = None,
-    plan: Callable[[Config], Any] | None = None,
+    stages: Stages | None = None,
+    plan: Callable[[Config], WeldPath] | None = None,
     plot_format: str | None = None,
     animation: bool = False,
     plot_workers: int = DEFAULT_WORKERS,
@@ -195,8 +168,8 @@ def run_weld(
 
     Args:
         cfg: the configuration.
-        stages: runs and times each stage (e.g. ``pipeweld.cli.Progress``);
-            ``None`` runs them silently.
+        stages: runs and times each stage (:class:`pipeweld.weld.stages.Stages`);
+            ``None`` runs them quietly.
         plan: the planner, ``cfg -> WeldPath``; ``None`` is
             :func:`pipeweld.planning.planner.plan_weld_path`.
         plot_format: format of the diagrams in ``plots/`` (``png``, ``pdf``, ``svg``);
@@ -219,8 +192,7 @@ def run_weld(
         ConfigError: on a bad weld setting (e.g. ramps longer than the weld) or plot format.
         InfeasiblePath: when the planner finds no path at all.
     """
-    run = stages if stages is not None else _SilentStages()
-    long = getattr(run, "long_stage", run.stage)  # shows progress while it runs, if it can
+    run = quiet_stages(stages)
     # Cheap checks first, so that a bad setting fails before the planner runs.
     law, t = run.stage("time law", _time_law_and_samples, cfg)
     if export:
@@ -232,7 +204,7 @@ def run_weld(
         plan = plan_weld_path if plan is None else plan
         robot = run.stage("robot model", load_model if load_robot is None else load_robot, cfg)
         workcell = run.stage("workcell urdf", render_workcell_urdf, cfg)
-        path = long("plan weld path", plan, cfg)
+        path = run.long_stage("plan weld path", plan, cfg)
         bound = None
         if path.ladder is not None:  # a path from pipeweld's search (not a stand-in)
             bound = run.stage("torque bound", torque_bound, path.ladder)
@@ -255,7 +227,7 @@ def run_weld(
             pool.submit_all(structure_task(structure))
         verification = None
         if cfg.verify.enabled:
-            verification = long(
+            verification = run.long_stage(
                 "verification", run_verification, cfg, robot.model, path.joint_path, law
             )
             if pool is not None:
@@ -270,7 +242,7 @@ def run_weld(
         page = None
         if animation:
             page = run.stage("animation", animation_html, cfg, traj.t, traj.q, robot.urdf)
-        plots = {} if pool is None else long("diagrams", pool.results)
+        plots = {} if pool is None else run.long_stage("diagrams", pool.results)
     summary = run.stage("summary", weld_summary, cfg, path, law, traj, dict(run.timings))
     summary["torque_bound"] = (
         None if bound is None else effort_summary(cfg, path, bound, traj.dynamics.peak_effort[1:])
@@ -283,12 +255,7 @@ def run_weld(
     if verification is not None:
         summary["verification"] = verification_summary(verification, cfg)
     summary["provenance"] = provenance(cfg, datetime.now(UTC))
-    files = [*BASE_OUTPUTS, *(["verification.csv"] if verification is not None else [])]
-    files += ["animation.html"] if page is not None else []
-    files += sorted(f"plots/{name}" for name in plots)
-    files += list(exports)
-    report = weld_report(summary, _report_sections(summary, motors, structure, files, mounted))
-    return WeldResult(
+    result = WeldResult(
         cfg=cfg,
         robot_urdf=robot.urdf,
         workcell_urdf=workcell,
@@ -296,16 +263,18 @@ def run_weld(
         time_law=law,
         trajectory=traj,
         summary=summary,
-        report=report,
-        timings=dict(run.timings),
+        report="",
         collision=collision,
         motors=motors,
         structure=structure,
+        timings=dict(run.timings),
+        mounted=mounted,
         plots={f"plots/{name}": data for name, data in plots.items()},
         verification=verification,
         animation_html=page,
         exports=exports,
     )
+    return replace(result, report=weld_report(summary, _report_sections(result)))
 
 
 def _size_with_masses(cfg: Config, joints: Any, motors: Any,
@@ -326,66 +295,75 @@ def _size_with_masses(cfg: Config, joints: Any, motors: Any,
     return check_mounted(motors, traj, cfg_with, size_motors(traj, cfg_with), links)
 
 
-def _report_sections(
-    summary: dict[str, Any], motors: Any, structure: Any, files: list[str],
-    mounted: Any = None,
-) -> list[tuple[str, str]]:
-    """The report.md sections: the weld's, motors, structure, verification, then the rest."""
+def _report_sections(result: WeldResult) -> list[tuple[str, str]]:
+    """The report.md sections, from the typed result.
+
+    The weld's own, the 3-D check, motors, structure, verification, then the outputs (from
+    :data:`WELD_OUTPUTS`), figures, provenance and, last, the timings.
+    """
+    summary = result.summary
     sections = report_sections(summary)
     extra = [(COLLISION_HEADING, collision_report(summary["collision_3d"]))]
     if summary["torque_bound"] is not None:
         extra.append(("Least-effort path", effort_report(summary["torque_bound"])))
     extra += [
-        split_section(motor_report_markdown(motors)),
-        *([split_section(mounted_report_markdown(mounted))] if mounted is not None else []),
-        split_section(structure_report_markdown(structure)),
+        split_section(motor_report_markdown(result.motors)),
+        *([split_section(mounted_report_markdown(result.mounted))]
+          if result.mounted is not None else []),
+        split_section(structure_report_markdown(result.structure)),
     ]
     if "verification" in summary:
         body = verification_report(summary["verification"])
         extra.append(("Forward-dynamics verification", body))
-    at = [h for h, _ in sections].index("Outputs")
+    extra += [
+        ("Outputs", outputs_section(WELD_OUTPUTS.listed(result))),
+        ("Figures", figures_section(WELD_OUTPUTS.names(result))),
+        ("Provenance", provenance_section(summary["provenance"])),
+    ]
+    at = [h for h, _ in sections].index("Timings")
     sections[at:at] = extra
-    out = []
-    for heading, body in sections:
-        if heading == "Outputs":
-            out.append((heading, outputs_section(files)))
-            out.append(("Figures", figures_section(files)))
-            out.append(("Provenance", provenance_section(summary["provenance"])))
-        else:
-            out.append((heading, body))
-    return out
+    return sections
 
 
 # --------------------------------------------------------------------------- outputs
-def diagnosis_files(cfg: Config, diagnosis: Diagnosis) -> dict[str, str | bytes]:
-    """The output folder of a refused weld: diagnosis.md, diagnosis.json and the picture."""
-    fig = closest_poses_figure(cfg, diagnosis)
-    return {
-        "diagnosis.md": diagnosis_markdown(diagnosis, cfg.name),
-        "diagnosis.json": json_text(diagnosis_summary(diagnosis), "diagnosis.json"),
-        PICTURE: figure_bytes(fig, "png"),
-    }
+def _trajectory_csv(result: WeldResult) -> str:
+    header, columns = trajectory_table(result.trajectory)
+    return csv_text(header, columns, "trajectory.csv")
+
+
+def _verification_csv(result: WeldResult) -> str:
+    if result.verification is None:  # pragma: no cover - written only with a verification
+        raise ValueError("no verification to write")
+    table = verification_table(result.verification.closed_loop, period=result.cfg.weld.dt)
+    return csv_text(*table, name="verification.csv")
+
+
+def _animation_html(result: WeldResult) -> str:
+    return "" if result.animation_html is None else result.animation_html
+
+
+#: The weld job's output folder, in the order report.md lists it.
+WELD_OUTPUTS: Manifest[WeldResult] = Manifest((
+    OutputFile("report.md", "this report", lambda r: r.report),
+    OutputFile("trajectory.csv", "one row per sample, SI, world frame", _trajectory_csv),
+    OutputFile("summary.json", "the numbers of this report",
+               lambda r: json_text(r.summary, "summary.json")),
+    OutputFile("robot.urdf", "the robot", lambda r: r.robot_urdf),
+    OutputFile("workcell.urdf", "robot, pipe, seam frame, floor", lambda r: r.workcell_urdf),
+    OutputFile("config.yaml", "the configuration used",
+               lambda r: yaml_text(r.cfg.to_dict(), "config.yaml")),
+    OutputFile("verification.csv", "the simulated weld, one row per dt", _verification_csv,
+               lambda r: r.verification is not None),
+    OutputFile("animation.html", "the weld in meshcat; open it in a browser", _animation_html,
+               lambda r: r.animation_html is not None),
+    OutputGroup("plots/", lambda r: dict(sorted(r.plots.items())), lambda name: "diagram"),
+    OutputGroup("ros/", lambda r: r.exports, lambda name: EXPORT_NOTES.get(name, "")),
+))
 
 
 def output_files(result: WeldResult) -> dict[str, str | bytes]:
     """Contents of the output folder, keyed by relative path (e.g. ``plots/q.png``)."""
-    header, columns = trajectory_table(result.trajectory)
-    files: dict[str, str | bytes] = {
-        "robot.urdf": result.robot_urdf,
-        "workcell.urdf": result.workcell_urdf,
-        "trajectory.csv": csv_text(header, columns, "trajectory.csv"),
-        "summary.json": json_text(result.summary, "summary.json"),
-        "report.md": result.report,
-        "config.yaml": yaml_text(result.cfg.to_dict(), "config.yaml"),
-        **result.plots,
-        **result.exports,
-    }
-    if result.verification is not None:
-        table = verification_table(result.verification.closed_loop, period=result.cfg.weld.dt)
-        files["verification.csv"] = csv_text(*table, name="verification.csv")
-    if result.animation_html is not None:
-        files["animation.html"] = result.animation_html
-    return files
+    return WELD_OUTPUTS.files(result)
 
 
 def write_weld_outputs(result: WeldResult, out_dir: str | Path, option: str | None = None) -> Path:
@@ -411,26 +389,3 @@ def write_weld_outputs(result: WeldResult, out_dir: str | Path, option: str | No
         NonFiniteValueError: when an output would hold NaN or an infinity.
     """
     return write_output_folder(output_files(result), out_dir, option)
-
-
-def write_output_folder(
-    files: dict[str, str | bytes], out_dir: str | Path, option: str | None = None
-) -> Path:
-    """Write ``files`` (relative path -> content) as the output folder, atomically.
-
-    As :func:`write_weld_outputs`: its missing parent folders are created, and removed
-    again on a failure; a previous ``out_dir`` is left as it was.
-    """
-    out_dir = check_output_dir(out_dir, option, parents=True)
-    made = make_parents(out_dir, option)
-    try:
-        with atomic_output_dir(out_dir, option) as tmp:
-            for name, content in files.items():
-                target = tmp / name
-                target.parent.mkdir(parents=True, exist_ok=True)
-                data = content if isinstance(content, bytes) else content.encode("utf-8")
-                atomic_write_bytes(target, data)
-    except BaseException:
-        remove_empty(made)
-        raise
-    return out_dir

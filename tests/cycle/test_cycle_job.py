@@ -12,7 +12,7 @@ from pipeweld.cli import main
 from pipeweld.config.loading import load_config
 from pipeweld.cycle.cycle_job import cycle_files, run_cycle
 from pipeweld.robot.description import JOINT_NAMES
-from pipeweld.weld.weld_job import write_output_folder
+from pipeweld.weld.output_folder import write_output_folder
 
 FAST = {"weld.travel_speed": 0.05, "weld.ramp_time": 3.0}  # a 64 s weld
 

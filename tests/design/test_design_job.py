@@ -13,7 +13,8 @@ from pipeweld.design.design_job import run_design
 from pipeweld.design.length_scale import scaled_config
 from pipeweld.parts.actuators import parse_actuator
 from pipeweld.robot.description import render_robot_urdf
-from pipeweld.weld.weld_job import run_weld, write_output_folder
+from pipeweld.weld.output_folder import write_output_folder
+from pipeweld.weld.weld_job import run_weld
 
 pytestmark = pytest.mark.slow
 

@@ -1,7 +1,11 @@
 """The least-effort section: summary numbers and the report's sentence."""
 
-import numpy as np
+import dataclasses
 
+import numpy as np
+import pytest
+
+from pipeweld.dynamics.planar_effort import effort_weights
 from pipeweld.planning.torque_bound import TorqueBound
 from pipeweld.reports.effort_report import effort_report, effort_summary
 
@@ -20,6 +24,8 @@ def test_summary_and_sentence_carry_the_bounds(paper_cfg, paper_plan):
     assert s["peak"] == list(peaks) and s["continuous"][0] == 32.0
     np.testing.assert_allclose(s["ratio_to_continuous"][0], 33.6 / 32.0)
     assert s["consistent"] is True and s["objective"] == "torque"
+    # the weights the planner's search used, the configuration's own
+    assert s["weights"] == [float(w) for w in effort_weights(paper_cfg)]
     text = effort_report(s)
     assert ("peak \\|τ2\\| 33.6 N·m; the best continuous path needs 32.0 N·m; "
             "no pose sequence needs less than 30.0 N·m.") in text  # fmt: skip
@@ -29,3 +35,10 @@ def test_summary_and_sentence_carry_the_bounds(paper_cfg, paper_plan):
     s2 = effort_summary(paper_cfg, paper_plan, none, peaks)
     assert s2["continuous"] == [None] * 5 and s2["ratio_to_continuous"] == [None] * 5
     assert "| joint2 | 33.6 | - | 30.0 | - |" in effort_report(s2)
+
+
+def test_a_path_without_its_search_ladder_has_no_effort_summary(paper_cfg, paper_plan):
+    bound = TorqueBound(np.ones(5), np.ones(5), 1.0, 1.0, np.zeros(5), 0.07)
+    stand_in = dataclasses.replace(paper_plan, ladder=None)
+    with pytest.raises(ValueError, match="no search ladder"):
+        effort_summary(paper_cfg, stand_in, bound, np.ones(5))

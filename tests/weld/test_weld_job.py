@@ -428,23 +428,23 @@ def test_a_failing_figure_worker_fails_the_job_with_its_error(fast_cfg, monkeypa
 def test_long_stage_shows_progress_then_its_time(capsys):
     import time
 
-    from pipeweld.cli import Progress
+    from pipeweld.weld.stages import Stages
 
-    progress = Progress()
+    progress = Stages()
     assert progress.long_stage("nap", lambda x: time.sleep(0.3) or x, 7, every=0.05) == 7
     line = capsys.readouterr().out
     assert line.startswith("[pipeweld] nap ...") and line.endswith(" s\n")
     beats = line.removeprefix("[pipeweld] nap ...").rsplit(" ", 2)[0]
     assert len(beats) >= 3 and set(beats) == {"."}  # heartbeats, then " 0.30 s"
     assert "nap" in progress.timings and progress.timings["nap"] >= 0.3
-    quiet = Progress(quiet=True)
+    quiet = Stages(quiet=True)
     assert quiet.long_stage("nap", lambda: 1, every=0.01) == 1
     assert capsys.readouterr().out == ""
 
 
 def test_failure_while_writing_leaves_the_previous_folder(stand_in_job, tmp_path, monkeypatch):
     import pipeweld.outputs.atomic
-    import pipeweld.weld.weld_job
+    import pipeweld.weld.output_folder
 
     result, _ = stand_in_job
     out = tmp_path / "job"
@@ -459,7 +459,7 @@ def test_failure_while_writing_leaves_the_previous_folder(stand_in_job, tmp_path
             raise OSError(28, "No space left on device")
         return real(path, data)
 
-    monkeypatch.setattr(pipeweld.weld.weld_job, "atomic_write_bytes", failing)
+    monkeypatch.setattr(pipeweld.weld.output_folder, "atomic_write_bytes", failing)
     with pytest.raises(OSError, match="No space"):
         write_weld_outputs(result, out)
     assert len(calls) == 3
@@ -568,13 +568,13 @@ def test_cli_weld_with_an_infinite_result_exits_2_with_one_line(stand_in_job, tm
 
 
 def test_a_failed_write_removes_the_parent_folders_it_made(stand_in_job, tmp_path, monkeypatch):
-    import pipeweld.weld.weld_job
+    import pipeweld.weld.output_folder
     from pipeweld.exceptions import OutputPathError
 
     def full(path, data):
         raise OSError(28, "No space left on device")
 
-    monkeypatch.setattr(pipeweld.weld.weld_job, "atomic_write_bytes", full)
+    monkeypatch.setattr(pipeweld.weld.output_folder, "atomic_write_bytes", full)
     with pytest.raises(OutputPathError, match=r"-o: output path .*c': writing failed \(No space"):
         write_weld_outputs(stand_in_job[0], tmp_path / "a" / "b" / "c", "-o")
     assert list(tmp_path.iterdir()) == []
@@ -583,17 +583,18 @@ def test_a_failed_write_removes_the_parent_folders_it_made(stand_in_job, tmp_pat
 _TERMINATED_CHILD = """
 import sys, time
 sys.path.insert(0, sys.argv[2])
-import pipeweld.cli, pipeweld.weld.weld_job
+import pipeweld.cli, pipeweld.weld.output_folder, pipeweld.weld.weld_job
 from tests.weld_support import StandInPath, StandInWeldPath
 
-real_run, real_write = pipeweld.weld.weld_job.run_weld, pipeweld.weld.weld_job.atomic_write_bytes
+real_run = pipeweld.weld.weld_job.run_weld
+real_write = pipeweld.weld.output_folder.atomic_write_bytes
 def run(cfg, stages, **kwargs):  # the stand-in path, no figures: the test is the writing
     return real_run(cfg, stages, plan=lambda c: StandInWeldPath(StandInPath(c)))
 def write(path, data):
     real_write(path, data)
     print("writing", flush=True)
     time.sleep(60)
-pipeweld.cli.run_weld, pipeweld.weld.weld_job.atomic_write_bytes = run, write
+pipeweld.cli.run_weld, pipeweld.weld.output_folder.atomic_write_bytes = run, write
 sys.exit(pipeweld.cli.main(["weld", "--quiet", "--speed-mm-min", "3000", "-o", sys.argv[1]]))
 """
 
