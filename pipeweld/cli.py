@@ -1,7 +1,9 @@
 """pipeweld: design, analyse and simulate a pipe-welding robot with a fixed plinth.
 
 Each subcommand has an ``_add_<name>`` function that declares its arguments and
-a ``_run_<name>`` function that does the work. Errors that pipeweld raises on
+a ``_run_<name>`` function that checks them and dispatches to its job module (the
+work is there: ``pipeweld/weld/``, ``cycle/``, ``design/``, ``sweep/``), prints what
+the job says and maps the outcome to the exit status. Errors that pipeweld raises on
 purpose (:class:`~pipeweld.exceptions.PipeweldError`) become one line on
 stderr and exit status 2; nothing is half-written because every writer is
 atomic.
@@ -15,23 +17,29 @@ import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
+import numpy as np
+from numpy.typing import NDArray
+
 from pipeweld import __version__
-from pipeweld.animation.live_server import live_viewer, play, start_server, wait_for_browser
-from pipeweld.config.job_config import Config, resize_pipe
+from pipeweld.config.job_config import Config
 from pipeweld.config.loading import load_config, parse_override
+from pipeweld.cycle import cycle_job
 from pipeweld.cycle.cycle_job import cycle_files, run_cycle
 from pipeweld.exceptions import ConfigError, CycleCollision, InfeasiblePath, PipeweldError
-from pipeweld.outputs.atomic import atomic_write_text
 from pipeweld.outputs.location import check_output_dir, check_output_file
 from pipeweld.reports.diagnosis_report import summary_lines
-from pipeweld.robot.description import render_robot_urdf, render_workcell_urdf
 from pipeweld.robot.model import model_summary
+from pipeweld.weld import weld_job
+from pipeweld.weld.animate_job import play_weld
 from pipeweld.weld.diagnosis_job import write_diagnosis
 from pipeweld.weld.output_folder import write_output_folder
-from pipeweld.weld.plan_job import PLAN_OUTPUTS, run_plan, weld_motion
+from pipeweld.weld.plan_job import PLAN_OUTPUTS, run_plan, summary_line, weld_motion
 from pipeweld.weld.stages import Stages
+from pipeweld.weld.urdf_job import urdf_config, write_urdfs
 from pipeweld.weld.weld_folder import read_weld_folder
-from pipeweld.weld.weld_job import run_weld, write_weld_outputs
+from pipeweld.weld.weld_job import refusal_reason, run_weld, write_weld_outputs
+
+Array = NDArray[np.float64]
 
 EXIT_USAGE = 2
 #: Exit status of a weld whose outputs are written but that is not feasible.
@@ -47,20 +55,10 @@ class _Parser(argparse.ArgumentParser):
 
 # --------------------------------------------------------------------------- common arguments
 def _add_config_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument(
-        "--config",
-        type=Path,
-        default=None,
-        help="YAML configuration (default: robot_description/config/paper.yaml)",
-    )
-    p.add_argument(
-        "--set",
-        dest="overrides",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="override a config value, e.g. --set robot.density=1180 (repeatable)",
-    )
+    p.add_argument("--config", type=Path, default=None,
+                   help="YAML configuration (default: robot_description/config/paper.yaml)")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a config value, e.g. --set robot.density=1180 (repeatable)")
 
 
 def config_from_args(args: argparse.Namespace, extra: dict | None = None) -> Config:
@@ -68,6 +66,14 @@ def config_from_args(args: argparse.Namespace, extra: dict | None = None) -> Con
     overrides = dict(parse_override(text) for text in args.overrides)
     overrides.update(extra or {})
     return load_config(args.config, overrides)
+
+
+def _output_folder(args: argparse.Namespace, cfg: Config, suffix: str) -> tuple[Path, str]:
+    """``-o``'s folder, or the default ``out/<config name><suffix>``, checked; and its option."""
+    if args.output is not None:
+        return check_output_dir(args.output, "-o", parents=True), "-o"
+    option = f"-o (default out/<config name>{suffix})"
+    return check_output_dir(Path("out") / f"{cfg.name}{suffix}", option, parents=True), option
 
 
 # --------------------------------------------------------------------------- urdf
@@ -80,53 +86,30 @@ def _add_urdf(sub: argparse._SubParsersAction) -> None:
         "(pipe.centre_height); link lengths stay as configured unless --scale-links is given.",
     )
     _add_config_args(p)
-    p.add_argument(
-        "--pipe-diameter", type=float, default=None, metavar="M", help="pipe.diameter [m]"
-    )
-    p.add_argument(
-        "--placement",
-        choices=("keep-surface", "keep-centre"),
-        default="keep-surface",
-        help="with --pipe-diameter: keep the pipe's bottom and near side in place (default; "
-        "the centre and the plinth height move by the change of radius) or keep its centre",
-    )
-    p.add_argument(
-        "--scale-links",
-        type=float,
-        default=None,
-        metavar="K",
-        help="multiply every link length L2..L6 by K (explicit scaling for a new pipe size)",
-    )
+    p.add_argument("--pipe-diameter", type=float, default=None, metavar="M",
+                   help="pipe.diameter [m]")
+    p.add_argument("--placement", choices=("keep-surface", "keep-centre"), default="keep-surface",
+                   help="with --pipe-diameter: keep the pipe's bottom and near side in place "
+                   "(default; the centre and the plinth height move by the change of radius) or "
+                   "keep its centre")
+    p.add_argument("--scale-links", type=float, default=None, metavar="K",
+                   help="multiply every link length L2..L6 by K (explicit scaling for a new pipe "
+                   "size)")
     p.add_argument("-o", "--output", required=True, help="robot URDF to write")
     p.add_argument("--workcell", default=None, help="also write the workcell URDF here")
     p.add_argument("--quiet", action="store_true", help="print nothing but errors")
     p.set_defaults(func=_run_urdf)
 
 
-def _urdf_config(args: argparse.Namespace) -> Config:
-    cfg = config_from_args(args)
-    if args.pipe_diameter is not None:
-        cfg = resize_pipe(cfg, args.pipe_diameter, args.placement)
-    if args.scale_links is not None:
-        if not (args.scale_links > 0.0 and math.isfinite(args.scale_links)):
-            raise ConfigError("--scale-links", args.scale_links, "a finite number > 0")
-        scaled = [args.scale_links * v for v in cfg.robot.link_lengths]
-        cfg = cfg.replace(**{"robot.link_lengths": scaled})
-    return cfg
-
-
 def _run_urdf(args: argparse.Namespace) -> int:
-    cfg = _urdf_config(args)
+    cfg = urdf_config(config_from_args(args), args.pipe_diameter, args.placement,
+                      args.scale_links)
     robot_out = check_output_file(args.output, "-o")
     cell_out = None if args.workcell is None else check_output_file(args.workcell, "--workcell")
-    robot = render_robot_urdf(cfg)
-    workcell = render_workcell_urdf(cfg) if cell_out is not None else None
-    atomic_write_text(robot_out, robot)
-    if cell_out is not None and workcell is not None:
-        atomic_write_text(cell_out, workcell)
+    robot = write_urdfs(cfg, robot_out, cell_out)
     if not args.quiet:
         print(model_summary(cfg, robot))
-        print(f"wrote {robot_out}" + (f" and {cell_out}" if workcell else ""))
+        print(f"wrote {robot_out}" + (f" and {cell_out}" if cell_out is not None else ""))
     return 0
 
 
@@ -162,39 +145,21 @@ def _add_weld(sub: argparse._SubParsersAction) -> None:
         "bad input.",
     )
     _add_config_args(p)
-    p.add_argument(
-        "--speed-mm-min",
-        type=float,
-        default=None,
-        metavar="V",
-        help="travel speed of the electrode tip [mm/min], sets weld.travel_speed = V / 60000 m/s",
-    )
-    p.add_argument(
-        "-o",
-        "--output",
-        default=None,
-        metavar="DIR",
-        help="output folder (default: out/<config name>/; missing parent folders are created)",
-    )
-    p.add_argument(
-        "--format",
-        dest="plot_format",
-        choices=("png", "pdf", "svg"),
-        default="png",
-        help="format of the diagrams in DIR/plots/ (default: png)",
-    )
-    p.add_argument(
-        "--no-verify",
-        action="store_true",
-        help="skip the forward-dynamics verification (ABA + RK4, closed loop; writes "
-        "verification.csv and plots/verification_xy.*); sets verify.enabled = false",
-    )
-    p.add_argument(
-        "--export",
-        action="store_true",
-        help="also write ros/: the weld alone at export.rate as a ROS 2 bag, a "
-        "JointTrajectory YAML and a controller CSV (pipeweld cycle exports the whole cycle)",
-    )
+    p.add_argument("--speed-mm-min", type=float, default=None, metavar="V",
+                   help="travel speed of the electrode tip [mm/min], sets weld.travel_speed = "
+                   "V / 60000 m/s")
+    p.add_argument("-o", "--output", default=None, metavar="DIR",
+                   help="output folder (default: out/<config name>/; missing parent folders "
+                   "are created)")
+    p.add_argument("--format", dest="plot_format", choices=("png", "pdf", "svg"), default="png",
+                   help="format of the diagrams in DIR/plots/ (default: png)")
+    p.add_argument("--no-verify", action="store_true",
+                   help="skip the forward-dynamics verification (ABA + RK4, closed loop; writes "
+                   "verification.csv and plots/verification_xy.*); sets verify.enabled = false")
+    p.add_argument("--export", action="store_true",
+                   help="also write ros/: the weld alone at export.rate as a ROS 2 bag, a "
+                   "JointTrajectory YAML and a controller CSV (pipeweld cycle exports the whole "
+                   "cycle)")
     p.add_argument("--quiet", action="store_true", help="print nothing but errors")
     p.set_defaults(func=_run_weld)
 
@@ -214,10 +179,7 @@ def _run_weld(args: argparse.Namespace) -> int:
             raise
         raise ConfigError(f"--speed-mm-min {args.speed_mm_min!r} (weld.travel_speed)",
                           exc.value, exc.expected) from None
-    option = "-o" if args.output is not None else "-o (default out/<config name>)"
-    out = check_output_dir(
-        args.output if args.output is not None else Path("out") / cfg.name, option, parents=True
-    )
+    out, option = _output_folder(args, cfg, "")
     progress = Stages(args.quiet)
     try:
         result = run_weld(cfg, progress, plot_format=args.plot_format, animation=True,
@@ -225,29 +187,12 @@ def _run_weld(args: argparse.Namespace) -> int:
     except InfeasiblePath as exc:
         return _refused(cfg, exc, out, option, progress, "weld")
     progress.stage("write outputs", write_weld_outputs, result, out, option)
-    s = result.summary
-    progress.say(
-        f"[pipeweld] {'feasible' if s['feasible'] else 'NOT FEASIBLE'}: "
-        f"{s['samples']} samples over {s['duration']:.1f} s, "
-        f"min clearance {s['min_clearance'] * 1000.0:.1f} mm, "
-        f"max tip error {s['max_tip_error']:.2g} m"
-    )
-    v = s.get("verification")
-    if v is not None:
-        progress.say(
-            f"[pipeweld] verification ({v['control_law'].replace('_', ' ')}, "
-            f"{v['integrator'].upper()} dt {v['step']:.3g} s): "
-            f"{'on the seam' if v['on_seam'] else 'OFF THE SEAM'}, peak standoff error "
-            f"{v['peak_standoff_error'] * 1000.0:.2g} mm, peak tool-angle error "
-            f"{math.degrees(v['peak_tool_angle_error']):.2g} deg"
-        )
+    for line in weld_job.summary_lines(result):
+        progress.say(line)
     progress.say(f"[pipeweld] outputs in {out}/ (read {out / 'report.md'} first)")
-    if not s["feasible"]:
-        reasons = s["reasons"]
-        more = f" (and {len(reasons) - 1} more)" if len(reasons) > 1 else ""
-        why = reasons[0]["message"] + more if reasons else "see the report"
-        print(f"pipeweld weld: the weld is not feasible: {why}; outputs in {out}/, "
-              f"read {out / 'report.md'}", file=sys.stderr)
+    if not result.summary["feasible"]:
+        print(f"pipeweld weld: the weld is not feasible: {refusal_reason(result)}; outputs in "
+              f"{out}/, read {out / 'report.md'}", file=sys.stderr)
         return EXIT_NOT_FEASIBLE
     return 0
 
@@ -274,9 +219,7 @@ def _add_cycle(sub: argparse._SubParsersAction) -> None:
 
 def _run_cycle(args: argparse.Namespace) -> int:
     cfg = config_from_args(args)
-    option = "-o" if args.output is not None else "-o (default out/<config name>-cycle)"
-    out = check_output_dir(args.output if args.output is not None
-                           else Path("out") / f"{cfg.name}-cycle", option, parents=True)
+    out, option = _output_folder(args, cfg, "-cycle")
     progress = Stages(args.quiet)
     try:
         result = run_cycle(cfg, progress)
@@ -285,16 +228,10 @@ def _run_cycle(args: argparse.Namespace) -> int:
         return EXIT_NOT_FEASIBLE
     files = progress.stage("cycle files", cycle_files, result)
     progress.stage("write outputs", write_output_folder, files, out, option)
-    s = result.summary
-    times = ", ".join(f"{n} {p['duration']:.2f}" for n, p in s["phases"].items())
-    progress.say(f"[pipeweld] cycle {s['cycle_time']:.2f} s ({times} s); "
-                 f"{'feasible' if s['feasible'] else 'NOT FEASIBLE'}")
-    v = s["verification"]
-    if v is not None:
-        progress.say(f"[pipeweld] verification: weld standoff error "
-                     f"{v['weld_standoff_error'] * 1000.0:.2g} mm")
+    for line in cycle_job.summary_lines(result):
+        progress.say(line)
     progress.say(f"[pipeweld] outputs in {out}/ (read {out / 'report.md'} first)")
-    if not s["feasible"]:
+    if not result.summary["feasible"]:
         print(f"pipeweld cycle: the cycle is not feasible; read {out / 'report.md'}",
               file=sys.stderr)
         return EXIT_NOT_FEASIBLE
@@ -313,32 +250,20 @@ def _add_animate(sub: argparse._SubParsersAction) -> None:
         "planned from the configuration.",
     )
     _add_config_args(p)
-    p.add_argument(
-        "--from",
-        dest="from_dir",
-        type=Path,
-        default=None,
-        metavar="DIR",
-        help="play DIR/trajectory.csv with DIR/robot.urdf (and DIR/config.yaml if present), "
-        "the output of `pipeweld weld`",
-    )
-    p.add_argument(
-        "--speed", type=float, default=30.0, metavar="X", help="weld seconds per second (30)"
-    )
+    p.add_argument("--from", dest="from_dir", type=Path, default=None, metavar="DIR",
+                   help="play DIR/trajectory.csv with DIR/robot.urdf (and DIR/config.yaml if "
+                   "present), the output of `pipeweld weld`")
+    p.add_argument("--speed", type=float, default=30.0, metavar="X",
+                   help="weld seconds per second (30)")
     p.add_argument("--loop", action="store_true", help="play again and again until Ctrl-C")
     p.add_argument("--frames", type=int, default=600, metavar="N", help="most frames (600)")
-    p.add_argument(
-        "--wait",
-        type=float,
-        default=60.0,
-        metavar="S",
-        help="wait up to S seconds for a browser to open the URL before playing (60)",
-    )
+    p.add_argument("--wait", type=float, default=60.0, metavar="S",
+                   help="wait up to S seconds for a browser to open the URL before playing (60)")
     p.add_argument("--open", action="store_true", help="open the URL in the default browser")
     p.set_defaults(func=_run_animate)
 
 
-def _animate_inputs(args: argparse.Namespace) -> tuple[Config, object, object, str | None]:
+def _animate_inputs(args: argparse.Namespace) -> tuple[Config, Array, Array, str | None]:
     """The configuration, times [s], joint positions and robot URDF to animate."""
     if args.from_dir is None:
         cfg = config_from_args(args)
@@ -358,36 +283,8 @@ def _run_animate(args: argparse.Namespace) -> int:
         raise ConfigError("--wait", args.wait, "a finite number >= 0")
     progress = Stages()
     cfg, t, q, urdf = progress.stage("weld trajectory", _animate_inputs, args)
-    server = progress.stage("meshcat server", start_server)
-    try:  # whatever ends the run from here on (Ctrl-C, SIGTERM, an error) stops the server
-        viewer = progress.stage(
-            "meshcat scene", live_viewer, cfg, t, q, urdf, args.speed, args.frames, False, server
-        )
-        frames = viewer.scene.frames
-        weld_s, play_s = frames.weld_time[-1] - frames.weld_time[0], frames.playback_time[-1]
-        print(f"[pipeweld] meshcat viewer: {viewer.url}", flush=True)
-        if args.open:
-            import webbrowser
-
-            webbrowser.open(viewer.url, new=2)
-        if not wait_for_browser(viewer, args.wait):
-            print(f"[pipeweld] no browser opened the URL within {args.wait:g} s; playing anyway")
-        print(
-            f"[pipeweld] weld time {weld_s:.1f} s plays in {play_s:.1f} s "
-            f"({args.speed:g}x, {frames.weld_time.size} frames)"
-            + ("; Ctrl-C stops" if args.loop else ""),
-            flush=True,
-        )
-        last = [-1.0]
-
-        def report(weld_time: float) -> None:
-            if weld_time - last[0] >= 0.1 * weld_s or weld_time >= frames.weld_time[-1]:
-                last[0] = weld_time
-                print(f"[pipeweld] weld time {weld_time:7.1f} s of {weld_s:.1f} s", flush=True)
-
-        play(viewer, loop=args.loop, on_frame=report)
-    finally:
-        server.stop()
+    play_weld(cfg, t, q, urdf, args.speed, args.frames, args.wait, args.open, args.loop,
+              progress)
     return 0
 
 
@@ -424,13 +321,7 @@ def _run_plan(args: argparse.Namespace) -> int:
     except InfeasiblePath as exc:
         return _refused(cfg, exc, out, "-o", progress, "plan")
     write_output_folder(PLAN_OUTPUTS.files(result), out, "-o")  # all made first
-    path = result.path
-    progress.say(
-        f"[pipeweld] feasible: elbow {path.branch}, winding {path.winding}, "
-        f"{len(path.phi)} samples, min clearance {path.min_fine_clearance * 1000.0:.1f} mm, "
-        f"max |dq/dphi| {path.max_joint_rate:.3f}, max tip error {path.max_tip_error:.2g} m, "
-        f"max tool error {math.degrees(path.max_tool_angle_error):.2g} deg"
-    )
+    progress.say(summary_line(result.path))
     progress.say(f"[pipeweld] wrote {out}/path.csv and poses.png")
     return 0
 
@@ -464,9 +355,7 @@ def _run_design(args: argparse.Namespace) -> int:
     from pipeweld.design.design_job import run_design
 
     cfg = config_from_args(args, {"design.scale_lengths": True} if args.scale_lengths else {})
-    option = "-o" if args.output is not None else "-o (default out/<config name>-design)"
-    target = args.output if args.output is not None else Path("out") / f"{cfg.name}-design"
-    out = check_output_dir(target, option, parents=True)
+    out, option = _output_folder(args, cfg, "-design")
     progress = Stages(args.quiet)
     result = progress.stage("design", run_design, cfg, progress)
     progress.stage("write outputs", write_output_folder, result.files, out, option)
@@ -538,14 +427,7 @@ def _run_sweep(args: argparse.Namespace) -> int:
 # --------------------------------------------------------------------------- main
 #: Subcommands, in the order ``--help`` lists them.
 _SUBCOMMANDS: tuple[Callable[[argparse._SubParsersAction], None], ...] = (
-    _add_urdf,
-    _add_plan,
-    _add_weld,
-    _add_cycle,
-    _add_animate,
-    _add_design,
-    _add_sweep,
-)
+    _add_urdf, _add_plan, _add_weld, _add_cycle, _add_animate, _add_design, _add_sweep)
 
 
 def build_parser() -> argparse.ArgumentParser:

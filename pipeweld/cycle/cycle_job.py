@@ -204,6 +204,19 @@ CYCLE_OUTPUTS: Manifest[CycleResult] = Manifest((
 ))
 
 
+def summary_lines(result: CycleResult) -> list[str]:
+    """What the job says it found: the cycle time by phase, the verdict, the verification."""
+    s = result.summary
+    times = ", ".join(f"{n} {p['duration']:.2f}" for n, p in s["phases"].items())
+    lines = [f"[pipeweld] cycle {s['cycle_time']:.2f} s ({times} s); "
+             f"{'feasible' if s['feasible'] else 'NOT FEASIBLE'}"]
+    v = s["verification"]
+    if v is not None:
+        lines.append(f"[pipeweld] verification: weld standoff error "
+                     f"{v['weld_standoff_error'] * 1000.0:.2g} mm")
+    return lines
+
+
 def cycle_files(result: CycleResult) -> dict[str, Content]:
     """The output folder's contents, keyed by relative path."""
     return CYCLE_OUTPUTS.files(result)

@@ -4,17 +4,21 @@
 trajectories, the dynamics, the motor sizing, the structure check and the
 verification, and writes the output folder; :mod:`~pipeweld.weld.plan_job` plans the
 path alone (``pipeweld plan``), :mod:`~pipeweld.weld.diagnosis_job` writes a refused
-weld's diagnosis, :mod:`~pipeweld.weld.weld_folder` reads a weld folder back.
+weld's diagnosis, :mod:`~pipeweld.weld.weld_folder` reads a weld folder back and
+:mod:`~pipeweld.weld.animate_job` plays it (``pipeweld animate``),
+:mod:`~pipeweld.weld.urdf_job` writes the URDFs (``pipeweld urdf``).
 Every job runs its stages with :mod:`~pipeweld.weld.stages`, declares its output folder
 as a :mod:`~pipeweld.weld.manifest` and writes it with :mod:`~pipeweld.weld.output_folder`.
 """
 
 __all__ = [
+    "animate_job",
     "diagnosis_job",
     "manifest",
     "output_folder",
     "plan_job",
     "stages",
+    "urdf_job",
     "weld_folder",
     "weld_job",
 ]

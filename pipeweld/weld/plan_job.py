@@ -8,6 +8,7 @@ output folder, which :func:`pipeweld.weld.output_folder.write_output_folder` wri
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -75,6 +76,14 @@ def run_plan(cfg: Config, poses: int, stages: Stages | None = None) -> PlanResul
     table = path_csv(path)
     fig = run.stage("poses.png", poses_figure, cfg, path.phi, path.q, poses)
     return PlanResult(cfg, path, table, figure_bytes(fig, "png"))
+
+
+def summary_line(path: WeldPath) -> str:
+    """What the job says it found: the elbow, winding, samples and the path's checks."""
+    return (f"[pipeweld] feasible: elbow {path.branch}, winding {path.winding}, "
+            f"{len(path.phi)} samples, min clearance {path.min_fine_clearance * 1000.0:.1f} mm, "
+            f"max |dq/dphi| {path.max_joint_rate:.3f}, max tip error {path.max_tip_error:.2g} m, "
+            f"max tool error {math.degrees(path.max_tool_angle_error):.2g} deg")
 
 
 def weld_motion(cfg: Config) -> tuple[Array, Array]:

@@ -1,21 +1,23 @@
 """The weld job: plan, time law, joint trajectories, dynamics, summary and report.
 
 :func:`run_weld` runs the stages in order and returns a :class:`WeldResult`;
-:func:`output_files` turns it into the contents of the output folder and
-:func:`write_weld_outputs` writes them atomically. Only the latter touches files.
+:data:`WELD_OUTPUTS` (:func:`output_files`) turns it into the contents of the output
+folder and :func:`write_weld_outputs` writes them atomically. Only the latter touches files.
 The trajectories are in :mod:`pipeweld.motion.trajectory` (chain rule on the planner's
 path), summary.json and report.md in :mod:`pipeweld.reports.weld_report` (import their
 names from there: this module re-exports none).
 
 To add a stage (motors, structure, verification, plots): compute it in
-:func:`run_weld` after the dynamics, keep its result in a new ``WeldResult``
-field, add its summary key and report section in :func:`run_weld` (or in
-:func:`pipeweld.reports.weld_report.weld_summary` / ``report_sections``) and its files
-in :func:`output_files`.
+:func:`run_weld` after the dynamics (as a stage of :class:`pipeweld.weld.stages.Stages`),
+keep its result in a new ``WeldResult`` field, add its summary key in :func:`run_weld`
+(or in :func:`pipeweld.reports.weld_report.weld_summary`), its report section in
+:func:`_report_sections` (from the typed field) and its files to :data:`WELD_OUTPUTS`,
+which both writes them and lists them in report.md's Outputs section.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from contextlib import ExitStack
 from dataclasses import dataclass, field, replace
@@ -88,7 +90,9 @@ __all__ = [
     "WELD_OUTPUTS",
     "WeldResult",
     "output_files",
+    "refusal_reason",
     "run_weld",
+    "summary_lines",
     "write_weld_outputs",
 ]
 
@@ -277,6 +281,34 @@ def run_weld(
     return replace(result, report=weld_report(summary, _report_sections(result)))
 
 
+def summary_lines(result: WeldResult) -> list[str]:
+    """What the job says it found: the verdict and its numbers, then the verification's."""
+    s = result.summary
+    lines = [
+        f"[pipeweld] {'feasible' if s['feasible'] else 'NOT FEASIBLE'}: "
+        f"{s['samples']} samples over {s['duration']:.1f} s, "
+        f"min clearance {s['min_clearance'] * 1000.0:.1f} mm, "
+        f"max tip error {s['max_tip_error']:.2g} m"
+    ]
+    v = s.get("verification")
+    if v is not None:
+        lines.append(
+            f"[pipeweld] verification ({v['control_law'].replace('_', ' ')}, "
+            f"{v['integrator'].upper()} dt {v['step']:.3g} s): "
+            f"{'on the seam' if v['on_seam'] else 'OFF THE SEAM'}, peak standoff error "
+            f"{v['peak_standoff_error'] * 1000.0:.2g} mm, peak tool-angle error "
+            f"{math.degrees(v['peak_tool_angle_error']):.2g} deg"
+        )
+    return lines
+
+
+def refusal_reason(result: WeldResult) -> str:
+    """Why the weld is not feasible, in a few words: the first reason and how many more."""
+    reasons = result.summary["reasons"]
+    more = f" (and {len(reasons) - 1} more)" if len(reasons) > 1 else ""
+    return reasons[0]["message"] + more if reasons else "see the report"
+
+
 def _size_with_masses(cfg: Config, joints: Any, motors: Any,
                       load_robot: Callable[[Config], RobotModel]) -> Any:
     """Mount the motors ``motors`` chose, recompute the same path's dynamics, size again.
@@ -303,7 +335,7 @@ def _report_sections(result: WeldResult) -> list[tuple[str, str]]:
     """
     summary = result.summary
     sections = report_sections(summary)
-    extra = [(COLLISION_HEADING, collision_report(summary["collision_3d"]))]
+    extra = [(COLLISION_HEADING, collision_report(result.collision))]
     if summary["torque_bound"] is not None:
         extra.append(("Least-effort path", effort_report(summary["torque_bound"])))
     extra += [
@@ -312,7 +344,7 @@ def _report_sections(result: WeldResult) -> list[tuple[str, str]]:
           if result.mounted is not None else []),
         split_section(structure_report_markdown(result.structure)),
     ]
-    if "verification" in summary:
+    if result.verification is not None:
         body = verification_report(summary["verification"])
         extra.append(("Forward-dynamics verification", body))
     extra += [

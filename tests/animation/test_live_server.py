@@ -30,10 +30,10 @@ import numpy as np
 import pytest
 import yaml
 
-from pipeweld import cli
 from pipeweld.animation import live_server as meshcat_server
 from pipeweld.cli import main
 from pipeweld.outputs.text_formats import csv_text
+from pipeweld.weld import animate_job
 from tests.browser_support import chromium_page
 from tests.viewer_support import browser_or_skip, colour_masks, png_pixels, synthetic_q
 
@@ -114,7 +114,7 @@ def weld_dir(tmp_path_factory, paper_cfg, paper_urdf) -> Path:
 def test_animate_from_dir_plays_once_and_stops_the_server(weld_dir, monkeypatch, capsys):
     started = []
     real = meshcat_server.start_server
-    monkeypatch.setattr(cli, "start_server", lambda: started.append(real()) or started[-1])
+    monkeypatch.setattr(animate_job, "start_server", lambda: started.append(real()) or started[-1])
     status = main(["animate", "--from", str(weld_dir), "--wait", "0", "--speed", "600"])
     out = capsys.readouterr().out
     assert status == 0, out

@@ -8,6 +8,7 @@ import pytest
 
 from pipeweld.reports.collision_report import collision_report
 from pipeweld.reports.feasibility import add_collision_verdict, collision_reasons
+from pipeweld.robot.collision import CollisionCheck, PairDistance
 
 
 def _pair(a, b, d, margin, contacts, below, t=12.5, phi=1.0):
@@ -56,9 +57,23 @@ def test_the_verdict_joins_after_the_2d_clearances_and_only_when_the_check_fails
     assert [r["check"] for r in bad["reasons"]] == ["collision_3d_margin"]
 
 
+def _check(*pairs, missing=("torch",)):
+    """The CollisionCheck whose to_dict is _collision(*pairs) (with those missing bodies)."""
+    return CollisionCheck(tuple(
+        PairDistance(p["a"], p["b"], p["margin"], p["margin_source"], p["min_distance"],
+                     p["sample"], p["time"], p["phi"], tuple(p["point_a"]),
+                     tuple(p["point_b"]), p["contacts"], p["below_margin"], 10)
+        for p in pairs), 100, tuple(missing))
+
+
+def test_the_check_is_what_summary_json_holds():
+    pairs = (_pair("link2", "link4", -0.004, 0.006, 7, 9), _pair("link3", "floor", 1.0, 0.05, 0, 0))
+    assert _check(*pairs).to_dict() == {**_collision(*pairs), "exact_evaluations": 20}
+
+
 def test_the_report_section_has_one_row_per_pair_in_mm_and_deg():
-    c = _collision(_pair("link2", "link4", -0.004, 0.006, 7, 9, phi=math.pi),
-                   _pair("link3", "floor", 1.0, 0.05, 0, 0))
+    c = _check(_pair("link2", "link4", -0.004, 0.006, 7, 9, phi=math.pi),
+               _pair("link3", "floor", 1.0, 0.05, 0, 0))
     text = collision_report(c)
     assert "**7 contacts** (pair-samples) and **1 of 2 pairs**" in text
     assert "Not in the URDF, so not checked: torch." in text
@@ -66,12 +81,11 @@ def test_the_report_section_has_one_row_per_pair_in_mm_and_deg():
             "| **no** |") in text
     assert "| link3 – floor | 1000.00 mm | 50 mm | src.link3 | 12.5 s | 57.3 deg | 0 | 0 | yes |" \
         in text
-    ok = collision_report(_collision(_pair("link3", "floor", 1.0, 0.05, 0, 0)))
+    ok = collision_report(_check(_pair("link3", "floor", 1.0, 0.05, 0, 0)))
     assert "**0 contacts**, and every pair keeps its margin" in ok
 
 
 @pytest.mark.parametrize("missing", [[], ["torch", "floor"]])
 def test_the_missing_bodies_line_follows_the_list(missing):
-    c = {**_collision(_pair("link3", "pipe", 1.0, 0.05, 0, 0)), "missing_bodies": missing}
-    text = collision_report(c)
+    text = collision_report(_check(_pair("link3", "pipe", 1.0, 0.05, 0, 0), missing=missing))
     assert ("Not in the URDF" in text) == bool(missing)

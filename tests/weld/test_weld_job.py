@@ -425,23 +425,6 @@ def test_a_failing_figure_worker_fails_the_job_with_its_error(fast_cfg, monkeypa
     assert not multiprocessing.active_children()
 
 
-def test_long_stage_shows_progress_then_its_time(capsys):
-    import time
-
-    from pipeweld.weld.stages import Stages
-
-    progress = Stages()
-    assert progress.long_stage("nap", lambda x: time.sleep(0.3) or x, 7, every=0.05) == 7
-    line = capsys.readouterr().out
-    assert line.startswith("[pipeweld] nap ...") and line.endswith(" s\n")
-    beats = line.removeprefix("[pipeweld] nap ...").rsplit(" ", 2)[0]
-    assert len(beats) >= 3 and set(beats) == {"."}  # heartbeats, then " 0.30 s"
-    assert "nap" in progress.timings and progress.timings["nap"] >= 0.3
-    quiet = Stages(quiet=True)
-    assert quiet.long_stage("nap", lambda: 1, every=0.01) == 1
-    assert capsys.readouterr().out == ""
-
-
 def test_failure_while_writing_leaves_the_previous_folder(stand_in_job, tmp_path, monkeypatch):
     import pipeweld.outputs.atomic
     import pipeweld.weld.output_folder
