@@ -254,10 +254,11 @@ def _animate_ends_well(weld: Path, damage: dict[str, tuple[str, int]], args: lis
             return viewers[-1]
 
         server = _NoServer()
-        with (mock.patch("pipeweld.cli.live_viewer", live_viewer),
-              mock.patch("pipeweld.cli.start_server", lambda: server),
-              mock.patch("pipeweld.cli.wait_for_browser", lambda viewer, timeout: True),
-              mock.patch("pipeweld.cli.play", _play)):
+        job = "pipeweld.weld.animate_job"
+        with (mock.patch(f"{job}.live_viewer", live_viewer),
+              mock.patch(f"{job}.start_server", lambda: server),
+              mock.patch(f"{job}.wait_for_browser", lambda viewer, timeout: True),
+              mock.patch(f"{job}.play", _play)):
             run = run_cli(["animate", "--from", str(target), "--wait", "0", *args])
         assert server.stopped or not viewers, "animate left its server running"
         assert _snapshot(src) == before, "animate changed its input folder"
