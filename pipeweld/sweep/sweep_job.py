@@ -28,6 +28,7 @@ from pipeweld.sweep.runner import REASON_ERROR, PointTask
 from pipeweld.sweep.spec import SweepSpec, load_spec
 from pipeweld.sweep.table import (
     PARTS_DIR,
+    TABLE_CSV,
     TABLE_PARQUET,
     PartWriter,
     input_cells,
@@ -37,6 +38,14 @@ from pipeweld.sweep.table import (
 )
 
 URDF_DIR = "urdf"
+#: The SPEC as given, copied into the folder.
+SPEC_COPY = "spec.yaml"
+#: The atlas: the sweep's report.
+ATLAS = "atlas.md"
+#: What a sweep writes at the top of its folder (streamed as points finish, so not a
+#: manifest of contents made first): the SPEC, the parts, the table, the atlas and its
+#: maps, the feasible points' URDFs.
+SWEEP_OUTPUTS = (SPEC_COPY, PARTS_DIR, TABLE_PARQUET, TABLE_CSV, ATLAS, "plots", URDF_DIR)
 
 
 @dataclass(frozen=True)
@@ -136,7 +145,7 @@ def run_sweep(spec_path: str | Path, out_dir: str | Path, scheduler: str | None 
              for p in points if p.index not in done]
     make_parents(out, "-o")
     out.mkdir(exist_ok=True)
-    atomic_write_bytes(out / "spec.yaml", spec.path.read_bytes())
+    atomic_write_bytes(out / SPEC_COPY, spec.path.read_bytes())
     progress = SweepProgress(len(points), quiet=quiet, stream=stream)
     for row in done.values():
         progress.count_resumed(row)
@@ -166,7 +175,7 @@ def run_sweep(spec_path: str | Path, out_dir: str | Path, scheduler: str | None 
     write_table(out, ordered, columns)
     if urdf:
         _write_urdfs(out, points, ordered, spec)
-    atomic_write_text(out / "atlas.md", atlas_markdown(spec, ordered, info))
+    atomic_write_text(out / ATLAS, atlas_markdown(spec, ordered, info))
     for name, data in map_figures(spec, ordered).items():
         (out / name).parent.mkdir(exist_ok=True)
         atomic_write_bytes(out / name, data)

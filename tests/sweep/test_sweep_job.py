@@ -122,3 +122,15 @@ def test_cli_sweep_errors_are_one_line(tmp_path, capsys):
                  "--scheduler", "tcp://127.0.0.1:1"]) == 2
     assert "--workers" in capsys.readouterr().err
     assert not (tmp_path / "o").exists()  # nothing written
+
+
+def test_every_name_a_sweep_writes_may_be_replaced_in_an_output_folder():
+    """An existing folder is replaced only when it holds nothing but PIPEWELD_OUTPUTS."""
+    import fnmatch
+
+    from pipeweld.outputs.location import PIPEWELD_OUTPUTS
+    from pipeweld.sweep.sweep_job import SWEEP_OUTPUTS
+
+    assert len(set(SWEEP_OUTPUTS)) == len(SWEEP_OUTPUTS)
+    for name in SWEEP_OUTPUTS:
+        assert any(fnmatch.fnmatchcase(name, p) for p in PIPEWELD_OUTPUTS), name
