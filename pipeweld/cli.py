@@ -1,7 +1,9 @@
 """pipeweld: design, analyse and simulate a pipe-welding robot with a fixed plinth.
 
 Each subcommand has an ``_add_<name>`` function that declares its arguments and
-a ``_run_<name>`` function that does the work. Errors that pipeweld raises on
+a ``_run_<name>`` function that checks them and dispatches to its job module (the
+work is there: ``pipeweld/weld/``, ``cycle/``, ``design/``, ``sweep/``), prints what
+the job says and maps the outcome to the exit status. Errors that pipeweld raises on
 purpose (:class:`~pipeweld.exceptions.PipeweldError`) become one line on
 stderr and exit status 2; nothing is half-written because every writer is
 atomic.
@@ -10,52 +12,36 @@ atomic.
 from __future__ import annotations
 
 import argparse
-import contextlib
-import dataclasses
-import io
 import math
-import os
 import signal
 import sys
-import tempfile
 import threading
-import time
-import webbrowser
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
+import numpy as np
+from numpy.typing import NDArray
+
 from pipeweld import __version__
-from pipeweld.animation.live_server import live_viewer, play, start_server, wait_for_browser
-from pipeweld.config.job_config import Config, resize_pipe
+from pipeweld.config.job_config import Config
 from pipeweld.config.loading import load_config, parse_override
+from pipeweld.cycle import cycle_job
 from pipeweld.cycle.cycle_job import cycle_files, run_cycle
-from pipeweld.exceptions import (
-    ConfigError,
-    CycleCollision,
-    DuplicateKeyError,
-    InfeasiblePath,
-    ModelError,
-    PipeweldError,
-)
-from pipeweld.motion.time_law import time_law_from_config
-from pipeweld.motion.trajectory import joint_trajectory
-from pipeweld.outputs.atomic import atomic_output_dir, atomic_write_bytes, atomic_write_text
+from pipeweld.exceptions import ConfigError, CycleCollision, InfeasiblePath, PipeweldError
 from pipeweld.outputs.location import check_output_dir, check_output_file
-from pipeweld.outputs.text_formats import csv_text, read_trajectory_csv
-from pipeweld.planning.diagnosis import diagnose
-from pipeweld.planning.planner import plan_weld_path
-from pipeweld.plots.rendering import figure_bytes
-from pipeweld.plots.workcell import poses_figure
 from pipeweld.reports.diagnosis_report import summary_lines
-from pipeweld.robot.description import render_robot_urdf, render_workcell_urdf
 from pipeweld.robot.model import model_summary
-from pipeweld.robot.visual_geometry import robot_geometry
-from pipeweld.weld.weld_job import (
-    diagnosis_files,
-    run_weld,
-    write_output_folder,
-    write_weld_outputs,
-)
+from pipeweld.weld import weld_job
+from pipeweld.weld.animate_job import play_weld
+from pipeweld.weld.diagnosis_job import write_diagnosis
+from pipeweld.weld.output_folder import write_output_folder
+from pipeweld.weld.plan_job import PLAN_OUTPUTS, run_plan, summary_line, weld_motion
+from pipeweld.weld.stages import Stages
+from pipeweld.weld.urdf_job import urdf_config, write_urdfs
+from pipeweld.weld.weld_folder import read_weld_folder
+from pipeweld.weld.weld_job import refusal_reason, run_weld, write_weld_outputs
+
+Array = NDArray[np.float64]
 
 EXIT_USAGE = 2
 #: Exit status of a weld whose outputs are written but that is not feasible.
@@ -69,74 +55,12 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
 
 
-class Progress:
-    """Prints each stage with its wall time, unless quiet."""
-
-    def __init__(self, quiet: bool = False) -> None:
-        self.quiet = quiet
-        self.timings: dict[str, float] = {}
-
-    def say(self, text: str) -> None:
-        """Print a line (flushed) unless quiet."""
-        if not self.quiet:
-            print(text, flush=True)
-
-    def stage(self, name: str, func: Callable, *args, **kwargs):
-        """Run ``func(*args, **kwargs)`` as a named stage, record and print its time [s]."""
-        if not self.quiet:
-            print(f"[pipeweld] {name} ...", end="", flush=True)
-        start = time.perf_counter()
-        try:
-            result = func(*args, **kwargs)
-        except BaseException:
-            if not self.quiet:
-                print(" failed", flush=True)
-            raise
-        elapsed = time.perf_counter() - start
-        self.timings[name] = elapsed
-        if not self.quiet:
-            print(f" {elapsed:.2f} s", flush=True)
-        return result
-
-    def long_stage(self, name: str, func: Callable, *args, every: float = 1.0, **kwargs):
-        """Run a long stage like :meth:`stage`, printing a dot every ``every`` seconds [s]."""
-        if self.quiet:
-            return self.stage(name, func, *args, **kwargs)
-
-        done = threading.Event()
-
-        def beat() -> None:
-            while not done.wait(every):
-                print(".", end="", flush=True)
-
-        def run() -> object:
-            thread = threading.Thread(target=beat, name=f"progress: {name}", daemon=True)
-            thread.start()
-            try:
-                return func(*args, **kwargs)
-            finally:
-                done.set()
-                thread.join()
-
-        return self.stage(name, run)
-
-
 # --------------------------------------------------------------------------- common arguments
 def _add_config_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument(
-        "--config",
-        type=Path,
-        default=None,
-        help="YAML configuration (default: robot_description/config/paper.yaml)",
-    )
-    p.add_argument(
-        "--set",
-        dest="overrides",
-        action="append",
-        default=[],
-        metavar="KEY=VALUE",
-        help="override a config value, e.g. --set robot.density=1180 (repeatable)",
-    )
+    p.add_argument("--config", type=Path, default=None,
+                   help="YAML configuration (default: robot_description/config/paper.yaml)")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a config value, e.g. --set robot.density=1180 (repeatable)")
 
 
 def config_from_args(args: argparse.Namespace, extra: dict | None = None) -> Config:
@@ -144,6 +68,14 @@ def config_from_args(args: argparse.Namespace, extra: dict | None = None) -> Con
     overrides = dict(parse_override(text) for text in args.overrides)
     overrides.update(extra or {})
     return load_config(args.config, overrides)
+
+
+def _output_folder(args: argparse.Namespace, cfg: Config, suffix: str) -> tuple[Path, str]:
+    """``-o``'s folder, or the default ``out/<config name><suffix>``, checked; and its option."""
+    if args.output is not None:
+        return check_output_dir(args.output, "-o", parents=True), "-o"
+    option = f"-o (default out/<config name>{suffix})"
+    return check_output_dir(Path("out") / f"{cfg.name}{suffix}", option, parents=True), option
 
 
 # --------------------------------------------------------------------------- urdf
@@ -156,68 +88,42 @@ def _add_urdf(sub: argparse._SubParsersAction) -> None:
         "(pipe.centre_height); link lengths stay as configured unless --scale-links is given.",
     )
     _add_config_args(p)
-    p.add_argument(
-        "--pipe-diameter", type=float, default=None, metavar="M", help="pipe.diameter [m]"
-    )
-    p.add_argument(
-        "--placement",
-        choices=("keep-surface", "keep-centre"),
-        default="keep-surface",
-        help="with --pipe-diameter: keep the pipe's bottom and near side in place (default; "
-        "the centre and the plinth height move by the change of radius) or keep its centre",
-    )
-    p.add_argument(
-        "--scale-links",
-        type=float,
-        default=None,
-        metavar="K",
-        help="multiply every link length L2..L6 by K (explicit scaling for a new pipe size)",
-    )
+    p.add_argument("--pipe-diameter", type=float, default=None, metavar="M",
+                   help="pipe.diameter [m]")
+    p.add_argument("--placement", choices=("keep-surface", "keep-centre"), default="keep-surface",
+                   help="with --pipe-diameter: keep the pipe's bottom and near side in place "
+                   "(default; the centre and the plinth height move by the change of radius) or "
+                   "keep its centre")
+    p.add_argument("--scale-links", type=float, default=None, metavar="K",
+                   help="multiply every link length L2..L6 by K (explicit scaling for a new pipe "
+                   "size)")
     p.add_argument("-o", "--output", required=True, help="robot URDF to write")
     p.add_argument("--workcell", default=None, help="also write the workcell URDF here")
     p.add_argument("--quiet", action="store_true", help="print nothing but errors")
     p.set_defaults(func=_run_urdf)
 
 
-def _urdf_config(args: argparse.Namespace) -> Config:
-    cfg = config_from_args(args)
-    if args.pipe_diameter is not None:
-        cfg = resize_pipe(cfg, args.pipe_diameter, args.placement)
-    if args.scale_links is not None:
-        if not (args.scale_links > 0.0 and math.isfinite(args.scale_links)):
-            raise ConfigError("--scale-links", args.scale_links, "a finite number > 0")
-        scaled = [args.scale_links * v for v in cfg.robot.link_lengths]
-        cfg = cfg.replace(**{"robot.link_lengths": scaled})
-    return cfg
-
-
 def _run_urdf(args: argparse.Namespace) -> int:
-    cfg = _urdf_config(args)
+    cfg = urdf_config(config_from_args(args), args.pipe_diameter, args.placement,
+                      args.scale_links)
     robot_out = check_output_file(args.output, "-o")
     cell_out = None if args.workcell is None else check_output_file(args.workcell, "--workcell")
-    robot = render_robot_urdf(cfg)
-    workcell = render_workcell_urdf(cfg) if cell_out is not None else None
-    atomic_write_text(robot_out, robot)
-    if cell_out is not None and workcell is not None:
-        atomic_write_text(cell_out, workcell)
+    robot = write_urdfs(cfg, robot_out, cell_out)
     if not args.quiet:
         print(model_summary(cfg, robot))
-        print(f"wrote {robot_out}" + (f" and {cell_out}" if workcell else ""))
+        print(f"wrote {robot_out}" + (f" and {cell_out}" if cell_out is not None else ""))
     return 0
 
 
 # --------------------------------------------------------------------------- refusals
 def _refused(
-    cfg: Config, exc: InfeasiblePath, out: Path, option: str, progress: Progress, command: str
+    cfg: Config, exc: InfeasiblePath, out: Path, option: str, progress: Stages, command: str
 ) -> int:
     """Diagnose a refused weld, write diagnosis.md/.json and the picture to ``out``; exit 1.
 
     stderr gets three lines: the refusal, where and what binds, the nearest fix.
     """
-    diag = progress.stage("diagnosis", diagnose, cfg, exc)
-    files = progress.stage("diagnosis files", diagnosis_files, cfg, diag)
-    write_output_folder(files, out, option)
-    where, fix = summary_lines(diag)
+    where, fix = summary_lines(write_diagnosis(cfg, exc, out, option, progress))
     print(f"pipeweld {command}: {exc}\n  {where}\n  {fix}; read {out / 'diagnosis.md'}",
           file=sys.stderr)
     return EXIT_NOT_FEASIBLE
@@ -241,39 +147,21 @@ def _add_weld(sub: argparse._SubParsersAction) -> None:
         "bad input.",
     )
     _add_config_args(p)
-    p.add_argument(
-        "--speed-mm-min",
-        type=float,
-        default=None,
-        metavar="V",
-        help="travel speed of the electrode tip [mm/min], sets weld.travel_speed = V / 60000 m/s",
-    )
-    p.add_argument(
-        "-o",
-        "--output",
-        default=None,
-        metavar="DIR",
-        help="output folder (default: out/<config name>/; missing parent folders are created)",
-    )
-    p.add_argument(
-        "--format",
-        dest="plot_format",
-        choices=("png", "pdf", "svg"),
-        default="png",
-        help="format of the diagrams in DIR/plots/ (default: png)",
-    )
-    p.add_argument(
-        "--no-verify",
-        action="store_true",
-        help="skip the forward-dynamics verification (ABA + RK4, closed loop; writes "
-        "verification.csv and plots/verification_xy.*); sets verify.enabled = false",
-    )
-    p.add_argument(
-        "--export",
-        action="store_true",
-        help="also write ros/: the weld alone at export.rate as a ROS 2 bag, a "
-        "JointTrajectory YAML and a controller CSV (pipeweld cycle exports the whole cycle)",
-    )
+    p.add_argument("--speed-mm-min", type=float, default=None, metavar="V",
+                   help="travel speed of the electrode tip [mm/min], sets weld.travel_speed = "
+                   "V / 60000 m/s")
+    p.add_argument("-o", "--output", default=None, metavar="DIR",
+                   help="output folder (default: out/<config name>/; missing parent folders "
+                   "are created)")
+    p.add_argument("--format", dest="plot_format", choices=("png", "pdf", "svg"), default="png",
+                   help="format of the diagrams in DIR/plots/ (default: png)")
+    p.add_argument("--no-verify", action="store_true",
+                   help="skip the forward-dynamics verification (ABA + RK4, closed loop; writes "
+                   "verification.csv and plots/verification_xy.*); sets verify.enabled = false")
+    p.add_argument("--export", action="store_true",
+                   help="also write ros/: the weld alone at export.rate as a ROS 2 bag, a "
+                   "JointTrajectory YAML and a controller CSV (pipeweld cycle exports the whole "
+                   "cycle)")
     p.add_argument("--quiet", action="store_true", help="print nothing but errors")
     p.set_defaults(func=_run_weld)
 
@@ -293,40 +181,20 @@ def _run_weld(args: argparse.Namespace) -> int:
             raise
         raise ConfigError(f"--speed-mm-min {args.speed_mm_min!r} (weld.travel_speed)",
                           exc.value, exc.expected) from None
-    option = "-o" if args.output is not None else "-o (default out/<config name>)"
-    out = check_output_dir(
-        args.output if args.output is not None else Path("out") / cfg.name, option, parents=True
-    )
-    progress = Progress(args.quiet)
+    out, option = _output_folder(args, cfg, "")
+    progress = Stages(args.quiet)
     try:
         result = run_weld(cfg, progress, plot_format=args.plot_format, animation=True,
                           export=args.export)
     except InfeasiblePath as exc:
         return _refused(cfg, exc, out, option, progress, "weld")
     progress.stage("write outputs", write_weld_outputs, result, out, option)
-    s = result.summary
-    progress.say(
-        f"[pipeweld] {'feasible' if s['feasible'] else 'NOT FEASIBLE'}: "
-        f"{s['samples']} samples over {s['duration']:.1f} s, "
-        f"min clearance {s['min_clearance'] * 1000.0:.1f} mm, "
-        f"max tip error {s['max_tip_error']:.2g} m"
-    )
-    v = s.get("verification")
-    if v is not None:
-        progress.say(
-            f"[pipeweld] verification ({v['control_law'].replace('_', ' ')}, "
-            f"{v['integrator'].upper()} dt {v['step']:.3g} s): "
-            f"{'on the seam' if v['on_seam'] else 'OFF THE SEAM'}, peak standoff error "
-            f"{v['peak_standoff_error'] * 1000.0:.2g} mm, peak tool-angle error "
-            f"{math.degrees(v['peak_tool_angle_error']):.2g} deg"
-        )
+    for line in weld_job.summary_lines(result):
+        progress.say(line)
     progress.say(f"[pipeweld] outputs in {out}/ (read {out / 'report.md'} first)")
-    if not s["feasible"]:
-        reasons = s["reasons"]
-        more = f" (and {len(reasons) - 1} more)" if len(reasons) > 1 else ""
-        why = reasons[0]["message"] + more if reasons else "see the report"
-        print(f"pipeweld weld: the weld is not feasible: {why}; outputs in {out}/, "
-              f"read {out / 'report.md'}", file=sys.stderr)
+    if not result.summary["feasible"]:
+        print(f"pipeweld weld: the weld is not feasible: {refusal_reason(result)}; outputs in "
+              f"{out}/, read {out / 'report.md'}", file=sys.stderr)
         return EXIT_NOT_FEASIBLE
     return 0
 
@@ -353,10 +221,8 @@ def _add_cycle(sub: argparse._SubParsersAction) -> None:
 
 def _run_cycle(args: argparse.Namespace) -> int:
     cfg = config_from_args(args)
-    option = "-o" if args.output is not None else "-o (default out/<config name>-cycle)"
-    out = check_output_dir(args.output if args.output is not None
-                           else Path("out") / f"{cfg.name}-cycle", option, parents=True)
-    progress = Progress(args.quiet)
+    out, option = _output_folder(args, cfg, "-cycle")
+    progress = Stages(args.quiet)
     try:
         result = run_cycle(cfg, progress)
     except (InfeasiblePath, CycleCollision) as exc:
@@ -364,16 +230,10 @@ def _run_cycle(args: argparse.Namespace) -> int:
         return EXIT_NOT_FEASIBLE
     files = progress.stage("cycle files", cycle_files, result)
     progress.stage("write outputs", write_output_folder, files, out, option)
-    s = result.summary
-    times = ", ".join(f"{n} {p['duration']:.2f}" for n, p in s["phases"].items())
-    progress.say(f"[pipeweld] cycle {s['cycle_time']:.2f} s ({times} s); "
-                 f"{'feasible' if s['feasible'] else 'NOT FEASIBLE'}")
-    v = s["verification"]
-    if v is not None:
-        progress.say(f"[pipeweld] verification: weld standoff error "
-                     f"{v['weld_standoff_error'] * 1000.0:.2g} mm")
+    for line in cycle_job.summary_lines(result):
+        progress.say(line)
     progress.say(f"[pipeweld] outputs in {out}/ (read {out / 'report.md'} first)")
-    if not s["feasible"]:
+    if not result.summary["feasible"]:
         print(f"pipeweld cycle: the cycle is not feasible; read {out / 'report.md'}",
               file=sys.stderr)
         return EXIT_NOT_FEASIBLE
@@ -392,124 +252,28 @@ def _add_animate(sub: argparse._SubParsersAction) -> None:
         "planned from the configuration.",
     )
     _add_config_args(p)
-    p.add_argument(
-        "--from",
-        dest="from_dir",
-        type=Path,
-        default=None,
-        metavar="DIR",
-        help="play DIR/trajectory.csv with DIR/robot.urdf (and DIR/config.yaml if present), "
-        "the output of `pipeweld weld`",
-    )
-    p.add_argument(
-        "--speed", type=float, default=30.0, metavar="X", help="weld seconds per second (30)"
-    )
+    p.add_argument("--from", dest="from_dir", type=Path, default=None, metavar="DIR",
+                   help="play DIR/trajectory.csv with DIR/robot.urdf (and DIR/config.yaml if "
+                   "present), the output of `pipeweld weld`")
+    p.add_argument("--speed", type=float, default=30.0, metavar="X",
+                   help="weld seconds per second (30)")
     p.add_argument("--loop", action="store_true", help="play again and again until Ctrl-C")
     p.add_argument("--frames", type=int, default=600, metavar="N", help="most frames (600)")
-    p.add_argument(
-        "--wait",
-        type=float,
-        default=60.0,
-        metavar="S",
-        help="wait up to S seconds for a browser to open the URL before playing (60)",
-    )
+    p.add_argument("--wait", type=float, default=60.0, metavar="S",
+                   help="wait up to S seconds for a browser to open the URL before playing (60)")
     p.add_argument("--open", action="store_true", help="open the URL in the default browser")
     p.set_defaults(func=_run_animate)
 
 
-def _animate_inputs(args: argparse.Namespace) -> tuple[Config, object, object, str | None]:
+def _animate_inputs(args: argparse.Namespace) -> tuple[Config, Array, Array, str | None]:
     """The configuration, times [s], joint positions and robot URDF to animate."""
     if args.from_dir is None:
         cfg = config_from_args(args)
-        law = time_law_from_config(cfg)
-        path = plan_weld_path(cfg)
-        joints = joint_trajectory(path.joint_path, law, law.sample_times(cfg.weld.dt))
-        return cfg, joints.t, joints.q, None
-    folder = args.from_dir
-    csv_path, urdf_path, cfg_path = (
-        folder / n for n in ("trajectory.csv", "robot.urdf", "config.yaml")
-    )
-    if not csv_path.is_file():
-        raise ConfigError("--from", str(folder), "a `pipeweld weld` folder with trajectory.csv")
-    if args.config is None and cfg_path.is_file():
-        cfg = _folder_config(cfg_path, dict(parse_override(text) for text in args.overrides))
-        cfg = dataclasses.replace(cfg, name=folder.resolve().name)
-    else:
-        cfg = config_from_args(args)
-    t, q = read_trajectory_csv(csv_path, cfg.weld.max_samples)
-    return cfg, t, q, _folder_urdf(urdf_path)
-
-
-def _folder_config(path: Path, overrides: dict) -> Config:
-    """The configuration of a weld folder, its errors naming the file unless --set's own.
-
-    Raises:
-        ConfigError: naming ``path`` and the field, or the ``--set`` field at fault.
-    """
-    try:
-        return load_config(path, overrides)
-    except DuplicateKeyError:
-        raise  # names config.yaml, the key and both lines
-    except ConfigError as exc:
-        given = {key.partition("[")[0] for key in overrides}
-        if exc.field.startswith(path.name) or exc.field.partition("[")[0] in given:
-            raise  # a YAML error (config.yaml line N) or the --set field
-        if exc.field == "--config":  # the file as a whole: empty, a list, not UTF-8
-            raise ConfigError(f"--from {path.parent}", path.name, exc.expected) from None
-        raise ConfigError(f"{path}: {exc.field}", exc.value, exc.expected) from None
-
-
-def _folder_urdf(path: Path) -> str | None:
-    """The robot URDF of a weld folder, checked to be the pipeweld arm; None when absent.
-
-    urdfdom prints its parse errors on file descriptor 2, and skips an element it cannot
-    parse (a mass of ``nan``) with only that message: they are caught, any of them
-    refuses the file, and they become part of the one-line error.
-
-    Raises:
-        ConfigError: naming the file when it is not UTF-8, not a URDF or not the arm.
-    """
-    if not path.is_file():
-        return None
-    expected = "the robot URDF of a `pipeweld weld` folder (or no robot.urdf)"
-    try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, ValueError) as exc:
-        raise ConfigError(str(path), str(exc)[:80], expected) from None
-    failure: str | None = None
-    with _fd2_caught() as printed:
-        try:
-            robot_geometry(text)
-        except (ModelError, ValueError, RuntimeError) as exc:
-            failure = str(exc)
-    if failure is None and "Error" in printed.getvalue():  # urdfdom skipped a bad element
-        failure = "urdfdom could not parse all of it"
-    if failure is not None:
-        lines = [line.strip() for line in (failure + "\n" + printed.getvalue()).splitlines()]
-        reason = "; ".join(line for line in lines if line and not line.startswith("at line"))
-        raise ConfigError(str(path), reason[:160], expected)
-    return text
-
-
-@contextlib.contextmanager
-def _fd2_caught() -> Iterator[io.StringIO]:
-    """What a C library writes to file descriptor 2 meanwhile, caught instead of shown."""
-    sink = io.StringIO()
-    try:
-        saved = os.dup(2)
-    except OSError:  # no descriptor 2: nothing to catch
-        yield sink
-        return
-    sys.stderr.flush()
-    with tempfile.TemporaryFile() as tmp:
-        os.dup2(tmp.fileno(), 2)
-        try:
-            yield sink
-        finally:
-            os.dup2(saved, 2)
-            os.close(saved)
-            tmp.seek(0)
-            sink.write(tmp.read().decode("utf-8", "replace"))
+        t, q = weld_motion(cfg)
+        return cfg, t, q, None
+    folder = read_weld_folder(args.from_dir, args.overrides, lambda: config_from_args(args),
+                              args.config is not None)
+    return folder.cfg, folder.t, folder.q, folder.urdf
 
 
 def _run_animate(args: argparse.Namespace) -> int:
@@ -519,36 +283,10 @@ def _run_animate(args: argparse.Namespace) -> int:
         raise ConfigError("--frames", args.frames, "an integer >= 2")
     if not (args.wait >= 0.0 and math.isfinite(args.wait)):
         raise ConfigError("--wait", args.wait, "a finite number >= 0")
-    progress = Progress()
+    progress = Stages()
     cfg, t, q, urdf = progress.stage("weld trajectory", _animate_inputs, args)
-    server = progress.stage("meshcat server", start_server)
-    try:  # whatever ends the run from here on (Ctrl-C, SIGTERM, an error) stops the server
-        viewer = progress.stage(
-            "meshcat scene", live_viewer, cfg, t, q, urdf, args.speed, args.frames, False, server
-        )
-        frames = viewer.scene.frames
-        weld_s, play_s = frames.weld_time[-1] - frames.weld_time[0], frames.playback_time[-1]
-        print(f"[pipeweld] meshcat viewer: {viewer.url}", flush=True)
-        if args.open:
-            webbrowser.open(viewer.url, new=2)
-        if not wait_for_browser(viewer, args.wait):
-            print(f"[pipeweld] no browser opened the URL within {args.wait:g} s; playing anyway")
-        print(
-            f"[pipeweld] weld time {weld_s:.1f} s plays in {play_s:.1f} s "
-            f"({args.speed:g}x, {frames.weld_time.size} frames)"
-            + ("; Ctrl-C stops" if args.loop else ""),
-            flush=True,
-        )
-        last = [-1.0]
-
-        def report(weld_time: float) -> None:
-            if weld_time - last[0] >= 0.1 * weld_s or weld_time >= frames.weld_time[-1]:
-                last[0] = weld_time
-                print(f"[pipeweld] weld time {weld_time:7.1f} s of {weld_s:.1f} s", flush=True)
-
-        play(viewer, loop=args.loop, on_frame=report)
-    finally:
-        server.stop()
+    play_weld(cfg, t, q, urdf, args.speed, args.frames, args.wait, args.open, args.loop,
+              progress)
     return 0
 
 
@@ -579,25 +317,13 @@ def _run_plan(args: argparse.Namespace) -> int:
         raise ConfigError("--poses", args.poses, "an integer in [1, 24]")
     cfg = config_from_args(args)
     out = check_output_dir(args.output, "-o")
-    progress = Progress(args.quiet)
+    progress = Stages(args.quiet)
     try:
-        path = progress.stage("plan weld path", plan_weld_path, cfg)
+        result = run_plan(cfg, args.poses, progress)
     except InfeasiblePath as exc:
         return _refused(cfg, exc, out, "-o", progress, "plan")
-    header = ["phi"] + [f"q{i}" for i in range(1, 7)] + ["clearance"]
-    columns = [path.phi] + [path.q[:, i] for i in range(6)] + [path.clearance]
-    table = csv_text(header, columns, "path.csv")
-    fig = progress.stage("poses.png", poses_figure, cfg, path.phi, path.q, args.poses)
-    png = figure_bytes(fig, "png")
-    with atomic_output_dir(out, "-o") as tmp:  # everything made first: nothing half-written
-        atomic_write_text(tmp / "path.csv", table)
-        atomic_write_bytes(tmp / "poses.png", png)
-    progress.say(
-        f"[pipeweld] feasible: elbow {path.branch}, winding {path.winding}, "
-        f"{len(path.phi)} samples, min clearance {path.min_fine_clearance * 1000.0:.1f} mm, "
-        f"max |dq/dphi| {path.max_joint_rate:.3f}, max tip error {path.max_tip_error:.2g} m, "
-        f"max tool error {math.degrees(path.max_tool_angle_error):.2g} deg"
-    )
+    write_output_folder(PLAN_OUTPUTS.files(result), out, "-o")  # all made first
+    progress.say(summary_line(result.path))
     progress.say(f"[pipeweld] wrote {out}/path.csv and poses.png")
     return 0
 
@@ -632,11 +358,9 @@ def _run_design(args: argparse.Namespace) -> int:
     from pipeweld.design.design_job import run_design
 
     cfg = config_from_args(args, {"design.scale_lengths": True} if args.scale_lengths else {})
-    option = "-o" if args.output is not None else "-o (default out/<config name>-design)"
-    target = args.output if args.output is not None else Path("out") / f"{cfg.name}-design"
-    out = check_output_dir(target, option, parents=True)
-    progress = Progress(args.quiet)
-    result = progress.stage("design", run_design, cfg, progress.say)
+    out, option = _output_folder(args, cfg, "-design")
+    progress = Stages(args.quiet)
+    result = progress.stage("design", run_design, cfg, progress)
     progress.stage("write outputs", write_output_folder, result.files, out, option)
     s = result.summary
     if not result.feasible:
@@ -690,12 +414,12 @@ def _run_sweep(args: argparse.Namespace) -> int:
     out = args.output if args.output is not None else Path("out") / f"sweep-{args.spec.stem}"
     outcome = run_sweep(args.spec, out, args.scheduler, args.workers, args.resume, args.urdf,
                         args.quiet)
-    if not args.quiet:
-        feasible = sum(bool(r["feasible"]) for r in outcome.rows)
-        print(f"[pipeweld] sweep: {len(outcome.rows)} points ({outcome.ran} run, "
-              f"{outcome.resumed} resumed), {feasible} feasible, {outcome.errors} failed, "
-              f"{outcome.info['seconds']:.1f} s; outputs in {outcome.out_dir}/ "
-              f"(read {outcome.out_dir / 'atlas.md'} first)")
+    feasible = sum(bool(r["feasible"]) for r in outcome.rows)
+    Stages(args.quiet).say(
+        f"[pipeweld] sweep: {len(outcome.rows)} points ({outcome.ran} run, "
+        f"{outcome.resumed} resumed), {feasible} feasible, {outcome.errors} failed, "
+        f"{outcome.info['seconds']:.1f} s; outputs in {outcome.out_dir}/ "
+        f"(read {outcome.out_dir / 'atlas.md'} first)")
     if outcome.errors:  # said even with --quiet: exit 1 is not a silent success
         print(f"pipeweld sweep: {outcome.errors} of {len(outcome.rows)} points raised (the "
               f"error column of their rows says why); read {outcome.out_dir / 'atlas.md'}",
@@ -707,14 +431,7 @@ def _run_sweep(args: argparse.Namespace) -> int:
 # --------------------------------------------------------------------------- main
 #: Subcommands, in the order ``--help`` lists them.
 _SUBCOMMANDS: tuple[Callable[[argparse._SubParsersAction], None], ...] = (
-    _add_urdf,
-    _add_plan,
-    _add_weld,
-    _add_cycle,
-    _add_animate,
-    _add_design,
-    _add_sweep,
-)
+    _add_urdf, _add_plan, _add_weld, _add_cycle, _add_animate, _add_design, _add_sweep)
 
 
 def build_parser() -> argparse.ArgumentParser:
