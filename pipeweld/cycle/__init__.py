@@ -7,7 +7,6 @@ __all__ = [
     "clearance_check",
     "cycle_job",
     "cycle_report",
-    "export_pool",
     "lifted",
     "motor_limits",
     "moves",
