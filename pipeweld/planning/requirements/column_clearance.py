@@ -19,7 +19,6 @@ import numpy as np
 
 from pipeweld.config.job_config import Config
 from pipeweld.planning.requirements.requirement import (
-    Array,
     Check,
     CycleSample,
     Hinge,
@@ -28,12 +27,14 @@ from pipeweld.planning.requirements.requirement import (
     Requirement,
     SampledClearance,
     SampledMargin,
-    at_least,
     clearance_hinges,
+    keeps_margin,
 )
 
 #: The margin's field of ``planner``.
 FIELD = "plinth_margin"
+#: What a check of this margin reports when it fails.
+_TOO_CLOSE = "a body too close to the plinth column"
 #: The margin's config key.
 KEY = f"planner.{FIELD}"
 #: The column's clearance in the smoother is capped here [m] (+inf: no body shares it).
@@ -71,17 +72,13 @@ class ColumnClearance(Requirement):
         value = np.minimum(h.clearance.plinth_min, SMOOTHING_CAP)
         return clearance_hinges(value, self.margin, h, True)
 
-    def _check(self, value: Array) -> Check:
-        return at_least("a body too close to the plinth column", value, self.margin,
-                        f">= {KEY} {self.margin:g} m")
-
     def path_checks(self, p: PathSample) -> list[Check]:
         """The bodies keep the margin along the path."""
-        return [self._check(p.clearance.plinth_min)]
+        return [keeps_margin(_TOO_CLOSE, p.clearance.plinth_min, self.margin, KEY)]
 
     def cycle_checks(self, c: CycleSample) -> list[Check]:
         """The bodies keep the margin in every phase."""
-        return [self._check(c.clearance.plinth_min)]
+        return [keeps_margin(_TOO_CLOSE, c.clearance.plinth_min, self.margin, KEY)]
 
     def sampled_margin(self, s: SampledClearance) -> SampledMargin | None:
         """The bodies keep the margin at every sample, when the column is an obstacle."""

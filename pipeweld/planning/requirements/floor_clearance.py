@@ -23,8 +23,8 @@ from pipeweld.planning.requirements.requirement import (
     Requirement,
     SampledClearance,
     SampledMargin,
-    at_least,
     clearance_hinges,
+    keeps_margin,
 )
 
 #: The margin's config key.
@@ -67,16 +67,15 @@ class FloorClearance(Requirement):
         """Soft barrier and hard hinge on the height above the floor."""
         return clearance_hinges(h.clearance.floor_min, self.margin, h, True)
 
-    def _check(self, reason: str, value: Array) -> Check:
-        return at_least(reason, value, self.margin, f">= {KEY} {self.margin:g} m")
-
     def path_checks(self, p: PathSample) -> list[Check]:
         """The arm keeps the margin along the path."""
-        return [self._check("joint too close to the floor", p.clearance.floor_min)]
+        return [keeps_margin("joint too close to the floor",
+                             p.clearance.floor_min, self.margin, KEY)]
 
     def cycle_checks(self, c: CycleSample) -> list[Check]:
         """The arm keeps the margin in every phase."""
-        return [self._check("a link too close to the floor", c.clearance.floor_min)]
+        return [keeps_margin("a link too close to the floor",
+                             c.clearance.floor_min, self.margin, KEY)]
 
     def sampled_margin(self, s: SampledClearance) -> SampledMargin | None:
         """The arm keeps the margin at every sample (when the trajectory has the heights)."""

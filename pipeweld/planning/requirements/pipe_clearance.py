@@ -27,8 +27,8 @@ from pipeweld.planning.requirements.requirement import (
     Requirement,
     SampledClearance,
     SampledMargin,
-    at_least,
     clearance_hinges,
+    keeps_margin,
 )
 
 #: The margin's field of ``planner`` (summary.json names the margin so).
@@ -82,16 +82,15 @@ class PipeClearance(Requirement):
         """Soft barrier and hard hinge on the pipe clearance."""
         return clearance_hinges(h.clearance.pipe_min, self.margin, h, True)
 
-    def _check(self, reason: str, value: Array) -> Check:
-        return at_least(reason, value, self.margin, f">= {KEY} {self.margin:g} m")
-
     def path_checks(self, p: PathSample) -> list[Check]:
         """Links 2..5 keep the margin along the path."""
-        return [self._check("link 2..5 too close to the pipe", p.clearance.pipe_min)]
+        return [keeps_margin("link 2..5 too close to the pipe",
+                             p.clearance.pipe_min, self.margin, KEY)]
 
     def cycle_checks(self, c: CycleSample) -> list[Check]:
         """Links 2..5 keep the margin in every phase."""
-        return [self._check("links 2..5 too close to the pipe", c.clearance.pipe_min)]
+        return [keeps_margin("links 2..5 too close to the pipe",
+                             c.clearance.pipe_min, self.margin, KEY)]
 
     def sampled_margin(self, s: SampledClearance) -> SampledMargin:
         """Links 2..5 keep the margin at every sample of the trajectory."""

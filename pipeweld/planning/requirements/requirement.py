@@ -185,6 +185,11 @@ def at_least(reason: str, value: Array, least: float, valid: str) -> Check:
     return Check(reason, value, value >= least, valid)
 
 
+def keeps_margin(reason: str, clearance: Array, margin: float, key: str) -> Check:
+    """The check ``clearance >= margin`` [m], its valid range naming the config ``key``."""
+    return at_least(reason, clearance, margin, f">= {key} {margin:g} m")
+
+
 class Requirement:
     """One requirement of a weld; the subclasses say which stages they take part in.
 
