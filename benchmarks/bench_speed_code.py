@@ -3,7 +3,8 @@
 The whole jobs, measured in this run: (a) the paper's weld job as ``pipeweld weld`` runs
 it (:func:`pipeweld.weld.weld_job.run_weld` with the png diagrams and the animation, no
 file written), (b) one sweep point (:func:`pipeweld.sweep.runner.run_point` on the
-paper's config, the worker's model cache warm).
+paper's config, the worker's model cache warm) and, for the export pool, which only it
+uses, (c) the paper's cycle job (:func:`pipeweld.cycle.cycle_job.run_cycle` and its files).
 
 Each piece against its plain form, timed on the very calls the job makes (recorded
 while the job runs; median of ``--repeats``):
@@ -16,9 +17,8 @@ while the job runs; median of ``--repeats``):
   animation's commands; the bytes are compared;
 * ``batch placements``: :func:`pipeweld.robot.batch_placements.batch_geometry_placements`
   against Pinocchio pose by pose (the fallback in :mod:`pipeweld.robot.collision`);
-* ``figure pool``: the whole job with one worker process against the job with
-  ``plot_workers=0`` (in process), interleaved rounds (the cycle's export pool, measured
-  here at 0.91-0.95 x, saving nothing, was deleted by issue 24);
+* ``figure pool`` / ``export pool``: the whole job with one worker process against the
+  job with ``plot_workers=0`` / ``export_workers=0`` (in process), interleaved rounds;
 * in-function imports: for each library that code imports inside functions (at
   34d1dcf), what importing it costs after ``import pipeweld.cli`` in a fresh
   interpreter (what moving it to a module top would add to ``pipeweld --help``), and at
@@ -26,7 +26,7 @@ while the job runs; median of ``--repeats``):
 
 "saves" is plain minus speed, times the calls of one job; "share" is that over the
 job's wall time; a piece is kept if it saves >= 5 % of the weld job or of a sweep point
-(of ``pipeweld --help`` for an import). The
+(of the cycle job for the export pool; of ``pipeweld --help`` for an import). The
 machine may be shared: the load average is printed.
 
 Run: ``.venv/bin/python benchmarks/bench_speed_code.py [--repeats R] [--rounds K] [--no-imports]``.
@@ -186,6 +186,15 @@ def _weld_job(workers: int) -> float:
     return time.perf_counter() - start
 
 
+def _cycle_job(workers: int) -> float:
+    from pipeweld.config.loading import load_config
+    from pipeweld.cycle.cycle_job import cycle_files, run_cycle
+
+    start = time.perf_counter()
+    cycle_files(run_cycle(load_config(), export_workers=workers))
+    return time.perf_counter() - start
+
+
 def _sweep_point() -> Callable[[], float]:
     from pipeweld.config.loading import load_config
     from pipeweld.sweep.points import data_digest
@@ -308,11 +317,14 @@ def main(argv: list[str] | None = None) -> int:
     point_calls = recorder.take()
     point_time = statistics.median(times)
     recorder.close()
+    _cycle_job(0)  # warm-up
+    cycle, cycle_inline = _rounds(_cycle_job, args.rounds)
 
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     print(f"bench_speed_code: paper config; load average {load:.2f} on {os.cpu_count()} CPUs; "
           f"pieces: median of {args.repeats}, jobs: median of {args.rounds} rounds")
-    print(f"whole jobs: weld job {weld:.2f} s, sweep point {point_time:.2f} s")
+    print(f"whole jobs: weld job {weld:.2f} s, sweep point {point_time:.2f} s, "
+          f"cycle job {cycle:.2f} s")
     header = (f"{'piece':26s} {'job':11s} {'speed [s]':>9s} {'plain [s]':>9s} {'ratio':>7s} "
               f"{'saves [s]':>8s} {'share':>7s}")
     print(header)
@@ -333,6 +345,7 @@ def main(argv: list[str] | None = None) -> int:
                          _median_time(plain, args.repeats), whole))
         notes.append(f"batch placements equal Pinocchio's ({job}): {same}")
     print(_piece_row("figure pool (1 worker)", "weld job", weld, weld_inline, weld))
+    print(_piece_row("export pool (1 worker)", "cycle job", cycle, cycle_inline, cycle))
     print()
     for note in notes:
         print(note)

@@ -7,6 +7,7 @@ __all__ = [
     "clearance_check",
     "cycle_job",
     "cycle_report",
+    "export_pool",
     "lifted",
     "motor_limits",
     "moves",

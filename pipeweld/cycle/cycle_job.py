@@ -19,15 +19,11 @@ from pipeweld.animation.html_page import animation_html
 from pipeweld.config.job_config import Config
 from pipeweld.cycle.clearance_check import PhaseClearance, check_cycle
 from pipeweld.cycle.cycle_report import cycle_report, cycle_summary, trajectory_csv
+from pipeweld.cycle.export_pool import ExportPool
 from pipeweld.cycle.plan import CyclePlan, check_cycle_config, plan_cycle
 from pipeweld.cycle.verification import CycleVerification, verify_cycle
 from pipeweld.dynamics.rigid_body import rnea_effort
-from pipeweld.export.controller_export import (
-    EXPORT_NOTES,
-    check_export,
-    export_files,
-    export_samples,
-)
+from pipeweld.export.controller_export import EXPORT_NOTES, check_export, export_samples
 from pipeweld.export.controller_samples import tick_times
 from pipeweld.motion.loaded_motion import LoadedMotion
 from pipeweld.motion.time_law import time_law_from_config
@@ -129,11 +125,13 @@ def run_cycle(
     load_robot: Callable[[Config], RobotModel] | None = None,
     animation: bool = True,
     plot_format: str | None = "png",
+    export_workers: int = 1,
 ) -> CycleResult:
     """Run the cycle job on ``cfg``: every stage, no file written.
 
-    The ``ros/`` files are made in this process, after the animation (a worker process
-    for them saved nothing measurable: benchmarks/bench_speed_code.py, issue 24).
+    The ``ros/`` files are made by an :class:`pipeweld.cycle.export_pool.ExportPool` worker
+    (``export_workers``; 0: in this process) while this process simulates the cycle and
+    builds the animation; the "ros files" timing is the wait for it after that.
 
     Raises:
         ConfigError: on a bad setting (before the planner runs).
@@ -141,11 +139,12 @@ def run_cycle(
         CycleCollision: when a phase breaks a clearance or a joint range.
     """
     run = quiet_stages(stages)
-    return _run_stages(cfg, run, plan, load_robot, animation, plot_format)
+    with ExportPool(export_workers) as pool:
+        return _run_stages(cfg, run, pool, plan, load_robot, animation, plot_format)
 
 
 def _run_stages(
-    cfg: Config, run: Stages, plan: Callable[[Config], WeldPath] | None,
+    cfg: Config, run: Stages, pool: ExportPool, plan: Callable[[Config], WeldPath] | None,
     load_robot: Callable[[Config], RobotModel] | None, animation: bool, plot_format: str | None,
 ) -> CycleResult:
     check_cycle_config(cfg)  # cheap checks first: a bad setting fails before the planner
@@ -165,6 +164,7 @@ def _run_stages(
     motors = run.stage("motor sizing", size_motors,
                        LoadedMotion.of_states(samples, samples.dynamics.effort), cfg)
     ticks, waypoints = run.stage("export samples", export_samples, cycle, robot.model, cfg)
+    pool.submit(ticks, waypoints)
     verification = None
     if cfg.verify.enabled:
         verification = run.stage("verification", verify_cycle, cfg, robot.model, cycle)
@@ -177,7 +177,7 @@ def _run_stages(
     page = None
     if animation:
         page = run.stage("animation", animation_html, cfg, samples.t, samples.q, robot.urdf)
-    exports = run.stage("ros files", export_files, ticks, waypoints)
+    exports = run.stage("ros files", pool.files)
     summary = cycle_summary(cfg, cycle, samples, clear, coal, motors, verification,
                             dict(run.timings))
     summary["provenance"] = provenance(cfg, datetime.now(UTC))

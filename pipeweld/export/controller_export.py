@@ -121,7 +121,11 @@ def export_samples(
 def export_files(
     samples: ControllerSamples, waypoints: ControllerSamples
 ) -> dict[str, str | bytes]:
-    """The ``ros/`` files of resampled motion: the bag, the YAML and joint_states.csv."""
+    """The ``ros/`` files of resampled motion: the bag, the YAML and joint_states.csv.
+
+    A function of arrays alone, so that a worker process can make them
+    (:mod:`pipeweld.cycle.export_pool`).
+    """
     files: dict[str, str | bytes] = {
         f"{EXPORT_FOLDER}/{name}": data
         for name, data in ros_bag_files(samples, waypoints, JOINT_NAMES, "bag").items()

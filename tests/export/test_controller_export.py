@@ -52,7 +52,7 @@ def test_too_many_cycle_samples_are_refused_before_the_planner_runs():
 
     cfg = load_config(None, {"export.rate": 10000.0})  # the cycle is longer than the weld
     with pytest.raises(ConfigError) as info:
-        run_cycle(cfg, plan=lambda c: pytest.fail("planned"))
+        run_cycle(cfg, plan=lambda c: pytest.fail("planned"), export_workers=0)
     assert info.value.field == "export.rate"
 
 
