@@ -27,7 +27,8 @@ while the job runs; median of ``--repeats``):
 "saves" is plain minus speed, times the calls of one job; "share" is that over the
 job's wall time; a piece is kept if it saves >= 5 % of the weld job or of a sweep point
 (of the cycle job for the export pool; of ``pipeweld --help`` for an import). The
-machine may be shared: the load average is printed.
+machine may be shared: the load average is printed (the pool rows need a quiet machine:
+a worker only pays when a core is free for it).
 
 Run: ``.venv/bin/python benchmarks/bench_speed_code.py [--repeats R] [--rounds K] [--no-imports]``.
 """
