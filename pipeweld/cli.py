@@ -57,6 +57,10 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
 
 
+#: The commands that run a configuration's ``procedure:`` section (the others refuse it).
+PROCEDURE_COMMANDS = ("procedure", "weld")
+
+
 # --------------------------------------------------------------------------- common arguments
 def _add_config_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--config", type=Path, default=None,
@@ -70,17 +74,17 @@ def config_from_args(args: argparse.Namespace, extra: dict | None = None) -> Con
 
     Raises:
         ConfigError: naming ``procedure`` when the configuration has a weld procedure and
-            the command is not ``pipeweld procedure``: no other command plans its passes yet,
-            and welding the single-pass seam instead would mislead.
+            the command is not one of :data:`PROCEDURE_COMMANDS`: the others do not plan
+            its passes yet, and welding the single-pass seam instead would mislead.
     """
     overrides = dict(parse_override(text) for text in args.overrides)
     overrides.update(extra or {})
     cfg = load_config(args.config, overrides)
-    if cfg.procedure is not None and args.command != "procedure":
+    if cfg.procedure is not None and args.command not in PROCEDURE_COMMANDS:
         raise ConfigError("procedure", cfg.procedure.name,
-                          f"no procedure: section for `pipeweld {args.command}`: multi-pass "
-                          "planning is not implemented yet; `pipeweld procedure` calculates "
-                          "the WPS")
+                          f"no procedure: section for `pipeweld {args.command}`: it does not "
+                          "plan the passes yet; `pipeweld weld` welds them and `pipeweld "
+                          "procedure` calculates the WPS")
     return cfg
 
 

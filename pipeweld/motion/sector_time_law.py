@@ -121,6 +121,12 @@ class SectorTimeLaw:
         """Largest cruise speed [m/s]; the tip speed never exceeds it (blends are monotone)."""
         return max(self.speeds.values)
 
+    @property
+    def ramp_arc_length(self) -> float:
+        """Arc the tip travels on the longer of the start and stop ramps [m]."""
+        start, stop = self.evaluate([self.ramp_time, self.duration - self.ramp_time]).arc
+        return max(float(start), self.arc_length - float(stop))
+
     def cruise_speed(self, arc: ArrayLike) -> Array:
         """Scheduled cruise speed ``V(s)`` [m/s] at arcs ``s`` [m] (without the ramps)."""
         return self._clock.speed(arc)[0]

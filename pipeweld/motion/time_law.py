@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -103,6 +104,57 @@ class TimeLawSample:
     ddphi: Array
 
 
+class SeamTimeLaw(Protocol):
+    """What the weld job needs of a time law along the seam.
+
+    :class:`TimeLaw` (one travel speed) and
+    :class:`pipeweld.motion.sector_time_law.SectorTimeLaw` (speeds by sector) satisfy it.
+    """
+
+    @property
+    def phi_start(self) -> float:
+        """Seam angle of the start [rad]."""
+        ...
+
+    @property
+    def phi_end(self) -> float:
+        """Seam angle of the end [rad]."""
+        ...
+
+    @property
+    def arc_length(self) -> float:
+        """Length of the tip's path along the seam [m]."""
+        ...
+
+    @property
+    def duration(self) -> float:
+        """Duration of the weld, ramps included [s]."""
+        ...
+
+    @property
+    def max_speed(self) -> float:
+        """Largest cruise tip speed [m/s]."""
+        ...
+
+    @property
+    def ramp_arc_length(self) -> float:
+        """Arc the tip travels on the longer of the start and stop ramps [m]."""
+        ...
+
+    @property
+    def peak_tangential_acceleration(self) -> float:
+        """Largest |tangential tip acceleration| [m/s^2]."""
+        ...
+
+    def sample_times(self, dt: float) -> Array:
+        """Sample times ``0, dt, 2 dt, ...`` and the exact end time [s]."""
+        ...
+
+    def evaluate(self, t: ArrayLike) -> TimeLawSample:
+        """The law at times ``t`` [s], held at the ends outside [0, duration]."""
+        ...
+
+
 @dataclass(frozen=True)
 class TimeLaw:
     """Constant tip speed along the seam with C² start/stop ramps.
@@ -161,6 +213,16 @@ class TimeLaw:
     def duration(self) -> float:
         """Weld duration T = S / V + T_r [s]."""
         return self.arc_length / self.travel_speed + self.ramp_time
+
+    @property
+    def max_speed(self) -> float:
+        """The cruise tip speed V [m/s]."""
+        return self.travel_speed
+
+    @property
+    def ramp_arc_length(self) -> float:
+        """Arc the tip travels on each ramp, V T_r / 2 [m]."""
+        return 0.5 * self.travel_speed * self.ramp_time
 
     @property
     def peak_tangential_acceleration(self) -> float:

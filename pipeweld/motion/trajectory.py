@@ -23,8 +23,8 @@ from pipeweld.config.job_config import Config
 from pipeweld.dynamics.rigid_body import TrajectoryDynamics, trajectory_dynamics
 from pipeweld.geometry.clearance import chain_clearance
 from pipeweld.geometry.kinematics import forward_kinematics, wrap_angle
-from pipeweld.geometry.seam import seam_from_config, seam_points
-from pipeweld.motion.time_law import TimeLaw
+from pipeweld.geometry.seam import Seam, seam_from_config, seam_points
+from pipeweld.motion.time_law import SeamTimeLaw
 from pipeweld.planning.requirements.requirement_set import requirement_set
 from pipeweld.robot.model import RobotModel
 
@@ -138,7 +138,7 @@ class JointTrajectory:
     ddq: Array
 
 
-def joint_trajectory(joint_path: JointPathLike, law: TimeLaw, t: Array) -> JointTrajectory:
+def joint_trajectory(joint_path: JointPathLike, law: SeamTimeLaw, t: Array) -> JointTrajectory:
     """Compose the joint path with the time law by the chain rule.
 
     Args:
@@ -212,7 +212,7 @@ class WeldTrajectory:
 
 
 def weld_trajectory(
-    joints: JointTrajectory, model: pin.Model | RobotModel, cfg: Config
+    joints: JointTrajectory, model: pin.Model | RobotModel, cfg: Config, seam: Seam | None = None
 ) -> WeldTrajectory:
     """Add the tip, the errors against the seam, the clearances and the dynamics.
 
@@ -224,12 +224,14 @@ def weld_trajectory(
         joints: joint trajectory from :func:`joint_trajectory`.
         model: ``pinocchio.Model`` of the robot, or the :class:`RobotModel` holding it.
         cfg: the configuration (link lengths, seam, obstacles).
+        seam: the arc the tip follows (one pass of a procedure); ``None`` is the
+            configured weld's (:func:`pipeweld.geometry.seam.seam_from_config`).
 
     Returns:
         The weld trajectory.
     """
     pose = forward_kinematics(joints.q, cfg.robot.lengths)
-    seam = seam_from_config(cfg)
+    seam = seam_from_config(cfg) if seam is None else seam
     target = seam_points(seam, joints.phi)
     tip = pose.tip_position_in_world
     obstacles = requirement_set(cfg).obstacles

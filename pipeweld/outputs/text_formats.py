@@ -90,7 +90,8 @@ def csv_text(header: Sequence[str], columns: Sequence[np.ndarray], name: str = "
 
     Args:
         header: column names.
-        columns: one 1-D array per column, all of the same length.
+        columns: one 1-D array per column, all of the same length; an integer array is
+            written as integers.
         name: the document's name for the error (e.g. ``trajectory.csv``).
 
     Raises:
@@ -108,9 +109,15 @@ def csv_text(header: Sequence[str], columns: Sequence[np.ndarray], name: str = "
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow(header)
+    rows = matrix.tolist()
+    integer = [k for k, c in enumerate(columns) if np.issubdtype(np.asarray(c).dtype, np.integer)]
+    if integer:  # integer columns (e.g. trajectory.csv's pass and sector) as integers
+        for row_values in rows:
+            for k in integer:
+                row_values[k] = int(row_values[k])
     # A finite float's repr has only digits, '.', '-', '+' and 'e': the csv writer would
     # not quote it, so joining the reprs gives its bytes without its per-field work.
-    buf.writelines(",".join(map(repr, row_values)) + "\n" for row_values in matrix.tolist())
+    buf.writelines(",".join(map(repr, row_values)) + "\n" for row_values in rows)
     return buf.getvalue()
 
 

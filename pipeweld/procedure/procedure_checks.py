@@ -37,7 +37,8 @@ def check_procedure(cfg: Config) -> None:
             as the pipe's radius; ``procedure.passes`` when the beads deposit less than
             90 % of the groove and reinforcement area (both in mm^2); ``procedure.passes[k]``
             when a pass's electrode radius lies inside the bore or not above the pass
-            below it, or when its layer is wider than ``procedure.max_bead_width``.
+            below it, when its layer is wider than ``procedure.max_bead_width``, or when
+            the torch nozzle would enter the groove (:func:`check_nozzle_outside_groove`).
     """
     proc = cfg.procedure
     if proc is None:
@@ -49,8 +50,10 @@ def check_procedure(cfg: Config) -> None:
             f"< pipe.radius = {radius:g} m (a pipe with a bore)",
         )
     _check_fill(proc)
-    check_pass_radii(pass_radii(cfg, proc), radius - t)
+    radii = pass_radii(cfg, proc)
+    check_pass_radii(radii, radius - t)
     _check_layer_widths(proc)
+    check_nozzle_outside_groove(cfg, radii)
 
 
 def _check_fill(proc: ProcedureConfig) -> None:
@@ -100,4 +103,33 @@ def _check_layer_widths(proc: ProcedureConfig) -> None:
                 f"a layer at most procedure.max_bead_width = {proc.max_bead_width * 1e3:.4g} mm "
                 f"wide: it is {width * 1e3:.4g} mm wide and needs beads side by side, which the "
                 "planar arm cannot lay (no weld head yet)",
+            )
+
+
+def check_nozzle_outside_groove(cfg: Config, radii: tuple[float, ...]) -> None:
+    """Each pass's torch nozzle ``planner.torch_margin`` outside the groove and its beads.
+
+    The torch points at the pipe axis, so its nozzle is ``torch.stickout`` behind the tip,
+    at the radius ``r_k + stickout``. It must clear the pipe's outer surface R (the
+    groove's edges) and the top of the layer it welds (``r_k - standoff``) by the margin:
+    ``r_k + stickout >= max(R, r_k - standoff) + torch_margin``.
+
+    Args:
+        cfg: the configuration (pipe radius, weld.standoff, torch.stickout, margin).
+        radii: the electrode tip's radius of each pass, root first [m].
+
+    Raises:
+        ConfigError: naming ``procedure.passes[k]`` and its nozzle radius.
+    """
+    outer, stickout = cfg.pipe.radius, cfg.torch.stickout
+    margin = cfg.planner.torch_margin
+    for k, r in enumerate(radii):
+        nozzle, surface = r + stickout, max(outer, r - cfg.weld.standoff)
+        if nozzle < surface + margin:
+            raise ConfigError(
+                f"procedure.passes[{k}]", nozzle,
+                f"a torch nozzle radius >= {surface + margin:.6g} m (planner.torch_margin = "
+                f"{margin:g} m outside the groove): the tip at {r:.6g} m plus torch.stickout "
+                f"= {stickout:g} m puts the nozzle in the groove; a longer stickout or a "
+                "shallower pass",
             )

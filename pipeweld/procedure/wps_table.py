@@ -18,6 +18,7 @@ Rows are numbered per pass across its halves (half B's sectors after half A's).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -161,14 +162,24 @@ def procedure_timings(cfg: Config) -> tuple[ArcTiming, ...]:
     proc = cfg.procedure
     if proc is None:
         raise ConfigError("procedure", None, "a procedure: section (a multi-pass weld)")
-    out: list[ArcTiming] = []
+    arcs = pass_paths(cfg)
+    return tuple(arc_timing(arc, proc, cfg.weld.ramp_time, first)
+                 for arc, first in zip(arcs, first_sector_numbers(arcs), strict=True))
+
+
+def first_sector_numbers(arcs: Sequence[HalfPath]) -> tuple[int, ...]:
+    """The number procedure.csv gives each arc's first sector.
+
+    A pass's sectors count from 1 on, through both halves of a double-up pass (half B's
+    first follows A's last).
+    """
+    firsts: list[int] = []
     number: dict[int, int] = {}
-    for arc in pass_paths(cfg):
+    for arc in arcs:
         first = number.get(arc.pass_index, 1)
-        timing = arc_timing(arc, proc, cfg.weld.ramp_time, first)
-        number[arc.pass_index] = first + len(timing.rows)
-        out.append(timing)
-    return tuple(out)
+        firsts.append(first)
+        number[arc.pass_index] = first + len(arc.sectors)
+    return tuple(firsts)
 
 
 def sector_rows(timings: tuple[ArcTiming, ...]) -> tuple[SectorRow, ...]:
@@ -176,19 +187,49 @@ def sector_rows(timings: tuple[ArcTiming, ...]) -> tuple[SectorRow, ...]:
     return tuple(row for timing in timings for row in timing.rows)
 
 
-def out_of_range(rows: tuple[SectorRow, ...], proc: ProcedureConfig) -> tuple[str, ...]:
-    """A reason per sector whose heat input or travel speed leaves the qualified range."""
+@dataclass(frozen=True)
+class RangeBreach:
+    """A sector setpoint outside the procedure's qualified range.
+
+    Attributes:
+        row: the sector's row.
+        quantity: ``heat_input`` [J/m] or ``travel_speed`` [m/s].
+        value: the sector's value, in that quantity's SI unit.
+        low: the qualified range's least value.
+        high: its largest value.
+    """
+
+    row: SectorRow
+    quantity: str
+    value: float
+    low: float
+    high: float
+
+    @property
+    def message(self) -> str:
+        """One line for a person, in the WPS's units (kJ/mm, mm/min)."""
+        r = self.row
+        where = f"pass {r.pass_number} sector {r.sector_number} ({r.name})"
+        if self.quantity == "heat_input":
+            return (f"{where}: heat input {self.value / 1e6:.3f} kJ/mm outside the qualified "
+                    f"{self.low / 1e6:.3f}..{self.high / 1e6:.3f} kJ/mm")
+        return (f"{where}: travel speed {self.value * 60000.0:.0f} mm/min outside the qualified "
+                f"{self.low * 60000.0:.0f}..{self.high * 60000.0:.0f} mm/min")
+
+
+def range_breaches(rows: tuple[SectorRow, ...], proc: ProcedureConfig) -> tuple[RangeBreach, ...]:
+    """Each sector's heat input and travel speed outside the qualified ranges, in row order."""
     (q_lo, q_hi), (v_lo, v_hi) = proc.heat_input_range, proc.travel_speed_range
-    reasons = []
+    out = []
     for r in rows:
         q, v = r.heat_input, r.path.travel_speed
         if not q_lo <= q <= q_hi:
-            reasons.append(f"pass {r.pass_number} sector {r.sector_number} ({r.name}): heat "
-                           f"input {q / 1e6:.3f} kJ/mm outside the qualified "
-                           f"{q_lo / 1e6:.3f}..{q_hi / 1e6:.3f} kJ/mm")
+            out.append(RangeBreach(r, "heat_input", q, q_lo, q_hi))
         if not v_lo <= v <= v_hi:
-            reasons.append(f"pass {r.pass_number} sector {r.sector_number} ({r.name}): travel "
-                           f"speed {v * 60000.0:.0f} mm/min outside the qualified "
-                           f"{v_lo * 60000.0:.0f}..{v_hi * 60000.0:.0f} mm/min")
-    return tuple(reasons)
+            out.append(RangeBreach(r, "travel_speed", v, v_lo, v_hi))
+    return tuple(out)
 
+
+def out_of_range(rows: tuple[SectorRow, ...], proc: ProcedureConfig) -> tuple[str, ...]:
+    """A reason per sector whose heat input or travel speed leaves the qualified range."""
+    return tuple(b.message for b in range_breaches(rows, proc))

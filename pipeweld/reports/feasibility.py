@@ -206,3 +206,14 @@ def add_collision_verdict(summary: WeldSummary, collision: CollisionCheck) -> No
     summary["reasons"] = reasons[:at] + extra + reasons[at:]
     summary["collision_free"] = False
     summary["feasible"] = False
+
+
+def add_procedure_verdict(summary: WeldSummary, reasons: list[Reason]) -> None:
+    """Join a procedure's sectors outside its qualified ranges to the verdict, in place.
+
+    Each such sector makes the weld not feasible; its reasons follow the others.
+    """
+    if not reasons:
+        return
+    summary["reasons"] = [*summary["reasons"], *reasons]
+    summary["feasible"] = False

@@ -124,9 +124,10 @@ FORMULAS = """## Formulas and sources
 
 SCOPE = """## Not covered yet
 
-The arm does not weld these passes yet: `pipeweld weld`, `plan`, `cycle`, `design` and
-`sweep` refuse a configuration with a procedure. Multi-pass planning, its dynamics,
-sizing and animation are a later step."""
+`pipeweld weld` on this configuration welds every arc at its pass's radius and sector
+speeds (plan, dynamics, 3-D check, motors, structure, verification, animation); the
+moves between the passes are not planned yet: `pipeweld plan`, `cycle`, `design` and
+`sweep` refuse a configuration with a procedure."""
 
 
 def procedure_report(s: ProcedureSummary, outputs: Iterable[tuple[str, str]]) -> str:

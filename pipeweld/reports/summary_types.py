@@ -19,6 +19,7 @@ from pipeweld.outputs.json_value import JsonObject
 __all__ = [
     "EffortSummary",
     "GainSummary",
+    "ArcSummary",
     "JointStatistics",
     "Provenance",
     "Reason",
@@ -160,6 +161,34 @@ class VerificationSummary(RunSummary):
     open_loop: RunSummary | None
 
 
+class ArcSummary(TypedDict):
+    """One arc of a procedure's weld in summary.json's ``arcs`` (SI units).
+
+    ``pass_number`` counts from 1, as procedure.csv's ``pass``; ``half`` is ``A``/``B``
+    of a double-up pass or ``whole``; ``start_time`` is where the arc starts on
+    trajectory.csv's clock and ``duration`` its arc-on time, ramps included [s]; the
+    verification peaks are None without a verification.
+    """
+
+    pass_number: int
+    name: str
+    half: str
+    direction: str
+    radius: float
+    phi_start: float
+    phi_end: float
+    start_time: float
+    duration: float
+    arc_length: float
+    branch: str
+    winding: int
+    min_clearance: float
+    max_tip_error: float
+    max_tip_speed_error: float
+    peak_standoff_error: float | None
+    peak_tool_angle_error: float | None
+
+
 class _WeldSummaryFirst(TypedDict):
     """The keys :func:`pipeweld.reports.weld_report.weld_summary` writes (all required)."""
 
@@ -221,4 +250,5 @@ class WeldSummary(_WeldSummaryFirst, total=False):
     structure: JsonObject
     collision_3d: JsonObject
     verification: VerificationSummary
+    arcs: list[ArcSummary]
     provenance: Provenance

@@ -14,18 +14,16 @@ Units are written one way throughout report.md: ``N·m`` for torques and moments
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from datetime import UTC, datetime
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.config.job_config import Config, config_digest
-from pipeweld.geometry.kinematics import task_jacobian
-from pipeweld.motion.time_law import TimeLaw
 from pipeweld.motion.time_series import rms_in_time
+from pipeweld.motion.timed_arcs import TimedArc
 from pipeweld.motion.trajectory import WeldTrajectory
 from pipeweld.planning.requirements import pipe_clearance
 from pipeweld.planning.requirements.pipe_clearance import PipeClearance
@@ -86,30 +84,37 @@ def joint_statistics(traj: WeldTrajectory, cfg: Config) -> dict[str, JointStatis
 
 
 def weld_summary(
-    cfg: Config, path: Any, law: TimeLaw, traj: WeldTrajectory, timings: dict[str, float]
+    cfg: Config, arcs: Sequence[TimedArc], traj: WeldTrajectory, timings: dict[str, float]
 ) -> WeldSummary:
     """The summary.json data (SI units; docs/outputs.md lists them).
 
     Args:
         cfg: the configuration.
-        path: the planner's WeldPath.
-        law: the time law.
-        traj: the weld trajectory.
+        arcs: the weld's arcs: the single weld's one, or a procedure's in welding order
+            (:mod:`pipeweld.motion.timed_arcs`).
+        traj: the weld trajectory (the arcs joined).
         timings: seconds per stage so far.
+
+    The arc keys of several arcs: ``phi_start`` of the first, ``phi_end`` of the last,
+    ``arc_length`` and ``duration`` their sums, ``travel_speed``, ``ramp_arc_length``,
+    ``peak_tangential_acceleration`` and ``max_tip_speed_error`` their largest, ``branch``
+    every arc's, comma-separated, and ``winding`` the first arc's (summary["passes"]
+    lists each arc's own).
     """
     i_min = int(np.argmin(traj.clearance))
     joints = joint_statistics(traj, cfg)
-    tip_error = max(float(np.max(traj.tip_error)), float(path.max_tip_error))
+    paths, laws = [a.path for a in arcs], [a.law for a in arcs]
+    tip_error = max(float(np.max(traj.tip_error)), *(float(p.max_tip_error) for p in paths))
     tool_error = max(
         float(np.max(np.abs(traj.tool_angle_error))),
-        float(path.max_tool_angle_error),
+        *(float(p.max_tool_angle_error) for p in paths),
     )
     within_limits = all(
         s["within_position_limits"] and s["within_velocity_limit"] and s["within_effort_limit"]
         for s in joints.values()
     )
     reasons = infeasibility_reasons(traj, cfg, joints)
-    collision_free = bool(path.feasible) and not any(
+    collision_free = all(bool(p.feasible) for p in paths) and not any(
         r["check"].endswith("_clearance") for r in reasons
     )
     summary: WeldSummary = {
@@ -121,17 +126,17 @@ def weld_summary(
         "pipe_diameter": cfg.pipe.diameter,
         "pipe_centre": [cfg.pipe.distance, cfg.pipe.centre_height],
         "seam_radius": cfg.seam_radius,
-        "travel_speed": cfg.weld.travel_speed,
+        "travel_speed": max(law.max_speed for law in laws),
         "standoff": cfg.weld.standoff,
         "ramp_time": cfg.weld.ramp_time,
         "dt": cfg.weld.dt,
         "direction": cfg.weld.direction,
-        "phi_start": law.phi_start,
-        "phi_end": law.phi_end,
-        "arc_length": law.arc_length,
-        "ramp_arc_length": 0.5 * law.travel_speed * law.ramp_time,
-        "peak_tangential_acceleration": law.peak_tangential_acceleration,
-        "duration": law.duration,
+        "phi_start": laws[0].phi_start,
+        "phi_end": laws[-1].phi_end,
+        "arc_length": _sum(law.arc_length for law in laws),
+        "ramp_arc_length": max(law.ramp_arc_length for law in laws),
+        "peak_tangential_acceleration": max(law.peak_tangential_acceleration for law in laws),
+        "duration": _sum(law.duration for law in laws),
         "samples": int(len(traj.t)),
         "plinth_height": float(traj.q[0, 0]),
         "min_clearance": float(traj.clearance[i_min]),
@@ -142,9 +147,9 @@ def weld_summary(
         "min_plinth_clearance": _min_or_none(traj.plinth_clearance),
         "max_tip_error": tip_error,
         "max_tool_angle_error": tool_error,
-        "max_tip_speed_error": _max_tip_speed_error(traj, law, cfg),
-        "branch": str(path.branch),
-        "winding": int(path.winding),
+        "max_tip_speed_error": max(a.max_tip_speed_error(cfg.robot.lengths) for a in arcs),
+        "branch": ",".join(str(p.branch) for p in paths),
+        "winding": int(paths[0].winding),
         "q1": joints["q1"], "q2": joints["q2"], "q3": joints["q3"],
         "q4": joints["q4"], "q5": joints["q5"], "q6": joints["q6"],
         "timings": {k: float(v) for k, v in timings.items()},
@@ -152,11 +157,10 @@ def weld_summary(
     return summary
 
 
-def _max_tip_speed_error(traj: WeldTrajectory, law: TimeLaw, cfg: Config) -> float:
-    """Largest |tip speed from J(q) dq - the time law's speed| over the samples [m/s]."""
-    twist = np.einsum("nij,nj->ni", task_jacobian(traj.q, cfg.robot.lengths), traj.dq)
-    speed = np.linalg.norm(twist[:, :2], axis=1)
-    return float(np.max(np.abs(speed - law.evaluate(traj.t).speed)))
+def _sum(values: Iterable[float]) -> float:
+    """The sum, the one value itself for one (the single weld's bits)."""
+    items = [float(v) for v in values]
+    return items[0] if len(items) == 1 else math.fsum(items)
 
 
 def _min_or_none(values: Array | None) -> float | None:

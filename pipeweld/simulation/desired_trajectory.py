@@ -17,7 +17,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pipeweld.exceptions import ModelError
-from pipeweld.motion.time_law import TimeLaw
+from pipeweld.motion.time_law import SeamTimeLaw
 from pipeweld.motion.trajectory import (
     JointPathLike,
     JointStates,
@@ -80,13 +80,13 @@ def sample_desired(desired: Desired, t: ArrayLike, nv: int = 6) -> DesiredSample
     return DesiredSample(t=t, q=arrays[0], dq=arrays[1], ddq=arrays[2])
 
 
-def desired_from_plan(joint_path: JointPathLike, time_law: TimeLaw) -> Desired:
+def desired_from_plan(joint_path: JointPathLike, time_law: SeamTimeLaw) -> Desired:
     """The planned weld as a function of time: q_d(phi(t)) and its analytic rates.
 
     Args:
         joint_path: the planner's C² joint path ``q(phi)`` (``evaluate(phi)`` with
             ``q, dq_dphi, d2q_dphi2``).
-        time_law: the seam time law (:class:`pipeweld.motion.time_law.TimeLaw`).
+        time_law: the seam time law (:class:`pipeweld.motion.time_law.SeamTimeLaw`).
 
     Returns:
         ``desired(t) -> JointTrajectory`` (attributes ``q, dq, ddq``), vectorised in t [s].

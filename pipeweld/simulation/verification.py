@@ -21,7 +21,8 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from pipeweld.config.job_config import Config
-from pipeweld.motion.time_law import TimeLaw
+from pipeweld.geometry.seam import Seam
+from pipeweld.motion.time_law import SeamTimeLaw
 from pipeweld.motion.trajectory import JointPathLike
 from pipeweld.robot.model import RobotModel, load_model
 from pipeweld.simulation.control import ControlGains
@@ -37,12 +38,13 @@ def verify_weld(
     cfg: Config,
     model: pin.Model | RobotModel,
     joint_path: JointPathLike,
-    time_law: TimeLaw,
+    time_law: SeamTimeLaw,
     *,
     law: str | None = None,
     dt: float | None = None,
     plant_model: pin.Model | RobotModel | None = None,
     engine: str = "compiled",
+    seam: Seam | None = None,
 ) -> SeamErrors:
     """Simulate the whole planned weld through the forward dynamics and measure the seam.
 
@@ -61,6 +63,8 @@ def verify_weld(
             default ``model``, or with ``verify.payload_error`` > 0 the arm of
             :func:`plant_model_of` (a payload the controller does not know).
         engine: the RK4 loop, one of :data:`pipeweld.simulation.simulator.ENGINES`.
+        seam: the arc measured against (one pass of a procedure); ``None`` is the
+            configured weld's seam.
 
     Returns:
         The simulated weld with its standoff and tool-angle errors.
@@ -84,7 +88,9 @@ def verify_weld(
         plant_model=plant_model,
         engine=engine,
     )
-    return seam_errors(sim, SeamCircle.from_config(cfg), cfg.robot.lengths)
+    circle = (SeamCircle.from_config(cfg) if seam is None
+              else SeamCircle(centre_in_world=seam.centre_in_world, radius=seam.radius))
+    return seam_errors(sim, circle, cfg.robot.lengths)
 
 
 def plant_model_of(cfg: Config) -> pin.Model:
@@ -111,7 +117,8 @@ class VerificationRun:
 
 
 def run_verification(
-    cfg: Config, model: pin.Model | RobotModel, joint_path: JointPathLike, time_law: TimeLaw
+    cfg: Config, model: pin.Model | RobotModel, joint_path: JointPathLike,
+    time_law: SeamTimeLaw, seam: Seam | None = None,
 ) -> VerificationRun:
     """Simulate the weld closed loop (``cfg.verify``) and, if ``verify.open_loop``, open loop.
 
@@ -125,13 +132,14 @@ def run_verification(
         model: ``pin.Model`` of the robot, or its :class:`RobotModel`.
         joint_path: the planner's joint path.
         time_law: the seam time law.
+        seam: the arc measured against; ``None`` is the configured weld's seam.
     """
     plant = plant_model_of(cfg) if cfg.verify.payload_error > 0.0 else None
-    closed = verify_weld(cfg, model, joint_path, time_law, plant_model=plant)
+    closed = verify_weld(cfg, model, joint_path, time_law, plant_model=plant, seam=seam)
     opened = None
     if cfg.verify.open_loop and cfg.verify.law != "open_loop":
         opened = verify_weld(
             cfg, model, joint_path, time_law, law="open_loop", plant_model=plant,
-            engine="pinocchio",
+            engine="pinocchio", seam=seam,
         )
     return VerificationRun(closed_loop=closed, open_loop=opened)

@@ -30,30 +30,29 @@ from numpy.typing import NDArray
 from pipeweld.animation.html_page import animation_html
 from pipeweld.config.job_config import Config
 from pipeweld.dynamics.rigid_body import rnea_effort
+from pipeweld.exceptions import ConfigError
 from pipeweld.export.controller_export import EXPORT_NOTES, check_export, controller_export
 from pipeweld.export.controller_samples import WeldMotion
 from pipeweld.motion.loaded_motion import LoadedMotion
-from pipeweld.motion.time_law import TimeLaw, time_law_from_config
-from pipeweld.motion.trajectory import (
-    JointTrajectory,
-    WeldTrajectory,
-    joint_trajectory,
-    trajectory_table,
-    weld_trajectory,
-)
+from pipeweld.motion.time_law import SeamTimeLaw, TimeLaw, time_law_from_config
+from pipeweld.motion.timed_arcs import TimedArc, arc_offsets, join_arcs, join_joints
+from pipeweld.motion.trajectory import JointTrajectory, WeldTrajectory, trajectory_table
 from pipeweld.outputs.text_formats import csv_text, json_text, yaml_text
 from pipeweld.planning.planner import WeldPath, plan_weld_path
 from pipeweld.planning.requirements.requirement_set import workcell_pairs
-from pipeweld.planning.torque_bound import torque_bound
 from pipeweld.plots.diagrams import diagram_tasks, structure_task
 from pipeweld.plots.figure_pool import DEFAULT_WORKERS, FigurePool
 from pipeweld.plots.verification_plot import verification_xy_data, verification_xy_figure
+from pipeweld.procedure.arc_plans import ArcPlan
+from pipeweld.procedure.procedure_summary import ProcedureSummary, summarize_procedure
+from pipeweld.procedure.wps_table import range_breaches
 from pipeweld.reports.collision_report import HEADING as COLLISION_HEADING
 from pipeweld.reports.collision_report import collision_report
 from pipeweld.reports.effort_report import effort_report, effort_summary
-from pipeweld.reports.feasibility import add_collision_verdict
+from pipeweld.reports.feasibility import add_collision_verdict, add_procedure_verdict
 from pipeweld.reports.markdown import split_section
 from pipeweld.reports.motor_report import motor_report_markdown, mounted_report_markdown
+from pipeweld.reports.pass_report import arc_summaries, pass_sections, procedure_reasons
 from pipeweld.reports.structure_report import structure_report_markdown
 from pipeweld.reports.summary_types import WeldSummary
 from pipeweld.reports.verification_report import (
@@ -73,7 +72,7 @@ from pipeweld.reports.weld_report import (
 from pipeweld.robot.collision import CollisionCheck, workcell_collision_check
 from pipeweld.robot.description import render_workcell_urdf
 from pipeweld.robot.model import RobotModel, load_model
-from pipeweld.simulation.verification import VerificationRun, run_verification
+from pipeweld.simulation.verification import VerificationRun
 from pipeweld.sizing.motors import MotorSizing, size_motors
 from pipeweld.sizing.mounted_motors import (
     MountedMotors,
@@ -85,6 +84,13 @@ from pipeweld.sizing.structure import StructureCheck, check_structure
 from pipeweld.weld.manifest import Manifest, OutputFile, OutputGroup
 from pipeweld.weld.output_folder import write_output_folder
 from pipeweld.weld.stages import Stages, quiet_stages
+from pipeweld.weld.weld_arcs import (
+    pass_columns,
+    procedure_arcs,
+    single_arc,
+    verify_arcs,
+    worst_run,
+)
 
 Array = NDArray[np.float64]
 
@@ -108,9 +114,9 @@ class WeldResult:
         cfg: the configuration.
         robot_urdf: robot URDF text.
         workcell_urdf: workcell URDF text.
-        path: the planner's path.
-        time_law: the seam time law.
-        trajectory: the weld trajectory with its dynamics.
+        arcs: the weld's arcs (:mod:`pipeweld.motion.timed_arcs`): the single weld's one,
+            or a procedure's, in welding order.
+        trajectory: the weld trajectory with its dynamics (the arcs joined).
         summary: summary.json data.
         report: report.md text.
         collision: the 3-D collision check over every sample.
@@ -126,13 +132,17 @@ class WeldResult:
             None when not asked for.
         exports: the ``ros/`` files for controllers and ROS 2 (pipeweld.export), keyed
             by their path in the output folder.
+        passes: a procedure's arcs as planned (pass, half, sectors, seam), one per entry
+            of ``arcs``; empty for the single weld.
+        arc_runs: the verification of each arc (empty when ``verify.enabled`` is false).
+        procedure: a procedure's WPS calculated (pipeweld.procedure.procedure_summary),
+            None for the single weld.
     """
 
     cfg: Config
     robot_urdf: str
     workcell_urdf: str
-    path: WeldPath
-    time_law: TimeLaw
+    arcs: tuple[TimedArc, ...]
     trajectory: WeldTrajectory
     summary: WeldSummary
     report: str
@@ -145,6 +155,19 @@ class WeldResult:
     verification: VerificationRun | None = None
     animation_html: str | None = None
     exports: dict[str, str | bytes] = field(default_factory=dict)  # ros/... (pipeweld.export)
+    passes: tuple[ArcPlan, ...] = ()
+    arc_runs: tuple[VerificationRun, ...] = ()
+    procedure: ProcedureSummary | None = None
+
+    @property
+    def path(self) -> WeldPath:
+        """The planner's path: the single weld's, a procedure's first arc's."""
+        return self.arcs[0].path
+
+    @property
+    def time_law(self) -> SeamTimeLaw:
+        """The time law: the single weld's, a procedure's first arc's."""
+        return self.arcs[0].law
 
 
 def _time_law_and_samples(cfg: Config) -> tuple[TimeLaw, Array]:
@@ -202,20 +225,28 @@ def run_weld(
     # Cheap checks first, so that a bad setting fails before the planner runs.
     law, t = run.stage("time law", _time_law_and_samples, cfg)
     if export:
+        if cfg.procedure is not None:
+            raise ConfigError("procedure", cfg.procedure.name,
+                              "no procedure with `pipeweld weld --export`: a controller runs the "
+                              "passes with the moves between them, which the weld alone has not")
         check_export(cfg, law.duration)
     with ExitStack() as stack:
         pool = None
         if plot_format is not None:
             pool = stack.enter_context(FigurePool(plot_format, plot_workers))
-        plan = plan_weld_path if plan is None else plan
         robot = run.stage("robot model", load_model if load_robot is None else load_robot, cfg)
         workcell = run.stage("workcell urdf", render_workcell_urdf, cfg)
-        path = run.long_stage("plan weld path", plan, cfg)
-        bound = None
-        if path.ladder is not None:  # a path from pipeweld's search (not a stand-in)
-            bound = run.stage("torque bound", torque_bound, path.ladder)
-        joints = run.stage("joint trajectory", joint_trajectory, path.joint_path, law, t)
-        traj = run.stage("dynamics", weld_trajectory, joints, robot.model, cfg)
+        plans: tuple[ArcPlan, ...] = ()
+        if cfg.procedure is None:
+            single, bound = single_arc(run, cfg, plan_weld_path if plan is None else plan,
+                                       law, t, robot)
+            arcs: tuple[TimedArc, ...] = (single,)
+        else:
+            (plans, arcs), bound = procedure_arcs(run, cfg, robot, plan), None
+        path = arcs[0].path
+        joints = join_joints(arcs, cfg.weld.dt)
+        traj = (arcs[0].trajectory if len(arcs) == 1
+                else run.stage("join passes", join_arcs, arcs, cfg.weld.dt))
         if pool is not None:  # the workers render while this process goes on
             run.stage("diagram tasks", pool.submit_all, diagram_tasks(traj, cfg))
         collision = run.stage(
@@ -232,10 +263,10 @@ def run_weld(
         if pool is not None:
             pool.submit_all(structure_task(structure))
         verification = None
+        arc_runs: tuple[VerificationRun, ...] = ()
         if cfg.verify.enabled:
-            verification = run.long_stage(
-                "verification", run_verification, cfg, robot.model, path.joint_path, law
-            )
+            arc_runs = run.long_stage("verification", verify_arcs, cfg, robot, arcs, plans)
+            verification = worst_run(arc_runs)
             if pool is not None:
                 data = verification_xy_data(verification, cfg.pipe.radius)
                 pool.submit("verification_xy", (verification_xy_figure, (data,)))
@@ -249,7 +280,7 @@ def run_weld(
         if animation:
             page = run.stage("animation", animation_html, cfg, traj.t, traj.q, robot.urdf)
         plots = {} if pool is None else run.long_stage("diagrams", pool.results)
-    summary = run.stage("summary", weld_summary, cfg, path, law, traj, dict(run.timings))
+    summary = run.stage("summary", weld_summary, cfg, arcs, traj, dict(run.timings))
     summary["torque_bound"] = (
         None if bound is None else effort_summary(cfg, path, bound, traj.dynamics.peak_effort[1:])
     )
@@ -260,13 +291,18 @@ def run_weld(
     add_collision_verdict(summary, collision)  # coal's contacts and margins join the verdict
     if verification is not None:
         summary["verification"] = verification_summary(verification, cfg)
+    wps = None
+    if cfg.procedure is not None:
+        wps = summarize_procedure(cfg)
+        summary["arcs"] = arc_summaries(plans, arcs, arc_runs, cfg.robot.lengths, cfg.weld.dt)
+        add_procedure_verdict(summary, procedure_reasons(
+            range_breaches(wps.rows, cfg.procedure)))
     summary["provenance"] = provenance(cfg, datetime.now(UTC))
     result = WeldResult(
         cfg=cfg,
         robot_urdf=robot.urdf,
         workcell_urdf=workcell,
-        path=path,
-        time_law=law,
+        arcs=arcs,
         trajectory=traj,
         summary=summary,
         report="",
@@ -279,6 +315,9 @@ def run_weld(
         verification=verification,
         animation_html=page,
         exports=exports,
+        passes=plans,
+        arc_runs=arc_runs,
+        procedure=wps,
     )
     return replace(result, report=weld_report(summary, _report_sections(result)))
 
@@ -334,7 +373,10 @@ def _report_sections(result: WeldResult) -> list[tuple[str, str]]:
     """
     summary = result.summary
     sections = report_sections(summary)
-    extra = [(COLLISION_HEADING, collision_report(result.collision))]
+    extra = []
+    if result.procedure is not None:
+        extra += pass_sections(result.procedure, summary["arcs"])
+    extra.append((COLLISION_HEADING, collision_report(result.collision)))
     if summary["torque_bound"] is not None:
         extra.append(("Least-effort path", effort_report(summary["torque_bound"])))
     extra += [
@@ -358,15 +400,28 @@ def _report_sections(result: WeldResult) -> list[tuple[str, str]]:
 
 # --------------------------------------------------------------------------- outputs
 def _trajectory_csv(result: WeldResult) -> str:
-    header, columns = trajectory_table(result.trajectory)
+    header, floats = trajectory_table(result.trajectory)
+    columns: list[np.ndarray] = list(floats)
+    if result.passes:  # a procedure: which pass and sector each sample welds
+        header = (*header, "pass", "sector")
+        columns += pass_columns(result.passes, result.arcs)
     return csv_text(header, columns, "trajectory.csv")
 
 
 def _verification_csv(result: WeldResult) -> str:
     if result.verification is None:  # pragma: no cover - written only with a verification
         raise ValueError("no verification to write")
-    table = verification_table(result.verification.closed_loop, period=result.cfg.weld.dt)
-    return csv_text(*table, name="verification.csv")
+    period = result.cfg.weld.dt
+    if len(result.arc_runs) <= 1:
+        table = verification_table(result.verification.closed_loop, period=period)
+        return csv_text(*table, name="verification.csv")
+    offsets = arc_offsets(result.arcs, period)  # the arcs on trajectory.csv's clock
+    tables = [verification_table(r.closed_loop, period=period) for r in result.arc_runs]
+    header = tables[0][0]
+    columns = [np.concatenate([c[k] + (o if k == 0 else 0.0)
+                               for (_, c), o in zip(tables, offsets, strict=True)])
+               for k in range(len(header))]
+    return csv_text(header, columns, name="verification.csv")
 
 
 def _animation_html(result: WeldResult) -> str:

@@ -79,3 +79,23 @@ def test_pass_radii_inside_the_bore_or_not_rising_are_refused():
     with pytest.raises(ConfigError) as info:
         check_pass_radii((0.49, 0.50, 0.50), 0.48)
     assert info.value.field == "procedure.passes[2]"
+
+
+@pytest.mark.parametrize(("stickout", "refused"), [(0.002, True), (0.0076, False),
+                                                   (0.0074, True)])
+def test_a_nozzle_that_would_enter_the_groove_is_refused(stickout, refused):
+    """The root's tip is 2.49 mm below the surface (pass_radii): with 5 mm of torch margin
+    the nozzle needs a stickout of at least 7.49 mm."""
+    from pipeweld.procedure.groove import pass_radii
+
+    cfg = example_config().replace(**{"torch.stickout": stickout})
+    root = pass_radii(cfg, cfg.procedure)[0]
+    needed = cfg.pipe.radius + cfg.planner.torch_margin - root  # the least stickout [m]
+    assert (stickout < needed) == refused  # the parameters straddle the limit
+    if not refused:
+        check_procedure(cfg)
+        return
+    with pytest.raises(ConfigError) as caught:
+        check_procedure(cfg)
+    assert caught.value.field == "procedure.passes[0]"
+    assert caught.value.value == pytest.approx(root + stickout, abs=1e-15)

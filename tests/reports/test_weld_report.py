@@ -6,6 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from pipeweld.motion.timed_arcs import TimedArc
+
 
 def test_time_weighted_rms_closed_form():
     from pipeweld.motion.time_series import rms_in_time
@@ -82,7 +84,8 @@ def test_summary_and_report_flag_the_limits():
     tr = _synthetic(cfg)
     path = SimpleNamespace(feasible=True, max_tip_error=1e-12, max_tool_angle_error=0.0,
                            branch="up", winding=np.int64(1))
-    s = weld_summary(cfg, path, time_law_from_config(cfg), tr, {"plan weld path": 1.5})
+    arc = TimedArc(path=path, law=time_law_from_config(cfg), joints=None, trajectory=tr)
+    s = weld_summary(cfg, [arc], tr, {"plan weld path": 1.5})
     # feasible = collision-free with the margins AND within the URDF limits: q6 breaks them
     assert s["within_limits"] is False and s["collision_free"] is True
     assert s["feasible"] is False
@@ -213,12 +216,12 @@ def test_clearance_below_a_margin_is_a_reason_and_not_collision_free():
     path = SimpleNamespace(feasible=True, max_tip_error=0.0, max_tool_angle_error=0.0,
                            branch="up", winding=0)
     law = time_law_from_config(cfg)
-    ok = weld_summary(cfg, path, law, slow, {})
+    ok = weld_summary(cfg, [TimedArc(path, law, None, slow)], slow, {})
     assert ok["feasible"] is True and ok["reasons"] == [] and ok["collision_free"] is True
     margin = cfg.planner.clearance_margin
     near = dataclasses.replace(slow, clearance=margin - 0.001 + 0.1 * (1 + np.cos(
         2 * np.pi * slow.t / 10.0)))
-    s = weld_summary(cfg, path, law, near, {})
+    s = weld_summary(cfg, [TimedArc(path, law, None, near)], near, {})
     assert s["within_limits"] is True and s["collision_free"] is False and s["feasible"] is False
     (r,) = s["reasons"]
     assert r["check"] == "pipe_clearance" and r["limit"] == margin
