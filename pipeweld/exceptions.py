@@ -124,6 +124,24 @@ class InfeasiblePath(PipeweldError):
         super().__init__(msg)
 
 
+class ArcInfeasible(InfeasiblePath):
+    """One arc of a weld procedure cannot be followed (pipeweld.procedure.arc_plans).
+
+    Attributes:
+        arc_index: the arc's index in the procedure's arcs, in welding order (a
+            double-up pass is two arcs) [-].
+        field: the pass's field, e.g. ``procedure.passes[1]``.
+        reason, phi, value, valid: as :class:`InfeasiblePath`'s; ``reason`` names the
+            pass, its half and the arc's radius.
+    """
+
+    def __init__(self, arc_index: int, field: str, reason: str, phi: float | None = None,
+                 value: Any = None, valid: str | None = None) -> None:
+        self.arc_index = arc_index
+        self.field = field
+        super().__init__(reason, phi, value, valid)
+
+
 class CycleCollision(PipeweldError):
     """A phase of the weld cycle breaks a clearance or a joint limit (pipeweld.cycle).
 

@@ -24,6 +24,7 @@ tip radius about the pipe centre; :func:`seam_from_config` is the arc of the con
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -98,6 +99,11 @@ def arc_seam(cfg: Config, phi_start: float, phi_end: float, radius: float) -> Se
         joint2_in_world=np.array([0.0, cfg.pipe.centre_height]),
         tool_offset=-2.0 * math.pi * math.ceil(phi0 / (2.0 * math.pi)),
     )
+
+
+#: A seam as a function of the configuration: :func:`seam_from_config` for the configured
+#: weld, or one pass's arc (a diagnosis varies the configuration and rebuilds the seam).
+SeamOf = Callable[[Config], Seam]
 
 
 def seam_from_config(cfg: Config) -> Seam:

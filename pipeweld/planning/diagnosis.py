@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 from pipeweld.config.job_config import Config
 from pipeweld.exceptions import InfeasiblePath
-from pipeweld.geometry.seam import Seam, seam_angles, seam_from_config
+from pipeweld.geometry.seam import Seam, SeamOf, seam_angles, seam_from_config
 from pipeweld.planning.binding import (
     ClosestPose,
     RungCounts,
@@ -98,6 +98,7 @@ class Diagnosis:
         grid_step: the planner's grid step the intervals were found on [rad].
         seconds: wall time of the whole diagnosis [s].
         search_seconds: of that, the 1-D searches [s].
+        seam: the seam diagnosed (the configured weld's, or one arc of a procedure).
     """
 
     reason: str
@@ -110,6 +111,7 @@ class Diagnosis:
     grid_step: float
     seconds: float
     search_seconds: float
+    seam: Seam | None = None
 
     def __post_init__(self) -> None:
         if self.kind not in KINDS:
@@ -208,19 +210,21 @@ def _without_gap(
     return "smoothed path fails", interval, None, phi
 
 
-def diagnose(cfg: Config, failure: InfeasiblePath) -> Diagnosis:
+def diagnose(cfg: Config, failure: InfeasiblePath, seam_of: SeamOf | None = None) -> Diagnosis:
     """Diagnose the planner's refusal ``failure`` of ``cfg``.
 
     Args:
         cfg: the configuration the planner refused.
         failure: its refusal.
+        seam_of: the refused seam as a function of the configuration, for one arc of a
+            procedure; ``None`` is the configured weld's.
 
     Returns:
         Where the weld fails, what binds there, the nearest working values of the
         searched settings, and the closest poses at the failing seam angle.
     """
     start = time.perf_counter()
-    seam = seam_from_config(cfg)
+    seam = (seam_from_config if seam_of is None else seam_of)(cfg)
     n = grid_count(cfg)
     phi = seam_angles(seam, RUNG_STEPS * 2.0 * math.pi / n)
     pre = _precheck(cfg, seam)
@@ -240,7 +244,7 @@ def diagnose(cfg: Config, failure: InfeasiblePath) -> Diagnosis:
         kind, interval, continuity, shown = _without_gap(cfg, seam, failure)
         intervals = (interval,)
     search_start = time.perf_counter()
-    fixes = search_fixes(cfg)
+    fixes = search_fixes(cfg, seam_of)
     search_seconds = time.perf_counter() - search_start
     closest = tuple(closest_poses(cfg, seam, shown, also_failed=also_failed))
     return Diagnosis(
@@ -254,5 +258,6 @@ def diagnose(cfg: Config, failure: InfeasiblePath) -> Diagnosis:
         grid_step=2.0 * math.pi / n,
         seconds=time.perf_counter() - start,
         search_seconds=search_seconds,
+        seam=seam,
     )
 

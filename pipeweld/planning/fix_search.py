@@ -23,7 +23,7 @@ import numpy as np
 
 from pipeweld.config.job_config import Config
 from pipeweld.exceptions import ConfigError, InfeasiblePath
-from pipeweld.geometry.seam import seam_angles, seam_from_config
+from pipeweld.geometry.seam import SeamOf, seam_angles, seam_from_config
 from pipeweld.planning.ladder import bottleneck
 from pipeweld.planning.path_checks import check_geometry
 from pipeweld.planning.pose_free import PoseFreeLimits
@@ -44,11 +44,19 @@ NUDGE = 1e-9
 
 #: The settings searched: field, unit.
 SETTINGS = (("pipe.distance", "m"), ("pipe.centre_height", "m"), ("weld.start_angle", "rad"))
+#: The settings searched for one arc of a procedure: its start is the procedure's, not
+#: ``weld.start_angle``.
+ARC_SETTINGS = SETTINGS[:2]
 
 
-def search_feasible(cfg: Config) -> bool:
-    """True when the planner's pre-check passes and its ladder search finds a grid path."""
-    seam = seam_from_config(cfg)
+def search_feasible(cfg: Config, seam_of: SeamOf = seam_from_config) -> bool:
+    """True when the planner's pre-check passes and its ladder search finds a grid path.
+
+    Args:
+        cfg: the configuration.
+        seam_of: the seam of a configuration (the configured weld's by default).
+    """
+    seam = seam_of(cfg)
     try:
         check_geometry(cfg, seam, seam_angles(seam, cfg.planner.sample_spacing))
     except InfeasiblePath:
@@ -116,12 +124,14 @@ class SettingFix:
         return abs(self.nearest - self.current) / max(self.window[1] - self.window[0], 1e-12)
 
 
-def search_window(cfg: Config, field: str) -> tuple[float, float] | None:
+def search_window(cfg: Config, field: str,
+                  seam_of: SeamOf = seam_from_config) -> tuple[float, float] | None:
     """The window scanned for ``field``: the analytic limits of the planner's pre-check.
 
-    Those are :class:`pipeweld.planning.pose_free.PoseFreeLimits` solved for the field.
+    Those are :class:`pipeweld.planning.pose_free.PoseFreeLimits` solved for the field,
+    at the wrist radius of the seam ``seam_of(cfg)``.
     """
-    wrist = cfg.seam_radius + cfg.robot.lengths[4]
+    wrist = seam_of(cfg).wrist_radius
     limits = PoseFreeLimits.of(cfg)
     if field == "pipe.distance":
         lo = cfg.pipe.radius + limits.pipe_gap
@@ -144,9 +154,11 @@ def search_window(cfg: Config, field: str) -> tuple[float, float] | None:
 class _Oracle:
     """``search_feasible`` of ``cfg`` with one setting changed; counts its calls."""
 
-    def __init__(self, cfg: Config, field: str, grid_step: float) -> None:
+    def __init__(self, cfg: Config, field: str, grid_step: float,
+                 seam_of: SeamOf = seam_from_config) -> None:
         self.cfg = cfg.replace(**{"planner.grid_step": grid_step})
         self.field = field
+        self.seam_of = seam_of
         self.calls = 0
 
     def __call__(self, value: float) -> bool:
@@ -155,7 +167,7 @@ class _Oracle:
             cfg = self.cfg.replace(**{self.field: float(value)})
         except ConfigError:
             return False
-        return search_feasible(cfg)
+        return search_feasible(cfg, self.seam_of)
 
 
 def _bisect(works: Callable[[float], bool], inside: float, outside: float,
@@ -240,12 +252,13 @@ def current_value(cfg: Config, field: str) -> float:
     return float(getattr(getattr(cfg, section), name))
 
 
-def search_setting(cfg: Config, field: str, unit: str) -> SettingFix:
+def search_setting(cfg: Config, field: str, unit: str,
+                   seam_of: SeamOf = seam_from_config) -> SettingFix:
     """Scan one setting on the coarse grid and bisect the feasible ranges' edges."""
     start = time.perf_counter()
     current = current_value(cfg, field)
-    window = search_window(cfg, field)
-    coarse = _Oracle(cfg, field, max(COARSE_GRID, cfg.planner.grid_step))
+    window = search_window(cfg, field, seam_of)
+    coarse = _Oracle(cfg, field, max(COARSE_GRID, cfg.planner.grid_step), seam_of)
     ranges: list[FeasibleRange] = []
     nearest = None
     if window is not None:
@@ -269,24 +282,32 @@ def search_setting(cfg: Config, field: str, unit: str) -> SettingFix:
     )
 
 
-def search_fixes(cfg: Config) -> tuple[SettingFix, ...]:
-    """The 1-D searches of :data:`SETTINGS`.
+def search_fixes(cfg: Config, seam_of: SeamOf | None = None) -> tuple[SettingFix, ...]:
+    """The 1-D searches of :data:`SETTINGS`, or of :data:`ARC_SETTINGS` for an arc.
 
     The one needing the least relative change has its nearest edge bisected again on the
     planner's own grid.
+
+    Args:
+        cfg: the refused configuration.
+        seam_of: the refused arc's seam as a function of the configuration (one pass
+            of a procedure); ``None`` is the configured weld's.
     """
-    first = [search_setting(cfg, f, u) for f, u in SETTINGS]
+    settings = SETTINGS if seam_of is None else ARC_SETTINGS
+    seam_of = seam_from_config if seam_of is None else seam_of
+    first = [search_setting(cfg, f, u, seam_of) for f, u in settings]
     best = min(range(len(first)), key=lambda i: first[i].relative_change)
     if first[best].nearest is None:
         return tuple(first)
-    again = refine_nearest(cfg, first[best])
+    again = refine_nearest(cfg, first[best], seam_of)
     return tuple(again if i == best else f for i, f in enumerate(first))
 
 
-def refine_nearest(cfg: Config, fix: SettingFix) -> SettingFix:
+def refine_nearest(cfg: Config, fix: SettingFix,
+                   seam_of: SeamOf = seam_from_config) -> SettingFix:
     """``fix`` with its nearest edge bisected again on the planner's own grid."""
     start = time.perf_counter()
-    fine = _Oracle(cfg, fix.field, cfg.planner.grid_step)
+    fine = _Oracle(cfg, fix.field, cfg.planner.grid_step, seam_of)
     ranges = list(fix.ranges)
     edge = _nearest_edge(ranges, fix.current)
     if edge is None:

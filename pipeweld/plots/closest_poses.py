@@ -35,8 +35,9 @@ def closest_poses_figure(cfg: Config, diagnosis: Diagnosis) -> Figure:
     fig.set_layout_engine("constrained")
     ax = fig.add_subplot()
     centre = (cfg.pipe.distance, cfg.pipe.centre_height)
+    seam = seam_from_config(cfg) if diagnosis.seam is None else diagnosis.seam
     ax.add_patch(Circle(centre, cfg.pipe.radius, color="0.75", zorder=1, label="pipe"))
-    ax.add_patch(Circle(centre, cfg.seam_radius, fill=False, ls="--", lw=1.0, color="tab:red",
+    ax.add_patch(Circle(centre, seam.radius, fill=False, ls="--", lw=1.0, color="tab:red",
                         zorder=2, label="seam circle"))
     reqs = requirement_set(cfg)
     half = reqs.obstacles.column_half_width
@@ -46,7 +47,6 @@ def closest_poses_figure(cfg: Config, diagnosis: Diagnosis) -> Figure:
                            label="column (in the arm plane)" if in_plane else "column (behind)"))
 
     ax.axhline(reqs.of(FloorClearance).margin, color="0.3", lw=0.8, ls=":", label="floor margin")
-    seam = seam_from_config(cfg)
     target = seam_points(seam, np.array([diagnosis.phi_shown]))
     p6, tip = target.joint6_position_in_world[0], target.tip_position_in_world[0]
     xs = [0.0, centre[0] + cfg.pipe.radius, float(p6[0])]

@@ -21,8 +21,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pipeweld.config.job_config import Config
-from pipeweld.exceptions import ConfigError, InfeasiblePath
-from pipeweld.geometry.seam import Seam, arc_seam
+from pipeweld.exceptions import ArcInfeasible, ConfigError, InfeasiblePath
+from pipeweld.geometry.seam import Seam, SeamOf, arc_seam
 from pipeweld.motion.sector_time_law import SectorTimeLaw
 from pipeweld.planning.planner import WeldPath, plan_weld_path
 from pipeweld.procedure.pass_paths import HalfPath, pass_paths
@@ -66,6 +66,19 @@ def seam_of_arc(cfg: Config, arc: HalfPath) -> Seam:
     return arc_seam(cfg, arc.phi_start, arc.phi_end, arc.radius)
 
 
+def arc_seam_of(arc_index: int) -> SeamOf:
+    """The seam of the procedure's arc ``arc_index`` as a function of the configuration.
+
+    A diagnosis of a refused arc varies the configuration (e.g. ``pipe.distance``) and
+    rebuilds the arc's seam from it (its radius follows the pipe and the groove).
+    """
+
+    def seam_of(cfg: Config) -> Seam:
+        return seam_of_arc(cfg, pass_paths(cfg)[arc_index])
+
+    return seam_of
+
+
 def _plan_default(cfg: Config, seam: Seam) -> WeldPath:
     return plan_weld_path(cfg, seam)
 
@@ -80,21 +93,23 @@ def plan_arcs(cfg: Config, plan: ArcPlanner | None = None) -> tuple[ArcPlan, ...
 
     Raises:
         ConfigError: naming ``procedure`` when there is none, or an arc's ramps too long.
-        InfeasiblePath: when an arc cannot be planned; its reason names the pass and half.
+        ArcInfeasible: when an arc cannot be planned; its reason names the pass and half.
     """
     proc = cfg.procedure
     if proc is None:
         raise ConfigError("procedure", None, "a procedure: section (a multi-pass weld)")
     plan = _plan_default if plan is None else plan
     plans = []
-    for arc in pass_paths(cfg):
+    for index, arc in enumerate(pass_paths(cfg)):
         law = arc_time_law(arc, proc, cfg.weld.ramp_time)
         seam = seam_of_arc(cfg, arc)
         try:
             path = plan(cfg, seam)
         except InfeasiblePath as exc:
-            raise InfeasiblePath(f"{arc_label(arc)} at radius {arc.radius:.6g} m: {exc.reason}",
-                                 exc.phi, exc.value, exc.valid) from exc
+            raise ArcInfeasible(
+                index, f"procedure.passes[{arc.pass_index}]",
+                f"{arc_label(arc)} at radius {arc.radius:.6g} m: {exc.reason}",
+                exc.phi, exc.value, exc.valid) from exc
         plans.append(ArcPlan(arc=arc, seam=seam, law=law, path=path))
     return tuple(plans)
 

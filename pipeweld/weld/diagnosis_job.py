@@ -11,11 +11,12 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from pipeweld.config.job_config import Config
-from pipeweld.exceptions import InfeasiblePath
+from pipeweld.exceptions import ArcInfeasible, InfeasiblePath
 from pipeweld.outputs.text_formats import json_text
 from pipeweld.planning.diagnosis import Diagnosis, diagnose
 from pipeweld.plots.closest_poses import closest_poses_figure
 from pipeweld.plots.rendering import figure_bytes
+from pipeweld.procedure.arc_plans import arc_seam_of
 from pipeweld.reports.diagnosis_report import PICTURE, diagnosis_markdown, diagnosis_summary
 from pipeweld.weld.manifest import Content, Manifest, OutputFile
 from pipeweld.weld.output_folder import write_output_folder
@@ -56,7 +57,8 @@ def write_diagnosis(
 
     Args:
         cfg: the refused configuration.
-        failure: the planner's refusal.
+        failure: the planner's refusal; one arc's of a procedure (:class:`ArcInfeasible`)
+            is diagnosed on that arc's seam.
         out: the output folder (checked already).
         option: the option that named it, for errors (e.g. ``-o``).
         stages: runs the stages "diagnosis" and "diagnosis files".
@@ -64,7 +66,8 @@ def write_diagnosis(
     Returns:
         The diagnosis (the CLI prints its summary lines).
     """
-    diagnosis = stages.stage("diagnosis", diagnose, cfg, failure)
+    seam_of = arc_seam_of(failure.arc_index) if isinstance(failure, ArcInfeasible) else None
+    diagnosis = stages.stage("diagnosis", diagnose, cfg, failure, seam_of)
     files = stages.stage("diagnosis files", diagnosis_files, cfg, diagnosis)
     write_output_folder(files, out, option)
     return diagnosis

@@ -78,7 +78,7 @@ class _Known:
         self.field, self.coarse, self.fine = field, coarse, fine or coarse
         self.grids: list[float] = []
 
-    def __call__(self, cfg: Config) -> bool:
+    def __call__(self, cfg: Config, seam_of=None) -> bool:
         self.grids.append(cfg.planner.grid_step)
         ranges = self.fine if math.isclose(cfg.planner.grid_step, STEP) else self.coarse
         value = current_value(cfg, self.field)
@@ -175,7 +175,7 @@ def test_search_fixes_refines_the_setting_needing_the_least_change(paper_cfg, mo
 
     base = paper_cfg
 
-    def works(cfg: Config) -> bool:
+    def works(cfg: Config, seam_of=None) -> bool:
         """Works when exactly one setting is changed, into its set."""
         changed = [f for f in sets if current_value(cfg, f) != current_value(base, f)]
         if len(changed) != 1:

@@ -193,3 +193,29 @@ def test_summary_json_matches_its_types(result):
     summary = json.loads(output_files(result)["summary.json"])
     assert mismatches(WeldSummary, summary) == []
     assert [a["pass_number"] for a in summary["arcs"]] == [1, 1, 2, 2, 3, 3, 4, 4, 5, 5]
+
+
+def test_an_arc_the_arm_cannot_follow_is_exit_1_with_that_arcs_diagnosis(tmp_path, capsys):
+    """Joints held to 0.5 rad per rad of seam cannot follow the root's first half: the
+    diagnosis is of that arc (its radius, its fixes), not of the configured seam."""
+    import json
+
+    from pipeweld.exceptions import ArcInfeasible
+    from pipeweld.planning.diagnosis import diagnose
+    from pipeweld.procedure.arc_plans import arc_seam_of, plan_arcs
+
+    out = tmp_path / "refused"
+    code = main(["weld", "--config", str(EXAMPLE_PATH), "-o", str(out), "--quiet",
+                 "--set", "planner.max_joint_rate=0.5"])
+    assert code == 1
+    err = capsys.readouterr().err
+    assert "procedure.passes[0] (root, half A)" in err
+    assert (out / "diagnosis.md").is_file() and (out / "plots" / "closest_poses.png").is_file()
+    fixes = {f["field"] for f in json.loads((out / "diagnosis.json").read_text())["fixes"]}
+    assert fixes == {"pipe.distance", "pipe.centre_height"}  # an arc's start is the WPS's
+    cfg = example_config().replace(**{"planner.max_joint_rate": 0.5})
+    with pytest.raises(ArcInfeasible) as caught:
+        plan_arcs(cfg)
+    assert caught.value.arc_index == 0 and caught.value.field == "procedure.passes[0]"
+    diagnosis = diagnose(cfg, caught.value, arc_seam_of(0))
+    assert diagnosis.seam.radius == pytest.approx(cfg.pipe.radius - 0.00249, abs=1e-5)
