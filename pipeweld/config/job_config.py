@@ -36,6 +36,7 @@ from pipeweld.config.check_sections import (
 from pipeweld.config.motion_sections import CycleConfig, ExportConfig, PlannerConfig, WeldConfig
 from pipeweld.config.procedure_sections import (
     ProcedureConfig,
+    arc_work_bound,
     procedure_from_dict,
 )
 from pipeweld.config.section_parsing import section_from_dict, section_to_dict
@@ -299,14 +300,18 @@ def _check_profile_envelope(r: RobotConfig) -> None:
 
 
 def work_inputs(cfg: Config) -> WorkInputs:
-    """The numbers of ``cfg`` that size the job (see :mod:`pipeweld.config.workload`)."""
+    """The numbers of ``cfg`` that size the job (see :mod:`pipeweld.config.workload`).
+
+    With a procedure, the arcs' bound (:func:`~pipeweld.config.procedure_sections.arc_work_bound`):
+    every pass at its slowest sector, the longest arc for the planner's ladder.
+    """
     w, v = cfg.weld, cfg.verify
     sign = 1.0 if w.direction == "ccw" else -1.0
     phi_end = w.start_angle + sign * (2.0 * math.pi + w.overlap)  # as geometry.seam computes
     runs = 0
     if v.enabled:
         runs = 1 + int(v.open_loop and v.law != "open_loop")
-    return WorkInputs(
+    inputs = WorkInputs(
         seam_radius=cfg.seam_radius,
         seam_angle_span=abs(phi_end - w.start_angle),
         travel_speed=w.travel_speed,
@@ -318,6 +323,16 @@ def work_inputs(cfg: Config) -> WorkInputs:
         sample_spacing=cfg.planner.sample_spacing,
         branches=2 if cfg.planner.elbow == "auto" else 1,
         stations=cfg.structure.stations,
+    )
+    proc = cfg.procedure
+    if proc is None:
+        return inputs
+    radius = cfg.seam_radius + proc.joint.cap_reinforcement
+    bound = arc_work_bound(proc, radius, w.ramp_time)
+    return dataclasses.replace(
+        inputs, seam_radius=radius, seam_angle_span=bound.longest_span,
+        travel_speed=bound.slowest, arc_duration=bound.duration,
+        fastest_speed=bound.fastest, speed_field=bound.slowest_field,
     )
 
 

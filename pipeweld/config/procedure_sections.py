@@ -176,6 +176,53 @@ def sector_hours(s: SectorConfig, direction: str) -> float:
     return HOURS_PER_TURN if near_zero else hours
 
 
+@dataclass(frozen=True)
+class ArcWorkBound:
+    """Upper bounds of the work a procedure's arcs imply (pipeweld.config.workload).
+
+    Attributes:
+        duration: arc-on time of every arc with its ramps, each pass's span at its
+            slowest sector [s] (at least the time the arcs take).
+        longest_span: the seam angle of the longest single arc [rad] (the planner
+            plans one arc at a time).
+        slowest: the slowest sector's travel speed [m/s] and ``fastest`` the fastest.
+        slowest_field: that sector's field, e.g. ``procedure.passes[2].sectors[0].travel_speed``.
+    """
+
+    duration: float
+    longest_span: float
+    slowest: float
+    fastest: float
+    slowest_field: str
+
+
+def arc_work_bound(proc: ProcedureConfig, radius: float, ramp_time: float) -> ArcWorkBound:
+    """Bound the procedure's arc-on time from its numbers alone, before anything is planned.
+
+    A double-up pass welds 2 pi + 2 tie_in in two arcs, a one-way pass 2 pi + overlap in
+    one; each arc has two ramps (``ramp_time`` each, at most ``ramp_time`` more than at
+    cruise speed).
+
+    Args:
+        proc: the procedure.
+        radius: the largest electrode radius of any pass [m] (e.g. R + cap
+            reinforcement + standoff).
+        ramp_time: ``weld.ramp_time`` [s].
+    """
+    duration, longest = 0.0, 0.0
+    speeds = [(s.travel_speed, f"procedure.passes[{k}].sectors[{j}].travel_speed")
+              for k, p in enumerate(proc.passes) for j, s in enumerate(p.sectors)]
+    for p in proc.passes:
+        double = p.direction == "double-up"
+        span = 2.0 * math.pi + (2.0 * p.tie_in if double else p.overlap)
+        arcs = 2 if double else 1
+        slowest = min(s.travel_speed for s in p.sectors)
+        duration += radius * span / slowest + arcs * ramp_time
+        longest = max(longest, math.pi + 2.0 * p.tie_in if double else span)
+    (low, field), high = min(speeds), max(v for v, _ in speeds)
+    return ArcWorkBound(duration, longest, low, high, field)
+
+
 # --------------------------------------------------------------------------- parsing
 def procedure_from_dict(data: Any, prefix: str = "procedure") -> ProcedureConfig:
     """Parse and check the ``procedure:`` section.

@@ -83,6 +83,11 @@ class WorkInputs:
         sample_spacing: planner sample spacing [rad] (``planner.sample_spacing``).
         branches: elbow branches searched, 1 or 2 (``planner.elbow`` auto).
         stations: section-load stations per link (``structure.stations``).
+        arc_duration: a procedure's bound of its arcs' arc-on time [s], or None for the
+            single weld (then the duration is the time law's).
+        fastest_speed: the largest travel speed [m/s], for the seam-angle step
+            (``travel_speed`` when None).
+        speed_field: the field of ``travel_speed`` in errors (a procedure's slowest sector).
     """
 
     seam_radius: float
@@ -96,10 +101,18 @@ class WorkInputs:
     sample_spacing: float
     branches: int
     stations: int
+    arc_duration: float | None = None
+    fastest_speed: float | None = None
+    speed_field: str = "weld.travel_speed"
 
     @property
     def duration(self) -> float:
-        """Weld duration T = rho * span / V + T_r [s], as the time law computes it."""
+        """Weld duration T = rho * span / V + T_r [s], as the time law computes it.
+
+        A procedure's is its bound ``arc_duration``.
+        """
+        if self.arc_duration is not None:
+            return self.arc_duration
         return self.seam_radius * self.seam_angle_span / self.travel_speed + self.ramp_time
 
 
@@ -296,7 +309,7 @@ def check_work(inputs: WorkInputs, limits: WorkLimits, reference: WorkInputs) ->
     est = estimate_work(inputs)
     v, dt, rho = inputs.travel_speed, inputs.weld_dt, inputs.seam_radius
     ref = reference
-    slow = ("weld.travel_speed", v, ref.travel_speed / v)
+    slow = (inputs.speed_field, v, ref.travel_speed / v)
     long_ramp = ("weld.ramp_time", inputs.ramp_time, inputs.ramp_time / max(ref.duration, 1e-300))
     big = ("pipe.diameter", 2.0 * rho, rho / ref.seam_radius)
     samples_blame = _blame([("weld.dt", dt, ref.weld_dt / dt), slow, long_ramp, big])
@@ -311,10 +324,12 @@ def check_work(inputs: WorkInputs, limits: WorkLimits, reference: WorkInputs) ->
                 f"{rho * inputs.seam_angle_span:.3g} m seam gives {est.weld_samples:.2g}"
             ),
         )
-    step = v * dt / rho
+    fast = v if inputs.fastest_speed is None else inputs.fastest_speed
+    step = fast * dt / rho
     if not step <= limits.max_angle_step:
         field, value = _blame(
-            [("weld.dt", dt, dt / ref.weld_dt), ("weld.travel_speed", v, v / ref.travel_speed)]
+            [("weld.dt", dt, dt / ref.weld_dt),
+             ("weld.travel_speed", fast, fast / ref.travel_speed)]
         )
         raise ConfigError(
             field,

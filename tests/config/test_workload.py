@@ -200,3 +200,31 @@ def test_rung_spacing_matches_the_planner():
     from pipeweld.planning.search import RUNG_STEPS
 
     assert ESTIMATED == RUNG_STEPS
+
+
+def test_a_procedures_work_bounds_its_arcs_from_above():
+    """The bound from the numbers alone against the arcs as the procedure times them."""
+    from pipeweld.config.job_config import work_inputs
+    from pipeweld.procedure.wps_table import procedure_timings
+    from tests.procedure_support import example_config
+
+    cfg = example_config()
+    inputs = work_inputs(cfg)
+    timings = procedure_timings(cfg)
+    actual = sum(t.law.duration for t in timings)
+    assert actual <= inputs.duration <= 1.1 * actual  # 2958.5 s within 3063 s
+    assert inputs.seam_angle_span == pytest.approx(max(t.arc.span for t in timings), rel=1e-12)
+    assert inputs.travel_speed == min(r.path.travel_speed for t in timings for r in t.rows)
+
+
+def test_a_procedure_too_slow_to_sample_names_its_slowest_sector():
+    from pipeweld.config.job_config import config_from_dict
+    from tests.procedure_support import example_data
+
+    data = example_data()
+    data["procedure"]["passes"][2]["sectors"][1]["travel_speed"] = 1e-7
+    data["procedure"]["travel_speed_range"] = [1e-8, 0.01]
+    with pytest.raises(ConfigError) as caught:
+        config_from_dict(data)
+    assert caught.value.field == "procedure.passes[2].sectors[1].travel_speed"
+    assert "weld.max_samples" in str(caught.value)
