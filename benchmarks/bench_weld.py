@@ -18,7 +18,12 @@ Last, the full ``pipeweld weld`` (diagrams, verification, animation) as a subpro
 end to end with the imports, against the 5 s target, with its "diagrams" stage (the
 job's wait for the figures after the verification and the animation).
 
-Run: ``.venv/bin/python benchmarks/bench_weld.py [--runs N] [--no-full] [--no-diagrams]``.
+With the full job, the example procedure's ``pipeweld weld``
+(robot_description/config/pipe_5g_multipass.yaml: five passes double-up, ten arcs) as a
+subprocess too, against that full single-pass job of the same run (issue 26: <= 3x).
+
+Run: ``.venv/bin/python benchmarks/bench_weld.py [--runs N] [--no-full] [--no-diagrams]
+[--no-procedure]``.
 """
 
 from __future__ import annotations
@@ -40,6 +45,8 @@ OLD_DIAGRAMS = "82f5f45:pipeweld/plots/diagrams.py"  # the rendering before issu
 REPO = Path(__file__).resolve().parent.parent
 PLANNER_STAGE = "plan weld path"
 OTHER_ISSUES = ("motor sizing", "structural check")  # always run, not issue 5's outputs
+PROCEDURE = REPO / "robot_description" / "config" / "pipe_5g_multipass.yaml"
+PROCEDURE_TARGET = 3.0  # issue 26: the example procedure's weld / the single-pass weld [-]
 
 
 def _issue5_run(out: Path) -> tuple[float, dict[str, float]]:
@@ -56,11 +63,13 @@ def _issue5_run(out: Path) -> tuple[float, dict[str, float]]:
     return time.perf_counter() - start, dict(progress.timings)
 
 
-def _full_cli_run(out: Path) -> tuple[float, dict[str, float]]:
+def _full_cli_run(out: Path, config: Path | None = None) -> tuple[float, dict[str, float]]:
     """`pipeweld weld` in a fresh interpreter: wall time [s] and the stage timings."""
     code = "import sys; from pipeweld.cli import main; sys.exit(main())"
+    extra = [] if config is None else ["--config", str(config)]
     start = time.perf_counter()
-    done = subprocess.run([sys.executable, "-c", code, "weld", "--quiet", "-o", str(out)])
+    done = subprocess.run([sys.executable, "-c", code, "weld", "--quiet", "-o", str(out),
+                           *extra])
     wall = time.perf_counter() - start
     if done.returncode not in (0, 1):
         raise SystemExit(f"pipeweld weld failed with status {done.returncode}")
@@ -134,6 +143,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--runs", type=int, default=3, help="timed runs of the issue-5 pipeline")
     parser.add_argument("--no-full", action="store_true", help="skip the full `pipeweld weld`")
     parser.add_argument("--no-diagrams", action="store_true", help="skip the diagram timings")
+    parser.add_argument("--no-procedure", action="store_true",
+                        help="skip the example procedure's full weld (about 1 min)")
     args = parser.parse_args(argv)
 
     with tempfile.TemporaryDirectory(prefix="bench_weld.") as tmp:
@@ -142,6 +153,9 @@ def main(argv: list[str] | None = None) -> int:
         runs = [_issue5_run(out) for _ in range(max(args.runs, 1))]
         diagrams = [] if args.no_diagrams else _diagram_rows()
         full = None if args.no_full else _full_cli_run(Path(tmp) / "full")
+        procedure = None
+        if full is not None and not args.no_procedure:
+            procedure = _full_cli_run(Path(tmp) / "procedure", PROCEDURE)
 
     walls = [w for w, _ in runs]
     names = list(runs[0][1])
@@ -187,6 +201,14 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{'  its diagrams stage (wait for the pool)':44s} {d:9.3f} "
               f"{DIAGRAMS_TARGET_S:10.1f} {d / DIAGRAMS_TARGET_S:7.3f}")
         for name in ("plan weld path", "structural check", "verification", "animation"):
+            print(f"{'  its ' + name:44s} {stages.get(name, float('nan')):9.3f}")
+    if full is not None and procedure is not None:
+        single, (multi, stages) = full[0], procedure
+        print()
+        print(f"{'measure':44s} {'time [s]':>9s} {'/ single':>10s} {'target':>7s}")
+        print(f"{'example procedure weld (10 arcs, subprocess)':44s} {multi:9.3f} "
+              f"{multi / single:10.3f} {PROCEDURE_TARGET:7.1f}")
+        for name in ("plan passes", "3-D collision check", "verification", "animation"):
             print(f"{'  its ' + name:44s} {stages.get(name, float('nan')):9.3f}")
     return 0
 
