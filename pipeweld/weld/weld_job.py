@@ -387,6 +387,10 @@ def _report_sections(result: WeldResult) -> list[tuple[str, str]]:
     ]
     if result.verification is not None:
         body = verification_report(summary["verification"])
+        if len(result.arc_runs) > 1:
+            body = (f"Each of the {len(result.arc_runs)} arcs was simulated from rest on its own "
+                    "circle; the run below is the arc of the largest standoff error, and "
+                    "\"Arcs welded\" lists every arc's.\n\n" + body)
         extra.append(("Forward-dynamics verification", body))
     extra += [
         ("Outputs", outputs_section(WELD_OUTPUTS.listed(result))),
