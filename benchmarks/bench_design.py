@@ -15,7 +15,13 @@ warm clusters; target 2 workers >= 1.8x), and the search on the paper's pipe
 (``--trials`` candidates, 2 workers): the time to its best (or nearest) candidate, what it
 found and its binding constraint.
 
-Run: ``.venv/bin/python benchmarks/bench_design.py [--no-small] [--optimize [--trials N]]``.
+Issues 25 and 28 add one candidate's full evaluation (``evaluate_candidate``: the screen and
+the whole sizing loop, as a Dask worker runs it) on one core, the median over the first
+``--candidates`` small-pipe candidates of the batch above (after one warm-up candidate),
+against the targets 1 s (issue 25) and 0.5 s (issue 28), and the median round of those loops.
+
+Run: ``.venv/bin/python benchmarks/bench_design.py [--no-small] [--optimize [--trials N]]
+[--candidates N] [--candidate-only]``.
 """
 
 from __future__ import annotations
@@ -63,6 +69,8 @@ def _design_rows(label: str, cfg, baseline: float) -> list[tuple[str, float, str
 
 
 SCALING_TARGET = 1.8  # issue 25: 2 workers' candidates per second over 1 worker's
+CANDIDATE_TARGET_S = 1.0  # issue 25: one candidate's full evaluation, median [s]
+CANDIDATE_TARGET_28_S = 0.5  # issue 28: a design candidate on one core [s]
 
 
 def _small_tasks(n: int):
@@ -89,6 +97,29 @@ def _candidates_per_second(workers: int, n: int) -> float:
         start = time.perf_counter()
         map_in_order(client, evaluate_candidate, _small_tasks(n), "bench")
         return n / (time.perf_counter() - start)
+
+
+def _candidate_rows(n: int) -> None:
+    """One candidate's evaluation in this process (one core), median of ``n``; its rounds."""
+    from pipeweld.design.candidate import evaluate_candidate
+
+    tasks = _small_tasks(n + 1)
+    evaluate_candidate(tasks[0])  # warm-up: imports, catalogues, numba caches
+    seconds, rounds, lines = [], [], []
+    for task in tasks[1:]:
+        start = time.perf_counter()
+        r = evaluate_candidate(task)
+        seconds.append(time.perf_counter() - start)
+        done = [] if r.outcome is None else r.outcome.rounds
+        rounds += [x.seconds for x in done]
+        lines.append(f"  candidate {task.number}: {seconds[-1]:.2f} s, {len(done)} rounds, "
+                     f"{r.verdict}, moving mass {r.moving_mass}")
+    med = statistics.median(seconds)
+    print(f"\none candidate's evaluation, median of {n} (D 0.2 m pipe, 1 core): {med:.2f} s; "
+          f"{med / CANDIDATE_TARGET_S:.1f}x the {CANDIDATE_TARGET_S:g} s target (issue 25), "
+          f"{med / CANDIDATE_TARGET_28_S:.1f}x the {CANDIDATE_TARGET_28_S:g} s target (issue 28)")
+    print(f"one design round, median of {len(rounds)}: {statistics.median(rounds):.2f} s")
+    print("\n".join(lines))
 
 
 def _optimize_rows(trials: int) -> None:
@@ -120,7 +151,14 @@ def main() -> None:
     parser.add_argument("--no-small", action="store_true", help="only the paper's pipe")
     parser.add_argument("--optimize", action="store_true", help="also design --optimize")
     parser.add_argument("--trials", type=int, default=24, help="--optimize's paper search")
+    parser.add_argument("--candidates", type=int, default=3,
+                        help="candidates of the one-candidate median")
+    parser.add_argument("--candidate-only", action="store_true",
+                        help="only the one-candidate median")
     args = parser.parse_args()
+    if args.candidate_only:
+        _candidate_rows(args.candidates)
+        return
     paper = load_config(None)
     _baseline_round(paper)  # warm-up: imports, caches
     baseline = statistics.median(_baseline_round(paper) for _ in range(3))
@@ -138,6 +176,7 @@ def main() -> None:
         print(f"{name:{width}s}  {sec:8.2f}  {ratio:>10s}")
     met = "met" if paper_total <= TARGET_S else "NOT met"
     print(f"\npaper pipe design: {paper_total:.1f} s against the {TARGET_S:.0f} s target: {met}")
+    _candidate_rows(args.candidates)
     if args.optimize:
         _optimize_rows(args.trials)
 
