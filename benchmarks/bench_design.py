@@ -99,6 +99,42 @@ def _candidates_per_second(workers: int, n: int) -> float:
         return n / (time.perf_counter() - start)
 
 
+def _round_stages(cfg) -> list[tuple[str, float]]:
+    """The stages of one design round (``evaluate_round``'s calls, in its order) [s]."""
+    from pipeweld.design.evaluation import evaluate_round
+    from pipeweld.motion.loaded_motion import LoadedMotion
+    from pipeweld.motion.time_law import time_law_from_config
+    from pipeweld.motion.trajectory import joint_trajectory, weld_trajectory
+    from pipeweld.planning.planner import plan_weld_path
+    from pipeweld.robot.model import load_model
+    from pipeweld.sizing.actuator_selection import select_actuators
+    from pipeweld.sizing.profile_selection import select_profiles
+
+    out, mark = [], time.perf_counter()
+
+    def lap(name: str) -> None:
+        nonlocal mark
+        now = time.perf_counter()
+        out.append((name, now - mark))
+        mark = now
+
+    robot = load_model(cfg)
+    lap("robot model (URDF by xacro, Pinocchio)")
+    path = plan_weld_path(cfg)
+    lap("planner")
+    law = time_law_from_config(cfg)
+    joints = joint_trajectory(path.joint_path, law, law.sample_times(cfg.weld.dt))
+    loaded = LoadedMotion.of_weld(weld_trajectory(joints, robot.model, cfg))
+    lap("time law and dynamics")
+    select_actuators(loaded, cfg, robot.model, cfg.design.objective)
+    lap("actuator sizing")
+    select_profiles(loaded, cfg, cfg.design.objective)
+    lap("profile sizing")
+    evaluate_round(cfg)
+    lap("the whole round (evaluate_round)")
+    return out
+
+
 def _candidate_rows(n: int) -> None:
     """One candidate's evaluation in this process (one core), median of ``n``; its rounds."""
     from pipeweld.design.candidate import evaluate_candidate
@@ -120,6 +156,10 @@ def _candidate_rows(n: int) -> None:
           f"{med / CANDIDATE_TARGET_28_S:.1f}x the {CANDIDATE_TARGET_28_S:g} s target (issue 28)")
     print(f"one design round, median of {len(rounds)}: {statistics.median(rounds):.2f} s")
     print("\n".join(lines))
+    if r.outcome is not None and r.outcome.rounds:
+        print(f"the stages of candidate {task.number}'s last round:")
+        for name, sec in _round_stages(r.outcome.final.cfg):
+            print(f"  {name:40s} {sec:6.2f} s")
 
 
 def _optimize_rows(trials: int) -> None:
