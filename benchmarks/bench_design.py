@@ -141,17 +141,19 @@ def _candidate_rows(n: int) -> None:
 
     tasks = _small_tasks(n + 1)
     evaluate_candidate(tasks[0])  # warm-up: imports, catalogues, numba caches
-    seconds, rounds, lines = [], [], []
+    seconds, cpu, rounds, lines = [], [], [], []
     for task in tasks[1:]:
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.process_time()
         r = evaluate_candidate(task)
         seconds.append(time.perf_counter() - start)
+        cpu.append(time.process_time() - start_cpu)
         done = [] if r.outcome is None else r.outcome.rounds
         rounds += [x.seconds for x in done]
-        lines.append(f"  candidate {task.number}: {seconds[-1]:.2f} s, {len(done)} rounds, "
-                     f"{r.verdict}, moving mass {r.moving_mass}")
+        lines.append(f"  candidate {task.number}: {seconds[-1]:.2f} s ({cpu[-1]:.2f} s CPU), "
+                     f"{len(done)} rounds, {r.verdict}, moving mass {r.moving_mass}")
     med = statistics.median(seconds)
-    print(f"\none candidate's evaluation, median of {n} (D 0.2 m pipe, 1 core): {med:.2f} s; "
+    print(f"\none candidate's evaluation, median of {n} (D 0.2 m pipe, 1 core): {med:.2f} s "
+          f"wall, {statistics.median(cpu):.2f} s CPU; "
           f"{med / CANDIDATE_TARGET_S:.1f}x the {CANDIDATE_TARGET_S:g} s target (issue 25), "
           f"{med / CANDIDATE_TARGET_28_S:.1f}x the {CANDIDATE_TARGET_28_S:g} s target (issue 28)")
     print(f"one design round, median of {len(rounds)}: {statistics.median(rounds):.2f} s")
