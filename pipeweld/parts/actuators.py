@@ -95,6 +95,7 @@ class Actuator:
         return None if self.gearbox.price is None else self.motor.price + self.gearbox.price
 
 
+@cache
 def parse_actuator(name: str, field: str = "robot.actuators") -> Actuator:
     """The actuator named ``<motor>`` or ``<motor>+<gearbox>``.
 

@@ -8,9 +8,11 @@ its values are estimates, per size and, for the torques, per ratio
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import cache
 from importlib.resources import files
+from types import MappingProxyType
 from typing import Any
 
 import yaml
@@ -165,6 +167,7 @@ def load_gearboxes() -> tuple[Gearbox, ...]:
     return tuple(sorted(entries, key=lambda g: (g.peak_torque, g.mass, g.name)))
 
 
-def gearboxes_by_name() -> dict[str, Gearbox]:
-    """The packaged gearboxes by name."""
-    return {g.name: g for g in load_gearboxes()}
+@cache
+def gearboxes_by_name() -> Mapping[str, Gearbox]:
+    """The packaged gearboxes by name. (read-only; built once, as load_gearboxes is read once)."""
+    return MappingProxyType({g.name: g for g in load_gearboxes()})

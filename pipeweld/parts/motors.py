@@ -14,9 +14,11 @@ other value of the motor that is an estimate (prices always are).
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import cache
 from importlib.resources import files
+from types import MappingProxyType
 
 import numpy as np
 import yaml
@@ -164,6 +166,7 @@ def load_motors() -> tuple[StepperMotor, ...]:
     return tuple(sorted(motors, key=lambda m: (m.holding_torque, m.mass)))
 
 
-def motors_by_name() -> dict[str, StepperMotor]:
-    """Every packaged motor by name."""
-    return {m.name: m for m in load_motors()}
+@cache
+def motors_by_name() -> Mapping[str, StepperMotor]:
+    """Every packaged motor by name. (read-only; built once, as load_motors is read once)."""
+    return MappingProxyType({m.name: m for m in load_motors()})

@@ -35,7 +35,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import cache
+from functools import cache, cached_property
 from importlib.resources import files
 from typing import Any
 
@@ -163,6 +163,18 @@ class Profile:
         return self.depth - 2.0 * self.wall, self.breadth - 2.0 * self.wall
 
     def _section(self, strong: bool) -> tuple[float, float, float]:
+        """(A, I, Q) about the joint axis (``strong``) or the in-plane normal, computed once."""
+        return self._sections[0 if strong else 1]
+
+    @cached_property
+    def _sections(self) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
+        """(A, I, Q) about the joint axis and about the in-plane normal.
+
+        The profile is frozen, so they are computed on first use and kept.
+        """
+        return self._section_about(True), self._section_about(False)
+
+    def _section_about(self, strong: bool) -> tuple[float, float, float]:
         """(A, I, Q) of the outer rounded rectangle minus the hole, about one axis."""
         hi, bi = self._inner()
         h, b = (self.depth, self.breadth) if strong else (self.breadth, self.depth)

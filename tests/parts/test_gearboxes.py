@@ -103,9 +103,11 @@ def test_a_flag_at_one_ratio_flags_that_ratio_only(monkeypatch):
                      estimates=["momentary_torque@20"], by_ratio={20: {"mass": 1.5}})
     monkeypatch.setattr(gearboxes, "_catalogue_text", lambda: text)
     load_gearboxes.cache_clear()
+    gearboxes_by_name.cache_clear()
     try:
         by = gearboxes_by_name()
         assert by["X9-10"].estimates == frozenset() and by["X9-10"].momentary_torque is None
         assert by["X9-20"].estimates == {"momentary_torque"} and by["X9-20"].mass == 1.5
     finally:
         load_gearboxes.cache_clear()
+        gearboxes_by_name.cache_clear()
