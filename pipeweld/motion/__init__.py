@@ -11,5 +11,6 @@ __all__ = [
     "sector_time_law",
     "time_law",
     "time_series",
+    "timed_arcs",
     "trajectory",
 ]

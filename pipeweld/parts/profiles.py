@@ -34,9 +34,11 @@ Ranges of validity:
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import cache, cached_property
 from importlib.resources import files
+from types import MappingProxyType
 from typing import Any
 
 import yaml
@@ -330,13 +332,19 @@ def _profiles() -> tuple[Profile, ...]:
     return tuple(table.values())
 
 
+@cache
+def _profiles_by_name() -> Mapping[str, Profile]:
+    """The catalogue by name, read-only, built once (as :func:`_profiles` is read once)."""
+    return MappingProxyType({p.name: p for p in _profiles()})
+
+
 def get_profile(name: str, field: str = "robot.profiles") -> Profile:
     """The profile ``name``.
 
     Raises:
         ConfigError: naming ``field`` when the name is not in the catalogue.
     """
-    table = load_profiles()
+    table = _profiles_by_name()
     if name not in table:
         raise ConfigError(field, name, "a profile of robot_description/config/profiles.yaml, "
                           "e.g. " + ", ".join(list(table)[::20]))

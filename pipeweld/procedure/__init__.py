@@ -12,6 +12,7 @@ angle, :mod:`~pipeweld.procedure.procedure_checks` the refusals that need the gr
 """
 
 __all__ = [
+    "arc_plans",
     "clock",
     "groove",
     "heat_input",

@@ -11,6 +11,7 @@ __all__ = [
     "feasibility",
     "markdown",
     "motor_report",
+    "pass_report",
     "procedure_csv",
     "procedure_report",
     "structure_report",

@@ -17,6 +17,7 @@ from pathlib import Path
 
 from pipeweld.config.job_config import Config
 from pipeweld.exceptions import ModelError
+from pipeweld.parts.profiles import get_profile
 from pipeweld.resources import urdf_dir
 from pipeweld.robot.mass_properties import housing
 
@@ -66,11 +67,26 @@ def xacro_args(cfg: Config) -> dict[str, str]:
     }
     words = {
         "profiles": ",".join(r.profiles) if r.profiles else "[]",
+        "profile_sections": profile_sections_arg(r.profiles),
         "construction_kind": c.kind,
         "construction_side": c.side,
         "construction_column": c.column,
     }
     return {**{k: repr(float(v)) for k, v in values.items()}, **words, **actuator_args(cfg)}
+
+
+def profile_sections_arg(names: tuple[str, ...] | list[str]) -> str:
+    """The arg ``profile_sections``: each profile's "kind h b t r_o r_i density" [m, kg/m^3].
+
+    The values the catalogue holds (:mod:`pipeweld.parts.profiles`, parsed once), so that
+    xacro does not parse profiles.yaml again on every render; "" without profiles.
+    """
+    sections = []
+    for k, name in enumerate(names):
+        p = get_profile(name, f"robot.profiles[{k}]")
+        values = (p.depth, p.breadth, p.wall, p.outer_radius, p.inner_radius, p.density)
+        sections.append(" ".join([p.kind, *(repr(float(v)) for v in values)]))
+    return ";".join(sections)
 
 
 def actuator_args(cfg: Config) -> dict[str, str]:

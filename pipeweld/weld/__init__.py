@@ -20,6 +20,7 @@ __all__ = [
     "procedure_job",
     "stages",
     "urdf_job",
+    "weld_arcs",
     "weld_folder",
     "weld_job",
 ]

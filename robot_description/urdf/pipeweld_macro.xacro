@@ -79,17 +79,17 @@
          rho A; izz = m L^2/12 + rho L I_strong, iyy = m L^2/12 + rho L I_weak,
          ixx = rho L (I_strong + I_weak). The box drawn and colliding is the outer h x b. -->
     <xacro:if value="${axis == 'x' and index &gt;= 0 and link_profiles}">
-      <xacro:property name="_e" value="${profile_entries[link_profiles[index]]}"/>
-      <xacro:property name="_rho" value="${float(profile_catalogue['materials'][_e['material']]['density'])}"/>
-      <xacro:property name="_h" value="${float(_e['depth_mm']) * 1e-3}"/>
-      <xacro:property name="_b" value="${float(_e['breadth_mm']) * 1e-3}"/>
-      <xacro:property name="_t" value="${float(_e.get('wall_mm', 0.0)) * 1e-3}"/>
-      <xacro:property name="_hi" value="${_h - 2.0 * _t if _e['kind'] == 'tube' else 0.0}"/>
-      <xacro:property name="_bi" value="${_b - 2.0 * _t if _e['kind'] == 'tube' else 0.0}"/>
+      <xacro:property name="_e" value="${link_sections[index]}"/>
+      <xacro:property name="_rho" value="${_e[6]}"/>
+      <xacro:property name="_h" value="${_e[1]}"/>
+      <xacro:property name="_b" value="${_e[2]}"/>
+      <xacro:property name="_t" value="${_e[3]}"/>
+      <xacro:property name="_hi" value="${_h - 2.0 * _t if _e[0] == 'tube' else 0.0}"/>
+      <xacro:property name="_bi" value="${_b - 2.0 * _t if _e[0] == 'tube' else 0.0}"/>
       <!-- corner radii r_o, r_i: rounded_rectangle's closed form (middle block, two end
            strips, four quarter discs with k = pi/16 - 4/(9 pi), centroid 4r/(3 pi) out) -->
-      <xacro:property name="_ro" value="${float(_e.get('outer_radius_mm', 0.0)) * 1e-3}"/>
-      <xacro:property name="_ri" value="${float(_e.get('inner_radius_mm', 0.0)) * 1e-3}"/>
+      <xacro:property name="_ro" value="${_e[4]}"/>
+      <xacro:property name="_ri" value="${_e[5]}"/>
       <xacro:property name="_k" value="${pi / 16.0 - 4.0 / (9.0 * pi)}"/>
       <xacro:property name="_c" value="${4.0 / (3.0 * pi)}"/>
       <xacro:property name="_ios" value="${_b * (_h - 2 * _ro)**3 / 12.0 + 2.0 * ((_b - 2 * _ro) * _ro**3 / 12.0 + (_b - 2 * _ro) * _ro * (0.5 * (_h - _ro))**2) + 4.0 * (_k * _ro**4 + 0.25 * pi * _ro**2 * (0.5 * _h - _ro + _c * _ro)**2)}"/>

@@ -18,6 +18,7 @@
   <xacro:arg name="thickness" default=""/>  <!-- link section along the joint axes [m]; empty: from the YAML -->
   <xacro:arg name="density" default=""/>  <!-- link material density [kg/m^3]; empty: from the YAML -->
   <xacro:arg name="profiles" default=""/>  <!-- catalogue profiles of links 2..6, comma-separated; [] = none (the solid width x thickness); empty: from the YAML -->
+  <xacro:arg name="profile_sections" default=""/>  <!-- each profiled link's section "kind h b t r_o r_i density" [m, kg/m^3], ;-separated in link order (pipeweld passes the values its catalogue holds); empty: from ../config/profiles.yaml -->
   <xacro:arg name="torch_mass" default=""/>  <!-- payload at the electrode tip [kg]; empty: from the YAML -->
   <xacro:arg name="joint_limit" default=""/>  <!-- revolute joints move in [-joint_limit, joint_limit] [rad]; empty: from the YAML -->
   <xacro:arg name="velocity_limit" default=""/>  <!-- revolute speed limit [rad/s]; empty: from the YAML -->
@@ -123,10 +124,14 @@
   <xacro:property name="_profiles_arg" value="${xacro.arg('profiles')}" lazy_eval="false"/>
   <xacro:property name="link_profiles" lazy_eval="false"
     value="${([] if _profiles_arg == '[]' else _profiles_arg.split(',')) if _profiles_arg != '' else list(cfg['robot'].get('profiles') or [])}"/>
-  <!-- Lazy: the catalogue is parsed only when a link has a profile. -->
+  <!-- Lazy: the catalogue is parsed only when a link has a profile and no profile_sections
+       are given. link_sections[k]: [kind, h, b, t, r_o, r_i, density] of link k + 2 [m, kg/m^3]. -->
   <xacro:property name="profile_catalogue" value="${xacro.load_yaml('../config/profiles.yaml')}"/>
   <xacro:property name="profile_entries"
     value="${dict([(e['name'], e) for e in profile_catalogue['profiles']])}"/>
+  <xacro:property name="_sections_arg" value="${xacro.arg('profile_sections')}" lazy_eval="false"/>
+  <xacro:property name="link_sections"
+    value="${[[w[0]] + [float(v) for v in w[1:]] for w in [s.split() for s in _sections_arg.split(';')]] if _sections_arg != '' else [[profile_entries[n]['kind'], float(profile_entries[n]['depth_mm']) * 1e-3, float(profile_entries[n]['breadth_mm']) * 1e-3, float(profile_entries[n].get('wall_mm', 0.0)) * 1e-3, float(profile_entries[n].get('outer_radius_mm', 0.0)) * 1e-3, float(profile_entries[n].get('inner_radius_mm', 0.0)) * 1e-3, float(profile_catalogue['materials'][profile_entries[n]['material']]['density'])] for n in link_profiles]}"/>
   <!-- Derived values -->
   <!-- The construction (pipeweld/geometry/construction.py, arm_layout): link k (2..6) lies
        in layer k - 2, at world y = layer_sign * (k - 2) * layer_pitch; the column behind

@@ -13,9 +13,9 @@ from pipeweld.parts import actuators, gearboxes, motors, profiles
 from tests.design.refusal_support import refused
 
 #: The loaders whose results are cached: cleared when a catalogue's text is replaced.
-CACHED = (profiles._profiles, motors.load_motors, motors.load_catalogue, motors.motors_by_name,
-          gearboxes.load_gearboxes, gearboxes.gearboxes_by_name, actuators.all_actuators,
-          actuators.parse_actuator)
+CACHED = (profiles._profiles, profiles._profiles_by_name, motors.load_motors,
+          motors.load_catalogue, motors.motors_by_name, gearboxes.load_gearboxes,
+          gearboxes.gearboxes_by_name, actuators.all_actuators, actuators.parse_actuator)
 
 
 def _clear() -> None:

@@ -112,3 +112,16 @@ def test_section_loads_and_planar_efforts_with_profiles_match_pinocchio_rnea():
     closed = planar_efforts(planar_arm(cfg), [0.0, cfg.pipe.centre_height], absolute_angles(q),
                             absolute_angles(dq), absolute_angles(ddq))
     np.testing.assert_allclose(closed, tau[:, 1:], rtol=1e-10, atol=1e-10 * scale)
+
+
+def test_the_sections_pipeweld_passes_give_the_urdf_xacro_makes_from_the_catalogue():
+    """pipeweld passes each profile's section (profile_sections) so that xacro does not parse
+    profiles.yaml on every render; xacro's own reading of the catalogue is the reference."""
+    from pipeweld.robot.description import render_xacro, xacro_args
+
+    args = xacro_args(_cfg())
+    assert args["profile_sections"].count(";") == 4  # five links
+    passed = render_xacro(urdf_dir() / ROBOT_XACRO, args)
+    from_catalogue = render_xacro(urdf_dir() / ROBOT_XACRO, {**args, "profile_sections": ""})
+    assert passed == from_catalogue
+    assert "<mass" in passed

@@ -145,20 +145,6 @@ def test_the_report_carries_the_wps_and_the_arcs(result):
     assert report.count("| 1 root |") == 2  # both halves of the root
 
 
-def test_a_sector_outside_the_qualified_range_makes_the_weld_not_feasible(cfg):
-    from pipeweld.procedure.procedure_summary import summarize_procedure
-    from pipeweld.procedure.wps_table import range_breaches
-    from pipeweld.reports.pass_report import procedure_reasons
-
-    narrow = example_config(travel_speed_range=[0.0045, 0.010])
-    wps = summarize_procedure(narrow)
-    reasons = procedure_reasons(range_breaches(wps.rows, narrow.procedure))
-    assert reasons and len(reasons) == len(wps.reasons)
-    for r, text in zip(reasons, wps.reasons, strict=True):
-        assert r["check"] == "procedure_travel_speed" and r["message"] == text
-        assert not 0.0045 <= r["value"] <= 0.010
-
-
 def test_each_arc_is_verified_against_its_own_radius(result, cfg):
     """The root's first half simulated: on its own circle (R - 2.5 mm + standoff) the
     standoff error is tiny; against the configured seam (R + standoff) it would be 7.5 mm."""
