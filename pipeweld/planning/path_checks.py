@@ -22,6 +22,7 @@ from numpy.typing import NDArray
 
 from pipeweld.config.job_config import Config
 from pipeweld.exceptions import InfeasiblePath
+from pipeweld.geometry.clearance import chain_clearance, chain_winding
 from pipeweld.geometry.kinematics import forward_kinematics, wrap_angle
 from pipeweld.geometry.seam import Seam, seam_points
 from pipeweld.planning.pose_free import PoseFreeLimits, joint2_gap
@@ -161,12 +162,16 @@ def check_joint_path(cfg: Config, path: JointPath, winding: int, phi: Array) -> 
     seam = path.seam
     sample = path.evaluate(phi)
     q = sample.q
+    # One evaluation and one forward kinematics for every measure (JointPath.clearances
+    # and .winding would each evaluate the path again, to the same numbers).
     pose = forward_kinematics(q, cfg.robot.lengths)
     target = seam_points(seam, phi)
     tip_err = np.hypot(*(pose.tip_position_in_world - target.tip_position_in_world).T)
     tool_err = np.abs(wrap_angle(pose.tool_angle - target.tool_angle))
-    clear = path.clearances(phi)
-    wind = path.winding(phi)
+    same = tuple(path.link_lengths) == tuple(cfg.robot.lengths)
+    joints = (pose if same else forward_kinematics(q, path.link_lengths)).joint_positions_in_world
+    clear = chain_clearance(joints, path.obstacles, path.q1)
+    wind = chain_winding(joints, seam.centre_in_world)
     j2 = seam.joint2_in_world - seam.centre_in_world
     expected = phi - math.atan2(j2[1], j2[0]) + 2.0 * math.pi * winding
     rate = np.abs(np.diff(q[:, 1:], axis=0)) / np.abs(np.diff(phi))[:, None]

@@ -27,12 +27,16 @@ from pipeweld.geometry.ik import arm_ik, normal, relative_from_absolute, unit, w
 
 if TYPE_CHECKING:  # scipy loads when a path is fitted, not at import
     from scipy.interpolate import BSpline
+    from scipy.sparse import csr_matrix
 from pipeweld.geometry.kinematics import forward_kinematics, wrap_angle
 from pipeweld.geometry.seam import Seam, seam_points
+from pipeweld.planning.grouped_difference import GroupedDifference
 from pipeweld.planning.requirements.requirement import HingeSample
 from pipeweld.planning.requirements.requirement_set import RequirementSet
 
 Array = NDArray[np.float64]
+#: Relative step of the refinement's finite-difference Jacobian.
+DIFF_STEP = 1e-6
 
 
 @dataclass(frozen=True)
@@ -217,15 +221,31 @@ class RefineSettings:
     winding: int = 0
 
 
-def _residual_terms(
-    coef: Array, knots: Array, phi: Array, seam: Seam, lengths: tuple, s: RefineSettings
-) -> Array:
-    """Residuals (N, T) of the smoothing objective at seam angles ``phi``."""
+def _spline_values(coef: Array, knots: Array, phi: Array) -> tuple[Array, Array, Array]:
+    """The spline of coefficients ``coef`` (ncoef, 2, ...) and its two derivatives at ``phi``."""
     # Here, not at the top: scipy 0.1-0.5 s more on `pipeweld --help`.
     from scipy.interpolate import BSpline
 
     spline = BSpline(knots, coef, 3, extrapolate=False)
-    t23, d23, dd23 = spline(phi), spline(phi, 1), spline(phi, 2)
+    return spline(phi), spline(phi, 1), spline(phi, 2)
+
+
+def _residual_terms(
+    coef: Array, knots: Array, phi: Array, seam: Seam, lengths: tuple, s: RefineSettings
+) -> Array:
+    """Residuals (N, T) of the smoothing objective at seam angles ``phi``."""
+    return _pointwise_terms(phi, *_spline_values(coef, knots, phi), seam, lengths, s)
+
+
+def _pointwise_terms(
+    phi: Array, t23: Array, d23: Array, dd23: Array, seam: Seam, lengths: tuple,
+    s: RefineSettings,
+) -> Array:  # fmt: skip
+    """Residuals (N, T) at ``phi`` [rad] of free angles ``t23`` (N, 2) [rad] and derivatives.
+
+    ``d23``, ``dd23``: (N, 2) first and second derivatives along phi. Each sample's row
+    depends on that sample alone (the refinement's Jacobian evaluates samples in batches).
+    """
     pts = seam_points(seam, phi)
     ik = arm_ik(
         t23[:, 0], t23[:, 1], pts.joint6_position_in_world, pts.tool_angle, lengths,
@@ -336,15 +356,33 @@ def refine_free_angles(
     # Free coefficient i's two columns (Theta2, Theta3) touch sample j's residuals if it acts.
     band = np.repeat(acts, 2, axis=1)
     sparsity = lil_matrix(np.repeat(band, terms, axis=0).astype(int))
+    diff = GroupedDifference.of(sparsity, terms)
     coef = spline.c.copy()
+    last: dict[str, Array] = {}
 
     def fun(x: Array) -> Array:
         coef[free] = x.reshape(-1, 2)
-        return _residual_terms(coef, knots, phi, seam, lengths, s).ravel()
+        f = _residual_terms(coef, knots, phi, seam, lengths, s).ravel()
+        last["x"], last["f"] = x.copy(), f
+        return f
+
+    def batch(points: Array, samples: list[NDArray[np.int64]]) -> list[Array]:
+        # Every group's coefficients at once (ncoef, 2, G), evaluated where each acts.
+        groups = points.shape[0]
+        coefs = np.repeat(coef[:, :, None], groups, axis=2)
+        coefs[free] = points.reshape(groups, -1, 2).transpose(1, 2, 0)
+        values = _spline_values(coefs, knots, phi)
+        at = np.concatenate(samples)
+        group = np.repeat(np.arange(groups), [len(k) for k in samples])
+        out = _pointwise_terms(phi[at], *(v[at, :, group] for v in values), seam, lengths, s)
+        return np.split(out, np.cumsum([len(k) for k in samples])[:-1])
+
+    def jac(x: Array) -> csr_matrix:
+        f0 = last["f"] if "x" in last and np.array_equal(last["x"], x) else fun(x)
+        return diff.jacobian(x, f0, batch, DIFF_STEP)
 
     res = least_squares(
-        fun, spline.c[free].ravel(), jac_sparsity=sparsity, method="trf", max_nfev=max_nfev,
-        x_scale=0.02, diff_step=1e-6,
+        fun, spline.c[free].ravel(), jac=jac, method="trf", max_nfev=max_nfev, x_scale=0.02,
     )  # fmt: skip
     coef[free] = res.x.reshape(-1, 2)
     return BSpline(knots, coef, 3)
