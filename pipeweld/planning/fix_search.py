@@ -53,7 +53,7 @@ def search_feasible(cfg: Config) -> bool:
         check_geometry(cfg, seam, seam_angles(seam, cfg.planner.sample_spacing))
     except InfeasiblePath:
         return False
-    ladder = build_ladder(cfg, seam)
+    ladder = build_ladder(cfg, seam, complete=False)  # only the feasible nodes count
     for grid in ladder.branches:
         for k in ladder.windings:
             allowed = grid.allowed(k)

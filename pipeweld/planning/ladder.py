@@ -29,7 +29,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.exceptions import InfeasiblePath
-from pipeweld.geometry.kinematics import wrap_angle, wrap_angle_float32
+from pipeweld.geometry.kinematics import wrap_angle
+from pipeweld.planning.ladder_kernels import bottleneck_values, route_table, smoothest_rungs
 
 Array = NDArray[np.float64]
 F32 = NDArray[np.float32]
@@ -114,45 +115,6 @@ def grid_edges(n: int, m: int, s: LadderSettings, dphi: float) -> GridEdges:
     return GridEdges(off, gather.reshape(len(off), n * n), base_cost, base_big, d3)
 
 
-def _wrist_steps(
-    theta45: tuple[F32, F32], r: int, e: GridEdges, live: NDArray[np.int64]
-) -> tuple[F32, F32]:
-    """(O, K) wrapped Theta4, Theta5 steps from every predecessor to rung r's ``live`` nodes."""
-    t4, t5 = theta45
-    gather = e.gather[:, live]
-    d4 = wrap_angle_float32(t4[r][live][None] - t4[r - 1][gather])
-    d5 = wrap_angle_float32(t5[r][live][None] - t5[r - 1][gather])
-    return d4, d5
-
-
-def _edge_costs(d4: F32, d5: F32, dphi: float, e: GridEdges, s: LadderSettings) -> tuple[F32, F32]:
-    """Edge costs and largest joint steps of one rung's edges (overwrites d4, d5)."""
-    soft = np.float32(s.soft_step)
-    wsoft = np.float32(s.step_weight / dphi**2)
-    s4 = d4 - e.step3
-    s5 = np.subtract(d5, d4, out=d4)
-    s6 = np.subtract(np.float32(dphi), d5, out=d5)
-    a4, a5, a6 = np.abs(s4), np.abs(s5), np.abs(s6)
-
-    def over(magnitude: F32) -> F32:
-        excess = magnitude - soft
-        np.maximum(excess, np.float32(0.0), out=excess)
-        return np.multiply(excess, excess, out=excess)
-
-    edge = np.multiply(s4, s4, out=s4)
-    edge += e.base_cost
-    edge += np.multiply(s5, s5, out=s5)
-    edge += np.multiply(s6, s6, out=s6)
-    penalty = over(a4)
-    penalty += over(a5)
-    penalty += over(a6)
-    penalty *= wsoft
-    edge += penalty
-    big = np.maximum(a4, e.base_big, out=a4)
-    np.maximum(big, np.maximum(a5, a6, out=a5), out=big)
-    return edge, big
-
-
 @dataclass(frozen=True)
 class Bottleneck:
     """Result of a bottleneck (minimax) pass.
@@ -180,23 +142,11 @@ def bottleneck(
     Returns:
         The bottleneck value per leading index, and the first rung where all paths died.
     """
-    nodes = cost.shape[-1]
-    best = np.full(cost.shape[:-2] + (nodes + 1,), np.inf, dtype=cost.dtype)
-    best[..., :nodes] = cost[..., 0, :]
-    died = -1 if np.isfinite(best).any() else 0
-    lead = tuple(range(cost.ndim - 2))
-    for r in range(1, cost.shape[-2] if died < 0 else 1):
-        # Only the nodes allowed on rung r (for some leading index) can carry a path on.
-        live = np.flatnonzero(np.isfinite(cost[..., r, :]).any(axis=lead) if lead else
-                              np.isfinite(cost[r]))  # fmt: skip
-        edges = (gather if routes is None else routes[r])[:, live]
-        cand = best[..., edges]  # (..., O, K)
-        best[..., :nodes] = np.inf
-        best[..., live] = np.maximum(cand.min(axis=-2), cost[..., r, live])
-        if died < 0 and not np.isfinite(best).any():
-            died = r
-            break  # every path has died: the value is +inf
-    return Bottleneck(value=best[..., :nodes].min(axis=-1).astype(float), died_at=died)
+    rungs, nodes = cost.shape[-2:]
+    flat = np.ascontiguousarray(cost).reshape((-1, rungs, nodes))
+    table = np.broadcast_to(gather, (rungs,) + gather.shape) if routes is None else routes
+    values, died = bottleneck_values(flat, table)
+    return Bottleneck(value=values.reshape(cost.shape[:-2]), died_at=int(died))
 
 
 def box_bottleneck(cost: F32, reach: int) -> Bottleneck:
@@ -235,18 +185,10 @@ def edge_routes(
     it ends on a node that is not ``feasible`` (S, N); index N is a sentinel node of cost
     +inf (:func:`bottleneck`). Only the edges into feasible nodes are computed.
     """
-    rungs, nodes = theta45[0].shape
-    routes = np.full((rungs,) + e.gather.shape, nodes, dtype=np.int16)
-    limit = np.float32(s.max_step)
-    for r in range(1, rungs):
-        live = np.flatnonzero(feasible[r])
-        d4, d5 = _wrist_steps(theta45, r, e, live)
-        s4 = np.abs(d4 - e.step3)
-        s5 = np.abs(d5 - d4)
-        s6 = np.abs(np.float32(dphi) - d5)
-        ok = (np.maximum(np.maximum(s4, s5), np.maximum(s6, e.base_big))) <= limit
-        routes[r][:, live] = np.where(ok, e.gather[:, live], nodes)
-    return routes
+    return route_table(
+        theta45[0], theta45[1], e.gather, e.step3.ravel(), e.base_big.ravel(), np.float32(dphi),
+        np.float32(s.max_step), feasible,
+    )  # fmt: skip
 
 
 def smoothest_path(
@@ -260,22 +202,13 @@ def smoothest_path(
     """
     dphi = float(phi[1] - phi[0])
     rungs, nn = allowed.shape
-    inf = np.float32(np.inf)
-    cost = np.where(allowed[0], penalty[0], inf).astype(np.float32)
-    back = np.zeros((rungs, nn), dtype=np.int16)
-    for r in range(1, rungs):
-        live = np.flatnonzero(allowed[r])
-        d4, d5 = _wrist_steps(theta45, r, e, live)
-        edge, big = _edge_costs(d4, d5, dphi, e, s)
-        cand = cost[e.gather[:, live]]
-        cand += edge
-        cand = np.where(big <= np.float32(s.max_step), cand, inf)
-        arg = np.argmin(cand, axis=0)
-        cost = np.full(nn, inf, dtype=np.float32)
-        cost[live] = cand[arg, np.arange(live.size)] + penalty[r][live]
-        back[r][live] = arg
-        if not np.isfinite(cost).any():
-            raise InfeasiblePath("ladder search: no continuous path", phi=float(phi[r]))
+    cost, back, dead = smoothest_rungs(
+        allowed, penalty, theta45[0], theta45[1], e.gather, e.step3.ravel(), e.base_cost.ravel(),
+        e.base_big.ravel(), np.float32(dphi), np.float32(s.soft_step),
+        np.float32(s.step_weight / dphi**2), np.float32(s.max_step),
+    )  # fmt: skip
+    if dead >= 0:
+        raise InfeasiblePath("ladder search: no continuous path", phi=float(phi[dead]))
     flat = np.zeros(rungs, dtype=np.int64)
     flat[-1] = int(np.argmin(cost))
     n = int(round(np.sqrt(nn)))

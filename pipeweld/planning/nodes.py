@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -37,10 +38,12 @@ from pipeweld.geometry.clearance import (
     segment_segment_distance,
     subtended_angle,
 )
-from pipeweld.geometry.ik import solve_two_link, unit
+from pipeweld.geometry.ik import TwoLinkSolution, solve_two_link, unit
 from pipeweld.geometry.seam import Seam, seam_points
+from pipeweld.planning.requirements.reach import Reach
 from pipeweld.planning.requirements.requirement import NodeMeasures
 from pipeweld.planning.requirements.requirement_set import NODE_CONSTRAINTS, RequirementSet
+from pipeweld.planning.requirements.singularity import ElbowSingularity
 
 Array = NDArray[np.float64]
 
@@ -135,11 +138,23 @@ class Nodes:
         return ok
 
 
-def evaluate_nodes(seam: Seam, phi: Array, prox: Proximal, m: NodeModel) -> Nodes:
-    """Evaluate the nodes on rungs ``phi`` [rad] for links 2 and 3 at ``prox``."""
+def evaluate_nodes(
+    seam: Seam, phi: Array, prox: Proximal, m: NodeModel, complete: bool = True
+) -> Nodes:
+    """Evaluate the nodes on rungs ``phi`` [rad] for links 2 and 3 at ``prox``.
+
+    Args:
+        seam: the seam.
+        phi: (S,) rung angles [rad].
+        prox: links 2 and 3 at the nodes.
+        m: the node model.
+        complete: False: links 4 and 5 are evaluated only at the nodes that meet reach,
+            the singularity and the pipe and floor constraints of links 2 and 3 (the others
+            are infeasible whatever links 4 and 5 do): elsewhere the pipe, floor and bodies
+            constraints read False, the winding 0, the efforts 0 and the clearance -inf.
+            Every evaluated node, and :attr:`Nodes.feasible`, is the same as with True.
+    """
     _, _, l4, l5, _ = m.lengths
-    o = m.obstacles
-    c, j2 = seam.centre_in_world, seam.joint2_in_world
     p4 = prox.joint4_in_world
     extra = (1,) * (p4.ndim - 2)
     pts = seam_points(seam, phi)
@@ -148,33 +163,111 @@ def evaluate_nodes(seam: Seam, phi: Array, prox: Proximal, m: NodeModel) -> Node
     tip = pts.tip_position_in_world.reshape(rung + (2,))
     sol = solve_two_link(p6 - p4, l4, l5, m.sigma)
     th4 = sol.theta4_abs
-    p4b = np.broadcast_to(p4, th4.shape + (2,))
-    j5 = p4b + l4 * unit(th4)
-    pipe45 = np.minimum(
-        pipe_distance(p4b, j5, c, o.pipe_radius), pipe_distance(j5, p6, c, o.pipe_radius)
-    )
-    pipe = np.minimum(prox.pipe, pipe45 - o.half_width)
-    floor = np.minimum(prox.floor, j5[..., 1] - o.half_width)
-    segs = body_segments((j2, prox.joint3_in_world, p4, j5, p6, tip), o.torch_span)
-    slack = _pair_slack(o, segs, m.column_height, th4.shape)
-    measures = NodeMeasures(sol.valid, sol.elbow_sine, pipe, floor, slack)
-    passes = m.requirements.node_passes(measures)
-    wind = prox.winding + subtended_angle(p4b, j5, c) + subtended_angle(j5, p6, c)
-    j2_angle = math.atan2(j2[1] - c[1], j2[0] - c[0])
-    k = np.rint((wind - (phi.reshape(rung) - j2_angle)) / (2.0 * np.pi)).astype(np.int8)
     shape = th4.shape
-    x = [j2[0], prox.joint3_in_world[..., 0], p4[..., 0], j5[..., 0], p6[..., 0], tip[..., 0]]
-    efforts = gravity_efforts_by_joint(m.arm, x, shape, np.float32)
-    clearance = m.requirements.node_clearance(measures)
+    points = (prox.joint3_in_world, p4, p6, tip)
+    if complete:
+        passes, winding, efforts, clearance = _outer_links(
+            seam, phi.reshape(rung), points, th4, sol.valid, sol.elbow_sine, prox, m, shape
+        )
+    else:
+        passes, winding, efforts, clearance = _outer_links_where_needed(
+            seam, phi.reshape(rung), points, sol, prox, m, shape
+        )
     return Nodes(
         theta4=th4,
         theta5=th4 + sol.theta5_rel,
         passes={k_: np.broadcast_to(v, shape) for k_, v in passes.items()},
-        winding=k,
+        winding=winding,
         efforts=efforts,
         clearance=clearance,
         elbow_sine=sol.elbow_sine,
     )
+
+
+def _outer_links(
+    seam: Seam, phi: Array, points: tuple[Array, Array, Array, Array], th4: Array,
+    reach: NDArray[np.bool_], sine: Array, prox: Proximal | Array, m: NodeModel,
+    shape: tuple[int, ...],
+) -> tuple[dict[str, NDArray[np.bool_]], NDArray[np.int8], NDArray[np.float32], Array]:  # fmt: skip
+    """Links 4 and 5 at nodes of ``shape``: the passes, winding, efforts and clearance.
+
+    ``points``: joint 3, joint 4, joint 6 and the tip (..., 2) [m]; ``prox``: the
+    :class:`Proximal` of links 2 and 3, or a (3, ...) stack of its pipe, floor and winding.
+    """
+    j3, p4, p6, tip = points
+    o = m.obstacles
+    c, j2 = seam.centre_in_world, seam.joint2_in_world
+    near = (prox.pipe, prox.floor, prox.winding) if isinstance(prox, Proximal) else tuple(prox)
+    p4b = np.broadcast_to(p4, shape + (2,))
+    j5 = p4b + m.lengths[2] * unit(th4)
+    pipe45 = np.minimum(
+        pipe_distance(p4b, j5, c, o.pipe_radius), pipe_distance(j5, p6, c, o.pipe_radius)
+    )
+    pipe = np.minimum(near[0], pipe45 - o.half_width)
+    floor = np.minimum(near[1], j5[..., 1] - o.half_width)
+    segs = body_segments((j2, j3, p4, j5, p6, tip), o.torch_span)
+    slack = _pair_slack(o, segs, m.column_height, shape)
+    measures = NodeMeasures(reach, sine, pipe, floor, slack)
+    passes = m.requirements.node_passes(measures)
+    wind = near[2] + subtended_angle(p4b, j5, c) + subtended_angle(j5, p6, c)
+    j2_angle = math.atan2(j2[1] - c[1], j2[0] - c[0])
+    k = np.rint((wind - (phi - j2_angle)) / (2.0 * np.pi)).astype(np.int8)
+    x = [j2[0], j3[..., 0], p4[..., 0], j5[..., 0], p6[..., 0], tip[..., 0]]
+    efforts = gravity_efforts_by_joint(m.arm, x, shape, np.float32)
+    return passes, k, efforts, m.requirements.node_clearance(measures)
+
+
+def _outer_links_where_needed(
+    seam: Seam, phi: Array, points: tuple[Array, Array, Array, Array], sol: TwoLinkSolution,
+    prox: Proximal, m: NodeModel, shape: tuple[int, ...],
+) -> tuple[dict[str, NDArray[np.bool_]], NDArray[np.int8], NDArray[np.float32], Array]:  # fmt: skip
+    """:func:`_outer_links` at the nodes that may be feasible, the rest filled in.
+
+    A node fails the pipe (floor) constraint when links 2 and 3 alone do (the measure is a
+    least over the links, the pass is "at least the margin"), so the passes with links 2
+    and 3 alone and no in-plane pair pick the nodes that may pass every constraint.
+    """
+    inf = np.full(shape, np.inf)
+    alone = NodeMeasures(
+        sol.valid, sol.elbow_sine, np.broadcast_to(prox.pipe, shape),
+        np.broadcast_to(prox.floor, shape), inf,
+    )  # fmt: skip
+    first = m.requirements.node_passes(alone)
+    may = np.ones(shape, dtype=bool)
+    for mask in first.values():
+        may &= mask
+    pick = np.flatnonzero(may)
+    axes = np.unravel_index(pick, shape)
+    flat: dict[tuple[int, ...], NDArray[np.intp]] = {}
+
+    def at(v: NDArray[Any], tail: tuple[int, ...] = ()) -> NDArray[Any]:
+        """``v`` (broadcastable to shape + tail) at the picked nodes, (K,) + tail."""
+        v = np.asarray(v)
+        lead = (1,) * (len(shape) + len(tail) - v.ndim) + v.shape[: v.ndim - len(tail)]
+        if lead not in flat:  # the picked nodes' flat index into v's own (non-broadcast) axes
+            flat[lead] = np.ravel_multi_index(
+                tuple(a if n > 1 else 0 for a, n in zip(axes, lead, strict=True)), lead
+            )
+        return np.take(v.reshape((-1,) + tail), flat[lead], axis=0)  # (a row gather: fast)
+
+    near = np.stack([at(prox.pipe), at(prox.floor), at(prox.winding)])
+    j3, p4, p6, tip = (at(v, (2,)) for v in points)
+    passes_k, wind_k, efforts_k, clear_k = _outer_links(
+        seam, at(phi), (j3, p4, p6, tip), at(sol.theta4_abs), at(sol.valid),
+        at(sol.elbow_sine), near, m, (len(pick),),
+    )  # fmt: skip
+    passes = {}
+    for name, mask in passes_k.items():
+        full = np.zeros(shape, dtype=bool)
+        full.reshape(-1)[pick] = mask
+        passes[name] = first[name] if name in (Reach.name, ElbowSingularity.name) else full
+    winding = np.zeros(shape, dtype=np.int8)
+    winding.reshape(-1)[pick] = wind_k
+    efforts = np.zeros((5,) + shape, dtype=np.float32)
+    efforts.reshape(5, -1)[:, pick] = efforts_k
+    clearance = np.full(shape, -np.inf)
+    clearance.reshape(-1)[pick] = clear_k
+    return passes, winding, efforts, clearance
 
 
 def _pair_slack(
@@ -215,14 +308,20 @@ def grid_angles(count: int) -> Array:
     return -np.pi + 2.0 * np.pi * np.arange(count) / count
 
 
-def node_grid(seam: Seam, phi: Array, count: int, m: NodeModel, block: int = 16) -> Nodes:
+def node_grid(
+    seam: Seam, phi: Array, count: int, m: NodeModel, block: int = 16, complete: bool = True
+) -> Nodes:
     """Every node of the periodic (Theta2, Theta3) grid on every rung: shape (S, n, n).
 
-    Rungs are evaluated ``block`` at a time, which bounds the temporaries' memory.
+    Rungs are evaluated ``block`` at a time, which bounds the temporaries' memory;
+    ``complete``: as :func:`evaluate_nodes`.
     """
     grid = grid_angles(count)
     prox = proximal_links(seam, grid[None, :, None], grid[None, None, :], m)
-    parts = [evaluate_nodes(seam, phi[i : i + block], prox, m) for i in range(0, len(phi), block)]
+    parts = [
+        evaluate_nodes(seam, phi[i : i + block], prox, m, complete)
+        for i in range(0, len(phi), block)
+    ]
     return Nodes(
         theta4=np.concatenate([p.theta4 for p in parts]),
         theta5=np.concatenate([p.theta5 for p in parts]),

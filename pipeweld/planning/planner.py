@@ -261,7 +261,7 @@ def plan_weld_path(cfg: Config, seam: Seam | None = None) -> WeldPath:
     phi = seam_angles(seam, pl.sample_spacing)
     check_geometry(cfg, seam, phi)
     fine = seam_angles(seam, pl.sample_spacing / FINE_FACTOR)
-    ladder = build_ladder(cfg, seam)
+    ladder = build_ladder(cfg, seam, complete=False)  # the search needs the feasible nodes
     failure: InfeasiblePath | None = None
     for grid, cand in search_paths(cfg, seam, ladder):
         sigma = ladder.branches[cand.branch].sigma

@@ -178,8 +178,13 @@ def level_costs(efforts: np.ndarray, levels: tuple[Array, ...]) -> tuple[F32, ..
     )
 
 
-def build_ladder(cfg: Config, seam: Seam) -> Ladder:
-    """Evaluate the coarse ladder of every allowed elbow branch."""
+def build_ladder(cfg: Config, seam: Seam, complete: bool = True) -> Ladder:
+    """Evaluate the coarse ladder of every allowed elbow branch.
+
+    ``complete``: False evaluates links 4 and 5 only where a node may be feasible
+    (:func:`pipeweld.planning.nodes.evaluate_nodes`): the same search, the same
+    feasible nodes and their values; the other nodes' constraint outcomes are not all known.
+    """
     s = ladder_settings(cfg)
     spacing = RUNG_STEPS * 2.0 * math.pi / s.grid_count
     if seam.span < (MIN_RUNGS - 1) * spacing:  # closer rungs: the same joint rates
@@ -195,7 +200,7 @@ def build_ladder(cfg: Config, seam: Seam) -> Ladder:
     grids = []
     for name in names:
         model = node_model(cfg, ELBOW_SIGN[name])
-        nodes = node_grid(seam, phi, s.grid_count, model)
+        nodes = node_grid(seam, phi, s.grid_count, model, complete=complete)
         flat = nodes.efforts.reshape(5, len(phi), -1)
         (effort,) = level_costs(flat, (weights,))
         feasible = nodes.feasible.reshape(len(phi), -1)

@@ -374,7 +374,8 @@ def refine_free_angles(
         values = _spline_values(coefs, knots, phi)
         at = np.concatenate(samples)
         group = np.repeat(np.arange(groups), [len(k) for k in samples])
-        out = _pointwise_terms(phi[at], *(v[at, :, group] for v in values), seam, lengths, s)
+        t23, d23, dd23 = (v[at, :, group] for v in values)
+        out = _pointwise_terms(phi[at], t23, d23, dd23, seam, lengths, s)
         return np.split(out, np.cumsum([len(k) for k in samples])[:-1])
 
     def jac(x: Array) -> csr_matrix:

@@ -16,9 +16,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pipeweld.exceptions import InfeasiblePath
-from pipeweld.geometry.kinematics import wrap_angle
 from pipeweld.geometry.seam import Seam
 from pipeweld.planning.ladder import LadderPath, LadderSettings, unwrap_path
+from pipeweld.planning.ladder_kernels import window_edges, window_peak, window_smoothest
 from pipeweld.planning.nodes import NodeModel, Nodes, evaluate_nodes, proximal_links
 
 Array = NDArray[np.float64]
@@ -54,37 +54,13 @@ def window_nodes(
     return Window(theta2=th2, theta3=th3, nodes=nodes)
 
 
-def _steps(win: Window, r: int, dphi: float) -> tuple[Array, ...]:
-    """Joint steps 2..6 of every edge (from, to) into rung r, each (K, K) [rad]."""
-    k = win.theta2.shape[1]
-    th4 = win.nodes.theta4.reshape(-1, k)
-    th5 = win.nodes.theta5.reshape(-1, k)
-    d2 = win.theta2[r][None, :] - win.theta2[r - 1][:, None]
-    d3 = win.theta3[r][None, :] - win.theta3[r - 1][:, None]
-    d4 = wrap_angle(th4[r][None, :] - th4[r - 1][:, None])
-    d5 = wrap_angle(th5[r][None, :] - th5[r - 1][:, None])
-    return d2, d3 - d2, d4 - d3, d5 - d4, dphi - d5
-
-
-def _edge_ok(steps: tuple[Array, ...], s: LadderSettings) -> NDArray[np.bool_]:
-    reach = (s.reach + 0.5) * 2.0 * np.pi / s.grid_count
-    big = np.maximum.reduce([np.abs(x) for x in steps])
-    d3 = steps[0] + steps[1]
-    return (big <= s.max_step) & (np.abs(steps[0]) <= reach) & (np.abs(d3) <= reach)
-
-
 def _capped(
     win: Window, phi: Array, levels: tuple[Array, ...], allowed: NDArray[np.bool_],
     valid: NDArray[np.bool_], slack: float,
 ) -> NDArray[np.bool_]:  # fmt: skip
     """The window's nodes within each level's bottleneck cap, level by level."""
-    rungs = allowed.shape[0]
     for cost in levels:
-        best = np.where(allowed[0], cost[0], np.inf)
-        for r in range(1, rungs):
-            best = np.maximum(np.where(valid[r], best[:, None], np.inf).min(axis=0), cost[r])
-            best = np.where(allowed[r], best, np.inf)
-        peak = float(best.min())
+        peak = float(window_peak(np.ascontiguousarray(cost, dtype=float), allowed, valid))
         if not np.isfinite(peak):
             raise InfeasiblePath("fine ladder search: no feasible path", phi=float(phi[-1]))
         allowed = allowed & (cost <= peak * (1.0 + slack) + 1e-12)
@@ -113,19 +89,16 @@ def refine_path(
     """
     rungs, k = allowed.shape
     dphi = float(phi[1] - phi[0])
-    valid = np.zeros((rungs, k, k), dtype=bool)
-    for r in range(1, rungs):
-        valid[r] = _edge_ok(_steps(win, r, dphi), s)
+    th2, th3, th4, th5 = (
+        np.ascontiguousarray(a, dtype=float).reshape(rungs, k)
+        for a in (win.theta2, win.theta3, win.nodes.theta4, win.nodes.theta5)
+    )
+    reach = (s.reach + 0.5) * 2.0 * np.pi / s.grid_count
+    valid = window_edges(th2, th3, th4, th5, dphi, s.max_step, reach)
     keep = _capped(win, phi, levels, allowed, valid, slack)
-    total = np.where(keep[0], penalty[0], np.inf)
-    back = np.zeros((rungs, k), dtype=np.int64)
     wsoft = s.step_weight / dphi**2
-    for r in range(1, rungs):
-        steps = _steps(win, r, dphi)
-        edge = sum(x * x + wsoft * np.maximum(np.abs(x) - s.soft_step, 0.0) ** 2 for x in steps)
-        cand = np.where(valid[r], total[:, None] + edge, np.inf)
-        back[r] = np.argmin(cand, axis=0)
-        total = np.where(keep[r], cand[back[r], np.arange(k)] + penalty[r], np.inf)
+    pen = np.ascontiguousarray(penalty, dtype=float)
+    total, back = window_smoothest(th2, th3, th4, th5, valid, keep, pen, dphi, s.soft_step, wsoft)
     if not np.isfinite(total).any():
         raise InfeasiblePath("fine ladder search: no smooth path", phi=float(phi[-1]))
     idx = np.zeros(rungs, dtype=np.int64)
@@ -133,10 +106,9 @@ def refine_path(
     for r in range(rungs - 1, 0, -1):
         idx[r - 1] = back[r, idx[r]]
     rows = np.arange(rungs)
-    th4 = win.nodes.theta4.reshape(rungs, k)[rows, idx]
-    th5 = win.nodes.theta5.reshape(rungs, k)[rows, idx]
     theta23 = np.column_stack([win.theta2[rows, idx], win.theta3[rows, idx]])
-    angles = unwrap_path(theta23, np.column_stack([th4, th5]), tool_angle)
+    raw45 = np.column_stack([th4[rows, idx], th5[rows, idx]])
+    angles = unwrap_path(theta23, raw45, tool_angle)
     return LadderPath(
         phi=phi,
         index=idx[:, None],

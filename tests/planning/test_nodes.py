@@ -57,3 +57,30 @@ def test_nodes_agree_with_forward_kinematics(overrides):
     same("floor", cl.floor[:, 1:5].min(axis=1) >= pl.floor_margin)  # joints 3..6
     same("bodies", np.minimum(cl.pair_slack_min, cl.plinth_min - pl.plinth_margin) >= 0.0)
     assert reach.sum() > 100
+
+
+@pytest.mark.parametrize(
+    "overrides", [{}, {"construction.column": "in_plane"}], ids=["stacked", "column-in-plane"]
+)
+@pytest.mark.parametrize("sigma", [1.0, -1.0])
+def test_nodes_evaluated_where_needed_are_the_complete_nodes(overrides, sigma):
+    """complete=False: the same feasible nodes, the same values there, to the last bit."""
+    cfg = load_config(overrides=overrides)
+    seam = seam_from_config(cfg)
+    phi = seam_angles(seam, math.radians(20.0))
+    model = node_model(cfg, sigma)
+    full = node_grid(seam, phi, 36, model, block=7)
+    part = node_grid(seam, phi, 36, model, block=7, complete=False)
+    ok = full.feasible
+    assert 0.05 < ok.mean() < 0.95
+    np.testing.assert_array_equal(part.feasible, ok)
+    np.testing.assert_array_equal(part.theta4, full.theta4)
+    np.testing.assert_array_equal(part.theta5, full.theta5)
+    np.testing.assert_array_equal(part.elbow_sine, full.elbow_sine)
+    for name in ("reach", "singularity"):
+        np.testing.assert_array_equal(part.passes[name], full.passes[name])
+    for name, mask in full.passes.items():  # the others: the same where a node was evaluated
+        assert not (part.passes[name] & ~mask).any()
+    np.testing.assert_array_equal(part.winding[ok], full.winding[ok])
+    np.testing.assert_array_equal(part.efforts[:, ok], full.efforts[:, ok])
+    np.testing.assert_array_equal(part.clearance[ok], full.clearance[ok])
