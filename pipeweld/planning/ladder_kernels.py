@@ -12,7 +12,10 @@ versions, kept there as the reference):
 * :func:`route_table`: an edge into a feasible node is kept where no joint steps more than
   the limit (the float32 wrap of :func:`pipeweld.geometry.kinematics.wrap_angle_float32`);
 * :func:`smoothest_rungs`: the least sum of edge and node costs, the first least offset
-  on ties (``numpy.argmin``).
+  on ties (``numpy.argmin``);
+* :func:`window_edges`, :func:`window_peak`, :func:`window_smoothest`: the same passes in
+  the window of :mod:`pipeweld.planning.window`, every node pair of consecutive rungs an
+  edge candidate (float64, the wrap of :func:`pipeweld.geometry.kinematics.wrap_angle`).
 
 The kernels are compiled on first use and cached on disk (``cache=True``), as
 :mod:`pipeweld.simulation.chain_kernels`; importing this module compiles nothing.
@@ -207,35 +210,55 @@ def _wrap64(angle):
 
 
 @numba.njit(cache=True)
-def _window_steps(th2, th3, th4, th5, r, i, j, dphi, steps):
-    """Joint steps 2..6 of the window edge from node i of rung r - 1 to node j of rung r."""
-    d2 = th2[r, j] - th2[r - 1, i]
-    d3 = th3[r, j] - th3[r - 1, i]
-    d4 = _wrap64(th4[r, j] - th4[r - 1, i])
-    d5 = _wrap64(th5[r, j] - th5[r - 1, i])
-    steps[0], steps[1], steps[2], steps[3], steps[4] = d2, d3 - d2, d4 - d3, d5 - d4, dphi - d5
+def _step_cost(x, soft, wsoft):
+    """A joint step's smoothness cost: its square plus the soft penalty of its excess."""
+    excess = max(abs(x) - soft, 0.0)
+    return x * x + wsoft * (excess * excess)
 
 
 @numba.njit(cache=True)
-def window_edges(th2, th3, th4, th5, dphi, max_step, reach):
-    """(S, K, K) the window's allowed edges (from, to) into each rung.
+def window_edges(th2, th3, th4, th5, dphi, max_step, reach, soft, wsoft):
+    """The window's allowed edges (from, to) into each rung, and their smoothness costs.
 
-    No joint steps more than ``max_step``, links 2 and 3 no more than ``reach`` [rad];
-    ``th2``..``th5``: (S, K) absolute angles of the window's nodes [rad].
+    An edge is allowed where no joint steps more than ``max_step`` and links 2 and 3 no
+    more than ``reach`` [rad]; its cost is the sum over joints 2..6 of the step's square
+    and ``wsoft`` times the square of its excess over ``soft``.
+
+    Args:
+        th2: (S, K) Theta2 of the window's nodes [rad].
+        th3: (S, K) Theta3 [rad].
+        th4: (S, K) raw Theta4 [rad].
+        th5: (S, K) raw Theta5 [rad].
+        dphi: rung spacing [rad].
+        max_step: largest joint step [rad].
+        reach: largest step of Theta2 and Theta3 [rad].
+        soft: step above which the soft penalty acts [rad].
+        wsoft: weight of the soft penalty [1/rad^2].
+
+    Returns:
+        (S, K, K) allowed edges and (S, K, K) their costs (rung 0: none).
     """
     rungs, k = th2.shape
     valid = np.zeros((rungs, k, k), dtype=np.bool_)
-    steps = np.empty(5)
+    cost = np.zeros((rungs, k, k))
     for r in range(1, rungs):
         for i in range(k):
             for j in range(k):
-                _window_steps(th2, th3, th4, th5, r, i, j, dphi, steps)
-                big = abs(steps[0])
-                for x in steps[1:]:
-                    big = max(big, abs(x))
-                d3 = steps[0] + steps[1]
-                valid[r, i, j] = (big <= max_step) and abs(steps[0]) <= reach and abs(d3) <= reach
-    return valid
+                d2 = th2[r, j] - th2[r - 1, i]
+                d3 = th3[r, j] - th3[r - 1, i]
+                d4 = _wrap64(th4[r, j] - th4[r - 1, i])
+                d5 = _wrap64(th5[r, j] - th5[r - 1, i])
+                s3, s4, s5, s6 = d3 - d2, d4 - d3, d5 - d4, dphi - d5
+                big = max(max(max(max(abs(d2), abs(s3)), abs(s4)), abs(s5)), abs(s6))
+                valid[r, i, j] = (
+                    big <= max_step and abs(d2) <= reach and abs(d2 + s3) <= reach
+                )
+                edge = 0.0 + _step_cost(d2, soft, wsoft)
+                edge = edge + _step_cost(s3, soft, wsoft)
+                edge = edge + _step_cost(s4, soft, wsoft)
+                edge = edge + _step_cost(s5, soft, wsoft)
+                cost[r, i, j] = edge + _step_cost(s6, soft, wsoft)
+    return valid, cost
 
 
 @numba.njit(cache=True)
@@ -258,29 +281,28 @@ def window_peak(cost, allowed, valid):
 
 
 @numba.njit(cache=True)
-def window_smoothest(th2, th3, th4, th5, valid, keep, penalty, dphi, soft, wsoft):  # fmt: skip
-    """The window's smoothest path: the last rung's totals and the (S, K) back pointers."""
-    rungs, k = th2.shape
+def window_smoothest(edge, valid, keep, penalty):
+    """The window's smoothest path: the last rung's totals and the (S, K) back pointers.
+
+    Args:
+        edge: (S, K, K) edge costs (:func:`window_edges`).
+        valid: (S, K, K) allowed edges.
+        keep: (S, K) the nodes within every cap.
+        penalty: (S, K) node penalties.
+    """
+    rungs, k = keep.shape
     total = np.empty(k)
     new = np.empty(k)
     for j in range(k):
         total[j] = penalty[0, j] if keep[0, j] else np.inf
     back = np.zeros((rungs, k), dtype=np.int64)
-    steps = np.empty(5)
     for r in range(1, rungs):
         for j in range(k):
             least = np.inf
             arg = 0
             first = True
             for i in range(k):
-                cand = np.inf
-                if valid[r, i, j]:
-                    _window_steps(th2, th3, th4, th5, r, i, j, dphi, steps)
-                    edge = 0.0
-                    for x in steps:
-                        excess = max(abs(x) - soft, 0.0)
-                        edge = edge + (x * x + wsoft * (excess * excess))
-                    cand = total[i] + edge
+                cand = total[i] + edge[r, i, j] if valid[r, i, j] else np.inf
                 if first or cand < least:
                     least, arg, first = cand, i, False
             back[r, j] = arg

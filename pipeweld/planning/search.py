@@ -172,10 +172,20 @@ def objective_weights(objective: str, weights: Array) -> tuple[Array, ...]:
 def level_costs(efforts: np.ndarray, levels: tuple[Array, ...]) -> tuple[F32, ...]:
     """Node costs max_j w_j |tau_j| of each level, from (5, ...) efforts, float32."""
     tau = np.abs(efforts)
-    return tuple(
-        np.max(tau * w.astype(np.float32).reshape((5,) + (1,) * (tau.ndim - 1)), axis=0)
-        for w in levels
-    )
+    out: list[F32] = []
+    for i, w in enumerate(levels):
+        same = [k for k in range(i) if np.array_equal(levels[k], w)]
+        if same:  # a level repeated (the torque objective's weighted level is the effort)
+            out.append(out[same[0]])
+            continue
+        w32 = w.astype(np.float32)
+        # The running maximum over the weighted joints only: every term is >= 0, so the
+        # joints of weight 0 (terms 0) do not change it.
+        cost = np.zeros(tau.shape[1:], dtype=np.float32)
+        for j in np.flatnonzero(w32):
+            np.maximum(cost, tau[j] * w32[j], out=cost)
+        out.append(cost)
+    return tuple(out)
 
 
 def build_ladder(cfg: Config, seam: Seam, complete: bool = True) -> Ladder:
@@ -202,12 +212,10 @@ def build_ladder(cfg: Config, seam: Seam, complete: bool = True) -> Ladder:
         model = node_model(cfg, ELBOW_SIGN[name])
         nodes = node_grid(seam, phi, s.grid_count, model, complete=complete)
         flat = nodes.efforts.reshape(5, len(phi), -1)
-        (effort,) = level_costs(flat, (weights,))
+        effort, *costs = level_costs(flat, (weights, *levels))
         feasible = nodes.feasible.reshape(len(phi), -1)
         routes = edge_routes(_theta45(nodes), edges, s, dphi, feasible)
-        grids.append(
-            BranchGrid(ELBOW_SIGN[name], model, nodes, effort, level_costs(flat, levels), routes)
-        )
+        grids.append(BranchGrid(ELBOW_SIGN[name], model, nodes, effort, tuple(costs), routes))
     return Ladder(phi, s, edges, tuple(grids), tuple(winding_candidates(seam)), weights, levels)
 
 

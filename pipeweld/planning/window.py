@@ -94,11 +94,10 @@ def refine_path(
         for a in (win.theta2, win.theta3, win.nodes.theta4, win.nodes.theta5)
     )
     reach = (s.reach + 0.5) * 2.0 * np.pi / s.grid_count
-    valid = window_edges(th2, th3, th4, th5, dphi, s.max_step, reach)
-    keep = _capped(win, phi, levels, allowed, valid, slack)
     wsoft = s.step_weight / dphi**2
-    pen = np.ascontiguousarray(penalty, dtype=float)
-    total, back = window_smoothest(th2, th3, th4, th5, valid, keep, pen, dphi, s.soft_step, wsoft)
+    valid, edge = window_edges(th2, th3, th4, th5, dphi, s.max_step, reach, s.soft_step, wsoft)
+    keep = _capped(win, phi, levels, allowed, valid, slack)
+    total, back = window_smoothest(edge, valid, keep, np.ascontiguousarray(penalty, dtype=float))
     if not np.isfinite(total).any():
         raise InfeasiblePath("fine ladder search: no smooth path", phi=float(phi[-1]))
     idx = np.zeros(rungs, dtype=np.int64)
