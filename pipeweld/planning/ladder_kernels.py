@@ -30,12 +30,21 @@ import numpy as np
 
 _TWO_PI = np.float32(2.0 * np.pi)
 _INV_TWO_PI = np.float32(0.5 / np.pi)
+#: 1.5 * 2^23: adding and subtracting it rounds a float32 of magnitude below 2^22 to the
+#: nearest integer, ties to even, as ``rint`` does (float32 has 23 fraction bits).
+_ROUNDER = np.float32(1.5 * 2.0**23)
+_ROUNDS = np.float32(2.0**22)
 
 
 @numba.njit(cache=True)
-def _wrap32(angle: np.float32) -> np.float32:
+def _wrap32(angle):
     """:func:`pipeweld.geometry.kinematics.wrap_angle_float32` of one float32 angle."""
-    return angle - _TWO_PI * np.float32(np.rint(angle * _INV_TWO_PI))
+    turns = np.float32(angle * _INV_TWO_PI)
+    if abs(turns) < _ROUNDS:  # always on the ladder: the two roundings are rint's
+        turns = np.float32(np.float32(turns + _ROUNDER) - _ROUNDER)
+    else:
+        turns = np.float32(np.rint(turns))
+    return np.float32(angle - np.float32(_TWO_PI * turns))
 
 
 @numba.njit(cache=True)
@@ -111,10 +120,11 @@ def route_table(t4, t5, gather, step3, base_big, dphi, limit, feasible):
         for v in range(nodes):
             if not feasible[r, v]:
                 continue
+            h4, h5 = t4[r, v], t5[r, v]
             for o in range(offsets):
                 u = gather[o, v]
-                d4 = _wrap32(np.float32(t4[r, v] - t4[r - 1, u]))
-                d5 = _wrap32(np.float32(t5[r, v] - t5[r - 1, u]))
+                d4 = _wrap32(np.float32(h4 - t4[r - 1, u]))
+                d5 = _wrap32(np.float32(h5 - t5[r - 1, u]))
                 s4 = abs(np.float32(d4 - step3[o]))
                 s5 = abs(np.float32(d5 - d4))
                 s6 = abs(np.float32(dphi - d5))
@@ -172,10 +182,11 @@ def smoothest_rungs(allowed, penalty, t4, t5, gather, step3, base_cost, base_big
             least = inf
             arg = 0
             first = True
+            h4, h5 = t4[r, v], t5[r, v]
             for o in range(offsets):
                 u = gather[o, v]
-                d4 = _wrap32(np.float32(t4[r, v] - t4[r - 1, u]))
-                d5 = _wrap32(np.float32(t5[r, v] - t5[r - 1, u]))
+                d4 = _wrap32(np.float32(h4 - t4[r - 1, u]))
+                d5 = _wrap32(np.float32(h5 - t5[r - 1, u]))
                 s4 = np.float32(d4 - step3[o])
                 s5 = np.float32(d5 - d4)
                 s6 = np.float32(dphi - d5)

@@ -343,3 +343,16 @@ def test_the_window_search_equals_the_array_code(seed):
     np.testing.assert_array_equal(got.index, expect.index)
     np.testing.assert_array_equal(got.link_angles, expect.link_angles)
     assert got.peaks == expect.peaks and got.total == expect.total
+
+
+def test_the_kernels_float32_wrap_is_wrap_angle_float32():
+    """The rounding by 1.5 * 2^23 is rint's, ties to even (half turns included)."""
+    from pipeweld.planning.ladder_kernels import _wrap32
+
+    rng = np.random.default_rng(9)
+    angles = rng.uniform(-60.0, 60.0, 4000).astype(np.float32)
+    half = (np.arange(-9, 10) + 0.5).astype(np.float32) / np.float32(0.5 / np.pi)
+    big = np.array([3e7, -5e8, 2.0**22 * 2.0 * np.pi], dtype=np.float32)  # the rint branch
+    angles = np.concatenate([angles, half, np.nextafter(half, np.float32(0.0)), big])
+    got = np.array([_wrap32(a) for a in angles], dtype=np.float32)
+    np.testing.assert_array_equal(got, wrap_angle_float32(angles))
