@@ -1,13 +1,14 @@
-"""Benchmark of the weld-path planner (issues 4, 13): this planner against the old one, one run.
+"""Benchmark of the weld-path planner (issues 4, 13, 28): this planner against an old one.
 
 Times ``plan_weld_path`` on the paper's weld (d = 3.0 m) and on an infeasible
-configuration (the refusal), for this checkout and for the planner before issue 13
-(commit ``BASELINE``, the clearance planner: extracted with ``git archive`` into a
-temporary folder and run in a subprocess, in the same run, on the same machine). Prints
+configuration (the refusal), for this checkout and for the planner at commit
+``BASELINE`` (main before issue 28's compiled search; ``--baseline eb9b44c`` is the
+clearance planner before issue 13), extracted with ``git archive`` into a
+temporary folder and run in a subprocess, in the same run, on the same machine. Prints
 the median and best wall times, CPU times, the ratio new / old, the targets (plan
-<= 1.0 s, refusal <= 1.0 s), and the peak |tau2| of both paths (Pinocchio's gravity
-torques of the planned q). The machine may be shared: the load average is printed; CPU
-time is less sensitive to the other processes than wall time.
+<= 0.5 s, issue 28; refusal <= 1.0 s, issue 13), and the peak |tau2| of both paths
+(Pinocchio's gravity torques of the planned q). The machine may be shared: the load
+average is printed; CPU time is less sensitive to the other processes than wall time.
 
 Run: ``.venv/bin/python benchmarks/bench_planner.py [--repeats R] [--baseline COMMIT]``.
 """
@@ -25,9 +26,9 @@ import tarfile
 import tempfile
 from pathlib import Path
 
-#: The planner before issue 13 (main at the start of that work).
-BASELINE = "eb9b44c"
-PLAN_TARGET_S = 1.0  # [s] issue 13: plan_weld_path of the paper's weld, median
+#: The planner before issue 28 (main at the start of that work); eb9b44c: before issue 13.
+BASELINE = "d2540c9"
+PLAN_TARGET_S = 0.5  # [s] issue 28: plan_weld_path of the paper's weld, median (13: 1.0 s)
 REFUSE_TARGET_S = 1.0  # [s] issue 13: an infeasible configuration refused
 #: An infeasible configuration that passes the up-front geometry checks: joints allowed to
 #: turn at most 0.5 rad per rad of seam cannot follow it (only the search can tell).

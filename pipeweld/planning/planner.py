@@ -209,7 +209,7 @@ def _smooth(
     # Penalty continuation: each stage starts from the previous spline, with stiffer hinges.
     stages = ((0, 0.0, 0.0), (15, 100.0, 0.1), (40, 300.0, 0.05), (60, 1000.0, 0.02))
     local = True  # the first refinement moves only the coefficients near the violations
-    for nfev, stiffness, headroom in stages:
+    for stage, (nfev, stiffness, headroom) in enumerate(stages):
         if nfev:
             settings = _refine_settings(cfg, seam, sigma, cand.winding, caps, stiffness, headroom)
             free = None
@@ -224,15 +224,27 @@ def _smooth(
                     free = None
             spline = refine_free_angles(spline, seam, cfg.robot.lengths, settings, nfev, free)
         path = _joint_path(cfg, seam, grid, sigma, spline)
-        check = check_joint_path(cfg, path, cand.winding, fine)
         tau = path.efforts(check_phi, arm, rate)
         heavy = any(
             weighted_peak(tau, w).max() > peak * (1.0 + EFFORT_HEADROOM)
             for w, peak in zip(levels, grid.peaks, strict=True)
         )
+        if stage < len(stages) - 1 and (heavy or _fails_on(cfg, path, cand.winding, fine)):
+            continue  # this stage's path cannot pass: the next stage refines it
+        check = check_joint_path(cfg, path, cand.winding, fine)
         if check.failure is None and not heavy:
             break
     return path, check
+
+
+def _fails_on(cfg: Config, path: JointPath, winding: int, fine: Array) -> bool:
+    """True when the path fails its check on the subset ``fine[::FINE_FACTOR]``.
+
+    Then it fails the check on ``fine`` too (up to rounding): the pointwise checks see a
+    subset of its samples, and a joint's rate over several samples is the mean of its rates
+    between them (so at most their largest). A tenth of the work for a stage that fails.
+    """
+    return check_joint_path(cfg, path, winding, fine[::FINE_FACTOR]).failure is not None
 
 
 # --------------------------------------------------------------------------- planner
