@@ -40,6 +40,7 @@ from pipeweld.geometry.clearance import (
 )
 from pipeweld.geometry.ik import TwoLinkSolution, solve_two_link, unit
 from pipeweld.geometry.seam import Seam, seam_points
+from pipeweld.planning.node_kernels import links45_measures
 from pipeweld.planning.requirements.reach import Reach
 from pipeweld.planning.requirements.requirement import NodeMeasures
 from pipeweld.planning.requirements.requirement_set import NODE_CONSTRAINTS, RequirementSet
@@ -187,12 +188,14 @@ def evaluate_nodes(
 def _outer_links(
     seam: Seam, phi: Array, points: tuple[Array, Array, Array, Array], th4: Array,
     reach: NDArray[np.bool_], sine: Array, prox: Proximal | Array, m: NodeModel,
-    shape: tuple[int, ...],
+    shape: tuple[int, ...], compiled: bool = False,
 ) -> tuple[dict[str, NDArray[np.bool_]], NDArray[np.int8], NDArray[np.float32], Array]:  # fmt: skip
     """Links 4 and 5 at nodes of ``shape``: the passes, winding, efforts and clearance.
 
     ``points``: joint 3, joint 4, joint 6 and the tip (..., 2) [m]; ``prox``: the
-    :class:`Proximal` of links 2 and 3, or a (3, ...) stack of its pipe, floor and winding.
+    :class:`Proximal` of links 2 and 3, or a (3, ...) stack of its pipe, floor and winding;
+    ``compiled``: the nodes are (K,) rows, their pipe distances and winding by
+    :func:`pipeweld.planning.node_kernels.links45_measures`.
     """
     j3, p4, p6, tip = points
     o = m.obstacles
@@ -200,16 +203,19 @@ def _outer_links(
     near = (prox.pipe, prox.floor, prox.winding) if isinstance(prox, Proximal) else tuple(prox)
     p4b = np.broadcast_to(p4, shape + (2,))
     j5 = p4b + m.lengths[2] * unit(th4)
-    pipe45 = np.minimum(
-        pipe_distance(p4b, j5, c, o.pipe_radius), pipe_distance(j5, p6, c, o.pipe_radius)
-    )
+    if compiled:  # (K,) nodes: the same values in one pass
+        pipe45, wind = links45_measures(p4b, j5, p6, c, o.pipe_radius, near[2])
+    else:
+        pipe45 = np.minimum(
+            pipe_distance(p4b, j5, c, o.pipe_radius), pipe_distance(j5, p6, c, o.pipe_radius)
+        )
+        wind = near[2] + subtended_angle(p4b, j5, c) + subtended_angle(j5, p6, c)
     pipe = np.minimum(near[0], pipe45 - o.half_width)
     floor = np.minimum(near[1], j5[..., 1] - o.half_width)
     segs = body_segments((j2, j3, p4, j5, p6, tip), o.torch_span)
     slack = _pair_slack(o, segs, m.column_height, shape)
     measures = NodeMeasures(reach, sine, pipe, floor, slack)
     passes = m.requirements.node_passes(measures)
-    wind = near[2] + subtended_angle(p4b, j5, c) + subtended_angle(j5, p6, c)
     j2_angle = math.atan2(j2[1] - c[1], j2[0] - c[0])
     k = np.rint((wind - (phi - j2_angle)) / (2.0 * np.pi)).astype(np.int8)
     x = [j2[0], j3[..., 0], p4[..., 0], j5[..., 0], p6[..., 0], tip[..., 0]]
@@ -254,7 +260,7 @@ def _outer_links_where_needed(
     j3, p4, p6, tip = (at(v, (2,)) for v in points)
     passes_k, wind_k, efforts_k, clear_k = _outer_links(
         seam, at(phi), (j3, p4, p6, tip), at(sol.theta4_abs), at(sol.valid),
-        at(sol.elbow_sine), near, m, (len(pick),),
+        at(sol.elbow_sine), near, m, (len(pick),), compiled=True,
     )  # fmt: skip
     passes = {}
     for name, mask in passes_k.items():
