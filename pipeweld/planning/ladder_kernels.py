@@ -185,6 +185,8 @@ def smoothest_rungs(allowed, penalty, t4, t5, gather, step3, base_cost, base_big
             h4, h5 = t4[r, v], t5[r, v]
             for o in range(offsets):
                 u = gather[o, v]
+                if not cost[u] < inf:
+                    continue  # the candidate is +inf whatever the edge costs: arg stays first
                 d4 = _wrap32(np.float32(h4 - t4[r - 1, u]))
                 d5 = _wrap32(np.float32(h5 - t5[r - 1, u]))
                 s4 = np.float32(d4 - step3[o])
