@@ -251,9 +251,8 @@ def _outer_links_where_needed(
         v = np.asarray(v)
         lead = (1,) * (len(shape) + len(tail) - v.ndim) + v.shape[: v.ndim - len(tail)]
         if lead not in flat:  # the picked nodes' flat index into v's own (non-broadcast) axes
-            flat[lead] = np.ravel_multi_index(
-                tuple(a if n > 1 else 0 for a, n in zip(axes, lead, strict=True)), lead
-            )
+            index = tuple(a if n > 1 else np.zeros_like(a) for a, n in zip(axes, lead, strict=True))
+            flat[lead] = np.ravel_multi_index(index, lead)
         return np.take(v.reshape((-1,) + tail), flat[lead], axis=0)  # (a row gather: fast)
 
     near = np.stack([at(prox.pipe), at(prox.floor), at(prox.winding)])

@@ -69,8 +69,9 @@ def test_nodes_evaluated_where_needed_are_the_complete_nodes(overrides, sigma):
     seam = seam_from_config(cfg)
     phi = seam_angles(seam, math.radians(20.0))
     model = node_model(cfg, sigma)
-    full = node_grid(seam, phi, 36, model, block=7)
-    part = node_grid(seam, phi, 36, model, block=7, complete=False)
+    block = len(phi) - 1  # a last block of one rung: every axis of the rung's arrays is 1
+    full = node_grid(seam, phi, 36, model, block=block)
+    part = node_grid(seam, phi, 36, model, block=block, complete=False)
     ok = full.feasible
     assert 0.05 < ok.mean() < 0.95
     np.testing.assert_array_equal(part.feasible, ok)
