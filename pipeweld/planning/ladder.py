@@ -30,7 +30,6 @@ from numpy.typing import NDArray
 
 from pipeweld.exceptions import InfeasiblePath
 from pipeweld.geometry.kinematics import wrap_angle
-from pipeweld.planning.ladder_kernels import bottleneck_values, route_table, smoothest_rungs
 
 Array = NDArray[np.float64]
 F32 = NDArray[np.float32]
@@ -142,6 +141,9 @@ def bottleneck(
     Returns:
         The bottleneck value per leading index, and the first rung where all paths died.
     """
+    # Here, not at the top: numba 0.3-0.5 s more on `pipeweld --help`.
+    from pipeweld.planning.ladder_kernels import bottleneck_values
+
     rungs, nodes = cost.shape[-2:]
     flat = np.ascontiguousarray(cost).reshape((-1, rungs, nodes))
     table = np.broadcast_to(gather, (rungs,) + gather.shape) if routes is None else routes
@@ -185,6 +187,9 @@ def edge_routes(
     it ends on a node that is not ``feasible`` (S, N); index N is a sentinel node of cost
     +inf (:func:`bottleneck`). Only the edges into feasible nodes are computed.
     """
+    # Here, not at the top: numba 0.3-0.5 s more on `pipeweld --help`.
+    from pipeweld.planning.ladder_kernels import route_table
+
     return route_table(
         theta45[0], theta45[1], e.gather, e.step3.ravel(), e.base_big.ravel(), np.float32(dphi),
         np.float32(s.max_step), feasible,
@@ -201,6 +206,9 @@ def smoothest_path(
         InfeasiblePath: when no path through the allowed nodes exists.
     """
     dphi = float(phi[1] - phi[0])
+    # Here, not at the top: numba 0.3-0.5 s more on `pipeweld --help`.
+    from pipeweld.planning.ladder_kernels import smoothest_rungs
+
     rungs, nn = allowed.shape
     cost, back, dead = smoothest_rungs(
         allowed, penalty, theta45[0], theta45[1], e.gather, e.step3.ravel(), e.base_cost.ravel(),

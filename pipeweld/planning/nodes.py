@@ -40,7 +40,6 @@ from pipeweld.geometry.clearance import (
 )
 from pipeweld.geometry.ik import TwoLinkSolution, solve_two_link, unit
 from pipeweld.geometry.seam import Seam, seam_points
-from pipeweld.planning.node_kernels import links45_measures
 from pipeweld.planning.requirements.reach import Reach
 from pipeweld.planning.requirements.requirement import NodeMeasures
 from pipeweld.planning.requirements.requirement_set import NODE_CONSTRAINTS, RequirementSet
@@ -204,6 +203,9 @@ def _outer_links(
     p4b = np.broadcast_to(p4, shape + (2,))
     j5 = p4b + m.lengths[2] * unit(th4)
     if compiled:  # (K,) nodes: the same values in one pass
+        # Here, not at the top: numba 0.3-0.5 s more on `pipeweld --help`.
+        from pipeweld.planning.node_kernels import links45_measures
+
         pipe45, wind = links45_measures(p4b, j5, p6, c, o.pipe_radius, near[2])
     else:
         pipe45 = np.minimum(

@@ -100,7 +100,9 @@ class WeldPath:
         feasible: True (an infeasible path raises instead).
         joint_path: the smooth joint path q(phi).
         ladder: the coarse ladder the search used (for the torque bounds); None for a path
-            that did not come from this search.
+            that did not come from this search. Its nodes are evaluated where they may be
+            feasible (``build_ladder(..., complete=False)``): the feasible nodes, their
+            efforts and winding are exact; elsewhere only reach and the singularity are.
     """
 
     phi: Array

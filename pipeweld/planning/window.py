@@ -18,7 +18,6 @@ from numpy.typing import NDArray
 from pipeweld.exceptions import InfeasiblePath
 from pipeweld.geometry.seam import Seam
 from pipeweld.planning.ladder import LadderPath, LadderSettings, unwrap_path
-from pipeweld.planning.ladder_kernels import window_edges, window_peak, window_smoothest
 from pipeweld.planning.nodes import NodeModel, Nodes, evaluate_nodes, proximal_links
 
 Array = NDArray[np.float64]
@@ -59,6 +58,9 @@ def _capped(
     valid: NDArray[np.bool_], slack: float,
 ) -> NDArray[np.bool_]:  # fmt: skip
     """The window's nodes within each level's bottleneck cap, level by level."""
+    # Here, not at the top: numba 0.3-0.5 s more on `pipeweld --help`.
+    from pipeweld.planning.ladder_kernels import window_peak
+
     for cost in levels:
         peak = float(window_peak(np.ascontiguousarray(cost, dtype=float), allowed, valid))
         if not np.isfinite(peak):
@@ -87,6 +89,9 @@ def refine_path(
     Raises:
         InfeasiblePath: when the window holds no path (not when the coarse path is valid).
     """
+    # Here, not at the top: numba 0.3-0.5 s more on `pipeweld --help`.
+    from pipeweld.planning.ladder_kernels import window_edges, window_smoothest
+
     rungs, k = allowed.shape
     dphi = float(phi[1] - phi[0])
     th2, th3, th4, th5 = (

@@ -356,3 +356,13 @@ def test_the_kernels_float32_wrap_is_wrap_angle_float32():
     angles = np.concatenate([angles, half, np.nextafter(half, np.float32(0.0)), big])
     got = np.array([_wrap32(a) for a in angles], dtype=np.float32)
     np.testing.assert_array_equal(got, wrap_angle_float32(angles))
+
+
+def test_importing_the_planner_loads_no_numba():
+    """The kernels load numba when the search first runs, not at import (start-up time)."""
+    import subprocess
+    import sys
+
+    code = "import sys, pipeweld.planning.planner; print('numba' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
