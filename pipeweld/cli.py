@@ -58,7 +58,7 @@ class _Parser(argparse.ArgumentParser):
 
 
 #: The commands that run a configuration's ``procedure:`` section (the others refuse it).
-PROCEDURE_COMMANDS = ("procedure", "weld")
+PROCEDURE_COMMANDS = ("cycle", "procedure", "weld")
 
 
 # --------------------------------------------------------------------------- common arguments
@@ -227,8 +227,12 @@ def _add_cycle(sub: argparse._SubParsersAction) -> None:
         "obstacles with the planner's margins, simulate it, and write trajectory.csv (with "
         "a phase column), summary.json, report.md, plots/phase_timeline.png, "
         "animation.html and ros/ (ROS 2 bag, JointTrajectory YAML, controller CSV of the "
-        "whole cycle). Exit status 0 when feasible, 1 when a phase collides (naming the "
-        "phase and the place) or the cycle is not feasible, 2 on bad input.",
+        "whole cycle). With a procedure: section, every arc of every pass is welded in "
+        "turn: touch down, weld at its sector speeds, lift off, unwind, a TOPP-RA transfer "
+        "to the next arc's lifted start and procedure.interpass_wait between passes; "
+        "trajectory.csv gains integer pass and sector columns (0 off the arcs). Exit "
+        "status 0 when feasible, 1 when a phase collides (naming the phase and the place) "
+        "or the cycle is not feasible, 2 on bad input.",
     )
     _add_config_args(p)
     p.add_argument("-o", "--output", default=None, metavar="DIR",

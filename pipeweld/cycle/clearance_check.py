@@ -7,14 +7,16 @@ with the planner's clearance model (:func:`pipeweld.geometry.clearance.chain_cle
 against every cycle check of the weld's requirements
 (:meth:`pipeweld.planning.requirements.requirement_set.RequirementSet.cycle_checks`):
 links 2..5 to the pipe, the floor, the plinth column, the in-plane pairs; as the weld
-keeps them, the torch and link 6 at least ``weld.standoff`` from the pipe; the joint
-ranges. The first failing sample raises :class:`pipeweld.exceptions.CycleCollision`
-naming the phase, the time and the place.
+keeps them, the torch and link 6 no closer to the pipe than on the phase's seam (the
+electrode at ``weld.standoff``, or at a pass's own radius: :attr:`Phase.seam_radius
+<pipeweld.cycle.plan.Phase.seam_radius>`); the joint ranges. The first failing sample
+raises :class:`pipeweld.exceptions.CycleCollision` naming the phase (its key: a
+procedure's with its arc), the time and the place.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -26,8 +28,8 @@ from pipeweld.geometry.clearance import chain_clearance
 from pipeweld.geometry.kinematics import forward_kinematics
 from pipeweld.outputs.json_value import JsonObject
 from pipeweld.planning.requirements.requirement import CycleSample
-from pipeweld.planning.requirements.requirement_set import requirement_set
-from pipeweld.planning.requirements.torch_clearance import torch_pipe_clearance
+from pipeweld.planning.requirements.requirement_set import RequirementSet, requirement_set
+from pipeweld.planning.requirements.torch_clearance import TorchClearance, torch_pipe_clearance
 
 Array = NDArray[np.float64]
 
@@ -69,11 +71,21 @@ def check_times(phase: Phase, cfg: Config) -> Array:
     return np.interp(np.linspace(0.0, travel[-1], 2 * count), travel, t)
 
 
+def phase_requirements(phase: Phase, cfg: Config) -> RequirementSet:
+    """The requirements of ``cfg``, the torch's on the phase's own seam radius if it has one."""
+    reqs = requirement_set(cfg)
+    if phase.seam_radius is None:
+        return reqs
+    torch = TorchClearance.from_config(cfg, phase.seam_radius - cfg.pipe.radius)
+    return replace(reqs, requirements=tuple(torch if isinstance(r, TorchClearance) else r
+                                            for r in reqs.requirements))
+
+
 def check_phase(phase: Phase, cfg: Config) -> PhaseClearance:
     """Check one phase densely; raise CycleCollision at the first failing sample."""
     t = check_times(phase, cfg)
     q = phase.motion.states(t).q
-    reqs = requirement_set(cfg)
+    reqs = phase_requirements(phase, cfg)
     model = reqs.obstacles
     pts = forward_kinematics(q, cfg.robot.lengths).joint_positions_in_world
     clear = chain_clearance(pts, model, q[:, 0])
@@ -84,9 +96,9 @@ def check_phase(phase: Phase, cfg: Config) -> PhaseClearance:
             i = int(np.argmax(bad))
             place = "q = [" + ", ".join(f"{v:.4g}" for v in q[i]) + "], tip at x, z = " \
                 f"{pts[i, 5, 0]:.4g}, {pts[i, 5, 1]:.4g} m"
-            raise CycleCollision(phase.name, check.reason, float(t[i]), place,
+            raise CycleCollision(phase.key, check.reason, float(t[i]), place,
                                  float(check.value[i]), check.valid)
-    return PhaseClearance(name=phase.name, samples=int(t.size), pipe=float(clear.pipe_min.min()),
+    return PhaseClearance(name=phase.key, samples=int(t.size), pipe=float(clear.pipe_min.min()),
                           floor=float(clear.floor_min.min()),
                           plinth=float(clear.plinth_min.min()),
                           pair_slack=float(clear.pair_slack_min.min()), torch=float(torch.min()))

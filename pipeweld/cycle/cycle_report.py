@@ -10,9 +10,11 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, TypedDict
 
 import numpy as np
+from numpy.typing import NDArray
 
 from pipeweld.config.job_config import Config
 from pipeweld.cycle.clearance_check import PhaseClearance
+from pipeweld.cycle.multipass import TRANSFER
 from pipeweld.cycle.plan import TOPPRA_PHASES, CyclePlan
 from pipeweld.cycle.samples import CycleSamples
 from pipeweld.cycle.verification import STANDOFF_TOLERANCE, CycleVerification
@@ -81,20 +83,38 @@ class _CycleSummaryFirst(TypedDict):
 class CycleSummary(_CycleSummaryFirst, total=False):
     """The cycle's summary.json (SI units).
 
-    ``cycle_time`` and ``weld_time`` [s], each phase by name in cycle order, the samples,
-    the moves' limits, the peak efforts over the cycle, the mounted actuators, the 3-D
-    check, the motor sizing, the verification (None when off), the verdict, the stage
-    timings [s] and, added by the job, the provenance.
+    ``cycle_time`` and ``weld_time`` [s] (a procedure's: the arc-on time of all its
+    arcs), each phase by its key in cycle order (its name; a procedure's prefixed by its
+    arc, ``pass 1 root half A: weld``), the samples, the moves' limits, the peak efforts
+    over the cycle, the mounted actuators, the 3-D check, the motor sizing, the
+    verification (None when off), the verdict, the stage timings [s] and, added by the
+    job, the provenance. A procedure's cycle adds ``time_split`` (arc_on, interpass,
+    moves, dwells [s], :func:`pipeweld.cycle.multipass.time_split`) and ``pass_times``
+    (arc-on time of each pass by its number [s]).
     """
 
     provenance: Provenance
+    time_split: dict[str, float]
+    pass_times: dict[str, float]
 
 
-def trajectory_csv(plan: CyclePlan, samples: CycleSamples) -> str:
-    """trajectory.csv: ``t, phase, q1..q6, dq1..dq6, ddq1..ddq6, tau1..tau6`` (SI)."""
-    columns = [samples.t, *samples.q.T, *samples.dq.T, *samples.ddq.T,
-               *samples.dynamics.effort.T]
-    lines = csv_text(CYCLE_COLUMNS, columns, "trajectory.csv").splitlines()
+def trajectory_csv(plan: CyclePlan, samples: CycleSamples,
+                   passes: tuple[NDArray[np.int64], NDArray[np.int64]] | None = None) -> str:
+    """trajectory.csv: ``t, phase, q1..q6, dq1..dq6, ddq1..ddq6, tau1..tau6`` (SI).
+
+    Args:
+        plan: the cycle.
+        samples: its samples.
+        passes: a procedure's integer ``pass`` and ``sector`` of each sample (0 outside
+            the weld phases), appended as the last two columns; None: no such columns.
+    """
+    header: tuple[str, ...] = CYCLE_COLUMNS
+    columns: list[np.ndarray] = [samples.t, *samples.q.T, *samples.dq.T, *samples.ddq.T,
+                                 *samples.dynamics.effort.T]
+    if passes is not None:
+        header = (*header, "pass", "sector")
+        columns += list(passes)
+    lines = csv_text(header, columns, "trajectory.csv").splitlines()
     names = [plan.names[k] for k in samples.phase]
     out = ["t,phase," + lines[0].split(",", 1)[1]]
     out += [f"{t},{name},{rest}" for (t, rest), name in
@@ -120,9 +140,9 @@ def cycle_summary(
             # only its end sampled, the join, which is the next phase's first sample: its
             # peaks are the state there (the phase moves the arm by nothing in between).
             at = np.flatnonzero(samples.t >= phase.start)[:1]
-        phases[phase.name] = {
+        phases[phase.key] = {
             "start": phase.start, "duration": float(phase.motion.duration),
-            "timing": "TOPP-RA" if phase.name in TOPPRA_PHASES else (
+            "timing": "TOPP-RA" if phase.name in (*TOPPRA_PHASES, TRANSFER) else (
                 "weld time law" if phase.name == "weld" else (
                     "quintic" if phase.name in ("touchdown", "liftoff") else "dwell")),
             "peak_velocity": _peaks(samples.dq[at]),
@@ -133,7 +153,7 @@ def cycle_summary(
     feasible = bool(coal.ok and motors.all_fit and (verification is None or verification.on_seam))
     return {
         "config": cfg.name, "cycle_time": plan.duration,
-        "weld_time": float(plan.phase("weld").motion.duration),
+        "weld_time": sum(float(p.motion.duration) for p in plan.phases if p.name == "weld"),
         "phases": phases, "samples": int(samples.t.size),
         "limits": {"velocity": list(cfg.cycle.velocity_limits),
                    "acceleration": list(cfg.cycle.acceleration_limits),
@@ -144,6 +164,22 @@ def cycle_summary(
         "verification": None if verification is None else verification.to_dict(),
         "feasible": feasible, "timings": timings,
     }
+
+
+def split_lines(summary: CycleSummary) -> list[str]:
+    """report.md's split of a procedure's cycle time: arc-on, interpass, moves, dwells."""
+    split, passes = summary["time_split"], summary["pass_times"]
+    lines = ["## Cycle time split", "",
+             "| part | time [s] | share |", "|---|---|---|"]
+    total = summary["cycle_time"]
+    names = {"arc_on": "passes (arc on)", "interpass": "interpass waits",
+             "moves": "moves (approach, touch-downs, lift-offs, unwinds, transfers, to park)",
+             "dwells": "dwells (park, gas pre- and post-flow)"}
+    lines += [f"| {names[k]} | {v:.2f} | {100.0 * v / total:.1f} % |" for k, v in split.items()]
+    lines += [f"| **cycle** | **{total:.2f}** | 100 % |", "",
+              "| pass | arc-on time [s] |", "|---|---|"]
+    lines += [f"| {k} | {v:.2f} |" for k, v in passes.items()]
+    return lines
 
 
 def _row(values: list[float], digits: int = 3) -> str:
@@ -166,6 +202,8 @@ def cycle_report(summary: CycleSummary, files: list[str], motors: MotorSizing,
         c = p["clearance"]
         lines.append(f"| {name} | {p['start']:.3f} | {p['duration']:.3f} | {p['timing']} | "
                      f"{c['pipe']:.4g} | {c['torch']:.4g} |")
+    if "time_split" in s:
+        lines += ["", *split_lines(s)]
     lines += ["", "## Peak efforts by phase (inverse dynamics, q1 [N], q2..q6 [N m])", "",
               "| phase | q1 | q2 | q3 | q4 | q5 | q6 |", "|---|---|---|---|---|---|---|"]
     lines += [f"| {n} | {_row(p['peak_effort'])} |" for n, p in s["phases"].items()]

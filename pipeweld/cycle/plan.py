@@ -33,7 +33,7 @@ from pipeweld.cycle.moves import RADIAL_KNOTS, Dwell, radial_move
 from pipeweld.exceptions import ConfigError
 from pipeweld.export.controller_samples import TimedMotion, WeldMotion
 from pipeweld.motion.repositioning import JointLimits, time_optimal_move
-from pipeweld.motion.time_law import TimeLaw
+from pipeweld.motion.time_law import SeamTimeLaw, TimeLaw
 from pipeweld.motion.trajectory import JointPathLike
 from pipeweld.robot.model import RobotModel
 
@@ -53,11 +53,31 @@ UNWIND_SPACING = math.radians(0.5)
 
 @dataclass(frozen=True)
 class Phase:
-    """One phase: its name, its start in the cycle [s] and its motion (time from its start)."""
+    """One phase: its name, its start in the cycle [s] and its motion (time from its start).
+
+    Attributes:
+        name: the phase's kind (:data:`PHASES`, or a procedure's ``transfer`` and
+            ``interpass``).
+        start: its start in the cycle [s].
+        motion: its motion, time from its start.
+        label: the arc it belongs to (``pass 1 root half A``), "" for the single weld's
+            phases and a procedure's park, approach and to_park.
+        arc: index of that arc in the procedure's arcs (None: no arc).
+        seam_radius: the electrode radius of the seam(s) the phase starts or ends on, the
+            smaller of two [m] (None: the configured seam's, ``cfg.seam_radius``).
+    """
 
     name: str
     start: float
     motion: TimedMotion
+    label: str = ""
+    arc: int | None = None
+    seam_radius: float | None = None
+
+    @property
+    def key(self) -> str:
+        """The phase's name, prefixed by its arc's label in a procedure (unique in a cycle)."""
+        return f"{self.label}: {self.name}" if self.label else self.name
 
     @property
     def end(self) -> float:
@@ -83,12 +103,12 @@ class CyclePlan:
     Attributes:
         phases: the phases in order, each starting where the previous ends.
         weld_path: the planner's joint path (the weld phase's).
-        time_law: the weld's time law.
+        time_law: the weld's time law (a procedure's: its first arc's path and law).
     """
 
     phases: tuple[Phase, ...]
     weld_path: JointPathLike
-    time_law: TimeLaw
+    time_law: SeamTimeLaw
 
     @property
     def duration(self) -> float:
@@ -162,8 +182,13 @@ def check_cycle_config(cfg: Config) -> None:
                 raise ConfigError(f"cycle.{name}[{k}]", value, f"at most the URDF's {top:.6g}")
 
 
-def _lifted(cfg: Config, joint_path: JointPathLike, phi: Array, lift: ArrayLike,
-            field: str = "cycle.lift") -> Array:
+def lifted_on_path(cfg: Config, joint_path: JointPathLike, phi: Array, lift: ArrayLike,
+                   field: str = "cycle.lift") -> Array:
+    """Poses of ``joint_path`` at seam angles ``phi`` with the tip ``lift`` [m] off its seam.
+
+    (:func:`pipeweld.cycle.lifted.lifted_poses` started at the path's own poses; one
+    angle with several lifts repeats it.)
+    """
     seam = joint_path.seam  # type: ignore[attr-defined]
     q = np.asarray(joint_path.evaluate(phi).q, dtype=float)
     if q.shape[0] != np.size(lift):
@@ -171,6 +196,56 @@ def _lifted(cfg: Config, joint_path: JointPathLike, phi: Array, lift: ArrayLike,
         phi = np.repeat(phi, np.size(lift))
     return lifted_poses(q, phi, lift, seam.centre_in_world, seam.radius, cfg.robot.lengths,
                         field)
+
+
+def approach_poses(cfg: Config, joint_path: JointPathLike) -> Array:
+    """The approach's waypoints, from the park pose to the torch ``cycle.lift`` off the start.
+
+    Along the seam normal from ``cycle.park_lift`` down to ``cycle.lift`` from the default
+    park (``cycle.park: []``); a straight joint line from a given park pose.
+    """
+    c = cfg.cycle
+    phi0 = float(joint_path.phi_start)
+    if c.park:  # a given pose: a straight joint line to the lifted start
+        lifts = np.linspace(0.0, c.lift, RADIAL_KNOTS)
+        down = lifted_on_path(cfg, joint_path, np.array([phi0]), lifts)
+        return np.array([np.asarray(c.park, dtype=float), down[-1]])
+    # the torch along the seam normal from park_lift down to lift
+    return lifted_on_path(cfg, joint_path, np.array([phi0]),
+                   np.linspace(c.park_lift, c.lift, RADIAL_KNOTS), "cycle.park_lift")
+
+
+def arc_motions(
+    cfg: Config, joint_path: JointPathLike, weld: TimedMotion, limits: JointLimits,
+    model: pin.Model | RobotModel,
+) -> list[tuple[str, TimedMotion]]:
+    """One arc's phases: touchdown, pre_flow, weld, post_flow, liftoff and unwind.
+
+    Args:
+        cfg: the configuration (``cycle`` section, link lengths).
+        joint_path: the arc's joint path (with its ``seam``).
+        weld: the arc's weld motion (its path at its time law).
+        limits: the TOPP-RA limits of the unwind.
+        model: the robot's Pinocchio model.
+    """
+    c = cfg.cycle
+    phi0, phi1 = float(joint_path.phi_start), float(joint_path.phi_end)
+    lifts = np.linspace(0.0, c.lift, RADIAL_KNOTS)
+    down = lifted_on_path(cfg, joint_path, np.array([phi0]), lifts)
+    up = lifted_on_path(cfg, joint_path, np.array([phi1]), lifts)
+    count = max(int(math.ceil(abs(phi1 - phi0) / UNWIND_SPACING)) + 1, 2)
+    back = np.linspace(phi1, phi0, count)
+    unwind_poses = lifted_on_path(cfg, joint_path, back, np.full(count, c.lift))
+    weld_start = np.asarray(joint_path.evaluate(np.array([phi0])).q, dtype=float)[0]
+    weld_end = np.asarray(joint_path.evaluate(np.array([phi1])).q, dtype=float)[0]
+    return [
+        ("touchdown", radial_move(down, c.lift, True, c.touch_speed)),
+        ("pre_flow", Dwell(weld_start, c.pre_flow)),
+        ("weld", weld),
+        ("post_flow", Dwell(weld_end, c.post_flow)),
+        ("liftoff", radial_move(up, c.lift, False, c.touch_speed)),
+        ("unwind", time_optimal_move(unwind_poses, limits, model, ramp=c.ramp_time)),
+    ]
 
 
 def plan_cycle(
@@ -191,30 +266,11 @@ def plan_cycle(
     check_cycle_config(cfg)
     c = cfg.cycle
     limits = cycle_limits(cfg)
-    phi0, phi1 = float(joint_path.phi_start), float(joint_path.phi_end)
-    lifts = np.linspace(0.0, c.lift, RADIAL_KNOTS)
-    down = _lifted(cfg, joint_path, np.array([phi0]), lifts)
-    up = _lifted(cfg, joint_path, np.array([phi1]), lifts)
-    count = max(int(math.ceil(abs(phi1 - phi0) / UNWIND_SPACING)) + 1, 2)
-    back = np.linspace(phi1, phi0, count)
-    unwind_poses = _lifted(cfg, joint_path, back, np.full(count, c.lift))
-    if c.park:  # a given pose: a straight joint line to the lifted start
-        approach = np.array([np.asarray(c.park, dtype=float), down[-1]])
-    else:  # the torch along the seam normal from park_lift down to lift
-        approach = _lifted(cfg, joint_path, np.array([phi0]),
-                           np.linspace(c.park_lift, c.lift, RADIAL_KNOTS), "cycle.park_lift")
-    park = approach[0]
-    weld_start = np.asarray(joint_path.evaluate(np.array([phi0])).q, dtype=float)[0]
-    weld_end = np.asarray(joint_path.evaluate(np.array([phi1])).q, dtype=float)[0]
+    approach = approach_poses(cfg, joint_path)
     motions: list[tuple[str, TimedMotion]] = [
-        ("park", Dwell(park, c.park_dwell)),
+        ("park", Dwell(approach[0], c.park_dwell)),
         ("approach", time_optimal_move(approach, limits, model, ramp=c.ramp_time)),
-        ("touchdown", radial_move(down, c.lift, True, c.touch_speed)),
-        ("pre_flow", Dwell(weld_start, c.pre_flow)),
-        ("weld", WeldMotion(joint_path, law)),
-        ("post_flow", Dwell(weld_end, c.post_flow)),
-        ("liftoff", radial_move(up, c.lift, False, c.touch_speed)),
-        ("unwind", time_optimal_move(unwind_poses, limits, model, ramp=c.ramp_time)),
+        *arc_motions(cfg, joint_path, WeldMotion(joint_path, law), limits, model),
         ("to_park", time_optimal_move(approach[::-1], limits, model, ramp=c.ramp_time)),
     ]
     phases, start = [], 0.0
@@ -224,5 +280,3 @@ def plan_cycle(
         phases.append(Phase(name=name, start=start, motion=motion))
         start += float(motion.duration)
     return CyclePlan(phases=tuple(phases), weld_path=joint_path, time_law=law)
-
-

@@ -3,7 +3,8 @@
 One run over the whole cycle, the desired state each phase's analytic motion
 (:meth:`pipeweld.cycle.plan.CyclePlan.states`). In the weld phase the simulated tip is
 measured against the seam circle (:func:`pipeweld.simulation.seam_errors.seam_errors`:
-the standoff error, which must stay within 0.1 mm); in every phase the joint and tip
+the standoff error, which must stay within 0.1 mm; a procedure's arcs each against its
+own pass radius); in every phase the joint and tip
 tracking errors and the simulated arm's clearances (the planner's model) are reported.
 """
 
@@ -61,8 +62,9 @@ class CycleVerification:
         completed: the run reached the cycle's end.
         law: the torque law.
         dt: the RK4 step [s].
-        weld_standoff_error: largest |standoff error| in the weld phase [m].
-        phases: the errors of each simulated phase, by phase name, in cycle order.
+        weld_standoff_error: largest |standoff error| in the weld phase(s) [m].
+        phases: the errors of each simulated phase, by its key (its name; in a procedure
+            with its arc's label), in cycle order.
     """
 
     completed: bool
@@ -91,23 +93,30 @@ def verify_cycle(cfg: Config, model: pin.Model | RobotModel, plan: CyclePlan) ->
                    gains=ControlGains(v.natural_frequency, v.damping_ratio),
                    torque_limit=v.torque_limit, force_limit=v.force_limit,
                    noise_std=v.noise_std, noise_rate_std=v.noise_rate_std, seed=v.seed)
-    errors = seam_errors(sim, SeamCircle.from_config(cfg), cfg.robot.lengths)
+    circle = SeamCircle.from_config(cfg)
+    errors = seam_errors(sim, circle, cfg.robot.lengths)
     index = plan.phase_index(sim.t)
     pts = forward_kinematics(sim.q, cfg.robot.lengths).joint_positions_in_world
     pipe = chain_clearance(pts, requirement_set(cfg).obstacles, sim.q[:, 0]).pipe_min
     joint_error = np.abs(sim.joint_error)
     phases: dict[str, PhaseErrors] = {}
     weld_error = 0.0
-    for k, name in enumerate(plan.names):
+    # the standoff errors by seam radius (None: the configured seam's)
+    standoff: dict[float | None, np.ndarray] = {None: errors.standoff_error}
+    for k, phase in enumerate(plan.phases):
         at = index == k
         if not at.any():
             continue
-        phases[name] = PhaseErrors(
+        phases[phase.key] = PhaseErrors(
             joint_error=tuple(joint_error[at].max(axis=0).tolist()),
             tip_tracking_error=float(errors.tracking_error[at].max()),
             min_pipe_clearance=float(pipe[at].min()),
         )
-        if name == "weld":
-            weld_error = float(np.abs(errors.standoff_error[at]).max())
+        if phase.name == "weld":
+            r = phase.seam_radius
+            if r is not None and r not in standoff:
+                arc = SeamCircle(centre_in_world=circle.centre_in_world, radius=r)
+                standoff[r] = seam_errors(sim, arc, cfg.robot.lengths).standoff_error
+            weld_error = max(weld_error, float(np.abs(standoff[r][at]).max()))
     return CycleVerification(completed=bool(sim.completed), law=sim.law, dt=sim.dt,
                              weld_standoff_error=weld_error, phases=phases)

@@ -1,6 +1,7 @@
 """Torch clearance: the torch body ``planner.torch_margin`` from the pipe and its plane's links.
 
-On the seam the electrode is at ``weld.standoff`` from the pipe and the nozzle
+On the seam the electrode is at ``weld.standoff`` from the pipe (a pass of a procedure:
+its own radius less the pipe's, below the surface in the groove) and the nozzle
 ``torch.stickout`` behind it; away from the seam (the cycle's moves) link 6, the torch
 and the electrode keep at least that (:func:`torch_pipe_clearance` against
 :attr:`TorchClearance.seam_clearance`, to :attr:`TorchClearance.tolerance`). The torch's
@@ -62,10 +63,18 @@ class TorchClearance(Requirement):
     seam_clearance: float
 
     @classmethod
-    def from_config(cls, cfg: Config) -> TorchClearance:
-        """The margin and the weld pose's own clearance: the electrode at the standoff."""
-        w, t = cfg.weld, cfg.torch
-        return cls(cfg.planner.torch_margin, min(w.standoff, w.standoff + t.stickout - t.radius))
+    def from_config(cls, cfg: Config, standoff: float | None = None) -> TorchClearance:
+        """The margin and the weld pose's own clearance: the electrode at the standoff.
+
+        Args:
+            cfg: the configuration.
+            standoff: the electrode tip's distance from the pipe surface on the seam [m]
+                (a pass's: its radius less the pipe's, negative inside the groove); None:
+                ``weld.standoff``.
+        """
+        t = cfg.torch
+        s = cfg.weld.standoff if standoff is None else standoff
+        return cls(cfg.planner.torch_margin, min(s, s + t.stickout - t.radius))
 
     def pair_margin(self, a: str, b: str) -> tuple[float, str] | None:
         """The torch's margin to the pipe and to the arm bodies in its plane."""
