@@ -1,0 +1,199 @@
+"""The multi-pass cycle (pipeweld.cycle.multipass): phase order, C² joins by finite
+differences, the time split against the phases and the procedure, the welds on their
+own pass radius by forward kinematics, the transfers' clearances and the pass/sector
+columns against the arcs' own sector ranges.
+
+A reduced procedure keeps it fast: the example's root and cap, each one way (ccw) round
+from 3 o'clock in two sectors (two arcs, about 15 s of planning, once per module).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from pipeweld.config.job_config import config_from_dict
+from pipeweld.cycle.clearance_check import check_cycle, check_phase
+from pipeweld.cycle.cycle_report import trajectory_csv
+from pipeweld.cycle.multipass import (
+    DWELL_PHASES,
+    MOVE_PHASES,
+    pass_sector_columns,
+    pass_time,
+    plan_procedure_cycle,
+    sample_phi,
+    time_split,
+)
+from pipeweld.cycle.plan import PHASES, Phase, cycle_limits
+from pipeweld.cycle.samples import sample_cycle
+from pipeweld.exceptions import CycleCollision
+from pipeweld.geometry.clearance import chain_clearance
+from pipeweld.geometry.kinematics import forward_kinematics, tip_pose
+from pipeweld.motion.repositioning import time_optimal_move
+from pipeweld.planning.requirements.requirement_set import requirement_set
+from pipeweld.procedure.arc_plans import plan_arcs
+from pipeweld.robot.model import load_model
+from tests.procedure_support import example_data
+
+ARC_PHASES = ("touchdown", "pre_flow", "weld", "post_flow", "liftoff", "unwind")
+
+
+def _one_way(p: dict, start: float) -> dict:
+    p = dict(p, direction="ccw", start_clock=start)
+    p.pop("tie_in", None)
+    half = (start + 6.0) % 12.0
+    s = p["sectors"]
+    p["sectors"] = [dict(s[0], from_clock=start, to_clock=half),
+                    dict(s[1], from_clock=half, to_clock=start)]
+    return p
+
+
+@pytest.fixture(scope="module")
+def reduced():
+    data = example_data()
+    passes = data["procedure"]["passes"]
+    data["procedure"]["passes"] = [_one_way(passes[0], 3.0), _one_way(passes[4], 3.0)]
+    cfg = config_from_dict(data, name="reduced")
+    plans = plan_arcs(cfg)
+    robot = load_model(cfg)
+    return cfg, plans, robot, plan_procedure_cycle(cfg, plans, robot.model)
+
+
+def test_the_phases_run_arc_by_arc_with_the_wait_between_passes(reduced):
+    cfg, plans, _, cycle = reduced
+    want = ["park", "approach"]
+    for k, p in enumerate(plans):
+        if k and p.arc.pass_index != plans[k - 1].arc.pass_index:
+            want.append("interpass")
+        want += [*ARC_PHASES, "transfer"]
+    want.append("to_park")
+    assert list(cycle.names) == want
+    for a, b in zip(cycle.phases, cycle.phases[1:], strict=False):
+        assert b.start == a.end
+    keys = [p.key for p in cycle.phases]
+    assert len(set(keys)) == len(keys)  # unique: summary.json's phases
+    assert keys[2] == f"{plans[0].label}: touchdown"
+    wait = [p for p in cycle.phases if p.name == "interpass"]
+    assert [p.motion.duration for p in wait] == [cfg.procedure.interpass_wait]
+    s = cycle.states(np.array([0.0, cycle.duration]))
+    np.testing.assert_allclose(s.q[1], s.q[0], rtol=0, atol=1e-9)  # back at park
+
+
+def test_the_cycle_time_is_the_sum_of_its_parts(reduced):
+    cfg, plans, _, cycle = reduced
+    split = time_split(cycle)
+    assert math.isclose(sum(split.values()), cycle.duration, rel_tol=1e-12)
+    # arc on: the arcs' own time laws, independently of the phases
+    assert math.isclose(split["arc_on"], sum(p.law.duration for p in plans), rel_tol=1e-12)
+    changes = sum(a.arc.pass_index != b.arc.pass_index
+                  for a, b in zip(plans[:-1], plans[1:], strict=True))
+    assert split["interpass"] == changes * cfg.procedure.interpass_wait
+    c = cfg.cycle
+    dwells = c.park_dwell + len(plans) * (c.pre_flow + c.post_flow)
+    assert math.isclose(split["dwells"], dwells, rel_tol=1e-12)
+    moves = sum(p.motion.duration for p in cycle.phases if p.name in MOVE_PHASES)
+    assert math.isclose(split["moves"], moves, rel_tol=1e-12)
+    assert set(MOVE_PHASES) | set(DWELL_PHASES) | {"weld", "interpass"} >= set(cycle.names)
+    by_pass = pass_time(cycle, plans)
+    assert sorted(by_pass) == [1, 2]
+    assert math.isclose(sum(by_pass.values()), split["arc_on"], rel_tol=1e-12)
+
+
+def test_every_join_is_continuous_at_rest_by_finite_differences(reduced):
+    cycle = reduced[3]
+    h = 1e-4
+    for phase in cycle.phases[1:]:
+        t = phase.start + h * np.arange(-2, 3)
+        s = cycle.states(t)
+        assert np.abs(s.q[3] - s.q[1]).max() <= 1e-6, phase.key
+        np.testing.assert_allclose(s.dq[2], 0.0, atol=1e-9, err_msg=phase.key)
+        assert np.abs((s.q[2:] - s.q[:-2]) / (2.0 * h)).max() <= 1e-3, phase.key
+        np.testing.assert_allclose(s.ddq[2], 0.0, atol=1e-9, err_msg=phase.key)
+        assert np.abs((s.dq[2:] - s.dq[:-2]) / (2.0 * h)).max() <= 0.02, phase.key
+
+
+def test_each_weld_traces_its_own_pass_radius_by_forward_kinematics(reduced):
+    cfg, plans, _, cycle = reduced
+    welds = [p for p in cycle.phases if p.name == "weld"]
+    assert [p.arc for p in welds] == list(range(len(plans)))
+    for phase in welds:
+        arc = plans[phase.arc]
+        assert phase.seam_radius == arc.seam.radius == arc.arc.radius
+        t = np.linspace(0.0, phase.motion.duration, 2001)
+        tip = tip_pose(phase.motion.states(t).q, cfg.robot.lengths)[:, :2]
+        radius = np.hypot(*(tip - arc.seam.centre_in_world).T)
+        np.testing.assert_allclose(radius, arc.arc.radius, rtol=0, atol=1e-6)
+    # the passes rise: the cap's radius above the root's
+    assert welds[1].seam_radius > welds[0].seam_radius
+
+
+def test_the_transfers_end_lifted_off_the_next_start_and_clear_the_pipe(reduced):
+    cfg, plans, _, cycle = reduced
+    reqs = requirement_set(cfg)
+    transfers = [p for p in cycle.phases if p.name == "transfer"]
+    assert len(transfers) == len(plans)  # the last one back to arc 1
+    for phase in transfers:
+        nxt = plans[(phase.arc + 1) % len(plans)]
+        end = phase.motion.states(np.array([phase.motion.duration])).q
+        tip = tip_pose(end, cfg.robot.lengths)[0]
+        radial = np.array([math.cos(nxt.arc.phi_start), math.sin(nxt.arc.phi_start)])
+        want = nxt.seam.centre_in_world + (nxt.seam.radius + cfg.cycle.lift) * radial
+        np.testing.assert_allclose(tip[:2], want, rtol=0, atol=1e-9)
+        # an independent, far denser sampling of the move keeps the planner's margins
+        q = phase.motion.states(np.linspace(0.0, phase.motion.duration, 20001)).q
+        pts = forward_kinematics(q, cfg.robot.lengths).joint_positions_in_world
+        clear = chain_clearance(pts, reqs.obstacles, q[:, 0])
+        assert clear.pipe_min.min() >= cfg.planner.clearance_margin
+        assert clear.floor_min.min() >= cfg.planner.floor_margin
+    checked = {c.name: c for c in check_cycle(cycle, cfg)}
+    assert set(checked) == {p.key for p in cycle.phases}
+
+
+def test_a_transfer_that_sweeps_a_link_round_is_caught(reduced):
+    cfg, plans, robot, cycle = reduced
+    start = cycle.phase("transfer").motion.states(np.array([0.0])).q[0]
+    turned = start + np.array([0.0, 0.0, 2.0 * math.pi, 0.0, 0.0, 0.0])  # link 3 a full turn
+    move = time_optimal_move(np.array([start, turned]), cycle_limits(cfg), robot.model)
+    phase = Phase("transfer", 0.0, move, label=plans[0].label, arc=0,
+                  seam_radius=plans[0].seam.radius)
+    with pytest.raises(CycleCollision, match=f"{plans[0].label}: transfer"):
+        check_phase(phase, cfg)
+
+
+def test_the_torch_check_uses_the_pass_radius_not_the_configured_standoff(reduced):
+    cfg, plans, _, cycle = reduced
+    root = next(p for p in cycle.phases if p.name == "weld" and p.arc == 0)
+    assert plans[0].arc.radius < cfg.pipe.radius  # the root's electrode is in the groove
+    check_phase(root, cfg)  # clear at its own seam's clearance
+    as_configured = Phase(root.name, root.start, root.motion)  # weld.standoff's 5 mm
+    with pytest.raises(CycleCollision, match="closer to the pipe than on the seam"):
+        check_phase(as_configured, cfg)
+
+
+def test_pass_and_sector_columns_match_the_arcs_sector_ranges(reduced):
+    cfg, plans, robot, cycle = reduced
+    samples = sample_cycle(cycle, 1.0, robot.model)  # 1 s: a few thousand samples
+    passes, sectors = pass_sector_columns(cycle, plans, samples.t, samples.phase)
+    names = np.array(cycle.names)[samples.phase]
+    off = names != "weld"
+    assert (passes[off] == 0).all() and (sectors[off] == 0).all()
+    phi = sample_phi(cycle, plans, samples.t)
+    for k, p in enumerate(plans):
+        # procedure.csv's numbering: a pass's sectors count on through its earlier arcs
+        first = 1 + sum(len(b.arc.sectors) for b in plans[:k]
+                        if b.arc.pass_index == p.arc.pass_index)
+        at = (~off) & (np.array([cycle.phases[i].arc for i in samples.phase]) == k)
+        assert (passes[at] == p.arc.pass_index + 1).all()
+        # each sample's seam angle lies in the nominal range of the sector it is given
+        for s_number, angle in zip(sectors[at], phi[at], strict=True):
+            sector = p.arc.sectors[s_number - first]
+            lo, hi = sorted((sector.phi_start, sector.phi_end))
+            assert lo - 1e-12 <= angle <= hi + 1e-12
+        assert set(sectors[at]) == set(range(first, first + len(p.arc.sectors)))
+    text = trajectory_csv(cycle, samples, (passes, sectors))
+    header, row = text.splitlines()[:2]
+    assert header.endswith(",pass,sector") and header.startswith("t,phase,")
+    assert row.split(",")[-2:] == ["0", "0"]  # park: off the arcs
+    assert set(cycle.names) - set(PHASES) == {"transfer", "interpass"}
