@@ -15,6 +15,7 @@ from pipeweld.cycle.cycle_job import cycle_files, run_cycle
 from pipeweld.cycle.cycle_report import CycleSummary
 from pipeweld.robot.description import JOINT_NAMES
 from pipeweld.weld.output_folder import write_output_folder
+from tests.cycle.conftest import reduced_config
 from tests.typed_keys_support import mismatches
 
 FAST = {"weld.travel_speed": 0.05, "weld.ramp_time": 3.0}  # a 64 s weld
@@ -146,3 +147,28 @@ def test_summary_json_has_the_keys_and_types_cycle_summary_names(fast_cycle):
     assert mismatches(CycleSummary, written) == []
     broken = {**written, "phases": {**written["phases"], "weld": {"start": 0.0}}}
     assert mismatches(CycleSummary, broken)[0] == "$.phases.weld.clearance: missing"
+
+
+def test_a_procedure_cycle_writes_pass_sector_columns_and_the_time_split(tmp_path):
+    cfg = reduced_config(**{"verify.enabled": False})
+    result = run_cycle(cfg, animation=False, plot_format=None, export_workers=0)
+    out = write_output_folder(cycle_files(result), tmp_path / "job")
+    header, phase, values = _read_csv(out / "trajectory.csv")
+    assert header[-2:] == ["pass", "sector"]
+    passes, sectors = values[:, -2], values[:, -1]
+    assert np.array_equal(passes, np.round(passes)) and np.array_equal(sectors, np.round(sectors))
+    weld = np.array(phase) == "weld"
+    assert (passes[~weld] == 0).all() and (sectors[~weld] == 0).all()
+    assert set(passes[weld]) == {1.0, 2.0} and set(sectors[weld]) == {1.0, 2.0}
+    s = json.loads((out / "summary.json").read_text())
+    assert s["feasible"]
+    assert math.isclose(sum(s["time_split"].values()), s["cycle_time"], rel_tol=1e-12)
+    assert math.isclose(sum(s["pass_times"].values()), s["weld_time"], rel_tol=1e-12)
+    assert len(s["phases"]) == len(result.plan.phases)  # one key per phase, arcs named
+    # each pass's arc-on time from trajectory.csv's own rows: one weld.dt per row
+    t = values[:, 0]
+    for number, arc_on in s["pass_times"].items():
+        rows = t[weld & (passes == float(number))]
+        assert abs(rows[-1] - rows[0] - arc_on) <= cfg.weld.dt
+    report = (out / "report.md").read_text()
+    assert "## Cycle time split" in report and "pass 2 cap: interpass" in report

@@ -3,8 +3,8 @@ differences, the time split against the phases and the procedure, the welds on t
 own pass radius by forward kinematics, the transfers' clearances and the pass/sector
 columns against the arcs' own sector ranges.
 
-A reduced procedure keeps it fast: the example's root and cap, each one way (ccw) round
-from 3 o'clock in two sectors (two arcs, about 15 s of planning, once per module).
+A reduced procedure keeps it fast (tests/cycle/conftest.py: the example's root and cap,
+each one way round from 3 o'clock; two arcs, about 15 s of planning, once per module).
 """
 
 from __future__ import annotations
@@ -14,7 +14,6 @@ import math
 import numpy as np
 import pytest
 
-from pipeweld.config.job_config import config_from_dict
 from pipeweld.cycle.clearance_check import check_cycle, check_phase
 from pipeweld.cycle.cycle_report import trajectory_csv
 from pipeweld.cycle.multipass import (
@@ -35,27 +34,13 @@ from pipeweld.motion.repositioning import time_optimal_move
 from pipeweld.planning.requirements.requirement_set import requirement_set
 from pipeweld.procedure.arc_plans import plan_arcs
 from pipeweld.robot.model import load_model
-from tests.procedure_support import example_data
 
 ARC_PHASES = ("touchdown", "pre_flow", "weld", "post_flow", "liftoff", "unwind")
 
 
-def _one_way(p: dict, start: float) -> dict:
-    p = dict(p, direction="ccw", start_clock=start)
-    p.pop("tie_in", None)
-    half = (start + 6.0) % 12.0
-    s = p["sectors"]
-    p["sectors"] = [dict(s[0], from_clock=start, to_clock=half),
-                    dict(s[1], from_clock=half, to_clock=start)]
-    return p
-
-
 @pytest.fixture(scope="module")
-def reduced():
-    data = example_data()
-    passes = data["procedure"]["passes"]
-    data["procedure"]["passes"] = [_one_way(passes[0], 3.0), _one_way(passes[4], 3.0)]
-    cfg = config_from_dict(data, name="reduced")
+def reduced(reduced_cfg):
+    cfg = reduced_cfg
     plans = plan_arcs(cfg)
     robot = load_model(cfg)
     return cfg, plans, robot, plan_procedure_cycle(cfg, plans, robot.model)
