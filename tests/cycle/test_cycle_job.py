@@ -16,6 +16,7 @@ from pipeweld.cycle.cycle_report import CycleSummary
 from pipeweld.robot.description import JOINT_NAMES
 from pipeweld.weld.output_folder import write_output_folder
 from tests.cycle.conftest import reduced_config
+from tests.procedure_support import EXAMPLE_PATH
 from tests.typed_keys_support import mismatches
 
 FAST = {"weld.travel_speed": 0.05, "weld.ramp_time": 3.0}  # a 64 s weld
@@ -172,3 +173,12 @@ def test_a_procedure_cycle_writes_pass_sector_columns_and_the_time_split(tmp_pat
         assert abs(rows[-1] - rows[0] - arc_on) <= cfg.weld.dt
     report = (out / "report.md").read_text()
     assert "## Cycle time split" in report and "pass 2 cap: interpass" in report
+
+
+def test_cli_cycle_takes_a_procedure_and_checks_its_settings_before_planning(tmp_path, capsys):
+    code = main(["cycle", "--config", str(EXAMPLE_PATH), "-o", str(tmp_path / "x"), "--quiet",
+                 "--set", "cycle.park_lift=0.01"])  # below cycle.lift: refused before planning
+    assert code == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and "cycle.park_lift" in err and "procedure" not in err
+    assert not (tmp_path / "x").exists()

@@ -61,7 +61,7 @@ def test_cli_exits_1_naming_a_sector_outside_the_qualified_range(tmp_path, capsy
     assert "feasible: false" in (out / "report.md").read_text()
 
 
-@pytest.mark.parametrize("command", ["plan", "cycle", "design"])
+@pytest.mark.parametrize("command", ["plan", "design"])
 def test_other_commands_refuse_a_procedure_with_exit_2(tmp_path, capsys, command):
     code = main([command, "--config", str(EXAMPLE_PATH), "-o", str(tmp_path / "x"), "--quiet"])
     assert code == 2
