@@ -10,9 +10,9 @@ between the two halves of one pass) -> ... after the last arc, the transfer goes
 arc 1's lifted start and to_park reverses the approach.
 
 The transfer is a straight joint line: the arcs are planned one by one, so two arcs may
-meet the same point in different elbow branches and joint turns (the example's halves
-differ by up to 16 rad in q6), and a joint line between them can sweep a link through
-the pipe or the floor. The cycle's clearance check
+meet the same point in different elbow branches and joint turns (the example's lifted
+starts differ by up to 13 rad in q6), and a joint line between them can sweep a link
+through the pipe or the floor. The cycle's clearance check
 (:mod:`pipeweld.cycle.clearance_check`) checks every transfer as it checks every phase
 and names the one that collides; a collision-free transfer between such poses is a
 motion-planning problem this module does not solve.
