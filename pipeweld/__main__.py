@@ -1,8 +1,6 @@
 """``python -m pipeweld``: the same command line as the ``pipeweld`` script."""
 
-import sys
-
-from pipeweld.cli import main
+from pipeweld.cli import run
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run()

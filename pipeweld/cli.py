@@ -12,12 +12,15 @@ atomic.
 from __future__ import annotations
 
 import argparse
+import atexit
 import math
+import os
 import signal
 import sys
 import threading
 from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import NoReturn
 
 import numpy as np
 from numpy.typing import NDArray
@@ -25,23 +28,16 @@ from numpy.typing import NDArray
 from pipeweld import __version__
 from pipeweld.config.job_config import Config
 from pipeweld.config.loading import load_config, parse_override
-from pipeweld.cycle import cycle_job
-from pipeweld.cycle.cycle_job import cycle_files, run_cycle
 from pipeweld.exceptions import ConfigError, CycleCollision, InfeasiblePath, PipeweldError
 from pipeweld.outputs.location import check_output_dir, check_output_file
-from pipeweld.reports.diagnosis_report import summary_lines
-from pipeweld.robot.model import model_summary
 from pipeweld.weld import weld_job
-from pipeweld.weld.animate_job import play_weld
-from pipeweld.weld.diagnosis_job import write_diagnosis
 from pipeweld.weld.output_folder import write_output_folder
-from pipeweld.weld.plan_job import PLAN_OUTPUTS, run_plan, summary_line, weld_motion
-from pipeweld.weld.procedure_job import PROCEDURE_OUTPUTS, run_procedure
-from pipeweld.weld.procedure_job import summary_line as procedure_summary_line
 from pipeweld.weld.stages import Stages
-from pipeweld.weld.urdf_job import urdf_config, write_urdfs
-from pipeweld.weld.weld_folder import read_weld_folder
 from pipeweld.weld.weld_job import refusal_reason, run_weld, write_weld_outputs
+
+# The other commands' job modules are imported in their ``_run_<name>``, not here: a
+# command imports only what it uses (the cycle, plan, procedure, urdf, animate and
+# diagnosis modules were ~0.17 s of every `pipeweld weld`, 42 modules it never runs).
 
 Array = NDArray[np.float64]
 
@@ -118,6 +114,9 @@ def _add_urdf(sub: argparse._SubParsersAction) -> None:
 
 
 def _run_urdf(args: argparse.Namespace) -> int:
+    from pipeweld.robot.model import model_summary
+    from pipeweld.weld.urdf_job import urdf_config, write_urdfs
+
     cfg = urdf_config(config_from_args(args), args.pipe_diameter, args.placement,
                       args.scale_links)
     robot_out = check_output_file(args.output, "-o")
@@ -137,6 +136,9 @@ def _refused(
 
     stderr gets three lines: the refusal, where and what binds, the nearest fix.
     """
+    from pipeweld.reports.diagnosis_report import summary_lines
+    from pipeweld.weld.diagnosis_job import write_diagnosis
+
     where, fix = summary_lines(write_diagnosis(cfg, exc, out, option, progress))
     print(f"pipeweld {command}: {exc}\n  {where}\n  {fix}; read {out / 'diagnosis.md'}",
           file=sys.stderr)
@@ -234,6 +236,9 @@ def _add_cycle(sub: argparse._SubParsersAction) -> None:
 
 
 def _run_cycle(args: argparse.Namespace) -> int:
+    from pipeweld.cycle import cycle_job
+    from pipeweld.cycle.cycle_job import cycle_files, run_cycle
+
     cfg = config_from_args(args)
     out, option = _output_folder(args, cfg, "-cycle")
     progress = Stages(args.quiet)
@@ -281,6 +286,9 @@ def _add_animate(sub: argparse._SubParsersAction) -> None:
 
 def _animate_inputs(args: argparse.Namespace) -> tuple[Config, Array, Array, str | None]:
     """The configuration, times [s], joint positions and robot URDF to animate."""
+    from pipeweld.weld.plan_job import weld_motion
+    from pipeweld.weld.weld_folder import read_weld_folder
+
     if args.from_dir is None:
         cfg = config_from_args(args)
         t, q = weld_motion(cfg)
@@ -291,6 +299,8 @@ def _animate_inputs(args: argparse.Namespace) -> tuple[Config, Array, Array, str
 
 
 def _run_animate(args: argparse.Namespace) -> int:
+    from pipeweld.weld.animate_job import play_weld
+
     if not (args.speed > 0.0 and math.isfinite(args.speed)):
         raise ConfigError("--speed", args.speed, "a finite number > 0")
     if args.frames < 2:
@@ -327,6 +337,8 @@ def _add_plan(sub: argparse._SubParsersAction) -> None:
 
 
 def _run_plan(args: argparse.Namespace) -> int:
+    from pipeweld.weld.plan_job import PLAN_OUTPUTS, run_plan, summary_line
+
     if not 1 <= args.poses <= 24:
         raise ConfigError("--poses", args.poses, "an integer in [1, 24]")
     cfg = config_from_args(args)
@@ -488,6 +500,9 @@ def _add_procedure(sub: argparse._SubParsersAction) -> None:
 
 
 def _run_procedure(args: argparse.Namespace) -> int:
+    from pipeweld.weld.procedure_job import PROCEDURE_OUTPUTS, run_procedure
+    from pipeweld.weld.procedure_job import summary_line as procedure_summary_line
+
     cfg = config_from_args(args)
     if cfg.procedure is None:
         raise ConfigError("procedure", None, "a procedure: section in the configuration (see "
@@ -560,5 +575,25 @@ def main(argv: Sequence[str] | None = None) -> int:
             signal.signal(signal.SIGTERM, signal.SIG_DFL if previous is None else previous)
 
 
+def run() -> NoReturn:
+    """The ``pipeweld`` script and ``python -m pipeweld``: :func:`main`, then exit at once.
+
+    The exit handlers run (:mod:`atexit`: multiprocessing's, logging's) and the output
+    is flushed, then the process ends without tearing its interpreter down: freeing
+    every module and object of numba, pinocchio, coal and the job's arrays one by one
+    took 0.35-0.7 s after the outputs were written (`pipeweld weld`, paper config).
+    Everything the command writes is written, atomically, before :func:`main` returns.
+    A usage error, ``--help`` or ``--version`` (argparse's ``SystemExit``) exits as usual.
+    """
+    status = main()
+    atexit._run_exitfuncs()
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):  # a closed pipe: what was printed is lost either way
+            pass
+    os._exit(status)
+
+
 if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
+    run()

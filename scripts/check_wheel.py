@@ -61,8 +61,8 @@ def check_wheel(wheel: Path) -> list[str]:
         problems.append(f"missing {info}/licenses/LICENSE")
     if "License-Expression: BSD-3-Clause" not in metadata.splitlines():
         problems.append("METADATA has no 'License-Expression: BSD-3-Clause'")
-    if "pipeweld = pipeweld.cli:main" not in entry_points:
-        problems.append("entry_points.txt has no 'pipeweld = pipeweld.cli:main' console script")
+    if "pipeweld = pipeweld.cli:run" not in entry_points:
+        problems.append("entry_points.txt has no 'pipeweld = pipeweld.cli:run' console script")
     problems += [f"unexpected top-level entry {t!r} (only pipeweld/ and {info}/ belong)"
                  for t in sorted(tops - {"pipeweld", info})]
     problems += [f"unexpected test file {n}" for n in names

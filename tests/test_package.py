@@ -98,7 +98,11 @@ def test_no_import_cycles_between_modules():
 
 
 def test_python_m_pipeweld_is_the_pipeweld_command(tmp_path):
-    """``python -m pipeweld`` runs pipeweld.cli.main, from any folder, with its exit status."""
+    """``python -m pipeweld`` runs pipeweld.cli.main, from any folder, with its exit status.
+
+    Through :func:`pipeweld.cli.run`, which ends the process at once: what the command
+    printed into a pipe arrives (flushed) and the exit handlers run.
+    """
     env = {**os.environ, "COLUMNS": "100"}
 
     def run(*cmd: str) -> subprocess.CompletedProcess[str]:
@@ -115,11 +119,21 @@ def test_python_m_pipeweld_is_the_pipeweld_command(tmp_path):
     # The same text as the console script that pip installs (the entry point).
     script = run(str(Path(sys.executable).parent / "pipeweld"), "--help")
     assert script.stdout == helped.stdout
-    # Bad input: exit status 2 and one line, through sys.exit(main()).
+    # Bad input: exit status 2 and one line, through run().
     bad = run(sys.executable, "-m", "pipeweld", "urdf", "--set", "robot.density=0",
               "-o", str(tmp_path / "x.urdf"))
     assert bad.returncode == 2 and bad.stderr.count("\n") == 1
     assert list(tmp_path.iterdir()) == []
+    # A command that works: its file, its last line (stdout is a pipe, block-buffered) and
+    # an exit handler's line, then status 0.
+    robot = tmp_path / "robot.urdf"
+    code = ("import atexit, sys; from pipeweld.cli import run; "
+            "atexit.register(print, 'exit handler ran'); "
+            f"sys.argv = ['pipeweld', 'urdf', '-o', {str(robot)!r}]; run()")
+    ok = run(sys.executable, "-c", code)
+    assert ok.returncode == 0, ok.stderr
+    assert ok.stdout.endswith(f"wrote {robot}\nexit handler ran\n")
+    assert robot.read_text(encoding="utf-8").startswith("<?xml")
 
 
 def test_lower_bounds_are_the_lowest_constraints():
