@@ -21,7 +21,10 @@ the error, of the code without a pool.
 
 from __future__ import annotations
 
+import atexit
 import multiprocessing
+import os
+import sys
 import traceback
 from concurrent.futures import Future, ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
@@ -70,6 +73,23 @@ def _warm_up() -> None:
     figure_bytes(fig, "png")
 
 
+def _exit_at_once() -> None:
+    """A worker's last act: leave without tearing its interpreter down.
+
+    Registered by :func:`_start_worker`, so it runs when the worker's main loop has
+    returned (every result sent, the pool shutting down). Freeing matplotlib's modules
+    and objects one by one took 0.2-0.6 s that the job waited for in ``__exit__``.
+    """
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(0)
+
+
+def _start_worker() -> None:
+    """Initializer of each worker process: exit at once when it is done."""
+    atexit.register(_exit_at_once)
+
+
 def _unwrap(result: bytes | _Failure) -> bytes:
     if isinstance(result, _Failure):
         raise result.rebuild()
@@ -99,7 +119,8 @@ class FigurePool:
     def __enter__(self) -> FigurePool:
         if self.workers > 0:
             self._executor = ProcessPoolExecutor(
-                max_workers=self.workers, mp_context=multiprocessing.get_context("spawn")
+                max_workers=self.workers, mp_context=multiprocessing.get_context("spawn"),
+                initializer=_start_worker,
             )
             for _ in range(self.workers):  # each submit starts one more worker
                 self._executor.submit(_warm_up)

@@ -56,11 +56,14 @@ def test_workers_give_the_same_bytes_as_this_process_and_exit(paper_cfg):
     tasks = _tasks(paper_cfg)
     with FigurePool("png", workers=2) as pool:
         pool.submit_all(tasks)
-        pids = [p.pid for p in pool._executor._processes.values()]
+        processes = list(pool._executor._processes.values())
+        pids = [p.pid for p in processes]
         got = pool.results()
     assert len(pids) == 2
     assert not multiprocessing.active_children()
     assert not any(_alive(pid) for pid in pids)
+    # Their fast exit (_exit_at_once, no interpreter teardown) keeps a clean status.
+    assert [p.exitcode for p in processes] == [0, 0]
     expected = {f"{name}.png": render_task(task, "png") for name, task in tasks.items()}
     assert got == dict(sorted(expected.items()))
     with FigurePool("png", workers=0) as pool:  # in process: the same again
