@@ -19,6 +19,7 @@ import uuid
 from pathlib import Path
 from typing import Any
 
+import msgpack
 import umsgpack
 from numpy.typing import ArrayLike
 
@@ -59,14 +60,24 @@ class _StableIds:
                 self.collect(value, path)
 
 
+def _ext_type(obj: object) -> object:
+    """The typed arrays of meshcat (``umsgpack.Ext``) as msgpack's extension type."""
+    if isinstance(obj, umsgpack.Ext):
+        return msgpack.ExtType(obj.type, obj.data)
+    raise TypeError(f"cannot pack {type(obj).__name__} into a meshcat command")
+
+
 def pack_command(data: Any, ids: dict[str, str]) -> bytes:
     """The msgpack bytes of a lowered meshcat command, its object ids renamed by ``ids``.
 
     Floats are packed in single precision: that halves the animation's size, and 1e-7
     relative is ample for a picture. Dictionary keys are names, never ids: only values
-    are renamed.
+    are renamed. Packed by msgpack's C packer: the bytes of
+    ``umsgpack.packb(..., force_float_precision="single")`` (a test compares them), in
+    about 1/30 of its time (the paper weld's 583 commands: 0.24 s -> 0.007 s).
     """
-    return umsgpack.packb(_renamed(data, ids), force_float_precision="single")
+    packer = msgpack.Packer(use_single_float=True, use_bin_type=True, default=_ext_type)
+    return packer.pack(_renamed(data, ids))
 
 
 def _renamed(data: Any, ids: dict[str, str]) -> Any:

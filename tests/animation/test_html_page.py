@@ -49,6 +49,30 @@ def test_pack_command_renames_id_values_and_rounds_floats_to_single_precision():
         "m": single[1],
     }
     assert single[0] != 1.1  # the floats went through float32
+
+
+def test_pack_command_gives_the_bytes_of_umsgpack_in_single_precision():
+    # Every msgpack width the two packers choose themselves: fixint/int8..int64 either
+    # sign, fixstr/str8/str16, bin8/bin16, fixarray/array16, fixmap/map16, fixext/ext8
+    # (meshcat's typed arrays), floats, numpy floats, None and booleans.
+    rng = np.random.default_rng(28)
+    ints = [0, 1, 127, 128, 255, 256, 65535, 65536, 2**32 - 1, 2**32, 2**63 - 1,
+            -1, -32, -33, -128, -129, -32768, -32769, -(2**31), -(2**31) - 1, -(2**63)]
+    command = {
+        "ints": ints,
+        "floats": [float(x) for x in rng.normal(size=40)] + [np.float64(1e-30), 0.0, -0.0],
+        "strs": ["", "a" * 31, "b" * 32, "c" * 255, "d" * 256, "weld \u00e9"],
+        "bytes": [b"", b"x" * 255, b"y" * 256],
+        "exts": [umsgpack.Ext(0x17, rng.normal(size=n).astype(np.float32).tobytes())
+                 for n in (1, 2, 4, 5, 100)],
+        "map": {f"k{i}": i for i in range(20)},
+        "flags": [None, True, False],
+        "nested": [[[1.5]], {"a": []}, {}],
+    }
+    expected = umsgpack.packb(command, force_float_precision="single")
+    assert pack_command(command, {}) == expected
+    with pytest.raises(TypeError, match="cannot pack"):
+        pack_command({"x": object()}, {})
 def test_html_is_self_contained_and_small(paper_html):
     size = len(paper_html.encode("utf-8"))
     assert size <= 5_000_000, f"{size} bytes"
