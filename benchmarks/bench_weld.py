@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import resource
 import statistics
 import subprocess
 import sys
@@ -57,10 +58,13 @@ def _issue5_run(out: Path) -> tuple[float, dict[str, float]]:
 
 
 def _full_cli_run(out: Path) -> tuple[float, dict[str, float]]:
-    """`pipeweld weld` in a fresh interpreter: wall time [s] and the stage timings."""
-    code = "import sys; from pipeweld.cli import main; sys.exit(main())"
+    """`pipeweld weld` in a fresh interpreter: wall time [s] and the stage timings.
+
+    Run as ``python -m pipeweld`` (what the ``pipeweld`` script runs), so that the time
+    includes the interpreter's start and its exit as a user's command does.
+    """
     start = time.perf_counter()
-    done = subprocess.run([sys.executable, "-c", code, "weld", "--quiet", "-o", str(out)])
+    done = subprocess.run([sys.executable, "-m", "pipeweld", "weld", "--quiet", "-o", str(out)])
     wall = time.perf_counter() - start
     if done.returncode not in (0, 1):
         raise SystemExit(f"pipeweld weld failed with status {done.returncode}")
@@ -134,6 +138,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--runs", type=int, default=3, help="timed runs of the issue-5 pipeline")
     parser.add_argument("--no-full", action="store_true", help="skip the full `pipeweld weld`")
     parser.add_argument("--no-diagrams", action="store_true", help="skip the diagram timings")
+    parser.add_argument("--full-runs", type=int, default=1,
+                        help="runs of the full `pipeweld weld` (the median is printed)")
     args = parser.parse_args(argv)
 
     with tempfile.TemporaryDirectory(prefix="bench_weld.") as tmp:
@@ -141,7 +147,10 @@ def main(argv: list[str] | None = None) -> int:
         first, _ = _issue5_run(out)
         runs = [_issue5_run(out) for _ in range(max(args.runs, 1))]
         diagrams = [] if args.no_diagrams else _diagram_rows()
-        full = None if args.no_full else _full_cli_run(Path(tmp) / "full")
+        fulls = [] if args.no_full else [_full_cli_run(Path(tmp) / f"full{i}")
+                                         for i in range(max(args.full_runs, 1))]
+    # The largest process of those runs (the job or its figure worker) [KiB on Linux].
+    peak_rss_mib = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0
 
     walls = [w for w, _ in runs]
     names = list(runs[0][1])
@@ -177,12 +186,16 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{name:44s} {seconds:9.3f} {ratio}")
         if base is None:
             print(f"(old diagrams: `git show {OLD_DIAGRAMS}` failed; no baseline)")
-    if full is not None:
-        wall, stages = full
+    if fulls:
+        wall = statistics.median(w for w, _ in fulls)
+        stages = sorted(fulls)[(len(fulls) - 1) // 2][1]  # the median run's own stages
         print()
         print(f"{'measure':44s} {'time [s]':>9s} {'target [s]':>10s} {'ratio':>7s}")
         print(f"{'full pipeweld weld (subprocess, all outputs)':44s} {wall:9.3f} "
               f"{FULL_TARGET_S:10.1f} {wall / FULL_TARGET_S:7.3f}")
+        if len(fulls) > 1:
+            print(f"  median of {len(fulls)} runs: " + ", ".join(f"{w:.2f}" for w, _ in fulls)
+                  + f" s; peak RSS of a process {peak_rss_mib:.0f} MiB")
         d = stages.get("diagrams", float("nan"))
         print(f"{'  its diagrams stage (wait for the pool)':44s} {d:9.3f} "
               f"{DIAGRAMS_TARGET_S:10.1f} {d / DIAGRAMS_TARGET_S:7.3f}")
