@@ -578,14 +578,18 @@ def main(argv: Sequence[str] | None = None) -> int:
 def run() -> NoReturn:
     """The ``pipeweld`` script and ``python -m pipeweld``: :func:`main`, then exit at once.
 
-    The exit handlers run (:mod:`atexit`: multiprocessing's, logging's) and the output
-    is flushed, then the process ends without tearing its interpreter down: freeing
-    every module and object of numba, pinocchio, coal and the job's arrays one by one
-    took 0.35-0.7 s after the outputs were written (`pipeweld weld`, paper config).
+    What the interpreter does first at exit is done here too: the other non-daemon
+    threads are joined with threading's own exit hooks (an idle thread pool's workers
+    told to stop), the exit handlers run (:mod:`atexit`: multiprocessing's, logging's)
+    and the output is flushed; then the process ends without tearing its interpreter
+    down: freeing every module and object of numba, pinocchio, coal and the job's
+    arrays one by one took 0.35-0.7 s after the outputs were written (`pipeweld weld`,
+    paper config).
     Everything the command writes is written, atomically, before :func:`main` returns.
     A usage error, ``--help`` or ``--version`` (argparse's ``SystemExit``) exits as usual.
     """
     status = main()
+    getattr(threading, "_shutdown")()  # noqa: B009 - private, and not in typeshed
     atexit._run_exitfuncs()
     for stream in (sys.stdout, sys.stderr):
         try:

@@ -124,15 +124,29 @@ def test_python_m_pipeweld_is_the_pipeweld_command(tmp_path):
               "-o", str(tmp_path / "x.urdf"))
     assert bad.returncode == 2 and bad.stderr.count("\n") == 1
     assert list(tmp_path.iterdir()) == []
-    # A command that works: its file, its last line (stdout is a pipe, block-buffered) and
+    # A command that works: its file, its last line (stdout is a pipe, block-buffered), a
+    # thread pool's task that ends after main() (joined, as at an interpreter's exit) and
     # an exit handler's line, then status 0.
     robot = tmp_path / "robot.urdf"
-    code = ("import atexit, sys; from pipeweld.cli import run; "
-            "atexit.register(print, 'exit handler ran'); "
-            f"sys.argv = ['pipeweld', 'urdf', '-o', {str(robot)!r}]; run()")
+    code = f"""
+import atexit, os, sys, time
+from concurrent.futures import ThreadPoolExecutor
+from pipeweld.cli import run
+
+def late_task():
+    while not os.path.exists({str(robot)!r}):  # written just before main() returns
+        time.sleep(0.01)
+    time.sleep(0.3)
+    print("task done")
+
+atexit.register(print, "exit handler ran")
+ThreadPoolExecutor(1).submit(late_task)
+sys.argv = ["pipeweld", "urdf", "-o", {str(robot)!r}]
+run()
+"""
     ok = run(sys.executable, "-c", code)
     assert ok.returncode == 0, ok.stderr
-    assert ok.stdout.endswith(f"wrote {robot}\nexit handler ran\n")
+    assert ok.stdout.endswith(f"wrote {robot}\ntask done\nexit handler ran\n"), ok.stdout
     assert robot.read_text(encoding="utf-8").startswith("<?xml")
 
 
