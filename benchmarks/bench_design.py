@@ -15,7 +15,13 @@ warm clusters; target 2 workers >= 1.8x), and the search on the paper's pipe
 (``--trials`` candidates, 2 workers): the time to its best (or nearest) candidate, what it
 found and its binding constraint.
 
-Run: ``.venv/bin/python benchmarks/bench_design.py [--no-small] [--optimize [--trials N]]``.
+Issues 25 and 28 add one candidate's full evaluation (``evaluate_candidate``: the screen and
+the whole sizing loop, as a Dask worker runs it) on one core, the median over the first
+``--candidates`` small-pipe candidates of the batch above (after one warm-up candidate),
+against the targets 1 s (issue 25) and 0.5 s (issue 28), and the median round of those loops.
+
+Run: ``.venv/bin/python benchmarks/bench_design.py [--no-small] [--optimize [--trials N]]
+[--candidates N] [--candidate-only]``.
 """
 
 from __future__ import annotations
@@ -63,6 +69,8 @@ def _design_rows(label: str, cfg, baseline: float) -> list[tuple[str, float, str
 
 
 SCALING_TARGET = 1.8  # issue 25: 2 workers' candidates per second over 1 worker's
+CANDIDATE_TARGET_S = 1.0  # issue 25: one candidate's full evaluation, median [s]
+CANDIDATE_TARGET_28_S = 0.5  # issue 28: a design candidate on one core [s]
 
 
 def _small_tasks(n: int):
@@ -89,6 +97,71 @@ def _candidates_per_second(workers: int, n: int) -> float:
         start = time.perf_counter()
         map_in_order(client, evaluate_candidate, _small_tasks(n), "bench")
         return n / (time.perf_counter() - start)
+
+
+def _round_stages(cfg) -> list[tuple[str, float]]:
+    """The stages of one design round (``evaluate_round``'s calls, in its order) [s]."""
+    from pipeweld.design.evaluation import evaluate_round
+    from pipeweld.motion.loaded_motion import LoadedMotion
+    from pipeweld.motion.time_law import time_law_from_config
+    from pipeweld.motion.trajectory import joint_trajectory, weld_trajectory
+    from pipeweld.planning.planner import plan_weld_path
+    from pipeweld.robot.model import load_model
+    from pipeweld.sizing.actuator_selection import select_actuators
+    from pipeweld.sizing.profile_selection import select_profiles
+
+    out, mark = [], time.perf_counter()
+
+    def lap(name: str) -> None:
+        nonlocal mark
+        now = time.perf_counter()
+        out.append((name, now - mark))
+        mark = now
+
+    robot = load_model(cfg)
+    lap("robot model (URDF by xacro, Pinocchio)")
+    path = plan_weld_path(cfg)
+    lap("planner")
+    law = time_law_from_config(cfg)
+    joints = joint_trajectory(path.joint_path, law, law.sample_times(cfg.weld.dt))
+    loaded = LoadedMotion.of_weld(weld_trajectory(joints, robot.model, cfg))
+    lap("time law and dynamics")
+    select_actuators(loaded, cfg, robot.model, cfg.design.objective)
+    lap("actuator sizing")
+    select_profiles(loaded, cfg, cfg.design.objective)
+    lap("profile sizing")
+    evaluate_round(cfg)
+    lap("the whole round (evaluate_round)")
+    return out
+
+
+def _candidate_rows(n: int) -> None:
+    """One candidate's evaluation in this process (one core), median of ``n``; its rounds."""
+    from pipeweld.design.candidate import evaluate_candidate
+
+    tasks = _small_tasks(n + 1)
+    evaluate_candidate(tasks[0])  # warm-up: imports, catalogues, numba caches
+    seconds, cpu, rounds, lines = [], [], [], []
+    for task in tasks[1:]:
+        start, start_cpu = time.perf_counter(), time.process_time()
+        r = evaluate_candidate(task)
+        seconds.append(time.perf_counter() - start)
+        cpu.append(time.process_time() - start_cpu)
+        done = [] if r.outcome is None else r.outcome.rounds
+        rounds += [x.seconds for x in done]
+        lines.append(f"  candidate {task.number}: {seconds[-1]:.2f} s ({cpu[-1]:.2f} s CPU), "
+                     f"{len(done)} rounds, {r.verdict}, moving mass {r.moving_mass}")
+    med = statistics.median(seconds)
+    print(f"\none candidate's evaluation, median of {n} (D 0.2 m pipe, 1 core): {med:.2f} s "
+          f"wall, {statistics.median(cpu):.2f} s CPU; "
+          f"{med / CANDIDATE_TARGET_S:.1f}x the {CANDIDATE_TARGET_S:g} s target (issue 25), "
+          f"{med / CANDIDATE_TARGET_28_S:.1f}x the {CANDIDATE_TARGET_28_S:g} s target (issue 28)")
+    print(f"one design round, median of {len(rounds)}: {statistics.median(rounds):.2f} s")
+    print("\n".join(lines))
+    if r.outcome is not None and r.outcome.rounds:
+        print(f"the stages of candidate {task.number}'s last round:")
+        for name, sec in _round_stages(r.outcome.final.cfg):
+            print(f"  {name:40s} {sec:6.2f} s")
 
 
 def _optimize_rows(trials: int) -> None:
@@ -120,7 +193,14 @@ def main() -> None:
     parser.add_argument("--no-small", action="store_true", help="only the paper's pipe")
     parser.add_argument("--optimize", action="store_true", help="also design --optimize")
     parser.add_argument("--trials", type=int, default=24, help="--optimize's paper search")
+    parser.add_argument("--candidates", type=int, default=3,
+                        help="candidates of the one-candidate median")
+    parser.add_argument("--candidate-only", action="store_true",
+                        help="only the one-candidate median")
     args = parser.parse_args()
+    if args.candidate_only:
+        _candidate_rows(args.candidates)
+        return
     paper = load_config(None)
     _baseline_round(paper)  # warm-up: imports, caches
     baseline = statistics.median(_baseline_round(paper) for _ in range(3))
@@ -138,6 +218,7 @@ def main() -> None:
         print(f"{name:{width}s}  {sec:8.2f}  {ratio:>10s}")
     met = "met" if paper_total <= TARGET_S else "NOT met"
     print(f"\npaper pipe design: {paper_total:.1f} s against the {TARGET_S:.0f} s target: {met}")
+    _candidate_rows(args.candidates)
     if args.optimize:
         _optimize_rows(args.trials)
 
