@@ -12,9 +12,10 @@ while the job runs; median of ``--repeats``):
 * ``op_tape + sparse_vectors``: the Newton-Euler recursion of commit 34d1dcf (tape
   replay over constant-skipping vectors, read with ``git show``) against the plain
   recursion now in :mod:`pipeweld.dynamics.newton_euler`, on the job's (q, dq, ddq);
-* ``packing``: :mod:`pipeweld.animation.packing` of 34d1dcf against ``umsgpack.packb`` of
-  the lowered commands (what :mod:`pipeweld.animation.html_page` now does), on the
-  animation's commands; the bytes are compared;
+* ``packing``: :mod:`pipeweld.animation.packing` of 34d1dcf against what
+  :mod:`pipeweld.animation.html_page` now does (msgpack's C packer, the bytes of
+  ``umsgpack.packb``; until issue 28, ``umsgpack.packb`` itself) on the lowered
+  commands, on the animation's commands; the bytes are compared;
 * ``batch placements``: :func:`pipeweld.robot.batch_placements.batch_geometry_placements`
   against Pinocchio pose by pose (the fallback in :mod:`pipeweld.robot.collision`);
 * ``figure pool`` / ``export pool``: the whole job with one worker process against the
@@ -140,7 +141,7 @@ def _dynamics_pair(calls: list[Any]) -> tuple[Callable, Callable]:
 
 
 def _packing_pair(calls: list[Any]) -> tuple[Callable, Callable, bool]:
-    """34d1dcf's packer and umsgpack over the animation's commands; whether the bytes agree."""
+    """34d1dcf's packer and pack_command over the animation's commands; whether bytes agree."""
     from meshcat.commands import SetAnimation
 
     from pipeweld.animation.html_page import pack_command
