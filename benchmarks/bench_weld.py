@@ -22,14 +22,15 @@ With the full job, the example procedure's ``pipeweld weld``
 (robot_description/config/pipe_5g_multipass.yaml: five passes double-up, ten arcs) as a
 subprocess too, against that full single-pass job of the same run (issue 26: <= 3x).
 
-Run: ``.venv/bin/python benchmarks/bench_weld.py [--runs N] [--no-full] [--no-diagrams]
-[--no-procedure]``.
+Run: ``.venv/bin/python benchmarks/bench_weld.py [--runs N] [--full-runs N] [--no-full]
+[--no-diagrams] [--no-procedure]``.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import resource
 import statistics
 import subprocess
 import sys
@@ -64,11 +65,14 @@ def _issue5_run(out: Path) -> tuple[float, dict[str, float]]:
 
 
 def _full_cli_run(out: Path, config: Path | None = None) -> tuple[float, dict[str, float]]:
-    """`pipeweld weld` in a fresh interpreter: wall time [s] and the stage timings."""
-    code = "import sys; from pipeweld.cli import main; sys.exit(main())"
+    """`pipeweld weld` in a fresh interpreter: wall time [s] and the stage timings.
+
+    Run as ``python -m pipeweld`` (what the ``pipeweld`` script runs), so that the time
+    includes the interpreter's start and its exit as a user's command does.
+    """
     extra = [] if config is None else ["--config", str(config)]
     start = time.perf_counter()
-    done = subprocess.run([sys.executable, "-c", code, "weld", "--quiet", "-o", str(out),
+    done = subprocess.run([sys.executable, "-m", "pipeweld", "weld", "--quiet", "-o", str(out),
                            *extra])
     wall = time.perf_counter() - start
     if done.returncode not in (0, 1):
@@ -143,6 +147,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--runs", type=int, default=3, help="timed runs of the issue-5 pipeline")
     parser.add_argument("--no-full", action="store_true", help="skip the full `pipeweld weld`")
     parser.add_argument("--no-diagrams", action="store_true", help="skip the diagram timings")
+    parser.add_argument("--full-runs", type=int, default=1,
+                        help="runs of the full `pipeweld weld` (the median is printed)")
     parser.add_argument("--no-procedure", action="store_true",
                         help="skip the example procedure's full weld (about 1 min)")
     args = parser.parse_args(argv)
@@ -152,9 +158,12 @@ def main(argv: list[str] | None = None) -> int:
         first, _ = _issue5_run(out)
         runs = [_issue5_run(out) for _ in range(max(args.runs, 1))]
         diagrams = [] if args.no_diagrams else _diagram_rows()
-        full = None if args.no_full else _full_cli_run(Path(tmp) / "full")
+        fulls = [] if args.no_full else [_full_cli_run(Path(tmp) / f"full{i}")
+                                         for i in range(max(args.full_runs, 1))]
+        # The largest process of those runs (the job or its figure worker) [KiB on Linux].
+        peak_rss_mib = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0
         procedure = None
-        if full is not None and not args.no_procedure:
+        if fulls and not args.no_procedure:
             procedure = _full_cli_run(Path(tmp) / "procedure", PROCEDURE)
 
     walls = [w for w, _ in runs]
@@ -191,19 +200,23 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{name:44s} {seconds:9.3f} {ratio}")
         if base is None:
             print(f"(old diagrams: `git show {OLD_DIAGRAMS}` failed; no baseline)")
-    if full is not None:
-        wall, stages = full
+    if fulls:
+        wall = statistics.median(w for w, _ in fulls)
+        stages = sorted(fulls)[(len(fulls) - 1) // 2][1]  # the median run's own stages
         print()
         print(f"{'measure':44s} {'time [s]':>9s} {'target [s]':>10s} {'ratio':>7s}")
         print(f"{'full pipeweld weld (subprocess, all outputs)':44s} {wall:9.3f} "
               f"{FULL_TARGET_S:10.1f} {wall / FULL_TARGET_S:7.3f}")
+        if len(fulls) > 1:
+            print(f"  median of {len(fulls)} runs: " + ", ".join(f"{w:.2f}" for w, _ in fulls)
+                  + f" s; peak RSS of a process {peak_rss_mib:.0f} MiB")
         d = stages.get("diagrams", float("nan"))
         print(f"{'  its diagrams stage (wait for the pool)':44s} {d:9.3f} "
               f"{DIAGRAMS_TARGET_S:10.1f} {d / DIAGRAMS_TARGET_S:7.3f}")
         for name in ("plan weld path", "structural check", "verification", "animation"):
             print(f"{'  its ' + name:44s} {stages.get(name, float('nan')):9.3f}")
-    if full is not None and procedure is not None:
-        single, (multi, stages) = full[0], procedure
+    if fulls and procedure is not None:
+        single, (multi, stages) = statistics.median(w for w, _ in fulls), procedure
         print()
         print(f"{'measure':44s} {'time [s]':>9s} {'/ single':>10s} {'target':>7s}")
         print(f"{'example procedure weld (10 arcs, subprocess)':44s} {multi:9.3f} "
