@@ -137,6 +137,8 @@ class WeldResult:
         arc_runs: the verification of each arc (empty when ``verify.enabled`` is false).
         procedure: a procedure's WPS calculated (pipeweld.procedure.procedure_summary),
             None for the single weld.
+        csv_texts: trajectory.csv's and verification.csv's texts when the job made them
+            while the figure workers rendered (with a figure pool); else made on writing.
     """
 
     cfg: Config
@@ -158,6 +160,7 @@ class WeldResult:
     passes: tuple[ArcPlan, ...] = ()
     arc_runs: tuple[VerificationRun, ...] = ()
     procedure: ProcedureSummary | None = None
+    csv_texts: dict[str, str] = field(default_factory=dict)
 
     @property
     def path(self) -> WeldPath:
@@ -279,6 +282,10 @@ def run_weld(
         page = None
         if animation:
             page = run.stage("animation", animation_html, cfg, traj.t, traj.q, robot.urdf)
+        csv_texts: dict[str, str] = {}
+        if pool is not None:  # the figures are to be written: make the CSVs while they render
+            csv_texts = run.stage("csv texts", _csv_texts, cfg, traj, plans, arcs,
+                                  verification, arc_runs)
         plots = {} if pool is None else run.long_stage("diagrams", pool.results)
     summary = run.stage("summary", weld_summary, cfg, arcs, traj, dict(run.timings))
     summary["torque_bound"] = (
@@ -318,8 +325,20 @@ def run_weld(
         passes=plans,
         arc_runs=arc_runs,
         procedure=wps,
+        csv_texts=csv_texts,
     )
     return replace(result, report=weld_report(summary, _report_sections(result)))
+
+
+def _csv_texts(cfg: Config, traj: WeldTrajectory, plans: tuple[ArcPlan, ...],
+               arcs: tuple[TimedArc, ...], verification: VerificationRun | None,
+               arc_runs: tuple[VerificationRun, ...]) -> dict[str, str]:
+    """The CSV files' texts, made while the figure workers finish (0.5 s of float repr)."""
+    texts = {"trajectory.csv": trajectory_csv_text(traj, plans, arcs)}
+    if verification is not None:
+        texts["verification.csv"] = verification_csv_text(cfg.weld.dt, verification, arc_runs,
+                                                          arcs)
+    return texts
 
 
 def summary_lines(result: WeldResult) -> list[str]:
@@ -403,29 +422,48 @@ def _report_sections(result: WeldResult) -> list[tuple[str, str]]:
 
 
 # --------------------------------------------------------------------------- outputs
-def _trajectory_csv(result: WeldResult) -> str:
-    header, floats = trajectory_table(result.trajectory)
+def trajectory_csv_text(traj: WeldTrajectory, passes: tuple[ArcPlan, ...],
+                        arcs: tuple[TimedArc, ...]) -> str:
+    """trajectory.csv's text; with a procedure's ``passes``, its ``pass`` and ``sector``."""
+    header, floats = trajectory_table(traj)
     columns: list[np.ndarray] = list(floats)
-    if result.passes:  # a procedure: which pass and sector each sample welds
+    if passes:  # a procedure: which pass and sector each sample welds
         header = (*header, "pass", "sector")
-        columns += pass_columns(result.passes, result.arcs)
+        columns += pass_columns(passes, arcs)
     return csv_text(header, columns, "trajectory.csv")
 
 
-def _verification_csv(result: WeldResult) -> str:
-    if result.verification is None:  # pragma: no cover - written only with a verification
-        raise ValueError("no verification to write")
-    period = result.cfg.weld.dt
-    if len(result.arc_runs) <= 1:
-        table = verification_table(result.verification.closed_loop, period=period)
+def verification_csv_text(period: float, verification: VerificationRun,
+                          arc_runs: tuple[VerificationRun, ...],
+                          arcs: tuple[TimedArc, ...]) -> str:
+    """verification.csv's text, one row per ``period`` [s].
+
+    A procedure's arcs are put on trajectory.csv's clock.
+    """
+    if len(arc_runs) <= 1:
+        table = verification_table(verification.closed_loop, period=period)
         return csv_text(*table, name="verification.csv")
-    offsets = arc_offsets(result.arcs, period)  # the arcs on trajectory.csv's clock
-    tables = [verification_table(r.closed_loop, period=period) for r in result.arc_runs]
+    offsets = arc_offsets(arcs, period)  # the arcs on trajectory.csv's clock
+    tables = [verification_table(r.closed_loop, period=period) for r in arc_runs]
     header = tables[0][0]
     columns = [np.concatenate([c[k] + (o if k == 0 else 0.0)
                                for (_, c), o in zip(tables, offsets, strict=True)])
                for k in range(len(header))]
     return csv_text(header, columns, name="verification.csv")
+
+
+def _trajectory_csv(result: WeldResult) -> str:
+    made = result.csv_texts.get("trajectory.csv")
+    return made if made is not None else trajectory_csv_text(
+        result.trajectory, result.passes, result.arcs)
+
+
+def _verification_csv(result: WeldResult) -> str:
+    if result.verification is None:  # pragma: no cover - written only with a verification
+        raise ValueError("no verification to write")
+    made = result.csv_texts.get("verification.csv")
+    return made if made is not None else verification_csv_text(
+        result.cfg.weld.dt, result.verification, result.arc_runs, result.arcs)
 
 
 def _animation_html(result: WeldResult) -> str:

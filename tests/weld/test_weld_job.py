@@ -639,3 +639,20 @@ def test_summary_json_has_the_keys_and_types_weld_summary_names(stand_in_job, pa
     assert mismatches(WeldSummary, broken) == [
         "$.samples: missing", "$.extra: not in WeldSummary",
         "$.q3.position_limits: float, not an array"]
+
+
+def test_csv_texts_made_while_the_figures_render_are_the_files_written(fast_cfg, tmp_path):
+    """With a figure pool the job makes the CSV texts before waiting for the figures; the
+    files written are those texts, equal to the texts made from the result afterwards."""
+    from pipeweld.weld.weld_job import trajectory_csv_text, verification_csv_text
+
+    cfg = fast_cfg.replace(**{"verify.enabled": True})
+    result = run_weld(cfg, plan=lambda c: StandInWeldPath(StandInPath(c)), plot_format="png",
+                      plot_workers=0)
+    assert set(result.csv_texts) == {"trajectory.csv", "verification.csv"}
+    assert result.csv_texts["trajectory.csv"] == trajectory_csv_text(
+        result.trajectory, result.passes, result.arcs)
+    assert result.csv_texts["verification.csv"] == verification_csv_text(
+        cfg.weld.dt, result.verification, result.arc_runs, result.arcs)
+    out = write_weld_outputs(result, tmp_path / "job")
+    assert (out / "trajectory.csv").read_text() == result.csv_texts["trajectory.csv"]
