@@ -54,7 +54,8 @@ def _issue5_run(out: Path) -> tuple[float, dict[str, float]]:
     """One run of the issue-5 pipeline; returns the wall time [s] and seconds per stage."""
     from pipeweld.config.loading import load_config
     from pipeweld.weld.stages import Stages
-    from pipeweld.weld.weld_job import run_weld, write_weld_outputs
+    from pipeweld.weld.weld_job import run_weld
+    from pipeweld.weld.weld_outputs import write_weld_outputs
 
     start = time.perf_counter()
     progress = Stages(quiet=True)

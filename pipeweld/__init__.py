@@ -43,7 +43,9 @@ if TYPE_CHECKING:
     from pipeweld.simulation.verification import verify_weld
     from pipeweld.sizing.motors import MotorSizing, size_motors
     from pipeweld.sizing.structure import StructureCheck, check_structure
-    from pipeweld.weld.weld_job import WeldResult, run_weld, write_weld_outputs
+    from pipeweld.weld.weld_job import run_weld
+    from pipeweld.weld.weld_outputs import write_weld_outputs
+    from pipeweld.weld.weld_result import WeldResult
 
 __version__ = "0.1.0"
 
@@ -114,7 +116,7 @@ _DEFINED_IN = {
     "TimeLaw": "pipeweld.motion.time_law",
     "TrajectoryDynamics": "pipeweld.dynamics.rigid_body",
     "WeldPath": "pipeweld.planning.planner",
-    "WeldResult": "pipeweld.weld.weld_job",
+    "WeldResult": "pipeweld.weld.weld_result",
     "WeldTrajectory": "pipeweld.motion.trajectory",
     "check_structure": "pipeweld.sizing.structure",
     "forward_dynamics": "pipeweld.dynamics.rigid_body",
@@ -134,7 +136,7 @@ _DEFINED_IN = {
     "time_law_from_config": "pipeweld.motion.time_law",
     "trajectory_dynamics": "pipeweld.dynamics.rigid_body",
     "verify_weld": "pipeweld.simulation.verification",
-    "write_weld_outputs": "pipeweld.weld.weld_job",
+    "write_weld_outputs": "pipeweld.weld.weld_outputs",
 }
 
 

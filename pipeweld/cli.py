@@ -30,10 +30,12 @@ from pipeweld.config.job_config import Config
 from pipeweld.config.loading import load_config, parse_override
 from pipeweld.exceptions import ConfigError, CycleCollision, InfeasiblePath, PipeweldError
 from pipeweld.outputs.location import check_output_dir, check_output_file
-from pipeweld.weld import weld_job
+from pipeweld.weld import weld_result
 from pipeweld.weld.output_folder import write_output_folder
 from pipeweld.weld.stages import Stages
-from pipeweld.weld.weld_job import refusal_reason, run_weld, write_weld_outputs
+from pipeweld.weld.weld_job import run_weld
+from pipeweld.weld.weld_outputs import write_weld_outputs
+from pipeweld.weld.weld_result import refusal_reason
 
 # The other commands' job modules are imported in their ``_run_<name>``, not here: a
 # command imports only what it uses (the cycle, plan, procedure, urdf, animate and
@@ -209,7 +211,7 @@ def _run_weld(args: argparse.Namespace) -> int:
     except InfeasiblePath as exc:
         return _refused(cfg, exc, out, option, progress, "weld")
     progress.stage("write outputs", write_weld_outputs, result, out, option)
-    for line in weld_job.summary_lines(result):
+    for line in weld_result.summary_lines(result):
         progress.say(line)
     progress.say(f"[pipeweld] outputs in {out}/ (read {out / 'report.md'} first)")
     if not result.summary["feasible"]:

@@ -46,7 +46,8 @@ from pipeweld.parallel.dask_client import dask_client, map_in_order
 from pipeweld.plots.convergence import convergence_figure
 from pipeweld.plots.rendering import figure_bytes
 from pipeweld.weld.stages import Stages
-from pipeweld.weld.weld_job import refusal_reason, run_weld
+from pipeweld.weld.weld_job import run_weld
+from pipeweld.weld.weld_result import refusal_reason
 
 __all__ = [
     "HISTORY",

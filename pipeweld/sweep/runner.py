@@ -25,7 +25,8 @@ from pipeweld.parallel.dask_client import error_text
 from pipeweld.reports.weld_report import joint_entries
 from pipeweld.robot.description import TIP_FRAME, render_robot_urdf
 from pipeweld.robot.model import RobotModel, build_model
-from pipeweld.weld.weld_job import WeldResult, run_weld
+from pipeweld.weld.weld_job import run_weld
+from pipeweld.weld.weld_result import WeldResult
 
 if TYPE_CHECKING:
     import pinocchio as pin

@@ -2,7 +2,9 @@
 
 :mod:`~pipeweld.weld.weld_job` plans the path, times it, computes the joint
 trajectories, the dynamics, the motor sizing, the structure check and the
-verification, and writes the output folder; :mod:`~pipeweld.weld.plan_job` plans the
+verification (:mod:`~pipeweld.weld.weld_arcs`: the single weld's arc or a procedure's),
+into a :mod:`~pipeweld.weld.weld_result`, whose folder :mod:`~pipeweld.weld.weld_outputs`
+makes and writes; :mod:`~pipeweld.weld.plan_job` plans the
 path alone (``pipeweld plan``), :mod:`~pipeweld.weld.diagnosis_job` writes a refused
 weld's diagnosis, :mod:`~pipeweld.weld.weld_folder` reads a weld folder back and
 :mod:`~pipeweld.weld.animate_job` plays it (``pipeweld animate``),
@@ -23,4 +25,6 @@ __all__ = [
     "weld_arcs",
     "weld_folder",
     "weld_job",
+    "weld_outputs",
+    "weld_result",
 ]

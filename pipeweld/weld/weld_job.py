@@ -1,8 +1,10 @@
 """The weld job: plan, time law, joint trajectories, dynamics, summary and report.
 
-:func:`run_weld` runs the stages in order and returns a :class:`WeldResult`;
-:data:`WELD_OUTPUTS` (:func:`output_files`) turns it into the contents of the output
-folder and :func:`write_weld_outputs` writes them atomically. Only the latter touches files.
+:func:`run_weld` runs the stages in order and returns a
+:class:`~pipeweld.weld.weld_result.WeldResult`;
+:data:`pipeweld.weld.weld_outputs.WELD_OUTPUTS` turns it into the contents of the output
+folder and :func:`pipeweld.weld.weld_outputs.write_weld_outputs` writes them atomically.
+Only the latter touches files.
 The trajectories are in :mod:`pipeweld.motion.trajectory` (chain rule on the planner's
 path), summary.json and report.md in :mod:`pipeweld.reports.weld_report` (import their
 names from there: this module re-exports none).
@@ -11,18 +13,17 @@ To add a stage (motors, structure, verification, plots): compute it in
 :func:`run_weld` after the dynamics (as a stage of :class:`pipeweld.weld.stages.Stages`),
 keep its result in a new ``WeldResult`` field, add its summary key in :func:`run_weld`
 (or in :func:`pipeweld.reports.weld_report.weld_summary`), its report section in
-:func:`_report_sections` (from the typed field) and its files to :data:`WELD_OUTPUTS`,
+:func:`pipeweld.weld.weld_outputs.report_sections_of` (from the typed field) and its files to
+:data:`pipeweld.weld.weld_outputs.WELD_OUTPUTS`,
 which both writes them and lists them in report.md's Outputs section.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from contextlib import ExitStack
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 from datetime import UTC, datetime
-from pathlib import Path
 
 import numpy as np
 from numpy.typing import NDArray
@@ -31,45 +32,32 @@ from pipeweld.animation.html_page import animation_html
 from pipeweld.config.job_config import Config
 from pipeweld.dynamics.rigid_body import rnea_effort
 from pipeweld.exceptions import ConfigError
-from pipeweld.export.controller_export import EXPORT_NOTES, check_export, controller_export
+from pipeweld.export.controller_export import check_export, controller_export
 from pipeweld.export.controller_samples import WeldMotion
 from pipeweld.motion.loaded_motion import LoadedMotion
-from pipeweld.motion.time_law import SeamTimeLaw, TimeLaw, time_law_from_config
-from pipeweld.motion.timed_arcs import TimedArc, arc_offsets, join_arcs, join_joints
-from pipeweld.motion.trajectory import JointTrajectory, WeldTrajectory, trajectory_table
-from pipeweld.outputs.text_formats import csv_text, json_text, yaml_text
+from pipeweld.motion.time_law import TimeLaw, time_law_from_config
+from pipeweld.motion.timed_arcs import TimedArc, join_arcs, join_joints
+from pipeweld.motion.trajectory import JointTrajectory, WeldTrajectory
 from pipeweld.planning.planner import WeldPath, plan_weld_path
 from pipeweld.planning.requirements.requirement_set import workcell_pairs
 from pipeweld.plots.diagrams import diagram_tasks, structure_task
 from pipeweld.plots.figure_pool import DEFAULT_WORKERS, FigurePool
 from pipeweld.plots.verification_plot import verification_xy_data, verification_xy_figure
 from pipeweld.procedure.arc_plans import ArcPlan
-from pipeweld.procedure.procedure_summary import ProcedureSummary, summarize_procedure
+from pipeweld.procedure.procedure_summary import summarize_procedure
 from pipeweld.procedure.wps_table import range_breaches
-from pipeweld.reports.collision_report import HEADING as COLLISION_HEADING
-from pipeweld.reports.collision_report import collision_report
-from pipeweld.reports.effort_report import effort_report, effort_summary
+from pipeweld.reports.effort_report import effort_summary
 from pipeweld.reports.feasibility import add_collision_verdict, add_procedure_verdict
-from pipeweld.reports.markdown import split_section
-from pipeweld.reports.motor_report import motor_report_markdown, mounted_report_markdown
-from pipeweld.reports.pass_report import arc_summaries, pass_sections, procedure_reasons
-from pipeweld.reports.structure_report import structure_report_markdown
-from pipeweld.reports.summary_types import WeldSummary
+from pipeweld.reports.pass_report import arc_summaries, procedure_reasons
 from pipeweld.reports.verification_report import (
-    verification_report,
     verification_summary,
-    verification_table,
 )
 from pipeweld.reports.weld_report import (
-    figures_section,
-    outputs_section,
     provenance,
-    provenance_section,
-    report_sections,
     weld_report,
     weld_summary,
 )
-from pipeweld.robot.collision import CollisionCheck, workcell_collision_check
+from pipeweld.robot.collision import workcell_collision_check
 from pipeweld.robot.description import render_workcell_urdf
 from pipeweld.robot.model import RobotModel, load_model
 from pipeweld.simulation.verification import VerificationRun
@@ -80,99 +68,27 @@ from pipeweld.sizing.mounted_motors import (
     links_summary,
     mounted_names,
 )
-from pipeweld.sizing.structure import StructureCheck, check_structure
-from pipeweld.weld.manifest import Manifest, OutputFile, OutputGroup
-from pipeweld.weld.output_folder import write_output_folder
+from pipeweld.sizing.structure import check_structure
 from pipeweld.weld.stages import Stages, quiet_stages
 from pipeweld.weld.weld_arcs import (
-    pass_columns,
     procedure_arcs,
     single_arc,
     verify_arcs,
     worst_run,
 )
+from pipeweld.weld.weld_outputs import (
+    report_sections_of,
+    trajectory_csv_text,
+    verification_csv_text,
+)
+from pipeweld.weld.weld_result import WeldResult
 
 Array = NDArray[np.float64]
 
-__all__ = [
-    "WELD_OUTPUTS",
-    "WeldResult",
-    "output_files",
-    "refusal_reason",
-    "run_weld",
-    "summary_lines",
-    "write_weld_outputs",
-]
+__all__ = ["run_weld"]
 
 
 # --------------------------------------------------------------------------- the job
-@dataclass(frozen=True)
-class WeldResult:
-    """Everything the weld job computed.
-
-    Attributes:
-        cfg: the configuration.
-        robot_urdf: robot URDF text.
-        workcell_urdf: workcell URDF text.
-        arcs: the weld's arcs (:mod:`pipeweld.motion.timed_arcs`): the single weld's one,
-            or a procedure's, in welding order.
-        trajectory: the weld trajectory with its dynamics (the arcs joined).
-        summary: summary.json data.
-        report: report.md text.
-        collision: the 3-D collision check over every sample.
-        motors: the stepper-motor sizing.
-        structure: the structural check of the links.
-        timings: seconds per stage.
-        mounted: the motors sized again with their own masses mounted, when
-            ``motors.include_masses`` is on and the configuration names no actuators.
-        plots: diagram file contents keyed ``plots/<name>.<fmt>`` (pipeweld.plots.diagrams).
-        verification: the forward-dynamics verification, or None when ``verify.enabled``
-            is false.
-        animation_html: the self-contained meshcat page (pipeweld.animation.html_page), or
-            None when not asked for.
-        exports: the ``ros/`` files for controllers and ROS 2 (pipeweld.export), keyed
-            by their path in the output folder.
-        passes: a procedure's arcs as planned (pass, half, sectors, seam), one per entry
-            of ``arcs``; empty for the single weld.
-        arc_runs: the verification of each arc (empty when ``verify.enabled`` is false).
-        procedure: a procedure's WPS calculated (pipeweld.procedure.procedure_summary),
-            None for the single weld.
-        csv_texts: trajectory.csv's and verification.csv's texts when the job made them
-            while the figure workers rendered (with a figure pool); else made on writing.
-    """
-
-    cfg: Config
-    robot_urdf: str
-    workcell_urdf: str
-    arcs: tuple[TimedArc, ...]
-    trajectory: WeldTrajectory
-    summary: WeldSummary
-    report: str
-    collision: CollisionCheck
-    motors: MotorSizing
-    structure: StructureCheck
-    timings: dict[str, float] = field(default_factory=dict)
-    mounted: MountedMotors | None = None
-    plots: dict[str, bytes] = field(default_factory=dict)  # plots/<name>.<fmt> contents
-    verification: VerificationRun | None = None
-    animation_html: str | None = None
-    exports: dict[str, str | bytes] = field(default_factory=dict)  # ros/... (pipeweld.export)
-    passes: tuple[ArcPlan, ...] = ()
-    arc_runs: tuple[VerificationRun, ...] = ()
-    procedure: ProcedureSummary | None = None
-    csv_texts: dict[str, str] = field(default_factory=dict)
-
-    @property
-    def path(self) -> WeldPath:
-        """The planner's path: the single weld's, a procedure's first arc's."""
-        return self.arcs[0].path
-
-    @property
-    def time_law(self) -> SeamTimeLaw:
-        """The time law: the single weld's, a procedure's first arc's."""
-        return self.arcs[0].law
-
-
 def _time_law_and_samples(cfg: Config) -> tuple[TimeLaw, Array]:
     """The time law of ``cfg`` and its sample times [s] (validates the weld settings)."""
     law = time_law_from_config(cfg)
@@ -327,7 +243,7 @@ def run_weld(
         procedure=wps,
         csv_texts=csv_texts,
     )
-    return replace(result, report=weld_report(summary, _report_sections(result)))
+    return replace(result, report=weld_report(summary, report_sections_of(result)))
 
 
 def _csv_texts(cfg: Config, traj: WeldTrajectory, plans: tuple[ArcPlan, ...],
@@ -339,34 +255,6 @@ def _csv_texts(cfg: Config, traj: WeldTrajectory, plans: tuple[ArcPlan, ...],
         texts["verification.csv"] = verification_csv_text(cfg.weld.dt, verification, arc_runs,
                                                           arcs)
     return texts
-
-
-def summary_lines(result: WeldResult) -> list[str]:
-    """What the job says it found: the verdict and its numbers, then the verification's."""
-    s = result.summary
-    lines = [
-        f"[pipeweld] {'feasible' if s['feasible'] else 'NOT FEASIBLE'}: "
-        f"{s['samples']} samples over {s['duration']:.1f} s, "
-        f"min clearance {s['min_clearance'] * 1000.0:.1f} mm, "
-        f"max tip error {s['max_tip_error']:.2g} m"
-    ]
-    v = s.get("verification")
-    if v is not None:
-        lines.append(
-            f"[pipeweld] verification ({v['control_law'].replace('_', ' ')}, "
-            f"{v['integrator'].upper()} dt {v['step']:.3g} s): "
-            f"{'on the seam' if v['on_seam'] else 'OFF THE SEAM'}, peak standoff error "
-            f"{v['peak_standoff_error'] * 1000.0:.2g} mm, peak tool-angle error "
-            f"{math.degrees(v['peak_tool_angle_error']):.2g} deg"
-        )
-    return lines
-
-
-def refusal_reason(result: WeldResult) -> str:
-    """Why the weld is not feasible, in a few words: the first reason and how many more."""
-    reasons = result.summary["reasons"]
-    more = f" (and {len(reasons) - 1} more)" if len(reasons) > 1 else ""
-    return reasons[0]["message"] + more if reasons else "see the report"
 
 
 def _size_with_masses(cfg: Config, joints: JointTrajectory, motors: MotorSizing,
@@ -382,138 +270,3 @@ def _size_with_masses(cfg: Config, joints: JointTrajectory, motors: MotorSizing,
                                                         joints.ddq))
     links = links_summary(check_structure(loaded, cfg_with))
     return check_mounted(motors, loaded, cfg_with, size_motors(loaded, cfg_with), links)
-
-
-def _report_sections(result: WeldResult) -> list[tuple[str, str]]:
-    """The report.md sections, from the typed result.
-
-    The weld's own, the 3-D check, motors, structure, verification, then the outputs (from
-    :data:`WELD_OUTPUTS`), figures, provenance and, last, the timings.
-    """
-    summary = result.summary
-    sections = report_sections(summary)
-    extra = []
-    if result.procedure is not None:
-        extra += pass_sections(result.procedure, summary["arcs"])
-    extra.append((COLLISION_HEADING, collision_report(result.collision)))
-    if summary["torque_bound"] is not None:
-        extra.append(("Least-effort path", effort_report(summary["torque_bound"])))
-    extra += [
-        split_section(motor_report_markdown(result.motors)),
-        *([split_section(mounted_report_markdown(result.mounted))]
-          if result.mounted is not None else []),
-        split_section(structure_report_markdown(result.structure)),
-    ]
-    if result.verification is not None:
-        body = verification_report(summary["verification"])
-        if len(result.arc_runs) > 1:
-            body = (f"Each of the {len(result.arc_runs)} arcs was simulated from rest on its own "
-                    "circle; the run below is the arc of the largest standoff error, and "
-                    "\"Arcs welded\" lists every arc's.\n\n" + body)
-        extra.append(("Forward-dynamics verification", body))
-    extra += [
-        ("Outputs", outputs_section(WELD_OUTPUTS.listed(result))),
-        ("Figures", figures_section(WELD_OUTPUTS.names(result))),
-        ("Provenance", provenance_section(summary["provenance"])),
-    ]
-    at = [h for h, _ in sections].index("Timings")
-    sections[at:at] = extra
-    return sections
-
-
-# --------------------------------------------------------------------------- outputs
-def trajectory_csv_text(traj: WeldTrajectory, passes: tuple[ArcPlan, ...],
-                        arcs: tuple[TimedArc, ...]) -> str:
-    """trajectory.csv's text; with a procedure's ``passes``, its ``pass`` and ``sector``."""
-    header, floats = trajectory_table(traj)
-    columns: list[np.ndarray] = list(floats)
-    if passes:  # a procedure: which pass and sector each sample welds
-        header = (*header, "pass", "sector")
-        columns += pass_columns(passes, arcs)
-    return csv_text(header, columns, "trajectory.csv")
-
-
-def verification_csv_text(period: float, verification: VerificationRun,
-                          arc_runs: tuple[VerificationRun, ...],
-                          arcs: tuple[TimedArc, ...]) -> str:
-    """verification.csv's text, one row per ``period`` [s].
-
-    A procedure's arcs are put on trajectory.csv's clock.
-    """
-    if len(arc_runs) <= 1:
-        table = verification_table(verification.closed_loop, period=period)
-        return csv_text(*table, name="verification.csv")
-    offsets = arc_offsets(arcs, period)  # the arcs on trajectory.csv's clock
-    tables = [verification_table(r.closed_loop, period=period) for r in arc_runs]
-    header = tables[0][0]
-    columns = [np.concatenate([c[k] + (o if k == 0 else 0.0)
-                               for (_, c), o in zip(tables, offsets, strict=True)])
-               for k in range(len(header))]
-    return csv_text(header, columns, name="verification.csv")
-
-
-def _trajectory_csv(result: WeldResult) -> str:
-    made = result.csv_texts.get("trajectory.csv")
-    return made if made is not None else trajectory_csv_text(
-        result.trajectory, result.passes, result.arcs)
-
-
-def _verification_csv(result: WeldResult) -> str:
-    if result.verification is None:  # pragma: no cover - written only with a verification
-        raise ValueError("no verification to write")
-    made = result.csv_texts.get("verification.csv")
-    return made if made is not None else verification_csv_text(
-        result.cfg.weld.dt, result.verification, result.arc_runs, result.arcs)
-
-
-def _animation_html(result: WeldResult) -> str:
-    return "" if result.animation_html is None else result.animation_html
-
-
-#: The weld job's output folder, in the order report.md lists it.
-WELD_OUTPUTS: Manifest[WeldResult] = Manifest((
-    OutputFile("report.md", "this report", lambda r: r.report),
-    OutputFile("trajectory.csv", "one row per sample, SI, world frame", _trajectory_csv),
-    OutputFile("summary.json", "the numbers of this report",
-               lambda r: json_text(r.summary, "summary.json")),
-    OutputFile("robot.urdf", "the robot", lambda r: r.robot_urdf),
-    OutputFile("workcell.urdf", "robot, pipe, seam frame, floor", lambda r: r.workcell_urdf),
-    OutputFile("config.yaml", "the configuration used",
-               lambda r: yaml_text(r.cfg.to_dict(), "config.yaml")),
-    OutputFile("verification.csv", "the simulated weld, one row per dt", _verification_csv,
-               lambda r: r.verification is not None),
-    OutputFile("animation.html", "the weld in meshcat; open it in a browser", _animation_html,
-               lambda r: r.animation_html is not None),
-    OutputGroup("plots/", lambda r: dict(sorted(r.plots.items())), lambda name: "diagram"),
-    OutputGroup("ros/", lambda r: r.exports, lambda name: EXPORT_NOTES.get(name, "")),
-))
-
-
-def output_files(result: WeldResult) -> dict[str, str | bytes]:
-    """Contents of the output folder, keyed by relative path (e.g. ``plots/q.png``)."""
-    return WELD_OUTPUTS.files(result)
-
-
-def write_weld_outputs(result: WeldResult, out_dir: str | Path, option: str | None = None) -> Path:
-    """Write the output folder atomically: built in a temporary folder, then swapped in.
-
-    Every file's content is made first, so a NaN or an infinity (refused by
-    :func:`~pipeweld.outputs.text_formats.json_text` and
-    :func:`~pipeweld.outputs.text_formats.csv_text`) or a bad location
-    stops the job before anything is written. On any failure the parent folders this
-    call created are removed again and a previous ``out_dir`` is left as it was.
-
-    Args:
-        result: the weld result.
-        out_dir: the output folder; its missing parent folders are created.
-        option: the option that named ``out_dir``, for the error (e.g. ``-o``).
-
-    Returns:
-        The output folder.
-
-    Raises:
-        OutputPathError: when ``out_dir`` cannot be written
-            (:func:`pipeweld.outputs.location.check_output_dir`) or writing fails.
-        NonFiniteValueError: when an output would hold NaN or an infinity.
-    """
-    return write_output_folder(output_files(result), out_dir, option)

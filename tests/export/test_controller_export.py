@@ -15,7 +15,8 @@ from pipeweld.export.controller_export import (
 from pipeweld.motion.trajectory import joint_trajectory
 from pipeweld.outputs.text_formats import csv_text, read_csv_columns
 from pipeweld.robot.description import JOINT_NAMES
-from pipeweld.weld.weld_job import run_weld, write_weld_outputs
+from pipeweld.weld.weld_job import run_weld
+from pipeweld.weld.weld_outputs import write_weld_outputs
 from tests.export.export_support import fast_weld
 from tests.weld_support import StandInPath, StandInWeldPath
 

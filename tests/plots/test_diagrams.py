@@ -127,7 +127,8 @@ def test_weld_job_writes_plots_motors_and_structure(tmp_path):
     import json
 
     from pipeweld.config.loading import load_config
-    from pipeweld.weld.weld_job import run_weld, write_weld_outputs
+    from pipeweld.weld.weld_job import run_weld
+    from pipeweld.weld.weld_outputs import write_weld_outputs
 
     cfg = load_config(None, {"weld.travel_speed": 0.05, "weld.ramp_time": 3.0})
     result = run_weld(cfg, plot_format="png")

@@ -33,7 +33,8 @@ from hypothesis import strategies as st
 from pipeweld.animation import live_server
 from pipeweld.animation.scene import build_scene
 from pipeweld.config.loading import load_config
-from pipeweld.weld.weld_job import run_weld, write_weld_outputs
+from pipeweld.weld.weld_job import run_weld
+from pipeweld.weld.weld_outputs import write_weld_outputs
 from tests.properties.cli_support import check_ends_well, run_cli, workspace
 
 pytestmark = pytest.mark.filterwarnings("ignore:zmq.eventloop.ioloop:DeprecationWarning")

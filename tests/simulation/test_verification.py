@@ -80,7 +80,8 @@ def test_weld_job_runs_the_verification_unless_disabled(
 ):
     import pipeweld.plots.diagrams
     from pipeweld.cli import build_parser
-    from pipeweld.weld.weld_job import output_files, run_weld
+    from pipeweld.weld.weld_job import run_weld
+    from pipeweld.weld.weld_outputs import output_files
 
     # The other diagrams are not under test here (and cost seconds): render none.
     monkeypatch.setattr(pipeweld.plots.diagrams, "render_diagrams", lambda *a, **k: {})

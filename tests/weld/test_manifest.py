@@ -15,7 +15,7 @@ from pipeweld.weld.diagnosis_job import DIAGNOSIS_OUTPUTS
 from pipeweld.weld.manifest import Manifest, OutputFile, OutputGroup
 from pipeweld.weld.plan_job import PLAN_OUTPUTS
 from pipeweld.weld.procedure_job import PROCEDURE_OUTPUTS
-from pipeweld.weld.weld_job import WELD_OUTPUTS
+from pipeweld.weld.weld_outputs import WELD_OUTPUTS
 
 
 @dataclass

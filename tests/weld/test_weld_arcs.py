@@ -18,7 +18,8 @@ import pytest
 from pipeweld.cli import main
 from pipeweld.procedure.wps_table import procedure_timings, schedule
 from pipeweld.weld.weld_arcs import verify_arcs
-from pipeweld.weld.weld_job import output_files, run_weld
+from pipeweld.weld.weld_job import run_weld
+from pipeweld.weld.weld_outputs import output_files
 from tests.procedure_support import EXAMPLE_PATH, example_config
 
 #: Samples this far from a ramp or a blend are "away from the blends" [s].

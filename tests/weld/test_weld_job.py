@@ -19,7 +19,8 @@ from pipeweld.motion.trajectory import TRAJECTORY_COLUMNS, joint_trajectory
 from pipeweld.outputs.text_formats import json_text
 from pipeweld.reports.summary_types import WeldSummary
 from pipeweld.reports.weld_report import JOINT_STATISTICS
-from pipeweld.weld.weld_job import run_weld, write_weld_outputs
+from pipeweld.weld.weld_job import run_weld
+from pipeweld.weld.weld_outputs import write_weld_outputs
 from tests.typed_keys_support import mismatches
 from tests.weld_support import StandInPath, StandInWeldPath
 from tests.weld_support import normal as _n
@@ -644,7 +645,7 @@ def test_summary_json_has_the_keys_and_types_weld_summary_names(stand_in_job, pa
 def test_csv_texts_made_while_the_figures_render_are_the_files_written(fast_cfg, tmp_path):
     """With a figure pool the job makes the CSV texts before waiting for the figures; the
     files written are those texts, equal to the texts made from the result afterwards."""
-    from pipeweld.weld.weld_job import trajectory_csv_text, verification_csv_text
+    from pipeweld.weld.weld_outputs import trajectory_csv_text, verification_csv_text
 
     cfg = fast_cfg.replace(**{"verify.enabled": True})
     result = run_weld(cfg, plan=lambda c: StandInWeldPath(StandInPath(c)), plot_format="png",

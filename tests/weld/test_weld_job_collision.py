@@ -18,7 +18,8 @@ from pipeweld.outputs.text_formats import read_csv_columns
 from pipeweld.planning.requirements.requirement_set import workcell_pairs
 from pipeweld.reports.collision_report import HEADING
 from pipeweld.robot.collision import MARGIN_TOLERANCE, collision_scene, distance_table
-from pipeweld.weld.weld_job import run_weld, write_weld_outputs
+from pipeweld.weld.weld_job import run_weld
+from pipeweld.weld.weld_outputs import write_weld_outputs
 
 
 @pytest.fixture(scope="module")
