@@ -24,7 +24,6 @@ so the cycle is C² at every join.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -42,10 +41,8 @@ from pipeweld.cycle.plan import (
     lifted_on_path,
 )
 from pipeweld.exceptions import ConfigError
-from pipeweld.export.controller_samples import TimedMotion
+from pipeweld.export.controller_samples import TimedMotion, WeldMotion
 from pipeweld.motion.repositioning import time_optimal_move
-from pipeweld.motion.time_law import SeamTimeLaw
-from pipeweld.motion.trajectory import JointPathLike, JointTrajectory, joint_trajectory
 from pipeweld.procedure.arc_plans import ArcPlan, sample_sectors
 from pipeweld.procedure.wps_table import first_sector_numbers
 from pipeweld.robot.model import RobotModel
@@ -63,23 +60,6 @@ INTERPASS = "interpass"
 MOVE_PHASES = ("approach", "touchdown", "liftoff", "unwind", TRANSFER, "to_park")
 #: The dwells that are neither arc-on nor the interpass wait: park and the gas flows.
 DWELL_PHASES = ("park", "pre_flow", "post_flow")
-
-
-@dataclass(frozen=True)
-class ArcMotion:
-    """One arc's weld as a TimedMotion: its joint path at its (sector) time law."""
-
-    joint_path: JointPathLike
-    law: SeamTimeLaw
-
-    @property
-    def duration(self) -> float:
-        """The arc's weld time, ramps included [s]."""
-        return float(self.law.duration)
-
-    def states(self, t: Array) -> JointTrajectory:
-        """The chain rule on ``q(phi(t))`` (:func:`pipeweld.motion.trajectory.joint_trajectory`)."""
-        return joint_trajectory(self.joint_path, self.law, np.atleast_1d(t))
 
 
 def _lifted_start(cfg: Config, plan: ArcPlan) -> Array:
@@ -107,7 +87,7 @@ def _procedure_motions(
             out.append((INTERPASS, Dwell(starts[k], proc.interpass_wait), k, p.seam.radius))
         jp = p.path.joint_path
         out += [(name, motion, k, p.seam.radius) for name, motion in
-                arc_motions(cfg, jp, ArcMotion(jp, p.law), limits, model)]
+                arc_motions(cfg, jp, WeldMotion(jp, p.law), limits, model)]
         n = (k + 1) % len(plans)
         if n != k:  # one arc alone: the unwind ends at its start, where the approach began
             move = time_optimal_move(np.array([starts[k], starts[n]]), limits, model,

@@ -20,7 +20,7 @@ from numpy.typing import NDArray
 
 from pipeweld.dynamics.rigid_body import rnea_effort
 from pipeweld.exceptions import ConfigError
-from pipeweld.motion.time_law import TimeLaw
+from pipeweld.motion.time_law import SeamTimeLaw
 from pipeweld.motion.trajectory import JointPathLike, JointStates, joint_trajectory
 from pipeweld.robot.model import RobotModel
 
@@ -49,11 +49,11 @@ class WeldMotion:
 
     Attributes:
         joint_path: the planner's C² joint path ``q(phi)``.
-        law: the seam-angle time law ``phi(t)``.
+        law: the seam-angle time law ``phi(t)`` (one speed, or a procedure arc's sectors).
     """
 
     joint_path: JointPathLike
-    law: TimeLaw
+    law: SeamTimeLaw
 
     @property
     def duration(self) -> float:

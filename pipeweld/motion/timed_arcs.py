@@ -109,7 +109,7 @@ def join_arcs(arcs: Sequence[TimedArc], gap: float) -> WeldTrajectory:
         raise ValueError(f"the gap between arcs must be a finite number > 0 s, got {gap!r}")
     if len(arcs) == 1:
         return arcs[0].trajectory
-    offsets = arc_offsets(arcs, gap)
+    joints = join_joints(arcs, gap)
     parts = [a.trajectory for a in arcs]
     dyn = [p.dynamics for p in parts]
     dynamics = TrajectoryDynamics(
@@ -120,10 +120,8 @@ def join_arcs(arcs: Sequence[TimedArc], gap: float) -> WeldTrajectory:
         joint_names=dyn[0].joint_names,
     )
     return WeldTrajectory(
-        t=_need([p.t + o for p, o in zip(parts, offsets, strict=True)]),
-        phi=_need([p.phi for p in parts]), dphi=_need([p.dphi for p in parts]),
-        ddphi=_need([p.ddphi for p in parts]), q=_need([p.q for p in parts]),
-        dq=_need([p.dq for p in parts]), ddq=_need([p.ddq for p in parts]),
+        t=joints.t, phi=joints.phi, dphi=joints.dphi, ddphi=joints.ddphi, q=joints.q,
+        dq=joints.dq, ddq=joints.ddq,
         tip_position_in_world=_need([p.tip_position_in_world for p in parts]),
         tool_angle=_need([p.tool_angle for p in parts]),
         tip_error=_need([p.tip_error for p in parts]),

@@ -79,10 +79,6 @@ def arc_seam_of(arc_index: int) -> SeamOf:
     return seam_of
 
 
-def _plan_default(cfg: Config, seam: Seam) -> WeldPath:
-    return plan_weld_path(cfg, seam)
-
-
 def plan_arcs(cfg: Config, plan: ArcPlanner | None = None) -> tuple[ArcPlan, ...]:
     """Plan every arc of ``cfg``'s procedure, in welding order.
 
@@ -98,7 +94,7 @@ def plan_arcs(cfg: Config, plan: ArcPlanner | None = None) -> tuple[ArcPlan, ...
     proc = cfg.procedure
     if proc is None:
         raise ConfigError("procedure", None, "a procedure: section (a multi-pass weld)")
-    plan = _plan_default if plan is None else plan
+    plan = plan_weld_path if plan is None else plan
     plans = []
     for index, arc in enumerate(pass_paths(cfg)):
         law = arc_time_law(arc, proc, cfg.weld.ramp_time)

@@ -133,10 +133,10 @@ def weld_summary(
         "direction": cfg.weld.direction,
         "phi_start": laws[0].phi_start,
         "phi_end": laws[-1].phi_end,
-        "arc_length": _sum(law.arc_length for law in laws),
+        "arc_length": math.fsum(law.arc_length for law in laws),
         "ramp_arc_length": max(law.ramp_arc_length for law in laws),
         "peak_tangential_acceleration": max(law.peak_tangential_acceleration for law in laws),
-        "duration": _sum(law.duration for law in laws),
+        "duration": math.fsum(law.duration for law in laws),
         "samples": int(len(traj.t)),
         "plinth_height": float(traj.q[0, 0]),
         "min_clearance": float(traj.clearance[i_min]),
@@ -155,12 +155,6 @@ def weld_summary(
         "timings": {k: float(v) for k, v in timings.items()},
     }
     return summary
-
-
-def _sum(values: Iterable[float]) -> float:
-    """The sum, the one value itself for one (the single weld's bits)."""
-    items = [float(v) for v in values]
-    return items[0] if len(items) == 1 else math.fsum(items)
 
 
 def _min_or_none(values: Array | None) -> float | None:

@@ -36,8 +36,8 @@ from pipeweld.export.controller_export import check_export, controller_export
 from pipeweld.export.controller_samples import WeldMotion
 from pipeweld.motion.loaded_motion import LoadedMotion
 from pipeweld.motion.time_law import TimeLaw, time_law_from_config
-from pipeweld.motion.timed_arcs import TimedArc, join_arcs, join_joints
-from pipeweld.motion.trajectory import JointTrajectory, WeldTrajectory
+from pipeweld.motion.timed_arcs import TimedArc, join_arcs
+from pipeweld.motion.trajectory import SampledMotion, WeldTrajectory
 from pipeweld.planning.planner import WeldPath, plan_weld_path
 from pipeweld.planning.requirements.requirement_set import workcell_pairs
 from pipeweld.plots.diagrams import diagram_tasks, structure_task
@@ -163,7 +163,6 @@ def run_weld(
         else:
             (plans, arcs), bound = procedure_arcs(run, cfg, robot, plan), None
         path = arcs[0].path
-        joints = join_joints(arcs, cfg.weld.dt)
         traj = (arcs[0].trajectory if len(arcs) == 1
                 else run.stage("join passes", join_arcs, arcs, cfg.weld.dt))
         if pool is not None:  # the workers render while this process goes on
@@ -176,7 +175,7 @@ def run_weld(
         motors = run.stage("motor sizing", size_motors, LoadedMotion.of_weld(traj), cfg)
         mounted = None
         if cfg.motors.include_masses and not cfg.robot.actuators:
-            mounted = run.stage("motors mounted", _size_with_masses, cfg, joints, motors,
+            mounted = run.stage("motors mounted", _size_with_masses, cfg, traj, motors,
                                 load_model if load_robot is None else load_robot)
         structure = run.stage("structural check", check_structure, LoadedMotion.of_weld(traj), cfg)
         if pool is not None:
@@ -257,7 +256,7 @@ def _csv_texts(cfg: Config, traj: WeldTrajectory, plans: tuple[ArcPlan, ...],
     return texts
 
 
-def _size_with_masses(cfg: Config, joints: JointTrajectory, motors: MotorSizing,
+def _size_with_masses(cfg: Config, joints: SampledMotion, motors: MotorSizing,
                       load_robot: Callable[[Config], RobotModel]) -> MountedMotors:
     """Mount the motors ``motors`` chose, recompute the same path's dynamics, size again.
 
