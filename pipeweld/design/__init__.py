@@ -15,7 +15,9 @@ the catalogues refused up front when one offers a slot no part
 the variables (:mod:`~pipeweld.design.search_space`), the cheap screen
 (:mod:`~pipeweld.design.screen`), one candidate (:mod:`~pipeweld.design.candidate`), the
 Optuna search (:mod:`~pipeweld.design.optimizer`), history.csv and history.parquet
-(:mod:`~pipeweld.design.history`) and its job (:mod:`~pipeweld.design.optimize_job`).
+(:mod:`~pipeweld.design.history`), a design's price and least safety margin
+(:mod:`~pipeweld.design.merit`), the Pareto front over mass and price
+(:mod:`~pipeweld.design.pareto`) and its job (:mod:`~pipeweld.design.optimize_job`).
 """
 
 __all__ = [
@@ -29,6 +31,7 @@ __all__ = [
     "fixed_point",
     "history",
     "length_scale",
+    "merit",
     "optimize_job",
     "optimizer",
     "parts_choice",

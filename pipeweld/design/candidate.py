@@ -27,7 +27,9 @@ from dataclasses import dataclass
 
 from pipeweld.config.job_config import Config
 from pipeweld.design.design_job import design_loop
+from pipeweld.design.evaluation import design_limits
 from pipeweld.design.fixed_point import DesignOutcome
+from pipeweld.design.merit import design_price, least_margin
 from pipeweld.design.screen import ScreenVerdict, screen
 from pipeweld.design.search_space import Variables, candidate_config
 from pipeweld.exceptions import ConfigError
@@ -40,6 +42,7 @@ __all__ = [
     "CandidateTask",
     "evaluate_candidate",
     "light_outcome",
+    "with_merit",
 ]
 
 #: The excess of a binding without a number (no path, no convergence, screened out):
@@ -81,6 +84,13 @@ class CandidateResult:
         seconds: wall time of the evaluation [s].
         outcome: the loop's outcome without models and trajectories (None when the
             candidate was not planned).
+        price: the working design's parts' list price [USD]
+            (:func:`~pipeweld.design.merit.design_price`; None when it fails or a part
+            has no list price).
+        price_estimated: that price holds an estimate (or a converted EUR price).
+        least_margin: the last round's least safety margin [-]
+            (:func:`~pipeweld.design.merit.least_margin`; None when not sized).
+        margin_check: the criterion that gives it, e.g. ``motor_factor`` ("" when none).
     """
 
     number: int
@@ -93,6 +103,10 @@ class CandidateResult:
     shortfall: float | None
     seconds: float
     outcome: DesignOutcome | None = None
+    price: float | None = None
+    price_estimated: bool = False
+    least_margin: float | None = None
+    margin_check: str = ""
 
     @property
     def constraints(self) -> tuple[float, float]:
@@ -150,7 +164,26 @@ def evaluate_candidate(task: CandidateTask) -> CandidateResult:
     ev = outcome.final.evaluation if outcome.rounds else None
     b = outcome.binding
     shortfall = None if b is None or outcome.feasible else b.shortfall
-    return CandidateResult(
+    result = CandidateResult(
         task.number, v, verdict, outcome.feasible, None if ev is None else ev.moving_mass,
         bare, "" if outcome.feasible or b is None else b.message(), shortfall,
         time.perf_counter() - start, outcome)
+    return with_merit(result)
+
+
+def with_merit(result: CandidateResult) -> CandidateResult:
+    """``result`` with its price (when it works) and its last round's least margin.
+
+    Both from its outcome (:mod:`pipeweld.design.merit`); unchanged without one.
+    """
+    outcome = result.outcome
+    ev = None if outcome is None or not outcome.rounds else outcome.final.evaluation
+    if outcome is None or ev is None:
+        return result
+    margin = least_margin(ev.checks, design_limits(outcome.final.cfg))
+    price = design_price(outcome.final.cfg) if result.feasible else None
+    return dataclasses.replace(
+        result, price=None if price is None else price.usd,
+        price_estimated=price is not None and price.estimated,
+        least_margin=None if margin is None else margin.value,
+        margin_check="" if margin is None else margin.check)

@@ -2,7 +2,9 @@
 
 One row per candidate in trial order (:func:`history_rows`): its variables [m], the
 screen's verdict and miss [m], whether it works, its moving mass [kg], the binding
-constraint and its shortfall, the seconds it took [s]. The CSV and the Parquet file hold
+constraint and its shortfall, the seconds it took [s], the working design's price [USD]
+and whether it is estimated, the least safety margin [-] and its check
+(:mod:`pipeweld.design.merit`). The CSV and the Parquet file hold
 the same table; a missing value is an empty CSV cell and a Parquet null, never NaN.
 :func:`read_history` reads the CSV back (``--resume``).
 """
@@ -37,7 +39,9 @@ __all__ = [
 HISTORY_COLUMNS: tuple[Column, ...] = (
     ("trial", "int"), *((name, "float") for name in NAMES), ("verdict", "str"),
     ("screen_miss", "float"), ("feasible", "bool"), ("moving_mass", "float"),
-    ("bare_mass", "float"), ("binding", "str"), ("shortfall", "float"), ("seconds", "float"))
+    ("bare_mass", "float"), ("binding", "str"), ("shortfall", "float"), ("seconds", "float"),
+    ("price", "float"), ("price_estimated", "bool"), ("least_margin", "float"),
+    ("margin_check", "str"))
 #: history.csv's columns.
 COLUMNS = tuple(name for name, _ in HISTORY_COLUMNS)
 
@@ -53,7 +57,8 @@ def history_rows(results: list[CandidateResult]) -> list[dict[str, Cell]]:
         values: list[Cell] = [
             r.number, *(_num(x) for x in r.variables.values().values()), r.verdict,
             _num(None if r.screen is None else r.screen.miss), r.feasible, _num(r.moving_mass),
-            _num(r.bare_mass), r.binding or None, _num(r.shortfall), _num(r.seconds)]
+            _num(r.bare_mass), r.binding or None, _num(r.shortfall), _num(r.seconds),
+            _num(r.price), r.price_estimated, _num(r.least_margin), r.margin_check or None]
         rows.append(dict(zip(COLUMNS, values, strict=True)))
     return rows
 
@@ -95,7 +100,9 @@ def _row(row: dict[str, str]) -> CandidateResult:
         int(row["trial"]), Variables(float(row["distance"]),
                                      tuple(float(row[k]) for k in NAMES[1:])),
         screen, row["feasible"] == "1", _opt(row["moving_mass"]), _opt(row["bare_mass"]),
-        row["binding"], _opt(row["shortfall"]), float(row["seconds"]))
+        row["binding"], _opt(row["shortfall"]), float(row["seconds"]), None,
+        _opt(row["price"]), row["price_estimated"] == "1", _opt(row["least_margin"]),
+        row["margin_check"])
 
 
 def read_history(path: Path) -> list[CandidateResult]:

@@ -29,7 +29,9 @@ RESULTS = [
                     "pose-free reach limit missed by 0.125 m", None, 1e-4),
     CandidateResult(1, V, ScreenVerdict(None, 0.0), False, 9.5, 3.5,
                     "varying tip deflection: 2 > 1 mm required, off by 2x", 2.0, 12.5),
-    CandidateResult(2, V, ScreenVerdict(None, 0.0), True, 11.0, 4.0, "", None, 10.0),
+    CandidateResult(2, V, ScreenVerdict(None, 0.0), True, 11.0, 4.0, "", None, 10.0,
+                    price=1234.5, price_estimated=True, least_margin=1.25,
+                    margin_check="motor_factor"),
     CandidateResult(3, V, None, False, None, None, "invalid configuration: x", None, 0.0),
 ]
 
@@ -71,7 +73,10 @@ def test_the_parquet_holds_the_csvs_table_typed_with_nulls_where_it_is_empty():
     # nulls exactly where the CSV is empty: no binding when it works, no NaN nor inf
     assert back[2]["binding"] is None and back[3]["screen_miss"] is None
     assert back[4]["moving_mass"] is None and back[4]["shortfall"] is None
-    assert table.column("shortfall").null_count == sum(row[-2] == "" for row in rows[1:])
+    assert back[2]["price"] == 1234.5 and back[2]["price_estimated"] is True
+    assert back[1]["price"] is None and back[1]["margin_check"] is None
+    assert table.column("shortfall").null_count == sum(
+        row[COLUMNS.index("shortfall")] == "" for row in rows[1:])
 
 
 def test_constraints_say_by_how_much():
