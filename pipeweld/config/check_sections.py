@@ -161,8 +161,9 @@ class DesignConfig:
 
     max_rounds: int = spec(10, in_range(1, 10), "most rounds of the fixed-point sizing loop [-]")
     objective: str = spec(
-        "mass", one_of("mass", "price"),
-        "pick the lightest parts, or the cheapest where every candidate has a list price",
+        "mass", one_of("mass", "price", "pareto"),
+        "pick the lightest parts, or the cheapest where every candidate has a list price; "
+        "pareto (design --optimize): the front over moving mass and price, parts the lightest",
     )
     scale_lengths: bool = spec(
         False, None, "also scale L2..L6 (their ratios kept) to the lightest arm that works"

@@ -35,6 +35,7 @@ from pipeweld.design.evaluation import (
     design_limits,
     evaluate_round,
     mount_parts,
+    parts_objective,
     profile_mass,
     verify_mounted,
 )
@@ -47,6 +48,7 @@ from pipeweld.design.summary_types import (
     RoundSummary,
     TrialSummary,
 )
+from pipeweld.exceptions import ConfigError
 from pipeweld.outputs.text_formats import json_text, yaml_text
 from pipeweld.robot.description import render_robot_urdf
 from pipeweld.weld.manifest import Content, Manifest, OutputFile
@@ -252,9 +254,14 @@ def run_design(cfg: Config, stages: Stages | None = None) -> DesignResult:
 
     Raises:
         ConfigError: naming the catalogue's list when a catalogue offers a link or a
-            joint no part (:func:`~pipeweld.design.catalogue_check.check_catalogues`).
+            joint no part (:func:`~pipeweld.design.catalogue_check.check_catalogues`),
+            or ``design.objective`` when it is ``pareto`` (a front of ``--optimize``).
     """
-    check_catalogues(cfg.design.objective)
+    if cfg.design.objective == "pareto":
+        raise ConfigError("design.objective", "pareto",
+                          "mass or price without --optimize (pareto is the Pareto front of "
+                          "design --optimize)")
+    check_catalogues(parts_objective(cfg))
     say = None if stages is None else stages.say
     start = time.perf_counter()
     search = None

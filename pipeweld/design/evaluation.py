@@ -153,6 +153,15 @@ def profile_mass(name: str) -> float:
     return get_profile(name).mass_per_metre
 
 
+def parts_objective(cfg: Config) -> str:
+    """How the sizing orders the parts: ``design.objective``, ``mass`` for ``pareto``.
+
+    ``pareto`` is the optimiser's front over the designs; each candidate's loop picks the
+    lightest parts.
+    """
+    return "mass" if cfg.design.objective == "pareto" else cfg.design.objective
+
+
 def design_limits(cfg: Config) -> dict[str, float]:
     """The limit of each design criterion (the keys of the report's ``CRITERIA``).
 
@@ -231,7 +240,7 @@ def evaluate_round(cfg: Config) -> RoundEvaluation:
     joints = joint_trajectory(path.joint_path, law, law.sample_times(cfg.weld.dt))
     traj = weld_trajectory(joints, robot.model, cfg)
     loaded = LoadedMotion.of_weld(traj)
-    objective = cfg.design.objective
+    objective = parts_objective(cfg)
     actuators = select_actuators(loaded, cfg, robot.model, objective)
     profiles = select_profiles(loaded, cfg, objective)
     failures = [actuator_binding(j.binding) for j in actuators.joints if j.binding is not None]
@@ -273,7 +282,7 @@ def verify_mounted(cfg: Config, ev: RoundEvaluation) -> RoundEvaluation:
     if ev.trajectory is None or ev.model is None:
         raise ValueError("verify_mounted needs the round's trajectory and model")
     loaded, mounted = LoadedMotion.of_weld(ev.trajectory), tuple(cfg.robot.actuators)
-    actuators = select_actuators(loaded, cfg, ev.model, cfg.design.objective, only=mounted)
+    actuators = select_actuators(loaded, cfg, ev.model, parts_objective(cfg), only=mounted)
     structure = check_structure(loaded, cfg)
     checks = {
         **actuator_checks(actuators),

@@ -31,6 +31,7 @@ from pipeweld.design.design_job import (
     design_loop,
     design_summary,
 )
+from pipeweld.design.evaluation import parts_objective
 from pipeweld.design.history import (
     history_csv,
     history_parquet,
@@ -134,7 +135,7 @@ def run_optimize(cfg: Config, stages: Stages | None = None, scheduler: str | Non
             or naming the catalogue's list when a catalogue offers a link or a joint no
             part (:func:`~pipeweld.design.catalogue_check.check_catalogues`).
     """
-    check_catalogues(cfg.design.objective)
+    check_catalogues(parts_objective(cfg))
     say = None if stages is None else stages.say
     start = time.perf_counter()
     space = SearchSpace.of(cfg)

@@ -10,6 +10,11 @@ candidates have been told. The sampler is TPE with constraints (``Trial.set_cons
 a candidate that breaks a constraint ranks below every one that does not, and among them
 by the sum of its violations), its first :data:`STARTUP_TRIALS` candidates random.
 
+``design.objective: pareto`` makes the study multi-objective over (moving mass [kg],
+price [USD]) (:func:`objective_values`), sampled by NSGA-II (seeded, a population of
+:data:`PARETO_POPULATION`) with the same constraints: Optuna's constrained domination
+ranks a candidate that breaks one below every one that does not.
+
 ``history`` replays candidates evaluated before (``--resume``): the search asks the same
 candidates again (the sampler draws the same numbers in the same order), and those
 already in the history are told its results instead of being evaluated again.
@@ -17,6 +22,7 @@ already in the history are told its results instead of being evaluated again.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING
 
@@ -30,9 +36,11 @@ if TYPE_CHECKING:
 
 __all__ = [
     "CONSTRAINTS",
+    "PARETO_POPULATION",
     "STARTUP_TRIALS",
     "BatchMap",
     "Evaluate",
+    "objective_values",
     "run_study",
     "serial_map",
 ]
@@ -42,6 +50,9 @@ CONSTRAINTS = ("reach", "excess")
 
 #: Random candidates before TPE models the history.
 STARTUP_TRIALS = 10
+#: NSGA-II's population (``design.objective: pareto``): the first generation is random;
+#: 16 gives the default 64 trials four generations.
+PARETO_POPULATION = 16
 
 Evaluate = Callable[[CandidateTask], CandidateResult]
 BatchMap = Callable[[Evaluate, list[CandidateTask]], list[CandidateResult]]
@@ -52,19 +63,35 @@ def serial_map(evaluate: Evaluate, tasks: list[CandidateTask]) -> list[Candidate
     return [evaluate(t) for t in tasks]
 
 
-def _study(seed: int) -> optuna.Study:
+def _study(seed: int, objective: str) -> optuna.Study:
     # Here, not at the top: Optuna ~0.5 s more on `pipeweld --help`.
     import optuna
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
+    if objective == "pareto":
+        nsga = optuna.samplers.NSGAIISampler(seed=seed, population_size=PARETO_POPULATION)
+        return optuna.create_study(directions=["minimize", "minimize"], sampler=nsga)
     sampler = optuna.samplers.TPESampler(seed=seed, n_startup_trials=STARTUP_TRIALS)
     return optuna.create_study(direction="minimize", sampler=sampler)
 
 
-def _tell(study: optuna.Study, trial: optuna.Trial, result: CandidateResult) -> None:
+def objective_values(result: CandidateResult, objective: str) -> list[float]:
+    """What the study is told of ``result``: [moving mass] or, ``pareto``, [mass, price].
+
+    The mass is :attr:`CandidateResult.objective` [kg]; the price [USD] is inf without
+    one (a failing candidate, or a part without a list price): any priced design with
+    no more mass dominates it.
+    """
+    if objective != "pareto":
+        return [result.objective]
+    return [result.objective, math.inf if result.price is None else result.price]
+
+
+def _tell(study: optuna.Study, trial: optuna.Trial, result: CandidateResult,
+          objective: str) -> None:
     for key, value in zip(CONSTRAINTS, result.constraints, strict=True):
         trial.set_constraint(key, value)
-    study.tell(trial, result.objective)
+    study.tell(trial, objective_values(result, objective))
 
 
 def _evaluate(tasks: list[CandidateTask], evaluate: Evaluate, map_batch: BatchMap,
@@ -87,7 +114,7 @@ def run_study(
     on_result: Callable[[CandidateResult], None] | None = None,
     history: Sequence[CandidateResult] = (),
 ) -> list[CandidateResult]:
-    """Search ``space`` for the lightest design of ``cfg`` (see the module doc).
+    """Search ``space`` for the lightest design of ``cfg``, or its front (the module doc).
 
     Args:
         cfg: the configuration (``design.trials``, ``design.batch``, ``design.seed``).
@@ -106,7 +133,7 @@ def run_study(
     """
     import optuna
 
-    study = _study(cfg.design.seed)
+    study = _study(cfg.design.seed, cfg.design.objective)
     free: dict[str, optuna.distributions.BaseDistribution] = {
         k: optuna.distributions.FloatDistribution(lo, hi) for k, (lo, hi) in space.free().items()}
     start = space.start(cfg)
@@ -119,7 +146,7 @@ def run_study(
         tasks = [CandidateTask(t.number, cfg, space.variables(t.params)) for t in trials]
         for trial, result in zip(trials, _evaluate(tasks, evaluate, map_batch, history),
                                  strict=True):
-            _tell(study, trial, result)
+            _tell(study, trial, result, cfg.design.objective)
             results.append(result)
             if on_result is not None:
                 on_result(result)

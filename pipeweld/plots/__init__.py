@@ -11,6 +11,7 @@ __all__ = [
     "diagrams",
     "figure_pool",
     "groove_outline",
+    "pareto",
     "phase_timeline",
     "procedure_plots",
     "rendering",
