@@ -15,7 +15,8 @@ it). When the design works the folder holds:
 
 When no design works only ``design_report.md`` and ``design.json`` are written.
 ``design --optimize`` adds its search's files (:class:`SearchFiles`): ``history.csv``,
-``history.parquet`` and ``plots/convergence.png``.
+``history.parquet`` and ``plots/convergence.png``, and ``pareto.csv`` and
+``plots/pareto.png`` when a working candidate has a price.
 """
 
 from __future__ import annotations
@@ -171,11 +172,16 @@ class SearchFiles:
         history_csv: history.csv's text, every candidate.
         history_parquet: history.parquet's bytes, the same table typed.
         convergence_png: plots/convergence.png, the moving mass by trial.
+        pareto_csv: pareto.csv's text, the front over mass and price (None: no working
+            candidate has a price, neither file is written).
+        pareto_png: plots/pareto.png, every priced working design and the front.
     """
 
     history_csv: str
     history_parquet: bytes
     convergence_png: bytes
+    pareto_csv: str | None = None
+    pareto_png: bytes | None = None
 
 
 @dataclass(frozen=True)
@@ -212,6 +218,24 @@ def _search(folder: DesignFolder) -> SearchFiles:
     return folder.search
 
 
+def _fronted(folder: DesignFolder) -> bool:
+    return folder.search is not None and folder.search.pareto_csv is not None
+
+
+def _pareto_csv(folder: DesignFolder) -> str:
+    text = _search(folder).pareto_csv
+    if text is None:  # pragma: no cover - only called when _fronted
+        raise ValueError("no Pareto front: no working candidate has a price")
+    return text
+
+
+def _pareto_png(folder: DesignFolder) -> bytes:
+    png = _search(folder).pareto_png
+    if png is None:  # pragma: no cover - only called when _fronted
+        raise ValueError("no Pareto front: no working candidate has a price")
+    return png
+
+
 #: The design's output folder (the design's own files only when it works).
 DESIGN_OUTPUTS: Manifest[DesignFolder] = Manifest((
     OutputFile("design_report.md", "the configured arm and the design side by side",
@@ -230,6 +254,10 @@ DESIGN_OUTPUTS: Manifest[DesignFolder] = Manifest((
                lambda f: _search(f).history_parquet, _searched),
     OutputFile("plots/convergence.png", "moving mass by trial, and the best so far",
                lambda f: _search(f).convergence_png, _searched),
+    OutputFile("pareto.csv", "the Pareto front over moving mass and price",
+               _pareto_csv, _fronted),
+    OutputFile("plots/pareto.png", "mass and price of the working designs, the front",
+               _pareto_png, _fronted),
 ))
 
 

@@ -10,6 +10,7 @@ from pipeweld.design.summary_types import (
     ConfiguredColumn,
     DesignColumn,
     DesignSummary,
+    OptimizationSummary,
     RoundSummary,
 )
 
@@ -140,12 +141,17 @@ def optimization_section(summary: DesignSummary) -> list[str]:
     o = summary.get("optimization")
     if o is None:
         return []
-    found = (f"trial {o['best']} is the lightest working design" if o["best"] is not None
+    fronted = o["objective"] == "pareto" and o["pareto"]["chosen"] is not None
+    what = ("the member of the Pareto front with the largest least safety margin"
+            if fronted else "the lightest working design")
+    found = (f"trial {o['best']} is {what}" if o["best"] is not None
              else f"no candidate works; trial {o['nearest']} is the nearest")
     values = ", ".join(f"{k} {v:.4g} m" for k, v in o["variables"].items())
     ranges = ", ".join(f"{k} [{lo:.4g}, {hi:.4g}] m" for k, (lo, hi) in o["ranges"].items())
     lines = ["## The search (design --optimize)", "",
-             f"{o['trials']} candidates (Optuna TPE, seed {o['seed']}, batches of "
+             f"{o['trials']} candidates (Optuna "
+             f"{'NSGA-II over moving mass and price' if o['objective'] == 'pareto' else 'TPE'}"
+             f", seed {o['seed']}, batches of "
              f"{o['batch']} on {o['workers']} worker(s), {o['seconds']:.1f} s): "
              f"{o['screened_out']} screened out by the pose-free limits, {o['planned']} "
              f"passed to the sizing loop, {o['feasible']} working.", "",
@@ -164,8 +170,34 @@ def optimization_section(summary: DesignSummary) -> list[str]:
               f"{'' if not w['reason'] else ' (' + w['reason'] + ')'}.", "",
               "history.csv and history.parquet list every candidate; "
               "plots/convergence.png draws their moving masses by trial and the best so far.",
-              ""]
+              "", *pareto_section(o)]
     return lines
+
+
+def pareto_section(o: OptimizationSummary) -> list[str]:
+    """The Pareto front over moving mass and price, one row per member."""
+    p = o["pareto"]
+    left = (f" {p['unpriced']} working candidate(s) with a part without a list price are "
+            "left out." if p["unpriced"] else "")
+    if not p["members"]:
+        return ["## Pareto front (moving mass, price)", "",
+                f"No working candidate has a price: no front.{left}", ""]
+    rows = ["## Pareto front (moving mass, price)", "",
+            f"{len(p['members'])} of the {p['priced']} working candidates with a price are "
+            f"on the front: none lighter and cheaper.{left} Price: the parts' list prices "
+            f"in USD (profiles' EUR at {p['usd_per_eur']:g} USD/EUR; * an estimate). Least "
+            "margin: the smallest factor by which a criterion of the table clears its "
+            "limit. pareto.csv lists the front, plots/pareto.png draws it.", "",
+            "| trial | moving mass [kg] | price [USD] | least margin [-] | binding check "
+            "| distance, L2..L6 [m] |", "|---:|---:|---:|---:|---|---|"]
+    for m in p["members"]:
+        mark = " ← returned" if m["trial"] == o["best"] else ""
+        rows.append(f"| {m['trial']}{mark} | {m['moving_mass']:.4g} | {m['price']:.0f}"
+                    f"{'*' if m['price_estimated'] else ''} | "
+                    f"{_number(m['least_margin'], '.3g', MISSING)} | "
+                    f"{m['margin_check'] or MISSING} | "
+                    f"{', '.join(f'{v:.3f}' for v in m['variables'].values())} |")
+    return [*rows, ""]
 
 
 def binding_message(summary: DesignSummary) -> str:

@@ -4,11 +4,14 @@
 Optuna search (:func:`~pipeweld.design.optimizer.run_study`) with each batch evaluated on
 Dask (:func:`~pipeweld.parallel.dask_client.dask_client`: an embedded LocalCluster, or
 ``scheduler``), and the weld job (:func:`~pipeweld.weld.weld_job.run_weld`) on the design
-it returns: the lightest working candidate, or the nearest one. The output folder is the
+it returns: the lightest working candidate, or the nearest one (``design.objective:
+pareto``: the member of the Pareto front with the largest least safety margin,
+:func:`choose`). The output folder is the
 design job's (:data:`~pipeweld.design.design_job.DESIGN_OUTPUTS`: design.yaml, robot.urdf,
 bom when it works; design_report.md with a section on the search, design.json) and the
 search's files (:func:`search_files`): ``history.csv``, ``history.parquet`` and
-``plots/convergence.png``.
+``plots/convergence.png``, and, when a working candidate has a price, ``pareto.csv`` and
+``plots/pareto.png`` (:mod:`pipeweld.design.pareto`).
 """
 
 from __future__ import annotations
@@ -40,11 +43,19 @@ from pipeweld.design.history import (
     read_history,
 )
 from pipeweld.design.optimizer import BatchMap, Evaluate, run_study
+from pipeweld.design.pareto import (
+    ParetoFront,
+    pareto_csv,
+    pareto_front,
+    pareto_summary,
+    priced_designs,
+)
 from pipeweld.design.search_space import SearchSpace
 from pipeweld.design.summary_types import OptimizationSummary, WeldCheckSummary
 from pipeweld.exceptions import InfeasiblePath
 from pipeweld.parallel.dask_client import dask_client, map_in_order
 from pipeweld.plots.convergence import convergence_figure
+from pipeweld.plots.pareto import pareto_figure
 from pipeweld.plots.rendering import figure_bytes
 from pipeweld.weld.stages import Stages
 from pipeweld.weld.weld_job import run_weld
@@ -52,6 +63,7 @@ from pipeweld.weld.weld_result import refusal_reason
 
 __all__ = [
     "HISTORY",
+    "choose",
     "run_optimize",
     "search_files",
     "weld_check",
@@ -73,11 +85,44 @@ def weld_check(cfg: Config) -> WeldCheckSummary:
     return {"feasible": feasible, "reason": "" if feasible else refusal_reason(result)}
 
 
+def _pareto_png(results: list[CandidateResult], front: ParetoFront) -> bytes:
+    """plots/pareto.png: every priced working candidate, the front, the chosen member."""
+    designs = priced_designs(results)
+    members = {m.trial for m in front.members}
+    chosen = front.chosen()
+    index = [d.trial for d in designs]
+    fig = pareto_figure(
+        [d.mass for d in designs], [d.price for d in designs],
+        [d.trial in members for d in designs],
+        [math.nan if d.least_margin is None else d.least_margin for d in designs],
+        None if chosen is None else index.index(chosen.trial))
+    return figure_bytes(fig)
+
+
 def search_files(results: list[CandidateResult]) -> SearchFiles:
-    """history.csv, history.parquet and plots/convergence.png of the candidates."""
+    """history.csv, history.parquet and plots/convergence.png of the candidates.
+
+    With pareto.csv and plots/pareto.png when a working candidate has a price.
+    """
     mass = [math.nan if r.moving_mass is None else r.moving_mass for r in results]
     fig = convergence_figure([r.number for r in results], mass, [r.feasible for r in results])
-    return SearchFiles(history_csv(results), history_parquet(results), figure_bytes(fig))
+    front = pareto_front(results)
+    fronted = front.priced > 0
+    return SearchFiles(history_csv(results), history_parquet(results), figure_bytes(fig),
+                       pareto_csv(front) if fronted else None,
+                       _pareto_png(results, front) if fronted else None)
+
+
+def choose(results: list[CandidateResult], objective: str) -> CandidateResult:
+    """The design returned: ``pareto``, the front's member with the largest least margin.
+
+    Otherwise, and when no working candidate has a price, :func:`history.pick`'s: the
+    lightest working candidate, or else the nearest.
+    """
+    member = pareto_front(results).chosen() if objective == "pareto" else None
+    if member is None:
+        return pick(results)
+    return next(r for r in results if r.number == member.trial)
 
 
 def _reporter(say: Say | None, trials: int) -> Callable[[CandidateResult], None] | None:
@@ -107,7 +152,8 @@ def _optimization(cfg: Config, space: SearchSpace, results: list[CandidateResult
                   check: WeldCheckSummary) -> OptimizationSummary:
     works = [r for r in results if r.feasible]
     return {
-        "trials": len(results), "batch": cfg.design.batch, "seed": cfg.design.seed,
+        "objective": cfg.design.objective, "trials": len(results),
+        "batch": cfg.design.batch, "seed": cfg.design.seed,
         "workers": workers, "seconds": seconds,
         "ranges": {k: [lo, hi] for k, (lo, hi) in space.bounds().items()},
         "screened_out": sum(r.screen is None or not r.screen.passed for r in results),
@@ -116,6 +162,7 @@ def _optimization(cfg: Config, space: SearchSpace, results: list[CandidateResult
         "nearest": chosen.number, "variables": chosen.variables.values(),
         "moving_mass": chosen.moving_mass, "binding": chosen.binding,
         "lighter_failures": lighter_failures(results, chosen), "weld_check": check,
+        "pareto": pareto_summary(pareto_front(results)),
     }
 
 
@@ -145,7 +192,7 @@ def run_optimize(cfg: Config, stages: Stages | None = None, scheduler: str | Non
         client = dask_client(stack, scheduler, workers)
         n_workers = len(client.nthreads())
         results = _search(cfg, space, client, say, history)
-    chosen = pick(results)
+    chosen = choose(results, cfg.design.objective)
     if chosen.outcome is None and chosen.screen is not None and chosen.screen.passed:
         # replayed from history.csv: run its loop again for the report
         chosen = evaluate_candidate(CandidateTask(chosen.number, cfg, chosen.variables))

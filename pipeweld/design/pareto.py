@@ -27,7 +27,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from pipeweld.design.candidate import CandidateResult
+from pipeweld.design.merit import USD_PER_EUR
 from pipeweld.design.search_space import NAMES, Variables
+from pipeweld.design.summary_types import ParetoMemberSummary, ParetoSummary
 
 __all__ = [
     "PARETO_COLUMNS",
@@ -36,7 +38,8 @@ __all__ = [
     "dominates",
     "pareto_csv",
     "pareto_front",
-    "priced_works",
+    "pareto_summary",
+    "priced_designs",
 ]
 
 #: pareto.csv's columns: SI units and USD in the names.
@@ -107,18 +110,16 @@ def dominates(a: tuple[float, float], b: tuple[float, float]) -> bool:
     return a[0] <= b[0] and a[1] <= b[1] and a != b
 
 
-def priced_works(results: Sequence[CandidateResult]) -> list[CandidateResult]:
-    """The working candidates with a finite moving mass and a price, in trial order."""
-    return [r for r in results if r.feasible and r.moving_mass is not None
+def priced_designs(results: Sequence[CandidateResult]) -> list[FrontMember]:
+    """The working candidates with a finite moving mass and a price, in trial order.
+
+    Each as a :class:`FrontMember` (on the front or not): the points the front is of.
+    """
+    return [FrontMember(r.number, r.moving_mass, r.price, r.price_estimated, r.least_margin,
+                        r.margin_check, r.variables)
+            for r in results if r.feasible and r.moving_mass is not None
             and math.isfinite(r.moving_mass) and r.price is not None
             and math.isfinite(r.price)]
-
-
-def _member(r: CandidateResult) -> FrontMember:
-    if r.moving_mass is None or r.price is None:  # pragma: no cover - priced_works keeps none
-        raise ValueError(f"trial {r.number} has no mass or no price")
-    return FrontMember(r.number, r.moving_mass, r.price, r.price_estimated, r.least_margin,
-                       r.margin_check, r.variables)
 
 
 def pareto_front(results: Sequence[CandidateResult]) -> ParetoFront:
@@ -127,12 +128,11 @@ def pareto_front(results: Sequence[CandidateResult]) -> ParetoFront:
     Sorted by (mass, price, trial), a candidate is on the front when its price is below
     every lighter-or-equal one's kept so far, or it equals the last member kept.
     """
-    priced = priced_works(results)
+    priced = priced_designs(results)
     unpriced = sum(r.feasible and r.moving_mass is not None and r.price is None
                    for r in results)
     members: list[FrontMember] = []
-    for r in sorted(priced, key=lambda r: (r.moving_mass, r.price, r.number)):
-        m = _member(r)
+    for m in sorted(priced, key=lambda m: (m.mass, m.price, m.trial)):
         last = members[-1] if members else None
         if last is None or m.price < last.price or (m.mass, m.price) == (last.mass,
                                                                         last.price):
@@ -158,3 +158,17 @@ def pareto_csv(front: ParetoFront) -> str:
                                        m.least_margin, m.margin_check or None,
                                        *m.variables.values().values())])
     return out.getvalue()
+
+
+def _member_summary(m: FrontMember) -> ParetoMemberSummary:
+    return {"trial": m.trial, "moving_mass": m.mass, "price": m.price,
+            "price_estimated": m.price_estimated, "least_margin": m.least_margin,
+            "margin_check": m.margin_check, "variables": m.variables.values()}
+
+
+def pareto_summary(front: ParetoFront) -> ParetoSummary:
+    """design.json's ``pareto``: the members, the counts, the chosen member's trial."""
+    chosen = front.chosen()
+    return {"members": [_member_summary(m) for m in front.members], "priced": front.priced,
+            "unpriced": front.unpriced, "chosen": None if chosen is None else chosen.trial,
+            "usd_per_eur": USD_PER_EUR}

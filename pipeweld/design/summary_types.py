@@ -18,6 +18,8 @@ __all__ = [
     "DesignColumn",
     "DesignSummary",
     "OptimizationSummary",
+    "ParetoMemberSummary",
+    "ParetoSummary",
     "PartsSummary",
     "RoundSummary",
     "TrialSummary",
@@ -126,6 +128,38 @@ class WeldCheckSummary(TypedDict):
     reason: str
 
 
+class ParetoMemberSummary(TypedDict):
+    """One design on the Pareto front: its trial, mass [kg], price [USD], least margin [-].
+
+    ``least_margin`` is None when the design has none; ``margin_check`` names the
+    criterion that gives it ("" when none); ``variables`` are its distance and L2..L6 [m].
+    """
+
+    trial: int
+    moving_mass: float
+    price: float
+    price_estimated: bool
+    least_margin: float | None
+    margin_check: str
+    variables: dict[str, float]
+
+
+class ParetoSummary(TypedDict):
+    """The Pareto front over moving mass and price of the working candidates.
+
+    ``priced`` counts the working candidates with a price (the front is of them),
+    ``unpriced`` those left out for a part without a list price; ``chosen`` is the
+    member with the largest least margin (None when the front is empty);
+    ``usd_per_eur`` the rate the profiles' EUR prices were converted at [USD/EUR].
+    """
+
+    members: list[ParetoMemberSummary]
+    priced: int
+    unpriced: int
+    chosen: int | None
+    usd_per_eur: float
+
+
 class OptimizationSummary(TypedDict):
     """``design --optimize``: the search's ranges [m], budget and what it found.
 
@@ -134,9 +168,12 @@ class OptimizationSummary(TypedDict):
     candidate (None when none works), ``nearest`` the trial reported instead;
     ``lighter_failures`` counts, per binding constraint, the candidates lighter than the
     returned one that failed; ``weld_check`` is the weld job's verdict on the returned
-    design.
+    design. ``objective`` is ``design.objective``; ``pareto`` the front over mass and
+    price (with ``design.objective: pareto``, ``best`` is its chosen member when there is
+    one).
     """
 
+    objective: str
     trials: int
     batch: int
     seed: int
@@ -153,6 +190,7 @@ class OptimizationSummary(TypedDict):
     binding: str
     lighter_failures: dict[str, int]
     weld_check: WeldCheckSummary
+    pareto: ParetoSummary
 
 
 class _DesignSummaryFirst(TypedDict):

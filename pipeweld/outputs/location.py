@@ -141,7 +141,7 @@ PIPEWELD_OUTPUTS = (
     "atlas.md", "parts", "spec.yaml", "sweep.csv", "sweep.parquet", "urdf",
     # pipeweld design (pipeweld.design.design_job)
     "bom.csv", "bom.md", "design.json", "design.yaml", "design_report.md", "history.csv",
-    "history.parquet",
+    "history.parquet", "pareto.csv",
     # pipeweld procedure (pipeweld.weld.procedure_job)
     "procedure.csv",
 )

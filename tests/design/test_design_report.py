@@ -78,3 +78,21 @@ def test_a_design_without_a_path_says_so():
     assert not result.path_found and not result.feasible
     assert result.outcome.rounds[0].refusal is not None
     assert sorted(result.files) == ["design.json", "design_report.md"]
+
+
+def test_the_pareto_section_lists_every_member_and_marks_the_returned_one():
+    from pipeweld.design.design_report import pareto_section
+    from pipeweld.design.pareto import pareto_front, pareto_summary
+    from tests.design.optimize_support import priced_candidate
+
+    results = [priced_candidate(0, 5.0, 900.0, 1.1), priced_candidate(1, 6.0, 700.0, 1.8),
+               priced_candidate(2, 7.0, 800.0, 3.0), priced_candidate(3, 8.0, 500.0, 1.4)]
+    pareto = pareto_summary(pareto_front(results))
+    lines = pareto_section({"objective": "pareto", "best": 1, "pareto": pareto})
+    rows = [x for x in lines if re.match(r"\| \d", x)]
+    assert [int(r.split()[1]) for r in rows] == [0, 1, 3]  # 2 is dominated by 1
+    assert "← returned" in rows[1] and "1.8 |" in rows[1] and "| 700 |" in rows[1]
+    assert "3 of the 4 working candidates with a price" in "\n".join(lines)
+    empty = pareto_summary(pareto_front([]))
+    assert "no front" in "\n".join(pareto_section({"objective": "mass", "best": None,
+                                                   "pareto": empty}))

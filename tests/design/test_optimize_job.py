@@ -2,15 +2,20 @@
 
 from __future__ import annotations
 
+import dataclasses
 import io
 from types import SimpleNamespace
 
 import pyarrow.parquet as pq
 import pytest
 
+from pipeweld.config.loading import load_config
 from pipeweld.design.design_job import DESIGN_OUTPUTS, DesignFolder, SearchFiles
 from pipeweld.design.history import history_csv
-from pipeweld.design.optimize_job import search_files
+from pipeweld.design.optimize_job import choose, search_files
+from pipeweld.design.pareto import pareto_csv, pareto_front
+from pipeweld.exceptions import ConfigError
+from tests.design.optimize_support import priced_candidate
 from tests.design.refusal_support import refused
 from tests.design.test_history import RESULTS
 
@@ -22,6 +27,26 @@ def test_search_files_are_the_history_twice_and_the_convergence_plot():
     assert table.column("trial").to_pylist() == [r.number for r in RESULTS]
     assert table.column("moving_mass").to_pylist() == [r.moving_mass for r in RESULTS]
     assert files.convergence_png[:8] == b"\x89PNG\r\n\x1a\n"
+    # trial 2 works and has a price: the front is written, whatever the objective
+    assert files.pareto_csv == pareto_csv(pareto_front(RESULTS))
+    assert files.pareto_csv.splitlines()[1].startswith("2,11.0,1234.5,1,1.25,motor_factor,")
+    assert files.pareto_png is not None and files.pareto_png[:4] == b"\x89PNG"
+
+
+def test_without_a_priced_working_candidate_no_front_is_written():
+    unpriced = [dataclasses.replace(r, price=None) for r in RESULTS]
+    files = search_files(unpriced)
+    assert files.pareto_csv is None and files.pareto_png is None
+
+
+def test_pareto_returns_the_front_member_with_the_largest_least_margin():
+    results = [priced_candidate(0, 5.0, 900.0, 1.1), priced_candidate(1, 6.0, 700.0, 1.8),
+               priced_candidate(2, 7.0, 800.0, 3.0),  # dominated by 1: not on the front
+               priced_candidate(3, 8.0, 500.0, 1.4)]
+    assert choose(results, "pareto").number == 1
+    assert choose(results, "mass").number == 0 == choose(results, "price").number
+    unpriced = [dataclasses.replace(r, price=None) for r in results]
+    assert choose(unpriced, "pareto").number == 0  # no front: the lightest
 
 
 @pytest.mark.slow
@@ -68,6 +93,28 @@ def test_the_manifest_lists_the_search_files_only_after_a_search():
              for k, v in e.files(folder).items()}
     assert files == {"history.csv": "trial\n", "history.parquet": b"PAR1",
                      "plots/convergence.png": b"\x89PNG"}
+    fronted = SearchFiles("trial\n", b"PAR1", b"\x89PNG", "trial,mass_kg\n", b"\x89PNG2")
+    assert _names(False, fronted) == ["design_report.md", "design.json", *searched,
+                                      "pareto.csv", "plots/pareto.png"]
+    folder = DesignFolder({}, SimpleNamespace(feasible=False), None, [], fronted)
+    files = {k: v for e in DESIGN_OUTPUTS.entries if e.name.endswith(("pareto.csv", ".png"))
+             for k, v in e.files(folder).items()}
+    assert files["pareto.csv"] == "trial,mass_kg\n" and files["plots/pareto.png"] == b"\x89PNG2"
+
+
+@pytest.mark.parametrize("value", ["cheapest", "Pareto"])
+def test_a_bad_objective_is_exit_2_naming_design_objective(tmp_path, capsys, value):
+    line = refused(tmp_path, capsys, f"design.objective={value}")
+    assert "design.objective" in line and "pareto" in line, line
+    with pytest.raises(ConfigError) as info:
+        load_config(None, {"design.objective": value})
+    assert info.value.field == "design.objective"
+    assert load_config(None, {"design.objective": "pareto"}).design.objective == "pareto"
+
+
+def test_pareto_without_optimize_is_exit_2_naming_design_objective(tmp_path, capsys):
+    line = refused(tmp_path, capsys, "design.objective=pareto", optimize=False)
+    assert "design.objective" in line and "--optimize" in line, line
 
 
 @pytest.mark.parametrize(("setting", "field"), [

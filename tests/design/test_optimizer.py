@@ -11,9 +11,16 @@ from pipeweld.config.loading import load_config
 from pipeweld.design.candidate import CandidateTask
 from pipeweld.design.history import pick
 from pipeweld.design.optimizer import run_study, serial_map
+from pipeweld.design.pareto import pareto_front
 from pipeweld.design.search_space import SearchSpace, Variables
 from pipeweld.parallel.dask_client import dask_client, map_in_order
-from tests.design.optimize_support import toy_cost, toy_evaluate
+from tests.design.optimize_support import (
+    D_CHEAP,
+    D_STAR,
+    toy_cost,
+    toy_evaluate,
+    toy_evaluate_priced,
+)
 
 #: The paper's arm at 0.2 x its lengths (2.76 m): the screen's reach bounds the distance.
 SCALE = 0.2
@@ -85,3 +92,26 @@ def test_same_seed_gives_the_same_history_on_one_and_two_workers(problem):
 
 def test_toy_cost_is_the_distance_parabola():
     assert toy_cost(2.5) == 1.0 and toy_cost(1.5) == pytest.approx(2.0)
+
+
+def test_pareto_is_a_seeded_two_objective_search_that_replays(problem):
+    cfg, space = problem
+    cfg = cfg.replace(**{"design.objective": "pareto"})
+    whole = run_study(cfg, space, toy_evaluate_priced)
+    again = run_study(cfg, space, toy_evaluate_priced)
+    assert [r.variables for r in again] == [r.variables for r in whole]  # seeded
+    tpe = run_study(cfg.replace(**{"design.objective": "mass"}), space, toy_evaluate_priced)
+    assert [r.variables for r in tpe] != [r.variables for r in whole]  # another sampler
+    calls = []
+
+    def counted(task):
+        calls.append(task.number)
+        return toy_evaluate_priced(task)
+
+    resumed = run_study(cfg, space, counted, history=whole[:10])
+    assert [r.variables for r in resumed] == [r.variables for r in whole]
+    assert calls == list(range(10, 32))
+    # the toy's Pareto-optimal distances are D_CHEAP up to the reach: mass and price conflict
+    front = pareto_front(whole)
+    ds = [m.variables.distance for m in front.members]
+    assert len(ds) >= 3 and all(D_CHEAP - 1e-9 <= d <= D_STAR + 1e-9 for d in ds), ds
