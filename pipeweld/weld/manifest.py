@@ -92,5 +92,9 @@ class Manifest(Generic[R]):
         return out
 
     def top_level(self) -> tuple[str, ...]:
-        """The names at the top of the folder (a group's folder without its slash)."""
-        return tuple(entry.name.split("/", 1)[0] for entry in self.entries)
+        """The names at the top of the folder, each once (a folder without its slash).
+
+        A folder several entries write into (``plots/convergence.png`` and
+        ``plots/pareto.png``) is one name.
+        """
+        return tuple(dict.fromkeys(entry.name.split("/", 1)[0] for entry in self.entries))

@@ -54,6 +54,9 @@ def test_the_files_made_are_the_files_listed_in_the_declared_order(extra):
     assert TOY.listed(toy)[0] == ("a.txt", "the first")
     assert ("plots/q.png", "plot plots/q.png") in TOY.listed(toy)
     assert TOY.top_level() == ("a.txt", "b.txt", "plots", "z.txt")
+    two = Manifest((OutputFile("plots/a.png", "", _content("a")),
+                    OutputFile("plots/b.png", "", _content("b"))))
+    assert two.top_level() == ("plots",)  # one folder, two entries
 
 
 @pytest.mark.parametrize("manifest", [WELD_OUTPUTS, CYCLE_OUTPUTS, DESIGN_OUTPUTS,
@@ -61,6 +64,8 @@ def test_the_files_made_are_the_files_listed_in_the_declared_order(extra):
                          ids=["weld", "cycle", "design", "plan", "diagnosis", "procedure"])
 def test_every_name_a_job_declares_may_be_replaced_in_an_output_folder(manifest):
     """An existing folder is replaced only when it holds nothing but PIPEWELD_OUTPUTS."""
+    entries = [entry.name for entry in manifest.entries]
+    assert len(set(entries)) == len(entries)
     names = manifest.top_level()
     assert len(set(names)) == len(names)
     for name in names:
