@@ -34,6 +34,7 @@ __all__ = [
     "merit",
     "optimize_job",
     "optimizer",
+    "pareto",
     "parts_choice",
     "screen",
     "search_space",
