@@ -16,6 +16,8 @@ fixed-point loop (:func:`~pipeweld.design.design_job.design_loop`), which picks 
 so a candidate that misses the seam by less, or whose binding constraint is off by a
 smaller factor, counts as nearer feasible. The objective is the moving mass [kg] of the
 loop's last round (the parts mounted); without one, the bare arm's mass.
+:func:`with_merit` adds a working design's price [USD] (``design.objective: pareto``'s
+second objective) and the last round's least safety margin (:mod:`pipeweld.design.merit`).
 """
 
 from __future__ import annotations

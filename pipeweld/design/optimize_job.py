@@ -170,6 +170,9 @@ def run_optimize(cfg: Config, stages: Stages | None = None, scheduler: str | Non
                  workers: int | None = None, resume: Path | None = None) -> DesignResult:
     """Search the plinth distance and L2..L6 of ``cfg`` for the lightest working design.
 
+    With ``design.objective: pareto``, for the front over moving mass and price, and
+    return its member with the largest least safety margin (:func:`choose`).
+
     Args:
         cfg: the configuration (``design.trials``, ``batch``, ``seed`` and the ranges).
         stages: prints a line per candidate unless quiet (None: quiet).

@@ -35,7 +35,6 @@ __all__ = [
     "PARETO_COLUMNS",
     "FrontMember",
     "ParetoFront",
-    "dominates",
     "pareto_csv",
     "pareto_front",
     "pareto_summary",
@@ -103,11 +102,6 @@ class ParetoFront:
             return None
         return min(self.members, key=lambda m: (
             -m.least_margin if m.least_margin is not None else math.inf, m.mass, m.trial))
-
-
-def dominates(a: tuple[float, float], b: tuple[float, float]) -> bool:
-    """True when ``a`` = (mass, price) is nowhere worse than ``b`` and better in one."""
-    return a[0] <= b[0] and a[1] <= b[1] and a != b
 
 
 def priced_designs(results: Sequence[CandidateResult]) -> list[FrontMember]:
