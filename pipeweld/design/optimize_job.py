@@ -85,24 +85,25 @@ def weld_check(cfg: Config) -> WeldCheckSummary:
     return {"feasible": feasible, "reason": "" if feasible else refusal_reason(result)}
 
 
-def _pareto_png(results: list[CandidateResult], front: ParetoFront) -> bytes:
-    """plots/pareto.png: every priced working candidate, the front, the chosen member."""
+def _pareto_png(results: list[CandidateResult], front: ParetoFront,
+                returned: int | None) -> bytes:
+    """plots/pareto.png: every priced working candidate, the front, the returned one."""
     designs = priced_designs(results)
     members = {m.trial for m in front.members}
-    chosen = front.chosen()
     index = [d.trial for d in designs]
     fig = pareto_figure(
         [d.mass for d in designs], [d.price for d in designs],
         [d.trial in members for d in designs],
         [math.nan if d.least_margin is None else d.least_margin for d in designs],
-        None if chosen is None else index.index(chosen.trial))
+        index.index(returned) if returned in index else None)
     return figure_bytes(fig)
 
 
-def search_files(results: list[CandidateResult]) -> SearchFiles:
+def search_files(results: list[CandidateResult], returned: int | None = None) -> SearchFiles:
     """history.csv, history.parquet and plots/convergence.png of the candidates.
 
-    With pareto.csv and plots/pareto.png when a working candidate has a price.
+    With pareto.csv and plots/pareto.png (trial ``returned`` ringed when it is drawn)
+    when a working candidate has a price.
     """
     mass = [math.nan if r.moving_mass is None else r.moving_mass for r in results]
     fig = convergence_figure([r.number for r in results], mass, [r.feasible for r in results])
@@ -110,7 +111,7 @@ def search_files(results: list[CandidateResult]) -> SearchFiles:
     fronted = front.priced > 0
     return SearchFiles(history_csv(results), history_parquet(results), figure_bytes(fig),
                        pareto_csv(front) if fronted else None,
-                       _pareto_png(results, front) if fronted else None)
+                       _pareto_png(results, front, returned) if fronted else None)
 
 
 def choose(results: list[CandidateResult], objective: str) -> CandidateResult:
@@ -207,5 +208,5 @@ def run_optimize(cfg: Config, stages: Stages | None = None, scheduler: str | Non
                              time.perf_counter() - start)
     summary["optimization"] = _optimization(cfg, space, results, chosen, n_workers,
                                             time.perf_counter() - start, check)
-    files = design_files(summary, outcome, search_files(results))
+    files = design_files(summary, outcome, search_files(results, chosen.number))
     return DesignResult(cfg, outcome, None, summary, files)

@@ -3,8 +3,9 @@
 One grey dot per working candidate with a price, at its moving mass [kg] and its parts'
 list price [USD]; the Pareto front's members drawn over them as large markers coloured
 by their least safety margin [-] (a colour bar; a member without one is drawn hollow),
-each labelled with that margin, and joined by the front's staircase. The chosen member
-(``design.objective: pareto``: the largest least margin) is ringed.
+each labelled with that margin, and joined by the front's staircase. The design the
+search returns is ringed when it is drawn (``design.objective: pareto``: the member with
+the largest least margin; otherwise the lightest working design).
 
 Takes plain arrays (no candidate objects), built without pyplot;
 :func:`pipeweld.plots.rendering.figure_bytes` turns it into bytes. Nothing here writes
