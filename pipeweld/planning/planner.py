@@ -250,7 +250,10 @@ def _fails_on(cfg: Config, path: JointPath, winding: int, fine: Array) -> bool:
 
 
 # --------------------------------------------------------------------------- planner
-def plan_weld_path(cfg: Config, seam: Seam | None = None) -> WeldPath:
+def plan_weld_path(
+    cfg: Config, seam: Seam | None = None, start_near: Array | None = None,
+    end_near: Array | None = None,
+) -> WeldPath:
     """Plan the whole weld, or one arc: a smooth, collision-free, verified joint path q(phi).
 
     With ``planner.objective: torque`` (the default) the path has the least peak
@@ -263,6 +266,12 @@ def plan_weld_path(cfg: Config, seam: Seam | None = None) -> WeldPath:
             than a turn included, at any tip radius); None: the configured seam
             (:func:`pipeweld.geometry.seam.seam_from_config`). The efforts are at
             ``weld.travel_speed`` along the arc's own radius.
+        start_near: (6,) a pose q1..q6 [m, rad] the path must start near: the search's first
+            rung has links 2..5 each within :data:`pipeweld.planning.search.START_SPREAD` of
+            this pose's,
+            modulo whole turns (e.g. where the arm is before the arc); None: any start.
+        end_near: (6,) a pose the path must end near, as ``start_near`` (the search's
+            last rung; the smoothing may move the end from it); None: any end.
 
     Returns:
         The verified path, sampled at ``planner.sample_spacing`` and as a C2 function.
@@ -275,7 +284,10 @@ def plan_weld_path(cfg: Config, seam: Seam | None = None) -> WeldPath:
     phi = seam_angles(seam, pl.sample_spacing)
     check_geometry(cfg, seam, phi)
     fine = seam_angles(seam, pl.sample_spacing / FINE_FACTOR)
-    ladder = build_ladder(cfg, seam, complete=False)  # the search needs the feasible nodes
+    near = [None if q is None else np.cumsum(np.asarray(q, float)[1:5])
+            for q in (start_near, end_near)]
+    # the search needs the feasible nodes only
+    ladder = build_ladder(cfg, seam, complete=False, start_near=near[0], end_near=near[1])
     failure: InfeasiblePath | None = None
     for grid, cand in search_paths(cfg, seam, ladder):
         sigma = ladder.branches[cand.branch].sigma

@@ -26,6 +26,7 @@ from pipeweld.config.job_config import Config
 from pipeweld.dynamics.planar_effort import effort_weights, planar_arm
 from pipeweld.exceptions import InfeasiblePath
 from pipeweld.geometry.ik import ELBOW_SIGN
+from pipeweld.geometry.kinematics import wrap_angle
 from pipeweld.geometry.seam import Seam, seam_angles
 from pipeweld.planning.ladder import (
     GridEdges,
@@ -38,7 +39,7 @@ from pipeweld.planning.ladder import (
     smoothest_path,
     unwrap_path,
 )
-from pipeweld.planning.nodes import NodeModel, Nodes, node_grid
+from pipeweld.planning.nodes import NodeModel, Nodes, grid_angles, node_grid
 from pipeweld.planning.requirements.joint_rate import JointRate
 from pipeweld.planning.requirements.pipe_clearance import PipeClearance
 from pipeweld.planning.requirements.requirement_set import requirement_set
@@ -63,6 +64,9 @@ FINE_FACTOR, FINE_HALF = 4, 6
 #: (its grid cannot resolve them better); the window's up to the second number, a little
 #: below the limit, so that the smooth path keeps it.
 COARSE_RATE, WINDOW_MAX_RATE = 1.0 + 1e-6, 1.0 + 1e-6
+#: A path asked to start near a pose starts at a node whose links 2..5 are each within
+#: this angle of that pose's (16 deg: four grid steps) [rad].
+START_SPREAD = math.radians(16.0)
 #: The window search penalises joint rates above this fraction of planner.max_joint_rate,
 #: with this weight per squared excess rate.
 WINDOW_RATE, WINDOW_STEP_WEIGHT = 0.85, 1000.0
@@ -120,6 +124,8 @@ class BranchGrid:
         levels: the objective's node costs in priority order, each (S, n*n) float32 [N m]
             (:func:`objective_weights`).
         routes: (S, O, n*n) the edges into each rung (:func:`.ladder.edge_routes`).
+        start: (n*n,) the first rung's nodes a path may start from (None: every node;
+            :func:`start_nodes`).
     """
 
     sigma: float
@@ -128,11 +134,18 @@ class BranchGrid:
     effort: F32
     levels: tuple[F32, ...]
     routes: NDArray[np.int16]
+    start: NDArray[np.bool_] | None = None
+    end: NDArray[np.bool_] | None = None
 
     def allowed(self, winding: int) -> NDArray[np.bool_]:
         """(S, n*n) nodes that meet every constraint and have winding number ``winding``."""
-        ok = self.nodes.feasible & (self.nodes.winding == winding)
-        return ok.reshape(ok.shape[0], -1)
+        ok = (self.nodes.feasible & (self.nodes.winding == winding)).reshape(
+            self.nodes.feasible.shape[0], -1)
+        if self.start is not None:
+            ok[0] &= self.start
+        if self.end is not None:
+            ok[-1] &= self.end
+        return ok
 
 
 @dataclass(frozen=True)
@@ -188,12 +201,36 @@ def level_costs(efforts: np.ndarray, levels: tuple[Array, ...]) -> tuple[F32, ..
     return tuple(out)
 
 
-def build_ladder(cfg: Config, seam: Seam, complete: bool = True) -> Ladder:
+def start_nodes(nodes: Nodes, count: int, near: Array, rung: int = 0) -> NDArray[np.bool_]:
+    """(n*n,) a rung's nodes whose links 2..5 lie within :data:`START_SPREAD` of ``near``.
+
+    Args:
+        nodes: a branch's nodes, (S, n, n).
+        rung: the rung (0: the first, -1: the last).
+        count: grid points per free angle.
+        near: (4,) absolute angles Theta2..Theta5 of the pose to start near [rad]; each
+            node's are compared modulo 2 pi (a joint's whole turns are the same pose).
+    """
+    grid = grid_angles(count)
+    rows = [grid[:, None] + np.zeros((1, count)), grid[None, :] + np.zeros((count, 1)),
+            nodes.theta4[rung], nodes.theta5[rung]]
+    ok = np.ones((count, count), dtype=bool)
+    for angle, target in zip(rows, near, strict=True):
+        ok &= np.abs(wrap_angle(np.asarray(angle, dtype=float) - target)) <= START_SPREAD
+    return ok.reshape(-1)
+
+
+def build_ladder(
+    cfg: Config, seam: Seam, complete: bool = True, start_near: Array | None = None,
+    end_near: Array | None = None,
+) -> Ladder:
     """Evaluate the coarse ladder of every allowed elbow branch.
 
     ``complete``: False evaluates links 4 and 5 only where a node may be feasible
     (:func:`pipeweld.planning.nodes.evaluate_nodes`): the same search, the same
     feasible nodes and their values; the other nodes' constraint outcomes are not all known.
+    ``start_near``: (4,) absolute angles Theta2..Theta5 [rad] of a pose the path must start
+    near (:func:`start_nodes`); None: any start.
     """
     s = ladder_settings(cfg)
     spacing = RUNG_STEPS * 2.0 * math.pi / s.grid_count
@@ -215,7 +252,10 @@ def build_ladder(cfg: Config, seam: Seam, complete: bool = True) -> Ladder:
         effort, *costs = level_costs(flat, (weights, *levels))
         feasible = nodes.feasible.reshape(len(phi), -1)
         routes = edge_routes(_theta45(nodes), edges, s, dphi, feasible)
-        grids.append(BranchGrid(ELBOW_SIGN[name], model, nodes, effort, tuple(costs), routes))
+        start = None if start_near is None else start_nodes(nodes, s.grid_count, start_near)
+        end = None if end_near is None else start_nodes(nodes, s.grid_count, end_near, -1)
+        grids.append(BranchGrid(ELBOW_SIGN[name], model, nodes, effort, tuple(costs), routes,
+                                start, end))
     return Ladder(phi, s, edges, tuple(grids), tuple(winding_candidates(seam)), weights, levels)
 
 

@@ -16,6 +16,7 @@ from pipeweld.planning.search import (
     COARSE_RATE,
     COARSE_SLACK,
     RUNG_STEPS,
+    START_SPREAD,
     WINDOW_MAX_RATE,
     WINDOW_RATE,
     WINDOW_STEP_WEIGHT,
@@ -29,6 +30,7 @@ from pipeweld.planning.search import (
     level_costs,
     objective_weights,
     search_paths,
+    start_nodes,
     winding_candidates,
     window_settings,
 )
@@ -371,3 +373,31 @@ def test_search_paths_says_when_a_rung_has_no_feasible_pose_at_all(paper_cfg):
         next(search_paths(cfg, seam, ladder))
     assert info.value.phi == float(ladder.phi[0])
     assert "no feasible arm pose" in info.value.reason
+
+
+def test_start_and_end_nodes_against_a_loop_over_the_grid(small):
+    cfg, seam, ladder = small
+    n = grid_count(cfg)
+    grid = -math.pi + 2.0 * math.pi * np.arange(n) / n
+    rng = np.random.default_rng(31)
+    g = ladder.branches[0]
+    for rung in (0, -1):
+        i, j = np.argwhere(g.nodes.feasible[rung])[rng.integers(0, g.nodes.feasible[rung].sum())]
+        near = np.array([grid[i], grid[j], g.nodes.theta4[rung, i, j], g.nodes.theta5[rung, i, j]])
+        near = near + rng.uniform(-0.1, 0.1, 4) + 2.0 * math.pi * rng.integers(-2, 3, 4)
+        got = start_nodes(g.nodes, n, near, rung).reshape(n, n)
+        for a in range(n):
+            for b in range(n):
+                angles = [grid[a], grid[b], g.nodes.theta4[rung, a, b], g.nodes.theta5[rung, a, b]]
+                want = all(abs((x - y + math.pi) % (2.0 * math.pi) - math.pi) <= START_SPREAD
+                           for x, y in zip(angles, near, strict=True))
+                assert got[a, b] == want
+        assert got[i, j]
+        # the ladder asked to start (end) there allows only those nodes on that rung
+        kw = {"start_near": near} if rung == 0 else {"end_near": near}
+        limited = build_ladder(cfg, seam, **kw)
+        for k in ladder.windings:
+            np.testing.assert_array_equal(limited.branches[0].allowed(k)[rung],
+                                          g.allowed(k)[rung] & got.reshape(-1))
+            np.testing.assert_array_equal(limited.branches[0].allowed(k)[1:-1],
+                                          g.allowed(k)[1:-1])
