@@ -92,3 +92,14 @@ def random_q(rng: np.random.Generator, n: int, height: float = 3.45) -> np.ndarr
     q = rng.uniform(-np.pi, np.pi, size=(n, 6))
     q[:, 0] = height + rng.uniform(-0.5, 0.5, size=n)
     return q
+
+
+@pytest.fixture(scope="session")
+def example_plans():
+    """The example procedure's arcs (robot_description/config/pipe_5g_multipass.yaml),
+    planned once per session (about 7 s): its Config and its ArcPlans."""
+    from pipeweld.procedure.arc_plans import plan_arcs
+    from tests.procedure_support import example_config
+
+    cfg = example_config()
+    return cfg, plan_arcs(cfg)

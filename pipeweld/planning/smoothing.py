@@ -73,6 +73,9 @@ class JointPath:
         reference_phi: (F,) increasing seam angles of the unwrapping reference [rad].
         reference_theta45: (F, 2) continuous Theta4, Theta5 there [rad].
         obstacles: the pipe, the floor and the in-plane pairs, for the clearances.
+        joint_turns: (6,) whole turns added to q1..q6 [rad] (multiples of 2 pi, 0 for q1;
+            the same poses with other joint values, e.g. those nearest where the arm
+            comes from); None: none.
     """
 
     phi_start: float
@@ -85,6 +88,7 @@ class JointPath:
     reference_phi: Array
     reference_theta45: Array
     obstacles: ObstacleModel
+    joint_turns: tuple[float, ...] | None = None
 
     def evaluate(self, phi: ArrayLike) -> JointPathSample:
         """q, dq/dphi and d2q/dphi2 at seam angles ``phi`` [rad] within the path.
@@ -133,6 +137,8 @@ class JointPath:
         )
         n = phi.shape[0]
         q = np.column_stack([np.full(n, self.q1), relative_from_absolute(angles)])
+        if self.joint_turns is not None:
+            q += np.asarray(self.joint_turns)
         dq = np.column_stack([np.zeros(n), relative_from_absolute(der.d1)])
         ddq = np.column_stack([np.zeros(n), relative_from_absolute(der.d2)])
         return JointPathSample(phi=phi, q=q, dq_dphi=dq, d2q_dphi2=ddq, elbow_sine=ik.elbow_sine)
