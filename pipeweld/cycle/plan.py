@@ -27,10 +27,10 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pipeweld.config.job_config import Config
-from pipeweld.cycle.lifted import lifted_poses
+from pipeweld.cycle.lifted import clearance_slack, lifted_poses
 from pipeweld.cycle.motor_limits import pullout_effort_limit
 from pipeweld.cycle.moves import RADIAL_KNOTS, Dwell, radial_move
-from pipeweld.exceptions import ConfigError
+from pipeweld.exceptions import ConfigError, InfeasiblePath
 from pipeweld.export.controller_samples import TimedMotion, WeldMotion
 from pipeweld.motion.repositioning import JointLimits, time_optimal_move
 from pipeweld.motion.time_law import SeamTimeLaw, TimeLaw
@@ -182,30 +182,66 @@ def check_cycle_config(cfg: Config) -> None:
                 raise ConfigError(f"cycle.{name}[{k}]", value, f"at most the URDF's {top:.6g}")
 
 
+def lift_must_keep(cfg: Config, joint_path: JointPathLike) -> bool:
+    """Whether the lifts off this path must keep the clearances.
+
+    True when the least-norm lift to ``cycle.lift`` takes a clearance of the path below its
+    margin, on samples every :data:`UNWIND_SPACING` along it. Every lift off the path then
+    keeps the clearances (one rule for all, so that the phases that meet at a lifted pose
+    compute the same pose). The least-norm lift is smoother (TOPP-RA times it faster), and
+    on the paper's seam it gains clearance.
+    """
+    seam = joint_path.seam  # type: ignore[attr-defined]
+    phi0, phi1 = float(joint_path.phi_start), float(joint_path.phi_end)
+    count = max(int(math.ceil(abs(phi1 - phi0) / UNWIND_SPACING)) + 1, 2)
+    phi = np.linspace(phi0, phi1, count)
+    q = np.asarray(joint_path.evaluate(phi).q, dtype=float)
+    try:
+        up = lifted_poses(q, phi, cfg.cycle.lift, seam.centre_in_world, seam.radius,
+                          cfg.robot.lengths)
+    except InfeasiblePath:
+        return True
+    return bool((clearance_slack(cfg)(up) < 0.0).any())
+
+
 def lifted_on_path(cfg: Config, joint_path: JointPathLike, phi: Array, lift: ArrayLike,
                    field: str = "cycle.lift") -> Array:
     """Poses of ``joint_path`` at seam angles ``phi`` with the tip ``lift`` [m] off its seam.
 
-    (:func:`pipeweld.cycle.lifted.lifted_poses` started at the path's own poses; one
-    angle with several lifts repeats it.)
+    Up to ``cycle.lift``, :func:`pipeweld.cycle.lifted.lifted_poses` started at the path's
+    own poses: the least-norm lift, or on a path where that lift breaks a margin
+    (:func:`lift_must_keep`) the lift that keeps the clearances near their margins.
+    Beyond it (the park's approach), the least-norm lift on from that pose: a metric of
+    the seam's neighbours means nothing a metre away. One angle with several lifts
+    repeats it.
     """
     seam = joint_path.seam  # type: ignore[attr-defined]
     q = np.asarray(joint_path.evaluate(phi).q, dtype=float)
     if q.shape[0] != np.size(lift):
         q = np.repeat(q, np.size(lift), axis=0)
         phi = np.repeat(phi, np.size(lift))
-    return lifted_poses(q, phi, lift, seam.centre_in_world, seam.radius, cfg.robot.lengths,
-                        field)
+    centre, lengths = seam.centre_in_world, cfg.robot.lengths
+    if not lift_must_keep(cfg, joint_path):
+        return lifted_poses(q, phi, lift, centre, seam.radius, lengths, field)
+    d = np.broadcast_to(np.asarray(lift, dtype=float), np.shape(phi))
+    near = np.minimum(d, cfg.cycle.lift)
+    q = lifted_poses(q, phi, near, centre, seam.radius, lengths, field, clearance_slack(cfg))
+    far = d > near
+    if far.any():
+        q[far] = lifted_poses(q[far], phi[far], d[far] - near[far], centre,
+                              seam.radius + cfg.cycle.lift, lengths, field)
+    return q
 
 
-def approach_poses(cfg: Config, joint_path: JointPathLike) -> Array:
+def approach_poses(cfg: Config, joint_path: JointPathLike, at_end: bool = False) -> Array:
     """The approach's waypoints, from the park pose to the torch ``cycle.lift`` off the start.
 
     Along the seam normal from ``cycle.park_lift`` down to ``cycle.lift`` from the default
-    park (``cycle.park: []``); a straight joint line from a given park pose.
+    park (``cycle.park: []``); a straight joint line from a given park pose. ``at_end``:
+    to the lifted end of the path instead (a procedure's first arc, reached at its end).
     """
     c = cfg.cycle
-    phi0 = float(joint_path.phi_start)
+    phi0 = float(joint_path.phi_end if at_end else joint_path.phi_start)
     if c.park:  # a given pose: a straight joint line to the lifted start
         lifts = np.linspace(0.0, c.lift, RADIAL_KNOTS)
         down = lifted_on_path(cfg, joint_path, np.array([phi0]), lifts)
@@ -213,6 +249,50 @@ def approach_poses(cfg: Config, joint_path: JointPathLike) -> Array:
     # the torch along the seam normal from park_lift down to lift
     return lifted_on_path(cfg, joint_path, np.array([phi0]),
                    np.linspace(c.park_lift, c.lift, RADIAL_KNOTS), "cycle.park_lift")
+
+
+def lifted_path_move(
+    cfg: Config, joint_path: JointPathLike, limits: JointLimits, model: pin.Model | RobotModel,
+    phi_from: float | None = None, phi_to: float | None = None,
+) -> TimedMotion:
+    """TOPP-RA along the path's own poses with the torch ``cycle.lift`` off its seam.
+
+    From ``phi_from`` (None: the path's end) to ``phi_to`` (None: its start) [rad], each
+    within the path: the unwind by default.
+    """
+    c = cfg.cycle
+    phi0 = float(joint_path.phi_end if phi_from is None else phi_from)
+    phi1 = float(joint_path.phi_start if phi_to is None else phi_to)
+    count = max(int(math.ceil(abs(phi1 - phi0) / UNWIND_SPACING)) + 1, 2)
+    along = np.linspace(phi0, phi1, count)
+    poses = lifted_on_path(cfg, joint_path, along, np.full(count, c.lift))
+    return time_optimal_move(poses, limits, model, ramp=c.ramp_time)
+
+
+def weld_motions(
+    cfg: Config, joint_path: JointPathLike, weld: TimedMotion
+) -> list[tuple[str, TimedMotion]]:
+    """One arc's phases on the seam: touchdown, pre_flow, weld, post_flow and liftoff.
+
+    Args:
+        cfg: the configuration (``cycle`` section, link lengths).
+        joint_path: the arc's joint path (with its ``seam``).
+        weld: the arc's weld motion (its path at its time law).
+    """
+    c = cfg.cycle
+    phi0, phi1 = float(joint_path.phi_start), float(joint_path.phi_end)
+    lifts = np.linspace(0.0, c.lift, RADIAL_KNOTS)
+    down = lifted_on_path(cfg, joint_path, np.array([phi0]), lifts)
+    up = lifted_on_path(cfg, joint_path, np.array([phi1]), lifts)
+    weld_start = np.asarray(joint_path.evaluate(np.array([phi0])).q, dtype=float)[0]
+    weld_end = np.asarray(joint_path.evaluate(np.array([phi1])).q, dtype=float)[0]
+    return [
+        ("touchdown", radial_move(down, c.lift, True, c.touch_speed)),
+        ("pre_flow", Dwell(weld_start, c.pre_flow)),
+        ("weld", weld),
+        ("post_flow", Dwell(weld_end, c.post_flow)),
+        ("liftoff", radial_move(up, c.lift, False, c.touch_speed)),
+    ]
 
 
 def arc_motions(
@@ -228,24 +308,8 @@ def arc_motions(
         limits: the TOPP-RA limits of the unwind.
         model: the robot's Pinocchio model.
     """
-    c = cfg.cycle
-    phi0, phi1 = float(joint_path.phi_start), float(joint_path.phi_end)
-    lifts = np.linspace(0.0, c.lift, RADIAL_KNOTS)
-    down = lifted_on_path(cfg, joint_path, np.array([phi0]), lifts)
-    up = lifted_on_path(cfg, joint_path, np.array([phi1]), lifts)
-    count = max(int(math.ceil(abs(phi1 - phi0) / UNWIND_SPACING)) + 1, 2)
-    back = np.linspace(phi1, phi0, count)
-    unwind_poses = lifted_on_path(cfg, joint_path, back, np.full(count, c.lift))
-    weld_start = np.asarray(joint_path.evaluate(np.array([phi0])).q, dtype=float)[0]
-    weld_end = np.asarray(joint_path.evaluate(np.array([phi1])).q, dtype=float)[0]
-    return [
-        ("touchdown", radial_move(down, c.lift, True, c.touch_speed)),
-        ("pre_flow", Dwell(weld_start, c.pre_flow)),
-        ("weld", weld),
-        ("post_flow", Dwell(weld_end, c.post_flow)),
-        ("liftoff", radial_move(up, c.lift, False, c.touch_speed)),
-        ("unwind", time_optimal_move(unwind_poses, limits, model, ramp=c.ramp_time)),
-    ]
+    return [*weld_motions(cfg, joint_path, weld),
+            ("unwind", lifted_path_move(cfg, joint_path, limits, model))]
 
 
 def plan_cycle(

@@ -1,14 +1,15 @@
 """Lifted poses (pipeweld.cycle.lifted): checked by forward kinematics and the Lagrange
-condition of the least joint change."""
+condition of the least joint change; the lift that keeps the clearances against the
+least-norm one and a dense sampling of the links."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from pipeweld.cycle.lifted import lifted_poses
+from pipeweld.cycle.lifted import clearance_slack, lifted_poses
 from pipeweld.exceptions import InfeasiblePath
-from pipeweld.geometry.kinematics import task_jacobian, tip_pose
+from pipeweld.geometry.kinematics import forward_kinematics, task_jacobian, tip_pose
 
 
 @pytest.fixture(scope="module")
@@ -58,3 +59,35 @@ def test_a_lift_out_of_reach_is_refused_naming_the_seam_angle(paper_cfg, seam_po
     with pytest.raises(InfeasiblePath, match=r"a smaller cycle\.park_lift"):
         lifted_poses(q[:1], phi[:1], 50.0, jp.seam.centre_in_world, jp.seam.radius,
                      paper_cfg.robot.lengths, "cycle.park_lift")
+
+
+def test_the_kept_lift_holds_a_binding_clearance_the_least_norm_lift_breaks(example_plans):
+    cfg, plans = example_plans
+    jp = plans[0].path.joint_path  # the root's half A: link 4 at the pipe margin
+    phi = np.linspace(jp.phi_start, jp.phi_end, 721)
+    q = np.asarray(jp.evaluate(phi).q)
+    slack = clearance_slack(cfg)
+    args = (phi, cfg.cycle.lift, jp.seam.centre_in_world, jp.seam.radius, cfg.robot.lengths)
+    plain = lifted_poses(q, *args)
+    kept = lifted_poses(q, *args, "cycle.lift", slack)
+    weld = slack(q).min()
+    assert 0.0 <= weld <= 1e-3  # the weld binds a margin...
+    assert slack(plain).min() < -0.01  # ...that the least-norm lift takes 10 mm off
+    assert slack(kept).min() >= weld - 1e-4  # and the kept lift holds
+    radial = np.column_stack([np.cos(phi), np.sin(phi)])
+    want = jp.seam.centre_in_world + (jp.seam.radius + cfg.cycle.lift) * radial
+    pose = tip_pose(kept, cfg.robot.lengths)
+    np.testing.assert_allclose(pose[:, :2], want, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(pose[:, 2], tip_pose(q, cfg.robot.lengths)[:, 2], rtol=0,
+                               atol=1e-9)
+    # an independent clearance: links 2..5 to the pipe by a dense point sampling
+    pts = forward_kinematics(kept, cfg.robot.lengths).joint_positions_in_world
+    u = np.linspace(0.0, 1.0, 201)[:, None, None]
+    centre = jp.seam.centre_in_world
+    surface = np.inf
+    for link in range(4):
+        seg = pts[None, :, link] + u * (pts[None, :, link + 1] - pts[None, :, link])
+        surface = min(surface, float(np.hypot(*(seg - centre).T).min()))
+    gap = surface - cfg.pipe.radius - 0.5 * cfg.robot.width
+    assert gap >= cfg.planner.clearance_margin + weld - 2e-4
+

@@ -8,7 +8,13 @@ import math
 import numpy as np
 import pytest
 
-from pipeweld.cycle.plan import PHASES, TOPPRA_PHASES, check_cycle_config, plan_cycle
+from pipeweld.cycle.plan import (
+    PHASES,
+    TOPPRA_PHASES,
+    check_cycle_config,
+    lift_must_keep,
+    plan_cycle,
+)
 from pipeweld.exceptions import ConfigError
 from pipeweld.geometry.kinematics import tip_pose
 from pipeweld.motion.time_law import time_law_from_config
@@ -140,3 +146,10 @@ def test_a_clockwise_weld_has_a_clear_cycle_too(paper_cfg, paper_robot):
     clear = check_cycle(plan, cfg)  # raises CycleCollision otherwise
     assert [c.name for c in clear] == list(PHASES)
     assert min(c.pipe for c in clear) >= cfg.planner.clearance_margin
+
+
+def test_only_a_path_whose_least_norm_lift_breaks_a_margin_keeps(example_plans, paper_cfg,
+                                                                  paper_plan):
+    cfg, plans = example_plans
+    assert not lift_must_keep(paper_cfg, paper_plan.joint_path)  # the paper's lifts unchanged
+    assert lift_must_keep(cfg, plans[0].path.joint_path)
