@@ -14,7 +14,7 @@ from numpy.typing import NDArray
 
 from pipeweld.config.job_config import Config
 from pipeweld.cycle.clearance_check import PhaseClearance
-from pipeweld.cycle.multipass import TRANSFER
+from pipeweld.cycle.multipass import REWIND, TRANSFER
 from pipeweld.cycle.plan import TOPPRA_PHASES, CyclePlan
 from pipeweld.cycle.samples import CycleSamples
 from pipeweld.cycle.verification import STANDOFF_TOLERANCE, CycleVerification
@@ -142,9 +142,10 @@ def cycle_summary(
             at = np.flatnonzero(samples.t >= phase.start)[:1]
         phases[phase.key] = {
             "start": phase.start, "duration": float(phase.motion.duration),
-            "timing": "TOPP-RA" if phase.name in (*TOPPRA_PHASES, TRANSFER) else (
+            "timing": "TOPP-RA" if phase.name in (*TOPPRA_PHASES, TRANSFER, REWIND) else (
                 "weld time law" if phase.name == "weld" else (
-                    "quintic" if phase.name in ("touchdown", "liftoff") else "dwell")),
+                    "quintic" if phase.name in ("touchdown", "liftoff")
+                    else "dwell")),
             "peak_velocity": _peaks(samples.dq[at]),
             "peak_acceleration": _peaks(samples.ddq[at]),
             "peak_effort": _peaks(samples.dynamics.effort[at]),

@@ -1,21 +1,23 @@
 """The cycle of a multi-pass procedure: every arc welded, with the moves between them.
 
-park -> approach (to arc 1's lifted start, as for one weld) -> for each arc k:
-touchdown -> pre_flow -> weld (arc k's path at its sector time law) -> post_flow ->
-liftoff -> unwind (TOPP-RA back along arc k's own path, the torch ``cycle.lift`` off
-it, to its start: the joints unwind the arc's own turns) -> transfer (TOPP-RA on a
-joint line from arc k's lifted start to arc k+1's) -> interpass (a dwell of
-``procedure.interpass_wait`` at arc k+1's lifted start, between two passes only, not
-between the two halves of one pass) -> ... after the last arc, the transfer goes back to
-arc 1's lifted start and to_park reverses the approach.
+Each arc is reached at its *lifted end* and rewound along its own lifted path to its
+start, where it touches down:
 
-The transfer is a straight joint line: the arcs are planned one by one, so two arcs may
-meet the same point in different elbow branches and joint turns (the example's lifted
-starts differ by up to 13 rad in q6), and a joint line between them can sweep a link
-through the pipe or the floor. The cycle's clearance check
+park -> approach (along the seam normal to arc 1's lifted end) -> for each arc k:
+[transfer (TOPP-RA on a joint line from arc k-1's lifted end to arc k's, arc k > 1) ->
+interpass (a dwell of ``procedure.interpass_wait`` there, between two passes only, not
+between the two halves of one pass)] -> rewind (TOPP-RA along arc k's own path, the
+torch ``cycle.lift`` off it, from its end to its start) -> touchdown -> pre_flow -> weld
+(arc k's path at its sector time law) -> post_flow -> liftoff -> ... after the last arc,
+a transfer to arc 1's lifted end, and to_park reverses the approach.
+
+Why the ends: the arcs are planned to end near the first arc's end, in its joint turns
+(:mod:`pipeweld.procedure.arc_plans`), since the two halves of a double-up pass can share
+their 12 o'clock end pose but not their 6 o'clock start. The transfers are then short
+joint lines above 12 o'clock. The cycle's clearance check
 (:mod:`pipeweld.cycle.clearance_check`) checks every transfer as it checks every phase
-and names the one that collides; a collision-free transfer between such poses is a
-motion-planning problem this module does not solve.
+and names the one that collides (an arc planned freely, because it could not end near
+the first, may be far in joint space).
 
 Every phase starts and ends at rest with zero acceleration (:mod:`pipeweld.cycle.plan`),
 so the cycle is C² at every join.
@@ -23,6 +25,7 @@ so the cycle is C² at every join.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
@@ -30,18 +33,21 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pipeweld.config.job_config import Config
+from pipeweld.cycle.lifted import clearance_slack, lifted_poses
 from pipeweld.cycle.moves import Dwell
 from pipeweld.cycle.plan import (
     CyclePlan,
     Phase,
     approach_poses,
-    arc_motions,
     check_cycle_config,
     cycle_limits,
     lifted_on_path,
+    lifted_path_move,
+    weld_motions,
 )
 from pipeweld.exceptions import ConfigError
 from pipeweld.export.controller_samples import TimedMotion, WeldMotion
+from pipeweld.geometry.kinematics import wrap_angle
 from pipeweld.motion.repositioning import time_optimal_move
 from pipeweld.procedure.arc_plans import ArcPlan, sample_sectors
 from pipeweld.procedure.wps_table import first_sector_numbers
@@ -52,19 +58,57 @@ if TYPE_CHECKING:
 
 Array = NDArray[np.float64]
 
-#: The move between two arcs: a TOPP-RA joint line between their lifted starts.
+#: The move between two arcs: a TOPP-RA joint line between their lifted ends.
 TRANSFER = "transfer"
+#: The move along an arc's lifted path to its start, before it is welded.
+REWIND = "rewind"
+#: Largest seam-angle step between the transfer's waypoints [rad] (0.5 deg).
+TRANSFER_SPACING = math.radians(0.5)
 #: The dwell between two passes (``procedure.interpass_wait``).
 INTERPASS = "interpass"
 #: The phases that move the arm (arc off); the others are the arcs, waits and dwells.
-MOVE_PHASES = ("approach", "touchdown", "liftoff", "unwind", TRANSFER, "to_park")
+MOVE_PHASES = ("approach", REWIND, "touchdown", "liftoff", TRANSFER, "unwind", "to_park")
 #: The dwells that are neither arc-on nor the interpass wait: park and the gas flows.
 DWELL_PHASES = ("park", "pre_flow", "post_flow")
 
 
-def _lifted_start(cfg: Config, plan: ArcPlan) -> Array:
-    jp = plan.path.joint_path
-    return lifted_on_path(cfg, jp, np.array([float(jp.phi_start)]), np.array([cfg.cycle.lift]))[0]
+def transfer_poses(cfg: Config, leaving: ArcPlan, joining: ArcPlan) -> Array:
+    """The transfer's waypoints, from one arc's lifted end to the next's.
+
+    The tip moves on the circle ``cycle.lift`` off the seams (the radius blended from the
+    one arc's to the other's), the tool radial, between the two ends' seam angles (the
+    shorter way round). The redundancy follows the joint line between the two lifted
+    end poses: each waypoint is that line's pose moved onto the circle by the lift's
+    Gauss-Newton solve (:func:`pipeweld.cycle.lifted.lifted_poses`, keeping the
+    clearances), so the waypoints are smooth in the seam angle and end at both poses.
+
+    Returns:
+        (K, 6) waypoints, K >= 2, one every :data:`TRANSFER_SPACING` at most.
+    """
+    jk, jn = leaving.path.joint_path, joining.path.joint_path
+    phi_k, phi_n = float(jk.phi_end), float(jn.phi_end)
+    lift = np.array([cfg.cycle.lift])
+    q_k = lifted_on_path(cfg, jk, np.array([phi_k]), lift)[0]
+    q_n = lifted_on_path(cfg, jn, np.array([phi_n]), lift)[0]
+    gap = float(wrap_angle(phi_n - phi_k))
+    count = max(int(math.ceil(abs(gap) / TRANSFER_SPACING)) + 1, 2)
+    s = np.linspace(0.0, 1.0, count)
+    line = (1.0 - s)[:, None] * q_k + s[:, None] * q_n
+    rho_k, rho_n = leaving.seam.radius, joining.seam.radius
+    d = rho_k + (rho_n - rho_k) * s + cfg.cycle.lift - rho_k  # off rho_k [m]
+    poses = lifted_poses(line, phi_k + gap * s, d, jk.seam.centre_in_world, rho_k,
+                         cfg.robot.lengths, "cycle.lift", clearance_slack(cfg))
+    poses[0], poses[-1] = q_k, q_n  # the solve moves them by rounding only
+    return poses
+
+
+def _transfer(
+    cfg: Config, plans: Sequence[ArcPlan], k: int, n: int, model: pin.Model | RobotModel,
+) -> tuple[str, TimedMotion, int | None, float | None]:
+    """The transfer from arc k's lifted end to arc n's, timed by TOPP-RA."""
+    move = time_optimal_move(transfer_poses(cfg, plans[k], plans[n]), cycle_limits(cfg), model,
+                             ramp=cfg.cycle.ramp_time)
+    return TRANSFER, move, k, min(plans[k].seam.radius, plans[n].seam.radius)
 
 
 def _procedure_motions(
@@ -75,24 +119,27 @@ def _procedure_motions(
     if proc is None or not plans:
         raise ConfigError("procedure", None, "a procedure: section with at least one arc")
     c, limits = cfg.cycle, cycle_limits(cfg)
-    approach = approach_poses(cfg, plans[0].path.joint_path)
-    starts = [_lifted_start(cfg, p) for p in plans]
+    approach = approach_poses(cfg, plans[0].path.joint_path, at_end=True)
     out: list[tuple[str, TimedMotion, int | None, float | None]] = [
         ("park", Dwell(approach[0], c.park_dwell), None, None),
         ("approach", time_optimal_move(approach, limits, model, ramp=c.ramp_time), None,
          plans[0].seam.radius),
+        (REWIND, lifted_path_move(cfg, plans[0].path.joint_path, limits, model), 0,
+         plans[0].seam.radius),
     ]
     for k, p in enumerate(plans):
-        if k > 0 and p.arc.pass_index != plans[k - 1].arc.pass_index:
-            out.append((INTERPASS, Dwell(starts[k], proc.interpass_wait), k, p.seam.radius))
         jp = p.path.joint_path
+        if k > 0:
+            out.append(_transfer(cfg, plans, k - 1, k, model))
+            if p.arc.pass_index != plans[k - 1].arc.pass_index:
+                end = lifted_on_path(cfg, jp, np.array([float(jp.phi_end)]),
+                                     np.array([c.lift]))[0]
+                out.append((INTERPASS, Dwell(end, proc.interpass_wait), k, p.seam.radius))
+            out.append((REWIND, lifted_path_move(cfg, jp, limits, model), k, p.seam.radius))
         out += [(name, motion, k, p.seam.radius) for name, motion in
-                arc_motions(cfg, jp, WeldMotion(jp, p.law), limits, model)]
-        n = (k + 1) % len(plans)
-        if n != k:  # one arc alone: the unwind ends at its start, where the approach began
-            move = time_optimal_move(np.array([starts[k], starts[n]]), limits, model,
-                                     ramp=c.ramp_time)
-            out.append((TRANSFER, move, k, min(p.seam.radius, plans[n].seam.radius)))
+                weld_motions(cfg, jp, WeldMotion(jp, p.law))]
+    if len(plans) > 1:
+        out.append(_transfer(cfg, plans, len(plans) - 1, 0, model))
     out.append(("to_park", time_optimal_move(approach[::-1], limits, model, ramp=c.ramp_time),
                 None, plans[0].seam.radius))
     return out

@@ -101,8 +101,8 @@ export:
   rate: 250.0               # controller rate of ros/joint_states.csv and the bag's /joint_states [Hz]
   waypoint_step: 0.1        # time between the JointTrajectory points of the bag and the YAML [s]
 cycle:                      # pipeweld cycle: park -> approach -> touch down -> weld -> lift off -> unwind -> park
-  park: []                  # park pose q1..q6 [m, rad]; [] = derived: the torch park_lift off the seam start (the paper's: about [3.45, 1.82, -2.31, 0.04, 0.23, 3.35])
-  park_lift: 1.0            # with park: [], the park pose's torch this far off the seam start, along its normal [m]
+  park: []                  # park pose q1..q6 [m, rad]; [] = derived: the torch park_lift off the first arc's end (a procedure's cycle reaches each arc at its end)
+  park_lift: 1.0            # with park: [], the park pose's torch this far off the first arc's end, along its normal [m]
   lift: 0.03                # torch off the seam start/end, normal to it, in approach and unwind [m]
   park_dwell: 1.0           # time at the park pose before the approach [s]
   pre_flow: 0.5             # dwell on the seam after touch-down, before the arc (gas pre-flow) [s]

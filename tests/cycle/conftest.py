@@ -1,8 +1,8 @@
 """The cycle tests' reduced procedure: the example's root and cap, each one way round.
 
 Each pass ccw from 3 o'clock in two sectors (its first two), so that its two arcs start
-where the paper's weld does and are planned alike (the example's double-up halves are
-not: their joint-line transfers collide, docs/cycle.md).
+where the paper's weld does: two arcs plan faster than the example's ten (its cycle is
+tested once, in test_multipass.py).
 """
 
 from __future__ import annotations

@@ -5,6 +5,7 @@ columns against the arcs' own sector ranges.
 
 A reduced procedure keeps it fast (tests/cycle/conftest.py: the example's root and cap,
 each one way round from 3 o'clock; two arcs, about 15 s of planning, once per module).
+The shipped example's cycle (ten arcs, double-up) is checked clear in every phase.
 """
 
 from __future__ import annotations
@@ -19,13 +20,15 @@ from pipeweld.cycle.cycle_report import trajectory_csv
 from pipeweld.cycle.multipass import (
     DWELL_PHASES,
     MOVE_PHASES,
+    TRANSFER_SPACING,
     pass_sector_columns,
     pass_time,
     plan_procedure_cycle,
     sample_phi,
     time_split,
+    transfer_poses,
 )
-from pipeweld.cycle.plan import PHASES, Phase, cycle_limits
+from pipeweld.cycle.plan import PHASES, Phase, cycle_limits, lifted_on_path
 from pipeweld.cycle.samples import sample_cycle
 from pipeweld.exceptions import CycleCollision
 from pipeweld.geometry.clearance import chain_clearance
@@ -35,7 +38,7 @@ from pipeweld.planning.requirements.requirement_set import requirement_set
 from pipeweld.procedure.arc_plans import plan_arcs
 from pipeweld.robot.model import load_model
 
-ARC_PHASES = ("touchdown", "pre_flow", "weld", "post_flow", "liftoff", "unwind")
+ARC_PHASES = ("rewind", "touchdown", "pre_flow", "weld", "post_flow", "liftoff")
 
 
 @pytest.fixture(scope="module")
@@ -50,16 +53,18 @@ def test_the_phases_run_arc_by_arc_with_the_wait_between_passes(reduced):
     cfg, plans, _, cycle = reduced
     want = ["park", "approach"]
     for k, p in enumerate(plans):
+        if k:
+            want.append("transfer")
         if k and p.arc.pass_index != plans[k - 1].arc.pass_index:
             want.append("interpass")
-        want += [*ARC_PHASES, "transfer"]
-    want.append("to_park")
+        want += ARC_PHASES
+    want += ["transfer", "to_park"]
     assert list(cycle.names) == want
     for a, b in zip(cycle.phases, cycle.phases[1:], strict=False):
         assert b.start == a.end
     keys = [p.key for p in cycle.phases]
     assert len(set(keys)) == len(keys)  # unique: summary.json's phases
-    assert keys[2] == f"{plans[0].label}: touchdown"
+    assert keys[2] == f"{plans[0].label}: rewind"
     wait = [p for p in cycle.phases if p.name == "interpass"]
     assert [p.motion.duration for p in wait] == [cfg.procedure.interpass_wait]
     s = cycle.states(np.array([0.0, cycle.duration]))
@@ -114,18 +119,24 @@ def test_each_weld_traces_its_own_pass_radius_by_forward_kinematics(reduced):
     assert welds[1].seam_radius > welds[0].seam_radius
 
 
-def test_the_transfers_end_lifted_off_the_next_start_and_clear_the_pipe(reduced):
+def _lifted_tip(cfg, plan, phi):
+    radial = np.array([math.cos(phi), math.sin(phi)])
+    return plan.seam.centre_in_world + (plan.seam.radius + cfg.cycle.lift) * radial
+
+
+def test_the_transfers_run_between_lifted_ends_and_clear_the_pipe(reduced):
     cfg, plans, _, cycle = reduced
     reqs = requirement_set(cfg)
     transfers = [p for p in cycle.phases if p.name == "transfer"]
     assert len(transfers) == len(plans)  # the last one back to arc 1
     for phase in transfers:
-        nxt = plans[(phase.arc + 1) % len(plans)]
-        end = phase.motion.states(np.array([phase.motion.duration])).q
-        tip = tip_pose(end, cfg.robot.lengths)[0]
-        radial = np.array([math.cos(nxt.arc.phi_start), math.sin(nxt.arc.phi_start)])
-        want = nxt.seam.centre_in_world + (nxt.seam.radius + cfg.cycle.lift) * radial
-        np.testing.assert_allclose(tip[:2], want, rtol=0, atol=1e-9)
+        here, nxt = plans[phase.arc], plans[(phase.arc + 1) % len(plans)]
+        ends = phase.motion.states(np.array([0.0, phase.motion.duration])).q
+        tip = tip_pose(ends, cfg.robot.lengths)
+        np.testing.assert_allclose(tip[0, :2], _lifted_tip(cfg, here, here.arc.phi_end),
+                                   rtol=0, atol=1e-9)
+        np.testing.assert_allclose(tip[1, :2], _lifted_tip(cfg, nxt, nxt.arc.phi_end),
+                                   rtol=0, atol=1e-9)
         # an independent, far denser sampling of the move keeps the planner's margins
         q = phase.motion.states(np.linspace(0.0, phase.motion.duration, 20001)).q
         pts = forward_kinematics(q, cfg.robot.lengths).joint_positions_in_world
@@ -181,4 +192,53 @@ def test_pass_and_sector_columns_match_the_arcs_sector_ranges(reduced):
     header, row = text.splitlines()[:2]
     assert header.endswith(",pass,sector") and header.startswith("t,phase,")
     assert row.split(",")[-2:] == ["0", "0"]  # park: off the arcs
-    assert set(cycle.names) - set(PHASES) == {"transfer", "interpass"}
+    assert set(cycle.names) - set(PHASES) == {"transfer", "interpass", "rewind"}
+
+
+def test_transfer_waypoints_ride_the_lifted_circle_with_the_tool_radial(reduced):
+    cfg, plans, _, _ = reduced
+    for k, n in ((0, 1), (1, 0)):
+        poses = transfer_poses(cfg, plans[k], plans[n])
+        jk, jn = plans[k].path.joint_path, plans[n].path.joint_path
+        lift = np.array([cfg.cycle.lift])
+        ends = [lifted_on_path(cfg, jk, np.array([jk.phi_end]), lift)[0],
+                lifted_on_path(cfg, jn, np.array([jn.phi_end]), lift)[0]]
+        np.testing.assert_array_equal(poses[[0, -1]], np.array(ends))
+        tip = tip_pose(poses, cfg.robot.lengths)
+        rel = tip[:, :2] - plans[k].seam.centre_in_world
+        s = np.linspace(0.0, 1.0, len(poses))
+        rho = plans[k].seam.radius + (plans[n].seam.radius - plans[k].seam.radius) * s
+        np.testing.assert_allclose(np.hypot(*rel.T), rho + cfg.cycle.lift, rtol=0, atol=1e-9)
+        # the tool points at the pipe centre: its angle is the tip's bearing plus pi
+        bearing = np.arctan2(rel[:, 1], rel[:, 0])
+        off = (tip[:, 2] - bearing - np.pi + np.pi) % (2.0 * np.pi) - np.pi
+        np.testing.assert_allclose(off, 0.0, atol=1e-9)
+        step = np.abs(np.diff(np.unwrap(bearing)))
+        assert step.max() <= TRANSFER_SPACING + 1e-12
+
+
+@pytest.fixture(scope="module")
+def example_cycle(example_plans):
+    cfg, plans = example_plans
+    robot = load_model(cfg)
+    return cfg, plans, plan_procedure_cycle(cfg, plans, robot.model)
+
+
+def test_the_example_procedures_cycle_is_clear_in_every_phase(example_cycle):
+    cfg, plans, cycle = example_cycle
+    assert len(plans) == 10 and [p.arc for p in cycle.phases if p.name == "weld"] == list(
+        range(10))
+    checked = check_cycle(cycle, cfg)  # raises CycleCollision at the first failing sample
+    assert len(checked) == len(cycle.phases)
+    reqs = requirement_set(cfg)
+    for phase in cycle.phases:
+        if phase.name not in ("transfer", "rewind"):
+            continue
+        # an independent, denser sampling than the check's keeps the planner's margins
+        q = phase.motion.states(np.linspace(0.0, phase.motion.duration, 4001)).q
+        pts = forward_kinematics(q, cfg.robot.lengths).joint_positions_in_world
+        clear = chain_clearance(pts, reqs.obstacles, q[:, 0])
+        assert clear.pipe_min.min() >= cfg.planner.clearance_margin, phase.key
+        assert clear.floor_min.min() >= cfg.planner.floor_margin, phase.key
+    s = cycle.states(np.array([0.0, cycle.duration]))
+    np.testing.assert_allclose(s.q[1], s.q[0], rtol=0, atol=1e-9)  # back at park
