@@ -152,7 +152,7 @@ def _run_stages(
     if plot_format is not None:
         fig = run.stage("phase timeline", phase_timeline_figure, cycle.names,
                         [p.start for p in cycle.phases], [p.end for p in cycle.phases],
-                        samples.t, samples.dq)
+                        samples.t, samples.dq, [p.label for p in cycle.phases])
         plots[f"plots/phase_timeline.{plot_format}"] = figure_bytes(fig, plot_format)
     page = None
     if animation:
