@@ -100,7 +100,8 @@ def procedure_timeline_figure(
     bars, speed = fig.subplots(2, 1, sharex=True, height_ratios=(1.0, 1.0))
     for k, (name, a, b) in enumerate(zip(names, starts, ends, strict=True)):
         row = kinds.index(name)
-        bars.barh(row, b - a, left=a, color=colour[name])
+        # the edge keeps a 0.5 s dwell visible on a one-hour axis
+        bars.barh(row, b - a, left=a, color=colour[name], edgecolor=colour[name], lw=0.8)
         speed.axvspan(a, b, color=colour[name], alpha=0.08, lw=0)
         if name == "weld" and labels is not None and labels[k]:
             bars.text(0.5 * (a + b), row - 0.45, arc_tag(labels[k]), ha="center",
