@@ -232,8 +232,9 @@ def _add_cycle(sub: argparse._SubParsersAction) -> None:
         "a phase column), summary.json, report.md, plots/phase_timeline.png, "
         "animation.html and ros/ (ROS 2 bag, JointTrajectory YAML, controller CSV of the "
         "whole cycle). With a procedure: section, every arc of every pass is welded in "
-        "turn: touch down, weld at its sector speeds, lift off, unwind, a TOPP-RA transfer "
-        "to the next arc's lifted start and procedure.interpass_wait between passes; "
+        "turn, each reached at its lifted end: a transfer there (the tip on the lifted "
+        "circle), procedure.interpass_wait between passes, a rewind along the arc's lifted "
+        "path to its start, touch down, weld at its sector speeds, lift off; "
         "trajectory.csv gains integer pass and sector columns (0 off the arcs). Exit "
         "status 0 when feasible, 1 when a phase collides (naming the phase and the place) "
         "or the cycle is not feasible, 2 on bad input.",
