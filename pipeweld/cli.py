@@ -398,7 +398,9 @@ def _add_design(sub: argparse._SubParsersAction) -> None:
                    help="with --optimize: worker processes of the embedded cluster "
                    "(default: one per core)")
     p.add_argument("--resume", action="store_true",
-                   help="with --optimize: replay DIR/history.csv of an earlier run first")
+                   help="with --optimize: replay DIR/history.csv of an earlier run first; "
+                   "after an interrupted run, the history it kept beside DIR "
+                   "(DIR.history.partial.csv, rewritten after each batch)")
     p.add_argument("--quiet", action="store_true", help="print nothing but errors")
     p.set_defaults(func=_run_design)
 
@@ -407,7 +409,7 @@ def _run_design(args: argparse.Namespace) -> int:
     # Here, not at the top: the design job's modules, ~0.03 s more on `pipeweld --help`.
     from pipeweld.design.design_job import run_design
     from pipeweld.design.design_report import binding_message
-    from pipeweld.design.optimize_job import HISTORY, run_optimize
+    from pipeweld.design.optimize_job import HISTORY, checkpoint_path, run_optimize
 
     flags = {"design.scale_lengths": args.scale_lengths, "design.optimize": args.optimize}
     cfg = config_from_args(args, {k: True for k, on in flags.items() if on})
@@ -417,13 +419,19 @@ def _run_design(args: argparse.Namespace) -> int:
     if (args.resume or args.scheduler or args.workers) and not cfg.design.optimize:
         raise ConfigError("--optimize", False, "--optimize with --resume, --scheduler, --workers")
     progress = Stages(args.quiet)
+    checkpoint = checkpoint_path(out)
     if cfg.design.optimize:
-        resume = out / HISTORY if args.resume else None
+        resume = None
+        if args.resume:  # a finished run's history, else an interrupted run's checkpoint
+            resume = out / HISTORY if (out / HISTORY).is_file() or not checkpoint.is_file() \
+                else checkpoint
         result = progress.stage("design", run_optimize, cfg, progress, args.scheduler,
-                                args.workers, resume)
+                                args.workers, resume, checkpoint)
     else:
         result = progress.stage("design", run_design, cfg, progress)
     progress.stage("write outputs", write_output_folder, result.files, out, option)
+    if cfg.design.optimize:  # the folder has the whole history now
+        checkpoint.unlink(missing_ok=True)
     s = result.summary
     if not result.feasible:
         print(f"pipeweld design: no working design: {binding_message(s)}; "

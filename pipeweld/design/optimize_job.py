@@ -42,6 +42,7 @@ from pipeweld.design.optimizer import BatchMap, Evaluate, run_study
 from pipeweld.design.search_space import SearchSpace
 from pipeweld.design.summary_types import OptimizationSummary, WeldCheckSummary
 from pipeweld.exceptions import InfeasiblePath
+from pipeweld.outputs.atomic import atomic_write_text
 from pipeweld.parallel.dask_client import dask_client, map_in_order
 from pipeweld.plots.convergence import convergence_figure
 from pipeweld.plots.rendering import figure_bytes
@@ -51,6 +52,7 @@ from pipeweld.weld.weld_result import refusal_reason
 
 __all__ = [
     "HISTORY",
+    "checkpoint_path",
     "run_optimize",
     "search_files",
     "weld_check",
@@ -91,14 +93,40 @@ def _reporter(say: Say | None, trials: int) -> Callable[[CandidateResult], None]
     return report
 
 
+def checkpoint_path(out: Path) -> Path:
+    """Where ``design --optimize -o out`` keeps its history while it runs.
+
+    Beside the output folder (``<out>.history.partial.csv``), since the folder itself is
+    swapped in whole at the end; the CLI removes it once the folder is written, and
+    ``--resume`` reads it when ``out/history.csv`` is not there (an interrupted run).
+    """
+    return out.with_name(f"{out.name}.history.partial.csv")
+
+
+def _recorder(report: Callable[[CandidateResult], None] | None,
+              checkpoint: Path | None) -> Callable[[CandidateResult], None] | None:
+    """``report`` each result, and rewrite ``checkpoint`` (atomically) with all so far."""
+    if checkpoint is None:
+        return report
+    done: list[CandidateResult] = []
+
+    def record(r: CandidateResult) -> None:
+        done.append(r)
+        atomic_write_text(checkpoint, history_csv(done))
+        if report is not None:
+            report(r)
+    return record
+
+
 def _search(cfg: Config, space: SearchSpace, client: Any, say: Say | None,
-            history: list[CandidateResult]) -> list[CandidateResult]:
+            history: list[CandidateResult], checkpoint: Path | None = None,
+            ) -> list[CandidateResult]:
     def on_dask(fn: Evaluate, tasks: list[CandidateTask]) -> list[CandidateResult]:
         return map_in_order(client, fn, tasks, "pipeweld-candidate")
 
     batch_map: BatchMap = on_dask
     return run_study(cfg, space, evaluate_candidate, batch_map,
-                     _reporter(say, cfg.design.trials), history)
+                     _recorder(_reporter(say, cfg.design.trials), checkpoint), history)
 
 
 def _optimization(cfg: Config, space: SearchSpace, results: list[CandidateResult],
@@ -119,7 +147,8 @@ def _optimization(cfg: Config, space: SearchSpace, results: list[CandidateResult
 
 
 def run_optimize(cfg: Config, stages: Stages | None = None, scheduler: str | None = None,
-                 workers: int | None = None, resume: Path | None = None) -> DesignResult:
+                 workers: int | None = None, resume: Path | None = None,
+                 checkpoint: Path | None = None) -> DesignResult:
     """Search the plinth distance and L2..L6 of ``cfg`` for the lightest working design.
 
     Args:
@@ -128,6 +157,8 @@ def run_optimize(cfg: Config, stages: Stages | None = None, scheduler: str | Non
         scheduler: an existing Dask scheduler's address; None starts a LocalCluster.
         workers: the LocalCluster's worker processes (None: one per core).
         resume: a history.csv of an earlier run of the same search, replayed first.
+        checkpoint: a file rewritten (atomically) with the history so far after each
+            batch, so that an interrupted run can be resumed from it; None: none.
 
     Raises:
         ConfigError: when the scheduler cannot be reached or ``resume`` cannot be read,
@@ -143,7 +174,7 @@ def run_optimize(cfg: Config, stages: Stages | None = None, scheduler: str | Non
     with ExitStack() as stack:
         client = dask_client(stack, scheduler, workers)
         n_workers = len(client.nthreads())
-        results = _search(cfg, space, client, say, history)
+        results = _search(cfg, space, client, say, history, checkpoint)
     chosen = pick(results)
     if chosen.outcome is None and chosen.screen is not None and chosen.screen.passed:
         # replayed from history.csv: run its loop again for the report

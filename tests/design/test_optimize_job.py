@@ -79,3 +79,58 @@ def test_the_manifest_lists_the_search_files_only_after_a_search():
 def test_an_unknown_part_is_exit_2_naming_its_slot(tmp_path, capsys, setting, field):
     line = refused(tmp_path, capsys, setting)
     assert field in line, line
+
+
+def test_the_checkpoint_holds_every_result_so_far_and_reads_back(tmp_path):
+    from pipeweld.design.history import read_history
+    from pipeweld.design.optimize_job import _recorder, checkpoint_path
+
+    path = checkpoint_path(tmp_path / "run")
+    assert path == tmp_path / "run.history.partial.csv"  # beside the folder, not in it
+    seen = []
+    record = _recorder(seen.append, path)
+    for k, r in enumerate(RESULTS):
+        record(r)
+        assert path.read_text() == history_csv(RESULTS[:k + 1])  # the whole history so far
+    assert seen == list(RESULTS)
+    back = read_history(path)
+    assert [r.variables for r in back] == [r.variables for r in RESULTS]
+    assert [r.verdict for r in back] == [r.verdict for r in RESULTS]
+    assert _recorder(seen.append, None) == seen.append  # no checkpoint: the report alone
+
+
+@pytest.mark.slow
+def test_an_interrupted_search_resumes_from_its_checkpoint(tmp_path, monkeypatch):
+    """Two one-candidate batches; the run dies in the second: --resume replays the first."""
+    import pipeweld.design.optimize_job as job
+    from pipeweld.cli import main
+
+    out = tmp_path / "o"
+    args = ["design", "--optimize", "--quiet", "--workers", "1", "--set", "design.trials=2",
+            "--set", "design.batch=1", "--set", "design.distance_range=[0.05, 0.1]", "-o",
+            str(out)]
+    real = job.evaluate_candidate
+    calls = []
+
+    def dies_second(task):
+        calls.append(task.number)
+        if task.number == 1:
+            raise KeyboardInterrupt
+        return real(task)
+
+    monkeypatch.setattr(job, "evaluate_candidate", dies_second)
+    monkeypatch.setattr(job, "map_in_order", lambda client, fn, tasks, key: [fn(t) for t in tasks])
+    assert main(args) == 130  # interrupted, as by Ctrl-C
+    partial = job.checkpoint_path(out)
+    assert not out.exists() and partial.read_text().count("\n") == 2  # header and trial 0
+    calls.clear()
+
+    def counted(task):
+        calls.append(task.number)
+        return real(task)
+
+    monkeypatch.setattr(job, "evaluate_candidate", counted)
+    assert main([*args, "--resume"]) == 1  # nothing works (the pipe on the plinth)
+    assert calls == [1]  # trial 0 replayed from the checkpoint, not evaluated again
+    assert not partial.exists()  # the folder has the whole history now
+    assert (out / "history.csv").read_text().count("\n") == 3
