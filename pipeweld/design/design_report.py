@@ -142,8 +142,10 @@ def optimization_section(summary: DesignSummary) -> list[str]:
         return []
     found = (f"trial {o['best']} is the lightest working design" if o["best"] is not None
              else f"no candidate works; trial {o['nearest']} is the nearest")
-    values = ", ".join(f"{k} {v:.4g} m" for k, v in o["variables"].items())
-    ranges = ", ".join(f"{k} [{lo:.4g}, {hi:.4g}] m" for k, (lo, hi) in o["ranges"].items())
+    values = ", ".join([*(f"{k} {v:.4g} m" for k, v in o["variables"].items()),
+                        f"construction side {o['side']}"])
+    ranges = ", ".join([*(f"{k} [{lo:.4g}, {hi:.4g}] m" for k, (lo, hi) in o["ranges"].items()),
+                        f"construction side {{{', '.join(o['sides'])}}}"])
     lines = ["## The search (design --optimize)", "",
              f"{o['trials']} candidates (Optuna TPE, seed {o['seed']}, batches of "
              f"{o['batch']} on {o['workers']} worker(s), {o['seconds']:.1f} s): "

@@ -1,10 +1,10 @@
 """history.csv and history.parquet of ``design --optimize``, and what the report says of it.
 
-One row per candidate in trial order (:func:`history_rows`): its variables [m], the
-screen's verdict and miss [m], whether it works, its moving mass [kg], the binding
-constraint and its shortfall, the seconds it took [s]. The CSV and the Parquet file hold
-the same table; a missing value is an empty CSV cell and a Parquet null, never NaN.
-:func:`read_history` reads the CSV back (``--resume``).
+One row per candidate in trial order (:func:`history_rows`): its variables [m] and its
+construction side, the screen's verdict and miss [m], whether it works, its moving mass
+[kg], the binding constraint and its shortfall, the seconds it took [s]. The CSV and the
+Parquet file hold the same table; a missing value is an empty CSV cell and a Parquet
+null, never NaN. :func:`read_history` reads the CSV back (``--resume``).
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ from pathlib import Path
 
 from pipeweld.design.candidate import CandidateResult
 from pipeweld.design.screen import ScreenVerdict
-from pipeweld.design.search_space import NAMES, Variables
+from pipeweld.design.search_space import NAMES, SIDE, SIDES, Variables
 from pipeweld.exceptions import ConfigError
 from pipeweld.outputs.parquet_table import Cell, Column, parquet_bytes
 
@@ -35,7 +35,7 @@ __all__ = [
 #: The history's columns and their kinds (:data:`pipeweld.outputs.parquet_table.KINDS`),
 #: history.csv's and history.parquet's.
 HISTORY_COLUMNS: tuple[Column, ...] = (
-    ("trial", "int"), *((name, "float") for name in NAMES), ("verdict", "str"),
+    ("trial", "int"), *((name, "float") for name in NAMES), (SIDE, "str"), ("verdict", "str"),
     ("screen_miss", "float"), ("feasible", "bool"), ("moving_mass", "float"),
     ("bare_mass", "float"), ("binding", "str"), ("shortfall", "float"), ("seconds", "float"))
 #: history.csv's columns.
@@ -51,7 +51,8 @@ def history_rows(results: list[CandidateResult]) -> list[dict[str, Cell]]:
     rows: list[dict[str, Cell]] = []
     for r in results:
         values: list[Cell] = [
-            r.number, *(_num(x) for x in r.variables.values().values()), r.verdict,
+            r.number, *(_num(x) for x in r.variables.values().values()), r.variables.side,
+            r.verdict,
             _num(None if r.screen is None else r.screen.miss), r.feasible, _num(r.moving_mass),
             _num(r.bare_mass), r.binding or None, _num(r.shortfall), _num(r.seconds)]
         rows.append(dict(zip(COLUMNS, values, strict=True)))
@@ -86,6 +87,15 @@ def _opt(text: str) -> float | None:
     return None if text == "" else float(text)
 
 
+def _side(row: dict[str, str]) -> str:
+    """The side cell of a history.csv row, one of :data:`SIDES`."""
+    text = row[SIDE]
+    if text not in SIDES:
+        raise ValueError(f"trial {row['trial']}: column {SIDE!r} is {text!r}, not one of "
+                         f"{', '.join(SIDES)}")
+    return text
+
+
 def _row(row: dict[str, str]) -> CandidateResult:
     verdict = row["verdict"]
     screen = None if verdict == "invalid" else ScreenVerdict(
@@ -93,7 +103,7 @@ def _row(row: dict[str, str]) -> CandidateResult:
         float(row["screen_miss"] or 0.0))
     return CandidateResult(
         int(row["trial"]), Variables(float(row["distance"]),
-                                     tuple(float(row[k]) for k in NAMES[1:])),
+                                     tuple(float(row[k]) for k in NAMES[1:]), _side(row)),
         screen, row["feasible"] == "1", _opt(row["moving_mass"]), _opt(row["bare_mass"]),
         row["binding"], _opt(row["shortfall"]), float(row["seconds"]))
 
@@ -102,7 +112,8 @@ def read_history(path: Path) -> list[CandidateResult]:
     """The candidates of a history.csv (without their loops' rounds).
 
     Raises:
-        ConfigError: naming ``--resume`` when the file is not a history.csv.
+        ConfigError: naming ``--resume`` when the file is not a history.csv (a column
+            missing, a cell that is not of its column, e.g. a side not in :data:`SIDES`).
     """
     try:
         with path.open(newline="") as f:

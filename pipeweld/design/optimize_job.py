@@ -109,10 +109,12 @@ def _optimization(cfg: Config, space: SearchSpace, results: list[CandidateResult
         "trials": len(results), "batch": cfg.design.batch, "seed": cfg.design.seed,
         "workers": workers, "seconds": seconds,
         "ranges": {k: [lo, hi] for k, (lo, hi) in space.bounds().items()},
+        "sides": list(space.sides),
         "screened_out": sum(r.screen is None or not r.screen.passed for r in results),
         "planned": sum(r.screen is not None and r.screen.passed for r in results),
         "feasible": len(works), "best": chosen.number if chosen.feasible else None,
         "nearest": chosen.number, "variables": chosen.variables.values(),
+        "side": chosen.variables.side,
         "moving_mass": chosen.moving_mass, "binding": chosen.binding,
         "lighter_failures": lighter_failures(results, chosen), "weld_check": check,
     }
@@ -120,7 +122,7 @@ def _optimization(cfg: Config, space: SearchSpace, results: list[CandidateResult
 
 def run_optimize(cfg: Config, stages: Stages | None = None, scheduler: str | None = None,
                  workers: int | None = None, resume: Path | None = None) -> DesignResult:
-    """Search the plinth distance and L2..L6 of ``cfg`` for the lightest working design.
+    """Search the plinth distance, L2..L6 and the side of ``cfg`` for the lightest design.
 
     Args:
         cfg: the configuration (``design.trials``, ``batch``, ``seed`` and the ranges).

@@ -104,11 +104,8 @@ def run_study(
     Raises:
         ConfigError: naming ``--resume`` when ``history`` is not of this search.
     """
-    import optuna
-
     study = _study(cfg.design.seed)
-    free: dict[str, optuna.distributions.BaseDistribution] = {
-        k: optuna.distributions.FloatDistribution(lo, hi) for k, (lo, hi) in space.free().items()}
+    free = space.distributions()
     start = space.start(cfg)
     if start is not None:  # the configured arm first (ask gives enqueued trials in order)
         study.enqueue_trial(start)

@@ -1,4 +1,4 @@
-"""The variables of ``pipeweld design --optimize``: the plinth distance and L2..L6.
+"""The variables of ``pipeweld design --optimize``: the plinth distance, L2..L6, the side.
 
 :class:`SearchSpace` holds each variable's [smallest, largest] [m]: the plinth distance
 (``pipe.distance``) within ``design.distance_range`` and each of L2..L6 within
@@ -6,20 +6,31 @@
 distance within [0.3, 1.0] x ``pipe.distance``, each length within
 ``design.length_scale_range`` x its configured value (L6 no shorter than the torch and
 its stickout plus :data:`TORCH_MARGIN`). A variable whose two ends are equal
-is fixed (the tests' one-variable problems). The parts are not variables: the fixed-point
-loop picks them inside each candidate (:mod:`pipeweld.design.candidate`).
+is fixed (the tests' one-variable problems). The construction side (``construction.side``,
+the world direction in which each next link is mounted) is a categorical variable, one of
+:data:`SIDES`, when the construction is stacked; a coplanar arm has every link in one
+plane, so its side changes nothing and stays the configured one. The parts are not
+variables: the fixed-point loop picks them inside each candidate
+(:mod:`pipeweld.design.candidate`).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from pipeweld.config.job_config import Config
 from pipeweld.exceptions import ConfigError
 
+if TYPE_CHECKING:
+    from optuna.distributions import BaseDistribution
+
 __all__ = [
     "DEFAULT_DISTANCE_FACTORS",
+    "DEFAULT_SIDE",
     "NAMES",
+    "SIDE",
+    "SIDES",
     "SearchSpace",
     "TORCH_MARGIN",
     "Variables",
@@ -34,6 +45,13 @@ TORCH_MARGIN = 0.01
 
 #: The names of the variables, in their order (history.csv's columns).
 NAMES = ("distance", "L2", "L3", "L4", "L5", "L6")
+#: The name of the categorical variable, the construction side (history.csv's column).
+SIDE = "side"
+#: The construction sides (``construction.side``'s choices), in the order Optuna offers them.
+SIDES = ("+y", "-y")
+#: ``construction.side``'s default: the side of a :class:`Variables` or a
+#: :class:`SearchSpace` built without one (the tests' problems).
+DEFAULT_SIDE = "+y"
 
 
 @dataclass(frozen=True)
@@ -43,10 +61,12 @@ class Variables:
     Attributes:
         distance: the plinth distance ``pipe.distance`` [m].
         lengths: L2..L6 [m].
+        side: the construction side ``construction.side``, one of :data:`SIDES`.
     """
 
     distance: float
     lengths: tuple[float, ...]
+    side: str = DEFAULT_SIDE
 
     def values(self) -> dict[str, float]:
         """Name -> value [m], in :data:`NAMES` order."""
@@ -60,10 +80,12 @@ class SearchSpace:
     Attributes:
         distance: of the plinth distance.
         lengths: of each of L2..L6.
+        sides: the construction sides tried (one: fixed at it).
     """
 
     distance: tuple[float, float]
     lengths: tuple[tuple[float, float], ...]
+    sides: tuple[str, ...] = (DEFAULT_SIDE,)
 
     @classmethod
     def of(cls, cfg: Config) -> SearchSpace:
@@ -89,32 +111,50 @@ class SearchSpace:
             if lengths[4][0] < l6_min < lengths[4][1]:
                 lengths = (*lengths[:4], (l6_min, lengths[4][1]))
         _check_torch_fits(cfg, lengths[4][1])
-        return cls((float(lo), float(hi)), lengths)
+        sides = SIDES if cfg.construction.kind == "stacked" else (cfg.construction.side,)
+        return cls((float(lo), float(hi)), lengths, sides)
 
     def bounds(self) -> dict[str, tuple[float, float]]:
         """Name -> (smallest, largest) [m], in :data:`NAMES` order."""
         return dict(zip(NAMES, (self.distance, *self.lengths), strict=True))
 
     def free(self) -> dict[str, tuple[float, float]]:
-        """The variables the optimiser samples: those whose ends differ."""
+        """The numeric variables the optimiser samples: those whose ends differ."""
         return {k: b for k, b in self.bounds().items() if b[0] < b[1]}
 
-    def start(self, cfg: Config) -> dict[str, float] | None:
+    def distributions(self) -> dict[str, BaseDistribution]:
+        """Optuna's distribution of each free variable: floats, and the side when free."""
+        # Here, not at the top: Optuna ~0.5 s more on `pipeweld --help`.
+        from optuna.distributions import CategoricalDistribution, FloatDistribution
+
+        out: dict[str, BaseDistribution] = {
+            k: FloatDistribution(lo, hi) for k, (lo, hi) in self.free().items()}
+        if len(self.sides) > 1:
+            out[SIDE] = CategoricalDistribution(self.sides)
+        return out
+
+    def start(self, cfg: Config) -> dict[str, float | str] | None:
         """The configured arm as values of the free variables, when it lies in the ranges.
 
         The search tries it first, so that it never returns an arm worse than the one
-        configured when that one works.
+        configured when that one works; its side is the configured one.
         """
         configured = Variables(cfg.pipe.distance, tuple(cfg.robot.link_lengths)).values()
         free = self.free()
-        if all(lo <= configured[k] <= hi for k, (lo, hi) in free.items()):
-            return {k: float(configured[k]) for k in free}
+        side = cfg.construction.side
+        if (all(lo <= configured[k] <= hi for k, (lo, hi) in free.items())
+                and side in self.sides):
+            start: dict[str, float | str] = {k: float(configured[k]) for k in free}
+            if len(self.sides) > 1:
+                start[SIDE] = side
+            return start
         return None
 
-    def variables(self, sampled: dict[str, float]) -> Variables:
+    def variables(self, sampled: dict[str, float | str]) -> Variables:
         """The candidate of ``sampled`` values (a fixed variable at its one value)."""
-        v = {k: sampled.get(k, lo) for k, (lo, _) in self.bounds().items()}
-        return Variables(v["distance"], tuple(v[k] for k in NAMES[1:]))
+        v = {k: float(sampled.get(k, lo)) for k, (lo, _) in self.bounds().items()}
+        return Variables(v["distance"], tuple(v[k] for k in NAMES[1:]),
+                         str(sampled.get(SIDE, self.sides[0])))
 
 
 def _check_torch_fits(cfg: Config, l6_max: float) -> None:
@@ -132,11 +172,11 @@ def _check_torch_fits(cfg: Config, l6_max: float) -> None:
 
 
 def candidate_config(cfg: Config, v: Variables) -> Config:
-    """``cfg`` with the candidate's plinth distance and link lengths.
+    """``cfg`` with the candidate's plinth distance, link lengths and construction side.
 
     Raises:
         ConfigError: when the candidate's configuration is not valid (e.g. the torch no
             longer fits on link 6).
     """
     return cfg.replace(**{"pipe.distance": v.distance, "robot.link_lengths": list(v.lengths),
-                          "design.optimize": False})
+                          "construction.side": v.side, "design.optimize": False})

@@ -127,7 +127,7 @@ class WeldCheckSummary(TypedDict):
 
 
 class OptimizationSummary(TypedDict):
-    """``design --optimize``: the search's ranges [m], budget and what it found.
+    """``design --optimize``: the search's ranges [m] and sides, budget and what it found.
 
     ``planned`` counts the candidates that passed the screen (the loop ran on them; its
     planner may still refuse). ``best`` is the trial number of the lightest working
@@ -143,12 +143,14 @@ class OptimizationSummary(TypedDict):
     workers: int
     seconds: float
     ranges: dict[str, list[float]]
+    sides: list[str]
     screened_out: int
     planned: int
     feasible: int
     best: int | None
     nearest: int
     variables: dict[str, float]
+    side: str
     moving_mass: float | None
     binding: str
     lighter_failures: dict[str, int]

@@ -99,3 +99,47 @@ def test_unreadable_history_is_a_config_error(tmp_path):
     path.write_text("a,b\n1,2\n")
     with pytest.raises(ConfigError, match="--resume"):
         read_history(path)
+
+
+def test_the_side_round_trips_through_the_history(tmp_path):
+    minus = Variables(0.8, (0.5, 0.4, 0.3, 0.3, 0.3), "-y")
+    results = [CandidateResult(0, minus, ScreenVerdict(None, 0.0), True, 7.0, 3.0, "", None,
+                               1.0), *RESULTS]
+    path = tmp_path / "history.csv"
+    path.write_text(history_csv(results))
+    back = read_history(path)
+    assert back == results
+    assert [r.variables.side for r in back] == ["-y", "+y", "+y", "+y", "+y"]
+    column = [row["side"] for row in csv.DictReader(io.StringIO(history_csv(results)))]
+    assert column == ["-y", "+y", "+y", "+y", "+y"]
+    table = pq.read_table(io.BytesIO(history_parquet(results)))
+    assert table.column("side").to_pylist() == column
+
+
+@pytest.mark.parametrize("bad", ["+z", "", "y"])
+def test_an_unknown_side_in_a_history_is_a_config_error_naming_the_column(tmp_path, bad):
+    rows = list(csv.DictReader(io.StringIO(history_csv(RESULTS))))
+    rows[1]["side"] = bad
+    out = io.StringIO()
+    w = csv.DictWriter(out, COLUMNS, lineterminator="\n")
+    w.writeheader()
+    w.writerows(rows)
+    path = tmp_path / "history.csv"
+    path.write_text(out.getvalue())
+    with pytest.raises(ConfigError, match="--resume") as exc:
+        read_history(path)
+    assert exc.value.field == "--resume"
+    assert f"trial 1: column 'side' is {bad!r}" in str(exc.value)
+
+
+def test_a_resumed_history_with_an_unknown_side_is_exit_2_naming_the_column(tmp_path, capsys):
+    from pipeweld.cli import main
+
+    out = tmp_path / "out"
+    out.mkdir()
+    text = history_csv(RESULTS).replace(",+y,", ",+x,", 1)
+    (out / "history.csv").write_text(text)
+    status = main(["design", "--optimize", "--resume", "--quiet", "-o", str(out)])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert status == 2 and len(err) == 1, err
+    assert "--resume" in err[0] and "trial 0: column 'side' is '+x'" in err[0], err

@@ -85,3 +85,15 @@ def test_same_seed_gives_the_same_history_on_one_and_two_workers(problem):
 
 def test_toy_cost_is_the_distance_parabola():
     assert toy_cost(2.5) == 1.0 and toy_cost(1.5) == pytest.approx(2.0)
+
+
+def test_a_seeded_study_samples_both_sides_and_starts_from_the_configured_one(problem):
+    cfg, space = problem
+    cfg = cfg.replace(**{"design.trials": 16, "construction.side": "-y"})
+    both = SearchSpace(space.distance, space.lengths, ("+y", "-y"))
+    results = run_study(cfg, both, toy_evaluate)
+    sides = [r.variables.side for r in results]
+    assert sides[0] == "-y" and results[0].variables.distance == cfg.pipe.distance
+    assert set(sides) == {"+y", "-y"}
+    again = run_study(cfg, both, toy_evaluate)  # seeded: the same sides again
+    assert [r.variables for r in again] == [r.variables for r in results]

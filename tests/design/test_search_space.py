@@ -63,3 +63,26 @@ def test_an_l6_range_that_reaches_beyond_the_torch_is_kept():
 def test_dask_options_need_optimize(tmp_path, capsys):
     assert main(["design", "--workers", "2", "-o", str(tmp_path / "o")]) == 2
     assert "--optimize" in capsys.readouterr().err
+
+
+def test_the_side_is_a_categorical_of_a_stacked_arm_fixed_for_a_coplanar_one():
+    from optuna.distributions import CategoricalDistribution
+
+    stacked = SearchSpace.of(load_config(None, {"construction.side": "-y"}))
+    assert stacked.sides == ("+y", "-y")
+    assert stacked.distributions()["side"] == CategoricalDistribution(("+y", "-y"))
+    # the configured arm first, with its own side
+    assert stacked.start(load_config(None, {"construction.side": "-y"}))["side"] == "-y"
+    coplanar = load_config(None, {"construction.kind": "coplanar", "construction.side": "-y"})
+    space = SearchSpace.of(coplanar)
+    assert space.sides == ("-y",) and "side" not in space.distributions()
+    assert "side" not in space.start(coplanar)
+    assert space.variables({}).side == "-y"
+
+
+def test_the_candidates_side_goes_into_its_configuration():
+    cfg = load_config(None, {})
+    v = Variables(0.75, (0.5, 0.4, 0.35, 0.3, 0.32), "-y")
+    assert candidate_config(cfg, v).construction.side == "-y"
+    assert candidate_config(cfg, Variables(0.75, v.lengths, "+y")).construction.side == "+y"
+    assert SearchSpace.of(cfg).variables({"side": "-y"}).side == "-y"
