@@ -8,7 +8,8 @@ and a sweep may run it at each point. Its stages: the parts a round mounts
 (:mod:`~pipeweld.design.length_scale`), the bill of materials
 (:mod:`~pipeweld.design.bom`), the report's columns (:mod:`~pipeweld.design.columns`)
 and text (:mod:`~pipeweld.design.design_report`), the keys of design.json
-(:mod:`~pipeweld.design.summary_types`)
+(:mod:`~pipeweld.design.summary_types`), the picture of both arms at their worst poses
+(:mod:`~pipeweld.design.arm_picture`),
 the catalogues refused up front when one offers a slot no part
 (:mod:`~pipeweld.design.catalogue_check`) and the job that writes the folder
 (:mod:`~pipeweld.design.design_job`). ``--optimize``:
@@ -19,6 +20,7 @@ Optuna search (:mod:`~pipeweld.design.optimizer`), history.csv and history.parqu
 """
 
 __all__ = [
+    "arm_picture",
     "bom",
     "candidate",
     "catalogue_check",

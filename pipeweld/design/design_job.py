@@ -13,7 +13,11 @@ it). When the design works the folder holds:
 * ``design_report.md`` and ``design.json``: the configured arm and the design side by
   side, every round (and every length trial), the binding constraint.
 
-When no design works only ``design_report.md`` and ``design.json`` are written.
+* ``plots/best_arm.png``: the configured arm beside the design, each at its worst pose
+  (:mod:`pipeweld.design.arm_picture`).
+
+When no design works only ``design_report.md``, ``design.json`` and the picture (the
+nearest design's) are written.
 ``design --optimize`` adds its search's files (:class:`SearchFiles`): ``history.csv``,
 ``history.parquet`` and ``plots/convergence.png``.
 """
@@ -26,6 +30,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from pipeweld.config.job_config import Config
+from pipeweld.design.arm_picture import best_arm_png
 from pipeweld.design.bom import BomLine, bom_csv, bom_lines, bom_markdown, merge_lines
 from pipeweld.design.catalogue_check import check_catalogues
 from pipeweld.design.columns import configured_column, design_column
@@ -187,6 +192,7 @@ class DesignFolder:
             ``pipeweld design`` on it checks it at its lengths instead of searching again).
         bom: the bill of materials' lines (when the design works; else empty).
         search: the search's files (``design --optimize``; else None).
+        best_arm: plots/best_arm.png (None: not drawn, e.g. a test's folder).
     """
 
     summary: DesignSummary
@@ -194,6 +200,7 @@ class DesignFolder:
     final: Config
     bom: list[BomLine]
     search: SearchFiles | None = None
+    best_arm: bytes | None = None
 
 
 def _works(folder: DesignFolder) -> bool:
@@ -202,6 +209,16 @@ def _works(folder: DesignFolder) -> bool:
 
 def _searched(folder: DesignFolder) -> bool:
     return folder.search is not None
+
+
+def _drawn(folder: DesignFolder) -> bool:
+    return folder.best_arm is not None
+
+
+def _best_arm(folder: DesignFolder) -> bytes:
+    if folder.best_arm is None:  # pragma: no cover - only called when _drawn
+        raise ValueError("no picture of the arms in this folder")
+    return folder.best_arm
 
 
 def _search(folder: DesignFolder) -> SearchFiles:
@@ -228,19 +245,25 @@ DESIGN_OUTPUTS: Manifest[DesignFolder] = Manifest((
                lambda f: _search(f).history_parquet, _searched),
     OutputFile("plots/convergence.png", "moving mass by trial, and the best so far",
                lambda f: _search(f).convergence_png, _searched),
+    OutputFile("plots/best_arm.png", "the configured arm and the design at their worst poses",
+               _best_arm, _drawn),
 ))
 
 
 def design_files(summary: DesignSummary, outcome: DesignOutcome,
-                 search: SearchFiles | None = None) -> dict[str, Content]:
+                 search: SearchFiles | None = None,
+                 configured: DesignRound | None = None) -> dict[str, Content]:
     """The output folder's contents (the design's files only when it works).
 
-    ``search`` holds the files of ``design --optimize`` (None: not written).
+    ``search`` holds the files of ``design --optimize`` (None: not written);
+    ``configured`` is round 1 of the configured arm, drawn beside the design in
+    plots/best_arm.png (None: no picture).
     """
     final = outcome.final.cfg.replace(**{"design.scale_lengths": False,
                                          "design.optimize": False})
     bom = merge_lines(bom_lines(final)) if outcome.feasible else []
-    return DESIGN_OUTPUTS.files(DesignFolder(summary, outcome, final, bom, search))
+    picture = None if configured is None else best_arm_png(configured, outcome.final)
+    return DESIGN_OUTPUTS.files(DesignFolder(summary, outcome, final, bom, search, picture))
 
 
 def run_design(cfg: Config, stages: Stages | None = None) -> DesignResult:
@@ -269,7 +292,8 @@ def run_design(cfg: Config, stages: Stages | None = None) -> DesignResult:
         first = outcome = design_loop(cfg, say)
     configured = configured_column(first.rounds[0])
     summary = design_summary(cfg, outcome, configured, search, time.perf_counter() - start)
-    return DesignResult(cfg, outcome, search, summary, design_files(summary, outcome))
+    return DesignResult(cfg, outcome, search, summary,
+                        design_files(summary, outcome, configured=first.rounds[0]))
 
 
 def _trial_reporter(say: Say | None) -> Callable[[ScaleTrial], None] | None:

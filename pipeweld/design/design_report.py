@@ -24,6 +24,13 @@ CRITERIA = (
 )
 
 
+#: The picture of both arms (plots/best_arm.png, :mod:`pipeweld.design.arm_picture`).
+BEST_ARM_LINES = (
+    "![The configured arm and the design, each at its worst pose](plots/best_arm.png)", "",
+    "plots/best_arm.png draws each arm in its plane at its worst pose: the sample of its "
+    "weld with the largest peak abs(tau2) (the binding check is not known per sample); "
+    "an arm without a weld path is drawn without a pose.", "")
+
 #: A cell whose value is missing: the criterion was not computed for that column.
 MISSING = "—"
 #: The cells of a column whose round found no weld path: nothing was planned, so no
@@ -192,6 +199,7 @@ def design_report(summary: DesignSummary) -> str:
              "## The configured arm and the design", "", *side_by_side(summary), "",
              "The configured arm's column is round 1: the arm as configured, with no "
              "actuator mounted unless the configuration names them.", "",
+             *BEST_ARM_LINES,
              *failures_list(summary),
              "## Rounds", "", *rounds_table(summary), *search_table(summary), "",
              *optimization_section(summary)]

@@ -219,6 +219,22 @@ def profile_binding(b: Shortfall) -> Binding:
                              else "the strongest catalogue profile")
 
 
+def planned_trajectory(cfg: Config, model: pin.Model) -> WeldTrajectory:
+    """The least-torque weld of ``cfg`` planned and timed, with its dynamics on ``model``.
+
+    The round's trajectory (:func:`evaluate_round`); deterministic, so that a round whose
+    trajectory was dropped (:func:`~pipeweld.design.candidate.light_outcome`) gets the
+    same one again.
+
+    Raises:
+        InfeasiblePath: when the planner finds no path.
+    """
+    path = plan_weld_path(cfg)
+    law = time_law_from_config(cfg)
+    joints = joint_trajectory(path.joint_path, law, law.sample_times(cfg.weld.dt))
+    return weld_trajectory(joints, model, cfg)
+
+
 def evaluate_round(cfg: Config) -> RoundEvaluation:
     """Plan the weld of ``cfg`` (its parts mounted) and size the parts for its loads.
 
@@ -226,10 +242,7 @@ def evaluate_round(cfg: Config) -> RoundEvaluation:
         InfeasiblePath: when the planner finds no path.
     """
     robot = load_model(cfg)
-    path = plan_weld_path(cfg)
-    law = time_law_from_config(cfg)
-    joints = joint_trajectory(path.joint_path, law, law.sample_times(cfg.weld.dt))
-    traj = weld_trajectory(joints, robot.model, cfg)
+    traj = planned_trajectory(cfg, robot.model)
     loaded = LoadedMotion.of_weld(traj)
     objective = cfg.design.objective
     actuators = select_actuators(loaded, cfg, robot.model, objective)

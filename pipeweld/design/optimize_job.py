@@ -8,7 +8,7 @@ it returns: the lightest working candidate, or the nearest one. The output folde
 design job's (:data:`~pipeweld.design.design_job.DESIGN_OUTPUTS`: design.yaml, robot.urdf,
 bom when it works; design_report.md with a section on the search, design.json) and the
 search's files (:func:`search_files`): ``history.csv``, ``history.parquet`` and
-``plots/convergence.png``.
+``plots/convergence.png``; ``plots/best_arm.png`` draws the configured arm and the design.
 """
 
 from __future__ import annotations
@@ -158,5 +158,5 @@ def run_optimize(cfg: Config, stages: Stages | None = None, scheduler: str | Non
                              time.perf_counter() - start)
     summary["optimization"] = _optimization(cfg, space, results, chosen, n_workers,
                                             time.perf_counter() - start, check)
-    files = design_files(summary, outcome, search_files(results))
+    files = design_files(summary, outcome, search_files(results), first.rounds[0])
     return DesignResult(cfg, outcome, None, summary, files)

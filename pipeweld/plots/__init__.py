@@ -6,6 +6,7 @@ other): it may import the base modules and every layer from geometry to simulati
 
 __all__ = [
     "axes",
+    "best_arm",
     "closest_poses",
     "convergence",
     "diagrams",

@@ -45,7 +45,8 @@ def test_paper_pipe_converges_and_names_what_binds(paper_design, capsys):
     assert binding["shortfall"] > 1.0
     assert binding["message"] in (out / "design_report.md").read_text()
     # only the report when it fails: no design.yaml to run
-    assert sorted(p.name for p in out.iterdir()) == ["design.json", "design_report.md"]
+    assert sorted(p.name for p in out.iterdir()) == ["design.json", "design_report.md", "plots"]
+    assert sorted(p.name for p in (out / "plots").iterdir()) == ["best_arm.png"]
 
 
 @pytest.fixture(scope="module")
@@ -110,7 +111,7 @@ def test_every_design_output_is_among_pipeweld_outputs(small_design):
     _, out = small_design
     names = sorted(p.name for p in out.iterdir())
     assert names == ["bom.csv", "bom.md", "design.json", "design.yaml", "design_report.md",
-                     "robot.urdf"]
+                     "plots", "robot.urdf"]
     assert all(any(fnmatch.fnmatchcase(n, pat) for pat in PIPEWELD_OUTPUTS) for n in names)
 
 

@@ -57,7 +57,9 @@ def test_the_issues_design_without_a_path_ends_in_exit_1_and_an_honest_report(tm
     assert main(["design", *NO_PATH_ARGS, "--quiet", "-o", str(out)]) == 1
     err = capsys.readouterr().err.splitlines()
     assert len(err) == 1 and "no working design" in err[0] and "no path" in err[0], err
-    assert sorted(p.name for p in out.iterdir()) == ["design.json", "design_report.md"]
+    assert sorted(p.name for p in out.iterdir()) == ["design.json", "design_report.md", "plots"]
+    # both columns without a path: the picture of the cell, each panel with its note
+    assert (out / "plots" / "best_arm.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     summary = json.loads((out / "design.json").read_text(),
                          parse_constant=lambda c: f"non-finite {c}")
     assert summary["path_found"] is False and summary["feasible"] is False
@@ -77,4 +79,4 @@ def test_a_design_without_a_path_says_so():
     result = run_design(cfg)
     assert not result.path_found and not result.feasible
     assert result.outcome.rounds[0].refusal is not None
-    assert sorted(result.files) == ["design.json", "design_report.md"]
+    assert sorted(result.files) == ["design.json", "design_report.md", "plots/best_arm.png"]

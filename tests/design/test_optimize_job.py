@@ -40,7 +40,7 @@ def test_an_optimize_run_writes_the_search_files_where_a_rerun_may_replace_them(
     assert status == 1  # nothing works
     names = sorted(str(p.relative_to(out)) for p in out.rglob("*") if p.is_file())
     assert names == ["design.json", "design_report.md", "history.csv", "history.parquet",
-                     "plots/convergence.png"]
+                     "plots/best_arm.png", "plots/convergence.png"]
     assert all(any(fnmatch.fnmatchcase(n.split("/")[0], pat) for pat in PIPEWELD_OUTPUTS)
                for n in names)
     assert check_output_dir(out, "-o") == out  # only pipeweld's names: a rerun replaces it

@@ -43,8 +43,8 @@ CHEAP = {"planner.sample_spacing": 0.087, "planner.grid_step": 0.26,
 NO_PATH_CASE = {"pipe.distance": 1.2, "robot.link_lengths": [0.6762, 0.6279, 0.5796, 0.5313,
                                                              0.4830]}
 DESIGN_FILES = {"design.yaml", "robot.urdf", "bom.csv", "bom.md", "design_report.md",
-                "design.json"}
-REPORT_FILES = {"design_report.md", "design.json"}
+                "design.json", "plots"}
+REPORT_FILES = {"design_report.md", "design.json", "plots"}  # plots/best_arm.png
 ACTUATORS = sorted(a.name for a in all_actuators())
 
 INSIDE = {
