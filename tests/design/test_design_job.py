@@ -112,6 +112,8 @@ def test_every_design_output_is_among_pipeweld_outputs(small_design):
     names = sorted(p.name for p in out.iterdir())
     assert names == ["bom.csv", "bom.md", "design.json", "design.yaml", "design_report.md",
                      "plots", "robot.urdf"]
+    assert sorted(p.name for p in (out / "plots").iterdir()) == ["best_arm.png"]
+    assert "](plots/best_arm.png)" in (out / "design_report.md").read_text()
     assert all(any(fnmatch.fnmatchcase(n, pat) for pat in PIPEWELD_OUTPUTS) for n in names)
 
 
