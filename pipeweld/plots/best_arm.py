@@ -120,9 +120,9 @@ def draw_arm(ax: Any, cfg: Config, q: ArrayLike, colour: str = "tab:blue") -> Ar
     """
     pts = forward_kinematics(np.asarray(q, dtype=float), cfg.robot.link_lengths)
     p = pts.joint_positions_in_world
-    nozzle_back, torch_back = torch_span(cfg)
+    to_nozzle, to_back = torch_span(cfg)  # from the tip back along link 6 [m]
     axis = np.array([math.cos(pts.tool_angle), math.sin(pts.tool_angle)])
-    back, nozzle = p[5] - torch_back * axis, p[5] - nozzle_back * axis
+    back, nozzle = p[5] - to_back * axis, p[5] - to_nozzle * axis
     ends = [*(p[k:k + 2] for k in range(4)), np.stack([p[4], back])]
     for gid, seg in zip(LINK_GIDS, ends, strict=True):
         ax.plot(seg[:, 0], seg[:, 1], "-o", lw=2.2, ms=5, color=colour, mfc="white",
