@@ -8,7 +8,7 @@ it returns: the lightest working candidate, or the nearest one. The output folde
 design job's (:data:`~pipeweld.design.design_job.DESIGN_OUTPUTS`: design.yaml, robot.urdf,
 bom when it works; design_report.md with a section on the search, design.json) and the
 search's files (:func:`search_files`): ``history.csv``, ``history.parquet`` and
-``plots/convergence.png``.
+``plots/convergence.png``; ``plots/best_arm.png`` draws the configured arm and the design.
 """
 
 from __future__ import annotations
@@ -137,10 +137,12 @@ def _optimization(cfg: Config, space: SearchSpace, results: list[CandidateResult
         "trials": len(results), "batch": cfg.design.batch, "seed": cfg.design.seed,
         "workers": workers, "seconds": seconds,
         "ranges": {k: [lo, hi] for k, (lo, hi) in space.bounds().items()},
+        "sides": list(space.sides),
         "screened_out": sum(r.screen is None or not r.screen.passed for r in results),
         "planned": sum(r.screen is not None and r.screen.passed for r in results),
         "feasible": len(works), "best": chosen.number if chosen.feasible else None,
         "nearest": chosen.number, "variables": chosen.variables.values(),
+        "side": chosen.variables.side,
         "moving_mass": chosen.moving_mass, "binding": chosen.binding,
         "lighter_failures": lighter_failures(results, chosen), "weld_check": check,
     }
@@ -149,7 +151,7 @@ def _optimization(cfg: Config, space: SearchSpace, results: list[CandidateResult
 def run_optimize(cfg: Config, stages: Stages | None = None, scheduler: str | None = None,
                  workers: int | None = None, resume: Path | None = None,
                  checkpoint: Path | None = None) -> DesignResult:
-    """Search the plinth distance and L2..L6 of ``cfg`` for the lightest working design.
+    """Search the plinth distance, L2..L6 and the side of ``cfg`` for the lightest design.
 
     Args:
         cfg: the configuration (``design.trials``, ``batch``, ``seed`` and the ranges).
@@ -187,5 +189,5 @@ def run_optimize(cfg: Config, stages: Stages | None = None, scheduler: str | Non
                              time.perf_counter() - start)
     summary["optimization"] = _optimization(cfg, space, results, chosen, n_workers,
                                             time.perf_counter() - start, check)
-    files = design_files(summary, outcome, search_files(results))
+    files = design_files(summary, outcome, search_files(results), first.rounds[0])
     return DesignResult(cfg, outcome, None, summary, files)
