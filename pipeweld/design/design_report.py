@@ -25,6 +25,13 @@ CRITERIA = (
 )
 
 
+#: The picture of both arms (plots/best_arm.png, :mod:`pipeweld.design.arm_picture`).
+BEST_ARM_LINES = (
+    "![The configured arm and the design, each at its worst pose](plots/best_arm.png)", "",
+    "plots/best_arm.png draws each arm in its plane at its worst pose: the sample of its "
+    "weld with the largest peak abs(tau2) (the binding check is not known per sample); "
+    "an arm without a weld path is drawn without a pose.", "")
+
 #: A cell whose value is missing: the criterion was not computed for that column.
 MISSING = "—"
 #: The cells of a column whose round found no weld path: nothing was planned, so no
@@ -146,8 +153,10 @@ def optimization_section(summary: DesignSummary) -> list[str]:
             if fronted else "the lightest working design")
     found = (f"trial {o['best']} is {what}" if o["best"] is not None
              else f"no candidate works; trial {o['nearest']} is the nearest")
-    values = ", ".join(f"{k} {v:.4g} m" for k, v in o["variables"].items())
-    ranges = ", ".join(f"{k} [{lo:.4g}, {hi:.4g}] m" for k, (lo, hi) in o["ranges"].items())
+    values = ", ".join([*(f"{k} {v:.4g} m" for k, v in o["variables"].items()),
+                        f"construction side {o['side']}"])
+    ranges = ", ".join([*(f"{k} [{lo:.4g}, {hi:.4g}] m" for k, (lo, hi) in o["ranges"].items()),
+                        f"construction side {{{', '.join(o['sides'])}}}"])
     lines = ["## The search (design --optimize)", "",
              f"{o['trials']} candidates (Optuna "
              f"{'NSGA-II over moving mass and price' if o['objective'] == 'pareto' else 'TPE'}"
@@ -189,14 +198,15 @@ def pareto_section(o: OptimizationSummary) -> list[str]:
             "margin: the smallest factor by which a criterion of the table clears its "
             "limit. pareto.csv lists the front, plots/pareto.png draws it.", "",
             "| trial | moving mass [kg] | price [USD] | least margin [-] | binding check "
-            "| distance, L2..L6 [m] |", "|---:|---:|---:|---:|---|---|"]
+            "| distance, L2..L6 [m] | side |", "|---:|---:|---:|---:|---|---|---|"]
     for m in p["members"]:
         mark = " ← returned" if m["trial"] == o["best"] else ""
         rows.append(f"| {m['trial']}{mark} | {m['moving_mass']:.4g} | {m['price']:.0f}"
                     f"{'*' if m['price_estimated'] else ''} | "
                     f"{_number(m['least_margin'], '.3g', MISSING)} | "
                     f"{m['margin_check'] or MISSING} | "
-                    f"{', '.join(f'{v:.3f}' for v in m['variables'].values())} |")
+                    f"{', '.join(f'{v:.3f}' for v in m['variables'].values())} | "
+                    f"{m['side']} |")
     return [*rows, ""]
 
 
@@ -222,6 +232,7 @@ def design_report(summary: DesignSummary) -> str:
              "## The configured arm and the design", "", *side_by_side(summary), "",
              "The configured arm's column is round 1: the arm as configured, with no "
              "actuator mounted unless the configuration names them.", "",
+             *BEST_ARM_LINES,
              *failures_list(summary),
              "## Rounds", "", *rounds_table(summary), *search_table(summary), "",
              *optimization_section(summary)]

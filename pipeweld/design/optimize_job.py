@@ -11,7 +11,8 @@ design job's (:data:`~pipeweld.design.design_job.DESIGN_OUTPUTS`: design.yaml, r
 bom when it works; design_report.md with a section on the search, design.json) and the
 search's files (:func:`search_files`): ``history.csv``, ``history.parquet`` and
 ``plots/convergence.png``, and, when a working candidate has a price, ``pareto.csv`` and
-``plots/pareto.png`` (:mod:`pipeweld.design.pareto`).
+``plots/pareto.png`` (:mod:`pipeweld.design.pareto`); ``plots/best_arm.png`` draws the
+configured arm and the design.
 """
 
 from __future__ import annotations
@@ -53,6 +54,7 @@ from pipeweld.design.pareto import (
 from pipeweld.design.search_space import SearchSpace
 from pipeweld.design.summary_types import OptimizationSummary, WeldCheckSummary
 from pipeweld.exceptions import InfeasiblePath
+from pipeweld.outputs.atomic import atomic_write_text
 from pipeweld.parallel.dask_client import dask_client, map_in_order
 from pipeweld.plots.convergence import convergence_figure
 from pipeweld.plots.pareto import pareto_figure
@@ -63,6 +65,7 @@ from pipeweld.weld.weld_result import refusal_reason
 
 __all__ = [
     "HISTORY",
+    "checkpoint_path",
     "choose",
     "run_optimize",
     "search_files",
@@ -138,14 +141,40 @@ def _reporter(say: Say | None, trials: int) -> Callable[[CandidateResult], None]
     return report
 
 
+def checkpoint_path(out: Path) -> Path:
+    """Where ``design --optimize -o out`` keeps its history while it runs.
+
+    Beside the output folder (``<out>.history.partial.csv``), since the folder itself is
+    swapped in whole at the end; the CLI removes it once the folder is written, and
+    ``--resume`` reads it when ``out/history.csv`` is not there (an interrupted run).
+    """
+    return out.with_name(f"{out.name}.history.partial.csv")
+
+
+def _recorder(report: Callable[[CandidateResult], None] | None,
+              checkpoint: Path | None) -> Callable[[CandidateResult], None] | None:
+    """``report`` each result, and rewrite ``checkpoint`` (atomically) with all so far."""
+    if checkpoint is None:
+        return report
+    done: list[CandidateResult] = []
+
+    def record(r: CandidateResult) -> None:
+        done.append(r)
+        atomic_write_text(checkpoint, history_csv(done))
+        if report is not None:
+            report(r)
+    return record
+
+
 def _search(cfg: Config, space: SearchSpace, client: Any, say: Say | None,
-            history: list[CandidateResult]) -> list[CandidateResult]:
+            history: list[CandidateResult], checkpoint: Path | None = None,
+            ) -> list[CandidateResult]:
     def on_dask(fn: Evaluate, tasks: list[CandidateTask]) -> list[CandidateResult]:
         return map_in_order(client, fn, tasks, "pipeweld-candidate")
 
     batch_map: BatchMap = on_dask
     return run_study(cfg, space, evaluate_candidate, batch_map,
-                     _reporter(say, cfg.design.trials), history)
+                     _recorder(_reporter(say, cfg.design.trials), checkpoint), history)
 
 
 def _optimization(cfg: Config, space: SearchSpace, results: list[CandidateResult],
@@ -157,10 +186,12 @@ def _optimization(cfg: Config, space: SearchSpace, results: list[CandidateResult
         "batch": cfg.design.batch, "seed": cfg.design.seed,
         "workers": workers, "seconds": seconds,
         "ranges": {k: [lo, hi] for k, (lo, hi) in space.bounds().items()},
+        "sides": list(space.sides),
         "screened_out": sum(r.screen is None or not r.screen.passed for r in results),
         "planned": sum(r.screen is not None and r.screen.passed for r in results),
         "feasible": len(works), "best": chosen.number if chosen.feasible else None,
         "nearest": chosen.number, "variables": chosen.variables.values(),
+        "side": chosen.variables.side,
         "moving_mass": chosen.moving_mass, "binding": chosen.binding,
         "lighter_failures": lighter_failures(results, chosen), "weld_check": check,
         "pareto": pareto_summary(pareto_front(results)),
@@ -168,8 +199,9 @@ def _optimization(cfg: Config, space: SearchSpace, results: list[CandidateResult
 
 
 def run_optimize(cfg: Config, stages: Stages | None = None, scheduler: str | None = None,
-                 workers: int | None = None, resume: Path | None = None) -> DesignResult:
-    """Search the plinth distance and L2..L6 of ``cfg`` for the lightest working design.
+                 workers: int | None = None, resume: Path | None = None,
+                 checkpoint: Path | None = None) -> DesignResult:
+    """Search the plinth distance, L2..L6 and the side of ``cfg`` for the lightest design.
 
     With ``design.objective: pareto``, for the front over moving mass and price, and
     return its member with the largest least safety margin (:func:`choose`).
@@ -180,6 +212,8 @@ def run_optimize(cfg: Config, stages: Stages | None = None, scheduler: str | Non
         scheduler: an existing Dask scheduler's address; None starts a LocalCluster.
         workers: the LocalCluster's worker processes (None: one per core).
         resume: a history.csv of an earlier run of the same search, replayed first.
+        checkpoint: a file rewritten (atomically) with the history so far after each
+            batch, so that an interrupted run can be resumed from it; None: none.
 
     Raises:
         ConfigError: when the scheduler cannot be reached or ``resume`` cannot be read,
@@ -195,7 +229,7 @@ def run_optimize(cfg: Config, stages: Stages | None = None, scheduler: str | Non
     with ExitStack() as stack:
         client = dask_client(stack, scheduler, workers)
         n_workers = len(client.nthreads())
-        results = _search(cfg, space, client, say, history)
+        results = _search(cfg, space, client, say, history, checkpoint)
     chosen = choose(results, cfg.design.objective)
     if chosen.outcome is None and chosen.screen is not None and chosen.screen.passed:
         # replayed from history.csv: run its loop again for the report
@@ -208,5 +242,6 @@ def run_optimize(cfg: Config, stages: Stages | None = None, scheduler: str | Non
                              time.perf_counter() - start)
     summary["optimization"] = _optimization(cfg, space, results, chosen, n_workers,
                                             time.perf_counter() - start, check)
-    files = design_files(summary, outcome, search_files(results, chosen.number))
+    files = design_files(summary, outcome, search_files(results, chosen.number),
+                         first.rounds[0])
     return DesignResult(cfg, outcome, None, summary, files)

@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 from pipeweld.design.candidate import CandidateResult
 from pipeweld.design.merit import USD_PER_EUR
-from pipeweld.design.search_space import NAMES, Variables
+from pipeweld.design.search_space import NAMES, SIDE, Variables
 from pipeweld.design.summary_types import ParetoMemberSummary, ParetoSummary
 
 __all__ = [
@@ -43,7 +43,7 @@ __all__ = [
 
 #: pareto.csv's columns: SI units and USD in the names.
 PARETO_COLUMNS = ("trial", "mass_kg", "price_usd", "price_estimated", "least_margin",
-                  "margin_check", *(f"{name}_m" for name in NAMES))
+                  "margin_check", *(f"{name}_m" for name in NAMES), SIDE)
 
 
 @dataclass(frozen=True)
@@ -57,7 +57,7 @@ class FrontMember:
         price_estimated: that price holds an estimate.
         least_margin: its least safety margin [-] (None when it has none).
         margin_check: the criterion that gives it ("" when none).
-        variables: its plinth distance and L2..L6 [m].
+        variables: its plinth distance and L2..L6 [m], its construction side.
     """
 
     trial: int
@@ -150,14 +150,15 @@ def pareto_csv(front: ParetoFront) -> str:
     for m in front.members:
         w.writerow([_cell(x) for x in (m.trial, m.mass, m.price, m.price_estimated,
                                        m.least_margin, m.margin_check or None,
-                                       *m.variables.values().values())])
+                                       *m.variables.values().values(), m.variables.side)])
     return out.getvalue()
 
 
 def _member_summary(m: FrontMember) -> ParetoMemberSummary:
     return {"trial": m.trial, "moving_mass": m.mass, "price": m.price,
             "price_estimated": m.price_estimated, "least_margin": m.least_margin,
-            "margin_check": m.margin_check, "variables": m.variables.values()}
+            "margin_check": m.margin_check, "variables": m.variables.values(),
+            "side": m.variables.side}
 
 
 def pareto_summary(front: ParetoFront) -> ParetoSummary:

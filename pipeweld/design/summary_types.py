@@ -132,7 +132,8 @@ class ParetoMemberSummary(TypedDict):
     """One design on the Pareto front: its trial, mass [kg], price [USD], least margin [-].
 
     ``least_margin`` is None when the design has none; ``margin_check`` names the
-    criterion that gives it ("" when none); ``variables`` are its distance and L2..L6 [m].
+    criterion that gives it ("" when none); ``variables`` are its distance and L2..L6 [m],
+    ``side`` its construction side.
     """
 
     trial: int
@@ -142,6 +143,7 @@ class ParetoMemberSummary(TypedDict):
     least_margin: float | None
     margin_check: str
     variables: dict[str, float]
+    side: str
 
 
 class ParetoSummary(TypedDict):
@@ -161,7 +163,7 @@ class ParetoSummary(TypedDict):
 
 
 class OptimizationSummary(TypedDict):
-    """``design --optimize``: the search's ranges [m], budget and what it found.
+    """``design --optimize``: the search's ranges [m] and sides, budget and what it found.
 
     ``planned`` counts the candidates that passed the screen (the loop ran on them; its
     planner may still refuse). ``best`` is the trial number of the lightest working
@@ -180,12 +182,14 @@ class OptimizationSummary(TypedDict):
     workers: int
     seconds: float
     ranges: dict[str, list[float]]
+    sides: list[str]
     screened_out: int
     planned: int
     feasible: int
     best: int | None
     nearest: int
     variables: dict[str, float]
+    side: str
     moving_mass: float | None
     binding: str
     lighter_failures: dict[str, int]

@@ -115,3 +115,15 @@ def test_pareto_is_a_seeded_two_objective_search_that_replays(problem):
     front = pareto_front(whole)
     ds = [m.variables.distance for m in front.members]
     assert len(ds) >= 3 and all(D_CHEAP - 1e-9 <= d <= D_STAR + 1e-9 for d in ds), ds
+
+
+def test_a_seeded_study_samples_both_sides_and_starts_from_the_configured_one(problem):
+    cfg, space = problem
+    cfg = cfg.replace(**{"design.trials": 16, "construction.side": "-y"})
+    both = SearchSpace(space.distance, space.lengths, ("+y", "-y"))
+    results = run_study(cfg, both, toy_evaluate)
+    sides = [r.variables.side for r in results]
+    assert sides[0] == "-y" and results[0].variables.distance == cfg.pipe.distance
+    assert set(sides) == {"+y", "-y"}
+    again = run_study(cfg, both, toy_evaluate)  # seeded: the same sides again
+    assert [r.variables for r in again] == [r.variables for r in results]

@@ -36,7 +36,8 @@ def _results(seed: int, n: int) -> list[CandidateResult]:
         mass = float(rng.integers(1, 9)) * 0.5 if rng.random() < 0.95 else None
         price = float(rng.integers(1, 9)) * 100.0 if rng.random() < 0.8 else None
         margin = float(rng.uniform(0.9, 3.0))
-        v = Variables(1.0 + 0.01 * k, (0.5, 0.4, 0.3, 0.3, 0.2 + 0.001 * k))
+        v = Variables(1.0 + 0.01 * k, (0.5, 0.4, 0.3, 0.3, 0.2 + 0.001 * k),
+                      ("+y", "-y")[k % 2])
         out.append(CandidateResult(k, v, PASSED, works, mass, 1.0, "", None, 0.1,
                                    price=price if works else None,
                                    price_estimated=bool(k % 2), least_margin=margin,
@@ -128,6 +129,6 @@ def test_pareto_csv_reads_back_to_the_front():
                         float(x["least_margin"]) if x["least_margin"] else None,
                         x["margin_check"],
                         Variables(float(x["distance_m"]),
-                                  tuple(float(x[f"L{k}_m"]) for k in range(2, 7))))
+                                  tuple(float(x[f"L{k}_m"]) for k in range(2, 7)), x["side"]))
             for x in rows]
     assert tuple(back) == front.members
