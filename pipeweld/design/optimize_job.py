@@ -98,7 +98,7 @@ def _pareto_png(results: list[CandidateResult], front: ParetoFront,
         [d.mass for d in designs], [d.price for d in designs],
         [d.trial in members for d in designs],
         [math.nan if d.least_margin is None else d.least_margin for d in designs],
-        index.index(returned) if returned in index else None)
+        index.index(returned) if returned in index else None, front.unpriced)
     return figure_bytes(fig)
 
 

@@ -1,6 +1,7 @@
 """plots/pareto.png of ``pipeweld design --optimize``: the working designs' mass and price.
 
-One grey dot per working candidate with a price, at its moving mass [kg] and its parts'
+One grey dot per working candidate with a price (those without one are counted in the
+legend), at its moving mass [kg] and its parts'
 list price [USD]; the Pareto front's members drawn over them as large markers coloured
 by their least safety margin [-] (a colour bar; a member without one is drawn hollow),
 each labelled with that margin, and joined by the front's staircase. The design the
@@ -58,7 +59,7 @@ def _arrays(mass: ArrayLike, price: ArrayLike, on_front: ArrayLike, margin: Arra
 
 
 def pareto_figure(mass: ArrayLike, price: ArrayLike, on_front: ArrayLike, margin: ArrayLike,
-                  chosen: int | None = None,
+                  chosen: int | None = None, unpriced: int = 0,
                   title: str = "design --optimize: moving mass and price") -> Figure:
     """Every priced working design, the front highlighted and coloured by its least margin.
 
@@ -68,6 +69,7 @@ def pareto_figure(mass: ArrayLike, price: ArrayLike, on_front: ArrayLike, margin
         on_front: (N,) whether it is on the Pareto front.
         margin: (N,) its least safety margin [-] (NaN: none).
         chosen: the index of the returned design, ringed (None: none).
+        unpriced: the working designs without a price (not drawn, counted in the legend).
         title: the figure title.
 
     Raises:
@@ -99,6 +101,8 @@ def pareto_figure(mass: ArrayLike, price: ArrayLike, on_front: ArrayLike, margin
     if chosen is not None:
         ax.plot([m[chosen]], [p[chosen]], ls="none", marker="o", ms=14, mfc="none",
                 mec="tab:red", mew=1.5, label="returned design", gid=CHOSEN_GID)
+    if unpriced:
+        ax.plot([], [], ls="none", label=f"working without a price, not drawn ({unpriced})")
     ax.set_title(title)
     ax.set_xlabel("moving mass [kg]")
     ax.set_ylabel("list price of the parts [USD]")

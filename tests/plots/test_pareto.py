@@ -42,7 +42,7 @@ def designs():
 def test_every_design_is_drawn_and_the_front_coloured_by_its_margin(designs):
     mass, price, front, margin = designs
     chosen = int(np.flatnonzero(front)[-1])
-    fig = pareto_figure(mass, price, front, margin, chosen)
+    fig = pareto_figure(mass, price, front, margin, chosen, unpriced=3)
     dots = _artist(fig, DESIGNS_GID)
     np.testing.assert_array_equal(dots.get_xdata(), mass)
     np.testing.assert_array_equal(dots.get_ydata(), price)
@@ -59,6 +59,9 @@ def test_every_design_is_drawn_and_the_front_coloured_by_its_margin(designs):
     expected = sorted("-" if math.isnan(g) else f"{g:.3g}" for g in margin[order])
     assert labels == expected
     assert len(fig.axes) == 2  # the colour bar
+    legend = fig.axes[0].get_legend_handles_labels()[1]
+    assert "working without a price, not drawn (3)" in legend
+    assert f"working designs with a price ({len(mass)})" in legend
     assert figure_bytes(fig, "png")[:8] == b"\x89PNG\r\n\x1a\n"
 
 
