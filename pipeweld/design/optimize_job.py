@@ -53,6 +53,7 @@ from pipeweld.weld.weld_result import refusal_reason
 __all__ = [
     "HISTORY",
     "checkpoint_path",
+    "progress_line",
     "run_optimize",
     "search_files",
     "weld_check",
@@ -81,15 +82,39 @@ def search_files(results: list[CandidateResult]) -> SearchFiles:
     return SearchFiles(history_csv(results), history_parquet(results), figure_bytes(fig))
 
 
+def progress_line(r: CandidateResult, done: int, trials: int, best: CandidateResult | None,
+                  elapsed: float) -> str:
+    """One candidate's progress line: the count, its verdict, the best so far, the time left.
+
+    Args:
+        r: the candidate just finished.
+        done: candidates finished so far (``r`` included).
+        trials: candidates the search runs.
+        best: the lightest working candidate so far, or None.
+        elapsed: wall time since the search started [s]; the time left is its mean per
+            candidate times the candidates left.
+    """
+    mass = "" if r.moving_mass is None else f", moving mass {r.moving_mass:.2f} kg"
+    why = f": {r.binding}" if r.binding else ""
+    lead = "no working design yet" if best is None or best.moving_mass is None else (
+        f"best {best.moving_mass:.2f} kg (candidate {best.number + 1})")
+    left = elapsed / done * (trials - done)
+    bar = "#" * round(20 * done / trials)
+    return (f"[pipeweld] [{bar:<20}] candidate {done}/{trials} ({r.seconds:.2f} s): "
+            f"{r.verdict}{mass}{why}; {lead}; about {left:.0f} s left")
+
+
 def _reporter(say: Say | None, trials: int) -> Callable[[CandidateResult], None] | None:
     if say is None:
         return None
+    start = time.perf_counter()
+    seen: list[CandidateResult] = []
 
     def report(r: CandidateResult) -> None:
-        mass = "" if r.moving_mass is None else f", moving mass {r.moving_mass:.2f} kg"
-        why = f": {r.binding}" if r.binding else ""
-        say(f"[pipeweld] candidate {r.number + 1}/{trials} ({r.seconds:.2f} s): "
-            f"{r.verdict}{mass}{why}")
+        seen.append(r)
+        works = [c for c in seen if c.feasible and c.moving_mass is not None]
+        best = min(works, key=lambda c: (c.moving_mass, c.number)) if works else None
+        say(progress_line(r, len(seen), trials, best, time.perf_counter() - start))
     return report
 
 

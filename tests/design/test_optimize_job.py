@@ -10,7 +10,7 @@ import pytest
 
 from pipeweld.design.design_job import DESIGN_OUTPUTS, DesignFolder, SearchFiles
 from pipeweld.design.history import history_csv
-from pipeweld.design.optimize_job import search_files
+from pipeweld.design.optimize_job import progress_line, search_files
 from tests.design.refusal_support import refused
 from tests.design.test_history import RESULTS
 
@@ -134,3 +134,15 @@ def test_an_interrupted_search_resumes_from_its_checkpoint(tmp_path, monkeypatch
     assert calls == [1]  # trial 0 replayed from the checkpoint, not evaluated again
     assert not partial.exists()  # the folder has the whole history now
     assert (out / "history.csv").read_text().count("\n") == 3
+
+
+def test_the_progress_line_counts_leads_and_estimates_the_time_left():
+    works = [r for r in RESULTS if r.feasible and r.moving_mass is not None]
+    r, best = RESULTS[0], min(works, key=lambda c: (c.moving_mass, c.number))
+    line = progress_line(r, 5, 20, best, 12.5)
+    assert f"candidate 5/20 ({r.seconds:.2f} s): {r.verdict}" in line
+    assert "[" + "#" * 5 + " " * 15 + "]" in line  # a quarter of the bar
+    assert f"best {best.moving_mass:.2f} kg (candidate {best.number + 1})" in line
+    assert line.endswith("; about 38 s left")  # 12.5 s / 5 x 15 left = 37.5 s
+    assert "no working design yet" in progress_line(r, 1, 1, None, 1.0)
+    assert progress_line(r, 20, 20, best, 60.0).endswith("about 0 s left")
