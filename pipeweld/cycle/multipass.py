@@ -124,8 +124,6 @@ def _procedure_motions(
         ("park", Dwell(approach[0], c.park_dwell), None, None),
         ("approach", time_optimal_move(approach, limits, model, ramp=c.ramp_time), None,
          plans[0].seam.radius),
-        (REWIND, lifted_path_move(cfg, plans[0].path.joint_path, limits, model), 0,
-         plans[0].seam.radius),
     ]
     for k, p in enumerate(plans):
         jp = p.path.joint_path
@@ -135,7 +133,7 @@ def _procedure_motions(
                 end = lifted_on_path(cfg, jp, np.array([float(jp.phi_end)]),
                                      np.array([c.lift]))[0]
                 out.append((INTERPASS, Dwell(end, proc.interpass_wait), k, p.seam.radius))
-            out.append((REWIND, lifted_path_move(cfg, jp, limits, model), k, p.seam.radius))
+        out.append((REWIND, lifted_path_move(cfg, jp, limits, model), k, p.seam.radius))
         out += [(name, motion, k, p.seam.radius) for name, motion in
                 weld_motions(cfg, jp, WeldMotion(jp, p.law))]
     if len(plans) > 1:

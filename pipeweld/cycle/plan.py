@@ -253,16 +253,13 @@ def approach_poses(cfg: Config, joint_path: JointPathLike, at_end: bool = False)
 
 def lifted_path_move(
     cfg: Config, joint_path: JointPathLike, limits: JointLimits, model: pin.Model | RobotModel,
-    phi_from: float | None = None, phi_to: float | None = None,
 ) -> TimedMotion:
-    """TOPP-RA along the path's own poses with the torch ``cycle.lift`` off its seam.
+    """TOPP-RA back along the path's own poses, the torch ``cycle.lift`` off its seam.
 
-    From ``phi_from`` (None: the path's end) to ``phi_to`` (None: its start) [rad], each
-    within the path: the unwind by default.
+    From the path's end to its start: the single weld's unwind, a procedure's rewind.
     """
     c = cfg.cycle
-    phi0 = float(joint_path.phi_end if phi_from is None else phi_from)
-    phi1 = float(joint_path.phi_start if phi_to is None else phi_to)
+    phi0, phi1 = float(joint_path.phi_end), float(joint_path.phi_start)
     count = max(int(math.ceil(abs(phi1 - phi0) / UNWIND_SPACING)) + 1, 2)
     along = np.linspace(phi0, phi1, count)
     poses = lifted_on_path(cfg, joint_path, along, np.full(count, c.lift))

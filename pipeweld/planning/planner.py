@@ -267,7 +267,7 @@ def plan_weld_path(
             (:func:`pipeweld.geometry.seam.seam_from_config`). The efforts are at
             ``weld.travel_speed`` along the arc's own radius.
         start_near: (6,) a pose q1..q6 [m, rad] the path must start near: the search's first
-            rung has links 2..5 each within :data:`pipeweld.planning.search.START_SPREAD` of
+            rung has links 2..5 each within :data:`pipeweld.planning.search.NEAR_SPREAD` of
             this pose's,
             modulo whole turns (e.g. where the arm is before the arc); None: any start.
         end_near: (6,) a pose the path must end near, as ``start_near`` (the search's

@@ -64,9 +64,9 @@ FINE_FACTOR, FINE_HALF = 4, 6
 #: (its grid cannot resolve them better); the window's up to the second number, a little
 #: below the limit, so that the smooth path keeps it.
 COARSE_RATE, WINDOW_MAX_RATE = 1.0 + 1e-6, 1.0 + 1e-6
-#: A path asked to start near a pose starts at a node whose links 2..5 are each within
-#: this angle of that pose's (16 deg: four grid steps) [rad].
-START_SPREAD = math.radians(16.0)
+#: A path asked to start (end) near a pose starts (ends) at a node whose links 2..5 are
+#: each within this angle of that pose's (16 deg: four grid steps) [rad].
+NEAR_SPREAD = math.radians(16.0)
 #: The window search penalises joint rates above this fraction of planner.max_joint_rate,
 #: with this weight per squared excess rate.
 WINDOW_RATE, WINDOW_STEP_WEIGHT = 0.85, 1000.0
@@ -125,7 +125,7 @@ class BranchGrid:
             (:func:`objective_weights`).
         routes: (S, O, n*n) the edges into each rung (:func:`.ladder.edge_routes`).
         start: (n*n,) the first rung's nodes a path may start from (None: every node;
-            :func:`start_nodes`).
+            :func:`near_nodes`).
     """
 
     sigma: float
@@ -201,8 +201,8 @@ def level_costs(efforts: np.ndarray, levels: tuple[Array, ...]) -> tuple[F32, ..
     return tuple(out)
 
 
-def start_nodes(nodes: Nodes, count: int, near: Array, rung: int = 0) -> NDArray[np.bool_]:
-    """(n*n,) a rung's nodes whose links 2..5 lie within :data:`START_SPREAD` of ``near``.
+def near_nodes(nodes: Nodes, count: int, near: Array, rung: int = 0) -> NDArray[np.bool_]:
+    """(n*n,) a rung's nodes whose links 2..5 lie within :data:`NEAR_SPREAD` of ``near``.
 
     Args:
         nodes: a branch's nodes, (S, n, n).
@@ -216,7 +216,7 @@ def start_nodes(nodes: Nodes, count: int, near: Array, rung: int = 0) -> NDArray
             nodes.theta4[rung], nodes.theta5[rung]]
     ok = np.ones((count, count), dtype=bool)
     for angle, target in zip(rows, near, strict=True):
-        ok &= np.abs(wrap_angle(np.asarray(angle, dtype=float) - target)) <= START_SPREAD
+        ok &= np.abs(wrap_angle(np.asarray(angle, dtype=float) - target)) <= NEAR_SPREAD
     return ok.reshape(-1)
 
 
@@ -230,7 +230,7 @@ def build_ladder(
     (:func:`pipeweld.planning.nodes.evaluate_nodes`): the same search, the same
     feasible nodes and their values; the other nodes' constraint outcomes are not all known.
     ``start_near``: (4,) absolute angles Theta2..Theta5 [rad] of a pose the path must start
-    near (:func:`start_nodes`); None: any start.
+    near (:func:`near_nodes`); None: any start.
     """
     s = ladder_settings(cfg)
     spacing = RUNG_STEPS * 2.0 * math.pi / s.grid_count
@@ -252,8 +252,8 @@ def build_ladder(
         effort, *costs = level_costs(flat, (weights, *levels))
         feasible = nodes.feasible.reshape(len(phi), -1)
         routes = edge_routes(_theta45(nodes), edges, s, dphi, feasible)
-        start = None if start_near is None else start_nodes(nodes, s.grid_count, start_near)
-        end = None if end_near is None else start_nodes(nodes, s.grid_count, end_near, -1)
+        start = None if start_near is None else near_nodes(nodes, s.grid_count, start_near)
+        end = None if end_near is None else near_nodes(nodes, s.grid_count, end_near, -1)
         grids.append(BranchGrid(ELBOW_SIGN[name], model, nodes, effort, tuple(costs), routes,
                                 start, end))
     return Ladder(phi, s, edges, tuple(grids), tuple(winding_candidates(seam)), weights, levels)

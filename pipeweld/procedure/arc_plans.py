@@ -13,7 +13,7 @@ wrapped over the pipe's far side, half B (6 -> 9 -> 12) from below, and no pose 
 6 o'clock starts both (the ladder finds none). At 12 o'clock both halves end with the arm
 over the top. So every arc after the first is planned to *end* near the first arc's end
 (:func:`plan_joined_arc`: its last rung's links within
-:data:`pipeweld.planning.search.START_SPREAD`), and its joint values are moved by whole
+:data:`pipeweld.planning.search.NEAR_SPREAD`), and its joint values are moved by whole
 turns to those nearest the first arc's end (:func:`nearest_turns`): the cycle's move
 between two arcs is then a short joint line between their lifted ends, and the arm
 reaches the next start along that arc's own lifted path. An arc that cannot end there is

@@ -15,8 +15,8 @@ from pipeweld.planning.nodes import evaluate_nodes, proximal_links
 from pipeweld.planning.search import (
     COARSE_RATE,
     COARSE_SLACK,
+    NEAR_SPREAD,
     RUNG_STEPS,
-    START_SPREAD,
     WINDOW_MAX_RATE,
     WINDOW_RATE,
     WINDOW_STEP_WEIGHT,
@@ -28,9 +28,9 @@ from pipeweld.planning.search import (
     grid_count,
     ladder_settings,
     level_costs,
+    near_nodes,
     objective_weights,
     search_paths,
-    start_nodes,
     winding_candidates,
     window_settings,
 )
@@ -385,11 +385,11 @@ def test_start_and_end_nodes_against_a_loop_over_the_grid(small):
         i, j = np.argwhere(g.nodes.feasible[rung])[rng.integers(0, g.nodes.feasible[rung].sum())]
         near = np.array([grid[i], grid[j], g.nodes.theta4[rung, i, j], g.nodes.theta5[rung, i, j]])
         near = near + rng.uniform(-0.1, 0.1, 4) + 2.0 * math.pi * rng.integers(-2, 3, 4)
-        got = start_nodes(g.nodes, n, near, rung).reshape(n, n)
+        got = near_nodes(g.nodes, n, near, rung).reshape(n, n)
         for a in range(n):
             for b in range(n):
                 angles = [grid[a], grid[b], g.nodes.theta4[rung, a, b], g.nodes.theta5[rung, a, b]]
-                want = all(abs((x - y + math.pi) % (2.0 * math.pi) - math.pi) <= START_SPREAD
+                want = all(abs((x - y + math.pi) % (2.0 * math.pi) - math.pi) <= NEAR_SPREAD
                            for x, y in zip(angles, near, strict=True))
                 assert got[a, b] == want
         assert got[i, j]
